@@ -12,11 +12,11 @@ FIXTURES_REGEN := $(BUILD)/fixtures-regen
 TEST_TARGETS += test-fixtures
 
 fixtures: deps-venv
-	$(PYTHON) conformance/generate.py --out fixtures
+	$(PYTHON) -m conformance.gen --out fixtures
 
 fixtures-regen-check: deps-venv
 	@rm -rf $(FIXTURES_REGEN) && mkdir -p $(FIXTURES_REGEN)
-	$(PYTHON) conformance/generate.py --quiet --out $(FIXTURES_REGEN)
+	$(PYTHON) -m conformance.gen --quiet --out $(FIXTURES_REGEN)
 	$(PYTHON) conformance/compare_fixtures.py fixtures $(FIXTURES_REGEN)
 
 fixtures-pytest: deps-venv

@@ -33,6 +33,20 @@ IDS = [p.stem for p in FILES]
 TOL = {"abs": 1e-6, "rel": 1e-6}
 
 
+def _package_sha256():
+    """SHA-256 over every .py file of conformance/gen in file-name order, each as its name,
+    NUL, its length in decimal, NUL, its bytes (conformance/README.md, "Provenance");
+    written here again so that a change of the generator's own hashing is noticed."""
+    h = hashlib.sha256()
+    for path in sorted((ROOT / "conformance" / "gen").glob("*.py"), key=lambda p: p.name):
+        data = path.read_bytes()
+        h.update(path.name.encode() + b"\0" + str(len(data)).encode() + b"\0" + data)
+    return h.hexdigest()
+
+
+GENERATOR_SHA = _package_sha256()
+
+
 def cases_where(pred):
     out = []
     for p in FILES:
@@ -81,9 +95,8 @@ def test_file_header(path):
     assert src["name"] == "modern_robotics"
     assert src["version"] == importlib.metadata.version("modern_robotics") == "1.1.1"
     assert src["numpy"] == np.__version__
-    assert src["generator"] == "conformance/generate.py"
-    sha = hashlib.sha256((ROOT / "conformance" / "generate.py").read_bytes()).hexdigest()
-    assert src["generator_sha256"] == sha, "fixtures are stale: run `make fixtures`"
+    assert src["generator"] == "conformance/gen"
+    assert src["generator_sha256"] == GENERATOR_SHA, "fixtures are stale: run `make fixtures`"
     assert fix["tolerance"] == TOL
 
 

@@ -1,0 +1,53 @@
+"""Calling the pinned reference (modern_robotics 1.1.1) on a case's JSON inputs."""
+
+import contextlib
+import inspect
+import io
+
+import numpy as np
+
+import modern_robotics as mr
+import modern_robotics.core as mrcore
+
+from .common import FUNCTIONS, INT_PARAMS, OUTPUT_KEYS, SCALAR_PARAMS, TRAJ_PARAMS
+from .jsonio import encode_nonfinite, jsonable
+
+
+SIGNATURES = {name: list(inspect.signature(getattr(mrcore, name)).parameters)
+              for name in FUNCTIONS}
+
+
+def to_ref(name, value, inputs):
+    if name in INT_PARAMS:
+        return int(value)
+    if name in SCALAR_PARAMS:
+        return float(value)
+    if name in TRAJ_PARAMS and value == []:
+        screws = inputs.get("Slist", inputs.get("Blist"))
+        return np.zeros((0, len(screws[0])))
+    if name == "Ftipmat" and value == []:
+        return np.zeros((0, 6))
+    return np.array(value, dtype=float)
+
+
+def outputs(fn, out):
+    keys = OUTPUT_KEYS.get(fn, ("result",))
+    if len(keys) == 1:
+        return {"result": jsonable(out)}
+    return {k: jsonable(v) for k, v in zip(keys, out)}
+
+
+def call_ref(fn, inputs):
+    """Run the reference on the JSON inputs; returns the expected-style dict."""
+    args = [to_ref(p, inputs[p], inputs) for p in SIGNATURES[fn]]
+    with contextlib.redirect_stdout(io.StringIO()), np.errstate(all="ignore"):
+        out = getattr(mr, fn)(*args)
+    return outputs(fn, out)
+
+
+def call_ref_recorded(fn, inputs):
+    """What the reference returns or raises, encoded for reference_output."""
+    try:
+        return encode_nonfinite(call_ref(fn, inputs))
+    except Exception as e:  # noqa: BLE001 - we record whatever the reference raises
+        return {"raised": f"{type(e).__name__}: {e}"}

@@ -1,0 +1,103 @@
+"""The case collector: classifies each case (ordinary, reference defect, beyond the
+reference, error), checks it, and numbers it."""
+
+from .common import ERROR_CATEGORIES, FILE_TOL, FLAGS, FUNCTIONS, GenerationError
+from .exact import exact
+from .float64 import independent
+from .jsonio import all_finite, input_json, scaled, violation
+from .reference import SIGNATURES, call_ref, call_ref_recorded
+
+
+class Suite:
+    def __init__(self):
+        self.cases = {fn: [] for fn in FUNCTIONS}
+        self.dropped = {fn: 0 for fn in FUNCTIONS}
+
+    def _check_inputs(self, fn, inputs):
+        if list(inputs) != SIGNATURES[fn]:
+            raise GenerationError(f"{fn}: inputs {list(inputs)} != {SIGNATURES[fn]}")
+
+    def _append(self, fn, case, flags):
+        for f in flags:
+            if f not in FLAGS:
+                raise GenerationError(f"{fn}: unknown flag {f}")
+        case["id"] = len(self.cases[fn]) + 1
+        ordered = {"id": case.pop("id"), "comment": case.pop("comment"),
+                   "flags": case.pop("flags"), "input": case.pop("input")}
+        ordered.update(case)
+        self.cases[fn].append(ordered)
+
+    def add(self, fn, comment, flags, inputs, tol=None, mode="ref", ref=None):
+        """An ordinary case (mode "ref"), a case that must be a reference defect ("defect")
+        or a case classified by comparing the reference with the exact value ("auto")."""
+        inputs = {k: input_json(k, v) for k, v in inputs.items()}
+        self._check_inputs(fn, inputs)
+        flags = list(flags)
+        tol_used = tol or FILE_TOL
+        ex = exact(fn, inputs)
+        try:
+            ref = call_ref(fn, inputs) if ref is None else ref
+            ref_bad = not all_finite(ref)
+        except Exception:  # noqa: BLE001
+            ref, ref_bad = None, True
+        if ex is None:
+            if mode != "ref":
+                raise GenerationError(f"{fn}: no exact value for a {mode} case ({comment})")
+            if ref_bad:
+                raise GenerationError(f"{fn}: reference failed on an ordinary case ({comment})")
+            alt = independent(fn, inputs)
+            if alt is not None and violation(ref, alt, scaled(tol_used, 0.01)) > 0:
+                raise GenerationError(
+                    f"{fn}: the reference and the independent implementation differ by more "
+                    f"than 1% of the tolerance ({comment})")
+            expected, defect = ref, False
+        else:
+            # Clearly wrong: off by more than twice the tolerance. Clearly right: within 1%
+            # of it. In between a correct implementation could fail either way, so such a
+            # case is not kept.
+            clearly_wrong = ref_bad or violation(ref, ex, scaled(tol_used, 2.0)) > 0
+            clearly_right = not ref_bad and violation(ref, ex, scaled(tol_used, 0.01)) <= 0
+            if mode == "ref" and not clearly_right:
+                raise GenerationError(
+                    f"{fn}: reference differs from the exact value on an ordinary case "
+                    f"({comment}): ref={ref} exact={ex}")
+            if mode == "defect" and not clearly_wrong:
+                raise GenerationError(
+                    f"{fn}: reference is not clearly off on a defect case ({comment})")
+            if mode == "auto" and not (clearly_wrong or clearly_right):
+                self.drop(fn)
+                return
+            defect = clearly_wrong
+            expected = ex if defect else ref
+        case = {"comment": comment, "input": inputs}
+        if defect:
+            flags = ["reference_defect"] + [f for f in flags if f not in ("random", "robot")]
+            case["expected"] = expected
+            case["reference_output"] = call_ref_recorded(fn, inputs)
+        else:
+            case["expected"] = expected
+        if not all_finite(case["expected"]):
+            raise GenerationError(f"{fn}: non-finite expected ({comment})")
+        if tol is not None:
+            case["tolerance"] = dict(tol)
+        case["flags"] = flags
+        self._append(fn, case, flags)
+
+    def error(self, fn, comment, category, inputs, flags=(), defect=False):
+        inputs = {k: input_json(k, v) for k, v in inputs.items()}
+        self._check_inputs(fn, inputs)
+        if category not in ERROR_CATEGORIES:
+            raise GenerationError(category)
+        flags = ["error"] + list(flags)
+        case = {"comment": comment, "input": inputs, "expected_error": category}
+        if defect:
+            rec = call_ref_recorded(fn, inputs)
+            if "raised" not in rec and all_finite(rec):
+                raise GenerationError(f"{fn}: reference did not fail on defect case {comment}")
+            flags = ["reference_defect"] + flags
+            case["reference_output"] = rec
+        case["flags"] = flags
+        self._append(fn, case, flags)
+
+    def drop(self, fn):
+        self.dropped[fn] += 1
