@@ -173,7 +173,11 @@ def gen_idtraj(S):
                  (4, 3)]:
         add(f"random {n}-joint chain, N = {N}", ["random"], rand_robot(rng, n), N)
     r = UR5
-    S.add(fn, "N = 0: an empty 0x6 result", ["edge"],
+    # SPEC §2 allows N = 0 rows (an empty 0xn result). The reference agrees when it is
+    # given what "[]" means here, a 0x6 array (to_ref); only a plain empty Python list
+    # makes it raise IndexError (it transposes a 1-D array and reads shape[1]).
+    S.add(fn, "N = 0: an empty 0x6 result (the reference returns it for 0x6 arrays; a plain "
+              "empty list makes it raise IndexError)", ["edge"],
           {"thetamat": [], "dthetamat": [], "ddthetamat": [], "g": r["g"], "Ftipmat": [],
            "Mlist": r["Mlist"], "Glist": r["Glist"], "Slist": r["Slist"]})
     base = {"thetamat": rng.uniform(-1, 1, (4, 3)), "dthetamat": rng.uniform(-1, 1, (4, 3)),

@@ -24,7 +24,8 @@ STABILITY = 1e-9  # an iterative case is kept only if perturbed runs stay this c
 N_RANDOM = 32  # random cases per fixed-size function
 
 FLAGS = ["docstring", "random", "edge", "robot", "reference_defect", "error", "near_pi",
-         "exact_pi", "tiny_angle", "zero_vector", "singular", "unreachable"]
+         "exact_pi", "tiny_angle", "zero_vector", "singular", "unreachable",
+         "beyond_reference", "non_finite"]
 ERROR_CATEGORIES = ["dimension_mismatch", "invalid_argument", "singular"]
 
 FUNCTIONS = [
@@ -76,6 +77,13 @@ NOTES = {
     "singular": "a singular Jacobian or mass matrix",
     "unreachable": "an IK target the Newton iteration cannot reach (success false)",
     "error": "bad input: the case names the error category instead of an expected value",
+    "beyond_reference": "expected follows a decision of docs/SPEC.md §6 that deliberately "
+                        "departs from the reference (see reference_output for what the "
+                        "reference does): a non-symmetric Glist uses its symmetric part, a "
+                        "near-singular inertia is singular, an input that is not a rotation "
+                        "or holds NaN/infinity gets the answer of §6",
+    "non_finite": "the input holds NaN or an infinity, spelled \"NaN\", \"Infinity\", "
+                  "\"-Infinity\"; an expected \"NaN\" is matched only by NaN",
 }
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import ch3, ch4_5, ch6, ch8, ch9, ch11
+from . import ch3, ch4_5, ch6, ch8, ch9, ch11, edges
 from .common import DEFAULT_OUT, FUNCTIONS, GENERATOR, PACKAGE_DIR, GenerationError
 from .jsonio import render
 from .suite import Suite
@@ -60,6 +60,7 @@ def build():
     ch9.gen_se3traj(S, "CartesianTrajectory")
     ch11.gen_computedtorque(S)
     ch11.gen_simulatecontrol(S)
+    edges.gen_edges(S)
     return S
 
 
@@ -104,7 +105,8 @@ def main(argv=None):
             kinds = {}
             for c in cases:
                 key = "error" if "expected_error" in c else (
-                    "defect" if "reference_defect" in c["flags"] else "ok")
+                    "defect" if "reference_defect" in c["flags"] else
+                    "beyond" if "beyond_reference" in c["flags"] else "ok")
                 kinds[key] = kinds.get(key, 0) + 1
             print(f"{fn:28s} {len(cases):4d} cases {kinds} dropped {S.dropped[fn]}")
     print(f"wrote {len(FUNCTIONS)} files, {total} cases to {out}")

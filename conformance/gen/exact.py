@@ -31,15 +31,16 @@ def mp_log3(R):
     s = mpmath.sqrt(sum(x * x for x in w))
     tiny = mpmath.mpf("1e-12")
     if s <= tiny and c < 0:
+        # The chosen column of R + I divided by its own norm (SPEC §3.4): for an exact pi
+        # rotation its norm is sqrt(2(1 + r_kk)); for R carrying rounding, or not a
+        # rotation at all (SPEC §6 rule 5), only the column's own norm gives a unit axis.
         if not mp_near_zero(1 + R[2, 2]):
             omg = [R[0, 2], R[1, 2], 1 + R[2, 2]]
-            scale = 1 / mpmath.sqrt(2 * (1 + R[2, 2]))
         elif not mp_near_zero(1 + R[1, 1]):
             omg = [R[0, 1], 1 + R[1, 1], R[2, 1]]
-            scale = 1 / mpmath.sqrt(2 * (1 + R[1, 1]))
         else:
             omg = [1 + R[0, 0], R[1, 0], R[2, 0]]
-            scale = 1 / mpmath.sqrt(2 * (1 + R[0, 0]))
+        scale = 1 / mpmath.sqrt(sum(x * x for x in omg))
         return mp_hat([mp.pi * scale * x for x in omg])
     if s <= tiny:
         return (R - R.T) / 2

@@ -129,7 +129,7 @@ def _log3(R):
             if abs(1 + R[k, k]) >= 1e-6 or k == 0:
                 col = R[:, k].copy()
                 col[k] += 1
-                return hat(math.pi * col / math.sqrt(2 * (1 + R[k, k])))
+                return hat(math.pi * col / math.sqrt(col @ col))
     if s <= 1e-12:
         return (R - R.T) / 2
     th = math.atan2(s, c)
@@ -299,3 +299,43 @@ def fdt_stable(fn, inputs, expected, rng):
     args["thetalist"] = args["thetalist"] + rng.uniform(-1e-12, 1e-12, len(args["thetalist"]))
     fast = fast_fdtraj if fn == "ForwardDynamicsTrajectory" else fast_simulate
     return max_diff(fast(**args), expected) < STABILITY
+
+
+SINGULAR_RTOL = 64 * np.finfo(float).eps
+
+
+def aba_pivots(th, Mlist, Glist, Slist):
+    """The articulated-body pass's pivots, leaf first: a list of (i, Dᵢ, 64ε·max|Iᴬᵢ|·‖Aᵢ‖₁²)
+    for the joints down to the first singular one (docs/SPEC.md §2: the mass matrix is
+    singular when some Dᵢ = Aᵢᵀ Iᴬᵢ Aᵢ is at or below its threshold). Uses the symmetric part
+    of each spatial inertia (SPEC §6 rule 2)."""
+    th = np.asarray(th, float)
+    Mlist = [np.asarray(M, float) for M in Mlist]
+    Slist = np.asarray(Slist, float).reshape(6, -1)
+    n = len(th)
+    Mi = np.eye(4)
+    A, X = [], []  # X[i] = [Ad_{T_{i,i-1}}]: twists of frame i-1 into frame i
+    for i in range(n):
+        Mi = Mi @ Mlist[i]
+        A.append(_adj(_tinv(Mi)) @ Slist[:, i])
+        X.append(_adj(_exp6(-A[i] * th[i]) @ _tinv(Mlist[i])))
+    out = []
+    child = None  # the child's articulated inertia with its joint's direction removed
+    for i in range(n - 1, -1, -1):
+        G = np.asarray(Glist[i], float)
+        IA = (G + G.T) / 2
+        if child is not None:
+            IA = IA + X[i + 1].T @ child @ X[i + 1]
+        U = IA @ A[i]
+        D = float(A[i] @ U)
+        thr = SINGULAR_RTOL * float(np.abs(IA).max()) * float(np.abs(A[i]).sum()) ** 2
+        out.append((i, D, thr))
+        if not D > thr:
+            break
+        child = IA - np.outer(U, U) / D
+    return out
+
+
+def aba_singular(th, Mlist, Glist, Slist):
+    """True if the articulated-body pass meets a pivot at or below its threshold."""
+    return any(not D > thr for _, D, thr in aba_pivots(th, Mlist, Glist, Slist))

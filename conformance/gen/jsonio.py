@@ -29,7 +29,8 @@ def jsonable(x):
 
 def input_json(name, value):
     """An input value as written to the file: integers only for N, method and intRes,
-    every other number a float."""
+    every other number a float, NaN/±inf as the strings "NaN", "Infinity", "-Infinity"
+    (already encoded strings are read back with float())."""
     v = jsonable(value)
     if name in INT_PARAMS:
         return v
@@ -40,7 +41,7 @@ def input_json(name, value):
         if isinstance(x, bool):
             return x
         return float(x)
-    return fl(v)
+    return encode_nonfinite(fl(v))
 
 
 def encode_nonfinite(x):
@@ -58,6 +59,17 @@ def encode_nonfinite(x):
     return x
 
 
+def decode_nonfinite(x):
+    """The inverse of encode_nonfinite: "NaN", "Infinity", "-Infinity" become floats."""
+    if isinstance(x, str) and x in ("NaN", "Infinity", "-Infinity"):
+        return float(x)
+    if isinstance(x, list):
+        return [decode_nonfinite(v) for v in x]
+    if isinstance(x, dict):
+        return {k: decode_nonfinite(v) for k, v in x.items()}
+    return x
+
+
 def all_finite(x):
     if isinstance(x, bool):
         return True
@@ -72,7 +84,8 @@ def all_finite(x):
 
 def violation(actual, expected, tol):
     """Largest excess of |a − e| over abs + rel·|e| (≤ 0 means pass); inf on any mismatch
-    of shape, type or a non-finite actual value."""
+    of shape or type, or a non-finite actual value where expected is finite. A NaN expected
+    is matched only by NaN, an infinite one only by the same infinity."""
     if isinstance(expected, dict):
         if not isinstance(actual, dict) or set(actual) != set(expected):
             return math.inf
@@ -85,6 +98,10 @@ def violation(actual, expected, tol):
         return max([violation(a, e, tol) for a, e in zip(actual, expected)] or [-1.0])
     if isinstance(actual, bool) or not isinstance(actual, (int, float)):
         return math.inf
+    if isinstance(expected, float) and math.isnan(expected):
+        return -1.0 if math.isnan(actual) else math.inf
+    if isinstance(expected, float) and math.isinf(expected):
+        return -1.0 if actual == expected else math.inf
     if not math.isfinite(actual):
         return math.inf
     return abs(actual - expected) - (tol["abs"] + tol["rel"] * abs(expected))

@@ -4,7 +4,8 @@ reference, error), checks it, and numbers it."""
 from .common import ERROR_CATEGORIES, FILE_TOL, FLAGS, FUNCTIONS, GenerationError
 from .exact import exact
 from .float64 import independent
-from .jsonio import all_finite, input_json, scaled, violation
+from .jsonio import (all_finite, decode_nonfinite, encode_nonfinite, input_json, scaled,
+                     violation)
 from .reference import SIGNATURES, call_ref, call_ref_recorded
 
 
@@ -27,14 +28,21 @@ class Suite:
         ordered.update(case)
         self.cases[fn].append(ordered)
 
-    def add(self, fn, comment, flags, inputs, tol=None, mode="ref", ref=None):
+    def add(self, fn, comment, flags, inputs, tol=None, mode="ref", ref=None, expected=None,
+            must_differ=True):
         """An ordinary case (mode "ref"), a case that must be a reference defect ("defect")
-        or a case classified by comparing the reference with the exact value ("auto")."""
+        or a case classified by comparing the reference with the exact value ("auto").
+        ``expected``, if given, replaces exact() as the exact value of a "defect" case.
+        Mode "beyond": ``expected`` (required) follows a decision of docs/SPEC.md; see
+        beyond()."""
         inputs = {k: input_json(k, v) for k, v in inputs.items()}
         self._check_inputs(fn, inputs)
         flags = list(flags)
+        if mode == "beyond":
+            self.beyond(fn, comment, flags, inputs, expected, must_differ)
+            return
         tol_used = tol or FILE_TOL
-        ex = exact(fn, inputs)
+        ex = exact(fn, inputs) if expected is None else expected
         try:
             ref = call_ref(fn, inputs) if ref is None else ref
             ref_bad = not all_finite(ref)
@@ -80,10 +88,58 @@ class Suite:
             raise GenerationError(f"{fn}: non-finite expected ({comment})")
         if tol is not None:
             case["tolerance"] = dict(tol)
-        case["flags"] = flags
-        self._append(fn, case, flags)
+        case["flags"] = self._nonfinite_flag(fn, comment, flags, inputs)
+        self._append(fn, case, case["flags"])
 
-    def error(self, fn, comment, category, inputs, flags=(), defect=False):
+    @staticmethod
+    def _nonfinite_flag(fn, comment, flags, inputs):
+        """Adds "non_finite" when the input holds NaN/±inf; refuses it otherwise."""
+        held = not all_finite(decode_nonfinite(inputs))
+        if held and "non_finite" not in flags:
+            flags = flags + ["non_finite"]
+        if not held and "non_finite" in flags:
+            raise GenerationError(f"{fn}: non_finite flag on a finite input ({comment})")
+        return flags
+
+    def beyond(self, fn, comment, flags, inputs, expected, must_differ=True, tol=None):
+        """A case whose expected value follows a decision of docs/SPEC.md §6 (computed by
+        the caller, independently of any implementation). Where the reference clearly
+        differs (off by more than twice the tolerance, or raising) the case is flagged
+        beyond_reference and records the reference's output; where the reference agrees
+        within 1% of the tolerance it is an ordinary case (an error if must_differ); in
+        between generation stops."""
+        if expected is None:
+            raise GenerationError(f"{fn}: a beyond case needs an expected value ({comment})")
+        tol_used = tol or FILE_TOL
+        try:
+            ref = call_ref(fn, inputs)
+        except Exception:  # noqa: BLE001
+            ref = None
+        if ref is None:
+            differs, agrees = True, False
+        else:
+            differs = violation(ref, expected, scaled(tol_used, 2.0)) > 0
+            agrees = violation(ref, expected, scaled(tol_used, 0.01)) <= 0
+        if not (differs or agrees):
+            raise GenerationError(f"{fn}: the reference is neither clearly off nor clearly "
+                                  f"right on a beyond case ({comment})")
+        if agrees and must_differ:
+            raise GenerationError(f"{fn}: the reference agrees on a beyond case ({comment})")
+        case = {"comment": comment, "input": inputs,
+                "expected": encode_nonfinite(expected)}
+        if differs:
+            flags = ["beyond_reference"] + [f for f in flags if f not in ("random", "robot")]
+            case["reference_output"] = call_ref_recorded(fn, inputs)
+        if not all_finite(expected) and not all_finite(decode_nonfinite(inputs)):
+            pass  # NaN/±inf out because NaN/±inf came in (SPEC §6 rule 6)
+        elif not all_finite(expected):
+            raise GenerationError(f"{fn}: non-finite expected for a finite input ({comment})")
+        if tol is not None:
+            case["tolerance"] = dict(tol)
+        case["flags"] = self._nonfinite_flag(fn, comment, flags, inputs)
+        self._append(fn, case, case["flags"])
+
+    def error(self, fn, comment, category, inputs, flags=(), defect=False, beyond=False):
         inputs = {k: input_json(k, v) for k, v in inputs.items()}
         self._check_inputs(fn, inputs)
         if category not in ERROR_CATEGORIES:
@@ -96,8 +152,15 @@ class Suite:
                 raise GenerationError(f"{fn}: reference did not fail on defect case {comment}")
             flags = ["reference_defect"] + flags
             case["reference_output"] = rec
-        case["flags"] = flags
-        self._append(fn, case, flags)
+        elif beyond:
+            # The SPEC rejects an input the reference accepts: record what it returns. An
+            # input the reference also rejects (it raises) is an ordinary error case.
+            rec = call_ref_recorded(fn, inputs)
+            if "raised" not in rec:
+                flags = ["beyond_reference"] + flags
+                case["reference_output"] = rec
+        case["flags"] = self._nonfinite_flag(fn, comment, flags, inputs)
+        self._append(fn, case, case["flags"])
 
     def drop(self, fn):
         self.dropped[fn] += 1

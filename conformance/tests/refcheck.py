@@ -87,9 +87,42 @@ def recorded(fn, inputs):
     return {k: enc(v) for k, v in out.items()}
 
 
+NONFINITE = {"NaN": math.nan, "Infinity": math.inf, "-Infinity": -math.inf}
+
+
+def decode(x):
+    """A fixture value with "NaN", "Infinity", "-Infinity" read back as floats."""
+    if isinstance(x, str) and x in NONFINITE:
+        return NONFINITE[x]
+    if isinstance(x, list):
+        return [decode(v) for v in x]
+    if isinstance(x, dict):
+        return {k: decode(v) for k, v in x.items()}
+    return x
+
+
+def holds_nonfinite(x):
+    """True if a fixture value holds NaN or an infinity (spelled as strings)."""
+    if isinstance(x, str):
+        return x in NONFINITE
+    if isinstance(x, float):
+        return not math.isfinite(x)
+    if isinstance(x, list):
+        return any(holds_nonfinite(v) for v in x)
+    if isinstance(x, dict):
+        return any(holds_nonfinite(v) for v in x.values())
+    return False
+
+
 def failures(actual, expected, tol, path=""):
-    """Every element violating |a − e| ≤ abs + rel·|e| (or a shape/boolean mismatch)."""
+    """Every element violating |a − e| ≤ abs + rel·|e| (or a shape/boolean mismatch). An
+    expected NaN ("NaN" in a fixture) is matched only by NaN, an infinite one only by the
+    same infinity."""
     out = []
+    if isinstance(expected, str) and expected in NONFINITE:
+        e = NONFINITE[expected]
+        ok = isinstance(actual, float) and (math.isnan(actual) if e != e else actual == e)
+        return [] if ok else [f"{path}: {actual!r} vs {expected}"]
     if isinstance(expected, dict):
         if not isinstance(actual, dict) or sorted(actual) != sorted(expected):
             return [f"{path}: keys {actual!r} vs {sorted(expected)}"]
@@ -190,7 +223,7 @@ def spec_log3(R):
     if s <= 1e-12 and c < 0:
         k = 2 if abs(1 + R[2, 2]) >= 1e-6 else (1 if abs(1 + R[1, 1]) >= 1e-6 else 0)
         omg = R[:, k] + np.eye(3)[k]
-        return hat(math.pi * omg / math.sqrt(2 * (1 + R[k, k])))
+        return hat(math.pi * omg / float(np.linalg.norm(omg)))  # the column's own norm
     if s <= 1e-12:
         return (R - R.T) / 2
     theta = math.atan2(s, c)
@@ -237,3 +270,38 @@ def reference_with_spec_logarithms():
     finally:
         for k, v in saved.items():
             setattr(mrcore, k, v)
+
+
+# ---- the singularity test of the articulated-body pass (docs/SPEC.md §2) --------------
+
+def aba_singular(thetalist, Mlist, Glist, Slist):
+    """True if some pivot Dᵢ = Aᵢᵀ Iᴬᵢ Aᵢ of the articulated-body pass (leaf to root, on the
+    symmetric parts of the inertias) is at or below 64ε·max|Iᴬᵢ|·‖Aᵢ‖₁², the threshold of
+    docs/SPEC.md §2. Built on the reference's own Adjoint/MatrixExp6/TransInv, written
+    separately from the generator's float64.aba_pivots."""
+    th = np.array(thetalist, dtype=float)
+    S = np.array(Slist, dtype=float).reshape(6, -1)
+    Ms = [np.array(M, dtype=float) for M in Mlist]
+    n = len(th)
+    eps64 = 64 * np.finfo(float).eps
+    frame = np.eye(4)
+    axes, to_child = [], []
+    for i in range(n):
+        frame = frame @ Ms[i]
+        A = mr.Adjoint(mr.TransInv(frame)) @ S[:, i]
+        axes.append(A)
+        to_child.append(mr.Adjoint(matrix_exp6_without_cutoff(mr.VecTose3(-A * th[i]))
+                                   @ mr.TransInv(Ms[i])))
+    passed = None
+    for i in reversed(range(n)):
+        G = np.array(Glist[i], dtype=float)
+        I_art = 0.5 * (G + G.T)
+        if passed is not None:
+            I_art = I_art + to_child[i + 1].T @ passed @ to_child[i + 1]
+        A = axes[i]
+        u = I_art @ A
+        d = float(A @ u)
+        if d <= eps64 * np.max(np.abs(I_art)) * np.sum(np.abs(A)) ** 2:
+            return True
+        passed = I_art - np.outer(u, u) / d
+    return False

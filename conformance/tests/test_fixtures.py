@@ -7,9 +7,14 @@
 * the totals the suite promises (≥ 2000 cases, ≥ 15 reference defects, ≥ 100 error cases,
   every docstring example, ≥ 25 cases per function);
 * every docstring case reproduces the output printed in the reference's docstring;
-* every case that is neither a defect nor an error recomputes from the pinned reference;
-* every reference_defect case: the reference still does what reference_output says, it
-  really is off by more than the tolerance, and expected passes an independent check.
+* every case that is neither a defect, beyond the reference, nor an error recomputes from
+  the pinned reference: a case whose expected value is not the reference's must say so
+  (reference_defect or beyond_reference, with reference_output);
+* every reference_defect and beyond_reference case: the reference still does what
+  reference_output says, it really differs from expected, and expected passes an
+  independent check;
+* the singularity threshold of docs/SPEC.md §2 (recomputed here) agrees with every
+  singular case and every ordinary ForwardDynamics case.
 """
 
 import hashlib
@@ -66,6 +71,10 @@ def is_error(c):
 
 def is_defect(c):
     return "reference_defect" in c["flags"]
+
+
+def is_beyond(c):
+    return "beyond_reference" in c["flags"]
 
 
 # ---- files ----------------------------------------------------------------------------
@@ -126,7 +135,11 @@ def test_flags_consistent(path):
     for c in load(path)["cases"]:
         flags = c["flags"]
         assert ("error" in flags) == is_error(c), c["id"]
-        assert ("reference_output" in c) == is_defect(c), c["id"]
+        assert ("reference_output" in c) == (is_defect(c) or is_beyond(c)), c["id"]
+        assert not (is_defect(c) and is_beyond(c)), c["id"]
+        assert ("non_finite" in flags) == rc.holds_nonfinite(c["input"]), c["id"]
+        if rc.holds_nonfinite(c.get("expected", {})):
+            assert "non_finite" in flags, f"case {c['id']}: NaN out of a finite input"
         if "tolerance" in c:
             assert is_defect(c) and "tiny_angle" in flags, c["id"]
             assert c["tolerance"] == {"abs": 1e-14, "rel": 1e-9}
@@ -300,11 +313,14 @@ def test_docstring_cases_without_printed_output(all_fixtures):
 
 @pytest.mark.parametrize("path", FILES, ids=IDS)
 def test_ordinary_cases_recompute(path):
+    """Every case not flagged reference_defect or beyond_reference (and not an error case)
+    is the reference's answer: a case whose expected value is not must carry one of the
+    two flags and record reference_output."""
     fix = load(path)
     fn = path.stem
     problems = []
     for c in fix["cases"]:
-        if is_error(c) or is_defect(c):
+        if is_error(c) or is_defect(c) or is_beyond(c):
             continue
         got = rc.run_reference(fn, c["input"])
         bad = rc.failures(got, c["expected"], tol_of(fix, c))
@@ -330,7 +346,10 @@ def _same_recorded(a, b):
     return a == b
 
 
-@pytest.mark.parametrize("fn,case", DEFECTS)
+BEYOND = cases_where(is_beyond)
+
+
+@pytest.mark.parametrize("fn,case", DEFECTS + BEYOND)
 def test_defect_reference_output_is_current(fn, case):
     assert _same_recorded(rc.recorded(fn, case["input"]), case["reference_output"])
 
@@ -384,13 +403,28 @@ def test_defect_expected_independently_correct(fn, case):
         err = rc.mp_max_abs(rc.mp_expm(rc.mpm(L)), rc.mpm(T))
         assert err < 1e-13, f"exp(expected) differs from T by {mpmath.nstr(err, 3)}"
     elif fn == "Normalize":
-        assert all(v == 0 for v in inp["V"]) and exp["result"] == [0.0] * len(inp["V"])
+        if all(v == 0 for v in inp["V"]):
+            assert exp["result"] == [0.0] * len(inp["V"])
+        else:  # a norm that overflows or underflows in the reference (SPEC §6 rule 3)
+            assert not rc.failures(exp["result"], _scaled_unit(inp["V"])[0], TIGHT)
     elif fn == "AxisAng3":
-        assert all(v == 0 for v in inp["expc3"])
-        assert exp == {"omghat": [0.0, 0.0, 0.0], "theta": 0.0}
+        if all(v == 0 for v in inp["expc3"]):
+            assert exp == {"omghat": [0.0, 0.0, 0.0], "theta": 0.0}
+        else:
+            u, n = _scaled_unit(inp["expc3"])
+            assert not rc.failures(exp, {"omghat": u, "theta": n}, TIGHT)
     elif fn == "AxisAng6":
-        assert all(v == 0 for v in inp["expc6"])
-        assert exp == {"S": [0.0] * 6, "theta": 0.0}
+        v = inp["expc6"]
+        _, nw = _scaled_unit(v[:3])
+        theta = nw if nw >= 1e-6 else _scaled_unit(v[3:])[1]
+        if theta == 0:
+            assert exp == {"S": [0.0] * 6, "theta": 0.0}
+        else:
+            assert not rc.failures(exp, {"S": [x / theta for x in v], "theta": theta}, TIGHT)
+    elif fn in ("MatrixExp3", "MatrixExp6"):
+        # A finite rotation by a huge angle (SPEC §6 rule 4): mpmath's sin/cos at 1000 bits
+        # of the double angle, on the axis-aligned unit axis.
+        _check_large_angle_exp(fn, inp, exp)
     elif fn in ("ProjectToSO3", "ProjectToSE3"):
         mat = inp["mat"]
         A = [r[:3] for r in mat[:3]]
@@ -432,12 +466,148 @@ def test_defect_expected_independently_correct(fn, case):
         pytest.fail(f"no independent check for a {fn} defect")
 
 
+TIGHT = {"abs": 1e-15, "rel": 1e-14}
+
+
+def _scaled_unit(v):
+    """v/|v| and |v| in float64, scaled by the largest magnitude so nothing overflows or
+    underflows (a different route from the generator's mpmath)."""
+    m = max(abs(x) for x in v)
+    if m == 0:
+        return [0.0] * len(v), 0.0
+    w = [x / m for x in v]
+    s = math.sqrt(sum(x * x for x in w))
+    return [x / s for x in w], m * s
+
+
+def _check_large_angle_exp(fn, inp, exp):
+    m = inp["so3mat"] if fn == "MatrixExp3" else inp["se3mat"]
+    w = [m[2][1], m[0][2], m[1][0]]
+    k = [i for i in range(3) if w[i] != 0]
+    assert len(k) == 1
+    theta = abs(w[k[0]])
+    assert theta > 1e100
+    axis = [x / theta for x in w]
+    with mpmath.workprec(1000):
+        s = float(mpmath.sin(mpmath.mpf(theta)))
+        c = float(mpmath.cos(mpmath.mpf(theta)))
+    W = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    R = np.eye(3) + s * W + (1 - c) * W @ W
+    got = np.array(exp["result"], dtype=float)
+    assert np.allclose(got[:3, :3], R, rtol=0, atol=1e-15)
+    if fn == "MatrixExp6":
+        vt = np.array([r[3] for r in m[:3]])
+        # |vθ/θ| ≈ 1e-160: the translation is vθ along the axis, the rest vanishes
+        p = axis[k[0]] * vt[k[0]] * np.eye(3)[k[0]] * axis[k[0]]
+        assert np.allclose(got[:3, 3], p, rtol=0, atol=1e-12)
+        assert got[3].tolist() == [0.0, 0.0, 0.0, 1.0]
+
+
+def _nonsymmetric(G):
+    G = np.array(G, dtype=float)
+    return np.abs(G - G.T).max() > 1e-3
+
+
+def _symmetrised(inputs):
+    out = dict(inputs)
+    for k in ("Glist", "Gtildelist"):
+        if k in out:
+            out[k] = [(0.5 * (np.array(G) + np.array(G).T)).tolist() for G in out[k]]
+    return out
+
+
+@pytest.mark.parametrize("fn,case", BEYOND)
+def test_beyond_reference_really_differs(fn, case):
+    fix = load(FIXTURE_DIR / f"{fn}.json")
+    ref = case["reference_output"]
+    if is_error(case):
+        assert "raised" not in ref, "the reference rejects it too: an ordinary error case"
+        return
+    if "raised" in ref:
+        return
+    got = rc.run_reference(fn, case["input"])
+    assert rc.failures(got, case["expected"], tol_of(fix, case)), \
+        "the reference gives expected: not beyond the reference"
+
+
+@pytest.mark.parametrize("fn,case", BEYOND)
+def test_beyond_expected_independently_correct(fn, case):
+    inp, flags = case["input"], case["flags"]
+    exp = case.get("expected")
+    if any(_nonsymmetric(G) for k in ("Glist", "Gtildelist") for G in inp.get(k, [])):
+        # SPEC §6 rule 2: the reference on the symmetric parts.
+        assert not is_error(case)
+        got = rc.run_reference(fn, _symmetrised(inp))
+        bad = rc.failures(got, exp, {"abs": 1e-9, "rel": 1e-9})
+        assert not bad, bad[:5]
+    elif is_error(case):
+        # SPEC §6 rule 1: a near-singular inertia the reference inverts anyway.
+        assert case["expected_error"] == "singular" and "singular" in flags
+        assert rc.aba_singular(inp["thetalist"], inp["Mlist"], inp["Glist"], inp["Slist"])
+    elif "non_finite" in flags:
+        # SPEC §6 rule 6: the NaN pattern the rule prescribes.
+        result = rc.decode(exp["result"])
+        if fn in ("MatrixLog3", "Normalize", "MatrixExp3"):
+            assert all(math.isnan(x) for x in np.ravel(result))
+        elif fn == "MatrixLog6":
+            assert all(math.isnan(x) for x in np.ravel(result[:3]))
+            assert result[3] == [0.0, 0.0, 0.0, 0.0]
+        elif fn in ("DistanceToSO3", "DistanceToSE3"):
+            assert math.isnan(result)
+        else:
+            pytest.fail(f"no rule for a non-finite {fn} case")
+    elif fn in ("MatrixLog3", "MatrixLog6"):
+        # SPEC §6 rule 5: an input that is not a rotation gets SPEC §3.4-3.5 as written.
+        M = np.array(inp["R"] if fn == "MatrixLog3" else inp["T"], dtype=float)
+        R = M[:3, :3]
+        assert np.abs(R.T @ R - np.eye(3)).max() > 1e-3, "a rotation: not a rule-5 case"
+        want = rc.spec_log3(R) if fn == "MatrixLog3" else rc.spec_log6(M)
+        assert np.allclose(np.array(exp["result"]), want, rtol=0, atol=1e-12)
+    else:
+        pytest.fail(f"no independent check for a {fn} beyond_reference case")
+
+
+def test_beyond_kinds_present(all_fixtures):
+    """The decisions of docs/SPEC.md §6 that depart from the reference are all covered."""
+    def count(fn, pred=lambda c: True):
+        return sum(1 for c in all_fixtures[fn]["cases"] if is_beyond(c) and pred(c))
+    for fn in ("ForwardDynamics", "ForwardDynamicsTrajectory", "SimulateControl"):
+        assert count(fn, is_error) >= 5, fn  # near-singular inertias
+    for fn in ("InverseDynamics", "MassMatrix", "VelQuadraticForces", "GravityForces",
+               "ForwardDynamics", "InverseDynamicsTrajectory", "ForwardDynamicsTrajectory",
+               "ComputedTorque", "SimulateControl"):
+        assert count(fn, lambda c: not is_error(c)) >= 1, fn  # non-symmetric Glist
+    for fn in ("MatrixLog3", "MatrixLog6", "DistanceToSO3", "DistanceToSE3"):
+        assert count(fn, lambda c: "non_finite" in c["flags"]) >= 3, fn
+    for fn in ("MatrixLog3", "MatrixLog6"):
+        assert count(fn, lambda c: "non_finite" not in c["flags"]) >= 3, fn  # not rotations
+
+
+@pytest.mark.parametrize("fn", ["ForwardDynamics", "ForwardDynamicsTrajectory",
+                                "SimulateControl"])
+def test_singularity_threshold(fn, all_fixtures):
+    """docs/SPEC.md §2's threshold, recomputed independently: every singular case is at or
+    below it, every ordinary case (the 1e-13 inertias just above it included) above."""
+    checked = 0
+    for c in all_fixtures[fn]["cases"]:
+        inp = c["input"]
+        th = inp["thetalist"]
+        if c.get("expected_error") == "singular":
+            assert rc.aba_singular(th, inp["Mlist"], inp["Glist"], inp["Slist"]), c["id"]
+            checked += 1
+        elif not is_error(c) and fn == "ForwardDynamics":
+            assert not rc.aba_singular(th, inp["Mlist"], inp["Glist"], inp["Slist"]), c["id"]
+            checked += 1
+    assert checked >= 5
+
+
 # ---- error cases ----------------------------------------------------------------------
 
 @pytest.mark.parametrize("path", FILES, ids=IDS)
 def test_error_cases_well_formed(path):
     for c in load(path)["cases"]:
         if is_error(c):
-            assert "expected" not in c and c["flags"][0] in ("error", "reference_defect")
+            assert "expected" not in c and c["flags"][0] in ("error", "reference_defect",
+                                                             "beyond_reference")
             if c["expected_error"] == "singular":
                 assert "singular" in c["flags"]

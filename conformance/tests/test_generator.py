@@ -104,3 +104,60 @@ def test_independent_guard_stops_an_ordinary_case(suite, monkeypatch):
     monkeypatch.setattr(float64, "_rnea", lambda *a: real(*a) + 1e-6)
     with pytest.raises(common.GenerationError, match="independent implementation"):
         suite.add("GravityForces", "disagrees", ["robot"], inputs)
+
+
+def test_beyond_case_where_the_reference_agrees_is_refused(suite):
+    r = gi.DOC3
+    inputs = {"thetalist": [0.1, 0.2, 0.3], "Mlist": r["Mlist"], "Glist": r["Glist"],
+              "Slist": r["Slist"]}
+    ref = reference.call_ref("MassMatrix", jsonio_inputs("MassMatrix", inputs))
+    with pytest.raises(common.GenerationError, match="agrees on a beyond case"):
+        suite.add("MassMatrix", "symmetric", ["edge"], inputs, mode="beyond", expected=ref)
+    suite.add("MassMatrix", "symmetric, allowed", ["edge"], inputs, mode="beyond",
+              expected=ref, must_differ=False)
+    (case,) = suite.cases["MassMatrix"]
+    assert case["flags"] == ["edge"] and "reference_output" not in case
+
+
+def jsonio_inputs(fn, inputs):
+    return {k: jsonio.input_json(k, v) for k, v in inputs.items()}
+
+
+def test_singular_error_is_beyond_only_where_the_reference_answers(suite):
+    """Izz = 1e-14 is singular by SPEC §6 rule 1 but the reference inverts it (flag
+    beyond_reference, reference_output recorded); Izz = 0 makes the reference raise too (an
+    ordinary error case)."""
+    from gen import edges
+    for izz in (1e-14, 0.0):
+        suite.error("ForwardDynamics", f"Izz = {izz}", "singular",
+                    edges.singular_inputs("ForwardDynamics", edges.one_joint(izz), 1),
+                    flags=["edge", "singular"], beyond=True)
+    tiny, zero = suite.cases["ForwardDynamics"]
+    assert tiny["flags"][0] == "beyond_reference"
+    assert abs(tiny["reference_output"]["result"][0]) > 1e13
+    assert "beyond_reference" not in zero["flags"] and "reference_output" not in zero
+
+
+def test_non_finite_inputs_are_encoded_and_flagged(suite):
+    nan = float("nan")
+    suite.add("Normalize", "NaN", ["edge"], {"V": [nan, 1.0, 2.0]}, mode="beyond",
+              expected={"result": [nan] * 3}, must_differ=False)
+    (case,) = suite.cases["Normalize"]
+    assert case["input"]["V"] == ["NaN", 1.0, 2.0]
+    assert case["expected"]["result"] == ["NaN"] * 3 and "non_finite" in case["flags"]
+    with pytest.raises(common.GenerationError, match="non_finite flag on a finite input"):
+        suite.add("Normalize", "finite", ["edge", "non_finite"], {"V": [1.0, 2.0]})
+    with pytest.raises(common.GenerationError, match="non-finite expected for a finite"):
+        suite.add("Normalize", "finite in, NaN out", ["edge"], {"V": [1.0, 2.0]},
+                  mode="beyond", expected={"result": [nan, nan]})
+
+
+def test_threshold_arithmetic_of_the_singular_cases():
+    """float64.aba_pivots on the one-joint chain: D = Izz against 64ε (max|Iᴬ| = 1,
+    ‖A‖₁ = 1), so 1e-14 is singular and 1e-13 is not."""
+    from gen import edges
+    for izz, singular in ((1e-14, True), (1.4e-14, True), (1e-13, False), (0.0, True)):
+        ch = edges.one_joint(izz)
+        ((i, D, thr),) = float64.aba_pivots([0.3], ch["Mlist"], ch["Glist"], ch["Slist"])
+        assert D == izz and thr == 64 * np.finfo(float).eps
+        assert float64.aba_singular([0.3], ch["Mlist"], ch["Glist"], ch["Slist"]) is singular
