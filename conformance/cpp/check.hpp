@@ -26,9 +26,10 @@ namespace mrconf {
 using json = nlohmann::json;
 
 /// The flags a case may carry (docs/SPEC.md §4); any other flag fails the run.
-inline constexpr std::array<const char*, 12> kFlags = {
-    "docstring",  "random",  "edge",      "robot",       "reference_defect", "error",
-    "near_pi",    "exact_pi", "tiny_angle", "zero_vector", "singular",        "unreachable"};
+inline constexpr std::array<const char*, 14> kFlags = {
+    "docstring",  "random",   "edge",       "robot",       "reference_defect", "error",
+    "near_pi",    "exact_pi", "tiny_angle", "zero_vector", "singular",         "unreachable",
+    "beyond_reference", "non_finite"};
 
 /// The error categories an `expected_error` may name.
 inline constexpr std::array<const char*, 3> kCategories = {"dimension_mismatch",

@@ -21,7 +21,6 @@ import hashlib
 import importlib.metadata
 import json
 import math
-from pathlib import Path
 
 import jsonschema
 import mpmath

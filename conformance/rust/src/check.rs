@@ -5,7 +5,7 @@ use crate::value::{number, shape_of, Out};
 use serde_json::{json, Value};
 
 /// The flags a case may carry (SPEC §4); any other flag fails the run.
-pub const FLAGS: [&str; 12] = [
+pub const FLAGS: [&str; 14] = [
     "docstring",
     "random",
     "edge",
@@ -18,6 +18,8 @@ pub const FLAGS: [&str; 12] = [
     "zero_vector",
     "singular",
     "unreachable",
+    "beyond_reference",
+    "non_finite",
 ];
 
 /// The error categories an `expected_error` may name.
