@@ -3,8 +3,11 @@
 #   make fixtures        regenerate fixtures/*.json from the pinned Python reference
 #   make test-fixtures   regenerate into build/fixtures-regen, compare every value with the
 #                        committed files (1e-12), then run the pytest suite (schema, totals,
-#                        every non-defect case recomputed through the reference, every
-#                        reference_defect case checked independently)
+#                        every case not flagged reference_defect/beyond_reference recomputed
+#                        through the reference, every flagged case checked independently)
+#
+# The generator is the package conformance/gen (python -m conformance.gen, run from the
+# repository root); each file's generator_sha256 covers every module of it.
 
 FIXTURES_REGEN := $(BUILD)/fixtures-regen
 
