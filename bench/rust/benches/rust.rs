@@ -1,146 +1,15 @@
-//! The "rust" column of `make bench`: `modern_robotics` called natively on the shared
-//! benchmark states (see the `mr_bench` crate docs). Each benchmark calls the function once
-//! per iteration on the next state in turn; every state is first checked against the Python
-//! reference's outputs, and nothing is timed if one disagrees.
+//! The "rust" column as a criterion bench (`cargo bench -p mr_bench --bench rust`):
+//! `modern_robotics` called natively on the shared benchmark states. Each benchmark calls
+//! the function once per iteration on the next state in turn; every state is first checked
+//! against the Python reference's outputs, and nothing is timed if one disagrees. The
+//! comparison of `make bench` runs through the interleaved driver (`bench/driver.py` and
+//! the `mr_bench_worker` binary) instead; this bench stays for a quick look at one surface.
 
 use criterion::black_box;
 use modern_robotics as mr;
-use mr_bench::model::Model;
-use mr_bench::{Checker, Cycle, Robot, IK_TOL, TOL};
+use mr_bench::native::{check, check_model, model_of};
+use mr_bench::Cycle;
 use nalgebra::DMatrix;
-
-fn model_of(r: &Robot) -> Model {
-    Model::new(&r.m, &r.slist, &r.mlist, &r.glist).expect("a valid robot")
-}
-
-/// The reusable model (`rust_model` rows of compare.md) against the same reference values.
-fn check_model(r: &Robot) -> bool {
-    let e = &r.expected;
-    let mut model = model_of(r);
-    let mut fk = Checker::new("Model FKinSpace", TOL);
-    let mut jac = Checker::new("Model Jacobian", TOL);
-    let mut id = Checker::new("Model InvDyn", TOL);
-    let mut mm = Checker::new("Model MassMatrix", TOL);
-    let mut fd = Checker::new("Model FwdDyn", TOL);
-    let mut js = DMatrix::zeros(6, r.n);
-    let mut mass = DMatrix::zeros(r.n, r.n);
-    let mut out = vec![0.0; r.n];
-    for s in 0..r.count() {
-        let at = format!("{} state {s}", r.name);
-        let (th, dth) = (r.thetalist[s].as_slice(), r.dthetalist[s].as_slice());
-        fk.slice(
-            model.fkin_space(th).unwrap().as_slice(),
-            e.fk[s].as_slice(),
-            &at,
-        );
-        model.jacobian_space_into(th, &mut js).unwrap();
-        jac.slice(js.as_slice(), e.jac[s].as_slice(), &at);
-        model
-            .inverse_dynamics_into(
-                th,
-                dth,
-                r.ddthetalist[s].as_slice(),
-                &r.g,
-                &r.ftip,
-                &mut out,
-            )
-            .unwrap();
-        id.slice(&out, e.id[s].as_slice(), &at);
-        model.mass_matrix_into(th, &mut mass).unwrap();
-        mm.slice(mass.as_slice(), e.mass[s].as_slice(), &at);
-        model
-            .forward_dynamics_into(th, dth, r.taulist[s].as_slice(), &r.g, &r.ftip, &mut out)
-            .unwrap();
-        fd.slice(&out, e.fd[s].as_slice(), &at);
-    }
-    [fk, jac, id, mm, fd]
-        .iter()
-        .map(|c| c.report("rust", &r.name, r.count()))
-        .collect::<Vec<_>>()
-        .into_iter()
-        .all(|v| v)
-}
-
-fn check(r: &Robot) -> bool {
-    let e = &r.expected;
-    let mut ex = Checker::new("MatrixExp6", TOL);
-    let mut lg = Checker::new("MatrixLog6", TOL);
-    let mut fk = Checker::new("FKinSpace", TOL);
-    let mut jac = Checker::new("JacobianSpace", TOL);
-    let mut ik = Checker::new("IKinSpace", IK_TOL);
-    let mut id = Checker::new("InverseDynamics", TOL);
-    let mut mm = Checker::new("MassMatrix", TOL);
-    let mut fd = Checker::new("ForwardDynamics", TOL);
-    for s in 0..r.count() {
-        let at = format!("{} state {s}", r.name);
-        ex.slice(
-            mr::matrix_exp6(&r.se3mat[s]).as_slice(),
-            e.exp6[s].as_slice(),
-            &at,
-        );
-        lg.slice(
-            mr::matrix_log6(&r.t[s]).as_slice(),
-            e.log6[s].as_slice(),
-            &at,
-        );
-        match mr::fkin_space(&r.m, &r.slist, &r.thetalist[s]) {
-            Ok(t) => fk.slice(t.as_slice(), e.fk[s].as_slice(), &at),
-            Err(err) => fk.value(f64::NAN, 0.0, &format!("{at}: {err}")),
-        }
-        match mr::jacobian_space(&r.slist, &r.thetalist[s]) {
-            Ok(j) => jac.slice(j.as_slice(), e.jac[s].as_slice(), &at),
-            Err(err) => jac.value(f64::NAN, 0.0, &format!("{at}: {err}")),
-        }
-        match mr::ikin_space(&r.slist, &r.m, &r.tsd[s], &r.thetalist0[s], r.eomg, r.ev) {
-            Ok((th, ok)) => {
-                ik.slice(th.as_slice(), e.ik[s].as_slice(), &at);
-                ik.value(
-                    f64::from(u8::from(ok)),
-                    f64::from(u8::from(e.ik_success[s])),
-                    &at,
-                );
-            }
-            Err(err) => ik.value(f64::NAN, 0.0, &format!("{at}: {err}")),
-        }
-        let (th, dth) = (&r.thetalist[s], &r.dthetalist[s]);
-        match mr::inverse_dynamics(
-            th,
-            dth,
-            &r.ddthetalist[s],
-            &r.g,
-            &r.ftip,
-            &r.mlist,
-            &r.glist,
-            &r.slist,
-        ) {
-            Ok(t) => id.slice(t.as_slice(), e.id[s].as_slice(), &at),
-            Err(err) => id.value(f64::NAN, 0.0, &format!("{at}: {err}")),
-        }
-        match mr::mass_matrix(th, &r.mlist, &r.glist, &r.slist) {
-            Ok(m) => mm.slice(m.as_slice(), e.mass[s].as_slice(), &at),
-            Err(err) => mm.value(f64::NAN, 0.0, &format!("{at}: {err}")),
-        }
-        match mr::forward_dynamics(
-            th,
-            dth,
-            &r.taulist[s],
-            &r.g,
-            &r.ftip,
-            &r.mlist,
-            &r.glist,
-            &r.slist,
-        ) {
-            Ok(a) => fd.slice(a.as_slice(), e.fd[s].as_slice(), &at),
-            Err(err) => fd.value(f64::NAN, 0.0, &format!("{at}: {err}")),
-        }
-    }
-    [ex, lg, fk, jac, ik, id, mm, fd]
-        .iter()
-        .map(|c| c.report("rust", &r.name, r.count()))
-        .collect::<Vec<_>>()
-        .into_iter()
-        .all(|v| v)
-}
 
 fn main() {
     let robots = mr_bench::load(&mr_bench::states_path());

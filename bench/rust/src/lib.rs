@@ -1,14 +1,21 @@
-//! Shared pieces of the criterion benchmarks of `modern_robotics` (the "rust" column of
-//! `make bench`) and of its C ABI `modern_robotics_capi` (the "capi" column).
+//! Shared pieces of the benchmarks of `modern_robotics` (the "rust" and "rust_model"
+//! columns of `make bench`) and of its C ABI `modern_robotics_capi` (the "capi" and
+//! "capi_model" columns): the states file, the pre-timing checks ([`native`], [`capi`]),
+//! the interleaved driver's worker protocol ([`worker`], binary `mr_bench_worker`) and the
+//! criterion configuration of the `cargo bench` targets.
 //!
-//! Both benches read the one states file, `build/bench/states.json`, written by
-//! `bench/python/make_states.py` (the same random states for every contestant), check each
-//! state against the Python reference's outputs stored in that file, and only then time.
+//! Every harness reads the one states file, `build/bench/states.json`, written by
+//! `bench/python/make_states.py` (the same random states for every contestant), checks each
+//! state against the Python reference's outputs stored in that file, and only then times.
 //! The clock is the thread's CPU time ([`ThreadCpuTime`]), like the Google Benchmark
 //! harnesses' `cpu_time` and the Python harness's `time.thread_time`, so that the other
 //! processes of a shared machine do not inflate the numbers.
 
 use std::path::PathBuf;
+
+pub mod capi;
+pub mod native;
+pub mod worker;
 
 /// The reusable model, `modern_robotics::model` (re-exported for the benches).
 pub use modern_robotics::model;
@@ -349,7 +356,13 @@ impl Cycle {
 #[derive(Debug, Clone, Copy, Default)]
 pub struct ThreadCpuTime;
 
-fn thread_cpu_ns() -> u64 {
+/// The calling thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`) in ns: the clock of every
+/// column (other processes' time never counts).
+///
+/// # Panics
+///
+/// If the clock cannot be read (Linux always provides it).
+pub fn thread_cpu_ns() -> u64 {
     let mut ts = libc::timespec {
         tv_sec: 0,
         tv_nsec: 0,
