@@ -1,22 +1,22 @@
 #!/usr/bin/env python3
-"""Aggregate the five benchmark columns into build/bench/compare.json and compare.md.
+"""Turn the interleaved driver's results into build/bench/compare.{json,md,svg}.
 
-Inputs (all from one `make bench` run, on the states of build/bench/states.json):
-  rust, capi  criterion estimates, <criterion dir>/{rust,capi}_<Robot>/<Function>/new/estimates.json
-              (the slope estimate where criterion has one, else the mean; ns of thread CPU time)
-  cpp         Google Benchmark JSON of bench/cpp (cpu_time of the median aggregate)
-  pinocchio   Google Benchmark JSON of bench/pinocchio; for crba and aba, which take a
-              convention, the faster of LOCAL and WORLD (the one used is named in compare.md)
-  python      bench/python/bench_reference.py's JSON (median pass, per call)
+Input: bench/driver.py's results JSON (every block of every contestant, per row the column
+medians and the statistics of the per-round ratios, the machine and the method).
 
-Outputs:
-  compare.json        {"robot": "UR5", "functions": {"<Function>": {"rust_ns", "cpp_ns",
-                       "capi_ns", "python_ns", "pinocchio_ns"}}} (null where not applicable
-                       or not measured)
+Outputs (in --out-dir):
+  compare.json        {"robot": "UR5", "machine": {..}, "method": {..}, "functions":
+                       {"<Function>": {"rust_ns", "cpp_ns", "capi_ns", "python_ns",
+                       "pinocchio_ns", ["python_rs_ns"], "spread", "cycles",
+                       "instructions", "ratios"}}} (null where not applicable or not
+                       measured; python_rs_ns only when modern_robotics_rs was timed)
   compare-panda.json  the same for the Panda
-  compare-model-<robot>.json  the reusable Model's times (criterion group rust_model_<Robot>)
-                      next to Pinocchio's
-  compare.md          both tables with the ratios, and the issue's targets for the UR5
+  compare-model-<robot>.json  the reusable models ({"rust_model_ns", "cpp_model_ns",
+                      "capi_model_ns", "pinocchio_ns", "spread", "cycles", "ratios"})
+  compare.md          the machine first, then per robot the table and the targets, each
+                      judged on the median of the interleaved per-round ratios
+  compare.svg         time per call per function and backend, one panel per robot, log
+                      scale (needs matplotlib; skipped with a note without it)
 """
 import argparse
 import json
@@ -26,7 +26,11 @@ import sys
 
 FUNCTIONS = ("MatrixExp6", "MatrixLog6", "FKinSpace", "JacobianSpace", "IKinSpace",
              "InverseDynamics", "MassMatrix", "ForwardDynamics")
-COLUMNS = ("rust", "cpp", "capi", "python", "pinocchio")
+COLUMNS = ("rust", "cpp", "capi", "python", "pinocchio")  # the keys compare.json always has
+OPTIONAL = ("python_rs",)                                 # present when measured
+MODEL_COLUMNS = ("rust_model", "cpp_model", "capi_model")
+MODEL_FUNCTIONS = ("FKinSpace", "JacobianSpace", "InverseDynamics", "MassMatrix",
+                   "ForwardDynamics")
 PIN_EQUIV = {
     "MatrixExp6": "exp6",
     "MatrixLog6": "log6",
@@ -37,72 +41,27 @@ PIN_EQUIV = {
     "MassMatrix": "crba",
     "ForwardDynamics": "aba",
 }
-# The issue's targets on the UR5: (function, ratio name, limit).
+# Targets, on every robot: (functions, ratio, limit). Judged on the median of the
+# per-round ratios of one interleaved run.
+_DYN = ("FKinSpace", "JacobianSpace", "InverseDynamics", "MassMatrix", "ForwardDynamics")
 TARGETS = (
-    ("FKinSpace", "rust/pinocchio", 0.7),
-    ("JacobianSpace", "rust/pinocchio", 0.7),
-    ("InverseDynamics", "rust/pinocchio", 1.0),
-    ("MassMatrix", "rust/pinocchio", 1.0),
-    ("ForwardDynamics", "rust/pinocchio", 1.0),
-) + tuple((f, "cpp/rust", 2.0) for f in FUNCTIONS) \
-  + tuple((f, "capi/rust", 1.1) for f in FUNCTIONS) \
-  + tuple((f, "python/rust", None) for f in FUNCTIONS)  # python/rust >= 1000
-
-
-def read_json(path):
-    if not path or not os.path.exists(path):
-        return None
-    with open(path) as f:
-        return json.load(f)
-
-
-def criterion_ns(root, surface, robot, function):
-    path = os.path.join(root, f"{surface}_{robot}", function, "new", "estimates.json")
-    est = read_json(path)
-    if est is None:
-        return None
-    slope = est.get("slope")
-    if slope and slope.get("point_estimate") is not None:
-        return float(slope["point_estimate"])
-    return float(est["mean"]["point_estimate"])
-
-
-def gbench_times(doc):
-    """{name: cpu ns} from a Google Benchmark JSON: the median aggregate where there are
-    repetitions, else the single run."""
-    if doc is None:
-        return {}
-    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
-    single, median = {}, {}
-    for b in doc.get("benchmarks", []):
-        ns = float(b["cpu_time"]) * scale[b.get("time_unit", "ns")]
-        if b.get("run_type") == "aggregate":
-            if b.get("aggregate_name") == "median":
-                median[b["run_name"]] = ns
-        else:
-            single.setdefault(b.get("run_name", b["name"]), ns)
-    single.update(median)
-    return single
-
-
-def pinocchio_ns(times, robot, function):
-    """The time of the Pinocchio equivalent, and which variant it is."""
-    if PIN_EQUIV[function] is None:
-        return None, None
-    key = f"{robot}/{function}"
-    if key in times:
-        return times[key], PIN_EQUIV[function]
-    variants = {k.split(":", 1)[1]: v for k, v in times.items() if k.startswith(key + ":")}
-    if not variants:
-        return None, None
-    best = min(variants, key=variants.get)
-    return variants[best], f"{PIN_EQUIV[function]} ({best.upper()} convention)"
-
-
-def ratio(a, b):
-    if a is None or b is None or b == 0:
-        return None
-    return a / b
+    (("FKinSpace", "JacobianSpace"), "rust_model/pinocchio", 0.7),
+    (("InverseDynamics",), "rust_model/pinocchio", 0.8),
+    (("MassMatrix", "ForwardDynamics"), "rust_model/pinocchio", 0.9),
+    (("FKinSpace", "JacobianSpace"), "cpp_model/pinocchio", 0.7),
+    (("InverseDynamics",), "cpp_model/pinocchio", 0.8),
+    (("MassMatrix", "ForwardDynamics"), "cpp_model/pinocchio", 0.9),
+    (_DYN, "rust/pinocchio", 1.2),
+    (FUNCTIONS, "cpp/rust", 1.25),
+    (MODEL_FUNCTIONS, "cpp_model/rust_model", 1.25),
+    (FUNCTIONS, "capi/rust", 1.1),
+    (MODEL_FUNCTIONS, "capi_model/rust_model", 1.1),
+)
+# Backends in the picture, in order, with their labels.
+PLOT = (("rust", "Rust"), ("rust_model", "Rust Model"), ("capi", "C ABI"),
+        ("capi_model", "C ABI model"), ("cpp", "C++"), ("cpp_model", "C++ Model"),
+        ("pinocchio", "Pinocchio"), ("python", "Python reference"),
+        ("python_rs", "Python (Rust)"))
 
 
 def fmt_ns(ns):
@@ -117,160 +76,248 @@ def fmt_ns(ns):
     return f"{ns / 1e9:.2f} s"
 
 
-def fmt_ratio(r):
-    if r is None:
+def fmt_ratio(st, spread=True):
+    if not st or st.get("median") is None:
         return "—"
-    if r >= 100:
-        return f"{r:,.0f}×"
-    return f"{r:.2f}×"
+    m = st["median"]
+    text = f"{m:,.0f}×" if m >= 100 else f"{m:.2f}×"
+    if spread and st.get("q1") is not None and m < 100:
+        text += f" ({st['q1']:.2f}–{st['q3']:.2f})"
+    return text
 
 
-def collect(robot, args, cpp, pin, py):
-    funcs, notes = {}, {}
-    for f in FUNCTIONS:
-        p_ns, p_what = pinocchio_ns(pin, robot, f)
-        py_ns = None
-        if py is not None:
-            entry = py.get("robots", {}).get(robot, {}).get(f)
-            py_ns = float(entry["ns"]) if entry else None
-            if entry:
-                notes.setdefault("python_calls", {})[f] = entry.get("calls")
-        notes.setdefault("rust_model", {})[f] = criterion_ns(args.criterion, "rust_model", robot, f)
-        notes.setdefault("cpp_model", {})[f] = cpp.get(f"{robot}/Model/{f}")
-        funcs[f] = {
-            "rust_ns": criterion_ns(args.criterion, "rust", robot, f),
-            "cpp_ns": cpp.get(f"{robot}/{f}"),
-            "capi_ns": criterion_ns(args.criterion, "capi", robot, f),
-            "python_ns": py_ns,
-            "pinocchio_ns": p_ns,
-        }
-        notes.setdefault("pinocchio", {})[f] = p_what
-    return funcs, notes
+def robots_of(results):
+    names = []
+    for row in results["rows"]:
+        r = row.split("/", 1)[0]
+        if r not in names:
+            names.append(r)
+    return names
 
 
-def table(robot, funcs, notes):
+def function_entry(row, cols):
+    """The compare.json entry of one row for the given columns."""
+    c = row["columns"] if row else {}
+    out = {f"{k}_ns": c.get(k, {}).get("ns") for k in cols}
+    out["spread"] = {k: {"q1_ns": c[k]["q1_ns"], "q3_ns": c[k]["q3_ns"]} for k in cols if k in c}
+    out["cycles"] = {k: c[k]["cycles"] for k in cols if k in c}
+    out["instructions"] = {k: c[k]["instructions"] for k in cols if k in c}
+    out["ratios"] = {}
+    for name, st in (row or {}).get("ratios", {}).items():
+        a, b = name.split("/")
+        if a in cols or b in cols:
+            out["ratios"][name] = {k: st[k] for k in ("median", "q1", "q3", "iqr_rel", "rounds")}
+    if row and "cycle_ratios" in row:
+        out["cycle_ratios"] = row["cycle_ratios"]
+    return out
+
+
+def machine_lines(res):
+    m, meth = res["machine"], res["method"]
+    w = m.get("workers", {})
+    pin = w.get("pinocchio", {}).get("pinocchio")
+    py = w.get("python", {})
+    freq = f"{m['cpu_mhz']:.0f} MHz reported" if m.get("cpu_mhz") else "frequency not reported"
     lines = [
-        f"### {robot}",
+        f"**CPU: {m.get('cpu_model') or 'unknown'}** ({freq}; {m.get('cpus')} CPUs, every "
+        f"worker pinned to CPU {m.get('pinned_cpu')}); kernel {m.get('kernel')}; 1-minute load "
+        f"{m.get('load_1min_start', 0):.2f} at the start, {m.get('load_1min_end', 0):.2f} at the end "
+        f"(threshold {meth.get('max_load')}).",
         "",
-        "| function | rust | cpp | capi | python | pinocchio | rust/pinocchio | cpp/rust | capi/rust | python/rust | rust Model | Model/pinocchio | cpp Model | cpp Model/rust Model |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        f"Toolchain: {m.get('rustc')}; {m.get('cxx')}; Python {m.get('python')}, numpy "
+        f"{py.get('numpy', m.get('numpy'))}, modern_robotics {py.get('modern_robotics', '?')}; "
+        f"Pinocchio {pin or '?'}; modern_robotics_rs {py.get('modern_robotics_rs', 'absent')}.",
+        "",
+        f"Method: {meth['schedule']}, {meth['rounds']} rounds{' (quick)' if meth.get('quick') else ''}, "
+        f"blocks of about {meth['block_ms']:g} ms per contestant, {meth['timed_seconds']:.0f} s "
+        f"timed. Clock: {meth['clock']}. Hardware counters: {meth['counters']}.",
+        "",
+        f"**Targets are judged on {meth['judged_on']}.** A time below is the median of a "
+        "column's blocks; a ratio a/b is the median over the rounds of (a's block)/(b's block) "
+        "in the same round, with its quartiles in brackets. Below 1, a is faster.",
+        "",
     ]
-    model = notes.get("rust_model", {})
-    cmodel = notes.get("cpp_model", {})
-    for f in FUNCTIONS:
-        v = funcs[f]
-        r = v["rust_ns"]
-        lines.append("| " + " | ".join([
-            f, fmt_ns(r), fmt_ns(v["cpp_ns"]), fmt_ns(v["capi_ns"]), fmt_ns(v["python_ns"]),
-            fmt_ns(v["pinocchio_ns"]), fmt_ratio(ratio(r, v["pinocchio_ns"])),
-            fmt_ratio(ratio(v["cpp_ns"], r)), fmt_ratio(ratio(v["capi_ns"], r)),
-            fmt_ratio(ratio(v["python_ns"], r)), fmt_ns(model.get(f)),
-            fmt_ratio(ratio(model.get(f), v["pinocchio_ns"])), fmt_ns(cmodel.get(f)),
-            fmt_ratio(ratio(cmodel.get(f), model.get(f)))]) + " |")
-    lines.append("")
-    lines.append("The first ten columns are the reference-shaped functions (the robot passed on "
-                 "every call); \"rust Model\" is `modern_robotics::model::Model` (built once per "
-                 "robot, outputs written in place, nothing allocated per call), the like-for-like "
-                 "opponent of Pinocchio's Model/Data; \"cpp Model\" is its C++ twin `mr::Model` "
-                 "(`<modern_robotics/model.hpp>`).")
-    pin = notes.get("pinocchio", {})
-    lines.append("Pinocchio equivalents: " + "; ".join(
-        f"{f} ↔ {pin[f] or 'none (null)'}" for f in FUNCTIONS) + ".")
-    calls = notes.get("python_calls")
-    if calls:
-        lines.append("Python reference calls timed per function (after one warm-up pass): " +
-                     ", ".join(f"{f} {calls[f]}" for f in FUNCTIONS if f in calls) + ".")
-    lines.append("")
     return lines
 
 
-def targets(funcs, model, cmodel):
-    rows = ["### Targets (UR5)", "", "| target | measured | verdict |", "|---|---:|---|"]
-    missed = 0
-    extra = [(f, "model/pinocchio", lim) for f, name, lim in TARGETS if name == "rust/pinocchio"]
-    extra += [(f, "cmodel/model", 2.0) for f, _, _ in extra]
-    total = len(TARGETS) + len(extra)
-    for f, name, limit in TARGETS + tuple(extra):
-        v = dict(funcs[f], model_ns=model.get(f), cmodel_ns=cmodel.get(f))
-        a, b = name.split("/")
-        r = ratio(v[a + "_ns"], v[b + "_ns"])
-        if name == "python/rust":
-            want = f"{f}: python/rust ≥ 1000×"
-            ok = r is not None and r >= 1000
-        else:
-            want = f"{f}: {name} ≤ {limit}×"
-            ok = r is not None and r <= limit
-        verdict = "met" if ok else ("not measured" if r is None else "**missed**")
-        missed += 0 if ok else 1
-        rows.append(f"| {want} | {fmt_ratio(r)} | {verdict} |")
-    rows.append("")
-    rows.append(f"{total - missed} of {total} targets met (model/pinocchio: the reusable "
-                "Rust Model's time over Pinocchio's, same limits as rust/pinocchio; cmodel/model: "
-                "the C++ Model over the Rust Model, limit 2×).")
-    rows.append("")
-    return rows
+def table(robot, res):
+    rows = res["rows"]
+    have_rs = any("python_rs" in r["columns"] for r in rows.values())
+    ratio_cols = ["rust/pinocchio", "cpp/rust", "capi/rust", "python/rust"]
+    if have_rs:
+        ratio_cols.append("python_rs/rust")
+    cols = ["rust", "cpp", "capi", "pinocchio", "python"] + (["python_rs"] if have_rs else [])
+    lines = [f"### {robot}: reference-shaped functions", "",
+             "| function | " + " | ".join(cols) + " | " + " | ".join(ratio_cols) + " |",
+             "|---|" + "---:|" * (len(cols) + len(ratio_cols))]
+    for f in FUNCTIONS:
+        r = rows.get(f"{robot}/{f}")
+        if r is None:
+            continue
+        c, q = r["columns"], r["ratios"]
+        lines.append("| " + " | ".join([f] + [fmt_ns(c.get(k, {}).get("ns")) for k in cols] +
+                                        [fmt_ratio(q.get(k)) for k in ratio_cols]) + " |")
+    lines += ["", f"### {robot}: reusable models", ""]
+    mcols = ["rust_model", "cpp_model", "capi_model", "pinocchio"]
+    mratio = ["rust_model/pinocchio", "cpp_model/pinocchio", "cpp_model/rust_model",
+              "capi_model/rust_model"]
+    lines += ["| function | " + " | ".join(mcols) + " | " + " | ".join(mratio) + " |",
+              "|---|" + "---:|" * (len(mcols) + len(mratio))]
+    for f in MODEL_FUNCTIONS:
+        r = rows.get(f"{robot}/{f}")
+        if r is None:
+            continue
+        c, q = r["columns"], r["ratios"]
+        lines.append("| " + " | ".join([f] + [fmt_ns(c.get(k, {}).get("ns")) for k in mcols] +
+                                        [fmt_ratio(q.get(k)) for k in mratio]) + " |")
+    cyc = [(f, r["columns"]) for f in FUNCTIONS if (r := rows.get(f"{robot}/{f}"))
+           and any(v.get("cycles") is not None for v in r["columns"].values())]
+    if cyc:
+        lines += ["", f"Cycles / instructions per call ({robot}):", "",
+                  "| function | " + " | ".join(k for k, _ in PLOT) + " |",
+                  "|---|" + "---:|" * len(PLOT)]
+        for f, c in cyc:
+            cell = lambda k: (f"{c[k]['cycles']:.0f} / {c[k]['instructions']:.0f}"  # noqa: E731
+                              if k in c and c[k].get("cycles") is not None else "—")
+            lines.append("| " + " | ".join([f] + [cell(k) for k, _ in PLOT]) + " |")
+    wins = {f: r["variant_wins"] for f in FUNCTIONS
+            if (r := rows.get(f"{robot}/{f}")) and "variant_wins" in r}
+    lines += ["", "Pinocchio equivalents: " + "; ".join(
+        f"{f} ↔ {PIN_EQUIV[f] or 'none'}" for f in FUNCTIONS) + ". " +
+        ("crba and aba take a convention: each round counts the faster of LOCAL and WORLD "
+         "(rounds won: " + "; ".join(f"{f} " + ", ".join(f"{k.split('.')[-1]} {v}"
+                                                          for k, v in sorted(w.items()))
+                                     for f, w in wins.items()) + ")." if wins else ""), ""]
+    return lines
+
+
+def targets(robot, res):
+    rows = res["rows"]
+    out = [f"### {robot}: targets", "", "| target | median (quartiles) | verdict |",
+           "|---|---:|---|"]
+    met = total = 0
+    for funcs, name, limit in TARGETS:
+        for f in funcs:
+            st = rows.get(f"{robot}/{f}", {}).get("ratios", {}).get(name)
+            total += 1
+            if st is None:
+                out.append(f"| {f}: {name} ≤ {limit}× | — | not measured |")
+                continue
+            ok = st["median"] <= limit
+            met += ok
+            verdict = "met" if ok else "**missed**"
+            if st.get("q1") is not None and st["q1"] <= limit <= st["q3"]:
+                verdict += " (limit inside the quartiles)"
+            out.append(f"| {f}: {name} ≤ {limit}× | {fmt_ratio(st)} | {verdict} |")
+    out += ["", f"{met} of {total} targets met on the {robot}.", ""]
+    return out
+
+
+def stability_notes(res):
+    notes = []
+    for row, r in res["rows"].items():
+        for name, st in r["ratios"].items():
+            need = st.get("rounds_for_10pct")
+            if need is not None and need > st["rounds"]:
+                notes.append(f"{row} {name}: quartiles {st['q1']:.3g}–{st['q3']:.3g} "
+                             f"(IQR {100 * st['iqr_rel']:.0f} % of the median); about {need} "
+                             f"rounds would bring its median's standard error to 3 %")
+    if not notes:
+        return ["Every ratio's spread is small enough, at this number of rounds, for its median "
+                "to repeat within ±10 % (standard error under 3 %).", ""]
+    return (["Ratios too spread, at this number of rounds, to repeat within ±10 % "
+             "(estimated from the quartiles, assuming independent rounds):", ""] +
+            [f"- {n}" for n in notes] + [""])
+
+
+def plot(res, path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return "matplotlib is not installed: compare.svg not drawn"
+    robots = robots_of(res)
+    fig, axes = plt.subplots(len(robots), 1, figsize=(13, 4.8 * len(robots)), squeeze=False)
+    present = [(k, lab) for k, lab in PLOT
+               if any(k in r["columns"] for r in res["rows"].values())]
+    width = 0.85 / max(1, len(present))
+    cmap = plt.get_cmap("tab10")
+    for ax, robot in zip(axes[:, 0], robots):
+        for j, (k, lab) in enumerate(present):
+            xs, ys, lo, hi = [], [], [], []
+            for i, f in enumerate(FUNCTIONS):
+                c = res["rows"].get(f"{robot}/{f}", {}).get("columns", {}).get(k)
+                if c is None:
+                    continue
+                xs.append(i - 0.425 + width * (j + 0.5))
+                ys.append(c["ns"])
+                lo.append(c["ns"] - c["q1_ns"])
+                hi.append(c["q3_ns"] - c["ns"])
+            if xs:
+                ax.bar(xs, ys, width, label=lab, color=cmap(j % 10), yerr=[lo, hi],
+                       error_kw={"elinewidth": 0.8, "capsize": 1.5})
+        ax.set_yscale("log")
+        ax.set_xticks(range(len(FUNCTIONS)))
+        ax.set_xticklabels(FUNCTIONS, fontsize=9)
+        ax.set_ylabel("time per call (ns, log scale)")
+        ax.set_title(f"{robot}: median thread CPU time per call (bars: quartiles over rounds)")
+        ax.grid(axis="y", which="both", alpha=0.3)
+        ax.legend(fontsize=8, ncol=5, loc="upper left")
+    m = res["machine"]
+    fig.suptitle(f"{m.get('cpu_model')} — {res['method']['schedule']}, "
+                 f"{res['method']['rounds']} rounds", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, format="svg")
+    plt.close(fig)
+    return None
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     here = os.path.dirname(os.path.abspath(__file__))
-    root = os.path.dirname(here)
-    bench = os.path.join(root, "build", "bench")
-    ap.add_argument("--criterion", default=os.path.join(root, "target", "criterion"))
-    ap.add_argument("--cpp", default=os.path.join(bench, "cpp.json"))
-    ap.add_argument("--pinocchio", default=os.path.join(bench, "pinocchio.json"))
-    ap.add_argument("--python", default=os.path.join(bench, "python.json"))
-    ap.add_argument("--states", default=os.path.join(bench, "states.json"))
+    bench = os.path.join(os.path.dirname(here), "build", "bench")
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", default=os.path.join(bench, "results.json"))
     ap.add_argument("--out-dir", default=bench)
+    ap.add_argument("--quiet", action="store_true", help="do not print compare.md")
     args = ap.parse_args()
-
-    cpp = gbench_times(read_json(args.cpp))
-    pin_doc = read_json(args.pinocchio)
-    pin = gbench_times(pin_doc)
-    py = read_json(args.python)
-    states = read_json(args.states)
-    robots = [r["name"] for r in states["robots"]] if states else ["UR5", "Panda"]
-    count = states["count"] if states else None
-
-    md = ["# Benchmarks: Rust, C++, C ABI, Python reference, Pinocchio", ""]
-    ctx = (pin_doc or {}).get("context", {})
-    md.append(
-        f"One run, one machine ({ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs at "
-        f"{ctx.get('mhz_per_cpu', '?')} MHz), {count} random states per robot (seed "
-        f"{states.get('seed') if states else '?'}), the same for every column. Times are the "
-        "thread's CPU time per call (criterion for rust/capi, Google Benchmark for cpp/"
-        "pinocchio, timeit for python), after warm-up. A ratio a/b below 1 means a is faster "
-        "(rust/pinocchio 0.5× = Rust takes half Pinocchio's time).")
-    md.append("")
-    all_funcs, all_models = {}, {}
-    for robot in robots:
-        funcs, notes = collect(robot, args, cpp, pin, py)
-        all_funcs[robot] = funcs
-        all_models[robot] = (notes["rust_model"], notes["cpp_model"])
-        with open(os.path.join(args.out_dir, f"compare-model-{robot.lower()}.json"), "w") as f:
-            json.dump({"robot": robot, "functions": {
-                k: {"rust_model_ns": notes["rust_model"][k], "cpp_model_ns": notes["cpp_model"][k],
-                    "pinocchio_ns": funcs[k]["pinocchio_ns"]}
-                for k in FUNCTIONS if notes["rust_model"][k] is not None}}, f, indent=2)
-            f.write("\n")
-        md += table(robot, funcs, notes)
-        out = {"robot": robot, "functions": funcs}
+    with open(args.results) as f:
+        res = json.load(f)
+    os.makedirs(args.out_dir, exist_ok=True)
+    have_rs = any("python_rs" in r["columns"] for r in res["rows"].values())
+    cols = COLUMNS + (OPTIONAL if have_rs else ())
+    md = ["# Benchmarks: Rust, C++, C ABI, Python, Pinocchio — interleaved", ""]
+    md += machine_lines(res)
+    bad = []
+    for robot in robots_of(res):
+        funcs, models = {}, {}
+        for f in FUNCTIONS:
+            row = res["rows"].get(f"{robot}/{f}")
+            funcs[f] = function_entry(row, cols)
+            if f in MODEL_FUNCTIONS:
+                models[f] = function_entry(row, MODEL_COLUMNS + ("pinocchio",))
+            for k, v in (row or {}).get("columns", {}).items():
+                if not (math.isfinite(v["ns"]) and v["ns"] > 0):
+                    bad.append((robot, f, k, v["ns"]))
+        base = {"robot": robot, "machine": res["machine"], "method": res["method"]}
         name = "compare.json" if robot == "UR5" else f"compare-{robot.lower()}.json"
         with open(os.path.join(args.out_dir, name), "w") as f:
-            json.dump(out, f, indent=2)
+            json.dump(dict(base, functions=funcs), f, indent=2)
             f.write("\n")
-    if "UR5" in all_funcs:
-        md += targets(all_funcs["UR5"], *all_models["UR5"])
+        with open(os.path.join(args.out_dir, f"compare-model-{robot.lower()}.json"), "w") as f:
+            json.dump(dict(base, functions=models), f, indent=2)
+            f.write("\n")
+        md += table(robot, res) + targets(robot, res)
+    md += ["### Repeatability", ""] + stability_notes(res)
+    why = plot(res, os.path.join(args.out_dir, "compare.svg"))
+    md.append(f"Picture: {why}." if why else "Picture: `compare.svg` (time per call per function "
+              "and backend, one panel per robot, log scale).")
+    md.append("")
     text = "\n".join(md)
     with open(os.path.join(args.out_dir, "compare.md"), "w") as f:
         f.write(text)
-    print(text)
-    missing = [(r, f, c) for r, fs in all_funcs.items() for f, v in fs.items()
-               for c in COLUMNS if v[c + "_ns"] is None and not (c == "pinocchio" and f == "IKinSpace")]
-    if missing:
-        print(f"\ncompare.py: {len(missing)} values not measured, e.g. {missing[:3]}", file=sys.stderr)
-    bad = [(r, f, c) for r, fs in all_funcs.items() for f, v in fs.items() for c in COLUMNS
-           if v[c + "_ns"] is not None and not (math.isfinite(v[c + "_ns"]) and v[c + "_ns"] > 0)]
+    if not args.quiet:
+        print(text)
     if bad:
         print(f"compare.py: non-positive or non-finite times: {bad}", file=sys.stderr)
         return 1

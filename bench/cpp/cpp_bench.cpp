@@ -7,9 +7,14 @@
 // iteration on the next state in turn. The inputs are converted to Armadillo types once,
 // before timing: a call's time is the library's, as a caller holding arma types sees it.
 //
-// Usage: mr_cpp_bench [--check-only] [google-benchmark flags]
+// With --worker, the same contestants ("cpp": the reference-shaped functions; "cpp_model":
+// the reusable mr::Model) are served to the interleaved driver (bench/driver.py) over the
+// line protocol of bench/common/worker.hpp instead of being timed by Google Benchmark.
+//
+// Usage: mr_cpp_bench [--check-only | --worker] [google-benchmark flags]
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +25,7 @@
 #include <modern_robotics/modern_robotics.hpp>
 
 #include "states.hpp"
+#include "worker.hpp"
 
 namespace {
 
@@ -269,14 +275,69 @@ void register_all(const std::vector<ArmaRobot>& robots) {
   }
 }
 
+// The interleaved driver's contestants: the same calls as register_all, each block making
+// k calls on the next states in turn.
+std::vector<mrbench::Contestant> worker_contestants(const std::vector<ArmaRobot>& robots) {
+  std::vector<mrbench::Contestant> out;
+  for (const ArmaRobot& ar : robots) {
+    const std::string p = ar.mr->name + "/";
+    const ArmaRobot* a = &ar;
+    const std::size_t n = ar.th.size();
+    out.push_back(mrbench::looped(p + "MatrixExp6", "cpp", n, [a](std::size_t s) { sink(mr::MatrixExp6(a->se3mat[s])); }));
+    out.push_back(mrbench::looped(p + "MatrixLog6", "cpp", n, [a](std::size_t s) { sink(mr::MatrixLog6(a->T[s])); }));
+    out.push_back(
+        mrbench::looped(p + "FKinSpace", "cpp", n, [a](std::size_t s) { sink(mr::FKinSpace(a->M, a->Slist, a->th[s])); }));
+    out.push_back(mrbench::looped(p + "JacobianSpace", "cpp", n,
+                                  [a](std::size_t s) { sink(mr::JacobianSpace(a->Slist, a->th[s])); }));
+    out.push_back(mrbench::looped(p + "IKinSpace", "cpp", n, [a](std::size_t s) {
+      sink(mr::IKinSpace(a->Slist, a->M, a->Tsd[s], a->th0[s], a->mr->eomg, a->mr->ev));
+    }));
+    out.push_back(mrbench::looped(p + "InverseDynamics", "cpp", n, [a](std::size_t s) {
+      sink(mr::InverseDynamics(a->th[s], a->dth[s], a->ddth[s], a->g, a->Ftip, a->Mlist, a->Glist, a->Slist));
+    }));
+    out.push_back(mrbench::looped(p + "MassMatrix", "cpp", n, [a](std::size_t s) {
+      sink(mr::MassMatrix(a->th[s], a->Mlist, a->Glist, a->Slist));
+    }));
+    out.push_back(mrbench::looped(p + "ForwardDynamics", "cpp", n, [a](std::size_t s) {
+      sink(mr::ForwardDynamics(a->th[s], a->dth[s], a->tau[s], a->g, a->Ftip, a->Mlist, a->Glist, a->Slist));
+    }));
+    // One model and one set of output buffers per robot, shared by its five rows (only
+    // one row runs at a time).
+    const auto b = std::make_shared<ModelBufs>(ar);
+    out.push_back(mrbench::looped(p + "FKinSpace", "cpp_model", n, [a, b](std::size_t s) {
+      b->model.FKinSpace(a->th[s], b->t);
+      sink(b->t);
+    }));
+    out.push_back(mrbench::looped(p + "JacobianSpace", "cpp_model", n, [a, b](std::size_t s) {
+      b->model.JacobianSpace(a->th[s], b->js);
+      sink(b->js);
+    }));
+    out.push_back(mrbench::looped(p + "InverseDynamics", "cpp_model", n, [a, b](std::size_t s) {
+      b->model.InverseDynamics(a->th[s], a->dth[s], a->ddth[s], a->g, a->Ftip, b->out);
+      sink(b->out);
+    }));
+    out.push_back(mrbench::looped(p + "MassMatrix", "cpp_model", n, [a, b](std::size_t s) {
+      b->model.MassMatrix(a->th[s], b->m);
+      sink(b->m);
+    }));
+    out.push_back(mrbench::looped(p + "ForwardDynamics", "cpp_model", n, [a, b](std::size_t s) {
+      b->model.ForwardDynamics(a->th[s], a->dth[s], a->tau[s], a->g, a->Ftip, b->out);
+      sink(b->out);
+    }));
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool check_only = false;
+  bool check_only = false, worker = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--check-only") == 0)
       check_only = true;
+    else if (std::strcmp(argv[i], "--worker") == 0)
+      worker = true;
     else
       args.push_back(argv[i]);
   }
@@ -299,10 +360,17 @@ int main(int argc, char** argv) {
   }
   if (!ok) {
     std::fprintf(stderr, "mr_cpp_bench: the C++ library and the reference disagree; not timing\n");
+    if (worker) std::printf("fail the C++ library disagrees with the Python reference; not timing\n");
     return 1;
   }
   std::printf("mr_cpp_bench: the C++ library agrees with the reference on every state\n");
   if (check_only) return 0;
+  if (worker) {
+    std::fflush(stdout);
+    std::vector<mrbench::Contestant> contestants = worker_contestants(robots);
+    mrbench::serve(contestants, "worker=cpp");
+    return 0;
+  }
   register_all(robots);
   int bargc = static_cast<int>(args.size());
   benchmark::Initialize(&bargc, args.data());

@@ -17,11 +17,17 @@
 // FKinSpace, computeJointJacobians vs JacobianSpace, exp6/log6 vs MatrixExp6/MatrixLog6,
 // all to 1e-9 (relative above 1). Any failure ends the run with exit status 1.
 //
-// Usage: pinocchio_bench [--check-only] [google-benchmark flags]
+// With --worker, the same calls are served to the interleaved driver (bench/driver.py) over
+// the line protocol of bench/common/worker.hpp as contestant "pinocchio" ("pinocchio.local"
+// and "pinocchio.world" for crba and aba, which take a convention: the driver keeps the
+// faster of the two in each round).
+//
+// Usage: pinocchio_bench [--check-only | --worker] [google-benchmark flags]
 //        (states from $MR_BENCH_STATES, default build/bench/states.json)
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +43,7 @@
 #include <pinocchio/spatial.hpp>
 
 #include "states.hpp"
+#include "worker.hpp"
 
 namespace {
 
@@ -280,14 +287,61 @@ void register_all(std::vector<PinRobot>& robots) {
   }
 }
 
+// The interleaved driver's contestants: the same calls as register_all, one Data each.
+std::vector<mrbench::Contestant> worker_contestants(std::vector<PinRobot>& robots) {
+  std::vector<mrbench::Contestant> out;
+  for (PinRobot& pr : robots) {
+    const std::string p = pr.mr->name + "/";
+    PinRobot* r = &pr;
+    const std::size_t n = pr.q.size();
+    auto data = [r] { return std::make_shared<pinocchio::Data>(r->model); };
+    out.push_back(mrbench::looped(p + "MatrixExp6", "pinocchio", n, [r](std::size_t s) {
+      pinocchio::SE3 m = pinocchio::exp6(r->twist[s]);
+      benchmark::DoNotOptimize(m);
+    }));
+    out.push_back(mrbench::looped(p + "MatrixLog6", "pinocchio", n, [r](std::size_t s) {
+      pinocchio::Motion m = pinocchio::log6(r->T[s]);
+      benchmark::DoNotOptimize(m);
+    }));
+    out.push_back(mrbench::looped(p + "FKinSpace", "pinocchio", n, [r, d = data()](std::size_t s) {
+      pinocchio::forwardKinematics(r->model, *d, r->q[s]);
+      benchmark::DoNotOptimize(pinocchio::updateFramePlacement(r->model, *d, r->ee));
+      benchmark::ClobberMemory();
+    }));
+    out.push_back(mrbench::looped(p + "JacobianSpace", "pinocchio", n, [r, d = data()](std::size_t s) {
+      benchmark::DoNotOptimize(pinocchio::computeJointJacobians(r->model, *d, r->q[s]));
+      benchmark::ClobberMemory();
+    }));
+    out.push_back(mrbench::looped(p + "InverseDynamics", "pinocchio", n, [r, d = data()](std::size_t s) {
+      benchmark::DoNotOptimize(pinocchio::rnea(r->model, *d, r->q[s], r->v[s], r->a[s]));
+      benchmark::ClobberMemory();
+    }));
+    for (int conv = 0; conv < 2; ++conv) {
+      const pinocchio::Convention cv = conv ? pinocchio::Convention::WORLD : pinocchio::Convention::LOCAL;
+      const std::string name = conv ? "pinocchio.world" : "pinocchio.local";
+      out.push_back(mrbench::looped(p + "MassMatrix", name, n, [r, cv, d = data()](std::size_t s) {
+        benchmark::DoNotOptimize(pinocchio::crba(r->model, *d, r->q[s], cv));
+        benchmark::ClobberMemory();
+      }));
+      out.push_back(mrbench::looped(p + "ForwardDynamics", name, n, [r, cv, d = data()](std::size_t s) {
+        benchmark::DoNotOptimize(pinocchio::aba(r->model, *d, r->q[s], r->v[s], r->tau[s], cv));
+        benchmark::ClobberMemory();
+      }));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool check_only = false;
+  bool check_only = false, worker = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--check-only") == 0)
       check_only = true;
+    else if (std::strcmp(argv[i], "--worker") == 0)
+      worker = true;
     else
       args.push_back(argv[i]);
   }
@@ -305,11 +359,18 @@ int main(int argc, char** argv) {
   for (PinRobot& pr : robots) ok = check(pr) && ok;
   if (!ok) {
     std::fprintf(stderr, "pinocchio_bench: Pinocchio and the Modern Robotics reference disagree; not timing\n");
+    if (worker) std::printf("fail Pinocchio disagrees with the Python reference; not timing\n");
     return 1;
   }
   std::printf("pinocchio_bench: Pinocchio %s agrees with the reference to %.0e on every state\n",
               PINOCCHIO_VERSION, kTol);
   if (check_only) return 0;
+  if (worker) {
+    std::fflush(stdout);
+    std::vector<mrbench::Contestant> contestants = worker_contestants(robots);
+    mrbench::serve(contestants, std::string("worker=pinocchio pinocchio=") + PINOCCHIO_VERSION);
+    return 0;
+  }
   register_all(robots);
   int bargc = static_cast<int>(args.size());
   benchmark::Initialize(&bargc, args.data());

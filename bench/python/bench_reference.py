@@ -27,8 +27,9 @@ FUNCTIONS = ("MatrixExp6", "MatrixLog6", "FKinSpace", "JacobianSpace", "IKinSpac
 SLOW = ("IKinSpace", "MassMatrix", "ForwardDynamics")
 
 
-def calls_for(robot, doc):
-    """One zero-argument callable per (function, state), built before timing."""
+def calls_for(robot, doc, lib=mr):
+    """One zero-argument callable per (function, state), built before timing: `lib` is the
+    reference `modern_robotics` or a drop-in with the same function names."""
     g = np.array(robot["g"], dtype=float)
     M = np.array(robot["M"], dtype=float)
     S = np.array(robot["Slist"], dtype=float)
@@ -40,17 +41,17 @@ def calls_for(robot, doc):
     n = len(st["thetalist"])
     idx = range(n)
     return {
-        "MatrixExp6": [lambda i=i: mr.MatrixExp6(st["se3mat"][i]) for i in idx],
-        "MatrixLog6": [lambda i=i: mr.MatrixLog6(st["T"][i]) for i in idx],
-        "FKinSpace": [lambda i=i: mr.FKinSpace(M, S, st["thetalist"][i]) for i in idx],
-        "JacobianSpace": [lambda i=i: mr.JacobianSpace(S, st["thetalist"][i]) for i in idx],
-        "IKinSpace": [lambda i=i: mr.IKinSpace(S, M, st["Tsd"][i], st["thetalist0"][i], eomg, ev)
+        "MatrixExp6": [lambda i=i: lib.MatrixExp6(st["se3mat"][i]) for i in idx],
+        "MatrixLog6": [lambda i=i: lib.MatrixLog6(st["T"][i]) for i in idx],
+        "FKinSpace": [lambda i=i: lib.FKinSpace(M, S, st["thetalist"][i]) for i in idx],
+        "JacobianSpace": [lambda i=i: lib.JacobianSpace(S, st["thetalist"][i]) for i in idx],
+        "IKinSpace": [lambda i=i: lib.IKinSpace(S, M, st["Tsd"][i], st["thetalist0"][i], eomg, ev)
                       for i in idx],
-        "InverseDynamics": [lambda i=i: mr.InverseDynamics(
+        "InverseDynamics": [lambda i=i: lib.InverseDynamics(
             st["thetalist"][i], st["dthetalist"][i], st["ddthetalist"][i], g, F, Ml, Gl, S)
             for i in idx],
-        "MassMatrix": [lambda i=i: mr.MassMatrix(st["thetalist"][i], Ml, Gl, S) for i in idx],
-        "ForwardDynamics": [lambda i=i: mr.ForwardDynamics(
+        "MassMatrix": [lambda i=i: lib.MassMatrix(st["thetalist"][i], Ml, Gl, S) for i in idx],
+        "ForwardDynamics": [lambda i=i: lib.ForwardDynamics(
             st["thetalist"][i], st["dthetalist"][i], st["taulist"][i], g, F, Ml, Gl, S)
             for i in idx],
     }

@@ -1,0 +1,371 @@
+#!/usr/bin/env python3
+"""Interleaved benchmark driver: every contestant of a row timed in alternation, round after round.
+
+The contestants live in persistent worker processes, one per family, each pinned to the
+same CPU, each speaking the line protocol of bench/common/worker.hpp on stdin/stdout:
+
+  rust       target/release/mr_bench_worker              rust, rust_model, capi, capi_model
+  cpp        build/bench/cmake/bench/mr_cpp_bench --worker   cpp, cpp_model
+  pinocchio  build/bench/pinocchio/pinocchio_bench --worker  pinocchio (.local/.world variants)
+  python     bench/python/worker.py                      python, python_rs (when importable)
+
+A worker checks all of its contestants against the Python reference's outputs before it
+says "ready"; one that fails stops the run (exit 1): nothing wrong is ever timed.
+
+Method. After a warm-up, each (row, contestant) gets a call count K so that one block takes
+about --block-ms. Then, per round, the rows come in a shuffled order and, within a row, its
+contestants in a shuffled order, each timing one block of K calls (the thread's CPU time;
+cycles and instructions where the machine exposes hardware counters). Every contestant of
+a row is so timed within a few tens of milliseconds of the others, in every round, and a
+drift of the machine's speed hits all of them alike. Per row, a ratio a/b is computed in
+every round and the median of those per-round ratios is reported, with its quartiles; a
+column's time is the median of its blocks. A contestant with variants ("pinocchio.local",
+"pinocchio.world") counts, in each round, as its fastest variant.
+
+--schedule sequential times instead each contestant's blocks back to back, one contestant
+after the other (the shape of the older one-harness-at-a-time method, kept to measure what
+interleaving gains); its ratios are then ratios of medians from different time windows.
+
+Refuses to time (exit 3) when the 1-minute load average is above --max-load
+($MR_BENCH_MAX_LOAD, default 0.5): on a busy machine the numbers measure the other work.
+
+Writes --out (JSON): the machine (CPU model, reported frequency, load, kernel, compiler and
+library versions), the method, every block's time, and per row the column medians and the
+ratio statistics. bench/compare.py turns it into compare.json / compare.md / compare.svg.
+"""
+import argparse
+import json
+import math
+import os
+import platform
+import random
+import shlex
+import statistics
+import subprocess
+import sys
+import time
+
+# Ratios reported per row (numerator, denominator), where both columns exist on the row.
+RATIOS = (
+    ("rust", "pinocchio"),
+    ("cpp", "rust"),
+    ("capi", "rust"),
+    ("python", "rust"),
+    ("python_rs", "rust"),
+    ("python_rs", "python"),
+    ("rust_model", "pinocchio"),
+    ("cpp_model", "pinocchio"),
+    ("cpp_model", "rust_model"),
+    ("capi_model", "rust_model"),
+)
+
+# The full run and the quick one: rounds, block length in ms.
+FULL = (200, 10.0)
+QUICK = (24, 4.0)
+# Relative standard error of a median ratio that makes three runs agree within ±10 %
+# (3 % per run: the largest of three deviations stays below ±10 % with high probability).
+TARGET_SE = 0.03
+
+
+class WorkerError(RuntimeError):
+    """A worker failed its checks, died, or answered out of protocol."""
+
+
+class Worker:
+    """One persistent worker process, pinned to `cpu`."""
+
+    def __init__(self, family, cmd, cpu, env, log):
+        self.family = family
+        self.cmd = cmd
+        self.log = log
+        pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None else None
+        self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     text=True, bufsize=1, env=env, preexec_fn=pin)
+        self.checks = []
+        while True:
+            line = self.proc.stdout.readline()
+            if not line:
+                rc = self.proc.wait()
+                raise WorkerError(f"{family} worker ({shlex.join(cmd)}) exited with status {rc} "
+                                  "before it was ready")
+            line = line.rstrip("\n")
+            if line == "ready":
+                break
+            if line.startswith("fail"):
+                self.proc.wait()
+                raise WorkerError(f"{family} worker: {line[5:]}")
+            self.checks.append(line)
+            print(f"  [{family}] {line}", file=log)
+        self.info = dict(kv.split("=", 1) for kv in self.ask("info").split()[1:] if "=" in kv)
+        self.rows = [tuple(x.rsplit(":", 1)) for x in self.ask("list").split()[1:]]
+
+    def ask(self, line):
+        self.proc.stdin.write(line + "\n")
+        self.proc.stdin.flush()
+        reply = self.proc.stdout.readline()
+        if not reply:
+            raise WorkerError(f"{self.family} worker died on '{line}'")
+        reply = reply.strip()
+        if reply.startswith("err"):
+            raise WorkerError(f"{self.family} worker: {reply} (on '{line}')")
+        return reply
+
+    def time(self, row, contestant, k):
+        """(ns, cycles, instructions) per call over k calls."""
+        _, ns, cy, ins = self.ask(f"time {row} {contestant} {k}").split()
+        val = lambda s: None if s == "null" else float(s)  # noqa: E731
+        return float(ns), val(cy), val(ins)
+
+    def close(self):
+        try:
+            self.proc.stdin.write("quit\n")
+            self.proc.stdin.flush()
+        except OSError:
+            pass
+        try:
+            self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+
+
+def first_line(cmd):
+    try:
+        out = subprocess.run(cmd, capture_output=True, text=True, timeout=20)
+        return (out.stdout or out.stderr).strip().splitlines()[0]
+    except (OSError, IndexError, subprocess.TimeoutExpired):
+        return None
+
+
+def machine(cpu):
+    info = {"cpu_model": None, "cpu_mhz": None, "cpus": os.cpu_count(), "pinned_cpu": cpu,
+            "kernel": platform.release(), "load_1min_start": os.getloadavg()[0]}
+    try:
+        with open("/proc/cpuinfo") as f:
+            blocks = f.read().strip().split("\n\n")
+        for b in blocks:
+            kv = dict((k.strip(), v.strip()) for k, _, v in (l.partition(":") for l in b.splitlines()))
+            if cpu is None or kv.get("processor") == str(cpu):
+                info["cpu_model"] = kv.get("model name")
+                info["cpu_mhz"] = float(kv["cpu MHz"]) if "cpu MHz" in kv else None
+                break
+    except OSError:
+        pass
+    freq = f"/sys/devices/system/cpu/cpu{cpu if cpu is not None else 0}/cpufreq/scaling_cur_freq"
+    if os.path.exists(freq):
+        with open(freq) as f:
+            info["cpu_scaling_cur_khz"] = int(f.read().strip())
+    info["rustc"] = first_line(["rustc", "--version"])
+    info["cxx"] = first_line([os.environ.get("CXX", "g++"), "--version"])
+    info["python"] = platform.python_version()
+    try:
+        import numpy
+        info["numpy"] = numpy.__version__
+    except ImportError:
+        info["numpy"] = None
+    return info
+
+
+def quantiles(xs):
+    """(q1, median, q3) of a non-empty list."""
+    if len(xs) == 1:
+        return xs[0], xs[0], xs[0]
+    q = statistics.quantiles(xs, n=4, method="inclusive")
+    return q[0], statistics.median(xs), q[2]
+
+
+def ratio_stats(per_round):
+    q1, med, q3 = quantiles(per_round)
+    iqr_rel = (q3 - q1) / med if med else None
+    # Standard error of a median ≈ 1.2533·σ/√n, with σ ≈ IQR/1.349 for a normal spread.
+    se_rel = 1.2533 * (iqr_rel / 1.349) / math.sqrt(len(per_round)) if iqr_rel is not None else None
+    need = math.ceil((1.2533 * iqr_rel / 1.349 / TARGET_SE) ** 2) if iqr_rel is not None else None
+    return {"median": med, "q1": q1, "q3": q3, "iqr_rel": iqr_rel, "se_rel": se_rel,
+            "rounds": len(per_round), "rounds_for_10pct": need}
+
+
+def column_of(contestant):
+    return contestant.split(".", 1)[0]
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(here)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--states", default=os.path.join(root, "build", "bench", "states.json"))
+    ap.add_argument("--out", default=os.path.join(root, "build", "bench", "results.json"))
+    ap.add_argument("--worker", action="append", default=[], metavar="FAMILY=COMMAND",
+                    help="a worker family and its command line (repeatable)")
+    ap.add_argument("--quick", action="store_true",
+                    default=os.environ.get("MR_BENCH_QUICK") == "1",
+                    help=f"{QUICK[0]} rounds of {QUICK[1]:g} ms blocks (default with MR_BENCH_QUICK=1)")
+    ap.add_argument("--rounds", type=int, help=f"rounds (default {FULL[0]}, quick {QUICK[0]})")
+    ap.add_argument("--block-ms", type=float, help=f"block length (default {FULL[1]:g}, quick {QUICK[1]:g})")
+    ap.add_argument("--max-load", type=float,
+                    default=float(os.environ.get("MR_BENCH_MAX_LOAD", "0.5")),
+                    help="refuse to time above this 1-minute load average ($MR_BENCH_MAX_LOAD)")
+    ap.add_argument("--cpu", type=int, default=None,
+                    help="the CPU every worker is pinned to ($MR_BENCH_CPU; default the last one)")
+    ap.add_argument("--schedule", choices=("interleaved", "sequential"), default="interleaved")
+    ap.add_argument("--rows", default=None, help="only rows containing this text (e.g. UR5/)")
+    ap.add_argument("--seed", type=int, default=None, help="seed of the shuffles (default: time)")
+    ap.add_argument("--check-only", action="store_true",
+                    help="start the workers (they run their checks) and stop")
+    args = ap.parse_args()
+
+    rounds, block_ms = QUICK if args.quick else FULL
+    rounds = args.rounds or rounds
+    block_ms = args.block_ms or block_ms
+    cpus = sorted(os.sched_getaffinity(0))
+    cpu = args.cpu if args.cpu is not None else int(os.environ.get("MR_BENCH_CPU", cpus[-1]))
+
+    load = os.getloadavg()[0]
+    if not args.check_only and load > args.max_load:
+        print(f"driver.py: refusing to time: the 1-minute load average is {load:.2f}, above "
+              f"{args.max_load:g}; other work would be measured too. Wait for a quiet machine, "
+              "or set MR_BENCH_MAX_LOAD higher (numbers will then be noisy).", file=sys.stderr)
+        return 3
+
+    env = dict(os.environ, MR_BENCH_STATES=os.path.abspath(args.states))
+    log = sys.stdout
+    mach = machine(cpu)
+    workers, owner = [], {}
+    try:
+        for spec in args.worker:
+            family, _, cmd = spec.partition("=")
+            print(f"starting the {family} worker (checks first): {cmd}", file=log)
+            w = Worker(family, shlex.split(cmd), cpu, env, log)
+            workers.append(w)
+            for row, c in w.rows:
+                if args.rows is None or args.rows in row:
+                    owner[(row, c)] = w
+            print(f"  {family}: {len(w.checks)} check lines, all ok; "
+                  f"{len(w.rows)} contestants; {w.info}", file=log)
+        if args.check_only:
+            return 0
+        mach["workers"] = {w.family: w.info for w in workers}
+        rows = {}
+        for row, c in owner:
+            rows.setdefault(row, []).append(c)
+
+        # Warm-up and calibration: K calls make one block of about block_ms.
+        block_ns = block_ms * 1e6
+        k_of = {}
+        t_start = time.monotonic()
+        for (row, c), w in owner.items():
+            k = 1
+            while True:
+                ns, _, _ = w.time(row, c, k)
+                if ns * k >= block_ns / 2 or k >= 1 << 24:
+                    break
+                k = max(2 * k, min(1 << 24, math.ceil(block_ns / 2 / max(ns, 0.1))))
+            k_of[(row, c)] = max(1, round(block_ns / max(ns, 0.1)))
+            w.time(row, c, k_of[(row, c)])  # one full block, untimed: warm caches
+        per_round = block_ms * len(owner) / 1e3
+        print(f"calibrated {len(owner)} contestants on {len(rows)} rows in "
+              f"{time.monotonic() - t_start:.1f} s; {rounds} rounds of about {per_round:.1f} s "
+              f"({args.schedule}, blocks of {block_ms:g} ms, pinned to CPU {cpu})", file=log)
+
+        rng = random.Random(args.seed)
+        blocks = {key: [] for key in owner}
+        t0 = time.monotonic()
+        if args.schedule == "interleaved":
+            for r in range(rounds):
+                order = list(rows)
+                rng.shuffle(order)
+                for row in order:
+                    cs = list(rows[row])
+                    rng.shuffle(cs)
+                    for c in cs:
+                        blocks[(row, c)].append(owner[(row, c)].time(row, c, k_of[(row, c)]))
+                if (r + 1) % max(1, rounds // 10) == 0:
+                    print(f"  round {r + 1}/{rounds} ({time.monotonic() - t0:.0f} s)", file=log)
+        else:
+            for w in workers:
+                for (row, c), ow in owner.items():
+                    if ow is w:
+                        for _ in range(rounds):
+                            blocks[(row, c)].append(w.time(row, c, k_of[(row, c)]))
+                print(f"  {w.family} done ({time.monotonic() - t0:.0f} s)", file=log)
+        elapsed = time.monotonic() - t0
+    except WorkerError as e:
+        print(f"driver.py: {e}; not timing", file=sys.stderr)
+        return 1
+    finally:
+        for w in workers:
+            w.close()
+
+    mach["load_1min_end"] = os.getloadavg()[0]
+    out_rows = {}
+    for row, cs in rows.items():
+        cols, winners = {}, {}
+        for c in cs:
+            col = column_of(c)
+            cols.setdefault(col, []).append(c)
+        series, entry = {}, {"columns": {}, "ratios": {}}
+        cyc_series = {}
+        for col, variants in cols.items():
+            picked = []
+            for i in range(rounds):
+                best = min(variants, key=lambda v: blocks[(row, v)][i][0])
+                picked.append(blocks[(row, best)][i])
+                if len(variants) > 1:
+                    winners[best] = winners.get(best, 0) + 1
+            ns = [b[0] for b in picked]
+            series[col] = ns
+            q1, med, q3 = quantiles(ns)
+            cyc = [b[1] for b in picked if b[1] is not None]
+            ins = [b[2] for b in picked if b[2] is not None]
+            if len(cyc) == rounds:
+                cyc_series[col] = cyc
+            entry["columns"][col] = {
+                "ns": med, "q1_ns": q1, "q3_ns": q3,
+                "cycles": statistics.median(cyc) if cyc else None,
+                "instructions": statistics.median(ins) if ins else None,
+                "calls_per_block": {v: k_of[(row, v)] for v in variants},
+                "blocks_ns": ns,
+            }
+        if winners:
+            entry["variant_wins"] = winners
+        for a, b in RATIOS:
+            if a in series and b in series:
+                if args.schedule == "interleaved":
+                    st = ratio_stats([x / y for x, y in zip(series[a], series[b])])
+                else:
+                    # Different time windows: only a ratio of medians is meaningful.
+                    st = {"median": statistics.median(series[a]) / statistics.median(series[b]),
+                          "q1": None, "q3": None, "iqr_rel": None, "se_rel": None,
+                          "rounds": rounds, "rounds_for_10pct": None}
+                entry["ratios"][f"{a}/{b}"] = st
+                if a in cyc_series and b in cyc_series:
+                    entry.setdefault("cycle_ratios", {})[f"{a}/{b}"] = ratio_stats(
+                        [x / y for x, y in zip(cyc_series[a], cyc_series[b]) if y])
+        out_rows[row] = entry
+
+    counters = any(w.info.get("counters") == "perf_event_open" for w in workers)
+    doc = {
+        "format": 1,
+        "machine": mach,
+        "method": {
+            "schedule": args.schedule, "rounds": rounds, "block_ms": block_ms,
+            "quick": bool(args.quick), "seed": args.seed, "max_load": args.max_load,
+            "timed_seconds": elapsed, "clock": "thread CPU time (CLOCK_THREAD_CPUTIME_ID)",
+            "counters": "perf_event_open (user-space cycles, instructions)" if counters else
+                        "none: " + "; ".join(f"{w.family}: {w.info.get('counters_why', '?')}"
+                                             for w in workers),
+            "judged_on": "the median of the per-round time ratios (interleaved); cycle ratios, "
+                         "where counted, are reported beside them",
+        },
+        "states": os.path.abspath(args.states),
+        "checks": {w.family: w.checks for w in workers},
+        "rows": out_rows,
+    }
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(args.out, "w") as f:
+        json.dump(doc, f, indent=1)
+        f.write("\n")
+    print(f"timed {rounds} rounds in {elapsed:.0f} s; wrote {args.out}", file=log)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
