@@ -1,10 +1,19 @@
-# Benchmarks side by side (issue 6): our Rust crate, our C++ library, our C ABI, the Python
-# reference and Pinocchio, on the same random states of the UR5 and the Panda, in one run.
+# Benchmarks side by side: our Rust crate (and its Model), our C++ library (and mr::Model),
+# our C ABI (and its mr_model handle), the Python reference (and modern_robotics_rs when
+# python/ has a package) and Pinocchio, on the same random states of the UR5 and the
+# Panda, timed in interleaved rounds under one driver (bench/driver.py).
 #
-#   make bench         install, build (Release, -O3), check every contestant against the
-#                      reference, time all five, aggregate into build/bench/compare.{json,md}
-#   make bench-check   build and run only the pre-timing checks (no timing)
+#   make bench                  install, build, check every contestant against the
+#                               reference, time (full: 200 rounds), write
+#                               build/bench/compare.{json,md,svg}
+#   make bench-quick            the same with 24 short rounds (MR_BENCH_QUICK=1): for developers
+#   make bench-check            build and run only the pre-timing checks of every worker
+#   make bench-check-stability  the whole comparison three times, every ratio side by side
+#                               (MR_BENCH_QUICK=1 for three quick runs)
+#   make bench-criterion        the Rust crate's and the C ABI's criterion benches (cargo bench)
 #
+# Timing refuses to start when the 1-minute load average is above 0.5
+# (MR_BENCH_MAX_LOAD=... to override). MR_BENCH_CPU picks the CPU the workers are pinned to.
 # Not part of `make test` (a cold build of the Pinocchio harness alone takes minutes).
 # See bench/README.md.
 
@@ -16,19 +25,34 @@ BENCH_CMAKE    := $(BENCH_DIR)/cmake
 BENCH_PIN      := $(BENCH_DIR)/pinocchio
 # Pinocchio's prefix inside the bench venv (pip's cmeel packages install there).
 BENCH_CMEEL     = $(shell $(BENCH_PY) -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix
-# Google Benchmark: 0.2 s warm-up, 3 repetitions of at least 0.2 s, median reported.
-BENCH_GB_FLAGS := --benchmark_min_warmup_time=0.2 --benchmark_min_time=0.2 \
-                  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-                  --benchmark_out_format=json
-BENCH_CARGO    := cargo bench -p mr_bench --bench rust --bench capi
+BENCH_RUST_WORKER := $(ROOT)/target/release/mr_bench_worker
+# The workers of the interleaved driver, one per contestant family.
+BENCH_WORKERS  := --worker "rust=$(BENCH_RUST_WORKER)" \
+                  --worker "cpp=$(BENCH_CMAKE)/bench/mr_cpp_bench --worker" \
+                  --worker "pinocchio=$(BENCH_PIN)/pinocchio_bench --worker" \
+                  --worker "python=$(BENCH_PY) $(ROOT)/bench/python/worker.py"
+BENCH_DRIVER   := $(BENCH_PY) bench/driver.py --states $(BENCH_STATES) $(BENCH_WORKERS)
 
-.PHONY: bench bench-deps bench-build bench-check bench-states
+.PHONY: bench bench-quick bench-deps bench-build bench-check bench-check-stability \
+        bench-states bench-criterion
 
-bench-deps: deps-apt deps-rust $(BENCH_VENV)/.installed
+bench-deps: deps-apt deps-rust $(BENCH_VENV)/.installed $(BENCH_VENV)/.python-rs
 
 $(BENCH_VENV)/.installed: bench/requirements.txt
 	@test -x $(BENCH_PY) || python3 -m venv $(BENCH_VENV)
 	$(BENCH_PY) -m pip install -q --disable-pip-version-check -r bench/requirements.txt
+	@touch $@
+
+# The Python package over the Rust crate (column python_rs), when python/ has one: installed
+# into the bench venv; without it the column is left out quietly. A package that does not
+# build is reported and left out too (the other columns do not depend on it).
+BENCH_PYRS_SRC := $(wildcard python/pyproject.toml python/Cargo.toml python/src/*.rs python/*/*.py)
+$(BENCH_VENV)/.python-rs: $(BENCH_VENV)/.installed $(BENCH_PYRS_SRC)
+	@if [ -f python/pyproject.toml ]; then \
+	  echo "installing ./python (modern_robotics_rs) into the bench venv"; \
+	  $(BENCH_PY) -m pip install -q --disable-pip-version-check ./python \
+	    || echo "bench: ./python did not install; the python_rs column is left out"; \
+	fi
 	@touch $@
 
 bench-states: $(BENCH_STATES)
@@ -42,6 +66,7 @@ $(BENCH_STATES): bench/python/make_states.py fixtures/robots/ur5.json fixtures/r
 # every other column.
 # Pinocchio: a standalone project, never with -march=native (its PyPI libraries are
 # baseline x86-64).
+# The Rust worker: release profile (the workspace's: codegen-units 1, thin LTO).
 bench-build: bench-deps
 	cmake -S . -B $(BENCH_CMAKE) -DCMAKE_BUILD_TYPE=Release -DMR_BUILD_BENCH=ON \
 	  -DMR_BUILD_TESTS=OFF -DMR_BUILD_CAPI=OFF -DMR_BUILD_CONFORMANCE=OFF >/dev/null
@@ -49,28 +74,24 @@ bench-build: bench-deps
 	cmake -S bench/pinocchio -B $(BENCH_PIN) -DCMAKE_BUILD_TYPE=Release \
 	  -DCMAKE_PREFIX_PATH="$(BENCH_CMEEL)" >/dev/null
 	cmake --build $(BENCH_PIN) -j$(JOBS)
-	$(BENCH_CARGO) --no-run -q
+	cargo build --release -q -p mr_bench --bin mr_bench_worker -j$(JOBS)
 
 bench-check: bench-build $(BENCH_STATES)
-	MR_BENCH_STATES=$(BENCH_STATES) $(BENCH_PIN)/pinocchio_bench --check-only
-	MR_BENCH_STATES=$(BENCH_STATES) $(BENCH_CMAKE)/bench/mr_cpp_bench --check-only
-	MR_BENCH_STATES=$(BENCH_STATES) MR_BENCH_CHECK_ONLY=1 $(BENCH_CARGO) -q
+	$(BENCH_DRIVER) --check-only
 
 bench: bench-build $(BENCH_STATES)
-	@rm -rf $(ROOT)/target/criterion/rust_* $(ROOT)/target/criterion/capi_* \
-	  $(BENCH_DIR)/cpp.json $(BENCH_DIR)/pinocchio.json $(BENCH_DIR)/python.json
-	@echo "=== pinocchio ==="
-	MR_BENCH_STATES=$(BENCH_STATES) $(BENCH_PIN)/pinocchio_bench $(BENCH_GB_FLAGS) \
-	  --benchmark_out=$(BENCH_DIR)/pinocchio.json
-	@echo "=== cpp ==="
-	MR_BENCH_STATES=$(BENCH_STATES) $(BENCH_CMAKE)/bench/mr_cpp_bench $(BENCH_GB_FLAGS) \
-	  --benchmark_out=$(BENCH_DIR)/cpp.json
-	@echo "=== rust, capi ==="
-	MR_BENCH_STATES=$(BENCH_STATES) $(BENCH_CARGO) -- --noplot 2>&1 | grep -v '^Benchmarking '
-	@echo "=== python ==="
-	$(BENCH_PY) bench/python/bench_reference.py --states-file $(BENCH_STATES) \
-	  --out $(BENCH_DIR)/python.json
-	@echo "=== compare ==="
-	$(BENCH_PY) bench/compare.py --criterion $(ROOT)/target/criterion \
-	  --cpp $(BENCH_DIR)/cpp.json --pinocchio $(BENCH_DIR)/pinocchio.json \
-	  --python $(BENCH_DIR)/python.json --states $(BENCH_STATES) --out-dir $(BENCH_DIR)
+	$(BENCH_DRIVER) --out $(BENCH_DIR)/results.json
+	$(BENCH_PY) bench/compare.py --results $(BENCH_DIR)/results.json --out-dir $(BENCH_DIR)
+
+bench-quick: bench-build $(BENCH_STATES)
+	$(BENCH_DRIVER) --quick --out $(BENCH_DIR)/results.json
+	$(BENCH_PY) bench/compare.py --results $(BENCH_DIR)/results.json --out-dir $(BENCH_DIR)
+
+bench-check-stability: bench-build $(BENCH_STATES)
+	$(BENCH_PY) bench/stability.py --runs 3 --out-dir $(BENCH_DIR)/stability -- $(BENCH_DRIVER)
+
+# The criterion benches (one surface at a time, not interleaved): a quick look at the Rust
+# crate or the C ABI alone. MR_BENCH_QUICK=1 shortens them.
+bench-criterion: bench-deps $(BENCH_STATES)
+	MR_BENCH_STATES=$(BENCH_STATES) cargo bench -p mr_bench --bench rust --bench capi -j$(JOBS) \
+	  -- --noplot 2>&1 | grep -v '^Benchmarking '
