@@ -60,7 +60,7 @@ RATIOS = (
 )
 
 # The full run and the quick one: rounds, block length in ms.
-FULL = (200, 10.0)
+FULL = (300, 10.0)
 QUICK = (24, 4.0)
 # Relative standard error of a median ratio that makes three runs agree within ±10 %
 # (3 % per run: the largest of three deviations stays below ±10 % with high probability).
@@ -87,7 +87,7 @@ class Worker:
             if not line:
                 rc = self.proc.wait()
                 raise WorkerError(f"{family} worker ({shlex.join(cmd)}) exited with status {rc} "
-                                  "before it was ready")
+                                  "before it was ready; not timing")
             line = line.rstrip("\n")
             if line == "ready":
                 break
@@ -288,7 +288,7 @@ def main():
                 print(f"  {w.family} done ({time.monotonic() - t0:.0f} s)", file=log)
         elapsed = time.monotonic() - t0
     except WorkerError as e:
-        print(f"driver.py: {e}; not timing", file=sys.stderr)
+        print(f"driver.py: {e}", file=sys.stderr)
         return 1
     finally:
         for w in workers:

@@ -4,7 +4,7 @@
 # Panda, timed in interleaved rounds under one driver (bench/driver.py).
 #
 #   make bench                  install, build, check every contestant against the
-#                               reference, time (full: 200 rounds), write
+#                               reference, time (full: 300 rounds, about 7 minutes), write
 #                               build/bench/compare.{json,md,svg}
 #   make bench-quick            the same with 24 short rounds (MR_BENCH_QUICK=1): for developers
 #   make bench-check            build and run only the pre-timing checks of every worker
