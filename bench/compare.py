@@ -244,6 +244,7 @@ def plot(res, path):
     width = 0.85 / max(1, len(present))
     cmap = plt.get_cmap("tab10")
     for ax, robot in zip(axes[:, 0], robots):
+        top = 1.0
         for j, (k, lab) in enumerate(present):
             xs, ys, lo, hi = [], [], [], []
             for i, f in enumerate(FUNCTIONS):
@@ -255,9 +256,11 @@ def plot(res, path):
                 lo.append(c["ns"] - c["q1_ns"])
                 hi.append(c["q3_ns"] - c["ns"])
             if xs:
+                top = max(top, max(y + h for y, h in zip(ys, hi)))
                 ax.bar(xs, ys, width, label=lab, color=cmap(j % 10), yerr=[lo, hi],
                        error_kw={"elinewidth": 0.8, "capsize": 1.5})
         ax.set_yscale("log")
+        ax.set_ylim(top=top * 40)  # room for the legend above the tallest bar
         ax.set_xticks(range(len(FUNCTIONS)))
         ax.set_xticklabels(FUNCTIONS, fontsize=9)
         ax.set_ylabel("time per call (ns, log scale)")
