@@ -12,9 +12,11 @@ reference itself on the first states (a determinism check of the file), the drop
 every state. On any disagreement the worker prints "fail ..." and exits 1.
 
 Then it serves the line protocol of bench/common/worker.hpp on stdin/stdout: "list",
-"info", "time ROW CONTESTANT K" -> "ok NS null null" (the thread's CPU time per call;
-hardware counters are not read from Python), "quit".
+"info", "time ROW CONTESTANT K" -> "ok NS null null" (the thread's CPU time per call,
+garbage collection off inside the block; hardware counters are not read from Python),
+"quit".
 """
+import gc
 import importlib
 import json
 import os
@@ -135,9 +137,13 @@ def main():
             elif k <= 0:
                 reply = "err bad call count"
             else:
+                # No garbage collection inside a block (as timeit does): a collection
+                # would land in whichever contestant happened to be running.
+                gc.disable()
                 t0 = time.thread_time_ns()
                 run(k)
                 t1 = time.thread_time_ns()
+                gc.enable()
                 reply = f"ok {(t1 - t0) / k:.3f} null null"
         else:
             reply = f"err unknown command: {line.strip()}"
