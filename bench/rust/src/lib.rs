@@ -11,6 +11,8 @@
 //! harnesses' `cpu_time` and the Python harness's `time.thread_time`, so that the other
 //! processes of a shared machine do not inflate the numbers.
 
+#![deny(missing_docs)]
+
 use std::path::PathBuf;
 
 pub mod capi;
