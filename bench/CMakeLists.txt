@@ -1,6 +1,8 @@
 # The benchmark harness of our C++ library (added by the top-level CMakeLists.txt when
-# MR_BUILD_BENCH=ON). The Pinocchio harness is a separate project (bench/pinocchio), built
-# without -march=native; the Rust and C ABI benchmarks are criterion benches (bench/rust).
+# MR_BUILD_BENCH=ON): the "cpp" and "cpp_model" worker of the interleaved driver
+# (mr_cpp_bench --worker), or Google Benchmark alone. The Pinocchio harness is a separate
+# project (bench/pinocchio), built without -march=native; the Rust and C ABI contestants
+# live in the Rust worker (bench/rust, binary mr_bench_worker).
 find_package(benchmark REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
