@@ -145,7 +145,7 @@ def table(robot, res):
     have_rs = any("python_rs" in r["columns"] for r in rows.values())
     ratio_cols = ["rust/pinocchio", "cpp/rust", "capi/rust", "python/rust"]
     if have_rs:
-        ratio_cols.append("python_rs/rust")
+        ratio_cols += ["python_rs/rust", "python_rs/python"]
     cols = ["rust", "cpp", "capi", "pinocchio", "python"] + (["python_rs"] if have_rs else [])
     lines = [f"### {robot}: reference-shaped functions", "",
              "| function | " + " | ".join(cols) + " | " + " | ".join(ratio_cols) + " |",
