@@ -80,9 +80,12 @@ def fmt_ratio(st, spread=True):
     if not st or st.get("median") is None:
         return "—"
     m = st["median"]
-    text = f"{m:,.0f}×" if m >= 100 else f"{m:.2f}×"
-    if spread and st.get("q1") is not None and m < 100:
-        text += f" ({st['q1']:.2f}–{st['q3']:.2f})"
+    if m >= 100:
+        return f"{m:,.0f}×"
+    digits = ".2f" if m >= 0.1 else ".3g"
+    text = f"{m:{digits}}×"
+    if spread and st.get("q1") is not None:
+        text += f" ({st['q1']:{digits}}–{st['q3']:{digits}})"
     return text
 
 
@@ -145,7 +148,7 @@ def table(robot, res):
     have_rs = any("python_rs" in r["columns"] for r in rows.values())
     ratio_cols = ["rust/pinocchio", "cpp/rust", "capi/rust", "python/rust"]
     if have_rs:
-        ratio_cols += ["python_rs/rust", "python_rs/python"]
+        ratio_cols += ["python_rs/rust", "python/python_rs"]
     cols = ["rust", "cpp", "capi", "pinocchio", "python"] + (["python_rs"] if have_rs else [])
     lines = [f"### {robot}: reference-shaped functions", "",
              "| function | " + " | ".join(cols) + " | " + " | ".join(ratio_cols) + " |",

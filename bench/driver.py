@@ -52,7 +52,7 @@ RATIOS = (
     ("capi", "rust"),
     ("python", "rust"),
     ("python_rs", "rust"),
-    ("python_rs", "python"),
+    ("python", "python_rs"),
     ("rust_model", "pinocchio"),
     ("cpp_model", "pinocchio"),
     ("cpp_model", "rust_model"),
