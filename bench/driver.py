@@ -27,7 +27,9 @@ after the other (the shape of the older one-harness-at-a-time method, kept to me
 interleaving gains); its ratios are then ratios of medians from different time windows.
 
 Refuses to time (exit 3) when the 1-minute load average is above --max-load
-($MR_BENCH_MAX_LOAD, default 0.5): on a busy machine the numbers measure the other work.
+($MR_BENCH_MAX_LOAD, default 0.5) and does not fall under it within --settle seconds
+($MR_BENCH_SETTLE, default 300: a build or a previous run just before lifts the average for
+a minute or two): on a busy machine the numbers measure the other work.
 
 Writes --out (JSON): the machine (CPU model, reported frequency, load, kernel, compiler and
 library versions), the method, every block's time, and per row the column medians and the
@@ -38,11 +40,13 @@ import json
 import math
 import os
 import platform
+import queue
 import random
 import shlex
 import statistics
 import subprocess
 import sys
+import threading
 import time
 
 # Ratios reported per row (numerator, denominator), where both columns exist on the row.
@@ -71,6 +75,12 @@ class WorkerError(RuntimeError):
     """A worker failed its checks, died, or answered out of protocol."""
 
 
+# How long a worker may take to check its contestants and say "ready", and to answer one
+# request: a worker silent for longer is stuck, and the run stops instead of hanging.
+READY_TIMEOUT_S = 600
+REPLY_TIMEOUT_S = 120
+
+
 class Worker:
     """One persistent worker process, pinned to `cpu`."""
 
@@ -81,9 +91,13 @@ class Worker:
         pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None else None
         self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      text=True, bufsize=1, env=env, preexec_fn=pin)
+        # A reader thread turns the worker's stdout into a queue of lines ("" at its end),
+        # so that every wait for a line can time out.
+        self.lines = queue.Queue()
+        threading.Thread(target=self._read, daemon=True).start()
         self.checks = []
         while True:
-            line = self.proc.stdout.readline()
+            line = self._line(READY_TIMEOUT_S, "to finish its checks")
             if not line:
                 rc = self.proc.wait()
                 raise WorkerError(f"{family} worker ({shlex.join(cmd)}) exited with status {rc} "
@@ -99,10 +113,26 @@ class Worker:
         self.info = dict(kv.split("=", 1) for kv in self.ask("info").split()[1:] if "=" in kv)
         self.rows = [tuple(x.rsplit(":", 1)) for x in self.ask("list").split()[1:]]
 
+    def _read(self):
+        for line in self.proc.stdout:
+            self.lines.put(line)
+        self.lines.put("")
+
+    def _line(self, timeout, what):
+        try:
+            return self.lines.get(timeout=timeout)
+        except queue.Empty:
+            self.proc.kill()
+            raise WorkerError(f"{self.family} worker did not answer within {timeout} s "
+                              f"({what}); stopped it") from None
+
     def ask(self, line):
-        self.proc.stdin.write(line + "\n")
-        self.proc.stdin.flush()
-        reply = self.proc.stdout.readline()
+        try:
+            self.proc.stdin.write(line + "\n")
+            self.proc.stdin.flush()
+        except OSError as e:
+            raise WorkerError(f"{self.family} worker: cannot send '{line}': {e}") from None
+        reply = self._line(REPLY_TIMEOUT_S, f"on '{line}'")
         if not reply:
             raise WorkerError(f"{self.family} worker died on '{line}'")
         reply = reply.strip()
@@ -203,6 +233,10 @@ def main():
     ap.add_argument("--max-load", type=float,
                     default=float(os.environ.get("MR_BENCH_MAX_LOAD", "0.5")),
                     help="refuse to time above this 1-minute load average ($MR_BENCH_MAX_LOAD)")
+    ap.add_argument("--settle", type=float,
+                    default=float(os.environ.get("MR_BENCH_SETTLE", "300")),
+                    help="seconds to wait for the load to fall under --max-load before "
+                         "refusing ($MR_BENCH_SETTLE, default 300)")
     ap.add_argument("--cpu", type=int, default=None,
                     help="the CPU every worker is pinned to ($MR_BENCH_CPU; default the last one)")
     ap.add_argument("--schedule", choices=("interleaved", "sequential"), default="interleaved")
@@ -218,7 +252,16 @@ def main():
     cpus = sorted(os.sched_getaffinity(0))
     cpu = args.cpu if args.cpu is not None else int(os.environ.get("MR_BENCH_CPU", cpus[-1]))
 
+    # A build or a previous run just before lifts the 1-minute average for a minute or two:
+    # wait for it to settle, then refuse if it has not.
+    t_wait = time.monotonic()
     load = os.getloadavg()[0]
+    while (not args.check_only and load > args.max_load
+           and time.monotonic() - t_wait < args.settle):
+        print(f"driver.py: the 1-minute load average is {load:.2f}, above {args.max_load:g}; "
+              f"waiting for it to settle (up to {args.settle:.0f} s)", flush=True)
+        time.sleep(min(15.0, max(1.0, args.settle - (time.monotonic() - t_wait))))
+        load = os.getloadavg()[0]
     if not args.check_only and load > args.max_load:
         print(f"driver.py: refusing to time: the 1-minute load average is {load:.2f}, above "
               f"{args.max_load:g}; other work would be measured too. Wait for a quiet machine, "

@@ -14,6 +14,9 @@ quartiles), or the runs disagree beyond their own spread (the machine changed be
 runs: frequency, another process's cache use, memory placement; more rounds do not help,
 a quieter machine does). Writes the same table to <out-dir>/stability.md.
 
+Each run's driver waits for the load that the previous run left (a run keeps one CPU busy)
+to settle under its threshold before it times.
+
 Exit status: 0 when every run completed (whatever the verdicts; they are in the table),
 non-zero when a run failed or was refused (e.g. the load was above the threshold).
 """
