@@ -1,5 +1,10 @@
 #!/usr/bin/env python3
-"""Time the Python reference (modern_robotics 1.1.1) on the benchmark states.
+"""Time the Python reference (modern_robotics 1.1.1) alone, on the benchmark states.
+
+`make bench` times the Python columns through bench/python/worker.py, interleaved with the
+others; this script stays for a look at the reference alone, and provides `calls_for`
+(one callable per function and state, for the reference or a drop-in with the same names)
+to the worker.
 
 Reads build/bench/states.json (bench/python/make_states.py), calls each benchmarked
 function of the reference on the first --states states in turn, once untimed as warm-up,
