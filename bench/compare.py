@@ -108,7 +108,7 @@ def function_entry(row, cols):
     out["ratios"] = {}
     for name, st in (row or {}).get("ratios", {}).items():
         a, b = name.split("/")
-        if a in cols or b in cols:
+        if a in cols and b in cols:
             out["ratios"][name] = {k: st[k] for k in ("median", "q1", "q3", "iqr_rel", "rounds")}
     if row and "cycle_ratios" in row:
         out["cycle_ratios"] = row["cycle_ratios"]
