@@ -63,9 +63,9 @@ RATIOS = (
     ("capi_model", "rust_model"),
 )
 
-# The full run and the quick one: rounds, block length in ms.
-FULL = (300, 10.0)
-QUICK = (24, 4.0)
+# The full run and the quick one: rounds, block length in ms, worker-process segments.
+FULL = (300, 10.0, 3)
+QUICK = (24, 4.0, 1)
 # Relative standard error of a median ratio that makes three runs agree within ±10 %
 # (3 % per run: the largest of three deviations stays below ±10 % with high probability).
 TARGET_SE = 0.03
@@ -240,13 +240,17 @@ def main():
     ap.add_argument("--cpu", type=int, default=None,
                     help="the CPU every worker is pinned to ($MR_BENCH_CPU; default the last one)")
     ap.add_argument("--schedule", choices=("interleaved", "sequential"), default="interleaved")
+    ap.add_argument("--segments", type=int, default=None,
+                    help=f"restart the workers this many times per run, evenly spread "
+                         f"(default {FULL[2]}, quick {QUICK[2]})")
     ap.add_argument("--rows", default=None, help="only rows containing this text (e.g. UR5/)")
     ap.add_argument("--seed", type=int, default=None, help="seed of the shuffles (default: time)")
     ap.add_argument("--check-only", action="store_true",
                     help="start the workers (they run their checks) and stop")
     args = ap.parse_args()
 
-    rounds, block_ms = QUICK if args.quick else FULL
+    rounds, block_ms, segments_default = QUICK if args.quick else FULL
+    args.segments = args.segments or segments_default
     rounds = args.rounds or rounds
     block_ms = args.block_ms or block_ms
     cpus = sorted(os.sched_getaffinity(0))
@@ -272,7 +276,11 @@ def main():
     log = sys.stdout
     mach = machine(cpu)
     workers, owner = [], {}
-    try:
+
+    def start_workers():
+        """Starts every worker (each checks its contestants first); fills workers, owner."""
+        workers.clear()
+        owner.clear()
         for spec in args.worker:
             family, _, cmd = spec.partition("=")
             print(f"starting the {family} worker (checks first): {cmd}", file=log)
@@ -283,6 +291,9 @@ def main():
                     owner[(row, c)] = w
             print(f"  {family}: {len(w.checks)} check lines, all ok; "
                   f"{len(w.rows)} contestants; {w.info}", file=log)
+
+    try:
+        start_workers()
         if args.check_only:
             return 0
         mach["workers"] = {w.family: w.info for w in workers}
@@ -308,11 +319,24 @@ def main():
               f"{time.monotonic() - t_start:.1f} s; {rounds} rounds of about {per_round:.1f} s "
               f"({args.schedule}, blocks of {block_ms:g} ms, pinned to CPU {cpu})", file=log)
 
+        segments = max(1, min(args.segments, rounds)) if args.schedule == "interleaved" else 1
+        per_segment = math.ceil(rounds / segments)
         rng = random.Random(args.seed)
         blocks = {key: [] for key in owner}
         t0 = time.monotonic()
         if args.schedule == "interleaved":
             for r in range(rounds):
+                if r and r % per_segment == 0:
+                    # A new segment: fresh worker processes (a process's memory placement
+                    # and code alignment are fixed at its start and can favour one
+                    # contestant for as long as it lives), warmed up again.
+                    for w in workers:
+                        w.close()
+                    print(f"  restarting the workers for segment {r // per_segment + 1} of "
+                          f"{segments}", file=log)
+                    start_workers()
+                    for (row, c), w in owner.items():
+                        w.time(row, c, k_of[(row, c)])
                 order = list(rows)
                 rng.shuffle(order)
                 for row in order:
@@ -390,6 +414,7 @@ def main():
         "machine": mach,
         "method": {
             "schedule": args.schedule, "rounds": rounds, "block_ms": block_ms,
+            "segments": segments,
             "quick": bool(args.quick), "seed": args.seed, "max_load": args.max_load,
             "timed_seconds": elapsed, "clock": "thread CPU time (CLOCK_THREAD_CPUTIME_ID)",
             "counters": "perf_event_open (user-space cycles, instructions)" if counters else

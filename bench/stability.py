@@ -30,20 +30,39 @@ import sys
 TOLERANCE = 0.10
 
 
+def column_moves(runs, row, name):
+    """Which of the ratio's two columns moved between the runs, and by how much."""
+    parts = []
+    for col in name.split("/"):
+        ts = [r["rows"][row]["columns"][col]["ns"] for r in runs
+              if col in r["rows"].get(row, {}).get("columns", {})]
+        if len(ts) == len(runs):
+            c = statistics.median(ts)
+            parts.append((max(abs(t / c - 1) for t in ts), col))
+    parts.sort(reverse=True)
+    return ", ".join(f"{col}'s own time moved by up to {100 * d:.0f} %" for d, col in parts)
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--out-dir", required=True)
+    ap.add_argument("--report-only", action="store_true",
+                    help="time nothing: print the table of the runs already in --out-dir")
     ap.add_argument("driver", nargs=argparse.REMAINDER,
                     help="-- followed by the driver command line")
     args = ap.parse_args()
     cmd = args.driver[1:] if args.driver[:1] == ["--"] else args.driver
-    if not cmd:
+    if not cmd and not args.report_only:
         ap.error("no driver command given (after --)")
     runs = []
     for i in range(1, args.runs + 1):
         d = os.path.join(args.out_dir, f"run-{i}")
+        if args.report_only:
+            with open(os.path.join(d, "results.json")) as f:
+                runs.append(json.load(f))
+            continue
         os.makedirs(d, exist_ok=True)
         out = os.path.join(d, "results.json")
         print(f"=== run {i} of {args.runs} ===", flush=True)
@@ -88,10 +107,13 @@ def main():
                 ses = [s.get("se_rel") for s in sts if s.get("se_rel") is not None]
                 need = max((s.get("rounds_for_10pct") or 0) for s in sts)
                 if ses and max(ses) * 3 < dev:
+                    moved = column_moves(runs, row, name)
                     notes.append(f"{row} {name}: the runs differ by up to {100 * dev:.0f} % while "
-                                 f"each run's median is known to ±{100 * max(ses):.1f} %: the "
-                                 "machine changed between runs (more rounds will not fix it; a "
-                                 "quieter machine will)")
+                                 f"each run's median is known to ±{100 * max(ses):.1f} %; {moved}: "
+                                 "the machine, or that worker process (its memory placement "
+                                 "and code alignment differ from one start to the next), "
+                                 "changed between runs — more rounds will not fix it, a quiet "
+                                 "machine or more runs will")
                 else:
                     notes.append(f"{row} {name}: the per-round ratios spread too widely for "
                                  f"{sts[0]['rounds']} rounds (IQR up to "
