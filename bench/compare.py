@@ -131,7 +131,8 @@ def machine_lines(res):
         f"{py.get('numpy', m.get('numpy'))}, modern_robotics {py.get('modern_robotics', '?')}; "
         f"Pinocchio {pin or '?'}; modern_robotics_rs {py.get('modern_robotics_rs', 'absent')}.",
         "",
-        f"Method: {meth['schedule']}, {meth['rounds']} rounds{' (quick)' if meth.get('quick') else ''}, "
+        f"Method: {meth['schedule']}, {meth['rounds']} rounds{' (quick)' if meth.get('quick') else ''} "
+        f"in {meth.get('segments', 1)} segment(s) of fresh worker processes, "
         f"blocks of about {meth['block_ms']:g} ms per contestant, {meth['timed_seconds']:.0f} s "
         f"timed. Clock: {meth['clock']}. Hardware counters: {meth['counters']}.",
         "",

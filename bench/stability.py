@@ -81,7 +81,8 @@ def main():
     meth = runs[0]["method"]
     lines = [f"# Repeatability: {args.runs} runs", "",
              f"CPU: {m.get('cpu_model')} ({m.get('cpu_mhz')} MHz reported), pinned to CPU "
-             f"{m.get('pinned_cpu')}; {meth['schedule']}, {meth['rounds']} rounds per run, "
+             f"{m.get('pinned_cpu')}; {meth['schedule']}, {meth['rounds']} rounds per run in "
+             f"{meth.get('segments', 1)} worker segment(s), "
              f"blocks of {meth['block_ms']:g} ms; load at the runs' starts: " +
              ", ".join(f"{r['machine']['load_1min_start']:.2f}" for r in runs) + ".", "",
              "| row | ratio | " + " | ".join(f"run {i + 1}" for i in range(len(runs))) +
