@@ -2,7 +2,7 @@
 //! exported function runs in.
 
 use std::cell::RefCell;
-use std::ffi::c_char;
+use std::ffi::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// The result of every `mr_*` function. The numbers are stable (part of the ABI).
@@ -59,6 +59,20 @@ pub(crate) enum Fail {
         /// Argument name.
         arg: &'static str,
     },
+    /// A copy of an input (or a result) of `len` doubles could not be allocated.
+    TooLarge {
+        /// Argument name.
+        arg: &'static str,
+        /// Doubles requested.
+        len: usize,
+    },
+    /// Two outputs of one call overlap.
+    Overlap {
+        /// The first output's argument name.
+        first: &'static str,
+        /// The second output's argument name.
+        second: &'static str,
+    },
     /// An error reported by the Rust crate.
     Core(modern_robotics::Error),
 }
@@ -89,6 +103,17 @@ impl Fail {
             Fail::Overflow { arg } => (
                 mr_status::MR_STATUS_INVALID_ARGUMENT,
                 format!("{function}: the size of {arg} overflows"),
+            ),
+            Fail::TooLarge { arg, len } => (
+                mr_status::MR_STATUS_INVALID_ARGUMENT,
+                format!("{function}: {arg} ({len} doubles) is too large to allocate"),
+            ),
+            Fail::Overlap { first, second } => (
+                mr_status::MR_STATUS_INVALID_ARGUMENT,
+                format!(
+                    "{function}: the outputs {first} and {second} overlap (each output needs a \
+                     buffer of its own)"
+                ),
             ),
             Fail::Core(e) => {
                 let status = match e {
@@ -160,31 +185,30 @@ pub(crate) fn call<F: FnOnce() -> Result<(), Fail>>(function: &'static str, body
 /// A static, NUL-terminated description of a status (`"MR_STATUS_OK: success"`, …). Total:
 /// never fails and never touches the last-error message.
 ///
-/// `status` must be one of the `mr_status` enumerators (passing any other integer converted
-/// to `mr_status` is undefined behaviour, as for any C enum parameter of a Rust function).
-/// The returned pointer is valid for the lifetime of the program; do not free it.
+/// `status` is taken as an `int` so that any value is safe to pass: a value that is not one
+/// of the `mr_status` enumerators (7, -1, `INT_MAX`, …) gives the fixed string
+/// `"unknown status"`. A C or C++ caller passes its `mr_status` as it is (an enum converts
+/// to `int`). The returned pointer is valid for the lifetime of the program; do not free it.
 #[no_mangle]
-pub extern "C" fn mr_status_str(status: mr_status) -> *const c_char {
+pub extern "C" fn mr_status_str(status: c_int) -> *const c_char {
+    const OK: c_int = mr_status::MR_STATUS_OK as c_int;
+    const DIMENSION_MISMATCH: c_int = mr_status::MR_STATUS_DIMENSION_MISMATCH as c_int;
+    const INVALID_ARGUMENT: c_int = mr_status::MR_STATUS_INVALID_ARGUMENT as c_int;
+    const SINGULAR: c_int = mr_status::MR_STATUS_SINGULAR as c_int;
+    const NULL_POINTER: c_int = mr_status::MR_STATUS_NULL_POINTER as c_int;
+    const BUFFER_TOO_SMALL: c_int = mr_status::MR_STATUS_BUFFER_TOO_SMALL as c_int;
+    const PANIC: c_int = mr_status::MR_STATUS_PANIC as c_int;
     let s: &'static [u8] = match status {
-        mr_status::MR_STATUS_OK => b"MR_STATUS_OK: success\0",
-        mr_status::MR_STATUS_DIMENSION_MISMATCH => {
+        OK => b"MR_STATUS_OK: success\0",
+        DIMENSION_MISMATCH => {
             b"MR_STATUS_DIMENSION_MISMATCH: the shapes of the arguments disagree\0"
         }
-        mr_status::MR_STATUS_INVALID_ARGUMENT => {
-            b"MR_STATUS_INVALID_ARGUMENT: an argument is outside its domain\0"
-        }
-        mr_status::MR_STATUS_SINGULAR => {
-            b"MR_STATUS_SINGULAR: a matrix that must be inverted is singular\0"
-        }
-        mr_status::MR_STATUS_NULL_POINTER => {
-            b"MR_STATUS_NULL_POINTER: a required pointer is NULL\0"
-        }
-        mr_status::MR_STATUS_BUFFER_TOO_SMALL => {
-            b"MR_STATUS_BUFFER_TOO_SMALL: an output buffer is too small\0"
-        }
-        mr_status::MR_STATUS_PANIC => {
-            b"MR_STATUS_PANIC: an internal error (Rust panic) was caught at the C boundary\0"
-        }
+        INVALID_ARGUMENT => b"MR_STATUS_INVALID_ARGUMENT: an argument is outside its domain\0",
+        SINGULAR => b"MR_STATUS_SINGULAR: a matrix that must be inverted is singular\0",
+        NULL_POINTER => b"MR_STATUS_NULL_POINTER: a required pointer is NULL\0",
+        BUFFER_TOO_SMALL => b"MR_STATUS_BUFFER_TOO_SMALL: an output buffer is too small\0",
+        PANIC => b"MR_STATUS_PANIC: an internal error (Rust panic) was caught at the C boundary\0",
+        _ => b"unknown status\0",
     };
     s.as_ptr().cast()
 }
@@ -361,11 +385,22 @@ mod tests {
             (MR_STATUS_PANIC, "MR_STATUS_PANIC:"),
         ] {
             // SAFETY: static NUL-terminated strings.
-            let text = unsafe { CStr::from_ptr(mr_status_str(s)) }
+            let text = unsafe { CStr::from_ptr(mr_status_str(s as c_int)) }
                 .to_str()
                 .unwrap();
             assert!(text.starts_with(name), "{text}");
             assert_eq!(s as i32, name_to_number(name));
+        }
+    }
+
+    #[test]
+    fn an_out_of_range_status_is_unknown() {
+        for s in [7, 8, 9, 100, -1, c_int::MIN, c_int::MAX] {
+            // SAFETY: static NUL-terminated string.
+            let text = unsafe { CStr::from_ptr(mr_status_str(s)) }
+                .to_str()
+                .unwrap();
+            assert_eq!(text, "unknown status");
         }
     }
 

@@ -2,12 +2,16 @@
 //! into the caller's output buffers.
 //!
 //! Every reader checks its pointer before reading and copies the data into memory owned by
-//! Rust, so inputs may alias outputs and nothing borrowed from the caller outlives the read.
-//! Every output is checked (null pointer, capacity) before the first one is written.
+//! Rust (or, for `Mlist`/`Glist`, borrows it only until the result has been computed), so
+//! inputs may alias outputs: every input is read before the first output is written.
+//! A copy is allocated fallibly: a size too large to allocate is
+//! `MR_STATUS_INVALID_ARGUMENT`, never an abort. Every output is checked (null pointer,
+//! capacity) before the first one is written.
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::boundary::Fail;
+use crate::checks::Region;
 
 /// Number of doubles in `rows × cols`, or [`Fail::Overflow`] if that count (or its size in
 /// bytes) does not fit in `isize` — the limit of any Rust slice.
@@ -37,6 +41,29 @@ unsafe fn slice<'a>(p: *const f64, len: usize, arg: &'static str) -> Result<&'a 
     // SAFETY: `p` is non-null and, by the caller's contract, points to `len` readable
     // doubles; `len * 8 <= isize::MAX` was checked just above.
     Ok(unsafe { std::slice::from_raw_parts(p, len) })
+}
+
+/// Copies `len` doubles at `p` into a vector allocated fallibly: the memory is reserved
+/// before the caller's buffer is touched, so a length too large to allocate is an error
+/// ([`Fail::TooLarge`]) and nothing is read.
+///
+/// # Safety
+///
+/// As for [`slice`].
+unsafe fn copy(p: *const f64, len: usize, arg: &'static str) -> Result<Vec<f64>, Fail> {
+    if len == 0 {
+        return Ok(Vec::new());
+    }
+    if p.is_null() {
+        return Err(Fail::Null { arg, len });
+    }
+    count(len, 1, arg)?;
+    let mut v = Vec::new();
+    v.try_reserve_exact(len)
+        .map_err(|_| Fail::TooLarge { arg, len })?;
+    // SAFETY: forwarded contract (`p` non-null, `len` readable doubles, byte size checked).
+    v.extend_from_slice(unsafe { slice(p, len, arg) }?);
+    Ok(v)
 }
 
 /// Reads a 3-vector.
@@ -92,9 +119,7 @@ pub(crate) unsafe fn dmat(
 ) -> Result<DMatrix<f64>, Fail> {
     let len = count(rows, cols, arg)?;
     // SAFETY: forwarded contract.
-    Ok(DMatrix::from_column_slice(rows, cols, unsafe {
-        slice(p, len, arg)
-    }?))
+    Ok(DMatrix::from_vec(rows, cols, unsafe { copy(p, len, arg) }?))
 }
 
 /// Reads a vector of `len` doubles.
@@ -108,7 +133,7 @@ pub(crate) unsafe fn dvec(
     arg: &'static str,
 ) -> Result<DVector<f64>, Fail> {
     // SAFETY: forwarded contract.
-    Ok(DVector::from_column_slice(unsafe { slice(p, len, arg) }?))
+    Ok(DVector::from_vec(unsafe { copy(p, len, arg) }?))
 }
 
 // `Matrix4<f64>` / `Matrix6<f64>` are `#[repr(C)]` over `ArrayStorage`, a
@@ -181,6 +206,16 @@ impl Out {
         Ok(Out { p, cap, arg })
     }
 
+    /// The bytes a result of `needed` doubles will occupy (for the overlap check of two
+    /// outputs); `needed` must fit (see [`Out::fits`]).
+    pub(crate) fn region(&self, needed: usize) -> Region {
+        Region {
+            arg: self.arg,
+            start: self.p as usize,
+            bytes: needed.saturating_mul(std::mem::size_of::<f64>()),
+        }
+    }
+
     /// Checks that `needed` doubles fit.
     pub(crate) fn fits(&self, needed: usize) -> Result<(), Fail> {
         if needed > self.cap {
@@ -240,6 +275,15 @@ impl<T: Copy> Scalar<T> {
             return Err(Fail::Null { arg, len: 1 });
         }
         Ok(Scalar { p })
+    }
+
+    /// The bytes the result occupies (for the overlap check of two outputs).
+    pub(crate) fn region(&self, arg: &'static str) -> Region {
+        Region {
+            arg,
+            start: self.p as usize,
+            bytes: std::mem::size_of::<T>(),
+        }
     }
 
     /// Stores `v`.

@@ -7,7 +7,8 @@
 use modern_robotics as mr;
 
 use crate::boundary::{call, mr_status};
-use crate::buffers::{dmat, dvec, frames4, frames6, vec3, Out};
+use crate::buffers::{count, dmat, dvec, frames4, frames6, vec3, Out};
+use crate::checks;
 
 /// ComputedTorque: the computed-torque control law (Eq. 11.35):
 /// `τ = M(θ)(θ̈_d + K_p θ_e + K_i ∫θ_e + K_d θ̇_e) + h(θ, θ̇)` with `θ_e = θ_d − θ`.
@@ -57,7 +58,17 @@ pub unsafe extern "C" fn mr_computed_torque(
     tau_cap: usize,
 ) -> mr_status {
     call("ComputedTorque", || {
+        const F: &str = "ComputedTorque";
         let out = Out::sized(tau_out, tau_cap, "tau_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        checks::joints(F, "eint", eint_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        checks::joints(F, "thetalistd", thetalistd_len, n)?;
+        checks::joints(F, "dthetalistd", dthetalistd_len, n)?;
+        checks::joints(F, "ddthetalistd", ddthetalistd_len, n)?;
+        out.fits(n)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, ei, g, ml, gl, sl, thd, dthd, ddthd) = unsafe {
             (
@@ -152,8 +163,27 @@ pub unsafe extern "C" fn mr_simulate_control(
     thetamat_cap: usize,
 ) -> mr_status {
     call("SimulateControl", || {
+        const F: &str = "SimulateControl";
         let out1 = Out::sized(taumat_out, taumat_cap, "taumat_out")?;
         let out2 = Out::sized(thetamat_out, thetamat_cap, "thetamat_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        let rows = checks::first_mat(F, "thetamatd", (thetamatd_rows, thetamatd_cols), n)?;
+        let why = format!("thetamatd is {rows}×{n}");
+        checks::mat(F, "Ftipmat", (ftipmat_rows, ftipmat_cols), rows, 6, &why)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        let (dr, dc) = (dthetamatd_rows, dthetamatd_cols);
+        checks::mat(F, "dthetamatd", (dr, dc), rows, n, &why)?;
+        let (ddr, ddc) = (ddthetamatd_rows, ddthetamatd_cols);
+        checks::mat(F, "ddthetamatd", (ddr, ddc), rows, n, &why)?;
+        let (mt, gt) = (mtildelist_len, gtildelist_len);
+        checks::lists(F, "Mtildelist", mt, "Gtildelist", gt, n)?;
+        checks::int_res(F, int_res)?;
+        let needed = count(rows, n, "taumat_out")?;
+        out1.fits(needed)?;
+        out2.fits(needed)?;
+        checks::disjoint(out1.region(needed), out2.region(needed))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, g, ft, ml, gl, sl) = unsafe {
             (

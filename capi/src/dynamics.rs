@@ -19,7 +19,8 @@
 use modern_robotics as mr;
 
 use crate::boundary::{call, mr_status};
-use crate::buffers::{dmat, dvec, frames4, frames6, vec3, vec6, Out};
+use crate::buffers::{count, dmat, dvec, frames4, frames6, vec3, vec6, Out};
+use crate::checks;
 
 /// InverseDynamics: the joint forces/torques `τ = M(θ)θ̈ + c(θ, θ̇) + g(θ) + Jᵀ(θ)F_tip` by
 /// the recursive Newton–Euler algorithm (Eqs. 8.50–8.56).
@@ -58,7 +59,14 @@ pub unsafe extern "C" fn mr_inverse_dynamics(
     taulist_cap: usize,
 ) -> mr_status {
     call("InverseDynamics", || {
+        const F: &str = "InverseDynamics";
         let out = Out::sized(taulist_out, taulist_cap, "taulist_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        checks::joints(F, "ddthetalist", ddthetalist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        out.fits(n)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, ddth, g, ftip, ml, gl, sl) = unsafe {
             (
@@ -109,7 +117,12 @@ pub unsafe extern "C" fn mr_mass_matrix(
     m_cap: usize,
 ) -> mr_status {
     call("MassMatrix", || {
+        const F: &str = "MassMatrix";
         let out = Out::sized(m_out, m_cap, "m_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        out.fits(count(n, n, "m_out")?)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, ml, gl, sl) = unsafe {
             (
@@ -158,7 +171,13 @@ pub unsafe extern "C" fn mr_vel_quadratic_forces(
     c_cap: usize,
 ) -> mr_status {
     call("VelQuadraticForces", || {
+        const F: &str = "VelQuadraticForces";
         let out = Out::sized(c_out, c_cap, "c_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        out.fits(n)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, ml, gl, sl) = unsafe {
             (
@@ -208,7 +227,12 @@ pub unsafe extern "C" fn mr_gravity_forces(
     grav_cap: usize,
 ) -> mr_status {
     call("GravityForces", || {
+        const F: &str = "GravityForces";
         let out = Out::sized(grav_out, grav_cap, "grav_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        out.fits(n)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, g, ml, gl, sl) = unsafe {
             (
@@ -258,7 +282,12 @@ pub unsafe extern "C" fn mr_end_effector_forces(
     tau_cap: usize,
 ) -> mr_status {
     call("EndEffectorForces", || {
+        const F: &str = "EndEffectorForces";
         let out = Out::sized(tau_out, tau_cap, "tau_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        out.fits(n)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, ftip, ml, gl, sl) = unsafe {
             (
@@ -314,7 +343,14 @@ pub unsafe extern "C" fn mr_forward_dynamics(
     ddthetalist_cap: usize,
 ) -> mr_status {
     call("ForwardDynamics", || {
+        const F: &str = "ForwardDynamics";
         let out = Out::sized(ddthetalist_out, ddthetalist_cap, "ddthetalist_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        checks::joints(F, "taulist", taulist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        out.fits(n)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, tau, g, ftip, ml, gl, sl) = unsafe {
             (
@@ -366,8 +402,15 @@ pub unsafe extern "C" fn mr_euler_step(
     dthetalist_cap: usize,
 ) -> mr_status {
     call("EulerStep", || {
+        const F: &str = "EulerStep";
         let out1 = Out::sized(thetalist_out, thetalist_cap, "thetalist_out")?;
         let out2 = Out::sized(dthetalist_out, dthetalist_cap, "dthetalist_out")?;
+        let n = thetalist_len;
+        checks::len(F, "dthetalist", dthetalist_len, n, "thetalist", "entries")?;
+        checks::len(F, "ddthetalist", ddthetalist_len, n, "thetalist", "entries")?;
+        out1.fits(n)?;
+        out2.fits(n)?;
+        checks::disjoint(out1.region(n), out2.region(n))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, ddth) = unsafe {
             (
@@ -431,7 +474,24 @@ pub unsafe extern "C" fn mr_inverse_dynamics_trajectory(
     taumat_cap: usize,
 ) -> mr_status {
     call("InverseDynamicsTrajectory", || {
+        const F: &str = "InverseDynamicsTrajectory";
         let out = Out::sized(taumat_out, taumat_cap, "taumat_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        let rows = checks::first_mat(F, "thetamat", (thetamat_rows, thetamat_cols), n)?;
+        let why = format!("thetamat is {rows}×{n}");
+        let dd = (ddthetamat_rows, ddthetamat_cols);
+        checks::mat(
+            F,
+            "dthetamat",
+            (dthetamat_rows, dthetamat_cols),
+            rows,
+            n,
+            &why,
+        )?;
+        checks::mat(F, "ddthetamat", dd, rows, n, &why)?;
+        checks::mat(F, "Ftipmat", (ftipmat_rows, ftipmat_cols), rows, 6, &why)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        out.fits(count(rows, n, "taumat_out")?)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, ddth, g, ft, ml, gl, sl) = unsafe {
             (
@@ -502,8 +562,21 @@ pub unsafe extern "C" fn mr_forward_dynamics_trajectory(
     dthetamat_cap: usize,
 ) -> mr_status {
     call("ForwardDynamicsTrajectory", || {
+        const F: &str = "ForwardDynamicsTrajectory";
         let out1 = Out::sized(thetamat_out, thetamat_cap, "thetamat_out")?;
         let out2 = Out::sized(dthetamat_out, dthetamat_cap, "dthetamat_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        let rows = checks::first_mat(F, "taumat", (taumat_rows, taumat_cols), n)?;
+        let why = format!("taumat is {rows}×{n}");
+        checks::mat(F, "Ftipmat", (ftipmat_rows, ftipmat_cols), rows, 6, &why)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        checks::int_res(F, int_res)?;
+        let needed = count(rows, n, "thetamat_out")?;
+        out1.fits(needed)?;
+        out2.fits(needed)?;
+        checks::disjoint(out1.region(needed), out2.region(needed))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (th, dth, tau, g, ft, ml, gl, sl) = unsafe {
             (

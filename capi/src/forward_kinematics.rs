@@ -4,6 +4,7 @@ use modern_robotics as mr;
 
 use crate::boundary::{call, mr_status};
 use crate::buffers::{dmat, dvec, mat4, Out};
+use crate::checks;
 
 /// FKinBody: the end-effector frame `T = M e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ}` from the body-frame
 /// screw axes (Eq. 4.16).
@@ -32,7 +33,10 @@ pub unsafe extern "C" fn mr_fkin_body(
     t_out: *mut f64,
 ) -> mr_status {
     call("FKinBody", || {
+        const F: &str = "FKinBody";
         let out = Out::fixed(t_out, 16, "t_out")?;
+        let n = checks::screw_list(F, "Blist", blist_rows, blist_cols)?;
+        checks::len(F, "thetalist", thetalist_len, n, "Blist", "columns")?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (m, b, th) = unsafe {
             (
@@ -75,7 +79,10 @@ pub unsafe extern "C" fn mr_fkin_space(
     t_out: *mut f64,
 ) -> mr_status {
     call("FKinSpace", || {
+        const F: &str = "FKinSpace";
         let out = Out::fixed(t_out, 16, "t_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::len(F, "thetalist", thetalist_len, n, "Slist", "columns")?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (m, s, th) = unsafe {
             (

@@ -7,6 +7,7 @@ use modern_robotics as mr;
 
 use crate::boundary::{call, mr_status};
 use crate::buffers::{dmat, dvec, mat4, Out, Scalar};
+use crate::checks;
 
 /// IKinBody: Newton–Raphson inverse kinematics in the body frame (Algorithm of §6.2.2): at
 /// most 20 iterations of `θ ← θ + J_b⁺(θ) V_b` from `thetalist0` until `‖ω_b‖ ≤ eomg` and
@@ -44,8 +45,13 @@ pub unsafe extern "C" fn mr_ikin_body(
     success_out: *mut bool,
 ) -> mr_status {
     call("IKinBody", || {
+        const F: &str = "IKinBody";
         let out = Out::sized(thetalist_out, thetalist_cap, "thetalist_out")?;
         let ok_out = Scalar::new(success_out, "success_out")?;
+        let n = checks::screw_list(F, "Blist", blist_rows, blist_cols)?;
+        checks::len(F, "thetalist0", thetalist0_len, n, "Blist", "columns")?;
+        out.fits(n)?;
+        checks::disjoint(out.region(n), ok_out.region("success_out"))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (b, m, t, th0) = unsafe {
             (
@@ -102,8 +108,13 @@ pub unsafe extern "C" fn mr_ikin_space(
     success_out: *mut bool,
 ) -> mr_status {
     call("IKinSpace", || {
+        const F: &str = "IKinSpace";
         let out = Out::sized(thetalist_out, thetalist_cap, "thetalist_out")?;
         let ok_out = Scalar::new(success_out, "success_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::len(F, "thetalist0", thetalist0_len, n, "Slist", "columns")?;
+        out.fits(n)?;
+        checks::disjoint(out.region(n), ok_out.region("success_out"))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (s, m, t, th0) = unsafe {
             (

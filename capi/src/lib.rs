@@ -15,7 +15,12 @@
 //!   `glist_len` 6×6 matrices, contiguous).
 //! * Inputs come before outputs; outputs sized at run time come with their capacity in
 //!   doubles ([`MR_STATUS_BUFFER_TOO_SMALL`](mr_status::MR_STATUS_BUFFER_TOO_SMALL) if it is
-//!   too small). Outputs are written only when the call succeeds. Outputs may alias inputs.
+//!   too small). Outputs are written only when the call succeeds. Outputs may alias inputs
+//!   (every input is read before any output is written); two outputs of one call must not
+//!   overlap ([`MR_STATUS_INVALID_ARGUMENT`](mr_status::MR_STATUS_INVALID_ARGUMENT)).
+//! * Sizes before work: every stated length, shape and capacity is compared before any
+//!   input is read, any memory allocated or anything computed; a size too large to
+//!   allocate is [`MR_STATUS_INVALID_ARGUMENT`](mr_status::MR_STATUS_INVALID_ARGUMENT).
 //! * A pointer may be `NULL` only if the number of doubles it refers to is 0.
 //! * Every body runs inside a panic boundary: a panic becomes
 //!   [`MR_STATUS_PANIC`](mr_status::MR_STATUS_PANIC), never an unwind into C.
@@ -31,6 +36,7 @@ compile_error!(
 
 mod boundary;
 mod buffers;
+mod checks;
 
 pub mod control;
 pub mod dynamics;

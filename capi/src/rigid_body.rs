@@ -9,6 +9,7 @@ use modern_robotics as mr;
 
 use crate::boundary::{call, mr_status};
 use crate::buffers::{dvec, mat3, mat4, vec3, vec6, Out, Scalar};
+use crate::checks;
 
 /// NearZero: writes `|z| < 1e-6` (the reference's threshold) to `*out`. NaN is not near
 /// zero.
@@ -53,6 +54,7 @@ pub unsafe extern "C" fn mr_normalize(
 ) -> mr_status {
     call("Normalize", || {
         let out = Out::sized(out, out_cap, "out")?;
+        out.fits(v_len)?;
         // SAFETY: `v` points to `v_len` doubles (caller's contract).
         let v = unsafe { dvec(v, v_len, "V") }?;
         let r = mr::normalize(&v);
@@ -152,6 +154,7 @@ pub unsafe extern "C" fn mr_axis_ang3(
     call("AxisAng3", || {
         let omghat_out = Out::fixed(omghat_out, 3, "omghat_out")?;
         let theta_out = Scalar::new(theta_out, "theta_out")?;
+        checks::disjoint(omghat_out.region(3), theta_out.region("theta_out"))?;
         // SAFETY: `expc3` points to 3 doubles (caller's contract).
         let e = unsafe { vec3(expc3, "expc3") }?;
         let (w, theta) = mr::axis_ang3(&e);
@@ -253,6 +256,7 @@ pub unsafe extern "C" fn mr_trans_to_rp(
     call("TransToRp", || {
         let r_out = Out::fixed(r_out, 9, "r_out")?;
         let p_out = Out::fixed(p_out, 3, "p_out")?;
+        checks::disjoint(r_out.region(9), p_out.region(3))?;
         // SAFETY: `t` points to 16 doubles (caller's contract).
         let t = unsafe { mat4(t, "T") }?;
         let (r, p) = mr::trans_to_rp(&t);
@@ -407,6 +411,7 @@ pub unsafe extern "C" fn mr_axis_ang6(
     call("AxisAng6", || {
         let s_out = Out::fixed(s_out, 6, "s_out")?;
         let theta_out = Scalar::new(theta_out, "theta_out")?;
+        checks::disjoint(s_out.region(6), theta_out.region("theta_out"))?;
         // SAFETY: `expc6` points to 6 doubles (caller's contract).
         let e = unsafe { vec6(expc6, "expc6") }?;
         let (s, theta) = mr::axis_ang6(&e);

@@ -87,7 +87,15 @@ pub unsafe extern "C" fn mr_joint_trajectory(
     traj_cap: usize,
 ) -> mr_status {
     call("JointTrajectory", || {
+        const F: &str = "JointTrajectory";
         let out = Out::sized(traj_out, traj_cap, "traj_out")?;
+        if thetaend_len != thetastart_len {
+            return Err(Fail::Core(mr::Error::dimension(
+                F,
+                format!("thetaend has {thetaend_len} entries but thetastart has {thetastart_len}"),
+            )));
+        }
+        out.fits(count(n_steps, thetastart_len, "traj_out")?)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (a, b) = unsafe {
             (
@@ -142,6 +150,7 @@ pub unsafe extern "C" fn mr_screw_trajectory(
 ) -> mr_status {
     call("ScrewTrajectory", || {
         let out = Out::sized(traj_out, traj_cap, "traj_out")?;
+        out.fits(count(n_steps, 16, "traj_out")?)?;
         // SAFETY: `xstart` and `xend` point to 16 doubles each (caller's contract).
         let (a, b) = unsafe { (mat4(xstart, "Xstart")?, mat4(xend, "Xend")?) };
         let traj = mr::ScrewTrajectory(&a, &b, tf, n_steps, method)?;
@@ -176,6 +185,7 @@ pub unsafe extern "C" fn mr_cartesian_trajectory(
 ) -> mr_status {
     call("CartesianTrajectory", || {
         let out = Out::sized(traj_out, traj_cap, "traj_out")?;
+        out.fits(count(n_steps, 16, "traj_out")?)?;
         // SAFETY: `xstart` and `xend` point to 16 doubles each (caller's contract).
         let (a, b) = unsafe { (mat4(xstart, "Xstart")?, mat4(xend, "Xend")?) };
         let traj = mr::CartesianTrajectory(&a, &b, tf, n_steps, method)?;

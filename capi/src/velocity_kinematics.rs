@@ -3,7 +3,8 @@
 use modern_robotics as mr;
 
 use crate::boundary::{call, mr_status};
-use crate::buffers::{dmat, dvec, Out};
+use crate::buffers::{count, dmat, dvec, Out};
+use crate::checks;
 
 /// JacobianBody: the 6×n body Jacobian `J_b(θ)` (Eq. 5.18), column i being
 /// `Ad_{e^{−[Bₙ]θₙ} ⋯ e^{−[B_{i+1}]θ_{i+1}}}(Bᵢ)`.
@@ -30,7 +31,11 @@ pub unsafe extern "C" fn mr_jacobian_body(
     jb_cap: usize,
 ) -> mr_status {
     call("JacobianBody", || {
+        const F: &str = "JacobianBody";
         let out = Out::sized(jb_out, jb_cap, "jb_out")?;
+        let n = checks::screw_list(F, "Blist", blist_rows, blist_cols)?;
+        checks::len(F, "thetalist", thetalist_len, n, "Blist", "columns")?;
+        out.fits(count(6, n, "jb_out")?)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (b, th) = unsafe {
             (
@@ -71,7 +76,11 @@ pub unsafe extern "C" fn mr_jacobian_space(
     js_cap: usize,
 ) -> mr_status {
     call("JacobianSpace", || {
+        const F: &str = "JacobianSpace";
         let out = Out::sized(js_out, js_cap, "js_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::len(F, "thetalist", thetalist_len, n, "Slist", "columns")?;
+        out.fits(count(6, n, "js_out")?)?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (s, th) = unsafe {
             (
