@@ -93,7 +93,7 @@ capi-test-programs: capi-build
 
 capi-test-asan: capi-test-programs
 	@set -e; for t in $(CAPI_C_TESTS) test_cpp_layer; do \
-	  RUST_BACKTRACE=0 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	  RUST_BACKTRACE=0 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(CAPI_TEST_BUILD)/$$t-asan; \
 	done
 	@echo "capi-test-asan: all tests pass under AddressSanitizer + UBSan"

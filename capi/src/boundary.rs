@@ -19,8 +19,9 @@ pub enum mr_status {
     /// number of joints, an `Mlist` without n+1 frames, …). Category `dimension_mismatch`.
     MR_STATUS_DIMENSION_MISMATCH = 1,
     /// A value outside its domain (`Tf <= 0`, `N < 2`, `method` not 3 or 5, `dt <= 0`,
-    /// `intRes < 1`, `eomg < 0`, a NaN in a domain argument, a size whose byte count
-    /// overflows). Category `invalid_argument`.
+    /// `intRes` not in `1..=1000000`, `eomg < 0`, a NaN in a domain argument, a size whose
+    /// byte count overflows, an input too large to allocate, two outputs that overlap).
+    /// Category `invalid_argument`.
     MR_STATUS_INVALID_ARGUMENT = 2,
     /// A matrix that must be inverted is singular (the mass matrix in `mr_forward_dynamics`
     /// and the functions that call it). Category `singular`.
@@ -30,8 +31,7 @@ pub enum mr_status {
     MR_STATUS_NULL_POINTER = 4,
     /// An output buffer's capacity (in doubles) is smaller than the result.
     MR_STATUS_BUFFER_TOO_SMALL = 5,
-    /// A Rust panic was caught at the boundary (a bug, or an allocation whose size
-    /// overflows); nothing was written.
+    /// A Rust panic was caught at the boundary (a bug); nothing was written.
     MR_STATUS_PANIC = 6,
 }
 

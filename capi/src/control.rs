@@ -108,14 +108,16 @@ pub unsafe extern "C" fn mr_computed_torque(
 ///   trajectory (N >= 1).
 /// - `gtilde` (3), `mtildelist`/`mtildelist_len`, `gtildelist`/`gtildelist_len`: the
 ///   controller's model (n+1 frames, n inertias).
-/// - `kp`, `ki`, `kd`: gains. `dt`: time step, `> 0`. `int_res`: Euler steps per row, `>= 1`.
+/// - `kp`, `ki`, `kd`: gains. `dt`: time step, `> 0`. `int_res`: Euler steps per row, `1 ..= 1 000 000`.
 /// - `taumat_out`, `taumat_cap`: receives the N×n commanded torques, column-major
 ///   (`>= N * n`). `thetamat_out`, `thetamat_cap`: receives the N×n actual joint values.
 ///
 /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
-/// `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0;
+/// `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0 or above
+/// 1 000 000;
 /// `MR_STATUS_SINGULAR` if the true robot's mass matrix is singular;
-/// `MR_STATUS_BUFFER_TOO_SMALL`.
+/// `MR_STATUS_BUFFER_TOO_SMALL`;
+/// `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
 ///
 /// # Safety
 ///

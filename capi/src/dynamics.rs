@@ -381,7 +381,8 @@ pub unsafe extern "C" fn mr_forward_dynamics(
 ///
 /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` if the
 /// lengths differ; `MR_STATUS_INVALID_ARGUMENT` if `dt` is not `> 0` (NaN included);
-/// `MR_STATUS_BUFFER_TOO_SMALL`.
+/// `MR_STATUS_BUFFER_TOO_SMALL`;
+/// `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
 ///
 /// # Safety
 ///
@@ -522,13 +523,15 @@ pub unsafe extern "C" fn mr_inverse_dynamics_trajectory(
 /// - `taumat`, `taumat_rows`, `taumat_cols`: N×n torques (N >= 1).
 /// - `g` (3): gravity. `ftipmat`, `ftipmat_rows`, `ftipmat_cols`: N×6 tip wrenches.
 /// - `mlist`/`mlist_len`, `glist`/`glist_len`, `slist`/`slist_rows`/`slist_cols`: the robot.
-/// - `dt`: the time between rows, `> 0`; `int_res`: Euler steps per row, `>= 1`.
+/// - `dt`: the time between rows, `> 0`; `int_res`: Euler steps per row, `1 ..= 1 000 000`.
 /// - `thetamat_out`, `thetamat_cap`: receives the N×n joint values, column-major
 ///   (`>= N * n`). `dthetamat_out`, `dthetamat_cap`: receives the N×n joint rates.
 ///
 /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
-/// `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0;
-/// `MR_STATUS_SINGULAR` if the mass matrix becomes singular; `MR_STATUS_BUFFER_TOO_SMALL`.
+/// `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0 or above
+/// 1 000 000;
+/// `MR_STATUS_SINGULAR` if the mass matrix becomes singular; `MR_STATUS_BUFFER_TOO_SMALL`;
+/// `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
 ///
 /// # Safety
 ///

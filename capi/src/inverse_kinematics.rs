@@ -23,7 +23,8 @@ use crate::checks;
 /// Returns `MR_STATUS_OK` (whether or not it converged); `MR_STATUS_NULL_POINTER`;
 /// `MR_STATUS_DIMENSION_MISMATCH` if Blist is not 6×n or `thetalist0_len != n`;
 /// `MR_STATUS_INVALID_ARGUMENT` if `eomg` or `ev` is negative or NaN;
-/// `MR_STATUS_BUFFER_TOO_SMALL`.
+/// `MR_STATUS_BUFFER_TOO_SMALL`;
+/// `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
 ///
 /// # Safety
 ///
@@ -86,7 +87,8 @@ pub unsafe extern "C" fn mr_ikin_body(
 /// Returns `MR_STATUS_OK` (whether or not it converged); `MR_STATUS_NULL_POINTER`;
 /// `MR_STATUS_DIMENSION_MISMATCH` if Slist is not 6×n or `thetalist0_len != n`;
 /// `MR_STATUS_INVALID_ARGUMENT` if `eomg` or `ev` is negative or NaN;
-/// `MR_STATUS_BUFFER_TOO_SMALL`.
+/// `MR_STATUS_BUFFER_TOO_SMALL`;
+/// `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
 ///
 /// # Safety
 ///

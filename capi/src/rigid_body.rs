@@ -139,7 +139,8 @@ pub unsafe extern "C" fn mr_so3_to_vec(so3mat: *const f64, out: *mut f64) -> mr_
 /// - `omghat_out`: 3 doubles, receives ω̂.
 /// - `theta_out`: receives θ.
 ///
-/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+/// Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+/// two outputs overlap (nothing is written). The input may alias either output.
 ///
 /// # Safety
 ///
@@ -242,7 +243,8 @@ pub unsafe extern "C" fn mr_rp_to_trans(r: *const f64, p: *const f64, out: *mut 
 /// - `r_out`: 9 doubles, receives R (column-major).
 /// - `p_out`: 3 doubles, receives p.
 ///
-/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+/// Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+/// two outputs overlap (nothing is written). The input may alias either output.
 ///
 /// # Safety
 ///
@@ -396,7 +398,8 @@ pub unsafe extern "C" fn mr_screw_to_axis(
 /// - `s_out`: 6 doubles, receives S.
 /// - `theta_out`: receives θ.
 ///
-/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+/// Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+/// two outputs overlap (nothing is written). The input may alias either output.
 ///
 /// # Safety
 ///

@@ -87,25 +87,24 @@ static void test_thread_local(void) {
 }
 
 /* Sizes far beyond memory are errors, never a crash, an abort or a panic crossing the
- * boundary: a trajectory of 2^61 steps (the Rust crate allocates its outputs fallibly), and
- * an input whose byte count overflows. Nothing is written. The panic path of the boundary
- * itself (MR_STATUS_PANIC) is tested in Rust (capi/src/boundary.rs): no input of the 47
- * functions is known to make the crate panic. */
+ * boundary: a result or an input whose byte count overflows (a trajectory of 2^61 steps)
+ * is MR_STATUS_INVALID_ARGUMENT, found before anything is allocated. Nothing is written. The panic path of the boundary itself
+ * (MR_STATUS_PANIC) is tested in Rust (capi/src/boundary.rs): no input of the 47 functions
+ * is known to make the crate panic. */
 static void test_huge_sizes(void) {
     const double a[1] = {0}, b[1] = {1};
     double out[16];
     const size_t huge = ((size_t)1) << (sizeof(size_t) * 8 - 3);
-    mr_status s;
     fill(out, 16, SENTINEL);
-    s = mr_joint_trajectory(a, 1, b, 1, 1.0, huge, 3, out, 16);
-    CHECK(s == MR_STATUS_INVALID_ARGUMENT || s == MR_STATUS_PANIC);
-    CHECK_MESSAGE_HAS("JointTrajectory");
-    s = mr_screw_trajectory(out, out, 1.0, huge, 3, out, 16);
-    CHECK(s == MR_STATUS_INVALID_ARGUMENT || s == MR_STATUS_PANIC);
-    CHECK_MESSAGE_HAS("ScrewTrajectory");
+    CHECK_STATUS(mr_joint_trajectory(a, 1, b, 1, 1.0, huge, 3, out, 16),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("JointTrajectory: the size of traj_out overflows");
+    CHECK_STATUS(mr_screw_trajectory(out, out, 1.0, huge, 3, out, 16),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("ScrewTrajectory: the size of traj_out overflows");
     CHECK_UNTOUCHED(out, 16);
-    CHECK_STATUS(mr_jacobian_space(a, huge, 8, a, 8, out, 16), MR_STATUS_INVALID_ARGUMENT);
-    CHECK_MESSAGE_HAS("JacobianSpace: the size of Slist overflows");
+    CHECK_STATUS(mr_jacobian_space(a, 6, huge, a, huge, out, 16), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("JacobianSpace: the size of js_out overflows");
     CHECK_UNTOUCHED(out, 16);
     /* The library keeps working. */
     CHECK_OK(mr_joint_trajectory(a, 1, b, 1, 1.0, 2, 3, out, 2));
