@@ -13,10 +13,15 @@
  *  - n = number of joints = columns of Slist/Blist. N = number of rows of a trajectory.
  *  - Inputs first, then outputs. Run-time sized outputs come with their capacity in
  *    doubles (MR_STATUS_BUFFER_TOO_SMALL if it is too small). Outputs are written only when
- *    the call returns MR_STATUS_OK. Outputs may alias inputs.
+ *    the call returns MR_STATUS_OK. Outputs may alias inputs (every input is read before any
+ *    output is written). Two outputs of one call must not overlap (the bytes of their
+ *    results): MR_STATUS_INVALID_ARGUMENT, nothing written.
  *  - A pointer may be NULL only when the number of doubles it refers to is 0.
- *  - Shapes are checked before domains (the first failing check wins); NaN and infinity
- *    propagate through the arithmetic.
+ *  - Sizes before work: every stated length, shape and capacity is compared before any
+ *    input is read, any memory is allocated or anything is computed. A size that overflows,
+ *    or an input too large to allocate, is MR_STATUS_INVALID_ARGUMENT (never an abort).
+ *  - Then domains (the first failing check wins); NaN and infinity propagate through the
+ *    arithmetic. int_res is at most 1000000 (MR_STATUS_INVALID_ARGUMENT above).
  *  - No Rust panic crosses this interface (MR_STATUS_PANIC).
  */
 
@@ -46,8 +51,9 @@ typedef enum mr_status {
     MR_STATUS_DIMENSION_MISMATCH = 1,
     /**
      * A value outside its domain (`Tf <= 0`, `N < 2`, `method` not 3 or 5, `dt <= 0`,
-     * `intRes < 1`, `eomg < 0`, a NaN in a domain argument, a size whose byte count
-     * overflows). Category `invalid_argument`.
+     * `intRes` not in `1..=1000000`, `eomg < 0`, a NaN in a domain argument, a size whose
+     * byte count overflows, an input too large to allocate, two outputs that overlap).
+     * Category `invalid_argument`.
      */
     MR_STATUS_INVALID_ARGUMENT = 2,
     /**
@@ -65,8 +71,7 @@ typedef enum mr_status {
      */
     MR_STATUS_BUFFER_TOO_SMALL = 5,
     /**
-     * A Rust panic was caught at the boundary (a bug, or an allocation whose size
-     * overflows); nothing was written.
+     * A Rust panic was caught at the boundary (a bug); nothing was written.
      */
     MR_STATUS_PANIC = 6,
 } mr_status;
@@ -85,11 +90,12 @@ extern "C" {
  * A static, NUL-terminated description of a status (`"MR_STATUS_OK: success"`, …). Total:
  * never fails and never touches the last-error message.
  *
- * `status` must be one of the `mr_status` enumerators (passing any other integer converted
- * to `mr_status` is undefined behaviour, as for any C enum parameter of a Rust function).
- * The returned pointer is valid for the lifetime of the program; do not free it.
+ * `status` is taken as an `int` so that any value is safe to pass: a value that is not one
+ * of the `mr_status` enumerators (7, -1, `INT_MAX`, …) gives the fixed string
+ * `"unknown status"`. A C or C++ caller passes its `mr_status` as it is (an enum converts
+ * to `int`). The returned pointer is valid for the lifetime of the program; do not free it.
  */
-const char *mr_status_str(enum mr_status status);
+const char *mr_status_str(int status);
 
 /**
  * The message of the most recent `mr_*` call on the calling thread, NUL-terminated:
@@ -177,14 +183,16 @@ enum mr_status mr_computed_torque(const double *thetalist,
  *   trajectory (N >= 1).
  * - `gtilde` (3), `mtildelist`/`mtildelist_len`, `gtildelist`/`gtildelist_len`: the
  *   controller's model (n+1 frames, n inertias).
- * - `kp`, `ki`, `kd`: gains. `dt`: time step, `> 0`. `int_res`: Euler steps per row, `>= 1`.
+ * - `kp`, `ki`, `kd`: gains. `dt`: time step, `> 0`. `int_res`: Euler steps per row, `1 ..= 1 000 000`.
  * - `taumat_out`, `taumat_cap`: receives the N×n commanded torques, column-major
  *   (`>= N * n`). `thetamat_out`, `thetamat_cap`: receives the N×n actual joint values.
  *
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
- * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0;
+ * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0 or above
+ * 1 000 000;
  * `MR_STATUS_SINGULAR` if the true robot's mass matrix is singular;
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -430,7 +438,8 @@ enum mr_status mr_forward_dynamics(const double *thetalist,
  *
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` if the
  * lengths differ; `MR_STATUS_INVALID_ARGUMENT` if `dt` is not `> 0` (NaN included);
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -501,13 +510,15 @@ enum mr_status mr_inverse_dynamics_trajectory(const double *thetamat,
  * - `taumat`, `taumat_rows`, `taumat_cols`: N×n torques (N >= 1).
  * - `g` (3): gravity. `ftipmat`, `ftipmat_rows`, `ftipmat_cols`: N×6 tip wrenches.
  * - `mlist`/`mlist_len`, `glist`/`glist_len`, `slist`/`slist_rows`/`slist_cols`: the robot.
- * - `dt`: the time between rows, `> 0`; `int_res`: Euler steps per row, `>= 1`.
+ * - `dt`: the time between rows, `> 0`; `int_res`: Euler steps per row, `1 ..= 1 000 000`.
  * - `thetamat_out`, `thetamat_cap`: receives the N×n joint values, column-major
  *   (`>= N * n`). `dthetamat_out`, `dthetamat_cap`: receives the N×n joint rates.
  *
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
- * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0;
- * `MR_STATUS_SINGULAR` if the mass matrix becomes singular; `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0 or above
+ * 1 000 000;
+ * `MR_STATUS_SINGULAR` if the mass matrix becomes singular; `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -606,7 +617,8 @@ enum mr_status mr_fkin_space(const double *m,
  * Returns `MR_STATUS_OK` (whether or not it converged); `MR_STATUS_NULL_POINTER`;
  * `MR_STATUS_DIMENSION_MISMATCH` if Blist is not 6×n or `thetalist0_len != n`;
  * `MR_STATUS_INVALID_ARGUMENT` if `eomg` or `ev` is negative or NaN;
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -641,7 +653,8 @@ enum mr_status mr_ikin_body(const double *blist,
  * Returns `MR_STATUS_OK` (whether or not it converged); `MR_STATUS_NULL_POINTER`;
  * `MR_STATUS_DIMENSION_MISMATCH` if Slist is not 6×n or `thetalist0_len != n`;
  * `MR_STATUS_INVALID_ARGUMENT` if `eomg` or `ev` is negative or NaN;
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -889,7 +902,8 @@ enum mr_status mr_so3_to_vec(const double *so3mat, double *out);
  * - `omghat_out`: 3 doubles, receives ω̂.
  * - `theta_out`: receives θ.
  *
- * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ * Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+ * two outputs overlap (nothing is written). The input may alias either output.
  *
  * # Safety
  *
@@ -950,7 +964,8 @@ enum mr_status mr_rp_to_trans(const double *r, const double *p, double *out);
  * - `r_out`: 9 doubles, receives R (column-major).
  * - `p_out`: 3 doubles, receives p.
  *
- * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ * Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+ * two outputs overlap (nothing is written). The input may alias either output.
  *
  * # Safety
  *
@@ -1041,7 +1056,8 @@ enum mr_status mr_screw_to_axis(const double *q, const double *s, double h, doub
  * - `s_out`: 6 doubles, receives S.
  * - `theta_out`: receives θ.
  *
- * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ * Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+ * two outputs overlap (nothing is written). The input may alias either output.
  *
  * # Safety
  *
