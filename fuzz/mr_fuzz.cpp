@@ -1,0 +1,948 @@
+// libFuzzer targets for the C ABI (capi/) and for the C++ library (cpp/) against it.
+//
+// One source, two targets (fuzz/README.md documents both, the byte format and the
+// environment variables):
+//
+//  * fuzz_capi (MR_FUZZ_DIFF == 0): coverage-guided fuzzing of every mr_ function. The
+//    first byte picks the function; the following bytes are decoded into its sizes,
+//    pointers with capacities (exact, NULL, too small, larger, a stated size far beyond the
+//    real buffer, two outputs sharing one buffer) and values (ordinary numbers, NaN, ±∞,
+//    huge, tiny, subnormal, raw bit patterns). Every input buffer is a heap block of exactly
+//    the doubles it holds, so AddressSanitizer sees any read past it. After each call the
+//    target checks the contract of capi/README.md: a known status, never MR_STATUS_PANIC; a
+//    failing call writes nothing and leaves a message; a successful one clears it; a call
+//    given a size it cannot have read, or two overlapping outputs, does not succeed.
+//
+//  * fuzz_diff (MR_FUZZ_DIFF == 1): differential fuzzing of the two backends. The same
+//    decoded inputs (always with exact buffers; shapes may still disagree) go to the C ABI
+//    (Rust) and to the C++ library's mr:: functions (Armadillo). A difference is: one
+//    succeeds and the other fails; the error categories differ; or an output element
+//    differs by more than 1e-6 · (1 + the largest finite |input|) + 1e-6 · |C++ value| (the
+//    fixtures' abs + rel rule, the absolute part scaled to the inputs), where NaN equals NaN
+//    and an infinity equals the same infinity. See fuzz/README.md for MR_FUZZ_DIFF_EXCLUDE and
+//    MR_FUZZ_DIFF_REPORT.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "modern_robotics.h"
+
+#if MR_FUZZ_DIFF
+#include <armadillo>
+
+#include "modern_robotics/modern_robotics.hpp"
+#endif
+
+namespace {
+
+constexpr double kSentinel = -12345.678;
+constexpr size_t kMaxJoints = 16;   // larger decoded joint counts are skipped
+constexpr size_t kMaxRows = 1024;   // larger decoded trajectory row counts are skipped
+constexpr size_t kMaxOut = 1 << 20; // doubles allocated for one output at most
+
+const double kSpecial[] = {0.0,
+                           -0.0,
+                           1.0,
+                           -1.0,
+                           std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           1e308,
+                           -1e308,
+                           1e-308,
+                           5e-324,
+                           3e-320,
+                           1e-14,
+                           1e-7,
+                           1e160,
+                           1e200,
+                           3.141592653589793,
+                           -3.141592653589793,
+                           1.5707963267948966,
+                           1e-300,
+                           std::numeric_limits<double>::max(),
+                           0.5,
+                           2.0,
+                           1e-6,
+                           -1e-6,
+                           1e6,
+                           0.1,
+                           9.8,
+                           -9.8,
+                           1.4e-14,
+                           6.283185307179586,
+                           1e-170};
+constexpr size_t kNSpecial = sizeof kSpecial / sizeof kSpecial[0];
+
+// Counts no buffer can have (their byte size exceeds any address space, or overflows):
+// a call stating one of these for an input must fail without reading it.
+const uint64_t kHuge[] = {uint64_t(1) << 45, uint64_t(1) << 61, UINT64_MAX, UINT64_MAX / 2 + 1,
+                          UINT64_MAX / 16 + 1, UINT64_MAX / 6 + 1, uint64_t(1) << 50,
+                          UINT64_MAX - 1};
+constexpr size_t kNHuge = sizeof kHuge / sizeof kHuge[0];
+// Scalar counts (N, method, intRes) worth trying.
+const uint64_t kCounts[] = {0,       1,          2,          3,         5,
+                            4,       1000,       1000001,    2147483647, uint64_t(1) << 32,
+                            uint64_t(1) << 40,   UINT64_MAX, 100000000,  1000000000,
+                            7,       uint64_t(1) << 31};
+constexpr size_t kNCounts = sizeof kCounts / sizeof kCounts[0];
+
+bool in_diff_mode() { return MR_FUZZ_DIFF != 0; }
+
+// The byte stream: reads past the end give zeros (exact shapes, the value 0).
+struct Src {
+  const uint8_t* p;
+  size_t n;
+  size_t i = 0;
+  uint8_t u8() { return i < n ? p[i++] : 0; }
+  uint64_t raw64() {
+    uint64_t v = 0;
+    for (int k = 0; k < 8; ++k) v |= uint64_t(u8()) << (8 * k);
+    return v;
+  }
+  // A double: 0x00-0x1f a special value, 0x20-0xef (t - 0x88) / 16, 0xf0-0xff the next 8
+  // bytes as an IEEE bit pattern (little-endian).
+  double value() {
+    uint8_t t = u8();
+    if (t >= 0xF0) {
+      uint64_t b = raw64();
+      double d;
+      std::memcpy(&d, &b, sizeof d);
+      return d;
+    }
+    if (t < 0x20) return kSpecial[t % kNSpecial];
+    return (int(t) - 0x88) / 16.0;
+  }
+  // A count: 0x00-0xdf t % 8, 0xe0-0xef a listed count, 0xf0-0xff the next 8 bytes.
+  uint64_t count() {
+    uint8_t t = u8();
+    if (t >= 0xF0) return raw64();
+    if (t >= 0xE0) return kCounts[(t - 0xE0) % kNCounts];
+    return t % 8;
+  }
+};
+
+// One decoded input buffer: its data (exactly `data.size()` doubles on the heap), the
+// sizes stated to the C ABI, and whether it is passed as NULL.
+struct In {
+  std::unique_ptr<double[]> block;
+  size_t len = 0;              // doubles really held
+  size_t rows = 0, cols = 0;   // real shape (len = rows * cols)
+  size_t srows = 0, scols = 0; // stated shape
+  bool null = false;
+  bool huge = false;           // a stated size exceeds what is held
+  const double* ptr() const { return null ? nullptr : block.get(); }
+  size_t slen() const { return srows * scols; }
+};
+
+// One output buffer: capacity stated, block allocated, the doubles the result needs.
+struct Out {
+  double* base = nullptr; // start of the allocation (owned by the context)
+  double* p = nullptr;    // pointer passed
+  size_t cap = 0;         // stated capacity
+  size_t alloc = 0;       // doubles allocated from p
+  size_t needed = 0;      // doubles of the result
+};
+
+struct Ctx {
+  Src src;
+  std::vector<std::unique_ptr<double[]>> blocks;
+  std::vector<Out*> outs;
+  bool huge_input = false;
+  bool overlap = false;
+  double magnitude = 0.0; // largest finite |input value|
+  std::vector<bool*> bools;
+
+  explicit Ctx(const uint8_t* d, size_t n) : src{d, n} {}
+
+  double value() {
+    double v = src.value();
+    if (std::isfinite(v)) magnitude = std::max(magnitude, std::fabs(v));
+    return v;
+  }
+
+  // A run-time sized input of expected shape rows × cols. Mode byte: 0-11 exact, 12 one row
+  // more, 13 one column more (fewer if a column exists and the next byte is odd), 14 NULL,
+  // 15 a stated size beyond the buffer (the buffer then holds the expected doubles).
+  enum class Kind { matrix, vector, list };
+  In mat(size_t rows, size_t cols, Kind kind = Kind::matrix) {
+    In a;
+    uint8_t mode = src.u8() % 16;
+    size_t r = rows, c = cols;
+    if (mode == 12) r = rows + 1;
+    if (mode == 13) c = (cols > 0 && (src.u8() & 1)) ? cols - 1 : cols + 1;
+    a.rows = r;
+    a.cols = c;
+    a.srows = r;
+    a.scols = c;
+    a.len = r * c;
+    a.block.reset(new double[a.len > 0 ? a.len : 1]);
+    for (size_t k = 0; k < a.len; ++k) a.block[k] = value();
+    if (!in_diff_mode()) {
+      if (mode == 14) a.null = true;
+      if (mode == 15) {
+        // A stated size beyond the buffer: on the count for a vector or a frame list (whose
+        // row count the C ABI implies), else on the rows or the columns.
+        uint64_t h = kHuge[src.u8() % kNHuge];
+        bool on_rows = kind == Kind::vector || (kind == Kind::matrix && (src.u8() & 1));
+        if (on_rows) a.srows = size_t(h); else a.scols = size_t(h);
+        size_t stated = 0;
+        a.huge = __builtin_mul_overflow(a.srows, a.scols, &stated) || stated > a.len;
+        huge_input = huge_input || a.huge;
+      }
+    }
+    return a;
+  }
+  In vec(size_t n) { return mat(n, 1, Kind::vector); }
+  // Mlist (k 4x4 frames) or Glist (k 6x6 inertias) as a (16 or 36) × k matrix.
+  In list(size_t dim, size_t k) { return mat(dim * dim, k, Kind::list); }
+
+  // A fixed-size output of n doubles: exact, or NULL (mode 14, coverage only).
+  void fixed_out(Out& o, size_t n) {
+    o.needed = n;
+    o.cap = o.alloc = n;
+    o.base = o.p = alloc(n);
+    if (!in_diff_mode() && src.u8() % 16 == 14) o.p = nullptr;
+    outs.push_back(&o);
+  }
+
+  // A fixed-size input (a 3-vector, a 4x4, ...): exact, or NULL (mode 14, coverage only).
+  In fixed(size_t n) {
+    In a;
+    uint8_t mode = src.u8() % 16;
+    a.rows = n;
+    a.cols = 1;
+    a.srows = n;
+    a.scols = 1;
+    a.len = n;
+    a.block.reset(new double[n]);
+    for (size_t k = 0; k < n; ++k) a.block[k] = value();
+    if (!in_diff_mode() && mode == 14) a.null = true;
+    return a;
+  }
+
+  double* alloc(size_t n) {
+    blocks.emplace_back(new double[n > 0 ? n : 1]);
+    double* p = blocks.back().get();
+    std::fill(p, p + (n > 0 ? n : 1), kSentinel);
+    return p;
+  }
+
+  // An output of `needed` doubles. Coverage mode byte: 0-11 exact, 12 one double short,
+  // 13 three more, 14 NULL with the exact capacity, 15 NULL with capacity 0.
+  void out(Out& o, size_t needed) {
+    o.needed = needed;
+    uint8_t mode = in_diff_mode() ? 0 : src.u8() % 16;
+    size_t cap = needed;
+    if (mode == 12 && cap > 0) cap -= 1;
+    if (mode == 13) cap += 3;
+    cap = std::min(cap, kMaxOut);
+    o.cap = cap;
+    o.alloc = cap;
+    o.base = o.p = alloc(cap);
+    if (mode == 14) o.p = nullptr;
+    if (mode == 15) {
+      o.p = nullptr;
+      o.cap = 0;
+    }
+    outs.push_back(&o);
+  }
+
+  // Two outputs; in coverage mode one byte may make them share one buffer (the second at a
+  // decoded offset into the first), overlapping or not.
+  void out2(Out& a, size_t na, Out& b, size_t nb) {
+    if (!in_diff_mode() && src.u8() % 8 == 7 && na + nb <= kMaxOut) {
+      size_t off = src.u8() % (na + 1);
+      size_t total = std::max(na, off + nb);
+      double* p = alloc(total);
+      a.needed = na;
+      a.base = a.p = p;
+      a.cap = a.alloc = na;
+      b.needed = nb;
+      b.base = b.p = p + off;
+      b.cap = b.alloc = nb;
+      outs.push_back(&a);
+      outs.push_back(&b);
+      if (na > 0 && nb > 0 && off < na) overlap = true;
+      return;
+    }
+    out(a, na);
+    out(b, nb);
+  }
+
+  // A scalar output (double or bool), possibly NULL in coverage mode.
+  double* scalar(Out& o) {
+    o.needed = 1;
+    o.cap = o.alloc = 1;
+    o.base = o.p = alloc(1);
+    if (!in_diff_mode() && src.u8() % 16 == 14) o.p = nullptr;
+    outs.push_back(&o);
+    return o.p;
+  }
+  bool* flag(bool& storage, bool& passed_null) {
+    storage = true;
+    passed_null = !in_diff_mode() && src.u8() % 16 == 14;
+    return passed_null ? nullptr : &storage;
+  }
+};
+
+[[noreturn]] void fail(const char* fn, const std::string& what) {
+  std::fprintf(stderr, "mr_fuzz: %s: %s\n", fn, what.c_str());
+  std::abort();
+}
+
+// Post-conditions of every C ABI call (capi/README.md "Calling convention").
+void check_contract(const char* fn, const Ctx& c, mr_status st) {
+  int s = int(st);
+  if (s < 0 || s > 6) fail(fn, "unknown status " + std::to_string(s));
+  if (st == MR_STATUS_PANIC) fail(fn, std::string("a panic reached the boundary: ") + mr_last_error());
+  const char* msg = mr_last_error();
+  if (msg == nullptr) fail(fn, "mr_last_error() is NULL");
+  if (std::strncmp(mr_status_str(s), "MR_STATUS_", 10) != 0) fail(fn, "mr_status_str");
+  if (st == MR_STATUS_OK) {
+    if (*msg != '\0') fail(fn, std::string("success left a message: ") + msg);
+    if (c.huge_input) fail(fn, "succeeded with a stated input size larger than its buffer");
+    if (c.overlap) fail(fn, "succeeded with two overlapping outputs");
+    return;
+  }
+  if (*msg == '\0') fail(fn, "a failure without a message");
+  if (std::strncmp(msg, fn, std::strlen(fn)) != 0 || msg[std::strlen(fn)] != ':')
+    fail(fn, std::string("the message does not name the function: ") + msg);
+  for (const Out* o : c.outs)
+    for (size_t k = 0; k < o->alloc; ++k)
+      if (o->base[k] != kSentinel) fail(fn, "a failing call wrote an output");
+}
+
+#if MR_FUZZ_DIFF
+
+// --- the C++ side ------------------------------------------------------------------------
+
+arma::mat A(const In& a) { return arma::mat(a.block.get(), a.rows, a.cols); }
+arma::vec V(const In& a) { return arma::vec(a.block.get(), a.len); }
+arma::mat A4(const In& a) { return arma::mat(a.block.get(), 4, 4); }
+arma::mat A3(const In& a) { return arma::mat(a.block.get(), 3, 3); }
+std::vector<arma::mat> L(const In& a, size_t k) {
+  std::vector<arma::mat> v;
+  size_t count = a.len / (k * k);
+  for (size_t i = 0; i < count; ++i) v.emplace_back(a.block.get() + i * k * k, k, k);
+  return v;
+}
+
+using Flat = std::vector<std::vector<double>>;
+Flat F(const arma::mat& m) { return {std::vector<double>(m.memptr(), m.memptr() + m.n_elem)}; }
+Flat F(double d) { return {{d}}; }
+Flat F(bool b) { return {{b ? 1.0 : 0.0}}; }
+Flat F(const std::pair<arma::vec, double>& p) { return {F(p.first)[0], {p.second}}; }
+Flat F(const std::pair<arma::vec, bool>& p) { return {F(p.first)[0], {p.second ? 1.0 : 0.0}}; }
+Flat F(const std::pair<arma::mat, arma::mat>& p) { return {F(p.first)[0], F(p.second)[0]}; }
+Flat F(const std::pair<arma::mat, arma::vec>& p) { return {F(p.first)[0], F(p.second)[0]}; }
+Flat F(const std::pair<arma::vec, arma::vec>& p) { return {F(p.first)[0], F(p.second)[0]}; }
+Flat F(const std::vector<arma::mat>& v) {
+  std::vector<double> all;
+  for (const auto& m : v) all.insert(all.end(), m.memptr(), m.memptr() + m.n_elem);
+  return {all};
+}
+
+const char* category(mr_status s) {
+  switch (s) {
+    case MR_STATUS_OK: return "ok";
+    case MR_STATUS_DIMENSION_MISMATCH: return "dimension_mismatch";
+    case MR_STATUS_INVALID_ARGUMENT: return "invalid_argument";
+    case MR_STATUS_SINGULAR: return "singular";
+    default: return "boundary-only status";
+  }
+}
+
+std::set<std::string>& excluded() {
+  static std::set<std::string> set = [] {
+    std::set<std::string> s;
+    const char* env = std::getenv("MR_FUZZ_DIFF_EXCLUDE");
+    std::string all = env ? env : "";
+    size_t start = 0;
+    while (start <= all.size()) {
+      size_t end = all.find(',', start);
+      if (end == std::string::npos) end = all.size();
+      if (end > start) s.insert(all.substr(start, end - start));
+      start = end + 1;
+    }
+    return s;
+  }();
+  return set;
+}
+
+bool report_mode() {
+  static bool r = std::getenv("MR_FUZZ_DIFF_REPORT") != nullptr;
+  return r;
+}
+
+const uint8_t* g_data = nullptr;
+size_t g_size = 0;
+
+void difference(const char* fn, const std::string& kind, const std::string& detail) {
+  if (!report_mode()) fail(fn, kind + ": " + detail);
+  static std::set<std::string> seen;
+  std::string key = std::string(fn) + " / " + kind;
+  if (!seen.insert(key).second) return;
+  std::string hex;
+  char b[4];
+  for (size_t k = 0; k < g_size; ++k) {
+    std::snprintf(b, sizeof b, "%02x", g_data[k]);
+    hex += b;
+  }
+  std::fprintf(stderr, "DIFFERENCE %s: %s\n  input: %s\n", key.c_str(), detail.c_str(), hex.c_str());
+}
+
+bool same(double a, double b, double tol) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  if (std::isinf(a) || std::isinf(b)) return a == b;
+  return std::fabs(a - b) <= tol;
+}
+
+// Runs the C++ call, maps its exception to a category, compares with the C ABI's answer.
+void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const Out*>& outs,
+             const std::function<Flat()>& cpp) {
+  std::string cat = "ok";
+  Flat res;
+  try {
+    res = cpp();
+  } catch (const mr::dimension_mismatch&) {
+    cat = "dimension_mismatch";
+  } catch (const mr::invalid_value&) {
+    cat = "invalid_argument";
+  } catch (const mr::singular_error&) {
+    cat = "singular";
+  } catch (const std::exception& e) {
+    cat = std::string("other exception (") + e.what() + ")";
+  }
+  // An excluded function is still run in both backends (same coverage, same path through
+  // the corpus), only not compared.
+  if (excluded().count(fn)) return;
+  std::string rcat = category(st);
+  if (rcat != cat) {
+    difference(fn, "category " + rcat + " (C ABI) vs " + cat.substr(0, 60) + " (C++)",
+               std::string("C ABI: ") + mr_last_error());
+    return;
+  }
+  if (st != MR_STATUS_OK) return;
+  double tol = 1e-6 * (1.0 + c.magnitude);
+  if (res.size() != outs.size()) fail(fn, "harness: output count");
+  for (size_t k = 0; k < outs.size(); ++k) {
+    const Out* o = outs[k];
+    if (res[k].size() != o->needed) {
+      difference(fn, "output size", "output " + std::to_string(k) + ": C ABI " +
+                                        std::to_string(o->needed) + " vs C++ " +
+                                        std::to_string(res[k].size()));
+      return;
+    }
+    for (size_t e = 0; e < o->needed; ++e) {
+      double a = o->p[e], b = res[k][e];
+      if (!same(a, b, tol + 1e-6 * std::fabs(b))) {
+        bool nan_side = std::isnan(a) != std::isnan(b);
+        bool inf_side = !nan_side && (std::isinf(a) || std::isinf(b));
+        std::string kind = nan_side ? "NaN in one backend only"
+                           : inf_side ? "infinity in one backend only"
+                                      : "values differ";
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "output %zu element %zu: C ABI %.17g vs C++ %.17g (tol %g)",
+                      k, e, a, b, tol);
+        difference(fn, kind, buf);
+        return;
+      }
+    }
+  }
+}
+
+#define DIFF(fn, outs, expr) compare(fn, c, st, outs, [&]() -> Flat { return F(expr); })
+#else
+#define DIFF(fn, outs, expr) ((void)0)
+#endif
+
+// Values passed to the C++ library as int (N, method, intRes) must fit; huge ones are
+// compared only in the C ABI's contract (the C++ API cannot express them).
+bool fits_int(uint64_t v) { return v <= 1000000; }
+
+// The functions, in the order of capi/tests/functions.txt; the first byte picks one.
+int run(Ctx& c, unsigned which) {
+  mr_status st = MR_STATUS_OK;
+  switch (which) {
+#define CHECK_CALL(fn) check_contract(fn, c, st)
+    case 0: {  // NearZero
+      double z = c.value();
+      bool b, nul;
+      bool* p = c.flag(b, nul);
+      st = mr_near_zero(z, p);
+      CHECK_CALL("NearZero");
+      if (st == MR_STATUS_OK) {
+        Out o;
+        double* d = c.alloc(1);
+        *d = b ? 1.0 : 0.0;
+        o.p = o.base = d;
+        o.needed = 1;
+        DIFF("NearZero", {&o}, mr::NearZero(z));
+      }
+      break;
+    }
+    case 1: {  // Normalize
+      size_t n = c.src.count();
+      if (n > kMaxRows) return 0;
+      In v = c.vec(n);
+      Out o;
+      c.out(o, v.len);
+      st = mr_normalize(v.ptr(), v.slen(), o.p, o.cap);
+      CHECK_CALL("Normalize");
+      DIFF("Normalize", {&o}, mr::Normalize(V(v)));
+      break;
+    }
+#define FIXED1(id, name, cfn, nin, nout, cppexpr)  \
+    case id: {                                     \
+      In a = c.fixed(nin);                         \
+      Out o;                                       \
+      c.fixed_out(o, nout);                        \
+      st = cfn(a.ptr(), o.p);                      \
+      CHECK_CALL(name);                            \
+      DIFF(name, {&o}, cppexpr);                   \
+      break;                                       \
+    }
+    FIXED1(2, "RotInv", mr_rot_inv, 9, 9, mr::RotInv(A3(a)))
+    FIXED1(3, "VecToso3", mr_vec_to_so3, 3, 9, mr::VecToso3(V(a)))
+    FIXED1(4, "so3ToVec", mr_so3_to_vec, 9, 3, mr::so3ToVec(A3(a)))
+    case 5: {  // AxisAng3
+      In a = c.fixed(3);
+      Out o, t;
+      c.fixed_out(o, 3);
+      double* tp = c.scalar(t);
+      if (!in_diff_mode() && c.src.u8() % 8 == 7) {  // theta inside the axis buffer
+        tp = o.base + (c.src.u8() % 3);
+        c.overlap = o.p != nullptr;
+        c.outs.pop_back();
+      }
+      st = mr_axis_ang3(a.ptr(), o.p, tp);
+      CHECK_CALL("AxisAng3");
+      DIFF("AxisAng3", (std::vector<const Out*>{&o, &t}), mr::AxisAng3(V(a)));
+      break;
+    }
+    FIXED1(6, "MatrixExp3", mr_matrix_exp3, 9, 9, mr::MatrixExp3(A3(a)))
+    FIXED1(7, "MatrixLog3", mr_matrix_log3, 9, 9, mr::MatrixLog3(A3(a)))
+    case 8: {  // RpToTrans
+      In r = c.fixed(9), p = c.fixed(3);
+      Out o;
+      c.fixed_out(o, 16);
+      st = mr_rp_to_trans(r.ptr(), p.ptr(), o.p);
+      CHECK_CALL("RpToTrans");
+      DIFF("RpToTrans", {&o}, mr::RpToTrans(A3(r), V(p)));
+      break;
+    }
+    case 9: {  // TransToRp
+      In t = c.fixed(16);
+      Out r, p;
+      c.fixed_out(r, 9);
+      c.fixed_out(p, 3);
+      if (!in_diff_mode() && c.src.u8() % 8 == 7) {  // p inside (or next to) R's buffer
+        size_t off = c.src.u8() % 10;
+        c.outs.pop_back();
+        c.outs.pop_back();
+        r.base = r.p = c.alloc(off + 3 > 9 ? off + 3 : 9);
+        r.alloc = off + 3 > 9 ? off + 3 : 9;
+        p.p = p.base = r.base + off;
+        p.alloc = 0;
+        c.outs.push_back(&r);
+        c.overlap = off < 9;
+      }
+      st = mr_trans_to_rp(t.ptr(), r.p, p.p);
+      CHECK_CALL("TransToRp");
+      DIFF("TransToRp", (std::vector<const Out*>{&r, &p}), mr::TransToRp(A4(t)));
+      break;
+    }
+    FIXED1(10, "TransInv", mr_trans_inv, 16, 16, mr::TransInv(A4(a)))
+    FIXED1(11, "VecTose3", mr_vec_to_se3, 6, 16, mr::VecTose3(V(a)))
+    FIXED1(12, "se3ToVec", mr_se3_to_vec, 16, 6, mr::se3ToVec(A4(a)))
+    FIXED1(13, "Adjoint", mr_adjoint, 16, 36, mr::Adjoint(A4(a)))
+    case 14: {  // ScrewToAxis
+      In q = c.fixed(3), s = c.fixed(3);
+      double h = c.value();
+      Out o;
+      c.fixed_out(o, 6);
+      st = mr_screw_to_axis(q.ptr(), s.ptr(), h, o.p);
+      CHECK_CALL("ScrewToAxis");
+      DIFF("ScrewToAxis", {&o}, mr::ScrewToAxis(V(q), V(s), h));
+      break;
+    }
+    case 15: {  // AxisAng6
+      In a = c.fixed(6);
+      Out o, t;
+      c.fixed_out(o, 6);
+      double* tp = c.scalar(t);
+      if (!in_diff_mode() && c.src.u8() % 8 == 7) {
+        tp = o.base + (c.src.u8() % 6);
+        c.overlap = o.p != nullptr;
+        c.outs.pop_back();
+      }
+      st = mr_axis_ang6(a.ptr(), o.p, tp);
+      CHECK_CALL("AxisAng6");
+      DIFF("AxisAng6", (std::vector<const Out*>{&o, &t}), mr::AxisAng6(V(a)));
+      break;
+    }
+    FIXED1(16, "MatrixExp6", mr_matrix_exp6, 16, 16, mr::MatrixExp6(A4(a)))
+    FIXED1(17, "MatrixLog6", mr_matrix_log6, 16, 16, mr::MatrixLog6(A4(a)))
+    FIXED1(18, "ProjectToSO3", mr_project_to_so3, 9, 9, mr::ProjectToSO3(A3(a)))
+    FIXED1(19, "ProjectToSE3", mr_project_to_se3, 16, 16, mr::ProjectToSE3(A4(a)))
+    FIXED1(20, "DistanceToSO3", mr_distance_to_so3, 9, 1, mr::DistanceToSO3(A3(a)))
+    FIXED1(21, "DistanceToSE3", mr_distance_to_se3, 16, 1, mr::DistanceToSE3(A4(a)))
+    case 22:
+    case 23: {  // TestIfSO3, TestIfSE3
+      bool se3 = which == 23;
+      In a = c.fixed(se3 ? 16 : 9);
+      bool b, nul;
+      bool* p = c.flag(b, nul);
+      st = se3 ? mr_test_if_se3(a.ptr(), p) : mr_test_if_so3(a.ptr(), p);
+      const char* name = se3 ? "TestIfSE3" : "TestIfSO3";
+      CHECK_CALL(name);
+      if (st == MR_STATUS_OK) {
+        Out o;
+        o.p = o.base = c.alloc(1);
+        *o.p = b ? 1.0 : 0.0;
+        o.needed = 1;
+        DIFF(name, {&o}, se3 ? mr::TestIfSE3(A4(a)) : mr::TestIfSO3(A3(a)));
+      }
+      break;
+    }
+    case 24:
+    case 25: {  // FKinBody, FKinSpace
+      bool space = which == 25;
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In m = c.fixed(16);
+      In s = c.mat(6, n);
+      In th = c.vec(n);
+      Out o;
+      c.fixed_out(o, 16);
+      st = (space ? mr_fkin_space : mr_fkin_body)(m.ptr(), s.ptr(), s.srows, s.scols, th.ptr(),
+                                                  th.slen(), o.p);
+      const char* name = space ? "FKinSpace" : "FKinBody";
+      CHECK_CALL(name);
+      DIFF(name, {&o}, space ? mr::FKinSpace(A4(m), A(s), V(th)) : mr::FKinBody(A4(m), A(s), V(th)));
+      break;
+    }
+    case 26:
+    case 27: {  // JacobianBody, JacobianSpace
+      bool space = which == 27;
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In s = c.mat(6, n);
+      In th = c.vec(n);
+      Out o;
+      c.out(o, 6 * s.cols);
+      st = (space ? mr_jacobian_space : mr_jacobian_body)(s.ptr(), s.srows, s.scols, th.ptr(),
+                                                          th.slen(), o.p, o.cap);
+      const char* name = space ? "JacobianSpace" : "JacobianBody";
+      CHECK_CALL(name);
+      DIFF(name, {&o}, space ? mr::JacobianSpace(A(s), V(th)) : mr::JacobianBody(A(s), V(th)));
+      break;
+    }
+    case 28:
+    case 29: {  // IKinBody, IKinSpace
+      bool space = which == 29;
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In s = c.mat(6, n);
+      In m = c.fixed(16), t = c.fixed(16);
+      In th0 = c.vec(n);
+      double eomg = c.value(), ev = c.value();
+      Out o, okout;
+      c.out(o, s.cols);
+      bool ok, nul;
+      bool* okp = c.flag(ok, nul);
+      if (!in_diff_mode() && o.alloc > 0 && o.p != nullptr && c.src.u8() % 8 == 7) {
+        size_t off = c.src.u8() % (8 * o.alloc);
+        okp = reinterpret_cast<bool*>(o.base) + off;
+        c.overlap = off < 8 * o.needed;
+      }
+      st = (space ? mr_ikin_space : mr_ikin_body)(s.ptr(), s.srows, s.scols, m.ptr(), t.ptr(),
+                                                  th0.ptr(), th0.slen(), eomg, ev, o.p, o.cap, okp);
+      const char* name = space ? "IKinSpace" : "IKinBody";
+      CHECK_CALL(name);
+      if (st == MR_STATUS_OK) {
+        okout.p = okout.base = c.alloc(1);
+        *okout.p = (okp != nullptr && *okp) ? 1.0 : 0.0;
+        okout.needed = 1;
+      }
+      DIFF(name, (std::vector<const Out*>{&o, &okout}),
+           space ? mr::IKinSpace(A(s), A4(m), A4(t), V(th0), eomg, ev)
+                 : mr::IKinBody(A(s), A4(m), A4(t), V(th0), eomg, ev));
+      break;
+    }
+    FIXED1(30, "ad", mr_ad, 6, 36, mr::ad(V(a)))
+    case 31:
+    case 32:
+    case 33:
+    case 34:
+    case 35:
+    case 36: {  // InverseDynamics, MassMatrix, VelQuadraticForces, GravityForces,
+                // EndEffectorForces, ForwardDynamics
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In th = c.vec(n);
+      In dth = (which == 31 || which == 33 || which == 36) ? c.vec(n) : In{};
+      In third = (which == 31 || which == 36) ? c.vec(n) : In{};  // ddthetalist / taulist
+      In g = (which == 31 || which == 34 || which == 36) ? c.fixed(3) : In{};
+      In ftip = (which == 31 || which == 35 || which == 36) ? c.fixed(6) : In{};
+      In ml = c.list(4, n + 1);
+      In gl = c.list(6, n);
+      In s = c.mat(6, n);
+      Out o;
+      c.out(o, which == 32 ? s.cols * s.cols : s.cols);
+      const char* name = "";
+      switch (which) {
+        case 31:
+          name = "InverseDynamics";
+          st = mr_inverse_dynamics(th.ptr(), th.slen(), dth.ptr(), dth.slen(), third.ptr(),
+                                   third.slen(), g.ptr(), ftip.ptr(), ml.ptr(), ml.scols,
+                                   gl.ptr(), gl.scols, s.ptr(), s.srows, s.scols, o.p, o.cap);
+          break;
+        case 32:
+          name = "MassMatrix";
+          st = mr_mass_matrix(th.ptr(), th.slen(), ml.ptr(), ml.scols, gl.ptr(), gl.scols,
+                              s.ptr(), s.srows, s.scols, o.p, o.cap);
+          break;
+        case 33:
+          name = "VelQuadraticForces";
+          st = mr_vel_quadratic_forces(th.ptr(), th.slen(), dth.ptr(), dth.slen(), ml.ptr(),
+                                       ml.scols, gl.ptr(), gl.scols, s.ptr(), s.srows, s.scols,
+                                       o.p, o.cap);
+          break;
+        case 34:
+          name = "GravityForces";
+          st = mr_gravity_forces(th.ptr(), th.slen(), g.ptr(), ml.ptr(), ml.scols, gl.ptr(),
+                                 gl.scols, s.ptr(), s.srows, s.scols, o.p, o.cap);
+          break;
+        case 35:
+          name = "EndEffectorForces";
+          st = mr_end_effector_forces(th.ptr(), th.slen(), ftip.ptr(), ml.ptr(), ml.scols,
+                                      gl.ptr(), gl.scols, s.ptr(), s.srows, s.scols, o.p, o.cap);
+          break;
+        default:
+          name = "ForwardDynamics";
+          st = mr_forward_dynamics(th.ptr(), th.slen(), dth.ptr(), dth.slen(), third.ptr(),
+                                   third.slen(), g.ptr(), ftip.ptr(), ml.ptr(), ml.scols,
+                                   gl.ptr(), gl.scols, s.ptr(), s.srows, s.scols, o.p, o.cap);
+          break;
+      }
+      // A frame or inertia list whose stated row count is not 16/36 is not expressible in
+      // the C ABI (the rows are implied): such inputs only test the C++ side's shape checks,
+      // so they are not compared.
+      bool comparable = ml.rows == 16 && gl.rows == 36;
+      CHECK_CALL(name);
+#if MR_FUZZ_DIFF
+      if (comparable) {
+        auto M = L(ml, 4);
+        auto G = L(gl, 6);
+        switch (which) {
+          case 31: DIFF(name, {&o}, mr::InverseDynamics(V(th), V(dth), V(third), V(g), V(ftip), M, G, A(s))); break;
+          case 32: DIFF(name, {&o}, mr::MassMatrix(V(th), M, G, A(s))); break;
+          case 33: DIFF(name, {&o}, mr::VelQuadraticForces(V(th), V(dth), M, G, A(s))); break;
+          case 34: DIFF(name, {&o}, mr::GravityForces(V(th), V(g), M, G, A(s))); break;
+          case 35: DIFF(name, {&o}, mr::EndEffectorForces(V(th), V(ftip), M, G, A(s))); break;
+          default: DIFF(name, {&o}, mr::ForwardDynamics(V(th), V(dth), V(third), V(g), V(ftip), M, G, A(s))); break;
+        }
+      }
+#else
+      (void)comparable;
+#endif
+      break;
+    }
+    case 37: {  // EulerStep
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In th = c.vec(n), dth = c.vec(n), ddth = c.vec(n);
+      double dt = c.value();
+      Out a, b;
+      c.out2(a, th.len, b, th.len);
+      st = mr_euler_step(th.ptr(), th.slen(), dth.ptr(), dth.slen(), ddth.ptr(), ddth.slen(), dt,
+                         a.p, a.cap, b.p, b.cap);
+      CHECK_CALL("EulerStep");
+      DIFF("EulerStep", (std::vector<const Out*>{&a, &b}), mr::EulerStep(V(th), V(dth), V(ddth), dt));
+      break;
+    }
+    case 38: {  // InverseDynamicsTrajectory
+      size_t n = c.src.count(), rows = c.src.count();
+      if (n > kMaxJoints || rows > kMaxRows) return 0;
+      In th = c.mat(rows, n), dth = c.mat(rows, n), ddth = c.mat(rows, n);
+      In g = c.fixed(3);
+      In ft = c.mat(rows, 6);
+      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      Out o;
+      c.out(o, th.rows * s.cols);
+      st = mr_inverse_dynamics_trajectory(th.ptr(), th.srows, th.scols, dth.ptr(), dth.srows,
+                                          dth.scols, ddth.ptr(), ddth.srows, ddth.scols, g.ptr(),
+                                          ft.ptr(), ft.srows, ft.scols, ml.ptr(), ml.scols,
+                                          gl.ptr(), gl.scols, s.ptr(), s.srows, s.scols, o.p,
+                                          o.cap);
+      CHECK_CALL("InverseDynamicsTrajectory");
+      if (ml.rows == 16 && gl.rows == 36)
+        DIFF("InverseDynamicsTrajectory", {&o},
+             mr::InverseDynamicsTrajectory(A(th), A(dth), A(ddth), V(g), A(ft), L(ml, 4), L(gl, 6), A(s)));
+      break;
+    }
+    case 39: {  // ForwardDynamicsTrajectory
+      size_t n = c.src.count(), rows = c.src.count();
+      if (n > kMaxJoints || rows > kMaxRows) return 0;
+      In th = c.vec(n), dth = c.vec(n);
+      In tau = c.mat(rows, n);
+      In g = c.fixed(3);
+      In ft = c.mat(rows, 6);
+      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      double dt = c.value();
+      uint64_t int_res = c.src.count();
+      // Bounded work in the harness too: at most 20000 Euler steps of ForwardDynamics.
+      if (int_res <= 1000000 && int_res * std::max<size_t>(rows, 1) > 20000) return 0;
+      Out a, b;
+      c.out2(a, tau.rows * s.cols, b, tau.rows * s.cols);
+      st = mr_forward_dynamics_trajectory(th.ptr(), th.slen(), dth.ptr(), dth.slen(), tau.ptr(),
+                                          tau.srows, tau.scols, g.ptr(), ft.ptr(), ft.srows,
+                                          ft.scols, ml.ptr(), ml.scols, gl.ptr(), gl.scols,
+                                          s.ptr(), s.srows, s.scols, dt, size_t(int_res), a.p,
+                                          a.cap, b.p, b.cap);
+      CHECK_CALL("ForwardDynamicsTrajectory");
+      if (ml.rows == 16 && gl.rows == 36 && fits_int(int_res))
+        DIFF("ForwardDynamicsTrajectory", (std::vector<const Out*>{&a, &b}),
+             mr::ForwardDynamicsTrajectory(V(th), V(dth), A(tau), V(g), A(ft), L(ml, 4), L(gl, 6),
+                                           A(s), dt, int(int_res)));
+      break;
+    }
+    case 40:
+    case 41: {  // CubicTimeScaling, QuinticTimeScaling
+      double tf = c.value(), t = c.value();
+      Out o;
+      double* p = c.scalar(o);
+      bool quintic = which == 41;
+      st = quintic ? mr_quintic_time_scaling(tf, t, p) : mr_cubic_time_scaling(tf, t, p);
+      const char* name = quintic ? "QuinticTimeScaling" : "CubicTimeScaling";
+      CHECK_CALL(name);
+      DIFF(name, {&o}, quintic ? mr::QuinticTimeScaling(tf, t) : mr::CubicTimeScaling(tf, t));
+      break;
+    }
+    case 42: {  // JointTrajectory
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In a = c.vec(n), b = c.vec(n);
+      double tf = c.value();
+      uint64_t steps = c.src.count(), method = c.src.count();
+      uint64_t needed = (steps <= kMaxOut && a.len <= kMaxOut) ? steps * a.len : kMaxOut + 1;
+      Out o;
+      c.out(o, size_t(std::min<uint64_t>(needed, kMaxOut)));
+      if (needed > kMaxOut) o.needed = size_t(-1);
+      st = mr_joint_trajectory(a.ptr(), a.slen(), b.ptr(), b.slen(), tf, size_t(steps),
+                               unsigned(method), o.p, o.cap);
+      CHECK_CALL("JointTrajectory");
+      if (needed <= kMaxOut && fits_int(steps) && fits_int(method))
+        DIFF("JointTrajectory", {&o}, mr::JointTrajectory(V(a), V(b), tf, int(steps), int(method)));
+      break;
+    }
+    case 43:
+    case 44: {  // ScrewTrajectory, CartesianTrajectory
+      bool cart = which == 44;
+      In a = c.fixed(16), b = c.fixed(16);
+      double tf = c.value();
+      uint64_t steps = c.src.count(), method = c.src.count();
+      uint64_t needed = steps <= kMaxOut / 16 ? steps * 16 : kMaxOut + 1;
+      Out o;
+      c.out(o, size_t(std::min<uint64_t>(needed, kMaxOut)));
+      st = (cart ? mr_cartesian_trajectory : mr_screw_trajectory)(
+          a.ptr(), b.ptr(), tf, size_t(steps), unsigned(method), o.p, o.cap);
+      const char* name = cart ? "CartesianTrajectory" : "ScrewTrajectory";
+      CHECK_CALL(name);
+      if (needed <= kMaxOut && fits_int(steps) && fits_int(method))
+        DIFF(name, {&o},
+             cart ? mr::CartesianTrajectory(A4(a), A4(b), tf, int(steps), int(method))
+                  : mr::ScrewTrajectory(A4(a), A4(b), tf, int(steps), int(method)));
+      break;
+    }
+    case 45: {  // ComputedTorque
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In th = c.vec(n), dth = c.vec(n), ei = c.vec(n);
+      In g = c.fixed(3);
+      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      In thd = c.vec(n), dthd = c.vec(n), ddthd = c.vec(n);
+      double kp = c.value(), ki = c.value(), kd = c.value();
+      Out o;
+      c.out(o, s.cols);
+      st = mr_computed_torque(th.ptr(), th.slen(), dth.ptr(), dth.slen(), ei.ptr(), ei.slen(),
+                              g.ptr(), ml.ptr(), ml.scols, gl.ptr(), gl.scols, s.ptr(), s.srows,
+                              s.scols, thd.ptr(), thd.slen(), dthd.ptr(), dthd.slen(),
+                              ddthd.ptr(), ddthd.slen(), kp, ki, kd, o.p, o.cap);
+      CHECK_CALL("ComputedTorque");
+      if (ml.rows == 16 && gl.rows == 36)
+        DIFF("ComputedTorque", {&o},
+             mr::ComputedTorque(V(th), V(dth), V(ei), V(g), L(ml, 4), L(gl, 6), A(s), V(thd),
+                                V(dthd), V(ddthd), kp, ki, kd));
+      break;
+    }
+    case 46: {  // SimulateControl
+      size_t n = c.src.count(), rows = c.src.count();
+      if (n > kMaxJoints || rows > kMaxRows) return 0;
+      In th = c.vec(n), dth = c.vec(n);
+      In g = c.fixed(3);
+      In ft = c.mat(rows, 6);
+      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      In thd = c.mat(rows, n), dthd = c.mat(rows, n), ddthd = c.mat(rows, n);
+      In gt = c.fixed(3);
+      In mtl = c.list(4, n + 1), gtl = c.list(6, n);
+      double kp = c.value(), ki = c.value(), kd = c.value(), dt = c.value();
+      uint64_t int_res = c.src.count();
+      if (int_res <= 1000000 && int_res * std::max<size_t>(rows, 1) > 20000) return 0;
+      Out a, b;
+      c.out2(a, thd.rows * s.cols, b, thd.rows * s.cols);
+      st = mr_simulate_control(th.ptr(), th.slen(), dth.ptr(), dth.slen(), g.ptr(), ft.ptr(),
+                               ft.srows, ft.scols, ml.ptr(), ml.scols, gl.ptr(), gl.scols, s.ptr(),
+                               s.srows, s.scols, thd.ptr(), thd.srows, thd.scols, dthd.ptr(),
+                               dthd.srows, dthd.scols, ddthd.ptr(), ddthd.srows, ddthd.scols,
+                               gt.ptr(), mtl.ptr(), mtl.scols, gtl.ptr(), gtl.scols, kp, ki, kd,
+                               dt, size_t(int_res), a.p, a.cap, b.p, b.cap);
+      CHECK_CALL("SimulateControl");
+      if (ml.rows == 16 && gl.rows == 36 && mtl.rows == 16 && gtl.rows == 36 && fits_int(int_res))
+        DIFF("SimulateControl", (std::vector<const Out*>{&a, &b}),
+             mr::SimulateControl(V(th), V(dth), V(g), A(ft), L(ml, 4), L(gl, 6), A(s), A(thd),
+                                 A(dthd), A(ddthd), V(gt), L(mtl, 4), L(gtl, 6), kp, ki, kd, dt,
+                                 int(int_res)));
+      break;
+    }
+    default: {  // the boundary functions: any status value, any message capacity
+      int s = int(c.src.raw64() & 0xffffffffu);
+      const char* str = mr_status_str(s);
+      if (str == nullptr) fail("mr_status_str", "NULL");
+      if ((s < 0 || s > 6) && std::strcmp(str, "unknown status") != 0)
+        fail("mr_status_str", "out-of-range value " + std::to_string(s));
+      char buf[64];
+      size_t cap = c.src.u8() % 65;
+      std::memset(buf, 'x', sizeof buf);
+      size_t len = mr_last_error_message(cap ? buf : nullptr, cap);
+      if (len != std::strlen(mr_last_error())) fail("mr_last_error_message", "length");
+      if (cap > 0 && buf[std::min(len, cap - 1)] != '\0') fail("mr_last_error_message", "terminator");
+      return 0;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 1) return 0;
+#if MR_FUZZ_DIFF
+  g_data = data;
+  g_size = size;
+#endif
+  Ctx c(data + 1, size - 1);
+  return run(c, data[0] % 48);
+}
