@@ -40,10 +40,13 @@ static void test_fkin(void) {
     CHECK_STATUS(mr_fkin_body(m, BLIST, 6, 3, NULL, 3, out), MR_STATUS_NULL_POINTER);
     CHECK_STATUS(mr_fkin_body(m, BLIST, 6, 3, THETA, 3, NULL), MR_STATUS_NULL_POINTER);
     CHECK_UNTOUCHED(out, 16);
-    /* A size whose byte count overflows is rejected before anything is read. */
+    /* A size whose byte count overflows is rejected before anything is read (sizes that
+     * disagree are a dimension mismatch first). */
     CHECK_STATUS(mr_fkin_space(m, SLIST, (size_t)-1, 3, THETA, 3, out),
+                 MR_STATUS_DIMENSION_MISMATCH);
+    CHECK_STATUS(mr_fkin_space(m, SLIST, 6, (size_t)-1, THETA, (size_t)-1, out),
                  MR_STATUS_INVALID_ARGUMENT);
-    CHECK_MESSAGE_HAS("overflows");
+    CHECK_MESSAGE_HAS("the size of Slist overflows");
     CHECK_UNTOUCHED(out, 16);
 }
 
