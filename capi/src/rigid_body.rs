@@ -9,6 +9,7 @@ use modern_robotics as mr;
 
 use crate::boundary::{call, mr_status};
 use crate::buffers::{dvec, mat3, mat4, vec3, vec6, Out, Scalar};
+use crate::checks;
 
 /// NearZero: writes `|z| < 1e-6` (the reference's threshold) to `*out`. NaN is not near
 /// zero.
@@ -53,6 +54,7 @@ pub unsafe extern "C" fn mr_normalize(
 ) -> mr_status {
     call("Normalize", || {
         let out = Out::sized(out, out_cap, "out")?;
+        out.fits(v_len)?;
         // SAFETY: `v` points to `v_len` doubles (caller's contract).
         let v = unsafe { dvec(v, v_len, "V") }?;
         let r = mr::normalize(&v);
@@ -137,7 +139,8 @@ pub unsafe extern "C" fn mr_so3_to_vec(so3mat: *const f64, out: *mut f64) -> mr_
 /// - `omghat_out`: 3 doubles, receives ω̂.
 /// - `theta_out`: receives θ.
 ///
-/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+/// Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+/// two outputs overlap (nothing is written). The input may alias either output.
 ///
 /// # Safety
 ///
@@ -152,6 +155,7 @@ pub unsafe extern "C" fn mr_axis_ang3(
     call("AxisAng3", || {
         let omghat_out = Out::fixed(omghat_out, 3, "omghat_out")?;
         let theta_out = Scalar::new(theta_out, "theta_out")?;
+        checks::disjoint(omghat_out.region(3), theta_out.region("theta_out"))?;
         // SAFETY: `expc3` points to 3 doubles (caller's contract).
         let e = unsafe { vec3(expc3, "expc3") }?;
         let (w, theta) = mr::axis_ang3(&e);
@@ -239,7 +243,8 @@ pub unsafe extern "C" fn mr_rp_to_trans(r: *const f64, p: *const f64, out: *mut 
 /// - `r_out`: 9 doubles, receives R (column-major).
 /// - `p_out`: 3 doubles, receives p.
 ///
-/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+/// Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+/// two outputs overlap (nothing is written). The input may alias either output.
 ///
 /// # Safety
 ///
@@ -253,6 +258,7 @@ pub unsafe extern "C" fn mr_trans_to_rp(
     call("TransToRp", || {
         let r_out = Out::fixed(r_out, 9, "r_out")?;
         let p_out = Out::fixed(p_out, 3, "p_out")?;
+        checks::disjoint(r_out.region(9), p_out.region(3))?;
         // SAFETY: `t` points to 16 doubles (caller's contract).
         let t = unsafe { mat4(t, "T") }?;
         let (r, p) = mr::trans_to_rp(&t);
@@ -392,7 +398,8 @@ pub unsafe extern "C" fn mr_screw_to_axis(
 /// - `s_out`: 6 doubles, receives S.
 /// - `theta_out`: receives θ.
 ///
-/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+/// Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+/// two outputs overlap (nothing is written). The input may alias either output.
 ///
 /// # Safety
 ///
@@ -407,6 +414,7 @@ pub unsafe extern "C" fn mr_axis_ang6(
     call("AxisAng6", || {
         let s_out = Out::fixed(s_out, 6, "s_out")?;
         let theta_out = Scalar::new(theta_out, "theta_out")?;
+        checks::disjoint(s_out.region(6), theta_out.region("theta_out"))?;
         // SAFETY: `expc6` points to 6 doubles (caller's contract).
         let e = unsafe { vec6(expc6, "expc6") }?;
         let (s, theta) = mr::axis_ang6(&e);
