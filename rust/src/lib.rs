@@ -150,6 +150,7 @@ pub mod rigid_body;
 pub mod velocity_kinematics;
 
 pub mod model;
+pub mod robot;
 
 pub mod control;
 pub mod dynamics;
@@ -174,6 +175,8 @@ pub use velocity_kinematics::{jacobian_body, jacobian_space};
 pub use control::textbook::*;
 pub use dynamics::textbook::*;
 pub use trajectory::textbook::*;
+
+pub use robot::{JointType, Robot, UrdfOptions};
 
 pub use control::{computed_torque, simulate_control};
 pub use dynamics::{
