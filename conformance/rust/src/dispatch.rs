@@ -64,6 +64,9 @@ fn one(o: Out) -> Result<Outputs, CallErr> {
 
 /// Calls `function` on `input`. `None` when the function is not one of the 47.
 pub fn call(function: &str, input: &Inputs<'_>) -> Option<Result<Outputs, CallErr>> {
+    if crate::urdf::FUNCTIONS.contains(&function) {
+        return crate::urdf::call(function, input);
+    }
     Some(match function {
         // --- Chapter 3: rigid-body motions (fixed size) ---
         "NearZero" => input.f64("z").and_then(|z| one(Out::Bool(mr::NearZero(z)))),

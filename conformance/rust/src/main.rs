@@ -11,6 +11,7 @@
 
 mod check;
 mod dispatch;
+mod urdf;
 mod value;
 
 use check::{num_json, CaseCheck, Stats, Tol, CATEGORIES, FLAGS};
@@ -112,7 +113,9 @@ fn run_file(run: &mut Run, path: &Path) {
         Some(f) => f.to_owned(),
         None => return run.error(&file, "\"function\" missing".into()),
     };
-    if !dispatch::FUNCTIONS.contains(&function.as_str()) {
+    if !dispatch::FUNCTIONS.contains(&function.as_str())
+        && !urdf::FUNCTIONS.contains(&function.as_str())
+    {
         return run.error(&file, format!("unknown function '{function}'"));
     }
     let base = Tol {

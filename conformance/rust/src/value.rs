@@ -132,6 +132,12 @@ impl<'a> Inputs<'a> {
         Inputs { map }
     }
 
+    /// The raw JSON value of input `name` (for inputs that are not numbers: the URDF text,
+    /// link names).
+    pub fn value(&self, name: &str) -> Option<&'a Value> {
+        self.map.get(name)
+    }
+
     fn get(&self, name: &str) -> Result<&'a Value, CallErr> {
         self.map
             .get(name)
