@@ -211,7 +211,15 @@ fn triple(
     let mut count = 0;
     for (k, word) in text.split_ascii_whitespace().enumerate() {
         if k < 3 {
-            v[k] = number(doc, node, attr, word)?;
+            v[k] = match word.parse::<f64>() {
+                Ok(x) if x.is_finite() => x,
+                _ => {
+                    return Err(err(format!(
+                        "{}: attribute {attr}=\"{text}\": \"{word}\" is not a finite number",
+                        describe(doc, node)
+                    )))
+                }
+            };
         }
         count += 1;
     }
@@ -397,7 +405,8 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
                 axis = triple(doc, a, "xyz", axis)?;
             }
             let norm = axis.norm();
-            if !(norm > 0.0) {
+            // NaN cannot occur (every number is checked finite), so this is norm == 0.
+            if norm == 0.0 {
                 return Err(err(format!("{at}: the joint axis is zero")));
             }
             axis /= norm;

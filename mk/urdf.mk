@@ -1,0 +1,57 @@
+# Robots from URDF (docs/SPEC.md, "Robots from URDF"): the Rust importer and the mr-urdf
+# tool, the Pinocchio-oracle fixtures under fixtures/urdf/, and their runners.
+#
+#   make test-urdf        everything below (part of `make test`)
+#     urdf-rust           fmt, clippy -D warnings, tests and docs of the importer and mr-urdf
+#     urdf-conformance    every runner (rust, and cpp/capi when built) on fixtures/urdf/
+#     urdf-tool-check     mr-urdf on each shipped URDF, through the Python reference,
+#                         against Pinocchio at random states (1e-9); malformed files rejected
+#   make urdf-fixtures    regenerate fixtures/urdf/ with Pinocchio (commit the result)
+#   make urdf-bench       criterion: loading the Panda and UR5 URDFs
+#
+# The oracle's Python environment (Pinocchio, example-robot-data, the reference) lives in
+# build/urdf-venv, pinned by conformance/urdf/requirements.txt.
+
+URDF_VENV    := $(BUILD)/urdf-venv
+URDF_PYTHON  := $(URDF_VENV)/bin/python
+URDF_REQS    := conformance/urdf/requirements.txt
+URDF_TOOL    := $(ROOT)/target/release/mr-urdf
+URDF_RUNNER  := $(ROOT)/target/release/mr_conformance
+URDF_CPP_DIR := $(BUILD)/cmake/conformance/cpp
+
+.PHONY: deps-urdf test-urdf urdf-rust urdf-conformance urdf-tool-check urdf-fixtures urdf-bench
+TEST_TARGETS += test-urdf
+
+deps-urdf: $(URDF_VENV)/.installed
+
+$(URDF_VENV)/.installed: $(URDF_REQS)
+	@test -x $(URDF_PYTHON) || python3 -m venv $(URDF_VENV)
+	$(URDF_PYTHON) -m pip install -q --disable-pip-version-check -r $(URDF_REQS)
+	@touch $@
+
+test-urdf: urdf-rust urdf-conformance urdf-tool-check
+	@echo "test-urdf: importer, mr-urdf and the URDF fixtures pass"
+
+urdf-rust: deps-rust
+	cargo fmt -p modern_robotics -p mr-urdf -- --check
+	cargo clippy -j $(JOBS) -p modern_robotics -p mr-urdf --all-targets -- -D warnings
+	cargo test -j $(JOBS) -p modern_robotics --test urdf
+	cargo test -j $(JOBS) -p modern_robotics --doc robot
+	cargo test -j $(JOBS) -p mr-urdf
+
+urdf-conformance: deps-rust
+	cargo build --release --locked -j $(JOBS) -p mr_conformance
+	@status=0; $(URDF_RUNNER) fixtures/urdf || status=1; \
+	for b in $$(cat $(URDF_CPP_DIR)/backends.txt 2>/dev/null); do \
+	  echo "--- $$b"; $(URDF_CPP_DIR)/mr_conformance_$$b fixtures/urdf || status=1; \
+	done; exit $$status
+
+urdf-tool-check: deps-rust deps-urdf
+	cargo build --release --locked -j $(JOBS) -p mr-urdf
+	MR_URDF=$(URDF_TOOL) $(URDF_PYTHON) -m pytest -q -p no:cacheprovider conformance/urdf
+
+urdf-fixtures: deps-urdf
+	$(URDF_PYTHON) conformance/urdf/generate.py --out fixtures/urdf
+
+urdf-bench: deps-rust
+	cargo bench -j $(JOBS) -p mr-urdf --bench load
