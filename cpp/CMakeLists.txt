@@ -29,6 +29,7 @@ if(MR_SANITIZE)
   set(MR_CPP_SANITIZE_LINK -fsanitize=${MR_SANITIZE})
 endif()
 
+find_library(MR_TINYXML2_LIBRARY tinyxml2 REQUIRED)
 file(GLOB MR_CPP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB MR_CPP_PUBLIC_HEADERS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/include/modern_robotics/*.hpp)
@@ -69,6 +70,8 @@ foreach(_kind shared static)
   # Armadillo by absolute library path, so the exported target links downstream without
   # an imported Armadillo target (CMake's FindArmadillo defines none).
   target_link_libraries(${_tgt} PUBLIC ${ARMADILLO_LIBRARIES})
+  # tinyxml2 reads URDF (src/robot.cpp), also by absolute path.
+  target_link_libraries(${_tgt} PRIVATE ${MR_TINYXML2_LIBRARY})
   if(MR_SANITIZE)
     target_link_options(${_tgt} PUBLIC $<BUILD_INTERFACE:${MR_CPP_SANITIZE_LINK}>)
   endif()

@@ -38,6 +38,7 @@ pub mod forward_kinematics;
 pub mod inverse_kinematics;
 pub mod model;
 pub mod rigid_body;
+pub mod robot;
 pub mod trajectory;
 pub mod velocity_kinematics;
 
@@ -48,5 +49,6 @@ pub use forward_kinematics::*;
 pub use inverse_kinematics::*;
 pub use model::*;
 pub use rigid_body::*;
+pub use robot::*;
 pub use trajectory::*;
 pub use velocity_kinematics::*;

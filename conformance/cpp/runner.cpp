@@ -25,6 +25,7 @@
 
 #include "check.hpp"
 #include "inputs.hpp"
+#include "urdf.hpp"
 
 #ifndef MR_CONFORMANCE_BACKEND
 #define MR_CONFORMANCE_BACKEND "cpp"
@@ -424,7 +425,8 @@ void run_case(Run& run, const std::string& file, const std::string& function, co
     check.fail("fixture", "", "neither \"expected\" nor \"expected_error\"");
   } else {
     const Inputs in(obj.at("input"));
-    const Outcome o = invoke(dispatch().at(function), in);
+    const Outcome o = invoke(
+        dispatch().count(function) ? dispatch().at(function) : mrconf::urdf_dispatch().at(function), in);
     if (!o.fixture_error.empty()) {
       check.fail("fixture", "", o.fixture_error);
     } else if (!o.other_error.empty()) {
@@ -517,7 +519,7 @@ void run_file(Run& run, const fs::path& path) {
   if (!doc.contains("function") || !doc.at("function").is_string())
     return run.error(file, "\"function\" missing");
   const std::string function = doc.at("function").get<std::string>();
-  if (!dispatch().count(function)) return run.error(file, "unknown function '" + function + "'");
+  if (!dispatch().count(function) && !mrconf::urdf_dispatch().count(function)) return run.error(file, "unknown function '" + function + "'");
   mrconf::Tol file_tol;
   if (doc.contains("tolerance")) {
     auto [t, err] = mrconf::Tol::parse(doc.at("tolerance"), file_tol);

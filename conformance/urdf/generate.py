@@ -226,9 +226,9 @@ def malformed_cases():
         first = text.splitlines()[0] if text else ""
         why = first.removeprefix("<!--").removesuffix("-->").strip() if first.startswith(
             "<!--") else path.stem.replace("_", " ")
-        # A file may name the base and tip it is loaded with in a processing instruction
-        # <?mr-urdf base="…" tip="…"?>.
-        pi = re.search(r"<\?mr-urdf([^?]*)\?>", text)
+        # A file may name the base and tip it is loaded with in its first-line comment:
+        # "(loaded with mr-urdf: base="…" tip="…")".
+        pi = re.search(r"\(loaded with mr-urdf:([^)]*)\)", first)
         opts = dict(re.findall(r'(base|tip)="([^"]*)"', pi.group(1))) if pi else {}
         base, tip = opts.get("base"), opts.get("tip")
         cases.append({"comment": f"malformed/{path.name}: {why}", "flags": ["error"],

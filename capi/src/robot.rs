@@ -1,0 +1,542 @@
+//! Robots from URDF through the C ABI (docs/SPEC.md §7): `mr_robot_from_urdf` /
+//! `mr_robot_from_urdf_file` import the chain from a base link to a tip link into an opaque
+//! `mr_robot`; getters copy its parts (M, Slist, Blist, Mlist, Glist, g, limits, joint types,
+//! names) into caller buffers; `mr_robot_model` prepares an `mr_model` for it;
+//! `mr_robot_free` releases it.
+//!
+//! Strings are NUL-terminated UTF-8. A getter of a string takes `(buf, cap, len_out)`: with
+//! `buf == NULL` and `cap == 0` it only stores the string's length (without the NUL) in
+//! `len_out`; otherwise `cap` must be at least that length + 1
+//! (`MR_STATUS_BUFFER_TOO_SMALL`, nothing written). An `mr_robot` is immutable: it may be
+//! shared by threads.
+
+use std::ffi::{c_char, CStr};
+
+use modern_robotics::{Error, JointType, Robot};
+
+use crate::boundary::{call, mr_status, Fail};
+use crate::buffers::{Out, Scalar};
+
+/// An imported robot (see the module docs). Created by [`mr_robot_from_urdf`] or
+/// [`mr_robot_from_urdf_file`], released by [`mr_robot_free`].
+#[allow(non_camel_case_types)]
+pub struct mr_robot {
+    robot: Robot,
+    /// Mlist and Glist, each matrix column-major, one after the other.
+    mlist: Vec<f64>,
+    glist: Vec<f64>,
+}
+
+/// The type of a joint of an `mr_robot` (the numbers are stable).
+#[allow(non_camel_case_types)]
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum mr_joint_type {
+    /// A revolute joint with position limits (URDF `revolute`).
+    MR_JOINT_REVOLUTE = 0,
+    /// A revolute joint without position limits (URDF `continuous`).
+    MR_JOINT_CONTINUOUS = 1,
+    /// A prismatic joint (URDF `prismatic`).
+    MR_JOINT_PRISMATIC = 2,
+}
+
+const IMPORT: &str = "RobotFromURDF";
+
+/// A NUL-terminated UTF-8 string argument; `None` for NULL when `optional`.
+///
+/// # Safety
+///
+/// `p` must be NULL or point to a NUL-terminated string.
+unsafe fn string<'a>(
+    p: *const c_char,
+    arg: &'static str,
+    optional: bool,
+) -> Result<Option<&'a str>, Fail> {
+    if p.is_null() {
+        return if optional {
+            Ok(None)
+        } else {
+            Err(Fail::Null { arg, len: 1 })
+        };
+    }
+    // SAFETY: non-null and NUL-terminated (caller's contract).
+    let s = unsafe { CStr::from_ptr(p) };
+    s.to_str()
+        .map(Some)
+        .map_err(|_| Fail::Core(Error::invalid(IMPORT, format!("{arg} is not valid UTF-8"))))
+}
+
+fn boxed(robot: Robot) -> Box<mr_robot> {
+    let mlist = robot
+        .mlist()
+        .iter()
+        .flat_map(|m| m.as_slice().iter().copied())
+        .collect();
+    let glist = robot
+        .glist()
+        .iter()
+        .flat_map(|g| g.as_slice().iter().copied())
+        .collect();
+    Box::new(mr_robot {
+        robot,
+        mlist,
+        glist,
+    })
+}
+
+/// Imports the chain from `base` to `tip` of the URDF document `urdf` (docs/SPEC.md §7).
+///
+/// - `urdf`: the document, NUL-terminated UTF-8 text.
+/// - `base`, `tip`: link names, or NULL for the defaults (the root link; the single leaf
+///   below the base).
+/// - `robot_out`: receives the new robot (release it with `mr_robot_free`).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `urdf` or `robot_out` is NULL;
+/// `MR_STATUS_INVALID_ARGUMENT` for every malformed input of SPEC §7 (the message, from
+/// `mr_last_error`, names the element and its line). Nothing is written on failure.
+///
+/// # Safety
+///
+/// `urdf` (and `base`, `tip` unless NULL) must be NUL-terminated strings; `robot_out` must
+/// be writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_from_urdf(
+    urdf: *const c_char,
+    base: *const c_char,
+    tip: *const c_char,
+    robot_out: *mut *mut mr_robot,
+) -> mr_status {
+    call(IMPORT, || {
+        let out = Scalar::new(robot_out, "robot_out")?;
+        // SAFETY: NUL-terminated strings or NULL (caller's contract).
+        let (text, base, tip) = unsafe {
+            (
+                string(urdf, "urdf", false)?.unwrap_or_default(),
+                string(base, "base", true)?,
+                string(tip, "tip", true)?,
+            )
+        };
+        let robot = Robot::from_urdf(text, base, tip)?;
+        // SAFETY: `robot_out` is non-null and writable (caller's contract).
+        unsafe { out.write(Box::into_raw(boxed(robot))) };
+        Ok(())
+    })
+}
+
+/// As `mr_robot_from_urdf`, reading the document from the file at `path`.
+///
+/// Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also if the file
+/// cannot be read.
+///
+/// # Safety
+///
+/// `path` (and `base`, `tip` unless NULL) must be NUL-terminated strings; `robot_out` must
+/// be writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_from_urdf_file(
+    path: *const c_char,
+    base: *const c_char,
+    tip: *const c_char,
+    robot_out: *mut *mut mr_robot,
+) -> mr_status {
+    call(IMPORT, || {
+        let out = Scalar::new(robot_out, "robot_out")?;
+        // SAFETY: NUL-terminated strings or NULL (caller's contract).
+        let (path, base, tip) = unsafe {
+            (
+                string(path, "path", false)?.unwrap_or_default(),
+                string(base, "base", true)?,
+                string(tip, "tip", true)?,
+            )
+        };
+        let robot = Robot::from_urdf_file(path, base, tip)?;
+        // SAFETY: `robot_out` is non-null and writable (caller's contract).
+        unsafe { out.write(Box::into_raw(boxed(robot))) };
+        Ok(())
+    })
+}
+
+/// Releases a robot (NULL is accepted and ignored).
+///
+/// # Safety
+///
+/// `robot` must be NULL or a live robot from `mr_robot_from_urdf*`, not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_free(robot: *mut mr_robot) {
+    if !robot.is_null() {
+        // SAFETY: a live robot from `Box::into_raw` (caller's contract).
+        drop(unsafe { Box::from_raw(robot) });
+    }
+}
+
+/// The robot behind `robot`, or `Fail::Null`.
+///
+/// # Safety
+///
+/// `robot` must be NULL or a live robot.
+unsafe fn get<'a>(robot: *const mr_robot) -> Result<&'a mr_robot, Fail> {
+    // SAFETY: forwarded contract.
+    unsafe { robot.as_ref() }.ok_or(Fail::Null {
+        arg: "robot",
+        len: 1,
+    })
+}
+
+/// Copies `data` into a caller buffer of capacity `cap` doubles (checked first).
+///
+/// # Safety
+///
+/// `p` must be NULL with `cap == 0` or writable for `cap` doubles.
+unsafe fn put(p: *mut f64, cap: usize, arg: &'static str, data: &[f64]) -> Result<(), Fail> {
+    let out = Out::sized(p, cap, arg)?;
+    out.fits(data.len())?;
+    // SAFETY: fits, writable (caller's contract).
+    unsafe { out.write(data) };
+    Ok(())
+}
+
+/// The number of joints n, into `n_out`.
+///
+/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `n_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_dof(robot: *const mr_robot, n_out: *mut usize) -> mr_status {
+    call("Robot::dof", || {
+        let out = Scalar::new(n_out, "n_out")?;
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        // SAFETY: non-null, writable.
+        unsafe { out.write(r.robot.dof()) };
+        Ok(())
+    })
+}
+
+/// Which matrix `mr_robot_matrix` copies.
+fn matrix_of(r: &mr_robot, which: u32) -> Option<&[f64]> {
+    Some(match which {
+        0 => r.robot.m().as_slice(),
+        1 => r.robot.slist().as_slice(),
+        2 => r.robot.blist().as_slice(),
+        3 => &r.mlist[..],
+        4 => &r.glist[..],
+        5 => r.robot.g().as_slice(),
+        _ => return None,
+    })
+}
+
+/// Defines a getter copying one of the robot's matrices, column-major.
+macro_rules! matrix_getter {
+    ($(#[$doc:meta])* $name:ident, $which:expr, $function:literal, $arg:literal) => {
+        $(#[$doc])*
+        ///
+        /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if
+        /// `cap` is below the size given above (nothing is written then).
+        ///
+        /// # Safety
+        ///
+        /// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(robot: *const mr_robot, out: *mut f64, cap: usize) -> mr_status {
+            call($function, || {
+                // SAFETY: caller's contract.
+                let r = unsafe { get(robot) }?;
+                let data = matrix_of(r, $which).expect("a valid selector");
+                // SAFETY: caller's contract.
+                unsafe { put(out, cap, $arg, data) }
+            })
+        }
+    };
+}
+
+matrix_getter!(
+    /// The home configuration M of the tip in the base frame: 16 doubles.
+    mr_robot_m, 0, "Robot::M", "M_out"
+);
+matrix_getter!(
+    /// The space-frame screw axes Slist (Eq. 4.14): 6×n, 6n doubles.
+    mr_robot_slist, 1, "Robot::Slist", "slist_out"
+);
+matrix_getter!(
+    /// The body-frame screw axes Blist (Eq. 4.16): 6×n, 6n doubles.
+    mr_robot_blist, 2, "Robot::Blist", "blist_out"
+);
+matrix_getter!(
+    /// The n+1 link frames Mlist (at the centres of mass; the last the tip relative to
+    /// link n): 16(n+1) doubles, the layout `mr_inverse_dynamics` takes.
+    mr_robot_mlist, 3, "Robot::Mlist", "mlist_out"
+);
+matrix_getter!(
+    /// The n spatial inertias Glist = diag(I_com, m·I₃) (Eq. 8.32): 36n doubles.
+    mr_robot_glist, 4, "Robot::Glist", "glist_out"
+);
+matrix_getter!(
+    /// Gravity in the base frame, [0, 0, −9.81]: 3 doubles.
+    mr_robot_g, 5, "Robot::g", "g_out"
+);
+
+/// The joint limits, n doubles each: `lower`, `upper` (−∞/+∞ for continuous joints),
+/// `velocity`, `effort` (+∞ where the URDF gives none). Any of the four may be NULL to skip
+/// it.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `robot` is NULL;
+/// `MR_STATUS_BUFFER_TOO_SMALL` if `cap < n` while an output is not NULL (nothing written).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; each non-NULL output writable for `cap` doubles.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_limits(
+    robot: *const mr_robot,
+    lower_out: *mut f64,
+    upper_out: *mut f64,
+    velocity_out: *mut f64,
+    effort_out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    call("Robot::limits", || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        let n = r.robot.dof();
+        let outs = [
+            (lower_out, "lower_out", r.robot.lower(), f64::NEG_INFINITY),
+            (upper_out, "upper_out", r.robot.upper(), f64::INFINITY),
+            (
+                velocity_out,
+                "velocity_out",
+                r.robot.velocity(),
+                f64::INFINITY,
+            ),
+            (effort_out, "effort_out", r.robot.effort(), f64::INFINITY),
+        ];
+        for (p, arg, _, _) in &outs {
+            if !p.is_null() && cap < n {
+                return Err(Fail::TooSmall {
+                    arg,
+                    needed: n,
+                    cap,
+                });
+            }
+        }
+        let ptrs: Vec<*mut f64> = outs.iter().map(|o| o.0).filter(|p| !p.is_null()).collect();
+        for (i, a) in ptrs.iter().enumerate() {
+            for b in &ptrs[i + 1..] {
+                // SAFETY: pointer arithmetic within the caller's buffers of `cap >= n`
+                // doubles (only compared, never dereferenced).
+                let (a_end, b_end) = unsafe { (a.add(n), b.add(n)) };
+                if n > 0 && *a < b_end && *b < a_end {
+                    return Err(Fail::Core(Error::invalid(
+                        "Robot::limits",
+                        "two limit outputs overlap",
+                    )));
+                }
+            }
+        }
+        for (p, _, list, bound) in outs {
+            if p.is_null() {
+                continue;
+            }
+            for (k, x) in list.iter().enumerate() {
+                // SAFETY: writable for `cap >= n > k` doubles (checked above).
+                unsafe { p.add(k).write(x.unwrap_or(bound)) };
+            }
+        }
+        Ok(())
+    })
+}
+
+/// The joint types, n values, into `types_out` (capacity `cap`).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if
+/// `cap < n` (nothing written).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `types_out` writable for `cap` values (NULL if `cap` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_types(
+    robot: *const mr_robot,
+    types_out: *mut mr_joint_type,
+    cap: usize,
+) -> mr_status {
+    call("Robot::types", || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        let n = r.robot.dof();
+        if types_out.is_null() && cap > 0 {
+            return Err(Fail::Null {
+                arg: "types_out",
+                len: cap,
+            });
+        }
+        if cap < n {
+            return Err(Fail::TooSmall {
+                arg: "types_out",
+                needed: n,
+                cap,
+            });
+        }
+        for (k, t) in r.robot.types().iter().enumerate() {
+            let v = match t {
+                JointType::Revolute => mr_joint_type::MR_JOINT_REVOLUTE,
+                JointType::Continuous => mr_joint_type::MR_JOINT_CONTINUOUS,
+                JointType::Prismatic => mr_joint_type::MR_JOINT_PRISMATIC,
+            };
+            // SAFETY: writable for `cap >= n > k` values.
+            unsafe { types_out.add(k).write(v) };
+        }
+        Ok(())
+    })
+}
+
+/// Copies `s` NUL-terminated into `buf` (see the module docs for the size query).
+///
+/// # Safety
+///
+/// `buf` NULL with `cap == 0`, or writable for `cap` bytes; `len_out` writable.
+unsafe fn put_str(s: &str, buf: *mut c_char, cap: usize, len_out: *mut usize) -> Result<(), Fail> {
+    let len = Scalar::new(len_out, "len_out")?;
+    if buf.is_null() && cap > 0 {
+        return Err(Fail::Null {
+            arg: "buf",
+            len: cap,
+        });
+    }
+    if !buf.is_null() || cap > 0 {
+        if cap < s.len() + 1 {
+            return Err(Fail::TooSmall {
+                arg: "buf",
+                needed: s.len() + 1,
+                cap,
+            });
+        }
+        // SAFETY: `buf` writable for `cap >= len + 1` bytes; `s` is Rust-owned.
+        unsafe {
+            std::ptr::copy_nonoverlapping(s.as_ptr().cast::<c_char>(), buf, s.len());
+            buf.add(s.len()).write(0);
+        }
+    }
+    // SAFETY: non-null, writable.
+    unsafe { len.write(s.len()) };
+    Ok(())
+}
+
+/// Defines a getter of one of the robot's strings.
+macro_rules! string_getter {
+    ($(#[$doc:meta])* $name:ident, $function:literal, $field:ident) => {
+        $(#[$doc])*
+        ///
+        /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL`
+        /// (nothing written). With `buf == NULL` and `cap == 0`, only the length is stored.
+        ///
+        /// # Safety
+        ///
+        /// `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap`
+        /// bytes; `len_out` writable.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            robot: *const mr_robot,
+            buf: *mut c_char,
+            cap: usize,
+            len_out: *mut usize,
+        ) -> mr_status {
+            call($function, || {
+                // SAFETY: caller's contract.
+                let r = unsafe { get(robot) }?;
+                // SAFETY: caller's contract.
+                unsafe { put_str(r.robot.$field(), buf, cap, len_out) }
+            })
+        }
+    };
+}
+
+string_getter!(
+    /// The robot's name (`<robot name>`).
+    mr_robot_name, "Robot::name", name
+);
+string_getter!(
+    /// The base link's name (the space frame).
+    mr_robot_base, "Robot::base", base
+);
+string_getter!(
+    /// The tip link's name (the end-effector frame of M).
+    mr_robot_tip, "Robot::tip", tip
+);
+
+/// The name of joint `joint` (0-based, base to tip).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` if
+/// `joint >= n`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing written). With `buf == NULL` and
+/// `cap == 0`, only the length is stored.
+///
+/// # Safety
+///
+/// As for `mr_robot_name`.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_joint_name(
+    robot: *const mr_robot,
+    joint: usize,
+    buf: *mut c_char,
+    cap: usize,
+    len_out: *mut usize,
+) -> mr_status {
+    const F: &str = "Robot::joint_name";
+    call(F, || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        let n = r.robot.dof();
+        let name = r.robot.joints().get(joint).ok_or_else(|| {
+            Fail::Core(Error::invalid(
+                F,
+                format!("joint = {joint} but the robot has {n} joints"),
+            ))
+        })?;
+        // SAFETY: caller's contract.
+        unsafe { put_str(name, buf, cap, len_out) }
+    })
+}
+
+/// Prepares an `mr_model` for the robot (`mr_model_new(M, Slist, Mlist, Glist)`); release it
+/// with `mr_model_free`.
+///
+/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `model_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_model(
+    robot: *const mr_robot,
+    model_out: *mut *mut crate::model::mr_model,
+) -> mr_status {
+    // SAFETY: caller's contract.
+    let r = match unsafe { robot.as_ref() } {
+        Some(r) => r,
+        None => {
+            return call("Robot::model", || {
+                Err(Fail::Null {
+                    arg: "robot",
+                    len: 1,
+                })
+            })
+        }
+    };
+    let n = r.robot.dof();
+    // SAFETY: every buffer is owned by the robot and holds the sizes passed; `model_out` is
+    // checked for NULL by `mr_model_new`.
+    unsafe {
+        crate::model::mr_model_new(
+            r.robot.m().as_ptr(),
+            r.robot.slist().as_ptr(),
+            6,
+            n,
+            r.mlist.as_ptr(),
+            n + 1,
+            r.glist.as_ptr(),
+            n,
+            model_out,
+        )
+    }
+}

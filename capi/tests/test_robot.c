@@ -1,0 +1,292 @@
+/* Robots from URDF through the C ABI (mr_robot_*): every malformed file is rejected with
+ * MR_STATUS_INVALID_ARGUMENT, a one-line message and nothing written; a small robot's
+ * parts equal values computed by hand; the getters' statuses, buffer checks and the model
+ * built from a robot. Run from the repository root (or set MR_URDF_DIR to
+ * fixtures/robots/urdf). The Pinocchio comparison of these numbers is the capi column of
+ * the conformance suite (fixtures/urdf/). C99. */
+#include <stdlib.h>
+
+#include "test_util.h"
+
+static const char *const MALFORMED[] = {
+    "base_not_found",
+    "cycle",
+    "duplicate_joint",
+    "duplicate_link",
+    "empty",
+    "entity_expansion",
+    "floating_on_path",
+    "inertia_indefinite_products",
+    "inertia_missing_entry",
+    "inertia_not_psd",
+    "inertia_triangle",
+    "inertial_without_mass",
+    "infinite_inertia",
+    "infinite_upper",
+    "joint_without_child",
+    "limit_without_effort",
+    "limit_without_velocity",
+    "link_without_name",
+    "lower_above_upper",
+    "mimic_on_path",
+    "nan_mass",
+    "nan_rpy",
+    "negative_mass",
+    "negative_velocity",
+    "no_links",
+    "no_robot_root",
+    "non_number_xyz",
+    "not_xml",
+    "planar_on_path",
+    "prismatic_without_limit",
+    "revolute_without_limit",
+    "several_leaves",
+    "several_roots",
+    "tip_is_base",
+    "tip_not_below_base",
+    "tip_not_found",
+    "truncated",
+    "two_parents",
+    "unknown_child",
+    "unknown_joint_type",
+    "unknown_parent",
+    "xyz_two_numbers",
+    "zero_axis",
+};
+
+/* The files loaded with an explicit base or tip (named in their first-line comment). */
+static void options_of(const char *name, const char **base, const char **tip) {
+    *base = NULL;
+    *tip = NULL;
+    if (strcmp(name, "base_not_found") == 0) *base = "pedestal";
+    if (strcmp(name, "tip_not_found") == 0) *tip = "hand";
+    if (strcmp(name, "tip_not_below_base") == 0) {
+        *base = "b";
+        *tip = "c";
+    }
+}
+
+static const char *urdf_dir(void) {
+    const char *d = getenv("MR_URDF_DIR");
+    return d != NULL ? d : "fixtures/robots/urdf";
+}
+
+static char *read_file(const char *path) {
+    FILE *f = fopen(path, "rb");
+    char *text;
+    long len;
+    if (f == NULL) return NULL;
+    if (fseek(f, 0, SEEK_END) != 0 || (len = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0) {
+        fclose(f);
+        return NULL;
+    }
+    text = (char *)malloc((size_t)len + 1);
+    if (text != NULL) {
+        size_t got = fread(text, 1, (size_t)len, f);
+        text[got] = '\0';
+    }
+    fclose(f);
+    return text;
+}
+
+static void test_malformed(void) {
+    size_t k, count = sizeof MALFORMED / sizeof MALFORMED[0];
+    char path[512];
+    CHECK(count >= 30);
+    for (k = 0; k < count; ++k) {
+        const char *base, *tip;
+        char *text;
+        mr_robot *robot = (mr_robot *)&path; /* any non-NULL value: must stay unchanged */
+        options_of(MALFORMED[k], &base, &tip);
+        snprintf(path, sizeof path, "%s/malformed/%s.urdf", urdf_dir(), MALFORMED[k]);
+        CHECK_STATUS(mr_robot_from_urdf_file(path, base, tip, &robot),
+                     MR_STATUS_INVALID_ARGUMENT);
+        CHECK(robot == (mr_robot *)&path);
+        CHECK(strncmp(mr_last_error(), "RobotFromURDF: ", 15) == 0);
+        CHECK(strchr(mr_last_error(), '\n') == NULL);
+        text = read_file(path);
+        CHECK(text != NULL);
+        if (text == NULL) continue;
+        CHECK_STATUS(mr_robot_from_urdf(text, base, tip, &robot), MR_STATUS_INVALID_ARGUMENT);
+        CHECK(robot == (mr_robot *)&path);
+        free(text);
+    }
+    {
+        mr_robot *robot = NULL;
+        CHECK_STATUS(mr_robot_from_urdf(NULL, NULL, NULL, &robot), MR_STATUS_NULL_POINTER);
+        CHECK_STATUS(mr_robot_from_urdf("<robot/>", NULL, NULL, NULL), MR_STATUS_NULL_POINTER);
+        CHECK_STATUS(mr_robot_from_urdf("<robot name=\"\xff\"/>", NULL, NULL, &robot),
+                     MR_STATUS_INVALID_ARGUMENT);
+        CHECK_MESSAGE_HAS("not valid UTF-8");
+        CHECK_STATUS(mr_robot_from_urdf_file("no/such/file.urdf", NULL, NULL, &robot),
+                     MR_STATUS_INVALID_ARGUMENT);
+        CHECK_MESSAGE_HAS("no/such/file.urdf");
+        CHECK(robot == NULL);
+    }
+}
+
+/* one_dof.urdf: joint "pivot" at (0, 0, 1) with yaw 0.3, axis x; the rod's centre of mass
+ * at (0, 0, -0.4) in its frame, inertia diag(0.064, 0.064, 0.001) rolled by 0.1, 1.2 kg;
+ * the tip 0.8 below the joint. */
+static void test_one_dof_by_hand(void) {
+    char path[512], name[16];
+    mr_robot *robot = NULL;
+    mr_model *model = NULL;
+    size_t n = 0, len = 0;
+    double c = cos(0.3), s = sin(0.3), cr = cos(0.1), sr = sin(0.1);
+    double m[16], sl[6], bl[6], ml[32], gl[36], g[3], lo[1], up[1], vel[1], eff[1];
+    double want_m[16] = {c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0.2, 1};
+    double want_s[6] = {c, s, 0, -s, c, 0};
+    double want_g[3] = {0, 0, -9.81};
+    double want_gl[36] = {0};
+    double blist_check[6], minv[16], ad[36], t1[16], t2[16], theta = 0.7;
+    mr_joint_type types[1];
+    size_t i, j;
+    snprintf(path, sizeof path, "%s/one_dof.urdf", urdf_dir());
+    CHECK_OK(mr_robot_from_urdf_file(path, NULL, NULL, &robot));
+    if (robot == NULL) return;
+    CHECK_OK(mr_robot_dof(robot, &n));
+    CHECK(n == 1);
+    CHECK_OK(mr_robot_m(robot, m, 16));
+    CHECK_CLOSE(m, want_m, 16, 1e-15);
+    CHECK_OK(mr_robot_slist(robot, sl, 6));
+    CHECK_CLOSE(sl, want_s, 6, 1e-15);
+    CHECK_OK(mr_robot_mlist(robot, ml, 32));
+    want_m[14] = 0.6;
+    CHECK_CLOSE(ml, want_m, 16, 1e-15);
+    CHECK(fabs(ml[16 + 14] + 0.4) < 1e-15 && ml[16] == 1 && ml[16 + 5] == 1 && ml[16 + 10] == 1);
+    /* I = Rx(0.1) diag(0.064, 0.064, 0.001) Rx(0.1)^T, then m I3 (6x6 column-major). */
+    want_gl[0] = 0.064;
+    want_gl[7] = 0.064 * cr * cr + 0.001 * sr * sr;
+    want_gl[8] = (0.064 - 0.001) * cr * sr;
+    want_gl[13] = want_gl[8];
+    want_gl[14] = 0.064 * sr * sr + 0.001 * cr * cr;
+    want_gl[21] = want_gl[28] = want_gl[35] = 1.2;
+    CHECK_OK(mr_robot_glist(robot, gl, 36));
+    CHECK_CLOSE(gl, want_gl, 36, 1e-15);
+    CHECK_OK(mr_robot_g(robot, g, 3));
+    CHECK_CLOSE(g, want_g, 3, 0);
+    CHECK_OK(mr_robot_limits(robot, lo, up, vel, eff, 1));
+    CHECK(lo[0] == -2.5 && up[0] == 2.8 && vel[0] == 5 && eff[0] == 20);
+    CHECK_OK(mr_robot_types(robot, types, 1));
+    CHECK(types[0] == MR_JOINT_REVOLUTE);
+    CHECK_OK(mr_robot_joint_name(robot, 0, NULL, 0, &len));
+    CHECK(len == 5);
+    CHECK_OK(mr_robot_joint_name(robot, 0, name, sizeof name, &len));
+    CHECK(strcmp(name, "pivot") == 0);
+    CHECK_OK(mr_robot_name(robot, name, sizeof name, &len));
+    CHECK(strcmp(name, "one_dof") == 0 && len == 7);
+    CHECK_OK(mr_robot_base(robot, name, sizeof name, &len));
+    CHECK(strcmp(name, "base") == 0);
+    CHECK_OK(mr_robot_tip(robot, name, sizeof name, &len));
+    CHECK(strcmp(name, "bob") == 0);
+
+    /* Blist = Ad(M^-1) Slist (Eq. 4.16). */
+    CHECK_OK(mr_robot_blist(robot, bl, 6));
+    CHECK_OK(mr_trans_inv(m, minv));
+    CHECK_OK(mr_adjoint(minv, ad));
+    for (i = 0; i < 6; ++i) {
+        blist_check[i] = 0;
+        for (j = 0; j < 6; ++j) blist_check[i] += ad[j * 6 + i] * sl[j];
+    }
+    CHECK_CLOSE(bl, blist_check, 6, 1e-15);
+
+    /* The model agrees with the reference-shaped call. */
+    CHECK_OK(mr_robot_model(robot, &model));
+    CHECK(model != NULL);
+    if (model != NULL) {
+        CHECK_OK(mr_model_fkin_space(model, &theta, 1, t1));
+        CHECK_OK(mr_fkin_space(m, sl, 6, 1, &theta, 1, t2));
+        CHECK_CLOSE(t1, t2, 16, 1e-15);
+        mr_model_free(model);
+    }
+    mr_robot_free(robot);
+}
+
+static void test_getter_statuses(void) {
+    char path[512], small[3];
+    mr_robot *robot = NULL;
+    mr_model *model = NULL;
+    double buf[64], lo[7], up[7];
+    size_t n = 0, len = 12345;
+    mr_joint_type types[8];
+    snprintf(path, sizeof path, "%s/continuous.urdf", urdf_dir());
+    CHECK_OK(mr_robot_from_urdf_file(path, NULL, NULL, &robot));
+    if (robot == NULL) return;
+    CHECK_OK(mr_robot_dof(robot, &n));
+    CHECK(n == 4);
+    /* Continuous joints: unbounded positions; one without <limit>: unbounded velocity. */
+    CHECK_OK(mr_robot_limits(robot, lo, up, NULL, NULL, 4));
+    CHECK(isinf(lo[0]) && lo[0] < 0 && isinf(up[0]) && up[0] > 0);
+    CHECK(lo[1] == -1.7 && up[1] == 1.7 && isinf(lo[3]));
+    CHECK_OK(mr_robot_limits(robot, NULL, NULL, lo, up, 4));
+    CHECK(isinf(lo[0]) && isinf(up[0]) && lo[3] == 6 && up[3] == 5);
+    CHECK_OK(mr_robot_types(robot, types, 8));
+    CHECK(types[0] == MR_JOINT_CONTINUOUS && types[1] == MR_JOINT_REVOLUTE &&
+          types[3] == MR_JOINT_CONTINUOUS);
+
+    /* Too small: nothing written. */
+    fill(buf, 64, SENTINEL);
+    CHECK_STATUS(mr_robot_slist(robot, buf, 23), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_MESSAGE_HAS("needs room for 24 doubles");
+    CHECK_UNTOUCHED(buf, 64);
+    CHECK_STATUS(mr_robot_mlist(robot, buf, 64), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_STATUS(mr_robot_glist(robot, buf, 64), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_STATUS(mr_robot_m(robot, buf, 15), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_STATUS(mr_robot_limits(robot, buf, NULL, NULL, NULL, 3), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_STATUS(mr_robot_limits(robot, buf, buf + 2, NULL, NULL, 4), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_UNTOUCHED(buf, 64);
+    CHECK_STATUS(mr_robot_types(robot, types, 3), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_STATUS(mr_robot_slist(robot, NULL, 24), MR_STATUS_NULL_POINTER);
+    memset(small, 'x', sizeof small);
+    CHECK_STATUS(mr_robot_name(robot, small, sizeof small, &len), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK(small[0] == 'x' && len == 12345);
+    CHECK_STATUS(mr_robot_name(robot, NULL, 4, &len), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_name(robot, small, sizeof small, NULL), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_joint_name(robot, 4, NULL, 0, &len), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("joint = 4 but the robot has 4 joints");
+    CHECK(len == 12345);
+
+    /* NULL robot. */
+    CHECK_STATUS(mr_robot_dof(NULL, &n), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_m(NULL, buf, 16), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_model(NULL, &model), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_model(robot, NULL), MR_STATUS_NULL_POINTER);
+    CHECK(model == NULL);
+    mr_robot_free(robot);
+    mr_robot_free(NULL);
+}
+
+static void test_real_robots(void) {
+    char path[512];
+    mr_robot *robot = NULL;
+    mr_model *model = NULL;
+    size_t n = 0;
+    double q[7] = {0.1, -0.4, 0.3, -1.2, 0.2, 1.1, -0.5};
+    double m[16], sl[42], t1[16], t2[16];
+    snprintf(path, sizeof path, "%s/panda.urdf", urdf_dir());
+    CHECK_STATUS(mr_robot_from_urdf_file(path, NULL, NULL, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("give the tip link");
+    CHECK_OK(mr_robot_from_urdf_file(path, NULL, "panda_hand_tcp", &robot));
+    if (robot == NULL) return;
+    CHECK_OK(mr_robot_dof(robot, &n));
+    CHECK(n == 7);
+    CHECK_OK(mr_robot_m(robot, m, 16));
+    CHECK_OK(mr_robot_slist(robot, sl, 42));
+    CHECK_OK(mr_robot_model(robot, &model));
+    if (model != NULL) {
+        CHECK_OK(mr_model_fkin_space(model, q, 7, t1));
+        CHECK_OK(mr_fkin_space(m, sl, 6, 7, q, 7, t2));
+        CHECK_CLOSE(t1, t2, 16, 1e-14);
+        mr_model_free(model);
+    }
+    mr_robot_free(robot);
+}
+
+int main(void) {
+    test_malformed();
+    test_one_dof_by_hand();
+    test_getter_statuses();
+    test_real_robots();
+    return finish("test_robot");
+}

@@ -1,0 +1,566 @@
+// Robots from URDF (docs/SPEC.md §7): tinyxml2 → link tree → the chain from base to tip in
+// Modern Robotics form. Three passes, and nothing is returned until all succeed: read every
+// <link> and <joint> of <robot> checking each attribute; build the tree (one parent per
+// link, no cycle), pick base and tip, find the path; place every link below the base at
+// the home configuration, assign each link to the chain body it moves with, and sum the
+// inertias of each body about its centre of mass.
+#include "modern_robotics/robot.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace mr {
+namespace {
+
+using tinyxml2::XMLElement;
+
+[[noreturn]] void fail(const std::string& what) {
+  throw invalid_value("RobotFromURDF: " + what);
+}
+
+/// `<tag name="…"> (line L)`, the way every message names an element.
+std::string describe(const XMLElement* e) {
+  const char* name = e->Attribute("name");
+  std::string s = "<" + std::string(e->Name());
+  if (name != nullptr) s += " name=\"" + std::string(name) + "\"";
+  return s + "> (line " + std::to_string(e->GetLineNum()) + ")";
+}
+
+/// `%g`-free formatting of a double close to Rust's `{}` for the messages.
+std::string num(double x) {
+  std::ostringstream o;
+  o.precision(17);
+  o << x;
+  std::string s = o.str();
+  // Shortest representation that reads back the same.
+  for (int p = 1; p <= 17; ++p) {
+    std::ostringstream t;
+    t.precision(p);
+    t << x;
+    if (std::strtod(t.str().c_str(), nullptr) == x) return t.str();
+  }
+  return s;
+}
+
+/// A finite number: the whole word must parse (no hex, no NaN, no infinity).
+bool parse_number(const std::string& word, double& out) {
+  if (word.empty() || word.find_first_of("xXpP") != std::string::npos) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(word.c_str(), &end);
+  if (end != word.c_str() + word.size() || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+double number_attr(const XMLElement* e, const char* attr, const char* text) {
+  double v = 0;
+  if (!parse_number(trim(text), v))
+    fail(describe(e) + ": attribute " + attr + "=\"" + text + "\" is not a finite number");
+  return v;
+}
+
+double req_number(const XMLElement* e, const char* attr) {
+  const char* t = e->Attribute(attr);
+  if (t == nullptr) fail(describe(e) + ": attribute " + attr + " missing");
+  return number_attr(e, attr, t);
+}
+
+bool opt_number(const XMLElement* e, const char* attr, double& out) {
+  const char* t = e->Attribute(attr);
+  if (t == nullptr) return false;
+  out = number_attr(e, attr, t);
+  return true;
+}
+
+/// The one child `tag` of `e` (an error if there are several), or null.
+const XMLElement* child(const XMLElement* e, const char* tag) {
+  const XMLElement* first = e->FirstChildElement(tag);
+  if (first != nullptr) {
+    const XMLElement* second = first->NextSiblingElement(tag);
+    if (second != nullptr)
+      fail(describe(e) + ": more than one <" + tag + "> (" + describe(second) + ")");
+  }
+  return first;
+}
+
+/// Three numbers separated by white space (`xyz`, `rpy`); `def` when absent.
+arma::vec3 triple(const XMLElement* e, const char* attr, const arma::vec3& def) {
+  const char* t = e->Attribute(attr);
+  if (t == nullptr) return def;
+  std::istringstream in(t);
+  std::string word;
+  arma::vec3 v(arma::fill::zeros);
+  int count = 0;
+  while (in >> word) {
+    double x = 0;
+    if (count < 3) {
+      if (!parse_number(word, x))
+        fail(describe(e) + ": attribute " + attr + "=\"" + t + "\": \"" + word +
+             "\" is not a finite number");
+      v(count) = x;
+    }
+    ++count;
+  }
+  if (count != 3)
+    fail(describe(e) + ": attribute " + attr + "=\"" + t + "\" must hold 3 numbers (has " +
+         std::to_string(count) + ")");
+  return v;
+}
+
+/// URDF's fixed-axis roll–pitch–yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll).
+arma::mat33 rpy_matrix(const arma::vec3& rpy) {
+  const double sr = std::sin(rpy(0)), cr = std::cos(rpy(0));
+  const double sp = std::sin(rpy(1)), cp = std::cos(rpy(1));
+  const double sy = std::sin(rpy(2)), cy = std::cos(rpy(2));
+  arma::mat33 r;
+  r(0, 0) = cy * cp;
+  r(0, 1) = cy * sp * sr - sy * cr;
+  r(0, 2) = cy * sp * cr + sy * sr;
+  r(1, 0) = sy * cp;
+  r(1, 1) = sy * sp * sr + cy * cr;
+  r(1, 2) = sy * sp * cr - cy * sr;
+  r(2, 0) = -sp;
+  r(2, 1) = cp * sr;
+  r(2, 2) = cp * cr;
+  return r;
+}
+
+arma::mat44 transform(const arma::mat33& r, const arma::vec3& p) {
+  arma::mat44 t(arma::fill::eye);
+  t.submat(0, 0, 2, 2) = r;
+  t.submat(0, 3, 2, 3) = p;
+  return t;
+}
+
+arma::mat44 inverse(const arma::mat44& t) {
+  const arma::mat33 rt = t.submat(0, 0, 2, 2).t();
+  const arma::vec3 p = t.submat(0, 3, 2, 3);
+  return transform(rt, -rt * p);
+}
+
+/// `<origin xyz rpy>` of `e` as a transform (identity when absent).
+arma::mat44 origin(const XMLElement* e) {
+  const XMLElement* o = child(e, "origin");
+  if (o == nullptr) return arma::mat44(arma::fill::eye);
+  const arma::vec3 zero(arma::fill::zeros);
+  const arma::vec3 xyz = triple(o, "xyz", zero);
+  const arma::vec3 rpy = triple(o, "rpy", zero);
+  return transform(rpy_matrix(rpy), xyz);
+}
+
+enum class Kind { Revolute, Continuous, Prismatic, Fixed, Floating, Planar };
+
+bool movable(Kind k) { return k == Kind::Revolute || k == Kind::Continuous || k == Kind::Prismatic; }
+
+struct Inertial {
+  arma::mat44 origin;
+  double mass = 0;
+  arma::mat33 inertia;
+};
+
+struct Link {
+  std::string name;
+  std::string at;
+  bool has_inertial = false;
+  Inertial inertial;
+  int parent = -1;  // the joint whose child this link is
+  std::vector<int> children;
+};
+
+struct Limit {
+  double lower = 0, upper = 0;
+  bool has_effort = false, has_velocity = false;
+  double effort = 0, velocity = 0;
+};
+
+struct Joint {
+  std::string name;
+  std::string at;
+  Kind kind = Kind::Fixed;
+  int parent = -1, child = -1;
+  arma::mat44 origin;
+  arma::vec3 axis;
+  bool mimic = false;
+  bool has_limit = false;
+  Limit limit;
+};
+
+/// Principal moments ≥ 0 and λ₁ + λ₂ ≥ λ₃, up to 1e-9 of the largest entry.
+void check_inertia(const std::string& what, const arma::mat33& i) {
+  const double scale = arma::abs(i).max();
+  const double tol = 1e-9 * scale;
+  arma::vec ev;
+  if (!arma::eig_sym(ev, arma::mat(i))) fail(what + ": inertia has no eigen-decomposition");
+  ev = arma::sort(ev);
+  auto e = [](double x) {
+    std::ostringstream o;
+    o << std::scientific << x;
+    return o.str();
+  };
+  if (ev(0) < -tol)
+    fail(what + ": inertia is not positive semi-definite (principal moments " + e(ev(0)) +
+         ", " + e(ev(1)) + ", " + e(ev(2)) + ")");
+  if (ev(0) + ev(1) < ev(2) - tol)
+    fail(what + ": inertia breaks the triangle inequality (principal moments " + e(ev(0)) +
+         " + " + e(ev(1)) + " < " + e(ev(2)) + ")");
+}
+
+bool read_inertial(const XMLElement* link, Inertial& out) {
+  const XMLElement* node = child(link, "inertial");
+  if (node == nullptr) return false;
+  out.origin = origin(node);
+  const XMLElement* m = child(node, "mass");
+  if (m == nullptr) fail(describe(link) + ": <inertial> has no <mass>");
+  out.mass = req_number(m, "value");
+  if (out.mass < 0) fail(describe(link) + ": negative mass " + num(out.mass));
+  const XMLElement* in = child(node, "inertia");
+  if (in == nullptr) fail(describe(link) + ": <inertial> has no <inertia>");
+  const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+  double v[6];
+  for (int k = 0; k < 6; ++k) v[k] = req_number(in, names[k]);
+  out.inertia = {{v[0], v[1], v[2]}, {v[1], v[3], v[4]}, {v[2], v[4], v[5]}};
+  check_inertia(describe(link), out.inertia);
+  return true;
+}
+
+std::string quoted_list(const std::vector<Link>& links, const std::vector<int>& list) {
+  std::string s;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    if (k > 0) s += ", ";
+    s += "\"" + links[list[k]].name + "\"";
+  }
+  return s;
+}
+
+arma::mat44 motion(Kind kind, const arma::vec3& axis, double q) {
+  if (q == 0.0 || !movable(kind)) return arma::mat44(arma::fill::eye);
+  if (kind == Kind::Prismatic) return transform(arma::mat33(arma::fill::eye), axis * q);
+  // Rodrigues (Eq. 3.51) about the unit axis.
+  arma::mat33 w = {{0, -axis(2), axis(1)}, {axis(2), 0, -axis(0)}, {-axis(1), axis(0), 0}};
+  arma::mat33 r = arma::mat33(arma::fill::eye) + std::sin(q) * w + (1 - std::cos(q)) * w * w;
+  return transform(r, arma::vec3(arma::fill::zeros));
+}
+
+arma::mat66 adjoint(const arma::mat44& t) {
+  const arma::mat33 r = t.submat(0, 0, 2, 2);
+  const arma::vec3 p = t.submat(0, 3, 2, 3);
+  const arma::mat33 ph = {{0, -p(2), p(1)}, {p(2), 0, -p(0)}, {-p(1), p(0), 0}};
+  arma::mat66 a(arma::fill::zeros);
+  a.submat(0, 0, 2, 2) = r;
+  a.submat(3, 3, 5, 5) = r;
+  a.submat(3, 0, 5, 2) = ph * r;
+  return a;
+}
+
+Robot import(const std::string& text, const std::string& base_name,
+             const std::string& tip_name) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    const char* err = doc.ErrorStr();
+    fail(std::string("not XML: ") + (err != nullptr ? err : "parse error"));
+  }
+  for (const tinyxml2::XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
+    const tinyxml2::XMLUnknown* u = n->ToUnknown();
+    if (u != nullptr && std::string(u->Value()).rfind("DOCTYPE", 0) == 0)
+      fail("not XML: a document type declaration (DTD) is refused");
+  }
+  const XMLElement* root = doc.RootElement();
+  if (root == nullptr) fail("not XML: the document has no root element");
+  if (std::string(root->Name()) != "robot")
+    fail("the document's root element is " + describe(root) + ", not <robot>");
+  Robot robot;
+  robot.name = root->Attribute("name") != nullptr ? root->Attribute("name") : "";
+
+  std::vector<Link> links;
+  std::map<std::string, int> index;
+  for (const XMLElement* e = root->FirstChildElement("link"); e != nullptr;
+       e = e->NextSiblingElement("link")) {
+    Link l;
+    l.at = describe(e);
+    const char* name = e->Attribute("name");
+    if (name == nullptr) fail(l.at + ": attribute name missing");
+    l.name = name;
+    if (!index.emplace(l.name, static_cast<int>(links.size())).second)
+      fail(l.at + ": a second link named \"" + l.name + "\"");
+    l.has_inertial = read_inertial(e, l.inertial);
+    links.push_back(std::move(l));
+  }
+  if (links.empty()) fail(describe(root) + ": no <link>");
+
+  std::vector<Joint> joints;
+  std::set<std::string> joint_names;
+  for (const XMLElement* e = root->FirstChildElement("joint"); e != nullptr;
+       e = e->NextSiblingElement("joint")) {
+    Joint j;
+    j.at = describe(e);
+    const char* name = e->Attribute("name");
+    if (name == nullptr) fail(j.at + ": attribute name missing");
+    j.name = name;
+    if (!joint_names.insert(j.name).second)
+      fail(j.at + ": a second joint named \"" + j.name + "\"");
+    const char* type = e->Attribute("type");
+    if (type == nullptr) fail(j.at + ": attribute type missing");
+    const std::string t = type;
+    if (t == "revolute") j.kind = Kind::Revolute;
+    else if (t == "continuous") j.kind = Kind::Continuous;
+    else if (t == "prismatic") j.kind = Kind::Prismatic;
+    else if (t == "fixed") j.kind = Kind::Fixed;
+    else if (t == "floating") j.kind = Kind::Floating;
+    else if (t == "planar") j.kind = Kind::Planar;
+    else fail(j.at + ": unknown joint type \"" + t + "\"");
+    auto end = [&](const char* tag) {
+      const XMLElement* n = child(e, tag);
+      if (n == nullptr) fail(j.at + ": no <" + tag + ">");
+      const char* l = n->Attribute("link");
+      if (l == nullptr) fail(describe(n) + ": attribute link missing");
+      auto it = index.find(l);
+      if (it == index.end())
+        fail(describe(n) + ": unknown link \"" + l + "\" in <" + tag + "> of " + j.at);
+      return it->second;
+    };
+    j.parent = end("parent");
+    j.child = end("child");
+    j.origin = origin(e);
+    j.axis = {1, 0, 0};
+    if (movable(j.kind) || j.kind == Kind::Planar) {
+      const XMLElement* a = child(e, "axis");
+      if (a != nullptr) j.axis = triple(a, "xyz", j.axis);
+      const double norm = arma::norm(j.axis);
+      if (norm == 0.0) fail(j.at + ": the joint axis is zero");
+      j.axis /= norm;
+    }
+    const XMLElement* l = child(e, "limit");
+    const bool needs = j.kind == Kind::Revolute || j.kind == Kind::Prismatic;
+    if (l != nullptr) {
+      j.has_limit = true;
+      opt_number(l, "lower", j.limit.lower);
+      opt_number(l, "upper", j.limit.upper);
+      j.limit.has_effort = opt_number(l, "effort", j.limit.effort);
+      j.limit.has_velocity = opt_number(l, "velocity", j.limit.velocity);
+      if (j.limit.has_effort && j.limit.effort < 0)
+        fail(j.at + ": <limit> effort=" + num(j.limit.effort) + " is negative");
+      if (j.limit.has_velocity && j.limit.velocity < 0)
+        fail(j.at + ": <limit> velocity=" + num(j.limit.velocity) + " is negative");
+      if (needs) {
+        if (!j.limit.has_effort) fail(j.at + ": <limit> has no effort");
+        if (!j.limit.has_velocity) fail(j.at + ": <limit> has no velocity");
+        if (j.limit.lower > j.limit.upper)
+          fail(j.at + ": <limit> lower=" + num(j.limit.lower) + " is above upper=" +
+               num(j.limit.upper));
+      }
+    } else if (needs) {
+      fail(j.at + ": a " + t + " joint needs <limit>");
+    }
+    j.mimic = child(e, "mimic") != nullptr;
+    joints.push_back(std::move(j));
+  }
+
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    Link& c = links[joints[k].child];
+    if (c.parent >= 0)
+      fail("link \"" + c.name + "\" has two parents: joints \"" + joints[c.parent].name +
+           "\" and \"" + joints[k].name + "\" (" + joints[k].at + ")");
+    c.parent = static_cast<int>(k);
+    links[joints[k].parent].children.push_back(static_cast<int>(k));
+  }
+  for (std::size_t start = 0; start < links.size(); ++start) {
+    int l = static_cast<int>(start);
+    std::size_t steps = 0;
+    while (links[l].parent >= 0) {
+      l = joints[links[l].parent].parent;
+      if (++steps > links.size())
+        fail("the joints form a cycle through link \"" + links[l].name + "\" (" +
+             links[l].at + ")");
+    }
+  }
+
+  auto find = [&](const std::string& name, const char* role) {
+    auto it = index.find(name);
+    if (it == index.end()) fail(std::string(role) + " link \"" + name + "\" not found");
+    return it->second;
+  };
+  int base = -1;
+  if (!base_name.empty()) {
+    base = find(base_name, "base");
+  } else {
+    std::vector<int> roots;
+    for (std::size_t l = 0; l < links.size(); ++l)
+      if (links[l].parent < 0) roots.push_back(static_cast<int>(l));
+    if (roots.size() != 1)
+      fail("the links form " + std::to_string(roots.size()) + " trees (roots " +
+           quoted_list(links, roots) + "): give the base link");
+    base = roots[0];
+  }
+  // Links below the base, depth first (parents before children).
+  std::vector<int> order;
+  std::vector<int> stack = {base};
+  while (!stack.empty()) {
+    const int l = stack.back();
+    stack.pop_back();
+    order.push_back(l);
+    for (auto it = links[l].children.rbegin(); it != links[l].children.rend(); ++it)
+      stack.push_back(joints[*it].child);
+  }
+  int tip = -1;
+  if (!tip_name.empty()) {
+    tip = find(tip_name, "tip");
+  } else {
+    std::vector<int> leaves;
+    for (int l : order)
+      if (links[l].children.empty()) leaves.push_back(l);
+    if (leaves.size() != 1)
+      fail("the tree below base \"" + links[base].name + "\" has " +
+           std::to_string(leaves.size()) + " leaves (" + quoted_list(links, leaves) +
+           "): give the tip link");
+    tip = leaves[0];
+  }
+  if (tip == base)
+    fail("tip link \"" + links[tip].name +
+         "\" is the base link: the chain needs a tip below the base");
+  std::vector<bool> on_path(joints.size(), false);
+  for (int l = tip; l != base;) {
+    const int j = links[l].parent;
+    if (j < 0)
+      fail("tip link \"" + links[tip].name + "\" is not below base link \"" +
+           links[base].name + "\"");
+    on_path[j] = true;
+    l = joints[j].parent;
+  }
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    if (!on_path[k]) continue;
+    const Joint& j = joints[k];
+    if (j.kind == Kind::Floating || j.kind == Kind::Planar)
+      fail(j.at + ": a " + (j.kind == Kind::Floating ? "floating" : "planar") +
+           " joint on the chain from \"" + links[base].name + "\" to \"" + links[tip].name +
+           "\" is not supported");
+    if (movable(j.kind) && j.mimic) fail(j.at + ": a mimic joint on the chain is not supported");
+  }
+
+  // Home poses, chain bodies (0 = base body), the chain joints in path order.
+  std::vector<arma::mat44> pose(links.size(), arma::mat44(arma::fill::eye));
+  std::vector<int> body(links.size(), 0);
+  std::vector<int> chain;
+  std::vector<arma::mat44> frames;
+  for (int l : order) {
+    for (int k : links[l].children) {
+      const Joint& j = joints[k];
+      const arma::mat44 frame = pose[l] * j.origin;
+      pose[j.child] = frame * motion(j.kind, j.axis, 0.0);
+      const bool in_chain = on_path[k] && movable(j.kind);
+      body[j.child] = body[l] + (in_chain ? 1 : 0);
+      if (in_chain) {
+        chain.push_back(k);
+        frames.push_back(frame);
+      }
+    }
+  }
+  const std::size_t n = chain.size();
+  robot.M = pose[tip];
+  robot.Slist.zeros(6, n);
+  robot.lower.set_size(n);
+  robot.upper.set_size(n);
+  robot.velocity.set_size(n);
+  robot.effort.set_size(n);
+  const double inf = arma::datum::inf;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Joint& j = joints[chain[i]];
+    const arma::vec3 a = frames[i].submat(0, 0, 2, 2) * j.axis;
+    const arma::vec3 p = frames[i].submat(0, 3, 2, 3);
+    if (j.kind == Kind::Prismatic) {
+      robot.Slist.submat(3, i, 5, i) = a;
+    } else {
+      robot.Slist.submat(0, i, 2, i) = a;
+      robot.Slist.submat(3, i, 5, i) = arma::cross(p, a);
+    }
+    robot.joints.push_back(j.name);
+    robot.types.push_back(j.kind == Kind::Revolute     ? JointType::Revolute
+                          : j.kind == Kind::Continuous ? JointType::Continuous
+                                                       : JointType::Prismatic);
+    const bool bounded = j.kind != Kind::Continuous;
+    robot.lower(i) = bounded ? j.limit.lower : -inf;
+    robot.upper(i) = bounded ? j.limit.upper : inf;
+    robot.velocity(i) = j.has_limit && j.limit.has_velocity ? j.limit.velocity : inf;
+    robot.effort(i) = j.has_limit && j.limit.has_effort ? j.limit.effort : inf;
+  }
+  // Eq. 4.16.
+  robot.Blist = adjoint(inverse(robot.M)) * robot.Slist;
+
+  std::vector<arma::mat44> body_frame(n), body_inv(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    body_frame[i] = pose[joints[chain[i]].child];
+    body_inv[i] = inverse(body_frame[i]);
+  }
+  std::vector<double> mass(n, 0.0);
+  std::vector<arma::vec3> first(n, arma::vec3(arma::fill::zeros));
+  for (int l : order) {
+    const int b = body[l];
+    if (b == 0 || !links[l].has_inertial) continue;
+    const Inertial& in = links[l].inertial;
+    const arma::mat44 t = body_inv[b - 1] * pose[l] * in.origin;
+    mass[b - 1] += in.mass;
+    first[b - 1] += in.mass * arma::vec3(t.submat(0, 3, 2, 3));
+  }
+  std::vector<arma::vec3> com(n, arma::vec3(arma::fill::zeros));
+  for (std::size_t i = 0; i < n; ++i)
+    if (mass[i] > 0) com[i] = first[i] / mass[i];
+  std::vector<arma::mat33> icom(n, arma::mat33(arma::fill::zeros));
+  for (int l : order) {
+    const int b = body[l];
+    if (b == 0 || !links[l].has_inertial) continue;
+    const Inertial& in = links[l].inertial;
+    const arma::mat44 t = body_inv[b - 1] * pose[l] * in.origin;
+    const arma::mat33 r = t.submat(0, 0, 2, 2);
+    const arma::vec3 d = arma::vec3(t.submat(0, 3, 2, 3)) - com[b - 1];
+    // Rotated inertia plus the parallel-axis term m(‖d‖²I₃ − d dᵀ).
+    icom[b - 1] += r * in.inertia * r.t() +
+                   in.mass * (arma::dot(d, d) * arma::mat33(arma::fill::eye) - d * d.t());
+  }
+  arma::mat44 prev(arma::fill::eye);
+  for (std::size_t i = 0; i < n; ++i) {
+    arma::mat44 h = body_frame[i];
+    const arma::vec4 c = body_frame[i] * arma::vec4({com[i](0), com[i](1), com[i](2), 1.0});
+    h.submat(0, 3, 2, 3) = c.head(3);
+    robot.Mlist.push_back(inverse(prev) * h);
+    prev = h;
+    arma::mat g(6, 6, arma::fill::zeros);
+    g.submat(0, 0, 2, 2) = 0.5 * (icom[i] + icom[i].t());
+    g.submat(3, 3, 5, 5) = mass[i] * arma::mat33(arma::fill::eye);
+    robot.Glist.push_back(g);
+  }
+  robot.Mlist.push_back(inverse(prev) * robot.M);
+  robot.g = {0.0, 0.0, -9.81};
+  robot.base = links[base].name;
+  robot.tip = links[tip].name;
+  return robot;
+}
+
+}  // namespace
+
+Robot RobotFromURDF(const std::string& text_or_path, const std::string& base,
+                    const std::string& tip) {
+  if (text_or_path.find('<') != std::string::npos) return import(text_or_path, base, tip);
+  std::ifstream in(text_or_path, std::ios::binary);
+  if (!in) fail("cannot read " + text_or_path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return import(s.str(), base, tip);
+}
+
+}  // namespace mr
