@@ -72,10 +72,34 @@ typedef enum mr_status {
 } mr_status;
 
 /**
+ * The type of a joint of an `mr_robot` (the numbers are stable).
+ */
+typedef enum mr_joint_type {
+    /**
+     * A revolute joint with position limits (URDF `revolute`).
+     */
+    MR_JOINT_REVOLUTE = 0,
+    /**
+     * A revolute joint without position limits (URDF `continuous`).
+     */
+    MR_JOINT_CONTINUOUS = 1,
+    /**
+     * A prismatic joint (URDF `prismatic`).
+     */
+    MR_JOINT_PRISMATIC = 2,
+} mr_joint_type;
+
+/**
  * An opaque prepared robot (see the module docs). Created by [`mr_model_new`], released
  * by [`mr_model_free`].
  */
 typedef struct mr_model mr_model;
+
+/**
+ * An imported robot (see the module docs). Created by [`mr_robot_from_urdf`] or
+ * [`mr_robot_from_urdf_file`], released by [`mr_robot_free`].
+ */
+typedef struct mr_robot mr_robot;
 
 #ifdef __cplusplus
 extern "C" {
@@ -1182,6 +1206,238 @@ enum mr_status mr_test_if_se3(const double *mat, bool *out);
  * `v` must point to 6 readable doubles and `out` to 36 writable doubles.
  */
 enum mr_status mr_ad(const double *v, double *out);
+
+/**
+ * Imports the chain from `base` to `tip` of the URDF document `urdf` (docs/SPEC.md §7).
+ *
+ * - `urdf`: the document, NUL-terminated UTF-8 text.
+ * - `base`, `tip`: link names, or NULL for the defaults (the root link; the single leaf
+ *   below the base).
+ * - `robot_out`: receives the new robot (release it with `mr_robot_free`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `urdf` or `robot_out` is NULL;
+ * `MR_STATUS_INVALID_ARGUMENT` for every malformed input of SPEC §7 (the message, from
+ * `mr_last_error`, names the element and its line). Nothing is written on failure.
+ *
+ * # Safety
+ *
+ * `urdf` (and `base`, `tip` unless NULL) must be NUL-terminated strings; `robot_out` must
+ * be writable.
+ */
+enum mr_status mr_robot_from_urdf(const char *urdf,
+                                  const char *base,
+                                  const char *tip,
+                                  struct mr_robot **robot_out);
+
+/**
+ * As `mr_robot_from_urdf`, reading the document from the file at `path`.
+ *
+ * Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also if the file
+ * cannot be read.
+ *
+ * # Safety
+ *
+ * `path` (and `base`, `tip` unless NULL) must be NUL-terminated strings; `robot_out` must
+ * be writable.
+ */
+enum mr_status mr_robot_from_urdf_file(const char *path,
+                                       const char *base,
+                                       const char *tip,
+                                       struct mr_robot **robot_out);
+
+/**
+ * Releases a robot (NULL is accepted and ignored).
+ *
+ * # Safety
+ *
+ * `robot` must be NULL or a live robot from `mr_robot_from_urdf*`, not used afterwards.
+ */
+void mr_robot_free(struct mr_robot *robot);
+
+/**
+ * The number of joints n, into `n_out`.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `n_out` writable.
+ */
+enum mr_status mr_robot_dof(const struct mr_robot *robot, size_t *n_out);
+
+/**
+ * The home configuration M of the tip in the base frame: 16 doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_m(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The space-frame screw axes Slist (Eq. 4.14): 6×n, 6n doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_slist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The body-frame screw axes Blist (Eq. 4.16): 6×n, 6n doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_blist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The n+1 link frames Mlist (at the centres of mass; the last the tip relative to
+ * link n): 16(n+1) doubles, the layout `mr_inverse_dynamics` takes.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_mlist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The n spatial inertias Glist = diag(I_com, m·I₃) (Eq. 8.32): 36n doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_glist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * Gravity in the base frame, [0, 0, −9.81]: 3 doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_g(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The joint limits, n doubles each: `lower`, `upper` (−∞/+∞ for continuous joints),
+ * `velocity`, `effort` (+∞ where the URDF gives none). Any of the four may be NULL to skip
+ * it.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `robot` is NULL;
+ * `MR_STATUS_BUFFER_TOO_SMALL` if `cap < n` while an output is not NULL (nothing written).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; each non-NULL output writable for `cap` doubles.
+ */
+enum mr_status mr_robot_limits(const struct mr_robot *robot,
+                               double *lower_out,
+                               double *upper_out,
+                               double *velocity_out,
+                               double *effort_out,
+                               size_t cap);
+
+/**
+ * The joint types, n values, into `types_out` (capacity `cap`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if
+ * `cap < n` (nothing written).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `types_out` writable for `cap` values (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_types(const struct mr_robot *robot,
+                              enum mr_joint_type *types_out,
+                              size_t cap);
+
+/**
+ * The robot's name (`<robot name>`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+ * written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+ * `len_out` writable.
+ */
+enum mr_status mr_robot_name(const struct mr_robot *robot, char *buf, size_t cap, size_t *len_out);
+
+/**
+ * The base link's name (the space frame).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+ * written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+ * `len_out` writable.
+ */
+enum mr_status mr_robot_base(const struct mr_robot *robot, char *buf, size_t cap, size_t *len_out);
+
+/**
+ * The tip link's name (the end-effector frame of M).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+ * written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+ * `len_out` writable.
+ */
+enum mr_status mr_robot_tip(const struct mr_robot *robot, char *buf, size_t cap, size_t *len_out);
+
+/**
+ * The name of joint `joint` (0-based, base to tip).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` if
+ * `joint >= n`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing written). With `buf == NULL` and
+ * `cap == 0`, only the length is stored.
+ *
+ * # Safety
+ *
+ * As for `mr_robot_name`.
+ */
+enum mr_status mr_robot_joint_name(const struct mr_robot *robot,
+                                   size_t joint,
+                                   char *buf,
+                                   size_t cap,
+                                   size_t *len_out);
+
+/**
+ * Prepares an `mr_model` for the robot (`mr_model_new(M, Slist, Mlist, Glist)`); release it
+ * with `mr_model_free`.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `model_out` writable.
+ */
+enum mr_status mr_robot_model(const struct mr_robot *robot, struct mr_model **model_out);
 
 /**
  * CubicTimeScaling: `s(t) = 3(t/Tf)² − 2(t/Tf)³` (Eq. 9.4 with zero end velocities); `t`

@@ -227,55 +227,136 @@ fn matrix_of(r: &mr_robot, which: u32) -> Option<&[f64]> {
     })
 }
 
-/// Defines a getter copying one of the robot's matrices, column-major.
-macro_rules! matrix_getter {
-    ($(#[$doc:meta])* $name:ident, $which:expr, $function:literal, $arg:literal) => {
-        $(#[$doc])*
-        ///
-        /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if
-        /// `cap` is below the size given above (nothing is written then).
-        ///
-        /// # Safety
-        ///
-        /// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(robot: *const mr_robot, out: *mut f64, cap: usize) -> mr_status {
-            call($function, || {
-                // SAFETY: caller's contract.
-                let r = unsafe { get(robot) }?;
-                let data = matrix_of(r, $which).expect("a valid selector");
-                // SAFETY: caller's contract.
-                unsafe { put(out, cap, $arg, data) }
-            })
-        }
-    };
+/// The body of the matrix getters: copies matrix `which` of `robot` into `out`.
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+unsafe fn matrix_getter(
+    function: &'static str,
+    arg: &'static str,
+    which: u32,
+    robot: *const mr_robot,
+    out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    call(function, || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        let data = matrix_of(r, which).expect("a valid selector");
+        // SAFETY: caller's contract.
+        unsafe { put(out, cap, arg, data) }
+    })
 }
 
-matrix_getter!(
-    /// The home configuration M of the tip in the base frame: 16 doubles.
-    mr_robot_m, 0, "Robot::M", "M_out"
-);
-matrix_getter!(
-    /// The space-frame screw axes Slist (Eq. 4.14): 6×n, 6n doubles.
-    mr_robot_slist, 1, "Robot::Slist", "slist_out"
-);
-matrix_getter!(
-    /// The body-frame screw axes Blist (Eq. 4.16): 6×n, 6n doubles.
-    mr_robot_blist, 2, "Robot::Blist", "blist_out"
-);
-matrix_getter!(
-    /// The n+1 link frames Mlist (at the centres of mass; the last the tip relative to
-    /// link n): 16(n+1) doubles, the layout `mr_inverse_dynamics` takes.
-    mr_robot_mlist, 3, "Robot::Mlist", "mlist_out"
-);
-matrix_getter!(
-    /// The n spatial inertias Glist = diag(I_com, m·I₃) (Eq. 8.32): 36n doubles.
-    mr_robot_glist, 4, "Robot::Glist", "glist_out"
-);
-matrix_getter!(
-    /// Gravity in the base frame, [0, 0, −9.81]: 3 doubles.
-    mr_robot_g, 5, "Robot::g", "g_out"
-);
+/// The home configuration M of the tip in the base frame: 16 doubles.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+/// below that size (nothing is written then).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_m(
+    robot: *const mr_robot,
+    out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    // SAFETY: caller's contract.
+    unsafe { matrix_getter("Robot::M", "M_out", 0, robot, out, cap) }
+}
+
+/// The space-frame screw axes Slist (Eq. 4.14): 6×n, 6n doubles.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+/// below that size (nothing is written then).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_slist(
+    robot: *const mr_robot,
+    out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    // SAFETY: caller's contract.
+    unsafe { matrix_getter("Robot::Slist", "slist_out", 1, robot, out, cap) }
+}
+
+/// The body-frame screw axes Blist (Eq. 4.16): 6×n, 6n doubles.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+/// below that size (nothing is written then).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_blist(
+    robot: *const mr_robot,
+    out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    // SAFETY: caller's contract.
+    unsafe { matrix_getter("Robot::Blist", "blist_out", 2, robot, out, cap) }
+}
+
+/// The n+1 link frames Mlist (at the centres of mass; the last the tip relative to
+/// link n): 16(n+1) doubles, the layout `mr_inverse_dynamics` takes.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+/// below that size (nothing is written then).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_mlist(
+    robot: *const mr_robot,
+    out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    // SAFETY: caller's contract.
+    unsafe { matrix_getter("Robot::Mlist", "mlist_out", 3, robot, out, cap) }
+}
+
+/// The n spatial inertias Glist = diag(I_com, m·I₃) (Eq. 8.32): 36n doubles.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+/// below that size (nothing is written then).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_glist(
+    robot: *const mr_robot,
+    out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    // SAFETY: caller's contract.
+    unsafe { matrix_getter("Robot::Glist", "glist_out", 4, robot, out, cap) }
+}
+
+/// Gravity in the base frame, [0, 0, −9.81]: 3 doubles.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+/// below that size (nothing is written then).
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_g(
+    robot: *const mr_robot,
+    out: *mut f64,
+    cap: usize,
+) -> mr_status {
+    // SAFETY: caller's contract.
+    unsafe { matrix_getter("Robot::g", "g_out", 5, robot, out, cap) }
+}
 
 /// The joint limits, n doubles each: `lower`, `upper` (−∞/+∞ for continuous joints),
 /// `velocity`, `effort` (+∞ where the URDF gives none). Any of the four may be NULL to skip
@@ -423,47 +504,77 @@ unsafe fn put_str(s: &str, buf: *mut c_char, cap: usize, len_out: *mut usize) ->
     Ok(())
 }
 
-/// Defines a getter of one of the robot's strings.
-macro_rules! string_getter {
-    ($(#[$doc:meta])* $name:ident, $function:literal, $field:ident) => {
-        $(#[$doc])*
-        ///
-        /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL`
-        /// (nothing written). With `buf == NULL` and `cap == 0`, only the length is stored.
-        ///
-        /// # Safety
-        ///
-        /// `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap`
-        /// bytes; `len_out` writable.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            robot: *const mr_robot,
-            buf: *mut c_char,
-            cap: usize,
-            len_out: *mut usize,
-        ) -> mr_status {
-            call($function, || {
-                // SAFETY: caller's contract.
-                let r = unsafe { get(robot) }?;
-                // SAFETY: caller's contract.
-                unsafe { put_str(r.robot.$field(), buf, cap, len_out) }
-            })
-        }
-    };
+/// The robot's name (`<robot name>`).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+/// written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+/// `len_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_name(
+    robot: *const mr_robot,
+    buf: *mut c_char,
+    cap: usize,
+    len_out: *mut usize,
+) -> mr_status {
+    call("Robot::name", || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        // SAFETY: caller's contract.
+        unsafe { put_str(r.robot.name(), buf, cap, len_out) }
+    })
 }
 
-string_getter!(
-    /// The robot's name (`<robot name>`).
-    mr_robot_name, "Robot::name", name
-);
-string_getter!(
-    /// The base link's name (the space frame).
-    mr_robot_base, "Robot::base", base
-);
-string_getter!(
-    /// The tip link's name (the end-effector frame of M).
-    mr_robot_tip, "Robot::tip", tip
-);
+/// The base link's name (the space frame).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+/// written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+/// `len_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_base(
+    robot: *const mr_robot,
+    buf: *mut c_char,
+    cap: usize,
+    len_out: *mut usize,
+) -> mr_status {
+    call("Robot::base", || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        // SAFETY: caller's contract.
+        unsafe { put_str(r.robot.base(), buf, cap, len_out) }
+    })
+}
+
+/// The tip link's name (the end-effector frame of M).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+/// written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+/// `len_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_tip(
+    robot: *const mr_robot,
+    buf: *mut c_char,
+    cap: usize,
+    len_out: *mut usize,
+) -> mr_status {
+    call("Robot::tip", || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        // SAFETY: caller's contract.
+        unsafe { put_str(r.robot.tip(), buf, cap, len_out) }
+    })
+}
 
 /// The name of joint `joint` (0-based, base to tip).
 ///

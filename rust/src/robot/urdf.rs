@@ -86,7 +86,7 @@ struct Inertial {
 #[derive(Debug)]
 struct Link<'a> {
     name: &'a str,
-    at: String,
+    at: At<'a>,
     inertial: Option<Inertial>,
     /// The joint whose child this link is.
     parent: Option<usize>,
@@ -96,7 +96,7 @@ struct Link<'a> {
 #[derive(Debug)]
 struct Joint<'a> {
     name: &'a str,
-    at: String,
+    at: At<'a>,
     kind: Kind,
     parent: usize,
     child: usize,
@@ -125,6 +125,26 @@ fn describe(doc: &roxmltree::Document<'_>, node: roxmltree::Node<'_, '_>) -> Str
     match node.attribute("name") {
         Some(n) => format!("<{} name=\"{}\"> (line {line})", node.tag_name().name(), n),
         None => format!("<{}> (line {line})", node.tag_name().name()),
+    }
+}
+
+/// An element, described (as [`describe`] does) only when a message needs it: describing
+/// every element up front would cost a scan of the text per element.
+#[derive(Clone, Copy)]
+struct At<'a> {
+    doc: &'a roxmltree::Document<'a>,
+    node: roxmltree::Node<'a, 'a>,
+}
+
+impl core::fmt::Display for At<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(&describe(self.doc, self.node))
+    }
+}
+
+impl core::fmt::Debug for At<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        core::fmt::Display::fmt(self, f)
     }
 }
 
@@ -265,21 +285,27 @@ fn origin(doc: &roxmltree::Document<'_>, parent: roxmltree::Node<'_, '_>) -> Res
 /// Checks that an inertia about the centre of mass is symmetric positive semi-definite and
 /// that its principal moments satisfy the triangle inequality (`λ₁ + λ₂ ≥ λ₃`), up to a
 /// rounding allowance relative to its size.
-fn check_inertia(what: &str, i: &Matrix3<f64>) -> Result<()> {
+fn check_inertia(what: impl Fn() -> String, i: &Matrix3<f64>) -> Result<()> {
     let scale = i.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     let tol = 1e-9 * scale;
     let mut ev = SymmetricEigen::new(*i).eigenvalues;
     ev.as_mut_slice().sort_by(|a, b| a.total_cmp(b));
     if ev[0] < -tol {
         return Err(err(format!(
-            "{what}: inertia is not positive semi-definite (principal moments {:e}, {:e}, {:e})",
-            ev[0], ev[1], ev[2]
+            "{}: inertia is not positive semi-definite (principal moments {:e}, {:e}, {:e})",
+            what(),
+            ev[0],
+            ev[1],
+            ev[2]
         )));
     }
     if ev[0] + ev[1] < ev[2] - tol {
         return Err(err(format!(
-            "{what}: inertia breaks the triangle inequality (principal moments {:e} + {:e} < {:e})",
-            ev[0], ev[1], ev[2]
+            "{}: inertia breaks the triangle inequality (principal moments {:e} + {:e} < {:e})",
+            what(),
+            ev[0],
+            ev[1],
+            ev[2]
         )));
     }
     Ok(())
@@ -316,7 +342,7 @@ fn read_inertial(
         v[k] = req_number(doc, inode, a)?;
     }
     let inertia = Matrix3::new(v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5]);
-    check_inertia(&describe(doc, link), &inertia)?;
+    check_inertia(|| describe(doc, link), &inertia)?;
     Ok(Some(Inertial {
         origin,
         mass,
@@ -344,7 +370,7 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
     let mut links: Vec<Link<'a>> = Vec::new();
     let mut index = std::collections::HashMap::new();
     for node in children(root, "link") {
-        let at = describe(doc, node);
+        let at = At { doc, node };
         let lname = node
             .attribute("name")
             .ok_or_else(|| err(format!("{at}: attribute name missing")))?;
@@ -366,7 +392,7 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
     let mut joints: Vec<Joint<'a>> = Vec::new();
     let mut joint_names = std::collections::HashSet::new();
     for node in children(root, "joint") {
-        let at = describe(doc, node);
+        let at = At { doc, node };
         let jname = node
             .attribute("name")
             .ok_or_else(|| err(format!("{at}: attribute name missing")))?;
