@@ -32,6 +32,7 @@ include mk/deps.mk
 -include mk/conformance.mk
 -include mk/bench.mk
 -include mk/fuzz.mk
+-include mk/urdf.mk
 
 .PHONY: help test
 help:
