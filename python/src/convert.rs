@@ -1,0 +1,315 @@
+//! Conversions between Python objects and the crate's nalgebra types.
+//!
+//! Every array argument goes through [`array`]: a float64 NumPy array is read in place
+//! (any strides: C- or Fortran-ordered, sliced, negative steps); anything else (lists,
+//! tuples, arrays of another numeric dtype) is first turned into an array by
+//! `numpy.asarray` and then cast to float64. `None`, strings and objects that are not
+//! numbers raise `TypeError`; ragged nested lists raise `DimensionMismatch`; a shape that
+//! does not fit the argument raises `DimensionMismatch` naming the function, the argument
+//! and both shapes. Outputs are new C-ordered float64 arrays.
+
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector6};
+use numpy::ndarray::Ix2;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::sync::GILOnceCell;
+use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
+
+use crate::errors::{dimension_mismatch, invalid_argument};
+
+/// `numpy.asarray`, looked up once.
+static ASARRAY: GILOnceCell<Py<PyAny>> = GILOnceCell::new();
+
+fn asarray<'py>(py: Python<'py>) -> PyResult<&'py Bound<'py, PyAny>> {
+    ASARRAY
+        .get_or_try_init(py, || -> PyResult<Py<PyAny>> {
+            Ok(py.import("numpy")?.getattr("asarray")?.unbind())
+        })
+        .map(|f| f.bind(py))
+}
+
+/// The argument as a read-only float64 array (see the module docs).
+pub fn array<'py>(
+    obj: &Bound<'py, PyAny>,
+    function: &str,
+    name: &str,
+) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
+    if let Ok(a) = obj.downcast::<PyArrayDyn<f64>>() {
+        return Ok(a.readonly());
+    }
+    if obj.is_none() {
+        return Err(PyTypeError::new_err(format!(
+            "{function}: {name} must be an array of numbers, not None"
+        )));
+    }
+    if obj.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(format!(
+            "{function}: {name} must be an array of numbers, not a string"
+        )));
+    }
+    let py = obj.py();
+    let a = match asarray(py)?.call1((obj,)) {
+        Ok(a) => a,
+        Err(e) if e.is_instance_of::<PyValueError>(py) => {
+            return Err(dimension_mismatch(format!(
+                "{function}: {name} is not a rectangular array of numbers ({})",
+                e.value(py)
+            )))
+        }
+        Err(e) => return Err(e),
+    };
+    let kind: char = a.getattr("dtype")?.getattr("kind")?.extract()?;
+    if !matches!(kind, 'b' | 'i' | 'u' | 'f') {
+        let dtype = a.getattr("dtype")?.str()?.to_string();
+        return Err(PyTypeError::new_err(format!(
+            "{function}: {name} must hold real numbers (got an array of dtype {dtype})"
+        )));
+    }
+    let a = if kind == 'f' && a.downcast::<PyArrayDyn<f64>>().is_ok() {
+        a
+    } else {
+        a.call_method1("astype", ("float64",))?
+    };
+    Ok(a.downcast_into::<PyArrayDyn<f64>>()?.readonly())
+}
+
+fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [] => "a scalar".to_owned(),
+        [n] => format!("shape ({n},)"),
+        s => format!(
+            "shape ({})",
+            s.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")
+        ),
+    }
+}
+
+/// A fixed-size matrix argument (`R` 3×3, `T` 4×4, …).
+pub fn fixed_mat<const R: usize, const C: usize>(
+    obj: &Bound<'_, PyAny>,
+    function: &str,
+    name: &str,
+) -> PyResult<SMatrix<f64, R, C>> {
+    let a = array(obj, function, name)?;
+    let v = a.as_array();
+    if v.shape() != [R, C] {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be {R}x{C} (got {})",
+            shape_str(v.shape())
+        )));
+    }
+    let v = v.into_dimensionality::<Ix2>().expect("checked 2-D");
+    Ok(SMatrix::<f64, R, C>::from_fn(|i, j| v[[i, j]]))
+}
+
+/// A 3×3 matrix argument.
+pub fn mat3(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Matrix3<f64>> {
+    fixed_mat::<3, 3>(obj, function, name)
+}
+
+/// A 4×4 matrix argument.
+pub fn mat4(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Matrix4<f64>> {
+    fixed_mat::<4, 4>(obj, function, name)
+}
+
+/// A vector argument of any length: a 1-D array (or a 2-D column or row).
+pub fn dvec(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DVector<f64>> {
+    let a = array(obj, function, name)?;
+    let v = a.as_array();
+    if v.ndim() == 1 || (v.ndim() == 2 && (v.shape()[0] == 1 || v.shape()[1] == 1)) {
+        return Ok(DVector::from_iterator(v.len(), v.iter().copied()));
+    }
+    Err(dimension_mismatch(format!(
+        "{function}: {name} must be a vector (got {})",
+        shape_str(v.shape())
+    )))
+}
+
+/// A vector argument of fixed length `R` (`omg` 3, `V` 6, `g` 3, `Ftip` 6, …).
+pub fn fixed_vec<const R: usize>(
+    obj: &Bound<'_, PyAny>,
+    function: &str,
+    name: &str,
+) -> PyResult<SMatrix<f64, R, 1>> {
+    let a = array(obj, function, name)?;
+    let v = a.as_array();
+    let is_vec = v.ndim() == 1 || (v.ndim() == 2 && (v.shape()[0] == 1 || v.shape()[1] == 1));
+    if !is_vec || v.len() != R {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be a {R}-vector (got {})",
+            shape_str(v.shape())
+        )));
+    }
+    Ok(SMatrix::<f64, R, 1>::from_iterator(v.iter().copied()))
+}
+
+/// A 3-vector argument.
+pub fn vec3(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Vector3<f64>> {
+    fixed_vec::<3>(obj, function, name)
+}
+
+/// A 6-vector argument.
+pub fn vec6(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Vector6<f64>> {
+    fixed_vec::<6>(obj, function, name)
+}
+
+/// A matrix argument of any size (`Slist`, `Blist`, …): 2-D.
+pub fn dmat(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DMatrix<f64>> {
+    let a = array(obj, function, name)?;
+    let v = a.as_array();
+    if v.ndim() != 2 {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be a matrix (got {})",
+            shape_str(v.shape())
+        )));
+    }
+    let v = v.into_dimensionality::<Ix2>().expect("checked 2-D");
+    Ok(DMatrix::from_fn(v.nrows(), v.ncols(), |i, j| v[[i, j]]))
+}
+
+/// An N×`cols` matrix argument (`thetamat`, `Ftipmat`, …): 2-D, or an empty sequence for
+/// N = 0 rows.
+pub fn rows_mat(
+    obj: &Bound<'_, PyAny>,
+    function: &str,
+    name: &str,
+    cols: usize,
+) -> PyResult<DMatrix<f64>> {
+    let a = array(obj, function, name)?;
+    let v = a.as_array();
+    if v.ndim() == 1 && v.is_empty() {
+        return Ok(DMatrix::zeros(0, cols));
+    }
+    if v.ndim() != 2 {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be an N x {cols} matrix (got {})",
+            shape_str(v.shape())
+        )));
+    }
+    let v = v.into_dimensionality::<Ix2>().expect("checked 2-D");
+    Ok(DMatrix::from_fn(v.nrows(), v.ncols(), |i, j| v[[i, j]]))
+}
+
+/// A list of D×D matrices (`Mlist` 4×4, `Glist` 6×6): a k×D×D array, a sequence of D×D
+/// arrays, or an empty sequence.
+pub fn mat_list<const D: usize>(
+    obj: &Bound<'_, PyAny>,
+    function: &str,
+    name: &str,
+) -> PyResult<Vec<SMatrix<f64, D, D>>> {
+    let a = array(obj, function, name)?;
+    let v = a.as_array();
+    if v.is_empty() && v.ndim() == 1 {
+        return Ok(Vec::new());
+    }
+    if v.ndim() != 3 || v.shape()[1] != D || v.shape()[2] != D {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be a list of {D}x{D} matrices (got {})",
+            shape_str(v.shape())
+        )));
+    }
+    Ok((0..v.shape()[0])
+        .map(|k| SMatrix::<f64, D, D>::from_fn(|i, j| v[[k, i, j]]))
+        .collect())
+}
+
+/// `Mlist`: a list of 4×4 frames.
+pub fn mlist(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Vec<Matrix4<f64>>> {
+    mat_list::<4>(obj, function, name)
+}
+
+/// `Glist`: a list of 6×6 spatial inertias.
+pub fn glist(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Vec<Matrix6<f64>>> {
+    mat_list::<6>(obj, function, name)
+}
+
+/// A real scalar argument (`eomg`, `Tf`, `dt`, `Kp`, …): a Python or NumPy number, or a
+/// one-element array. `None`, strings and other objects raise `TypeError`.
+pub fn scalar(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<f64> {
+    if let Ok(f) = obj.downcast::<PyFloat>() {
+        return Ok(f.value());
+    }
+    if obj.is_none() || obj.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(format!(
+            "{function}: {name} must be a real number (got {})",
+            obj.get_type().name()?
+        )));
+    }
+    if obj.is_instance_of::<PyInt>() {
+        // Exact for every integer a double can hold; larger ones round, as float() does.
+        return match obj.extract::<f64>() {
+            Ok(x) => Ok(x),
+            Err(_) => Err(invalid_argument(format!(
+                "{function}: {name} = {obj} does not fit a double"
+            ))),
+        };
+    }
+    let a = array(obj, function, name)?;
+    let v = a.as_array();
+    if v.len() != 1 {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be a number (got {})",
+            shape_str(v.shape())
+        )));
+    }
+    Ok(*v.iter().next().expect("one element"))
+}
+
+/// A non-negative integer argument (`N`, `method`, `intRes`). A Python or NumPy integer, or
+/// a float with an integral value (the reference applies `int()` to `N`). A negative,
+/// fractional or huge value is outside every function's domain: `InvalidArgument`, with
+/// the value the caller passed.
+pub fn count(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<u64> {
+    if obj.is_instance_of::<PyBool>() || obj.is_none() || obj.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(format!(
+            "{function}: {name} must be an integer (got {})",
+            obj.get_type().name()?
+        )));
+    }
+    let outside = |shown: String| {
+        invalid_argument(format!(
+            "{function}: {name} = {shown} is not a non-negative integer"
+        ))
+    };
+    match obj.extract::<i128>() {
+        Ok(i) if (0..=u64::MAX as i128).contains(&i) => return Ok(i as u64),
+        Ok(i) => return Err(outside(i.to_string())),
+        Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => {
+            return Err(outside(obj.str()?.to_string()))
+        }
+        Err(_) => {}
+    }
+    let x = scalar(obj, function, name)?;
+    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x < u64::MAX as f64 {
+        Ok(x as u64)
+    } else {
+        Err(outside(crate::errors::fmt_g(x)))
+    }
+}
+
+/// A matrix as a new 2-D array.
+pub fn out_mat<'py, R, C, S>(
+    py: Python<'py>,
+    m: &nalgebra::Matrix<f64, R, C, S>,
+) -> Bound<'py, PyArray2<f64>>
+where
+    R: nalgebra::Dim,
+    C: nalgebra::Dim,
+    S: nalgebra::RawStorage<f64, R, C>,
+{
+    let (r, c) = m.shape();
+    numpy::ndarray::Array2::from_shape_fn((r, c), |(i, j)| m[(i, j)]).into_pyarray(py)
+}
+
+/// A vector as a new 1-D array.
+pub fn out_vec<'py, R, S>(
+    py: Python<'py>,
+    v: &nalgebra::Matrix<f64, R, nalgebra::U1, S>,
+) -> Bound<'py, PyArray1<f64>>
+where
+    R: nalgebra::Dim,
+    S: nalgebra::RawStorage<f64, R, nalgebra::U1>,
+{
+    PyArray1::from_iter(py, v.iter().copied())
+}

@@ -1,0 +1,29 @@
+//! `modern_robotics_rs._core`: the Python extension module over the Rust crate
+//! `modern_robotics` (pyo3 + numpy).
+//!
+//! * the 47 functions of the reference `modern_robotics` 1.1.1 under its names, argument
+//!   names and order, returning what it returns (`functions`);
+//! * `Model` with per-state and batched, multi-core methods (`model`);
+//! * the exceptions `ModernRoboticsError` (a `ValueError`) and its subclasses
+//!   `DimensionMismatch`, `InvalidArgument`, `Singular` (`errors`).
+//!
+//! The Python package `modern_robotics_rs` re-exports everything from here.
+
+mod convert;
+mod errors;
+mod functions;
+mod model;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("ModernRoboticsError", py.get_type::<errors::ModernRoboticsError>())?;
+    m.add("DimensionMismatch", py.get_type::<errors::DimensionMismatch>())?;
+    m.add("InvalidArgument", py.get_type::<errors::InvalidArgument>())?;
+    m.add("Singular", py.get_type::<errors::Singular>())?;
+    m.add_class::<model::PyModel>()?;
+    functions::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,516 @@
+//! `Model`: the crate's reusable robot model as a Python class, with per-state methods and
+//! batched forms over arrays of states.
+//!
+//! The batched methods take N states as N x n arrays (one state per row), release the GIL,
+//! split the rows across rayon's worker threads (each worker has its own copy of the
+//! model's workspace) and write every row with the same code as the per-state method, so
+//! row k of a batched result is bit-identical to the per-state call on row k. They write
+//! into `out=` (a C-contiguous, writeable float64 array of exactly the result's shape) when
+//! given, and return it; otherwise into a new array. `threads=k` runs on a pool of k
+//! threads; by default rayon's global pool (one thread per core, or `RAYON_NUM_THREADS`).
+
+#![allow(non_snake_case)]
+
+use modern_robotics::model::Model;
+use modern_robotics::Error;
+use nalgebra::{DMatrix, Vector3, Vector6};
+use numpy::ndarray::Ix2;
+use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use rayon::prelude::*;
+use std::borrow::Cow;
+
+use crate::convert::{array, dmat, dvec, glist, mat4, mlist, out_mat, out_vec, vec3};
+use crate::errors::{dimension_mismatch, invalid_argument, to_py};
+
+type Any<'py> = Bound<'py, PyAny>;
+
+/// An open chain prepared once for many kinematics and dynamics evaluations.
+///
+/// Model(M, Slist, Mlist, Glist): M the 4x4 home configuration of the end-effector, Slist
+/// the 6xn space screw axes (columns), Mlist the n+1 4x4 link frames M_{i-1,i} (at the
+/// centres of mass, the last one the end-effector), Glist the n 6x6 spatial inertias.
+/// The per-state methods compute what FKinSpace, JacobianSpace, InverseDynamics,
+/// MassMatrix and ForwardDynamics compute (to rounding); the *_batch methods do the same
+/// over N states at once, on every core, bit-identical to the per-state methods.
+#[pyclass(name = "Model", module = "modern_robotics_rs")]
+pub struct PyModel {
+    model: Model,
+}
+
+/// A batched input: N x `cols` rows, as a row-major slice (borrowed when the array is
+/// already C-contiguous float64, copied otherwise).
+struct Rows<'a> {
+    data: Cow<'a, [f64]>,
+    n: usize,
+}
+
+fn rows_of<'a>(
+    a: &'a numpy::PyReadonlyArrayDyn<'_, f64>,
+    function: &str,
+    name: &str,
+    cols: usize,
+) -> PyResult<Rows<'a>> {
+    let v = a.as_array();
+    if v.ndim() != 2 || v.shape()[1] != cols {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be an N x {cols} array (got shape {:?})",
+            v.shape()
+        )));
+    }
+    let n = v.shape()[0];
+    let data = match a.as_slice() {
+        Ok(s) => Cow::Borrowed(s),
+        Err(_) => Cow::Owned(v.into_dimensionality::<Ix2>().expect("2-D").iter().copied().collect()),
+    };
+    Ok(Rows { data, n })
+}
+
+/// `Ftip` of a batched dynamics call: one 6-vector for every state, or N x 6.
+enum Wrenches<'a> {
+    One(Vector6<f64>),
+    Each(Rows<'a>),
+}
+
+impl Wrenches<'_> {
+    fn at(&self, k: usize) -> Vector6<f64> {
+        match self {
+            Wrenches::One(f) => *f,
+            Wrenches::Each(r) => Vector6::from_column_slice(&r.data[6 * k..6 * k + 6]),
+        }
+    }
+}
+
+fn check_rows(function: &str, name: &str, got: usize, want: usize) -> PyResult<()> {
+    if got != want {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} has {got} rows but thetamat has {want}"
+        )));
+    }
+    Ok(())
+}
+
+/// The output array: `out` checked, or a new C-ordered array of `shape`.
+fn output<'py>(
+    py: Python<'py>,
+    out: Option<Bound<'py, PyAny>>,
+    shape: &[usize],
+    function: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    match out {
+        None => Ok(unsafe { PyArrayDyn::<f64>::new(py, shape, false) }),
+        Some(o) => {
+            let a = o.downcast_into::<PyArrayDyn<f64>>().map_err(|_| {
+                PyTypeError::new_err(format!("{function}: out must be a float64 numpy array"))
+            })?;
+            if a.shape() != shape {
+                return Err(dimension_mismatch(format!(
+                    "{function}: out has shape {:?} but the result has shape {shape:?}",
+                    a.shape()
+                )));
+            }
+            if !a.is_c_contiguous() {
+                return Err(invalid_argument(format!(
+                    "{function}: out must be C-contiguous"
+                )));
+            }
+            Ok(a)
+        }
+    }
+}
+
+/// Runs `body(model, scratch, k, chunk)` for every row k with its output chunk of `stride`
+/// entries, on `threads` threads (rayon's global pool if None). Returns the error of the
+/// lowest failing row, if any.
+fn run_rows<S, F>(
+    model: &Model,
+    threads: Option<usize>,
+    out: &mut [f64],
+    stride: usize,
+    scratch: impl Fn() -> S + Sync + Send,
+    body: F,
+) -> Result<(), (usize, Error)>
+where
+    S: Send,
+    F: Fn(&mut Model, &mut S, usize, &mut [f64]) -> modern_robotics::Result<()> + Sync + Send,
+{
+    if stride == 0 || out.is_empty() {
+        return Ok(());
+    }
+    let mut work = move || {
+        out.par_chunks_mut(stride)
+            .enumerate()
+            .map_init(
+                || (model.clone(), scratch()),
+                |(m, s), (k, chunk)| body(m, s, k, chunk).err().map(|e| (k, e)),
+            )
+            .flatten()
+            .min_by_key(|(k, _)| *k)
+    };
+    let first = match threads {
+        None => work(),
+        Some(t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .expect("a thread pool of a positive size")
+            .install(work),
+    };
+    match first {
+        None => Ok(()),
+        Some(e) => Err(e),
+    }
+}
+
+fn check_threads(threads: Option<usize>, function: &str) -> PyResult<()> {
+    if threads == Some(0) {
+        return Err(invalid_argument(format!(
+            "{function}: threads = 0 (must be at least 1, or None for every core)"
+        )));
+    }
+    Ok(())
+}
+
+fn batch_error(function: &str, (k, e): (usize, Error)) -> PyErr {
+    let py_err = to_py(e);
+    Python::with_gil(|py| {
+        let msg = py_err.value(py).to_string();
+        let cls = py_err.get_type(py);
+        PyErr::from_type(cls, format!("{function}: state {k}: {msg}"))
+    })
+}
+
+fn copy_row_major(m: &DMatrix<f64>, chunk: &mut [f64]) {
+    let c = m.ncols();
+    for i in 0..m.nrows() {
+        for j in 0..c {
+            chunk[i * c + j] = m[(i, j)];
+        }
+    }
+}
+
+#[pymethods]
+impl PyModel {
+    #[new]
+    #[pyo3(signature = (M, Slist, Mlist, Glist))]
+    fn new(M: &Any<'_>, Slist: &Any<'_>, Mlist: &Any<'_>, Glist: &Any<'_>) -> PyResult<Self> {
+        const F: &str = "Model";
+        let m = mat4(M, F, "M")?;
+        let s = dmat(Slist, F, "Slist")?;
+        let ml = mlist(Mlist, F, "Mlist")?;
+        let gl = glist(Glist, F, "Glist")?;
+        Ok(PyModel {
+            model: Model::new(&m, &s, &ml, &gl).map_err(to_py)?,
+        })
+    }
+
+    /// Number of joints n.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Model(dof={})", self.model.dof())
+    }
+
+    /// fkin_space(thetalist) -> ndarray 4x4
+    ///
+    /// Forward kinematics in the space frame, T = e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M (Eq. 4.14).
+    #[pyo3(signature = (thetalist))]
+    fn fkin_space<'py>(&self, py: Python<'py>, thetalist: &Any<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let th = dvec(thetalist, "Model.fkin_space", "thetalist")?;
+        Ok(out_mat(py, &self.model.fkin_space(th.as_slice()).map_err(to_py)?))
+    }
+
+    /// jacobian_space(thetalist) -> ndarray 6xn
+    ///
+    /// The space Jacobian J_s(θ) (Eq. 5.11).
+    #[pyo3(signature = (thetalist))]
+    fn jacobian_space<'py>(&self, py: Python<'py>, thetalist: &Any<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let th = dvec(thetalist, "Model.jacobian_space", "thetalist")?;
+        let mut js = DMatrix::zeros(6, self.model.dof());
+        self.model.jacobian_space_into(th.as_slice(), &mut js).map_err(to_py)?;
+        Ok(out_mat(py, &js))
+    }
+
+    /// inverse_dynamics(thetalist, dthetalist, ddthetalist, g, Ftip) -> ndarray (n,)
+    ///
+    /// τ = M(θ)θ̈ + c(θ, θ̇) + g(θ) + Jᵀ(θ)F_tip by the RNEA (Eqs. 8.50–8.56).
+    #[pyo3(signature = (thetalist, dthetalist, ddthetalist, g, Ftip))]
+    fn inverse_dynamics<'py>(
+        &mut self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+        dthetalist: &Any<'py>,
+        ddthetalist: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        const F: &str = "Model.inverse_dynamics";
+        let th = dvec(thetalist, F, "thetalist")?;
+        let dth = dvec(dthetalist, F, "dthetalist")?;
+        let ddth = dvec(ddthetalist, F, "ddthetalist")?;
+        let g = vec3(g, F, "g")?;
+        let ftip = crate::convert::vec6(Ftip, F, "Ftip")?;
+        let mut tau = nalgebra::DVector::zeros(self.model.dof());
+        self.model
+            .inverse_dynamics_into(th.as_slice(), dth.as_slice(), ddth.as_slice(), &g, &ftip, tau.as_mut_slice())
+            .map_err(to_py)?;
+        Ok(out_vec(py, &tau))
+    }
+
+    /// mass_matrix(thetalist) -> ndarray nxn
+    ///
+    /// The joint-space mass matrix M(θ) (Eq. 8.1), by the composite-rigid-body algorithm.
+    #[pyo3(signature = (thetalist))]
+    fn mass_matrix<'py>(&mut self, py: Python<'py>, thetalist: &Any<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let th = dvec(thetalist, "Model.mass_matrix", "thetalist")?;
+        let n = self.model.dof();
+        let mut m = DMatrix::zeros(n, n);
+        self.model.mass_matrix_into(th.as_slice(), &mut m).map_err(to_py)?;
+        Ok(out_mat(py, &m))
+    }
+
+    /// forward_dynamics(thetalist, dthetalist, taulist, g, Ftip) -> ndarray (n,)
+    ///
+    /// θ̈ from Eq. 8.1 by the articulated-body algorithm. Raises Singular if M(θ) is not
+    /// positive definite.
+    #[pyo3(signature = (thetalist, dthetalist, taulist, g, Ftip))]
+    fn forward_dynamics<'py>(
+        &mut self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+        dthetalist: &Any<'py>,
+        taulist: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        const F: &str = "Model.forward_dynamics";
+        let th = dvec(thetalist, F, "thetalist")?;
+        let dth = dvec(dthetalist, F, "dthetalist")?;
+        let tau = dvec(taulist, F, "taulist")?;
+        let g = vec3(g, F, "g")?;
+        let ftip = crate::convert::vec6(Ftip, F, "Ftip")?;
+        let mut dd = nalgebra::DVector::zeros(self.model.dof());
+        self.model
+            .forward_dynamics_into(th.as_slice(), dth.as_slice(), tau.as_slice(), &g, &ftip, dd.as_mut_slice())
+            .map_err(to_py)?;
+        Ok(out_vec(py, &dd))
+    }
+
+    /// fkin_space_batch(thetamat, out=None, threads=None) -> ndarray Nx4x4
+    ///
+    /// fkin_space of each row of thetamat (N x n), on every core.
+    #[pyo3(signature = (thetamat, out=None, threads=None))]
+    fn fkin_space_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        const F: &str = "Model.fkin_space_batch";
+        check_threads(threads, F)?;
+        let n = self.model.dof();
+        let a = array(thetamat, F, "thetamat")?;
+        let th = rows_of(&a, F, "thetamat", n)?;
+        let res = output(py, out, &[th.n, 4, 4], F)?;
+        {
+            let mut w = res.try_readwrite().map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
+            let o = w.as_slice_mut().expect("C-contiguous");
+            let model = &self.model;
+            let data: &[f64] = &th.data;
+            py.allow_threads(|| {
+                run_rows(model, threads, o, 16, || (), |m, _, k, chunk| {
+                    let t = m.fkin_space(&data[k * n..(k + 1) * n])?;
+                    for i in 0..4 {
+                        for j in 0..4 {
+                            chunk[4 * i + j] = t[(i, j)];
+                        }
+                    }
+                    Ok(())
+                })
+            })
+            .map_err(|e| batch_error(F, e))?;
+        }
+        Ok(res)
+    }
+
+    /// jacobian_space_batch(thetamat, out=None, threads=None) -> ndarray Nx6xn
+    ///
+    /// jacobian_space of each row of thetamat (N x n), on every core.
+    #[pyo3(signature = (thetamat, out=None, threads=None))]
+    fn jacobian_space_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        const F: &str = "Model.jacobian_space_batch";
+        check_threads(threads, F)?;
+        let n = self.model.dof();
+        let a = array(thetamat, F, "thetamat")?;
+        let th = rows_of(&a, F, "thetamat", n)?;
+        let res = output(py, out, &[th.n, 6, n], F)?;
+        {
+            let mut w = res.try_readwrite().map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
+            let o = w.as_slice_mut().expect("C-contiguous");
+            let model = &self.model;
+            let data: &[f64] = &th.data;
+            py.allow_threads(|| {
+                run_rows(model, threads, o, 6 * n, || DMatrix::zeros(6, n), |m, js, k, chunk| {
+                    m.jacobian_space_into(&data[k * n..(k + 1) * n], js)?;
+                    copy_row_major(js, chunk);
+                    Ok(())
+                })
+            })
+            .map_err(|e| batch_error(F, e))?;
+        }
+        Ok(res)
+    }
+
+    /// mass_matrix_batch(thetamat, out=None, threads=None) -> ndarray Nxnxn
+    ///
+    /// mass_matrix of each row of thetamat (N x n), on every core.
+    #[pyo3(signature = (thetamat, out=None, threads=None))]
+    fn mass_matrix_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        const F: &str = "Model.mass_matrix_batch";
+        check_threads(threads, F)?;
+        let n = self.model.dof();
+        let a = array(thetamat, F, "thetamat")?;
+        let th = rows_of(&a, F, "thetamat", n)?;
+        let res = output(py, out, &[th.n, n, n], F)?;
+        {
+            let mut w = res.try_readwrite().map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
+            let o = w.as_slice_mut().expect("C-contiguous");
+            let model = &self.model;
+            let data: &[f64] = &th.data;
+            py.allow_threads(|| {
+                run_rows(model, threads, o, n * n, || DMatrix::zeros(n, n), |m, mm, k, chunk| {
+                    m.mass_matrix_into(&data[k * n..(k + 1) * n], mm)?;
+                    copy_row_major(mm, chunk);
+                    Ok(())
+                })
+            })
+            .map_err(|e| batch_error(F, e))?;
+        }
+        Ok(res)
+    }
+
+    /// inverse_dynamics_batch(thetamat, dthetamat, ddthetamat, g, Ftip, out=None,
+    /// threads=None) -> ndarray Nxn
+    ///
+    /// inverse_dynamics of each row of thetamat, dthetamat, ddthetamat (N x n); g a
+    /// 3-vector, Ftip a 6-vector for every state or an N x 6 array. On every core.
+    #[pyo3(signature = (thetamat, dthetamat, ddthetamat, g, Ftip, out=None, threads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn inverse_dynamics_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        dthetamat: &Any<'py>,
+        ddthetamat: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        const F: &str = "Model.inverse_dynamics_batch";
+        self.dynamics_batch(py, F, thetamat, dthetamat, ddthetamat, "dthetamat", "ddthetamat", g, Ftip, out, threads, false)
+    }
+
+    /// forward_dynamics_batch(thetamat, dthetamat, taumat, g, Ftip, out=None,
+    /// threads=None) -> ndarray Nxn
+    ///
+    /// forward_dynamics of each row of thetamat, dthetamat, taumat (N x n); g a 3-vector,
+    /// Ftip a 6-vector for every state or an N x 6 array. On every core. Raises Singular
+    /// (naming the first singular state) if a mass matrix is not positive definite.
+    #[pyo3(signature = (thetamat, dthetamat, taumat, g, Ftip, out=None, threads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn forward_dynamics_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        dthetamat: &Any<'py>,
+        taumat: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        const F: &str = "Model.forward_dynamics_batch";
+        self.dynamics_batch(py, F, thetamat, dthetamat, taumat, "dthetamat", "taumat", g, Ftip, out, threads, true)
+    }
+}
+
+impl PyModel {
+    /// The shared body of the two batched dynamics calls: rows (θ, θ̇, x) with x = θ̈
+    /// (inverse) or τ (forward).
+    #[allow(clippy::too_many_arguments)]
+    fn dynamics_batch<'py>(
+        &self,
+        py: Python<'py>,
+        function: &'static str,
+        thetamat: &Any<'py>,
+        dthetamat: &Any<'py>,
+        xmat: &Any<'py>,
+        dname: &str,
+        xname: &str,
+        g: &Any<'py>,
+        ftip: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<usize>,
+        forward: bool,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let f = function;
+        check_threads(threads, f)?;
+        let n = self.model.dof();
+        let a0 = array(thetamat, f, "thetamat")?;
+        let th = rows_of(&a0, f, "thetamat", n)?;
+        let a1 = array(dthetamat, f, dname)?;
+        let dth = rows_of(&a1, f, dname, n)?;
+        check_rows(f, dname, dth.n, th.n)?;
+        let a2 = array(xmat, f, xname)?;
+        let x = rows_of(&a2, f, xname, n)?;
+        check_rows(f, xname, x.n, th.n)?;
+        let g: Vector3<f64> = vec3(g, f, "g")?;
+        let a3 = array(ftip, f, "Ftip")?;
+        let wrenches = if a3.as_array().ndim() == 1 {
+            Wrenches::One(crate::convert::vec6(ftip, f, "Ftip")?)
+        } else {
+            let r = rows_of(&a3, f, "Ftip", 6)?;
+            check_rows(f, "Ftip", r.n, th.n)?;
+            Wrenches::Each(r)
+        };
+        let res = output(py, out, &[th.n, n], f)?;
+        {
+            let mut w = res
+                .try_readwrite()
+                .map_err(|e| invalid_argument(format!("{f}: out: {e}")))?;
+            let o = w.as_slice_mut().expect("C-contiguous");
+            let model = &self.model;
+            let (th, dth, x, wrenches) = (&th.data[..], &dth.data[..], &x.data[..], &wrenches);
+            py.allow_threads(|| {
+                run_rows(model, threads, o, n, || (), |m, _, k, chunk| {
+                    let r = k * n..(k + 1) * n;
+                    let ft = wrenches.at(k);
+                    if forward {
+                        m.forward_dynamics_into(&th[r.clone()], &dth[r.clone()], &x[r], &g, &ft, chunk)
+                    } else {
+                        m.inverse_dynamics_into(&th[r.clone()], &dth[r.clone()], &x[r], &g, &ft, chunk)
+                    }
+                })
+            })
+            .map_err(|e| batch_error(f, e))?;
+        }
+        Ok(res)
+    }
+}
