@@ -2,7 +2,8 @@
 """The conformance report: one table, function x backend.
 
 Reads the JSON files written by the runners (``mr_conformance --json``,
-``mr_conformance_cpp --json``, ``mr_conformance_capi --json``; format in
+``mr_conformance_cpp --json``, ``mr_conformance_capi --json``,
+``mr_conformance_python --json``; format in
 conformance/RUNNERS.md), prints the table (cases, passed, max abs err, max rel err per
 backend), and writes
 
@@ -38,7 +39,7 @@ ORDER = [
     "CubicTimeScaling", "QuinticTimeScaling", "JointTrajectory", "ScrewTrajectory",
     "CartesianTrajectory", "ComputedTorque", "SimulateControl",
 ]
-BACKEND_ORDER = ["rust", "cpp", "capi"]
+BACKEND_ORDER = ["rust", "cpp", "capi", "python"]
 MAX_MD_FAILURES = 20
 KEYS = ("cases", "passed", "failed", "max_abs_err", "max_rel_err")
 

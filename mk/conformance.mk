@@ -15,24 +15,28 @@
 # by conformance/cpp/CMakeLists.txt in the shared CMake build (listed in
 # build/cmake/conformance/cpp/backends.txt: cpp when modern_robotics::cpp exists, capi when
 # modern_robotics::rust exists). A listed backend that produces no results fails the report.
+# python (conformance/python/mr_conformance_python over the installed modern_robotics_rs)
+# when mk/python.mk exists.
 
 CONFORMANCE_OUT      := $(BUILD)/conformance
 CONFORMANCE_RUST     := $(ROOT)/target/release/mr_conformance
 CONFORMANCE_CPP_DIR  := $(BUILD)/cmake/conformance/cpp
 # The C++ side is built by helper C1's `cmake-build` (mk/cpp.mk) when that file exists.
 CONFORMANCE_CMAKE    := $(if $(wildcard $(ROOT)/mk/cpp.mk),cmake-build,)
+CONFORMANCE_PYTHON   := $(if $(wildcard $(ROOT)/mk/python.mk),$(ROOT)/conformance/python/mr_conformance_python,)
+CONFORMANCE_PY_BUILD := $(if $(CONFORMANCE_PYTHON),python-install,)
 RUNNER_SELFTEST_FIXTURE ?= fixtures/FKinSpace.json
 
 .PHONY: conformance test-conformance test-runners conformance-build
 TEST_TARGETS += test-conformance test-runners
 
-conformance-build: deps-rust $(CONFORMANCE_CMAKE)
+conformance-build: deps-rust $(CONFORMANCE_CMAKE) $(CONFORMANCE_PY_BUILD)
 	cargo build --release --locked -j $(JOBS) -p mr_conformance
 
 # $(1): fixture directory, $(2): output directory. Runs every runner (all of them, even
 # after a failure, so the report shows every backend), then the report.
 define mr_conformance_run
-rm -f $(2)/rust.json $(2)/cpp.json $(2)/capi.json $(2)/report.json $(2)/report.md; \
+rm -f $(2)/rust.json $(2)/cpp.json $(2)/capi.json $(2)/python.json $(2)/report.json $(2)/report.md; \
 mkdir -p $(2); status=0; expect=rust; results="$(2)/rust.json"; \
 echo "--- rust: $(CONFORMANCE_RUST) $(1)"; \
 $(CONFORMANCE_RUST) $(1) --json $(2)/rust.json --quiet || status=1; \
@@ -41,6 +45,11 @@ for b in $$(cat $(CONFORMANCE_CPP_DIR)/backends.txt 2>/dev/null); do \
   echo "--- $$b: $(CONFORMANCE_CPP_DIR)/mr_conformance_$$b $(1)"; \
   $(CONFORMANCE_CPP_DIR)/mr_conformance_$$b $(1) --json $(2)/$$b.json --quiet || status=1; \
 done; \
+if [ -n "$(CONFORMANCE_PYTHON)" ]; then \
+  expect="$$expect,python"; results="$$results $(2)/python.json"; \
+  echo "--- python: $(CONFORMANCE_PYTHON) $(1)"; \
+  $(CONFORMANCE_PYTHON) $(1) --json $(2)/python.json --quiet || status=1; \
+fi; \
 echo; python3 $(ROOT)/conformance/report.py --expect "$$expect" --out $(2) --fixtures $(1) \
   $$results || status=1; \
 exit $$status
@@ -98,6 +107,7 @@ test-runners: conformance-build
 	runners="$(CONFORMANCE_RUST)"; \
 	for b in $$(cat $(CONFORMANCE_CPP_DIR)/backends.txt 2>/dev/null); do \
 	  runners="$$runners $(CONFORMANCE_CPP_DIR)/mr_conformance_$$b"; done; \
+	runners="$$runners $(CONFORMANCE_PYTHON)"; \
 	fail=0; mkdir -p "$$tmp/out"; \
 	for kind in none value shape flag function; do \
 	  mkdir -p "$$tmp/$$kind"; echo "ignored" > "$$tmp/$$kind/README.txt"; \

@@ -1,0 +1,44 @@
+# The Python package modern_robotics_rs (python/: pyo3 + numpy, built by maturin).
+#
+#   make python-install   build the package (release) and pip-install it into the venv
+#                         (the project's .venv by default; MR_PY_VENV=dir for another one);
+#                         rebuilt only when its sources or the crate's change
+#   make test-python      python-install, then cargo fmt/clippy of the extension and pytest
+#                         python/tests (the reference's docstring examples, a reference
+#                         script with only the import changed, bad inputs, Model and the
+#                         batched calls); part of `make test`
+#   make bench-python     batched UR5 FK over 10^6 states, one core and all cores, beside
+#                         the per-call loop; writes build/bench/python-batched.json
+#
+# Needs the Rust toolchain (deps-rust) and pip's access to PyPI for maturin (pinned in
+# python/pyproject.toml) and the test requirements (python/requirements-test.txt).
+
+MR_PY_VENV    ?= $(VENV)
+MR_PY         := $(MR_PY_VENV)/bin/python
+MR_PY_STAMP   := $(MR_PY_VENV)/.modern_robotics_rs-installed
+MR_PY_SOURCES := $(shell find python/src python/modern_robotics_rs rust/src -type f 2>/dev/null) \
+                 python/Cargo.toml python/pyproject.toml rust/Cargo.toml Cargo.lock
+MR_PY_BENCH_N ?= 1000000
+
+.PHONY: python-install test-python bench-python
+TEST_TARGETS += test-python
+
+python-install: deps-venv deps-rust $(MR_PY_STAMP)
+
+$(MR_PY_STAMP): $(MR_PY_SOURCES) python/requirements-test.txt conformance/requirements.txt
+	@test -x $(MR_PY) || python3 -m venv $(MR_PY_VENV)
+	$(MR_PY) -m pip install -q --disable-pip-version-check -r conformance/requirements.txt \
+	  -r python/requirements-test.txt
+	CARGO_BUILD_JOBS=$(JOBS) $(MR_PY) -m pip install -q --disable-pip-version-check \
+	  --force-reinstall --no-deps ./python
+	@touch $@
+
+test-python: python-install
+	cargo fmt -p modern_robotics_py -- --check
+	cargo clippy -q --locked -j $(JOBS) -p modern_robotics_py --all-targets -- -D warnings
+	cd python && MPLBACKEND=Agg $(MR_PY) -m pytest -q tests
+
+bench-python: python-install
+	@mkdir -p $(BUILD)/bench
+	$(MR_PY) python/bench/batched.py --states $(MR_PY_BENCH_N) --out $(BUILD)/bench/python-batched.json
+export MR_PYTHON := $(abspath $(MR_PY))
