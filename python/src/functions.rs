@@ -7,7 +7,7 @@
 
 use modern_robotics as mr;
 use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
 use crate::convert::{
@@ -42,15 +42,13 @@ pub fn NearZero(z: &Any<'_>) -> PyResult<bool> {
 
 /// Normalize(V) -> ndarray (same shape as V)
 ///
-/// V / ‖V‖ (Euclidean norm over all entries, computed without overflow or underflow).
-/// The zero vector is returned unchanged (the reference returns NaN).
+/// V / ‖V‖ for a vector V (1-D, or a column or row), the Euclidean norm computed by the
+/// crate. The zero vector is returned unchanged (the reference returns NaN).
 #[pyfunction]
 #[pyo3(signature = (V))]
 pub fn Normalize<'py>(py: Python<'py>, V: &Any<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let a = crate::convert::array(V, "Normalize", "V")?;
-    let v = a.as_array();
-    let shape = v.shape().to_vec();
-    let d = nalgebra::DVector::from_iterator(v.len(), v.iter().copied());
+    let d = dvec(V, "Normalize", "V")?;
+    let shape = crate::convert::array(V, "Normalize", "V")?.shape().to_vec();
     let n = mr::normalize(&d);
     let out = ArrayD::from_shape_vec(IxDyn(&shape), n.as_slice().to_vec())
         .expect("same number of elements");
