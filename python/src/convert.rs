@@ -80,7 +80,10 @@ fn shape_str(shape: &[usize]) -> String {
         [n] => format!("shape ({n},)"),
         s => format!(
             "shape ({})",
-            s.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")
+            s.iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     }
 }

@@ -21,12 +21,14 @@ type Vec1<'py> = Bound<'py, PyArray1<f64>>;
 
 fn method_u32(obj: &Any<'_>, function: &str) -> PyResult<u32> {
     let m = count(obj, function, "method")?;
-    u32::try_from(m).map_err(|_| invalid_argument(format!("{function}: method = {m} must be 3 or 5")))
+    u32::try_from(m)
+        .map_err(|_| invalid_argument(format!("{function}: method = {m} must be 3 or 5")))
 }
 
 fn usize_of(obj: &Any<'_>, function: &str, name: &str) -> PyResult<usize> {
     let v = count(obj, function, name)?;
-    usize::try_from(v).map_err(|_| invalid_argument(format!("{function}: {name} = {v} is too large")))
+    usize::try_from(v)
+        .map_err(|_| invalid_argument(format!("{function}: {name} = {v} is too large")))
 }
 
 // ---------------------------------------------------------------- basic helpers, Ch3
@@ -79,7 +81,10 @@ pub fn VecToso3<'py>(py: Python<'py>, omg: &Any<'py>) -> PyResult<Mat<'py>> {
 #[pyfunction]
 #[pyo3(signature = (so3mat))]
 pub fn so3ToVec<'py>(py: Python<'py>, so3mat: &Any<'py>) -> PyResult<Vec1<'py>> {
-    Ok(out_vec(py, &mr::so3_to_vec(&mat3(so3mat, "so3ToVec", "so3mat")?)))
+    Ok(out_vec(
+        py,
+        &mr::so3_to_vec(&mat3(so3mat, "so3ToVec", "so3mat")?),
+    ))
 }
 
 /// AxisAng3(expc3) -> (omghat ndarray (3,), theta float)
@@ -99,7 +104,10 @@ pub fn AxisAng3<'py>(py: Python<'py>, expc3: &Any<'py>) -> PyResult<(Vec1<'py>, 
 #[pyfunction]
 #[pyo3(signature = (so3mat))]
 pub fn MatrixExp3<'py>(py: Python<'py>, so3mat: &Any<'py>) -> PyResult<Mat<'py>> {
-    Ok(out_mat(py, &mr::matrix_exp3(&mat3(so3mat, "MatrixExp3", "so3mat")?)))
+    Ok(out_mat(
+        py,
+        &mr::matrix_exp3(&mat3(so3mat, "MatrixExp3", "so3mat")?),
+    ))
 }
 
 /// MatrixLog3(R) -> ndarray 3x3
@@ -156,7 +164,10 @@ pub fn VecTose3<'py>(py: Python<'py>, V: &Any<'py>) -> PyResult<Mat<'py>> {
 #[pyfunction]
 #[pyo3(signature = (se3mat))]
 pub fn se3ToVec<'py>(py: Python<'py>, se3mat: &Any<'py>) -> PyResult<Vec1<'py>> {
-    Ok(out_vec(py, &mr::se3_to_vec(&mat4(se3mat, "se3ToVec", "se3mat")?)))
+    Ok(out_vec(
+        py,
+        &mr::se3_to_vec(&mat4(se3mat, "se3ToVec", "se3mat")?),
+    ))
 }
 
 /// Adjoint(T) -> ndarray 6x6
@@ -203,7 +214,10 @@ pub fn AxisAng6<'py>(py: Python<'py>, expc6: &Any<'py>) -> PyResult<(Vec1<'py>, 
 #[pyfunction]
 #[pyo3(signature = (se3mat))]
 pub fn MatrixExp6<'py>(py: Python<'py>, se3mat: &Any<'py>) -> PyResult<Mat<'py>> {
-    Ok(out_mat(py, &mr::matrix_exp6(&mat4(se3mat, "MatrixExp6", "se3mat")?)))
+    Ok(out_mat(
+        py,
+        &mr::matrix_exp6(&mat4(se3mat, "MatrixExp6", "se3mat")?),
+    ))
 }
 
 /// MatrixLog6(T) -> ndarray 4x4
@@ -222,7 +236,10 @@ pub fn MatrixLog6<'py>(py: Python<'py>, T: &Any<'py>) -> PyResult<Mat<'py>> {
 #[pyfunction]
 #[pyo3(signature = (mat))]
 pub fn ProjectToSO3<'py>(py: Python<'py>, mat: &Any<'py>) -> PyResult<Mat<'py>> {
-    Ok(out_mat(py, &mr::project_to_so3(&mat3(mat, "ProjectToSO3", "mat")?)))
+    Ok(out_mat(
+        py,
+        &mr::project_to_so3(&mat3(mat, "ProjectToSO3", "mat")?),
+    ))
 }
 
 /// ProjectToSE3(mat) -> ndarray 4x4
@@ -231,7 +248,10 @@ pub fn ProjectToSO3<'py>(py: Python<'py>, mat: &Any<'py>) -> PyResult<Mat<'py>> 
 #[pyfunction]
 #[pyo3(signature = (mat))]
 pub fn ProjectToSE3<'py>(py: Python<'py>, mat: &Any<'py>) -> PyResult<Mat<'py>> {
-    Ok(out_mat(py, &mr::project_to_se3(&mat4(mat, "ProjectToSE3", "mat")?)))
+    Ok(out_mat(
+        py,
+        &mr::project_to_se3(&mat4(mat, "ProjectToSE3", "mat")?),
+    ))
 }
 
 /// DistanceToSO3(mat) -> float
@@ -457,7 +477,10 @@ pub fn MassMatrix<'py>(
     let ml = mlist(Mlist, F, "Mlist")?;
     let gl = glist(Glist, F, "Glist")?;
     let s = dmat(Slist, F, "Slist")?;
-    Ok(out_mat(py, &mr::mass_matrix(&th, &ml, &gl, &s).map_err(to_py)?))
+    Ok(out_mat(
+        py,
+        &mr::mass_matrix(&th, &ml, &gl, &s).map_err(to_py)?,
+    ))
 }
 
 /// VelQuadraticForces(thetalist, dthetalist, Mlist, Glist, Slist) -> ndarray (n,)
@@ -657,10 +680,9 @@ pub fn ForwardDynamicsTrajectory<'py>(
     let gl = glist(Glist, F, "Glist")?;
     let dt = scalar(dt, F, "dt")?;
     let int_res = usize_of(intRes, F, "intRes")?;
-    let (a, b) = mr::forward_dynamics_trajectory(
-        &th, &dth, &tau, &g, &ftip, &ml, &gl, &s, dt, int_res,
-    )
-    .map_err(to_py)?;
+    let (a, b) =
+        mr::forward_dynamics_trajectory(&th, &dth, &tau, &g, &ftip, &ml, &gl, &s, dt, int_res)
+            .map_err(to_py)?;
     Ok((out_mat(py, &a), out_mat(py, &b)))
 }
 
@@ -706,7 +728,10 @@ pub fn JointTrajectory<'py>(
     let tf = scalar(Tf, F, "Tf")?;
     let n = usize_of(N, F, "N")?;
     let m = method_u32(method, F)?;
-    Ok(out_mat(py, &mr::joint_trajectory(&a, &b, tf, n, m).map_err(to_py)?))
+    Ok(out_mat(
+        py,
+        &mr::joint_trajectory(&a, &b, tf, n, m).map_err(to_py)?,
+    ))
 }
 
 /// ScrewTrajectory(Xstart, Xend, Tf, N, method) -> list of N ndarray 4x4
@@ -872,14 +897,53 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         ($($f:ident),* $(,)?) => { $( m.add_function(wrap_pyfunction!($f, m)?)?; )* };
     }
     add!(
-        NearZero, Normalize, RotInv, VecToso3, so3ToVec, AxisAng3, MatrixExp3, MatrixLog3,
-        RpToTrans, TransToRp, TransInv, VecTose3, se3ToVec, Adjoint, ScrewToAxis, AxisAng6,
-        MatrixExp6, MatrixLog6, ProjectToSO3, ProjectToSE3, DistanceToSO3, DistanceToSE3,
-        TestIfSO3, TestIfSE3, FKinBody, FKinSpace, JacobianBody, JacobianSpace, IKinBody,
-        IKinSpace, ad, InverseDynamics, MassMatrix, VelQuadraticForces, GravityForces,
-        EndEffectorForces, ForwardDynamics, EulerStep, InverseDynamicsTrajectory,
-        ForwardDynamicsTrajectory, CubicTimeScaling, QuinticTimeScaling, JointTrajectory,
-        ScrewTrajectory, CartesianTrajectory, ComputedTorque, SimulateControl,
+        NearZero,
+        Normalize,
+        RotInv,
+        VecToso3,
+        so3ToVec,
+        AxisAng3,
+        MatrixExp3,
+        MatrixLog3,
+        RpToTrans,
+        TransToRp,
+        TransInv,
+        VecTose3,
+        se3ToVec,
+        Adjoint,
+        ScrewToAxis,
+        AxisAng6,
+        MatrixExp6,
+        MatrixLog6,
+        ProjectToSO3,
+        ProjectToSE3,
+        DistanceToSO3,
+        DistanceToSE3,
+        TestIfSO3,
+        TestIfSE3,
+        FKinBody,
+        FKinSpace,
+        JacobianBody,
+        JacobianSpace,
+        IKinBody,
+        IKinSpace,
+        ad,
+        InverseDynamics,
+        MassMatrix,
+        VelQuadraticForces,
+        GravityForces,
+        EndEffectorForces,
+        ForwardDynamics,
+        EulerStep,
+        InverseDynamicsTrajectory,
+        ForwardDynamicsTrajectory,
+        CubicTimeScaling,
+        QuinticTimeScaling,
+        JointTrajectory,
+        ScrewTrajectory,
+        CartesianTrajectory,
+        ComputedTorque,
+        SimulateControl,
     );
     Ok(())
 }

@@ -19,8 +19,14 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
-    m.add("ModernRoboticsError", py.get_type::<errors::ModernRoboticsError>())?;
-    m.add("DimensionMismatch", py.get_type::<errors::DimensionMismatch>())?;
+    m.add(
+        "ModernRoboticsError",
+        py.get_type::<errors::ModernRoboticsError>(),
+    )?;
+    m.add(
+        "DimensionMismatch",
+        py.get_type::<errors::DimensionMismatch>(),
+    )?;
     m.add("InvalidArgument", py.get_type::<errors::InvalidArgument>())?;
     m.add("Singular", py.get_type::<errors::Singular>())?;
     m.add_class::<model::PyModel>()?;

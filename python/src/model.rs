@@ -60,9 +60,16 @@ fn rows_of<'a>(
         )));
     }
     let n = v.shape()[0];
+    // Borrowed only when C-ordered (as_slice also accepts Fortran order, in the wrong order).
     let data = match a.as_slice() {
-        Ok(s) => Cow::Borrowed(s),
-        Err(_) => Cow::Owned(v.into_dimensionality::<Ix2>().expect("2-D").iter().copied().collect()),
+        Ok(s) if a.is_c_contiguous() => Cow::Borrowed(s),
+        _ => Cow::Owned(
+            v.into_dimensionality::<Ix2>()
+                .expect("2-D")
+                .iter()
+                .copied()
+                .collect(),
+        ),
     };
     Ok(Rows { data, n })
 }
@@ -218,19 +225,32 @@ impl PyModel {
     ///
     /// Forward kinematics in the space frame, T = e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M (Eq. 4.14).
     #[pyo3(signature = (thetalist))]
-    fn fkin_space<'py>(&self, py: Python<'py>, thetalist: &Any<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn fkin_space<'py>(
+        &self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let th = dvec(thetalist, "Model.fkin_space", "thetalist")?;
-        Ok(out_mat(py, &self.model.fkin_space(th.as_slice()).map_err(to_py)?))
+        Ok(out_mat(
+            py,
+            &self.model.fkin_space(th.as_slice()).map_err(to_py)?,
+        ))
     }
 
     /// jacobian_space(thetalist) -> ndarray 6xn
     ///
     /// The space Jacobian J_s(θ) (Eq. 5.11).
     #[pyo3(signature = (thetalist))]
-    fn jacobian_space<'py>(&self, py: Python<'py>, thetalist: &Any<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn jacobian_space<'py>(
+        &self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let th = dvec(thetalist, "Model.jacobian_space", "thetalist")?;
         let mut js = DMatrix::zeros(6, self.model.dof());
-        self.model.jacobian_space_into(th.as_slice(), &mut js).map_err(to_py)?;
+        self.model
+            .jacobian_space_into(th.as_slice(), &mut js)
+            .map_err(to_py)?;
         Ok(out_mat(py, &js))
     }
 
@@ -255,7 +275,14 @@ impl PyModel {
         let ftip = crate::convert::vec6(Ftip, F, "Ftip")?;
         let mut tau = nalgebra::DVector::zeros(self.model.dof());
         self.model
-            .inverse_dynamics_into(th.as_slice(), dth.as_slice(), ddth.as_slice(), &g, &ftip, tau.as_mut_slice())
+            .inverse_dynamics_into(
+                th.as_slice(),
+                dth.as_slice(),
+                ddth.as_slice(),
+                &g,
+                &ftip,
+                tau.as_mut_slice(),
+            )
             .map_err(to_py)?;
         Ok(out_vec(py, &tau))
     }
@@ -264,11 +291,17 @@ impl PyModel {
     ///
     /// The joint-space mass matrix M(θ) (Eq. 8.1), by the composite-rigid-body algorithm.
     #[pyo3(signature = (thetalist))]
-    fn mass_matrix<'py>(&mut self, py: Python<'py>, thetalist: &Any<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn mass_matrix<'py>(
+        &mut self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let th = dvec(thetalist, "Model.mass_matrix", "thetalist")?;
         let n = self.model.dof();
         let mut m = DMatrix::zeros(n, n);
-        self.model.mass_matrix_into(th.as_slice(), &mut m).map_err(to_py)?;
+        self.model
+            .mass_matrix_into(th.as_slice(), &mut m)
+            .map_err(to_py)?;
         Ok(out_mat(py, &m))
     }
 
@@ -294,7 +327,14 @@ impl PyModel {
         let ftip = crate::convert::vec6(Ftip, F, "Ftip")?;
         let mut dd = nalgebra::DVector::zeros(self.model.dof());
         self.model
-            .forward_dynamics_into(th.as_slice(), dth.as_slice(), tau.as_slice(), &g, &ftip, dd.as_mut_slice())
+            .forward_dynamics_into(
+                th.as_slice(),
+                dth.as_slice(),
+                tau.as_slice(),
+                &g,
+                &ftip,
+                dd.as_mut_slice(),
+            )
             .map_err(to_py)?;
         Ok(out_vec(py, &dd))
     }
@@ -317,20 +357,29 @@ impl PyModel {
         let th = rows_of(&a, F, "thetamat", n)?;
         let res = output(py, out, &[th.n, 4, 4], F)?;
         {
-            let mut w = res.try_readwrite().map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
+            let mut w = res
+                .try_readwrite()
+                .map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
             let o = w.as_slice_mut().expect("C-contiguous");
             let model = &self.model;
             let data: &[f64] = &th.data;
             py.allow_threads(|| {
-                run_rows(model, threads, o, 16, || (), |m, _, k, chunk| {
-                    let t = m.fkin_space(&data[k * n..(k + 1) * n])?;
-                    for i in 0..4 {
-                        for j in 0..4 {
-                            chunk[4 * i + j] = t[(i, j)];
+                run_rows(
+                    model,
+                    threads,
+                    o,
+                    16,
+                    || (),
+                    |m, _, k, chunk| {
+                        let t = m.fkin_space(&data[k * n..(k + 1) * n])?;
+                        for i in 0..4 {
+                            for j in 0..4 {
+                                chunk[4 * i + j] = t[(i, j)];
+                            }
                         }
-                    }
-                    Ok(())
-                })
+                        Ok(())
+                    },
+                )
             })
             .map_err(|e| batch_error(F, e))?;
         }
@@ -355,16 +404,25 @@ impl PyModel {
         let th = rows_of(&a, F, "thetamat", n)?;
         let res = output(py, out, &[th.n, 6, n], F)?;
         {
-            let mut w = res.try_readwrite().map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
+            let mut w = res
+                .try_readwrite()
+                .map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
             let o = w.as_slice_mut().expect("C-contiguous");
             let model = &self.model;
             let data: &[f64] = &th.data;
             py.allow_threads(|| {
-                run_rows(model, threads, o, 6 * n, || DMatrix::zeros(6, n), |m, js, k, chunk| {
-                    m.jacobian_space_into(&data[k * n..(k + 1) * n], js)?;
-                    copy_row_major(js, chunk);
-                    Ok(())
-                })
+                run_rows(
+                    model,
+                    threads,
+                    o,
+                    6 * n,
+                    || DMatrix::zeros(6, n),
+                    |m, js, k, chunk| {
+                        m.jacobian_space_into(&data[k * n..(k + 1) * n], js)?;
+                        copy_row_major(js, chunk);
+                        Ok(())
+                    },
+                )
             })
             .map_err(|e| batch_error(F, e))?;
         }
@@ -389,16 +447,25 @@ impl PyModel {
         let th = rows_of(&a, F, "thetamat", n)?;
         let res = output(py, out, &[th.n, n, n], F)?;
         {
-            let mut w = res.try_readwrite().map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
+            let mut w = res
+                .try_readwrite()
+                .map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
             let o = w.as_slice_mut().expect("C-contiguous");
             let model = &self.model;
             let data: &[f64] = &th.data;
             py.allow_threads(|| {
-                run_rows(model, threads, o, n * n, || DMatrix::zeros(n, n), |m, mm, k, chunk| {
-                    m.mass_matrix_into(&data[k * n..(k + 1) * n], mm)?;
-                    copy_row_major(mm, chunk);
-                    Ok(())
-                })
+                run_rows(
+                    model,
+                    threads,
+                    o,
+                    n * n,
+                    || DMatrix::zeros(n, n),
+                    |m, mm, k, chunk| {
+                        m.mass_matrix_into(&data[k * n..(k + 1) * n], mm)?;
+                        copy_row_major(mm, chunk);
+                        Ok(())
+                    },
+                )
             })
             .map_err(|e| batch_error(F, e))?;
         }
@@ -424,7 +491,20 @@ impl PyModel {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.inverse_dynamics_batch";
-        self.dynamics_batch(py, F, thetamat, dthetamat, ddthetamat, "dthetamat", "ddthetamat", g, Ftip, out, threads, false)
+        self.dynamics_batch(
+            py,
+            F,
+            thetamat,
+            dthetamat,
+            ddthetamat,
+            "dthetamat",
+            "ddthetamat",
+            g,
+            Ftip,
+            out,
+            threads,
+            false,
+        )
     }
 
     /// forward_dynamics_batch(thetamat, dthetamat, taumat, g, Ftip, out=None,
@@ -447,7 +527,20 @@ impl PyModel {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.forward_dynamics_batch";
-        self.dynamics_batch(py, F, thetamat, dthetamat, taumat, "dthetamat", "taumat", g, Ftip, out, threads, true)
+        self.dynamics_batch(
+            py,
+            F,
+            thetamat,
+            dthetamat,
+            taumat,
+            "dthetamat",
+            "taumat",
+            g,
+            Ftip,
+            out,
+            threads,
+            true,
+        )
     }
 }
 
@@ -499,15 +592,36 @@ impl PyModel {
             let model = &self.model;
             let (th, dth, x, wrenches) = (&th.data[..], &dth.data[..], &x.data[..], &wrenches);
             py.allow_threads(|| {
-                run_rows(model, threads, o, n, || (), |m, _, k, chunk| {
-                    let r = k * n..(k + 1) * n;
-                    let ft = wrenches.at(k);
-                    if forward {
-                        m.forward_dynamics_into(&th[r.clone()], &dth[r.clone()], &x[r], &g, &ft, chunk)
-                    } else {
-                        m.inverse_dynamics_into(&th[r.clone()], &dth[r.clone()], &x[r], &g, &ft, chunk)
-                    }
-                })
+                run_rows(
+                    model,
+                    threads,
+                    o,
+                    n,
+                    || (),
+                    |m, _, k, chunk| {
+                        let r = k * n..(k + 1) * n;
+                        let ft = wrenches.at(k);
+                        if forward {
+                            m.forward_dynamics_into(
+                                &th[r.clone()],
+                                &dth[r.clone()],
+                                &x[r],
+                                &g,
+                                &ft,
+                                chunk,
+                            )
+                        } else {
+                            m.inverse_dynamics_into(
+                                &th[r.clone()],
+                                &dth[r.clone()],
+                                &x[r],
+                                &g,
+                                &ft,
+                                chunk,
+                            )
+                        }
+                    },
+                )
             })
             .map_err(|e| batch_error(f, e))?;
         }
