@@ -36,7 +36,8 @@ $(MR_PY_STAMP): $(MR_PY_SOURCES) python/requirements-test.txt conformance/requir
 test-python: python-install
 	cargo fmt -p modern_robotics_py -- --check
 	cargo clippy -q --locked -j $(JOBS) -p modern_robotics_py --all-targets -- -D warnings
-	cd python && MPLBACKEND=Agg $(MR_PY) -m pytest -q tests
+	cargo test -q --release --locked -j $(JOBS) -p modern_robotics_py
+	MPLBACKEND=Agg $(MR_PY) -m pytest -q python/tests
 
 bench-python: python-install
 	@mkdir -p $(BUILD)/bench

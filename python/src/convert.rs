@@ -9,8 +9,8 @@
 //! and both shapes. Outputs are new C-ordered float64 arrays.
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector6};
-use numpy::ndarray::Ix2;
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use numpy::ndarray::{ArrayViewD, Ix2};
+use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::GILOnceCell;
@@ -29,14 +29,24 @@ fn asarray<'py>(py: Python<'py>) -> PyResult<&'py Bound<'py, PyAny>> {
         .map(|f| f.bind(py))
 }
 
-/// The argument as a read-only float64 array (see the module docs).
+/// The argument as a read-only float64 array (see the module docs), with rust-numpy's
+/// borrow tracking (used where the data is read without the GIL).
 pub fn array<'py>(
     obj: &Bound<'py, PyAny>,
     function: &str,
     name: &str,
 ) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
+    Ok(float_array(obj, function, name)?.readonly())
+}
+
+/// The argument as a float64 array object (see the module docs).
+pub fn float_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    function: &str,
+    name: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     if let Ok(a) = obj.downcast::<PyArrayDyn<f64>>() {
-        return Ok(a.readonly());
+        return Ok(a.clone());
     }
     if obj.is_none() {
         return Err(PyTypeError::new_err(format!(
@@ -71,7 +81,18 @@ pub fn array<'py>(
     } else {
         a.call_method1("astype", ("float64",))?
     };
-    Ok(a.downcast_into::<PyArrayDyn<f64>>()?.readonly())
+    Ok(a.downcast_into::<PyArrayDyn<f64>>()?)
+}
+
+/// The elements of a converted argument, read while the GIL is held and no Rust code
+/// writes to any array (rust-numpy's borrow tracking, a measurable part of a small call's
+/// cost, is not needed for that).
+///
+/// # Safety
+///
+/// The caller keeps `a` alive while the view is used and does not release the GIL.
+unsafe fn view<'a>(a: &'a Bound<'_, PyArrayDyn<f64>>) -> ArrayViewD<'a, f64> {
+    a.as_array()
 }
 
 fn shape_str(shape: &[usize]) -> String {
@@ -94,8 +115,9 @@ pub fn fixed_mat<const R: usize, const C: usize>(
     function: &str,
     name: &str,
 ) -> PyResult<SMatrix<f64, R, C>> {
-    let a = array(obj, function, name)?;
-    let v = a.as_array();
+    let a = float_array(obj, function, name)?;
+    // SAFETY: see `view`.
+    let v = unsafe { view(&a) };
     if v.shape() != [R, C] {
         return Err(dimension_mismatch(format!(
             "{function}: {name} must be {R}x{C} (got {})",
@@ -118,8 +140,9 @@ pub fn mat4(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Matr
 
 /// A vector argument of any length: a 1-D array (or a 2-D column or row).
 pub fn dvec(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DVector<f64>> {
-    let a = array(obj, function, name)?;
-    let v = a.as_array();
+    let a = float_array(obj, function, name)?;
+    // SAFETY: see `view`.
+    let v = unsafe { view(&a) };
     if v.ndim() == 1 || (v.ndim() == 2 && (v.shape()[0] == 1 || v.shape()[1] == 1)) {
         return Ok(DVector::from_iterator(v.len(), v.iter().copied()));
     }
@@ -135,8 +158,9 @@ pub fn fixed_vec<const R: usize>(
     function: &str,
     name: &str,
 ) -> PyResult<SMatrix<f64, R, 1>> {
-    let a = array(obj, function, name)?;
-    let v = a.as_array();
+    let a = float_array(obj, function, name)?;
+    // SAFETY: see `view`.
+    let v = unsafe { view(&a) };
     let is_vec = v.ndim() == 1 || (v.ndim() == 2 && (v.shape()[0] == 1 || v.shape()[1] == 1));
     if !is_vec || v.len() != R {
         return Err(dimension_mismatch(format!(
@@ -159,8 +183,9 @@ pub fn vec6(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Vect
 
 /// A matrix argument of any size (`Slist`, `Blist`, …): 2-D.
 pub fn dmat(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DMatrix<f64>> {
-    let a = array(obj, function, name)?;
-    let v = a.as_array();
+    let a = float_array(obj, function, name)?;
+    // SAFETY: see `view`.
+    let v = unsafe { view(&a) };
     if v.ndim() != 2 {
         return Err(dimension_mismatch(format!(
             "{function}: {name} must be a matrix (got {})",
@@ -179,8 +204,9 @@ pub fn rows_mat(
     name: &str,
     cols: usize,
 ) -> PyResult<DMatrix<f64>> {
-    let a = array(obj, function, name)?;
-    let v = a.as_array();
+    let a = float_array(obj, function, name)?;
+    // SAFETY: see `view`.
+    let v = unsafe { view(&a) };
     if v.ndim() == 1 && v.is_empty() {
         return Ok(DMatrix::zeros(0, cols));
     }
@@ -201,8 +227,9 @@ pub fn mat_list<const D: usize>(
     function: &str,
     name: &str,
 ) -> PyResult<Vec<SMatrix<f64, D, D>>> {
-    let a = array(obj, function, name)?;
-    let v = a.as_array();
+    let a = float_array(obj, function, name)?;
+    // SAFETY: see `view`.
+    let v = unsafe { view(&a) };
     if v.is_empty() && v.ndim() == 1 {
         return Ok(Vec::new());
     }
@@ -248,8 +275,9 @@ pub fn scalar(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<f6
             ))),
         };
     }
-    let a = array(obj, function, name)?;
-    let v = a.as_array();
+    let a = float_array(obj, function, name)?;
+    // SAFETY: see `view`.
+    let v = unsafe { view(&a) };
     if v.len() != 1 {
         return Err(dimension_mismatch(format!(
             "{function}: {name} must be a number (got {})",
@@ -291,7 +319,7 @@ pub fn count(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<u64
     }
 }
 
-/// A matrix as a new 2-D array.
+/// A matrix as a new C-ordered 2-D array (one allocation, every entry written).
 pub fn out_mat<'py, R, C, S>(
     py: Python<'py>,
     m: &nalgebra::Matrix<f64, R, C, S>,
@@ -302,10 +330,21 @@ where
     S: nalgebra::RawStorage<f64, R, C>,
 {
     let (r, c) = m.shape();
-    numpy::ndarray::Array2::from_shape_fn((r, c), |(i, j)| m[(i, j)]).into_pyarray(py)
+    // SAFETY: the new array is C-contiguous and owned here; every entry is written below
+    // before it is returned.
+    let a = unsafe { PyArray2::<f64>::new(py, [r, c], false) };
+    {
+        let s = unsafe { a.as_slice_mut() }.expect("a new array is contiguous");
+        for i in 0..r {
+            for j in 0..c {
+                s[i * c + j] = m[(i, j)];
+            }
+        }
+    }
+    a
 }
 
-/// A vector as a new 1-D array.
+/// A vector as a new 1-D array (one allocation, every entry written).
 pub fn out_vec<'py, R, S>(
     py: Python<'py>,
     v: &nalgebra::Matrix<f64, R, nalgebra::U1, S>,
@@ -314,5 +353,14 @@ where
     R: nalgebra::Dim,
     S: nalgebra::RawStorage<f64, R, nalgebra::U1>,
 {
-    PyArray1::from_iter(py, v.iter().copied())
+    let n = v.nrows();
+    // SAFETY: as in out_mat.
+    let a = unsafe { PyArray1::<f64>::new(py, [n], false) };
+    {
+        let s = unsafe { a.as_slice_mut() }.expect("a new array is contiguous");
+        for (d, x) in s.iter_mut().zip(v.iter()) {
+            *d = *x;
+        }
+    }
+    a
 }

@@ -50,7 +50,9 @@ pub fn NearZero(z: &Any<'_>) -> PyResult<bool> {
 #[pyo3(signature = (V))]
 pub fn Normalize<'py>(py: Python<'py>, V: &Any<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let d = dvec(V, "Normalize", "V")?;
-    let shape = crate::convert::array(V, "Normalize", "V")?.shape().to_vec();
+    let shape = crate::convert::float_array(V, "Normalize", "V")?
+        .shape()
+        .to_vec();
     let n = mr::normalize(&d);
     let out = ArrayD::from_shape_vec(IxDyn(&shape), n.as_slice().to_vec())
         .expect("same number of elements");

@@ -1,0 +1,209 @@
+"""Type stubs of modern_robotics_rs: the reference modern_robotics API on the Rust crate.
+
+Shapes use the textbook's names: n joints, N states or time steps. Every array argument
+accepts anything numpy.asarray turns into a real array (lists, any real dtype, any order).
+"""
+
+from typing import Final, Optional
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+F64 = NDArray[np.float64]
+Real = float | int | np.floating | np.integer
+Count = int | np.integer | float
+
+__version__: Final[str]
+FUNCTIONS: Final[tuple[str, ...]]
+
+class ModernRoboticsError(ValueError):
+    """Base class of the errors the Modern Robotics functions raise."""
+
+class DimensionMismatch(ModernRoboticsError):
+    """Shapes disagree (Slist not 6xn, thetalist not n entries, Mlist not n+1 frames, ...)."""
+
+class InvalidArgument(ModernRoboticsError):
+    """A value outside its domain (N < 2, Tf <= 0, method not 3 or 5, dt <= 0, ...)."""
+
+class Singular(ModernRoboticsError):
+    """A matrix that must be inverted is singular (the mass matrix in ForwardDynamics)."""
+
+# --- basic helpers and Chapter 3: rigid-body motions
+def NearZero(z: Real) -> bool:
+    """True if |z| < 1e-6."""
+def Normalize(V: ArrayLike) -> F64:
+    """V / ||V|| (same shape as V); the zero vector unchanged."""
+def RotInv(R: ArrayLike) -> F64:
+    """R^T, 3x3 (Prop. 3.1)."""
+def VecToso3(omg: ArrayLike) -> F64:
+    """[omega], 3x3, of a 3-vector (Eq. 3.30)."""
+def so3ToVec(so3mat: ArrayLike) -> F64:
+    """omega, (3,), of [omega] in so(3)."""
+def AxisAng3(expc3: ArrayLike) -> tuple[F64, float]:
+    """(omghat (3,), theta) of exponential coordinates omghat*theta."""
+def MatrixExp3(so3mat: ArrayLike) -> F64:
+    """e^[omghat]theta in SO(3), 3x3 (Rodrigues, Eq. 3.51)."""
+def MatrixLog3(R: ArrayLike) -> F64:
+    """[omghat]theta in so(3), 3x3, of R in SO(3)."""
+def RpToTrans(R: ArrayLike, p: ArrayLike) -> F64:
+    """T = [[R, p], [0, 1]], 4x4 (Eq. 3.62)."""
+def TransToRp(T: ArrayLike) -> tuple[F64, F64]:
+    """(R 3x3, p (3,)) of T in SE(3)."""
+def TransInv(T: ArrayLike) -> F64:
+    """T^-1, 4x4 (Prop. 3.15)."""
+def VecTose3(V: ArrayLike) -> F64:
+    """[V] in se(3), 4x4, of a twist V = (omega, v) (Eq. 3.70)."""
+def se3ToVec(se3mat: ArrayLike) -> F64:
+    """The twist V, (6,), of [V] in se(3)."""
+def Adjoint(T: ArrayLike) -> F64:
+    """[Ad_T], 6x6 (Def. 3.20)."""
+def ScrewToAxis(q: ArrayLike, s: ArrayLike, h: Real) -> F64:
+    """The screw axis S, (6,), through q along unit s with pitch h."""
+def AxisAng6(expc6: ArrayLike) -> tuple[F64, float]:
+    """(S (6,), theta) of exponential coordinates S*theta."""
+def MatrixExp6(se3mat: ArrayLike) -> F64:
+    """e^[S]theta in SE(3), 4x4 (Eq. 3.88)."""
+def MatrixLog6(T: ArrayLike) -> F64:
+    """[S]theta in se(3), 4x4, of T in SE(3)."""
+def ProjectToSO3(mat: ArrayLike) -> F64:
+    """The nearest rotation to a 3x3 matrix."""
+def ProjectToSE3(mat: ArrayLike) -> F64:
+    """The nearest rigid transform to a 4x4 matrix."""
+def DistanceToSO3(mat: ArrayLike) -> float:
+    """||mat^T mat - I||_F (1e9 if det(mat) <= 0)."""
+def DistanceToSE3(mat: ArrayLike) -> float:
+    """The distance of a 4x4 matrix from SE(3) (1e9 if det(R) <= 0)."""
+def TestIfSO3(mat: ArrayLike) -> bool:
+    """DistanceToSO3(mat) < 1e-3."""
+def TestIfSE3(mat: ArrayLike) -> bool:
+    """DistanceToSE3(mat) < 1e-3."""
+
+# --- Chapters 4, 5, 6: forward kinematics, Jacobians, inverse kinematics
+def FKinBody(M: ArrayLike, Blist: ArrayLike, thetalist: ArrayLike) -> F64:
+    """T = M e^[B1]theta1 ... e^[Bn]thetan, 4x4 (Eq. 4.16); Blist 6xn."""
+def FKinSpace(M: ArrayLike, Slist: ArrayLike, thetalist: ArrayLike) -> F64:
+    """T = e^[S1]theta1 ... e^[Sn]thetan M, 4x4 (Eq. 4.14); Slist 6xn."""
+def JacobianBody(Blist: ArrayLike, thetalist: ArrayLike) -> F64:
+    """The body Jacobian J_b, 6xn (Eq. 5.18)."""
+def JacobianSpace(Slist: ArrayLike, thetalist: ArrayLike) -> F64:
+    """The space Jacobian J_s, 6xn (Eq. 5.11)."""
+def IKinBody(Blist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+             eomg: Real, ev: Real) -> tuple[F64, bool]:
+    """(thetalist (n,), success): Newton-Raphson in the body frame (Section 6.2)."""
+def IKinSpace(Slist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+              eomg: Real, ev: Real) -> tuple[F64, bool]:
+    """(thetalist (n,), success): Newton-Raphson in the space frame (Section 6.2)."""
+
+# --- Chapter 8: dynamics of open chains
+def ad(V: ArrayLike) -> F64:
+    """[ad_V], 6x6 (Eq. 8.38)."""
+def InverseDynamics(thetalist: ArrayLike, dthetalist: ArrayLike, ddthetalist: ArrayLike,
+                    g: ArrayLike, Ftip: ArrayLike, Mlist: ArrayLike, Glist: ArrayLike,
+                    Slist: ArrayLike) -> F64:
+    """tau (n,) by the RNEA (Eqs. 8.50-8.56); Mlist n+1 4x4, Glist n 6x6, Slist 6xn."""
+def MassMatrix(thetalist: ArrayLike, Mlist: ArrayLike, Glist: ArrayLike,
+               Slist: ArrayLike) -> F64:
+    """M(theta), nxn (Eq. 8.1)."""
+def VelQuadraticForces(thetalist: ArrayLike, dthetalist: ArrayLike, Mlist: ArrayLike,
+                       Glist: ArrayLike, Slist: ArrayLike) -> F64:
+    """c(theta, dtheta), (n,)."""
+def GravityForces(thetalist: ArrayLike, g: ArrayLike, Mlist: ArrayLike, Glist: ArrayLike,
+                  Slist: ArrayLike) -> F64:
+    """g(theta), (n,)."""
+def EndEffectorForces(thetalist: ArrayLike, Ftip: ArrayLike, Mlist: ArrayLike,
+                      Glist: ArrayLike, Slist: ArrayLike) -> F64:
+    """J^T(theta) Ftip, (n,)."""
+def ForwardDynamics(thetalist: ArrayLike, dthetalist: ArrayLike, taulist: ArrayLike,
+                    g: ArrayLike, Ftip: ArrayLike, Mlist: ArrayLike, Glist: ArrayLike,
+                    Slist: ArrayLike) -> F64:
+    """ddtheta (n,) from Eq. 8.1 (articulated-body algorithm); raises Singular."""
+def EulerStep(thetalist: ArrayLike, dthetalist: ArrayLike, ddthetalist: ArrayLike,
+              dt: Real) -> tuple[F64, F64]:
+    """(thetalist + dt*dthetalist, dthetalist + dt*ddthetalist)."""
+def InverseDynamicsTrajectory(thetamat: ArrayLike, dthetamat: ArrayLike,
+                              ddthetamat: ArrayLike, g: ArrayLike, Ftipmat: ArrayLike,
+                              Mlist: ArrayLike, Glist: ArrayLike, Slist: ArrayLike) -> F64:
+    """taumat, Nxn: InverseDynamics at each row (Ftipmat Nx6)."""
+def ForwardDynamicsTrajectory(thetalist: ArrayLike, dthetalist: ArrayLike, taumat: ArrayLike,
+                              g: ArrayLike, Ftipmat: ArrayLike, Mlist: ArrayLike,
+                              Glist: ArrayLike, Slist: ArrayLike, dt: Real,
+                              intRes: Count) -> tuple[F64, F64]:
+    """(thetamat Nxn, dthetamat Nxn): Euler integration of ForwardDynamics."""
+
+# --- Chapter 9: trajectory generation
+def CubicTimeScaling(Tf: Real, t: Real) -> float:
+    """s(t) = 3(t/Tf)^2 - 2(t/Tf)^3."""
+def QuinticTimeScaling(Tf: Real, t: Real) -> float:
+    """s(t) = 10(t/Tf)^3 - 15(t/Tf)^4 + 6(t/Tf)^5."""
+def JointTrajectory(thetastart: ArrayLike, thetaend: ArrayLike, Tf: Real, N: Count,
+                    method: Count) -> F64:
+    """Nxn straight-line joint trajectory; method 3 (cubic) or 5 (quintic)."""
+def ScrewTrajectory(Xstart: ArrayLike, Xend: ArrayLike, Tf: Real, N: Count,
+                    method: Count) -> list[F64]:
+    """N 4x4 frames along a constant screw motion (Eq. 9.2)."""
+def CartesianTrajectory(Xstart: ArrayLike, Xend: ArrayLike, Tf: Real, N: Count,
+                        method: Count) -> list[F64]:
+    """N 4x4 frames, origin on a straight line (Eqs. 9.3, 9.4)."""
+
+# --- Chapter 11: robot control
+def ComputedTorque(thetalist: ArrayLike, dthetalist: ArrayLike, eint: ArrayLike, g: ArrayLike,
+                   Mlist: ArrayLike, Glist: ArrayLike, Slist: ArrayLike, thetalistd: ArrayLike,
+                   dthetalistd: ArrayLike, ddthetalistd: ArrayLike, Kp: Real, Ki: Real,
+                   Kd: Real) -> F64:
+    """tau (n,) of the computed-torque controller (Eq. 11.35)."""
+def SimulateControl(thetalist: ArrayLike, dthetalist: ArrayLike, g: ArrayLike,
+                    Ftipmat: ArrayLike, Mlist: ArrayLike, Glist: ArrayLike, Slist: ArrayLike,
+                    thetamatd: ArrayLike, dthetamatd: ArrayLike, ddthetamatd: ArrayLike,
+                    gtilde: ArrayLike, Mtildelist: ArrayLike, Gtildelist: ArrayLike,
+                    Kp: Real, Ki: Real, Kd: Real, dt: Real,
+                    intRes: Count) -> tuple[F64, F64]:
+    """(taumat Nxn, thetamat Nxn) of computed-torque control (no plot, unlike the reference)."""
+
+# --- beyond the reference
+class Model:
+    """An open chain prepared once: Model(M, Slist, Mlist, Glist).
+
+    Per-state methods (what FKinSpace, JacobianSpace, InverseDynamics, MassMatrix and
+    ForwardDynamics compute) and *_batch forms over N states (rows), which release the
+    GIL, run on every core (threads=k for k threads) and are bit-identical to the
+    per-state methods; out= takes a C-contiguous float64 array of the result's shape.
+    """
+
+    def __init__(self, M: ArrayLike, Slist: ArrayLike, Mlist: ArrayLike,
+                 Glist: ArrayLike) -> None: ...
+    @property
+    def dof(self) -> int:
+        """Number of joints n."""
+    def fkin_space(self, thetalist: ArrayLike) -> F64:
+        """T(theta), 4x4 (Eq. 4.14)."""
+    def jacobian_space(self, thetalist: ArrayLike) -> F64:
+        """J_s(theta), 6xn (Eq. 5.11)."""
+    def inverse_dynamics(self, thetalist: ArrayLike, dthetalist: ArrayLike,
+                         ddthetalist: ArrayLike, g: ArrayLike, Ftip: ArrayLike) -> F64:
+        """tau, (n,) (RNEA)."""
+    def mass_matrix(self, thetalist: ArrayLike) -> F64:
+        """M(theta), nxn (CRBA)."""
+    def forward_dynamics(self, thetalist: ArrayLike, dthetalist: ArrayLike,
+                         taulist: ArrayLike, g: ArrayLike, Ftip: ArrayLike) -> F64:
+        """ddtheta, (n,) (ABA); raises Singular."""
+    def fkin_space_batch(self, thetamat: ArrayLike, out: Optional[F64] = None,
+                         threads: Optional[int] = None) -> F64:
+        """Nx4x4 from thetamat Nxn."""
+    def jacobian_space_batch(self, thetamat: ArrayLike, out: Optional[F64] = None,
+                             threads: Optional[int] = None) -> F64:
+        """Nx6xn from thetamat Nxn."""
+    def mass_matrix_batch(self, thetamat: ArrayLike, out: Optional[F64] = None,
+                          threads: Optional[int] = None) -> F64:
+        """Nxnxn from thetamat Nxn."""
+    def inverse_dynamics_batch(self, thetamat: ArrayLike, dthetamat: ArrayLike,
+                               ddthetamat: ArrayLike, g: ArrayLike, Ftip: ArrayLike,
+                               out: Optional[F64] = None,
+                               threads: Optional[int] = None) -> F64:
+        """Nxn; Ftip a 6-vector for every state or Nx6."""
+    def forward_dynamics_batch(self, thetamat: ArrayLike, dthetamat: ArrayLike,
+                               taumat: ArrayLike, g: ArrayLike, Ftip: ArrayLike,
+                               out: Optional[F64] = None,
+                               threads: Optional[int] = None) -> F64:
+        """Nxn; Ftip a 6-vector for every state or Nx6; raises Singular naming the state."""
+
+__all__: list[str]
