@@ -8,7 +8,11 @@
 #                         script with only the import changed, bad inputs, Model and the
 #                         batched calls); part of `make test`
 #   make bench-python     batched UR5 FK over 10^6 states, one core and all cores, beside
-#                         the per-call loop; writes build/bench/python-batched.json
+#                         the per-call loop; writes build/bench/python-batched.json. With
+#                         MR_PY_TORCH=1 also installs pytorch-mr (and torch, ~5 GB;
+#                         python/requirements-torch.txt) and times its batched FKinSpace in
+#                         the same run, e.g.
+#                         make bench-python MR_PY_TORCH=1 MR_PY_VENV=build/torch-venv
 #
 # Needs the Rust toolchain (deps-rust) and pip's access to PyPI for maturin (pinned in
 # python/pyproject.toml) and the test requirements (python/requirements-test.txt).
@@ -40,6 +44,8 @@ test-python: python-install
 	MPLBACKEND=Agg $(MR_PY) -m pytest -q python/tests
 
 bench-python: python-install
+	@if [ "$(MR_PY_TORCH)" = 1 ]; then \
+	  $(MR_PY) -m pip install -q --disable-pip-version-check -r python/requirements-torch.txt; fi
 	@mkdir -p $(BUILD)/bench
 	$(MR_PY) python/bench/batched.py --states $(MR_PY_BENCH_N) --out $(BUILD)/bench/python-batched.json
 export MR_PYTHON := $(abspath $(MR_PY))
