@@ -129,22 +129,32 @@ def main(argv):
         import torch
         import pytorch_mr
     except ImportError as e:
-        res["pytorch_mr"] = {"installed": False, "why": str(e)}
+        res["pytorch_mr"] = {"installed": False, "why": f"not installed ({e})"}
     else:
         torch.set_num_threads(os.cpu_count() or 1)
         Mt = torch.tensor(M, dtype=torch.float64)
         St = torch.tensor(Slist, dtype=torch.float64)
         tt = torch.tensor(th, dtype=torch.float64)
         chunk = 100_000
+
+        def fk(x):
+            # pytorch_mr batches M with the states: one (4, 4) M expanded to (len, 4, 4).
+            return pytorch_mr.FKinSpace(Mt.expand(len(x), 4, 4), St, x)
+
         def torch_fk():
             for i in range(0, args.states, chunk):
-                pytorch_mr.FKinSpace(Mt, St, tt[i:i + chunk])
-        t = best(torch_fk, args.repeat)
-        Tt = pytorch_mr.FKinSpace(Mt, St, tt[:100]).numpy()
-        res["pytorch_mr"] = {"installed": True, "torch": torch.__version__,
-                             "torch_threads": torch.get_num_threads(), "seconds": t,
-                             "states_per_s": args.states / t, "chunk": chunk,
-                             "max_abs_diff_vs_rs_100_states": float(np.abs(Tt - out[:100]).max())}
+                fk(tt[i:i + chunk])
+        try:
+            t = best(torch_fk, args.repeat)
+            Tt = fk(tt[:100]).numpy()
+        except Exception as e:  # noqa: BLE001 -- an outside package: report, do not fail
+            res["pytorch_mr"] = {"installed": True, "why": f"failed: {type(e).__name__}: {e}"}
+        else:
+            res["pytorch_mr"] = {
+                "installed": True, "torch": torch.__version__,
+                "torch_threads": torch.get_num_threads(), "seconds": t,
+                "states_per_s": args.states / t, "chunk": chunk,
+                "max_abs_diff_vs_rs_100_states": float(np.abs(Tt - out[:100]).max())}
     res["loadavg_after"] = list(os.getloadavg())
 
     print(f"Batched UR5 FKinSpace over {args.states} states (best of {args.repeat}; "
@@ -155,12 +165,12 @@ def main(argv):
           f"(2 threads: {res['speedup_2_threads']:.2f}x)")
     for label, r in res["per_call"].items():
         print(f"  per-call loop {label:<40} {r['states_per_s']:>12,.0f} states/s  ({r['us']:.2f} us/call)")
-    if res["pytorch_mr"].get("installed"):
+    if "states_per_s" in res["pytorch_mr"]:
         p = res["pytorch_mr"]
         print(f"  pytorch_mr.FKinSpace batched (torch {p['torch']}, {p['torch_threads']} threads) "
               f"{p['states_per_s']:,.0f} states/s")
     else:
-        print(f"  pytorch_mr: not installed ({res['pytorch_mr']['why']})")
+        print(f"  pytorch_mr: {res['pytorch_mr']['why']}")
     print("Per-call cost (us):")
     for label, us in res["overhead_us"].items():
         print(f"  {label:<55} {us:8.3f}")
