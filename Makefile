@@ -33,6 +33,7 @@ include mk/deps.mk
 -include mk/bench.mk
 -include mk/fuzz.mk
 -include mk/urdf.mk
+-include mk/python.mk
 
 .PHONY: help test
 help:
