@@ -7,10 +7,12 @@
 
 use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
 
-use crate::dynamics::{
-    at_row, check_dt, check_int_res, check_mat, check_vec, copy_row, row6, Chain, SLIST_COLUMNS,
+use crate::chain::{Chain, Work};
+use crate::checks::{
+    alloc_matrix, check_dt, check_int_res, check_lists, check_mat, check_screw_list, check_vec,
+    SLIST_COLUMNS,
 };
-use crate::linalg::check_screw_list;
+use crate::dynamics::{at_row, copy_row, row6};
 use crate::{Error, Result};
 
 /// The computed-torque control law (`ComputedTorque`, Eq. 11.35):
@@ -91,10 +93,12 @@ pub fn computed_torque(
     check_vec(F, "thetalist", thetalist, n, SLIST_COLUMNS)?;
     check_vec(F, "dthetalist", dthetalist, n, SLIST_COLUMNS)?;
     check_vec(F, "eint", eint, n, SLIST_COLUMNS)?;
-    let mut chain = Chain::new(F, mlist, glist, slist)?;
+    check_lists(F, "Mlist", mlist, "Glist", glist, n)?;
     check_vec(F, "thetalistd", thetalistd, n, SLIST_COLUMNS)?;
     check_vec(F, "dthetalistd", dthetalistd, n, SLIST_COLUMNS)?;
     check_vec(F, "ddthetalistd", ddthetalistd, n, SLIST_COLUMNS)?;
+    let chain = Chain::build(mlist, glist, slist.as_slice());
+    let mut work = vec![Work::ZERO; n];
     let mut buf = vec![0.0; n];
     let mut tau = DVector::zeros(n);
     commanded_acceleration(
@@ -110,6 +114,7 @@ pub fn computed_torque(
         &mut buf,
     );
     chain.rnea(
+        &mut work,
         thetalist.as_slice(),
         Some(dthetalist.as_slice()),
         Some(&buf),
@@ -160,7 +165,8 @@ fn commanded_acceleration(
 ///   `dthetamatd`/`ddthetamatd` are not N×n (N = rows of `thetamatd`), `mlist` or
 ///   `mtildelist` do not have n+1 frames, `glist` or `gtildelist` do not have n matrices.
 /// * [`Error::InvalidArgument`] when the trajectory has no rows, `dt` is not > 0 or
-///   `int_res` < 1.
+///   `int_res` is not in `[1, 1 000 000]` (bounded work), or an output is too large to
+///   allocate.
 /// * [`Error::Singular`] when the actual robot's mass matrix is not positive definite
 ///   along the way (see [`crate::dynamics::forward_dynamics`]).
 ///
@@ -224,10 +230,10 @@ pub fn simulate_control(
     let rows = thetamatd.nrows();
     let why = format!("thetamatd is {rows}×{n}");
     check_mat(F, "Ftipmat", ftipmat, rows, 6, &why)?;
-    let mut robot = Chain::new(F, mlist, glist, slist)?;
+    check_lists(F, "Mlist", mlist, "Glist", glist, n)?;
     check_mat(F, "dthetamatd", dthetamatd, rows, n, &why)?;
     check_mat(F, "ddthetamatd", ddthetamatd, rows, n, &why)?;
-    let mut model = Chain::new_named(F, "Mtildelist", mtildelist, "Gtildelist", gtildelist, slist)?;
+    check_lists(F, "Mtildelist", mtildelist, "Gtildelist", gtildelist, n)?;
     if rows < 1 {
         return Err(Error::invalid(
             F,
@@ -237,6 +243,11 @@ pub fn simulate_control(
     check_dt(F, dt)?;
     check_int_res(F, int_res)?;
 
+    let mut taumat = alloc_matrix(F, "taumat", rows, n)?;
+    let mut thetamat = alloc_matrix(F, "thetamat", rows, n)?;
+    let robot = Chain::build(mlist, glist, slist.as_slice());
+    let model = Chain::build(mtildelist, gtildelist, slist.as_slice());
+    let mut work = vec![Work::ZERO; n];
     let h = dt / int_res as f64;
     // Workspace: current state, integral error, desired row, command, accelerations.
     let mut buf = vec![0.0; 9 * n];
@@ -250,18 +261,16 @@ pub fn simulate_control(
     let (tau, ddtheta) = rest.split_at_mut(n);
     theta.copy_from_slice(thetalist.as_slice());
     dtheta.copy_from_slice(dthetalist.as_slice());
-    let mut taumat = DMatrix::zeros(rows, n);
-    let mut thetamat = DMatrix::zeros(rows, n);
     for k in 0..rows {
         copy_row(thetamatd, k, thd);
         copy_row(dthetamatd, k, dthd);
         copy_row(ddthetamatd, k, ddthd);
         commanded_acceleration(theta, dtheta, eint, thd, dthd, ddthd, kp, ki, kd, acc);
-        model.rnea(theta, Some(dtheta), Some(acc), gtilde, None, tau);
+        model.rnea(&mut work, theta, Some(dtheta), Some(acc), gtilde, None, tau);
         let ftip: Vector6<f64> = row6(ftipmat, k);
         for _ in 0..int_res {
             robot
-                .aba(F, theta, dtheta, tau, g, &ftip, ddtheta)
+                .aba(F, &mut work, theta, dtheta, tau, g, &ftip, ddtheta)
                 .map_err(|e| at_row(e, k))?;
             for j in 0..n {
                 theta[j] += h * dtheta[j];

@@ -17,11 +17,12 @@
 //! containing NaN counts as "not within tolerance" (the reference's `norm > eomg` test is
 //! false for NaN, so it reports success); here NaN propagates into θ and `success` is `false`.
 
+use crate::chain::{jacobian_body, jacobian_space, matrix_mul_rp, rp_mul_matrix, Columns};
+use crate::checks::{check_len, check_nonnegative, check_screw_list};
 use crate::error::Result;
-use crate::forward_kinematics::{matrix_mul_rp, rp_mul_matrix};
-use crate::linalg::{check_len, check_nonnegative, check_screw_list, pinv, pinv_solve_qr, Rp};
+use crate::linalg::{pinv, pinv_solve_qr};
 use crate::rigid_body::log6_parts;
-use crate::velocity_kinematics::{jacobian_body_fill, jacobian_space_fill};
+use crate::spatial::Rp;
 use nalgebra::{DMatrix, DVector, Matrix4, Vector6};
 
 /// The maximum number of Newton–Raphson steps of [`ikin_body`] and [`ikin_space`] (the
@@ -145,10 +146,10 @@ pub fn ikin_body(
     ev: f64,
 ) -> Result<(DVector<f64>, bool)> {
     check_ik("IKinBody", "Blist", blist, thetalist0, eomg, ev)?;
-    let list = blist.as_slice();
+    let list = Columns(blist.as_slice());
     Ok(newton_raphson(thetalist0, eomg, ev, |th, jac| {
         // T_sb = M e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ}, from the Jacobian's pass.
-        let chain = jacobian_body_fill(list, th, jac, true);
+        let chain = jacobian_body(&list, th, jac, true);
         body_error(&Rp::of(&matrix_mul_rp(m, &chain)), t)
     }))
 }
@@ -205,11 +206,11 @@ pub fn ikin_space(
     ev: f64,
 ) -> Result<(DVector<f64>, bool)> {
     check_ik("IKinSpace", "Slist", slist, thetalist0, eomg, ev)?;
-    let list = slist.as_slice();
+    let list = Columns(slist.as_slice());
     Ok(newton_raphson(thetalist0, eomg, ev, |th, jac| {
         // T_sb = e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M, from the Jacobian's pass; V_s = [Ad_Tsb] V_b.
-        let tsb = Rp::of(&rp_mul_matrix(&jacobian_space_fill(list, th, jac, true), m));
-        tsb.ad(body_error(&tsb, t).as_slice())
+        let tsb = Rp::of(&rp_mul_matrix(&jacobian_space(&list, th, jac, true), m));
+        tsb.ad(&body_error(&tsb, t))
     }))
 }
 

@@ -142,7 +142,10 @@
 pub mod error;
 pub use error::{Error, Result};
 
+pub(crate) mod chain;
+pub(crate) mod checks;
 pub(crate) mod linalg;
+pub(crate) mod spatial;
 
 pub mod forward_kinematics;
 pub mod inverse_kinematics;

@@ -1,13 +1,8 @@
-//! Shared numerical and argument-checking helpers (crate-private).
-//!
-//! * [`pinv`]: the Moore–Penrose pseudo-inverse with numpy's cut-off, used by inverse
-//!   kinematics (and available to the other chapters).
-//! * `check_*`: the shape and domain checks of `docs/SPEC.md` §2, producing the crate's
-//!   [`Error`] with messages in the shared style
-//!   (`"FKinSpace: thetalist has 2 entries but Slist has 3 columns"`).
+//! Dense linear algebra of the inverse kinematics (crate-private): [`pinv`], the
+//! Moore–Penrose pseudo-inverse with numpy's cut-off, and [`pinv_solve_qr`], the
+//! allocation-free least-squares step used when the Jacobian is well conditioned.
 
-use crate::error::{Error, Result};
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Vector3, Vector6};
+use nalgebra::{DMatrix, Vector6};
 
 /// numpy's default `rcond` for `numpy.linalg.pinv`: singular values `≤ 1e-15 · σ_max` are
 /// treated as zero.
@@ -82,96 +77,6 @@ pub(crate) fn pinv(a: &DMatrix<f64>) -> DMatrix<f64> {
         }
     }
     out
-}
-
-/// A rigid transform `T = [R p; 0 1]` kept as its rotation and position (Eq. 3.62), so
-/// products and adjoints cost 3×3 work instead of 4×4 or 6×6 work.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Rp {
-    /// The rotation block `R`.
-    pub(crate) r: Matrix3<f64>,
-    /// The position column `p`.
-    pub(crate) p: Vector3<f64>,
-}
-
-impl Rp {
-    /// The identity transform.
-    pub(crate) const IDENTITY: Rp = Rp {
-        r: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
-        p: Vector3::new(0.0, 0.0, 0.0),
-    };
-
-    /// The rotation and position of a 4×4 transform (its bottom row is not read).
-    #[inline(always)]
-    pub(crate) fn of(t: &Matrix4<f64>) -> Rp {
-        Rp {
-            r: t.fixed_view::<3, 3>(0, 0).into_owned(),
-            p: Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]),
-        }
-    }
-
-    /// The 4×4 homogeneous matrix `[R p; 0 1]`.
-    #[cfg(test)]
-    pub(crate) fn matrix(&self) -> Matrix4<f64> {
-        let (r, p) = (&self.r, &self.p);
-        Matrix4::new(
-            r[(0, 0)],
-            r[(0, 1)],
-            r[(0, 2)],
-            p[0],
-            r[(1, 0)],
-            r[(1, 1)],
-            r[(1, 2)],
-            p[1],
-            r[(2, 0)],
-            r[(2, 1)],
-            r[(2, 2)],
-            p[2],
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-        )
-    }
-
-    /// The product `self · o = (R Rₒ, R pₒ + p)`.
-    #[inline(always)]
-    pub(crate) fn mul(&self, o: &Rp) -> Rp {
-        Rp {
-            r: self.r * o.r,
-            p: self.r * o.p + self.p,
-        }
-    }
-
-    /// The inverse `(Rᵀ, −Rᵀp)` (Eq. 3.64).
-    #[inline(always)]
-    pub(crate) fn inv(&self) -> Rp {
-        let rt = self.r.transpose();
-        Rp {
-            r: rt,
-            p: -(rt * self.p),
-        }
-    }
-
-    /// `[Ad_T] V = (Rω, p × Rω + Rv)` for a twist `V = (ω, v)` given as 6 numbers
-    /// (Definition 3.20), without forming the 6×6 adjoint.
-    #[inline(always)]
-    pub(crate) fn ad(&self, v: &[f64]) -> Vector6<f64> {
-        let w = self.r * Vector3::new(v[0], v[1], v[2]);
-        let lin = self.p.cross(&w) + self.r * Vector3::new(v[3], v[4], v[5]);
-        Vector6::new(w[0], w[1], w[2], lin[0], lin[1], lin[2])
-    }
-
-    /// `[Ad_{T⁻¹}] V = (Rᵀω, Rᵀ(v − p × ω))` for a twist `V = (ω, v)` given as 6 numbers.
-    #[inline(always)]
-    pub(crate) fn ad_inv(&self, v: &[f64]) -> Vector6<f64> {
-        let om = Vector3::new(v[0], v[1], v[2]);
-        let w = self.r.tr_mul(&om);
-        let lin = self
-            .r
-            .tr_mul(&(Vector3::new(v[3], v[4], v[5]) - self.p.cross(&om)));
-        Vector6::new(w[0], w[1], w[2], lin[0], lin[1], lin[2])
-    }
 }
 
 /// Below this ratio `|r_kk| / |r_11|` of the pivoted QR's diagonal, [`pinv_solve_qr`]
@@ -310,74 +215,10 @@ pub(crate) fn pinv_solve_qr(j: &[f64], v: &Vector6<f64>, work: &mut [f64], x: &m
     x.iter().all(|e| e.is_finite())
 }
 
-/// Checks that a screw list (`Slist`, `Blist`) has 6 rows; returns its number of columns,
-/// the number of joints n (n = 0 is allowed).
-pub(crate) fn check_screw_list(
-    function: &'static str,
-    name: &str,
-    list: &DMatrix<f64>,
-) -> Result<usize> {
-    if list.nrows() != 6 {
-        return Err(Error::dimension(
-            function,
-            format!(
-                "{name} has {} rows but must have 6 (one screw axis per column), it is {}x{}",
-                list.nrows(),
-                list.nrows(),
-                list.ncols()
-            ),
-        ));
-    }
-    Ok(list.ncols())
-}
-
-/// Checks that the vector argument `name` has `n` entries, `n` being the number of
-/// `unit` of `other` (e.g. `"thetalist"`, 3, `"Slist"`, `"columns"` →
-/// `"thetalist has 2 entries but Slist has 3 columns"`).
-pub(crate) fn check_len(
-    function: &'static str,
-    name: &str,
-    v: &DVector<f64>,
-    n: usize,
-    other: &str,
-    unit: &str,
-) -> Result<()> {
-    if v.len() != n {
-        return Err(Error::dimension(
-            function,
-            format!("{name} has {} entries but {other} has {n} {unit}", v.len()),
-        ));
-    }
-    Ok(())
-}
-
-/// Checks a tolerance-like argument: `x ≥ 0` (NaN is rejected).
-pub(crate) fn check_nonnegative(function: &'static str, name: &str, x: f64) -> Result<()> {
-    if x >= 0.0 {
-        Ok(())
-    } else {
-        Err(Error::invalid(
-            function,
-            format!("{name} must be >= 0, got {x}"),
-        ))
-    }
-}
-
-/// Checks a strictly positive argument: `x > 0` (NaN is rejected).
-pub(crate) fn check_positive(function: &'static str, name: &str, x: f64) -> Result<()> {
-    if x > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::invalid(
-            function,
-            format!("{name} must be > 0, got {x}"),
-        ))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::DVector;
 
     #[test]
     fn pinv_of_full_rank_tall_matrix_is_left_inverse() {
@@ -661,22 +502,6 @@ mod tests {
         assert!(pinv(&b).iter().all(|x| x.is_nan()));
     }
 
-    #[test]
-    fn rp_adjoints_match_adjoint() {
-        let t = crate::rigid_body::matrix_exp6(&crate::rigid_body::vec_to_se3(&Vector6::new(
-            0.3, -0.2, 0.9, 1.0, 2.0, -0.5,
-        )));
-        let v = Vector6::new(0.1, 0.2, 0.3, -0.4, 0.5, 0.6);
-        let a = crate::rigid_body::adjoint(&t) * v;
-        let rp = Rp::of(&t);
-        assert!((rp.ad(v.as_slice()) - a).amax() < 1e-15);
-        let ainv = crate::rigid_body::adjoint(&crate::rigid_body::trans_inv(&t)) * v;
-        assert!((rp.ad_inv(v.as_slice()) - ainv).amax() < 1e-15);
-        assert!((rp.inv().matrix() - crate::rigid_body::trans_inv(&t)).amax() < 1e-15);
-        assert!((rp.mul(&rp.inv()).matrix() - Matrix4::identity()).amax() < 1e-15);
-        assert_eq!(Rp::IDENTITY.matrix(), Matrix4::identity());
-    }
-
     /// `x = J⁺V` by the QR path equals the SVD pseudo-inverse's on tall, square and wide
     /// Jacobians, and declines on rank-deficient and non-finite ones.
     #[test]
@@ -715,30 +540,5 @@ mod tests {
         let j = DMatrix::<f64>::identity(6, 3);
         let v = Vector6::new(1.0, f64::INFINITY, 0.0, 0.0, 0.0, 0.0);
         assert!(!pinv_solve_qr(j.as_slice(), &v, &mut work, &mut x));
-    }
-
-    #[test]
-    fn checks() {
-        assert_eq!(check_screw_list("F", "Slist", &DMatrix::zeros(6, 3)), Ok(3));
-        let e = check_screw_list("FKinSpace", "Slist", &DMatrix::zeros(5, 3)).unwrap_err();
-        assert_eq!(e.category(), "dimension_mismatch");
-        assert!(e.to_string().starts_with("FKinSpace: Slist has 5 rows"));
-        let e = check_len(
-            "FKinSpace",
-            "thetalist",
-            &DVector::zeros(2),
-            3,
-            "Slist",
-            "columns",
-        )
-        .unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "FKinSpace: thetalist has 2 entries but Slist has 3 columns"
-        );
-        assert!(check_nonnegative("IKinBody", "eomg", 0.0).is_ok());
-        assert!(check_nonnegative("IKinBody", "eomg", f64::NAN).is_err());
-        assert!(check_positive("EulerStep", "dt", 0.0).is_err());
-        assert!(check_positive("EulerStep", "dt", 1e-3).is_ok());
     }
 }

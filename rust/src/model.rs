@@ -1,25 +1,28 @@
-//! A reusable robot model: everything that depends only on the robot, computed once, and a
-//! workspace reused by every call, so that repeated kinematics and dynamics on one robot
-//! allocate nothing.
+//! A reusable robot model: everything that depends only on the robot, computed once, so
+//! that repeated kinematics and dynamics on one robot allocate nothing.
 //!
 //! The 47 reference-shaped functions take the robot's description (`M`, `Slist`, `Mlist`,
-//! `Glist`) on every call and rebuild what they derive from it. A caller that evaluates the
-//! same robot many times (a controller, a simulator, a planner) builds a [`Model`] once and
-//! calls its methods instead; they compute the same quantities with the same formulas
-//! (to rounding) as [`fkin_space`](crate::fkin_space), [`jacobian_space`](crate::jacobian_space),
+//! `Glist`) on every call and build the crate's chain description from it. A caller that
+//! evaluates the same robot many times (a controller, a simulator, a planner) builds the
+//! description once and calls the same chain kernel through it:
+//!
+//! * [`SharedModel`] is the prepared robot alone, immutable and shareable between threads
+//!   (`Send + Sync`); its dynamics take an explicit [`Workspace`] (the model/data split of
+//!   Pinocchio), so any number of threads may use one `SharedModel`, each with its own
+//!   workspace.
+//! * [`Model`] is a `SharedModel` together with one `Workspace`: the convenient form for one
+//!   thread (its dynamics methods take `&mut self`).
+//!
+//! Both compute the same quantities with the same formulas (to rounding) as
+//! [`fkin_space`](crate::fkin_space), [`jacobian_space`](crate::jacobian_space),
 //! [`inverse_dynamics`](crate::inverse_dynamics), [`mass_matrix`](crate::mass_matrix) and
 //! [`forward_dynamics`](crate::forward_dynamics), write into caller-owned outputs, and never
-//! touch the heap.
+//! touch the heap once the workspace is sized.
 //!
-//! Precomputed per joint i:
-//!
-//! * for the space-frame kinematics, the screw axis `Sᵢ = (ωᵢ, vᵢ)` split as
-//!   `Sᵢ = wᵢ (ω̂ᵢ, v̂ᵢ)` with `wᵢ = ‖ωᵢ‖` (a prismatic axis, `ωᵢ = 0`, is kept apart), and the
-//!   products `[ω̂ᵢ]`, `[ω̂ᵢ]²`, `[ω̂ᵢ]v̂ᵢ`, `[ω̂ᵢ]²v̂ᵢ`, so that `e^{[Sᵢ]θ}` (Eqs. 3.51 and 3.88)
-//!   is `R = I + sin φ [ω̂] + (1 − cos φ)[ω̂]²`, `p = φ v̂ + (1 − cos φ)[ω̂]v̂ + (φ − sin φ)[ω̂]²v̂`
-//!   with `φ = wθ`: one `sin_cos` and a few multiply-adds;
-//! * for the dynamics (link frames at the centres of mass, §8.3), `Aᵢ = [Ad_{M_{0,i}⁻¹}]Sᵢ`
-//!   with the same split, `M_{i,i−1} = M_{i−1,i}⁻¹`, `𝒢ᵢ`, and `T_{n+1,n} = M_{n,n+1}⁻¹`.
+//! Precomputed: the space-frame screw axes prepared for their exponentials (`Sᵢ = wᵢ(ω̂ᵢ, v̂ᵢ)`,
+//! `‖ω̂ᵢ‖ = 1`), and for the dynamics (§8.3) the same per-joint description the free functions
+//! build on each call: `Aᵢ = [Ad_{M_{0,i}⁻¹}]Sᵢ` prepared alike, `M_{i−1,i}`, the symmetric part
+//! of `𝒢ᵢ` (as the ten numbers of a rigid body when it has that form) and `M_{n,n+1}`.
 //!
 //! The algorithms: the product of exponentials (Eq. 4.14) for [`Model::fkin_space`], Eq. 5.11
 //! for [`Model::jacobian_space_into`], the RNEA (Eqs. 8.50–8.56) for
@@ -27,435 +30,101 @@
 //! [`Model::mass_matrix_into`] and the articulated-body algorithm for
 //! [`Model::forward_dynamics_into`].
 
-use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
+use nalgebra::{DMatrix, Matrix4, Matrix6, Vector3, Vector6};
 
-use crate::{Error, Result};
+use crate::chain::{self, rp_mul_matrix, Axis, Chain, Joint, Work};
+use crate::checks::{check_count, check_lists, check_out_shape, check_screw_list};
+use crate::Result;
 
-#[inline(always)]
-fn top(v: &Vector6<f64>) -> Vector3<f64> {
-    Vector3::new(v[0], v[1], v[2])
-}
-
-#[inline(always)]
-fn bot(v: &Vector6<f64>) -> Vector3<f64> {
-    Vector3::new(v[3], v[4], v[5])
-}
-
-#[inline(always)]
-fn join(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
-    Vector6::new(a[0], a[1], a[2], b[0], b[1], b[2])
-}
-
-#[inline(always)]
-fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -w[2], w[1], w[2], 0.0, -w[0], -w[1], w[0], 0.0)
-}
-
-/// `[ad_V] X` (Eq. 8.38) without forming the 6×6 matrix.
-#[inline(always)]
-fn ad_mul(v: &Vector6<f64>, x: &Vector6<f64>) -> Vector6<f64> {
-    let (w, u, xw, xv) = (top(v), bot(v), top(x), bot(x));
-    join(&w.cross(&xw), &(u.cross(&xw) + w.cross(&xv)))
-}
-
-/// `[ad_V]ᵀ F` without forming the 6×6 matrix.
-#[inline(always)]
-fn ad_tr_mul(v: &Vector6<f64>, f: &Vector6<f64>) -> Vector6<f64> {
-    let (w, u, m, fl) = (top(v), bot(v), top(f), bot(f));
-    join(&(-(w.cross(&m) + u.cross(&fl))), &(-w.cross(&fl)))
-}
-
-/// A rigid transform `(R, p)` acting on twists and wrenches without forming `[Ad_T]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Rp {
-    r: Matrix3<f64>,
-    p: Vector3<f64>,
-}
-
-impl Rp {
-    const IDENTITY: Rp = Rp {
-        r: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
-        p: Vector3::new(0.0, 0.0, 0.0),
-    };
-
-    fn of(t: &Matrix4<f64>) -> Rp {
-        Rp {
-            r: t.fixed_view::<3, 3>(0, 0).into_owned(),
-            p: Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]),
-        }
-    }
-
-    /// `T⁻¹ = (Rᵀ, −Rᵀp)` (Eq. 3.64).
-    fn inv(&self) -> Rp {
-        let rt = self.r.transpose();
-        Rp {
-            r: rt,
-            p: -(rt * self.p),
-        }
-    }
-
-    /// `self · other`.
-    #[inline(always)]
-    fn mul(&self, o: &Rp) -> Rp {
-        Rp {
-            r: self.r * o.r,
-            p: self.r * o.p + self.p,
-        }
-    }
-
-    /// `[Ad_T] V = (Rω, p × Rω + Rv)` (Eq. 3.83).
-    #[inline(always)]
-    fn ad(&self, v: &Vector6<f64>) -> Vector6<f64> {
-        let w = self.r * top(v);
-        join(&w, &(self.p.cross(&w) + self.r * bot(v)))
-    }
-
-    /// `[Ad_T]ᵀ F = (Rᵀ(m − p × f), Rᵀ f)` for `F = (m, f)`.
-    #[inline(always)]
-    fn ad_tr(&self, f: &Vector6<f64>) -> Vector6<f64> {
-        let fl = bot(f);
-        join(
-            &self.r.tr_mul(&(top(f) - self.p.cross(&fl))),
-            &self.r.tr_mul(&fl),
-        )
-    }
-
-    /// `[Ad_T]ᵀ 𝒢 [Ad_T]` for a symmetric 6×6 `𝒢 = [A B; Bᵀ C]`, by 3×3 blocks: with
-    /// `P = [p]`, `A′ = Rᵀ(A + BP + (BP)ᵀ − PCP)R`, `B′ = Rᵀ(B − PC)R`, `C′ = RᵀCR`.
-    #[inline(always)]
-    fn congruence(&self, g: &Matrix6<f64>) -> Matrix6<f64> {
-        let a = g.fixed_view::<3, 3>(0, 0);
-        let b = g.fixed_view::<3, 3>(0, 3);
-        let c = g.fixed_view::<3, 3>(3, 3);
-        let pm = skew(&self.p);
-        let bp = b * pm;
-        let pc = pm * c;
-        let a1 = a + bp + bp.transpose() - pc * pm;
-        let b1 = b - pc;
-        let rt = self.r.transpose();
-        let a2 = rt * a1 * self.r;
-        let b2 = rt * b1 * self.r;
-        let c2 = rt * c * self.r;
-        let mut out = Matrix6::zeros();
-        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a2);
-        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b2);
-        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&b2.transpose());
-        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&c2);
-        out
-    }
-}
-
-/// A screw axis prepared for fast exponentials: `S = w (ω̂, v̂)`.
-#[derive(Clone, Copy, Debug)]
-struct Screw {
-    /// The axis itself, `S`.
-    s: Vector6<f64>,
-    /// `w = ‖ω‖`; 0 for a prismatic axis.
-    w: f64,
-    /// `[ω̂]` (zero for a prismatic axis).
-    k: Matrix3<f64>,
-    /// `[ω̂]²`.
-    k2: Matrix3<f64>,
-    /// `v̂` (for a prismatic axis: `v` itself).
-    v: Vector3<f64>,
-    /// `[ω̂]v̂`.
-    kv: Vector3<f64>,
-    /// `[ω̂]²v̂`.
-    k2v: Vector3<f64>,
-}
-
-impl Screw {
-    fn new(s: Vector6<f64>) -> Screw {
-        let om = top(&s);
-        let w = om.norm();
-        if w == 0.0 {
-            return Screw {
-                s,
-                w,
-                k: Matrix3::zeros(),
-                k2: Matrix3::zeros(),
-                v: bot(&s),
-                kv: Vector3::zeros(),
-                k2v: Vector3::zeros(),
-            };
-        }
-        let k = skew(&(om / w));
-        let k2 = k * k;
-        let v = bot(&s) / w;
-        Screw {
-            s,
-            w,
-            k,
-            k2,
-            v,
-            kv: k * v,
-            k2v: k2 * v,
-        }
-    }
-
-    /// `e^{[S]θ}` (Eqs. 3.51, 3.88).
-    #[inline(always)]
-    fn exp(&self, theta: f64) -> Rp {
-        if self.w == 0.0 {
-            return Rp {
-                r: Matrix3::identity(),
-                p: self.v * theta,
-            };
-        }
-        let phi = self.w * theta;
-        let (s, c) = phi.sin_cos();
-        let omc = 1.0 - c;
-        Rp {
-            r: Matrix3::identity() + self.k * s + self.k2 * omc,
-            p: self.v * phi + self.kv * omc + self.k2v * (phi - s),
-        }
-    }
-}
-
-/// A rigid-body spatial inertia `𝒢 = [I_o, [h]; −[h], m·1]` in some frame (Eq. 8.32 moved
-/// off the centre of mass): mass `m`, first moment `h = m c` (c the centre of mass) and
-/// rotational inertia `I_o` about the frame's origin. Ten numbers instead of 36; a sum of
-/// rigid-body inertias is one, so the composite inertias of the CRBA stay in this form.
-#[derive(Clone, Copy, Debug)]
-struct Rigid {
-    m: f64,
-    h: Vector3<f64>,
-    io: Matrix3<f64>,
-}
-
-impl Rigid {
-    /// `𝒢` if it has the rigid-body form (symmetric `I_o`, skew off-diagonal blocks,
-    /// `m·1` lower-right), else `None`.
-    fn of(g: &Matrix6<f64>) -> Option<Rigid> {
-        let m = g[(3, 3)];
-        let hx = g.fixed_view::<3, 3>(0, 3).into_owned();
-        let h = Vector3::new(hx[(2, 1)], hx[(0, 2)], hx[(1, 0)]);
-        let io = g.fixed_view::<3, 3>(0, 0).into_owned();
-        let exact = io == io.transpose()
-            && hx == skew(&h)
-            && g.fixed_view::<3, 3>(3, 0) == -skew(&h)
-            && g.fixed_view::<3, 3>(3, 3) == Matrix3::identity() * m;
-        exact.then_some(Rigid { m, h, io })
-    }
-
-    /// `𝒢 V = (I_o ω + h × v, m v − h × ω)`.
-    #[inline(always)]
-    fn mul(&self, x: &Vector6<f64>) -> Vector6<f64> {
-        let (w, v) = (top(x), bot(x));
-        join(
-            &(self.io * w + self.h.cross(&v)),
-            &(v * self.m - self.h.cross(&w)),
-        )
-    }
-
-    /// The same body's inertia in the frame {j} such that `t = T_{k,j}` maps frame-{j}
-    /// coordinates to those of this inertia's frame {k} (`[Ad_t]ᵀ 𝒢 [Ad_t]`): with
-    /// `(R′, p′) = t⁻¹`, `h′ = R′h + m p′` and
-    /// `I_o′ = R′ I_o R′ᵀ − ([R′h][p′] + [p′][R′h]) − m [p′]²`.
-    #[inline(always)]
-    fn moved(&self, t: &Rp) -> Rigid {
-        let r = t.r.transpose();
-        let p = -(r * t.p);
-        let hr = r * self.h;
-        // [a][b] + [b][a] = b aᵀ + a bᵀ − 2(a·b) I; [p]² = p pᵀ − |p|² I.
-        let sym =
-            p * hr.transpose() + hr * p.transpose() - Matrix3::identity() * (2.0 * hr.dot(&p));
-        let pp = p * p.transpose() - Matrix3::identity() * p.norm_squared();
-        Rigid {
-            m: self.m,
-            h: hr + p * self.m,
-            io: r * self.io * t.r - sym - pp * self.m,
-        }
-    }
-
-    fn add(&mut self, o: &Rigid) {
-        self.m += o.m;
-        self.h += o.h;
-        self.io += o.io;
-    }
-}
-
-const RIGID0: Rigid = Rigid {
-    m: 0.0,
-    h: Vector3::new(0.0, 0.0, 0.0),
-    io: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-};
-
-/// Per-link constants of the dynamics.
-#[derive(Clone, Copy, Debug)]
-struct Link {
-    /// `Aᵢ`, joint i's screw axis in link frame {i}.
-    a: Screw,
-    /// `M_{i,i−1}`.
-    m: Rp,
-    /// `𝒢ᵢ`.
-    g: Matrix6<f64>,
-    /// `𝒢ᵢ` in rigid-body form, when it has it.
-    rigid: Option<Rigid>,
-}
-
-impl Link {
-    /// `𝒢ᵢ X`, by the rigid-body form when `𝒢ᵢ` has it.
-    #[inline(always)]
-    fn g_mul(&self, x: &Vector6<f64>) -> Vector6<f64> {
-        match &self.rigid {
-            Some(r) => r.mul(x),
-            None => self.g * x,
-        }
-    }
-}
-
-/// Per-link workspace of one call.
-#[derive(Clone, Copy, Debug)]
-struct Work {
-    /// `T_{i,i−1}` at the current configuration.
-    t: Rp,
-    /// `Vᵢ`.
-    v: Vector6<f64>,
-    /// `V̇ᵢ`.
-    vd: Vector6<f64>,
-    /// `cᵢ = [ad_{Vᵢ}]Aᵢθ̇ᵢ`.
-    c: Vector6<f64>,
-    /// Bias wrench (RNEA), `pᴬᵢ` (ABA), or the wrench `Fᵢ`.
-    f: Vector6<f64>,
-    /// Composite (CRBA) or articulated (ABA) inertia.
-    ia: Matrix6<f64>,
-    /// `Uᵢ = Iᴬᵢ Aᵢ`.
-    uu: Vector6<f64>,
-    /// `Dᵢ = Aᵢᵀ Iᴬᵢ Aᵢ`.
-    d: f64,
-    /// `uᵢ = τᵢ − Aᵢᵀ pᴬᵢ`.
-    u: f64,
-}
-
-const WORK0: Work = Work {
-    t: Rp::IDENTITY,
-    v: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    vd: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    c: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    f: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    ia: Matrix6::new(
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    ),
-    uu: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    d: 0.0,
-    u: 0.0,
-};
-
-/// Relative threshold of the ABA's singularity test (as in
-/// [`forward_dynamics`](crate::forward_dynamics)): `Dᵢ ≤ 64ε · max|Iᴬᵢ| · ‖Aᵢ‖₁²` means the
-/// mass matrix is not positive definite.
-const SINGULAR_RTOL: f64 = 64.0 * f64::EPSILON;
-
-/// An open chain prepared once for many kinematics and dynamics calls (see the module docs).
+/// An open chain prepared once for many kinematics and dynamics calls, immutable and
+/// shareable between threads (see the module docs). Its dynamics take a [`Workspace`].
 ///
 /// Built from the reference's description of the robot: the home end-effector frame `M`,
 /// the space-frame screw axes `Slist` (6×n), the n+1 link frames `Mlist` (`M_{i−1,i}`, at
 /// the centres of mass, the last one the end-effector) and the n spatial inertias `Glist`.
 /// The methods take joint vectors as slices (`DVector::as_slice()` works), write into the
-/// caller's output and allocate nothing; they check every length first.
+/// caller's output and check every length first.
 #[derive(Clone, Debug)]
-pub struct Model {
-    n: usize,
-    home: Rp,
-    s: Vec<Screw>,
-    links: Vec<Link>,
-    tip: Rp,
-    work: Vec<Work>,
-    /// Composite inertias of the CRBA in rigid-body form (used when every `𝒢ᵢ` has it).
-    composite: Vec<Rigid>,
+pub struct SharedModel {
+    /// `M` (its bottom row kept for the product `T·M`).
+    home: Matrix4<f64>,
+    /// The space-frame axes `Sᵢ`, prepared.
+    s: Vec<Axis>,
+    /// The chain of the dynamics.
+    chain: Chain<Vec<Joint>>,
 }
 
-impl Model {
+/// The scratch memory of the dynamics of a [`SharedModel`] (Pinocchio's `Data`): one entry
+/// per joint, grown on first use to the model's size (the only allocation), reusable across
+/// models and calls. A workspace is used by one call at a time; give each thread its own.
+#[derive(Clone, Debug, Default)]
+pub struct Workspace {
+    work: Vec<Work>,
+}
+
+impl Workspace {
+    /// An empty workspace (it grows on first use).
+    pub fn new() -> Workspace {
+        Workspace::default()
+    }
+
+    /// A workspace already sized for chains of `n` joints.
+    pub fn with_dof(n: usize) -> Workspace {
+        Workspace {
+            work: vec![Work::ZERO; n],
+        }
+    }
+
+    /// The first n entries, growing the workspace if it is shorter.
+    #[inline]
+    fn entries(&mut self, n: usize) -> &mut [Work] {
+        if self.work.len() < n {
+            self.work.resize(n, Work::ZERO);
+        }
+        &mut self.work[..n]
+    }
+}
+
+/// A joint vector `arg` of length `len` must have one entry per joint.
+fn check(function: &'static str, arg: &str, len: usize, n: usize) -> Result<()> {
+    check_count(function, arg, len, n, "the model", "joints")
+}
+
+impl SharedModel {
     /// Prepares the chain `(M, Slist, Mlist, Glist)`.
     ///
     /// # Errors
     ///
-    /// [`Error::DimensionMismatch`] if `slist` does not have 6 rows, `mlist` does not hold
-    /// n+1 frames or `glist` n inertias (n = columns of `slist`).
+    /// [`crate::Error::DimensionMismatch`] if `slist` does not have 6 rows, `mlist` does not
+    /// hold n+1 frames or `glist` n inertias (n = columns of `slist`), with the wording of
+    /// the reference-shaped functions.
     pub fn new(
         m: &Matrix4<f64>,
         slist: &DMatrix<f64>,
         mlist: &[Matrix4<f64>],
         glist: &[Matrix6<f64>],
-    ) -> Result<Model> {
+    ) -> Result<SharedModel> {
         const F: &str = "Model::new";
-        if slist.nrows() != 6 {
-            return Err(Error::dimension(
-                F,
-                format!(
-                    "Slist must have 6 rows (got {}x{})",
-                    slist.nrows(),
-                    slist.ncols()
-                ),
-            ));
-        }
-        let n = slist.ncols();
-        if mlist.len() != n + 1 {
-            return Err(Error::dimension(
-                F,
-                format!(
-                    "Mlist has {} frames but Slist has {n} columns (need n+1 = {})",
-                    mlist.len(),
-                    n + 1
-                ),
-            ));
-        }
-        if glist.len() != n {
-            return Err(Error::dimension(
-                F,
-                format!(
-                    "Glist has {} matrices but Slist has {n} columns",
-                    glist.len()
-                ),
-            ));
-        }
-        let s: Vec<Screw> = (0..n)
-            .map(|i| Screw::new(slist.fixed_view::<6, 1>(0, i).into_owned()))
+        let n = check_screw_list(F, "Slist", slist)?;
+        check_lists(F, "Mlist", mlist, "Glist", glist, n)?;
+        let s = (0..n)
+            .map(|i| Axis::of(slist.fixed_view::<6, 1>(0, i).into_owned()))
             .collect();
-        let mut m0i = Rp::IDENTITY;
-        let links = (0..n)
-            .map(|i| {
-                let mi = Rp::of(&mlist[i]);
-                m0i = m0i.mul(&mi);
-                // Aᵢ = [Ad_{M_{0,i}⁻¹}] Sᵢ.
-                let a = m0i.inv().ad(&s[i].s);
-                Link {
-                    a: Screw::new(a),
-                    m: mi.inv(),
-                    g: glist[i],
-                    rigid: Rigid::of(&glist[i]),
-                }
-            })
-            .collect();
-        Ok(Model {
-            n,
-            home: Rp::of(m),
+        Ok(SharedModel {
+            home: *m,
             s,
-            links,
-            tip: Rp::of(&mlist[n]).inv(),
-            work: vec![WORK0; n],
-            composite: vec![RIGID0; n],
+            chain: Chain::build(mlist, glist, slist.as_slice()),
         })
     }
 
     /// Number of joints n.
     pub fn dof(&self) -> usize {
-        self.n
+        self.s.len()
     }
 
-    fn check(&self, function: &'static str, arg: &str, len: usize) -> Result<()> {
-        if len != self.n {
-            return Err(Error::dimension(
-                function,
-                format!(
-                    "{arg} has {len} entries but the model has {} joints",
-                    self.n
-                ),
-            ));
-        }
-        Ok(())
+    /// A workspace sized for this model.
+    pub fn workspace(&self) -> Workspace {
+        Workspace::with_dof(self.dof())
     }
 
     /// Forward kinematics in the space frame (`FKinSpace`, Eq. 4.14):
@@ -463,18 +132,21 @@ impl Model {
     ///
     /// # Errors
     ///
-    /// [`Error::DimensionMismatch`] if `thetalist` does not have n entries.
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries.
     pub fn fkin_space(&self, thetalist: &[f64]) -> Result<Matrix4<f64>> {
-        self.check("Model::fkin_space", "thetalist", thetalist.len())?;
-        let mut t = Rp::IDENTITY;
-        for (s, &th) in self.s.iter().zip(thetalist) {
-            t = t.mul(&s.exp(th));
+        check(
+            "Model::fkin_space",
+            "thetalist",
+            thetalist.len(),
+            self.dof(),
+        )?;
+        if self.s.is_empty() {
+            return Ok(self.home);
         }
-        let t = t.mul(&self.home);
-        let mut out = Matrix4::identity();
-        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&t.r);
-        out.fixed_view_mut::<3, 1>(0, 3).copy_from(&t.p);
-        Ok(out)
+        Ok(rp_mul_matrix(
+            &chain::product(self.s.as_slice(), thetalist),
+            &self.home,
+        ))
     }
 
     /// The space Jacobian (`JacobianSpace`, Eq. 5.11) into `js` (6×n): column i is
@@ -482,46 +154,15 @@ impl Model {
     ///
     /// # Errors
     ///
-    /// [`Error::DimensionMismatch`] if `thetalist` does not have n entries or `js` is not 6×n.
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries or `js`
+    /// is not 6×n.
     pub fn jacobian_space_into(&self, thetalist: &[f64], js: &mut DMatrix<f64>) -> Result<()> {
         const F: &str = "Model::jacobian_space_into";
-        self.check(F, "thetalist", thetalist.len())?;
-        if js.shape() != (6, self.n) {
-            return Err(Error::dimension(
-                F,
-                format!(
-                    "js is {}x{} but must be 6x{}",
-                    js.nrows(),
-                    js.ncols(),
-                    self.n
-                ),
-            ));
-        }
-        let mut t = Rp::IDENTITY;
-        for (i, (s, &th)) in self.s.iter().zip(thetalist).enumerate() {
-            let col = if i == 0 { s.s } else { t.ad(&s.s) };
-            js.fixed_view_mut::<6, 1>(0, i).copy_from(&col);
-            t = t.mul(&s.exp(th));
-        }
+        let n = self.dof();
+        check(F, "thetalist", thetalist.len(), n)?;
+        check_out_shape(F, "js", js, 6, n)?;
+        chain::jacobian_space(self.s.as_slice(), thetalist, js.as_mut_slice(), false);
         Ok(())
-    }
-
-    /// Forward pass: `T_{i,i−1} = e^{−[Aᵢ]θᵢ} M_{i,i−1}`, `Vᵢ`, `cᵢ` and the bias wrench
-    /// `−[ad_{Vᵢ}]ᵀ𝒢ᵢVᵢ` (Eqs. 8.50–8.52), in the workspace.
-    #[inline(always)]
-    fn forward(&mut self, theta: &[f64], dtheta: Option<&[f64]>) {
-        let mut vprev = Vector6::zeros();
-        for (i, (l, w)) in self.links.iter().zip(self.work.iter_mut()).enumerate() {
-            w.t = l.a.exp(-theta[i]).mul(&l.m);
-            if let Some(dth) = dtheta {
-                let adq = l.a.s * dth[i];
-                let v = w.t.ad(&vprev) + adq;
-                w.v = v;
-                w.c = ad_mul(&v, &adq);
-                w.f = -ad_tr_mul(&v, &l.g_mul(&v));
-                vprev = v;
-            }
-        }
     }
 
     /// Inverse dynamics (`InverseDynamics`, the RNEA of Eqs. 8.50–8.56) into `taulist`:
@@ -529,7 +170,167 @@ impl Model {
     ///
     /// # Errors
     ///
-    /// [`Error::DimensionMismatch`] if a joint vector or `taulist` does not have n entries.
+    /// [`crate::Error::DimensionMismatch`] if a joint vector or `taulist` does not have n
+    /// entries.
+    #[allow(clippy::too_many_arguments)]
+    pub fn inverse_dynamics_into(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        ddthetalist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        taulist: &mut [f64],
+    ) -> Result<()> {
+        const F: &str = "Model::inverse_dynamics_into";
+        let n = self.dof();
+        check(F, "thetalist", thetalist.len(), n)?;
+        check(F, "dthetalist", dthetalist.len(), n)?;
+        check(F, "ddthetalist", ddthetalist.len(), n)?;
+        check(F, "taulist", taulist.len(), n)?;
+        self.chain.rnea(
+            ws.entries(n),
+            thetalist,
+            Some(dthetalist),
+            Some(ddthetalist),
+            g,
+            Some(ftip),
+            taulist,
+        );
+        Ok(())
+    }
+
+    /// The joint-space mass matrix (`MassMatrix`, Eq. 8.1) into `m` (n×n, symmetric), by the
+    /// composite-rigid-body algorithm.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries or `m` is
+    /// not n×n.
+    pub fn mass_matrix_into(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        m: &mut DMatrix<f64>,
+    ) -> Result<()> {
+        const F: &str = "Model::mass_matrix_into";
+        let n = self.dof();
+        check(F, "thetalist", thetalist.len(), n)?;
+        check_out_shape(F, "m", m, n, n)?;
+        self.chain.crba(ws.entries(n), thetalist, m);
+        Ok(())
+    }
+
+    /// Forward dynamics (`ForwardDynamics`, Eq. 8.1 solved for θ̈) into `ddthetalist`, by the
+    /// articulated-body algorithm in O(n).
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if a joint vector or `ddthetalist` does not have n
+    /// entries; [`crate::Error::Singular`] if the mass matrix is not positive definite (an
+    /// articulated inertia `Dᵢ ≤ 64ε·max|Iᴬᵢ|·‖Aᵢ‖₁²`, the test of every ForwardDynamics
+    /// path). Non-finite inputs propagate instead.
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward_dynamics_into(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        taulist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        ddthetalist: &mut [f64],
+    ) -> Result<()> {
+        const F: &str = "Model::forward_dynamics_into";
+        let n = self.dof();
+        check(F, "thetalist", thetalist.len(), n)?;
+        check(F, "dthetalist", dthetalist.len(), n)?;
+        check(F, "taulist", taulist.len(), n)?;
+        check(F, "ddthetalist", ddthetalist.len(), n)?;
+        self.chain.aba(
+            F,
+            ws.entries(n),
+            thetalist,
+            dthetalist,
+            taulist,
+            g,
+            ftip,
+            ddthetalist,
+        )
+    }
+}
+
+/// A [`SharedModel`] with its own [`Workspace`]: the single-thread form, whose dynamics
+/// methods take `&mut self` (see the module docs).
+#[derive(Clone, Debug)]
+pub struct Model {
+    shared: SharedModel,
+    ws: Workspace,
+}
+
+impl From<SharedModel> for Model {
+    fn from(shared: SharedModel) -> Model {
+        let ws = shared.workspace();
+        Model { shared, ws }
+    }
+}
+
+impl Model {
+    /// Prepares the chain `(M, Slist, Mlist, Glist)` ([`SharedModel::new`]).
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if `slist` does not have 6 rows, `mlist` does not
+    /// hold n+1 frames or `glist` n inertias (n = columns of `slist`).
+    pub fn new(
+        m: &Matrix4<f64>,
+        slist: &DMatrix<f64>,
+        mlist: &[Matrix4<f64>],
+        glist: &[Matrix6<f64>],
+    ) -> Result<Model> {
+        SharedModel::new(m, slist, mlist, glist).map(Model::from)
+    }
+
+    /// The immutable, shareable model.
+    pub fn shared(&self) -> &SharedModel {
+        &self.shared
+    }
+
+    /// The shareable model, without the workspace.
+    pub fn into_shared(self) -> SharedModel {
+        self.shared
+    }
+
+    /// Number of joints n.
+    pub fn dof(&self) -> usize {
+        self.shared.dof()
+    }
+
+    /// [`SharedModel::fkin_space`].
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries.
+    pub fn fkin_space(&self, thetalist: &[f64]) -> Result<Matrix4<f64>> {
+        self.shared.fkin_space(thetalist)
+    }
+
+    /// [`SharedModel::jacobian_space_into`].
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries or `js` is not 6×n.
+    pub fn jacobian_space_into(&self, thetalist: &[f64], js: &mut DMatrix<f64>) -> Result<()> {
+        self.shared.jacobian_space_into(thetalist, js)
+    }
+
+    /// [`SharedModel::inverse_dynamics_into`] with the model's workspace.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if a joint vector or `taulist` does not have n
+    /// entries.
     #[allow(clippy::too_many_arguments)]
     pub fn inverse_dynamics_into(
         &mut self,
@@ -540,96 +341,33 @@ impl Model {
         ftip: &Vector6<f64>,
         taulist: &mut [f64],
     ) -> Result<()> {
-        const F: &str = "Model::inverse_dynamics_into";
-        self.check(F, "thetalist", thetalist.len())?;
-        self.check(F, "dthetalist", dthetalist.len())?;
-        self.check(F, "ddthetalist", ddthetalist.len())?;
-        self.check(F, "taulist", taulist.len())?;
-        self.forward(thetalist, Some(dthetalist));
-        let mut vdprev = join(&Vector3::zeros(), &(-g));
-        for (i, (l, w)) in self.links.iter().zip(self.work.iter_mut()).enumerate() {
-            let vd = w.t.ad(&vdprev) + w.c + l.a.s * ddthetalist[i];
-            w.vd = vd;
-            w.f += l.g_mul(&vd);
-            vdprev = vd;
-        }
-        let mut fnext = *ftip;
-        let mut tnext = self.tip;
-        for i in (0..self.n).rev() {
-            let w = &mut self.work[i];
-            let fi = tnext.ad_tr(&fnext) + w.f;
-            taulist[i] = fi.dot(&self.links[i].a.s);
-            fnext = fi;
-            tnext = w.t;
-        }
-        Ok(())
+        self.shared.inverse_dynamics_into(
+            &mut self.ws,
+            thetalist,
+            dthetalist,
+            ddthetalist,
+            g,
+            ftip,
+            taulist,
+        )
     }
 
-    /// The joint-space mass matrix (`MassMatrix`, Eq. 8.1) into `m` (n×n), by the
-    /// composite-rigid-body algorithm: `Iᶜᵢ = 𝒢ᵢ + [Ad_{T_{i+1,i}}]ᵀ Iᶜᵢ₊₁ [Ad_{T_{i+1,i}}]`,
-    /// `Mᵢⱼ = Aⱼᵀ [Ad_{T_{i,j}}]ᵀ Iᶜᵢ Aᵢ` for j ≤ i.
+    /// [`SharedModel::mass_matrix_into`] with the model's workspace.
     ///
     /// # Errors
     ///
-    /// [`Error::DimensionMismatch`] if `thetalist` does not have n entries or `m` is not n×n.
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries or `m` is
+    /// not n×n.
     pub fn mass_matrix_into(&mut self, thetalist: &[f64], m: &mut DMatrix<f64>) -> Result<()> {
-        const F: &str = "Model::mass_matrix_into";
-        self.check(F, "thetalist", thetalist.len())?;
-        if m.shape() != (self.n, self.n) {
-            return Err(Error::dimension(
-                F,
-                format!(
-                    "m is {}x{} but must be {n}x{n}",
-                    m.nrows(),
-                    m.ncols(),
-                    n = self.n
-                ),
-            ));
-        }
-        self.forward(thetalist, None);
-        let rigid = self.links.iter().all(|l| l.rigid.is_some());
-        for i in (0..self.n).rev() {
-            let a = self.links[i].a.s;
-            let mut f = if rigid {
-                // Ten-number composite inertias: Iᶜᵢ = 𝒢ᵢ + (Iᶜᵢ₊₁ moved into frame {i}).
-                let mut ic = self.links[i].rigid.unwrap_or(Rigid {
-                    m: 0.0,
-                    h: Vector3::zeros(),
-                    io: Matrix3::zeros(),
-                });
-                if i + 1 < self.n {
-                    ic.add(&self.composite[i + 1].moved(&self.work[i + 1].t));
-                }
-                self.composite[i] = ic;
-                ic.mul(&a)
-            } else {
-                let mut ic = self.links[i].g;
-                if i + 1 < self.n {
-                    let child = &self.work[i + 1];
-                    ic += child.t.congruence(&child.ia);
-                }
-                self.work[i].ia = ic;
-                ic * a
-            };
-            m[(i, i)] = f.dot(&a);
-            for j in (0..i).rev() {
-                f = self.work[j + 1].t.ad_tr(&f);
-                let mij = f.dot(&self.links[j].a.s);
-                m[(i, j)] = mij;
-                m[(j, i)] = mij;
-            }
-        }
-        Ok(())
+        self.shared.mass_matrix_into(&mut self.ws, thetalist, m)
     }
 
-    /// Forward dynamics (`ForwardDynamics`, Eq. 8.1 solved for θ̈) into `ddthetalist`, by the
-    /// articulated-body algorithm in O(n).
+    /// [`SharedModel::forward_dynamics_into`] with the model's workspace.
     ///
     /// # Errors
     ///
-    /// [`Error::DimensionMismatch`] if a joint vector or `ddthetalist` does not have n
-    /// entries; [`Error::Singular`] if the mass matrix is not positive definite (an
-    /// articulated inertia `Aᵢᵀ Iᴬᵢ Aᵢ ≤ 0`). Non-finite inputs propagate instead.
+    /// [`crate::Error::DimensionMismatch`] if a joint vector or `ddthetalist` does not have n
+    /// entries; [`crate::Error::Singular`] if the mass matrix is not positive definite.
     #[allow(clippy::too_many_arguments)]
     pub fn forward_dynamics_into(
         &mut self,
@@ -640,64 +378,15 @@ impl Model {
         ftip: &Vector6<f64>,
         ddthetalist: &mut [f64],
     ) -> Result<()> {
-        const F: &str = "Model::forward_dynamics_into";
-        self.check(F, "thetalist", thetalist.len())?;
-        self.check(F, "dthetalist", dthetalist.len())?;
-        self.check(F, "taulist", taulist.len())?;
-        self.check(F, "ddthetalist", ddthetalist.len())?;
-        if self.n == 0 {
-            return Ok(());
-        }
-        self.forward(thetalist, Some(dthetalist));
-        for (l, w) in self.links.iter().zip(self.work.iter_mut()) {
-            w.ia = l.g;
-        }
-        let tip = self.tip.ad_tr(ftip);
-        self.work[self.n - 1].f += tip;
-        for i in (0..self.n).rev() {
-            let a = self.links[i].a.s;
-            let (ia, pa, c, t) = {
-                let w = &self.work[i];
-                (w.ia, w.f, w.c, w.t)
-            };
-            let uu = ia * a;
-            let d = a.dot(&uu);
-            let scale = ia.amax() * a.lp_norm(1).powi(2);
-            if scale.is_finite() && d <= SINGULAR_RTOL * scale {
-                return Err(Error::singular(
-                    "Model::forward_dynamics_into",
-                    format!(
-                        "the mass matrix is not positive definite: the articulated inertia of \
-                         joint {} is {d:e} (Aᵢᵀ Iᴬᵢ Aᵢ must be > 0)",
-                        i + 1
-                    ),
-                ));
-            }
-            let u = taulist[i] - a.dot(&pa);
-            {
-                let w = &mut self.work[i];
-                w.uu = uu;
-                w.d = d;
-                w.u = u;
-            }
-            if i > 0 {
-                let inv_d = 1.0 / d;
-                let ia2 = ia - uu * (uu.transpose() * inv_d);
-                let pa2 = pa + ia2 * c + uu * (u * inv_d);
-                let parent = &mut self.work[i - 1];
-                parent.ia += t.congruence(&ia2);
-                parent.f += t.ad_tr(&pa2);
-            }
-        }
-        let mut vdprev = join(&Vector3::zeros(), &(-g));
-        for (i, (l, w)) in self.links.iter().zip(self.work.iter_mut()).enumerate() {
-            let vd = w.t.ad(&vdprev) + w.c;
-            let qdd = (w.u - w.uu.dot(&vd)) / w.d;
-            ddthetalist[i] = qdd;
-            w.vd = vd + l.a.s * qdd;
-            vdprev = w.vd;
-        }
-        Ok(())
+        self.shared.forward_dynamics_into(
+            &mut self.ws,
+            thetalist,
+            dthetalist,
+            taulist,
+            g,
+            ftip,
+            ddthetalist,
+        )
     }
 }
 
@@ -903,12 +592,11 @@ mod tests {
     }
 
     #[test]
-    fn general_inertias_take_the_six_by_six_path() {
-        // A 𝒢 that is not of rigid-body form (unequal translational masses): the CRBA falls
-        // back to 6×6 congruences and must still match the reference-shaped MassMatrix.
+    fn general_inertias_match_the_reference_shaped_functions() {
+        // A 𝒢 that is not of rigid-body form (unequal translational masses): the CRBA and
+        // ABA take the general 6×6 path and must still match the free functions.
         let (m, slist, mlist, mut glist) = robot();
         glist[1][(4, 4)] += 0.25;
-        assert!(Rigid::of(&glist[0]).is_some() && Rigid::of(&glist[1]).is_none());
         let mut model = Model::new(&m, &slist, &mlist, &glist).unwrap();
         let th = DVector::from_vec(vec![0.4, -0.9, 1.3]);
         let mut mm = DMatrix::zeros(3, 3);
@@ -921,22 +609,106 @@ mod tests {
         );
     }
 
+    /// The reference's MassMatrix is not symmetric for a non-symmetric `Glist` and its
+    /// ForwardDynamics does not invert its InverseDynamics; here every algorithm uses the
+    /// symmetric part `½(𝒢 + 𝒢ᵀ)`: the answers are those of the symmetrised `Glist`, the
+    /// mass matrix is symmetric and FD∘ID is the identity, in the free functions and the
+    /// model alike.
     #[test]
-    fn rigid_form_round_trip() {
-        // Moving a rigid-body inertia with Rigid::moved is the 6×6 congruence.
-        let (_, _, mlist, glist) = robot();
-        let t = Rp::of(&mlist[1]);
-        let g = glist[2];
-        let want = t.congruence(&g);
-        let got = Rigid::of(&g).unwrap().moved(&t);
-        let mut full = Matrix6::zeros();
-        full.fixed_view_mut::<3, 3>(0, 0).copy_from(&got.io);
-        full.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(&got.h));
-        full.fixed_view_mut::<3, 3>(3, 0)
-            .copy_from(&(-skew(&got.h)));
-        full.fixed_view_mut::<3, 3>(3, 3)
-            .copy_from(&(Matrix3::identity() * got.m));
-        close(full.as_slice(), want.as_slice());
+    fn non_symmetric_inertias_use_the_symmetric_part() {
+        let (m, slist, mlist, glist) = robot();
+        let mut skewed = glist.clone();
+        skewed[0][(0, 4)] += 0.3;
+        skewed[0][(4, 0)] -= 0.3;
+        skewed[2][(1, 2)] += 0.01;
+        skewed[2][(2, 1)] -= 0.01;
+        skewed[1][(3, 5)] += 0.2;
+        let sym: Vec<Matrix6<f64>> = skewed.iter().map(|g| (g + g.transpose()) * 0.5).collect();
+        let th = DVector::from_vec(vec![0.4, -0.9, 1.3]);
+        let dth = DVector::from_vec(vec![0.2, 0.5, -0.7]);
+        let ddth = DVector::from_vec(vec![1.0, -0.5, 2.0]);
+        let g = Vector3::new(0.0, 0.0, -9.81);
+        let ftip = Vector6::new(0.1, 0.2, -0.3, 1.0, 0.5, 2.0);
+        let mm = crate::mass_matrix(&th, &mlist, &skewed, &slist).unwrap();
+        assert_eq!(mm, mm.transpose());
+        let want = crate::mass_matrix(&th, &mlist, &sym, &slist).unwrap();
+        close(mm.as_slice(), want.as_slice());
+        let tau =
+            crate::inverse_dynamics(&th, &dth, &ddth, &g, &ftip, &mlist, &skewed, &slist).unwrap();
+        let back =
+            crate::forward_dynamics(&th, &dth, &tau, &g, &ftip, &mlist, &skewed, &slist).unwrap();
+        close(back.as_slice(), ddth.as_slice());
+        let mut model = Model::new(&m, &slist, &mlist, &skewed).unwrap();
+        let mut mm2 = DMatrix::zeros(3, 3);
+        model.mass_matrix_into(th.as_slice(), &mut mm2).unwrap();
+        close(mm2.as_slice(), want.as_slice());
+        let mut out = [0.0; 3];
+        model
+            .forward_dynamics_into(
+                th.as_slice(),
+                dth.as_slice(),
+                tau.as_slice(),
+                &g,
+                &ftip,
+                &mut out,
+            )
+            .unwrap();
+        close(&out, ddth.as_slice());
+    }
+
+    /// A shared model is `Send + Sync`, and two threads using one shared model (each with its
+    /// own workspace) get the single-thread answers.
+    #[test]
+    fn shared_model_is_shareable_between_threads() {
+        fn assert_sync<T: Send + Sync>(_: &T) {}
+        let (m, slist, mlist, glist) = robot();
+        let shared = SharedModel::new(&m, &slist, &mlist, &glist).unwrap();
+        assert_sync(&shared);
+        let g = Vector3::new(0.0, -1.0, -9.81);
+        let ftip = Vector6::new(0.1, -0.2, 0.3, 1.0, 2.0, -3.0);
+        let state = |k: usize| {
+            let x = k as f64 * 0.01;
+            ([0.3 + x, -1.2 + x, 0.7 - x], [0.5, -x, 1.1], [1.0, -2.0, x])
+        };
+        let answer = |ws: &mut Workspace, k: usize| {
+            let (th, dth, tau) = state(k);
+            let mut out = [0.0; 6];
+            shared
+                .forward_dynamics_into(ws, &th, &dth, &tau, &g, &ftip, &mut out[..3])
+                .unwrap();
+            shared
+                .inverse_dynamics_into(ws, &th, &dth, &tau, &g, &ftip, &mut out[3..])
+                .unwrap();
+            (out, shared.fkin_space(&th).unwrap())
+        };
+        let mut ws = Workspace::new();
+        let want: Vec<_> = (0..200).map(|k| answer(&mut ws, k)).collect();
+        std::thread::scope(|sc| {
+            for _ in 0..2 {
+                sc.spawn(|| {
+                    let mut ws = shared.workspace();
+                    for _ in 0..20 {
+                        for (k, w) in want.iter().enumerate() {
+                            assert_eq!(&answer(&mut ws, k), w);
+                        }
+                    }
+                });
+            }
+        });
+    }
+
+    /// `Model::new` words a shape error as the reference-shaped functions do.
+    #[test]
+    fn errors_are_worded_as_in_the_free_functions() {
+        let (m, _, mlist, glist) = robot();
+        let bad = DMatrix::zeros(5, 3);
+        let e = Model::new(&m, &bad, &mlist, &glist).unwrap_err();
+        let f = crate::mass_matrix(&DVector::zeros(3), &mlist, &glist, &bad).unwrap_err();
+        assert_eq!(e.message(), f.message());
+        let (_, slist, _, _) = robot();
+        let e = Model::new(&m, &slist, &mlist[..3], &glist).unwrap_err();
+        let f = crate::mass_matrix(&DVector::zeros(3), &mlist[..3], &glist, &slist).unwrap_err();
+        assert_eq!(e.message(), f.message());
     }
 
     #[test]

@@ -11,6 +11,8 @@ use nalgebra::{
     Vector6,
 };
 
+use crate::spatial::{exp_twist, norm, unit};
+
 /// The threshold of [`near_zero`]: `|z| < 1e-6` counts as zero (the reference's value).
 pub const NEAR_ZERO_TOL: f64 = 1e-6;
 
@@ -50,8 +52,9 @@ pub fn near_zero_with(z: f64, tol: f64) -> bool {
 /// Scales `v` to unit length.
 ///
 /// A vector whose norm is exactly zero is returned unchanged (the reference returns NaN
-/// there); every other vector is divided by its Euclidean norm. Works for `Vector3`,
-/// `Vector6` and `DVector`.
+/// there); every other vector is divided by its Euclidean norm, computed without overflow
+/// or underflow (`docs/SPEC.md` §6 rule 3: `[1e308, 1e308]` gives `[1/√2, 1/√2]`,
+/// `[3e-320, 4e-320]` gives `[0.6, 0.8]`). Works for `Vector3`, `Vector6` and `DVector`.
 ///
 /// ```
 /// use modern_robotics::normalize;
@@ -65,12 +68,9 @@ pub fn normalize<D: Dim>(v: &OVector<f64, D>) -> OVector<f64, D>
 where
     DefaultAllocator: Allocator<D>,
 {
-    let n = v.norm();
-    if n == 0.0 {
-        v.clone()
-    } else {
-        v / n
-    }
+    let mut out = v.clone();
+    unit(v.as_slice(), out.as_mut_slice());
+    out
 }
 
 /// Inverse of a rotation matrix: its transpose (`R⁻¹ = Rᵀ`, Eq. 3.17 of the textbook).
@@ -124,6 +124,8 @@ pub fn so3_to_vec(so3mat: &Matrix3<f64>) -> Vector3<f64> {
 /// (§3.2.3).
 ///
 /// The zero vector gives `(0, 0)` (zero axis, zero angle; the reference returns a NaN axis).
+/// The norm is scale-safe: `[1e-170, 0, 0]` gives `([1, 0, 0], 1e-170)` and `[1e200, 0, 0]`
+/// gives `([1, 0, 0], 1e200)`.
 ///
 /// ```
 /// use modern_robotics::axis_ang3;
@@ -135,51 +137,18 @@ pub fn so3_to_vec(so3mat: &Matrix3<f64>) -> Vector3<f64> {
 /// ```
 #[doc(alias = "AxisAng3")]
 pub fn axis_ang3(expc3: &Vector3<f64>) -> (Vector3<f64>, f64) {
-    (normalize(expc3), expc3.norm())
-}
-
-/// The coefficients `(sin θ/θ, (1 − cos θ)/θ², (θ − sin θ)/θ³)` of the exponentials in
-/// scaled coordinates, exact for every θ ≥ 0: Taylor series below θ = 1e-2 (truncation error
-/// below 3e-22), otherwise from one `sin_cos(θ/2)` with `sin θ = 2 sin(θ/2) cos(θ/2)` and
-/// `1 − cos θ = 2 sin²(θ/2)` (no cancellation). The third coefficient's cancellation costs
-/// ~6ε/θ² relative, and it multiplies `[ωθ]² = O(θ²)`: ~1e-16 absolute at worst.
-#[inline]
-pub(crate) fn exp_coefficients(theta: f64) -> (f64, f64, f64) {
-    if theta < 1e-2 {
-        let t2 = theta * theta;
-        let t4 = t2 * t2;
-        let t6 = t4 * t2;
-        (
-            1.0 - t2 / 6.0 + t4 / 120.0 - t6 / 5040.0,
-            0.5 - t2 / 24.0 + t4 / 720.0 - t6 / 40320.0,
-            1.0 / 6.0 - t2 / 120.0 + t4 / 5040.0 - t6 / 362_880.0,
-        )
-    } else {
-        let (sh, ch) = (0.5 * theta).sin_cos();
-        let s = 2.0 * sh * ch;
-        (
-            s / theta,
-            2.0 * sh * sh / (theta * theta),
-            (theta - s) / (theta * theta * theta),
-        )
-    }
-}
-
-/// `e^{[w]}` of a rotation vector `w = ω̂θ` (Rodrigues, Eq. 3.51, in scaled coordinates).
-#[inline]
-fn exp_rotation(w: &Vector3<f64>, a: f64, b: f64) -> Matrix3<f64> {
-    let k = vec_to_so3(w);
-    // [w]² = w wᵀ − ‖w‖² I.
-    let k2 = w * w.transpose() - Matrix3::identity() * w.norm_squared();
-    Matrix3::identity() + k * a + k2 * b
+    (normalize(expc3), norm(expc3.as_slice()))
 }
 
 /// The matrix exponential of `[ω̂]θ ∈ so(3)`: Rodrigues' formula (Eq. 3.51),
 /// `R = I + sin θ [ω̂] + (1 − cos θ)[ω̂]²`.
 ///
-/// Written as `I + (sin θ/θ)[ω̂θ] + ((1 − cos θ)/θ²)[ω̂θ]²` with series-exact coefficients,
-/// so small rotations (below the reference's `1e-6` cut-off, where it returns `I`) are kept.
-/// Only the three entries read by [`so3_to_vec`] are used.
+/// Evaluated on the unit axis `ω̂ = ω/θ` with the scale-safe `θ = ‖ω‖` and
+/// `1 − cos θ = 2 sin²(θ/2)`, so small rotations (below the reference's `1e-6` cut-off,
+/// where it returns `I`) keep full accuracy and every finite input gives a finite rotation
+/// (`[1e160, 0, 0]^` is the rotation about x by the double 1e160, `docs/SPEC.md` §6
+/// rule 4). Only the three entries read by [`so3_to_vec`] are used; a NaN or infinite one
+/// gives an all-NaN matrix.
 ///
 /// ```
 /// use modern_robotics::matrix_exp3;
@@ -195,9 +164,7 @@ fn exp_rotation(w: &Vector3<f64>, a: f64, b: f64) -> Matrix3<f64> {
 /// ```
 #[doc(alias = "MatrixExp3")]
 pub fn matrix_exp3(so3mat: &Matrix3<f64>) -> Matrix3<f64> {
-    let w = so3_to_vec(so3mat);
-    let (a, b, _) = exp_coefficients(w.norm());
-    exp_rotation(&w, a, b)
+    exp_twist(&so3_to_vec(so3mat), &Vector3::zeros()).r
 }
 
 /// The matrix logarithm `[ω̂]θ ∈ so(3)` of a rotation `R`, with `θ ∈ [0, π]` (§3.2.3.3,
@@ -217,6 +184,9 @@ pub fn matrix_exp3(so3mat: &Matrix3<f64>) -> Matrix3<f64> {
 /// * otherwise `θ/s · [w]`, which keeps tiny rotations (the reference returns 0 below
 ///   θ ≈ 1.5e-8).
 ///
+/// A matrix with a NaN or infinite entry gives an all-NaN result (`docs/SPEC.md` §6 rule 6:
+/// the clamp above never turns a non-finite input into a finite answer).
+///
 /// ```
 /// use modern_robotics::matrix_log3;
 /// use nalgebra::Matrix3;
@@ -227,6 +197,9 @@ pub fn matrix_exp3(so3mat: &Matrix3<f64>) -> Matrix3<f64> {
 /// ```
 #[doc(alias = "MatrixLog3")]
 pub fn matrix_log3(r: &Matrix3<f64>) -> Matrix3<f64> {
+    if !r.iter().all(|x| x.is_finite()) {
+        return Matrix3::from_element(f64::NAN);
+    }
     vec_to_so3(&log3_parts(r).wt)
 }
 
@@ -321,13 +294,22 @@ fn atan2_upper(y: f64, x: f64) -> f64 {
 /// `cot(θ/2)` with one `atan2` and one `sqrt` (two just below π) and no 3×3 products.
 #[inline(always)]
 pub(crate) fn log3_parts(r: &Matrix3<f64>) -> Log3 {
+    if !r.iter().all(|x| x.is_finite()) {
+        // No branch below may turn a non-finite input into a finite answer (the clamp
+        // would): NaN in, NaN out.
+        return Log3 {
+            wt: Vector3::from_element(f64::NAN),
+            theta: f64::NAN,
+            cot_half: f64::NAN,
+        };
+    }
     let c = ((r.trace() - 1.0) / 2.0).clamp(-1.0, 1.0);
     let w = Vector3::new(
         (r[(2, 1)] - r[(1, 2)]) / 2.0,
         (r[(0, 2)] - r[(2, 0)]) / 2.0,
         (r[(1, 0)] - r[(0, 1)]) / 2.0,
     );
-    let s = w.norm();
+    let s = norm(w.as_slice());
     if s <= LOG_SIN_TOL && c < 0.0 {
         // Exactly π: R + I = 2ω̂ω̂ᵀ, the reference's branch order picks the column. The
         // column is scaled by its own norm, which equals the reference's √(2(1 + rₖₖ)) for
@@ -340,7 +322,7 @@ pub(crate) fn log3_parts(r: &Matrix3<f64>) -> Log3 {
         } else {
             Vector3::new(1.0 + r[(0, 0)], r[(1, 0)], r[(2, 0)])
         };
-        let omg = col / col.norm();
+        let omg = col / norm(col.as_slice());
         Log3 {
             wt: omg * core::f64::consts::PI,
             theta: core::f64::consts::PI,
@@ -565,6 +547,7 @@ pub fn screw_to_axis(q: &Vector3<f64>, s: &Vector3<f64>, h: f64) -> Vector6<f64>
 /// distance `θ` (§3.3.3): `θ = ‖ω‖` unless `ω` is near zero ([`near_zero`]), then `θ = ‖v‖`.
 ///
 /// When θ is zero (the zero vector) the result is `(0₆, 0)` (the reference returns NaN).
+/// The norms are scale-safe, as in [`axis_ang3`].
 ///
 /// ```
 /// use modern_robotics::axis_ang6;
@@ -576,23 +559,33 @@ pub fn screw_to_axis(q: &Vector3<f64>, s: &Vector3<f64>, h: f64) -> Vector6<f64>
 /// ```
 #[doc(alias = "AxisAng6")]
 pub fn axis_ang6(expc6: &Vector6<f64>) -> (Vector6<f64>, f64) {
-    let mut theta = expc6.fixed_rows::<3>(0).norm();
+    let s = expc6.as_slice();
+    let mut part = &s[..3];
+    let mut theta = norm(part);
     if near_zero(theta) {
-        theta = expc6.fixed_rows::<3>(3).norm();
+        part = &s[3..];
+        theta = norm(part);
     }
     if theta == 0.0 {
-        (Vector6::zeros(), 0.0)
-    } else {
-        (expc6 / theta, theta)
+        return (Vector6::zeros(), 0.0);
     }
+    let n2: f64 = part.iter().map(|x| x * x).sum();
+    if crate::spatial::norm_sq_is_safe(n2) || !theta.is_finite() {
+        return (expc6 / theta, theta);
+    }
+    // θ itself over- or underflows when squared: divide by max|x| first, then by θ/max|x|.
+    let a = crate::spatial::amax(part);
+    (expc6.map(|x| (x / a) / (theta / a)), theta)
 }
 
 /// The matrix exponential of `[S]θ ∈ se(3)` (Proposition 3.25, Eq. 3.88):
 /// `[e^{[ω̂]θ}  (Iθ + (1 − cos θ)[ω̂] + (θ − sin θ)[ω̂]²) v; 0 1]`.
 ///
-/// Written in the scaled coordinates `ωθ, vθ` with series-exact coefficients, so small
-/// rotations are kept (the reference returns `[I vθ; 0 1]` below `‖ωθ‖ = 1e-6`); a pure
-/// translation (`ω = 0`) gives `[I vθ; 0 1]`. The bottom row of `se3mat` is not read.
+/// Evaluated on the unit axis `ω̂ = ωθ/θ` with the scale-safe `θ = ‖ωθ‖` (the crate's one
+/// screw exponential, shared with forward kinematics and the dynamics), so small rotations
+/// are kept (the reference returns `[I vθ; 0 1]` below `‖ωθ‖ = 1e-6`) and every finite
+/// input gives a finite transform; a pure translation (`ω = 0`) gives `[I vθ; 0 1]`. The
+/// bottom row of `se3mat` is not read.
 ///
 /// ```
 /// use modern_robotics::matrix_exp6;
@@ -615,12 +608,7 @@ pub fn axis_ang6(expc6: &Vector6<f64>) -> (Vector6<f64>, f64) {
 pub fn matrix_exp6(se3mat: &Matrix4<f64>) -> Matrix4<f64> {
     let w = Vector3::new(se3mat[(2, 1)], se3mat[(0, 2)], se3mat[(1, 0)]);
     let v = Vector3::new(se3mat[(0, 3)], se3mat[(1, 3)], se3mat[(2, 3)]);
-    let (a, b, c) = exp_coefficients(w.norm());
-    let r = exp_rotation(&w, a, b);
-    // G v = v + b [w] v + c [w]² v (Eq. 3.88 in scaled coordinates).
-    let wv = w.cross(&v);
-    let p = v + wv * b + w.cross(&wv) * c;
-    rp_to_trans(&r, &p)
+    exp_twist(&w, &v).matrix()
 }
 
 /// The matrix logarithm `[S]θ ∈ se(3)` of a rigid transform (§3.3.3.2, Eqs. 3.91–3.92).
@@ -629,7 +617,9 @@ pub fn matrix_exp6(se3mat: &Matrix4<f64>) -> Matrix4<f64> {
 /// `vθ = G⁻¹(θ) p · θ = (I − [ω̂θ]/2 + (1/θ² − cot(θ/2)/(2θ)) [ω̂θ]²) p`, the coefficient by
 /// its series `1/12 + θ²/720 + θ⁴/30240` for θ < 1e-3. Never NaN for a finite rigid
 /// transform, including θ = π (where the reference can return NaN), and exact for tiny
-/// rotations (which the reference drops). The bottom row of `t` is not read.
+/// rotations (which the reference drops). The bottom row of `t` is not read; a NaN or
+/// infinite entry in its top three rows gives NaN in all of the result's top three rows
+/// (its bottom row stays zero).
 ///
 /// ```
 /// use modern_robotics::matrix_log6;
@@ -650,6 +640,11 @@ pub fn matrix_exp6(se3mat: &Matrix4<f64>) -> Matrix4<f64> {
 /// ```
 #[doc(alias = "MatrixLog6")]
 pub fn matrix_log6(t: &Matrix4<f64>) -> Matrix4<f64> {
+    if !t.fixed_view::<3, 4>(0, 0).iter().all(|x| x.is_finite()) {
+        let mut out = Matrix4::from_element(f64::NAN);
+        out.fixed_view_mut::<1, 4>(3, 0).fill(0.0);
+        return out;
+    }
     let r = t.fixed_view::<3, 3>(0, 0).into_owned();
     let p = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
     let (w, v) = log6_parts(&r, &p);
@@ -755,7 +750,7 @@ pub fn project_to_se3(mat: &Matrix4<f64>) -> Matrix4<f64> {
 }
 
 /// How far `mat` is from SO(3): `‖matᵀ mat − I‖_F` if `det(mat) > 0`, else `1e9`
-/// (exactly the reference's measure).
+/// (exactly the reference's measure). NaN if an entry is NaN or infinite.
 ///
 /// ```
 /// use modern_robotics::distance_to_so3;
@@ -765,6 +760,9 @@ pub fn project_to_se3(mat: &Matrix4<f64>) -> Matrix4<f64> {
 /// ```
 #[doc(alias = "DistanceToSO3")]
 pub fn distance_to_so3(mat: &Matrix3<f64>) -> f64 {
+    if !mat.iter().all(|x| x.is_finite()) {
+        return f64::NAN;
+    }
     if mat.determinant() > 0.0 {
         (mat.transpose() * mat - Matrix3::identity()).norm()
     } else {
@@ -774,6 +772,7 @@ pub fn distance_to_so3(mat: &Matrix3<f64>) -> f64 {
 
 /// How far `mat` is from SE(3), as the reference measures it: if the top-left block `R`
 /// has `det(R) > 0`, the Frobenius norm of `[RᵀR 0; mat's bottom row] − I`, else `1e9`.
+/// NaN if an entry is NaN or infinite.
 ///
 /// ```
 /// use modern_robotics::distance_to_se3;
@@ -788,6 +787,9 @@ pub fn distance_to_so3(mat: &Matrix3<f64>) -> f64 {
 /// ```
 #[doc(alias = "DistanceToSE3")]
 pub fn distance_to_se3(mat: &Matrix4<f64>) -> f64 {
+    if !mat.iter().all(|x| x.is_finite()) {
+        return f64::NAN;
+    }
     let r = mat.fixed_view::<3, 3>(0, 0).into_owned();
     if r.determinant() > 0.0 {
         let mut m = Matrix4::zeros();

@@ -15,7 +15,7 @@ use crate::{Error, Result};
 
 /// `Tf > 0` (NaN rejected).
 fn check_tf(function: &'static str, tf: f64) -> Result<()> {
-    crate::linalg::check_positive(function, "Tf", tf)
+    crate::checks::check_positive(function, "Tf", tf)
 }
 
 /// The domain checks shared by the three trajectories: `Tf > 0`, `N ≥ 2`, method 3 or 5.

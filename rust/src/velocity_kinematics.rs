@@ -4,103 +4,10 @@
 //! when the shapes disagree. The output is the only heap allocation; the per-joint work is
 //! fixed-size.
 
+use crate::chain::{self, Columns};
+use crate::checks::{check_len, check_screw_list};
 use crate::error::Result;
-use crate::forward_kinematics::{column, screw_exp};
-use crate::linalg::{check_len, check_screw_list, Rp};
 use nalgebra::{DMatrix, DVector};
-
-/// Writes the space Jacobian of the column-major 6×n screw list `slist` at `thetalist` into
-/// `out` (6n numbers, column-major): column 1 is `S₁`, column i is `[Ad_{Tᵢ₋₁}] Sᵢ` with
-/// `Tᵢ₋₁ = e^{[S₁]θ₁} ⋯ e^{[Sᵢ₋₁]θᵢ₋₁}` accumulated as (R, p) pairs (Eq. 5.11).
-///
-/// With `full` it also multiplies in the last exponential and returns
-/// `e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ}` (forward kinematics without `M`), otherwise the product up to
-/// joint n − 1.
-#[inline(always)]
-pub(crate) fn jacobian_space_fill(
-    slist: &[f64],
-    thetalist: &[f64],
-    out: &mut [f64],
-    full: bool,
-) -> Rp {
-    let n = thetalist.len();
-    let mut t = Rp::IDENTITY;
-    for (i, &theta) in thetalist.iter().enumerate() {
-        let s = column(slist, i);
-        let dst = &mut out[6 * i..6 * i + 6];
-        if i == 0 {
-            dst.copy_from_slice(s);
-        } else {
-            dst.copy_from_slice(t.ad(s).as_slice());
-        }
-        if full || i + 1 < n {
-            let e = screw_exp(s, theta);
-            t = if i == 0 { e } else { t.mul(&e) };
-        }
-    }
-    t
-}
-
-/// Writes the body Jacobian of the column-major 6×n screw list `blist` at `thetalist` into
-/// `out` (6n numbers): column n is `Bₙ`, column i is `[Ad_{Uᵢ⁻¹}] Bᵢ` with the suffix
-/// product `Uᵢ = e^{[Bᵢ₊₁]θᵢ₊₁} ⋯ e^{[Bₙ]θₙ}` accumulated right to left (Eq. 5.18).
-///
-/// With `full` it also multiplies in the first exponential and returns
-/// `e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ}` (forward kinematics without `M`), otherwise `U₁`.
-#[inline(always)]
-pub(crate) fn jacobian_body_fill(
-    blist: &[f64],
-    thetalist: &[f64],
-    out: &mut [f64],
-    full: bool,
-) -> Rp {
-    let n = thetalist.len();
-    let mut u = Rp::IDENTITY;
-    for i in (0..n).rev() {
-        let b = column(blist, i);
-        let dst = &mut out[6 * i..6 * i + 6];
-        if i + 1 == n {
-            dst.copy_from_slice(b);
-        } else {
-            dst.copy_from_slice(u.ad_inv(b).as_slice());
-        }
-        if full || i > 0 {
-            let e = screw_exp(b, thetalist[i]);
-            u = if i + 1 == n { e } else { e.mul(&u) };
-        }
-    }
-    u
-}
-
-/// The body Jacobian without the shape checks (callers have checked).
-pub(crate) fn jacobian_body_unchecked(
-    blist: &DMatrix<f64>,
-    thetalist: &DVector<f64>,
-) -> DMatrix<f64> {
-    let mut jb = DMatrix::zeros(6, blist.ncols());
-    jacobian_body_fill(
-        blist.as_slice(),
-        thetalist.as_slice(),
-        jb.as_mut_slice(),
-        false,
-    );
-    jb
-}
-
-/// The space Jacobian without the shape checks (callers have checked).
-pub(crate) fn jacobian_space_unchecked(
-    slist: &DMatrix<f64>,
-    thetalist: &DVector<f64>,
-) -> DMatrix<f64> {
-    let mut js = DMatrix::zeros(6, slist.ncols());
-    jacobian_space_fill(
-        slist.as_slice(),
-        thetalist.as_slice(),
-        js.as_mut_slice(),
-        false,
-    );
-    js
-}
 
 /// The body Jacobian `J_b(θ)` (Eq. 5.18): column i is
 /// `[Ad_{e^{−[Bₙ]θₙ} ⋯ e^{−[B_{i+1}]θ_{i+1}}}] Bᵢ`, the last column is `Bₙ`.
@@ -141,7 +48,14 @@ pub fn jacobian_body(blist: &DMatrix<f64>, thetalist: &DVector<f64>) -> Result<D
     const F: &str = "JacobianBody";
     let n = check_screw_list(F, "Blist", blist)?;
     check_len(F, "thetalist", thetalist, n, "Blist", "columns")?;
-    Ok(jacobian_body_unchecked(blist, thetalist))
+    let mut jb = DMatrix::zeros(6, n);
+    chain::jacobian_body(
+        &Columns(blist.as_slice()),
+        thetalist.as_slice(),
+        jb.as_mut_slice(),
+        false,
+    );
+    Ok(jb)
 }
 
 /// The space Jacobian `J_s(θ)` (Eq. 5.11): column 1 is `S₁`, column i is
@@ -183,7 +97,14 @@ pub fn jacobian_space(slist: &DMatrix<f64>, thetalist: &DVector<f64>) -> Result<
     const F: &str = "JacobianSpace";
     let n = check_screw_list(F, "Slist", slist)?;
     check_len(F, "thetalist", thetalist, n, "Slist", "columns")?;
-    Ok(jacobian_space_unchecked(slist, thetalist))
+    let mut js = DMatrix::zeros(6, n);
+    chain::jacobian_space(
+        &Columns(slist.as_slice()),
+        thetalist.as_slice(),
+        js.as_mut_slice(),
+        false,
+    );
+    Ok(js)
 }
 
 /// The textbook (PascalCase) names of this module's functions, re-exported at the crate root.

@@ -748,6 +748,6 @@ fn non_finite_input_propagates() {
     assert!(MatrixExp6(&VecTose3(&inf)).iter().any(|x| !x.is_finite()));
     let _ = AxisAng6(&Vector6::from_element(f64::NAN));
     let _ = Normalize(&Vector3::from_element(f64::INFINITY));
-    assert_eq!(DistanceToSO3(&nan3), 1e9);
+    assert!(DistanceToSO3(&nan3).is_nan());
     assert!(!TestIfSE3(&nan4));
 }

@@ -1,0 +1,482 @@
+//! The chain algorithms (crate-private), written once over a chain description and a
+//! workspace: forward kinematics (Eq. 4.14 / 4.16), the Jacobians (Eqs. 5.11 / 5.18), the
+//! RNEA (Eqs. 8.50–8.56), the composite-rigid-body algorithm and the articulated-body
+//! algorithm.
+//!
+//! * Kinematics run over [`Axes`]: the screw axes of a chain, either read from the caller's
+//!   `Slist`/`Blist` on each call ([`Columns`]) or prepared once ([`Axis`] slices, what
+//!   [`crate::model::Model`] stores).
+//! * Dynamics run over a [`Chain`] of [`Joint`]s (the joint's axis `Aᵢ` in its link frame,
+//!   `M_{i−1,i}`, the symmetric part of `𝒢ᵢ`) with a per-link [`Work`] slice. The
+//!   reference-shaped functions build the joints per call ([`with_chain`], on the stack
+//!   for up to [`STACK_LINKS`] links) with [`build_joints`]; `Model` builds them once with
+//!   the same function.
+
+use nalgebra::{DMatrix, Matrix4, Matrix6, Vector3, Vector6};
+
+use crate::error::{Error, Result};
+use crate::spatial::{ad_mul, ad_tr_mul, amax, join, Inertia, Rp, Screw};
+
+// ---------------------------------------------------------------------------------------
+// Screw axes and the kinematics.
+// ---------------------------------------------------------------------------------------
+
+/// A screw axis with its exponential prepared.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Axis {
+    /// The axis `S = (ω, v)` as given.
+    pub(crate) s: Vector6<f64>,
+    /// `S` prepared for `e^{[S]θ}`.
+    pub(crate) e: Screw,
+}
+
+impl Axis {
+    /// The zero axis.
+    pub(crate) const ZERO: Axis = Axis {
+        s: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        e: Screw {
+            om: Vector3::new(0.0, 0.0, 0.0),
+            n2: 0.0,
+            v: Vector3::new(0.0, 0.0, 0.0),
+            w: 1.0,
+        },
+    };
+
+    /// Prepares `s`.
+    #[inline(always)]
+    pub(crate) fn of(s: Vector6<f64>) -> Axis {
+        Axis {
+            s,
+            e: Screw::of(s.as_slice()),
+        }
+    }
+}
+
+/// The screw axes of a chain, one per joint.
+pub(crate) trait Axes {
+    /// Axis `i` as given.
+    fn raw(&self, i: usize) -> Vector6<f64>;
+    /// `e^{[Sᵢ]θ}`.
+    fn exp(&self, i: usize, theta: f64) -> Rp;
+}
+
+/// A 6×n screw list read in place (column-major, 6n numbers).
+pub(crate) struct Columns<'a>(pub(crate) &'a [f64]);
+
+impl Axes for Columns<'_> {
+    #[inline(always)]
+    fn raw(&self, i: usize) -> Vector6<f64> {
+        Vector6::from_column_slice(&self.0[6 * i..6 * i + 6])
+    }
+    #[inline(always)]
+    fn exp(&self, i: usize, theta: f64) -> Rp {
+        Screw::of(&self.0[6 * i..6 * i + 6]).exp(theta)
+    }
+}
+
+impl Axes for [Axis] {
+    #[inline(always)]
+    fn raw(&self, i: usize) -> Vector6<f64> {
+        self[i].s
+    }
+    #[inline(always)]
+    fn exp(&self, i: usize, theta: f64) -> Rp {
+        self[i].e.exp(theta)
+    }
+}
+
+/// `e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ}` (the product of exponentials of Eqs. 4.14 and 4.16).
+#[inline(always)]
+pub(crate) fn product<A: Axes + ?Sized>(axes: &A, theta: &[f64]) -> Rp {
+    let mut t = Rp::IDENTITY;
+    for (i, &th) in theta.iter().enumerate() {
+        let e = axes.exp(i, th);
+        t = if i == 0 { e } else { t.mul(&e) };
+    }
+    t
+}
+
+/// `C · M` for a transform `C = (R, p)` and a 4×4 `M`, as the 4×4 product would give it
+/// (`M`'s bottom row kept as given).
+#[inline(always)]
+pub(crate) fn rp_mul_matrix(c: &Rp, m: &Matrix4<f64>) -> Matrix4<f64> {
+    if m[(3, 0)] == 0.0 && m[(3, 1)] == 0.0 && m[(3, 2)] == 0.0 && m[(3, 3)] == 1.0 {
+        return c.mul(&Rp::of(m)).matrix();
+    }
+    let mut out = *m;
+    for j in 0..4 {
+        let col = Vector3::new(m[(0, j)], m[(1, j)], m[(2, j)]);
+        let top = c.r * col + c.p * m[(3, j)];
+        out[(0, j)] = top[0];
+        out[(1, j)] = top[1];
+        out[(2, j)] = top[2];
+    }
+    out
+}
+
+/// `M · C` for a 4×4 `M` and a transform `C = (R, p)`, as the 4×4 product would give it.
+#[inline(always)]
+pub(crate) fn matrix_mul_rp(m: &Matrix4<f64>, c: &Rp) -> Matrix4<f64> {
+    let mut out = Matrix4::zeros();
+    let mr = m.fixed_view::<4, 3>(0, 0);
+    out.fixed_view_mut::<4, 3>(0, 0).copy_from(&(mr * c.r));
+    out.fixed_view_mut::<4, 1>(0, 3)
+        .copy_from(&(mr * c.p + m.fixed_view::<4, 1>(0, 3)));
+    out
+}
+
+/// The space Jacobian (Eq. 5.11) into `out` (6n numbers, column-major): column i is
+/// `[Ad_{e^{[S₁]θ₁} ⋯ e^{[S_{i−1}]θ_{i−1}}}] Sᵢ`. Returns the product of all n
+/// exponentials when `full` (the inverse kinematics needs it), else of the first n − 1.
+#[inline(always)]
+pub(crate) fn jacobian_space<A: Axes + ?Sized>(
+    axes: &A,
+    theta: &[f64],
+    out: &mut [f64],
+    full: bool,
+) -> Rp {
+    let n = theta.len();
+    let mut t = Rp::IDENTITY;
+    for (i, &th) in theta.iter().enumerate() {
+        let s = axes.raw(i);
+        let col = if i == 0 { s } else { t.ad(&s) };
+        out[6 * i..6 * i + 6].copy_from_slice(col.as_slice());
+        if full || i + 1 < n {
+            let e = axes.exp(i, th);
+            t = if i == 0 { e } else { t.mul(&e) };
+        }
+    }
+    t
+}
+
+/// The body Jacobian (Eq. 5.18) into `out`: column i is
+/// `[Ad_{e^{−[Bₙ]θₙ} ⋯ e^{−[B_{i+1}]θ_{i+1}}}] Bᵢ`. Returns `e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ}`
+/// when `full`.
+#[inline(always)]
+pub(crate) fn jacobian_body<A: Axes + ?Sized>(
+    axes: &A,
+    theta: &[f64],
+    out: &mut [f64],
+    full: bool,
+) -> Rp {
+    let n = theta.len();
+    let mut u = Rp::IDENTITY;
+    for i in (0..n).rev() {
+        let b = axes.raw(i);
+        let col = if i + 1 == n { b } else { u.inv_ad(&b) };
+        out[6 * i..6 * i + 6].copy_from_slice(col.as_slice());
+        if full || i > 0 {
+            let e = axes.exp(i, theta[i]);
+            u = if i + 1 == n { e } else { e.mul(&u) };
+        }
+    }
+    u
+}
+
+// ---------------------------------------------------------------------------------------
+// The chain of the dynamics.
+// ---------------------------------------------------------------------------------------
+
+/// The constants of one joint of the dynamics (§8.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Joint {
+    /// `Aᵢ = [Ad_{M_{0,i}⁻¹}] Sᵢ`, the screw axis of joint i in link frame {i}.
+    pub(crate) a: Axis,
+    /// `M_{i−1,i}`.
+    pub(crate) m: Rp,
+    /// The symmetric part of `𝒢ᵢ`.
+    pub(crate) g: Inertia,
+}
+
+impl Joint {
+    /// An all-zero joint (the initial value of a buffer).
+    pub(crate) const ZERO: Joint = Joint {
+        a: Axis::ZERO,
+        m: Rp::IDENTITY,
+        g: Inertia::ZERO,
+    };
+}
+
+/// The joints of already-checked lists into `out` (n of them): one pass accumulating
+/// `M_{0,i} = M_{0,i−1} M_{i−1,i}` and `Aᵢ = [Ad_{M_{0,i}⁻¹}] Sᵢ`.
+#[inline(always)]
+pub(crate) fn build_joints(
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &[f64],
+    out: &mut [Joint],
+) {
+    let mut m0 = Rp::IDENTITY;
+    for (i, j) in out.iter_mut().enumerate() {
+        let mi = Rp::of(&mlist[i]);
+        m0 = if i == 0 { mi } else { m0.mul(&mi) };
+        let s = Vector6::from_column_slice(&slist[6 * i..6 * i + 6]);
+        *j = Joint {
+            a: Axis::of(m0.inv_ad(&s)),
+            m: mi,
+            g: Inertia::of(&glist[i]),
+        };
+    }
+}
+
+/// The per-link workspace of one pass.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Work {
+    /// `T_{i−1,i} = M_{i−1,i} e^{[Aᵢ]θᵢ}` (the passes use its inverse `T_{i,i−1}`).
+    t: Rp,
+    /// `cᵢ = [ad_{Vᵢ}] Aᵢ θ̇ᵢ`.
+    c: Vector6<f64>,
+    /// The RNEA: `𝒢ᵢV̇ᵢ − [ad_{Vᵢ}]ᵀ𝒢ᵢVᵢ`; the ABA: the bias wrench `−[ad_{Vᵢ}]ᵀ𝒢ᵢVᵢ`.
+    pa: Vector6<f64>,
+    /// ABA: `Uᵢ = Iᴬᵢ Aᵢ`.
+    uu: Vector6<f64>,
+    /// ABA: `Dᵢ = Aᵢᵀ Iᴬᵢ Aᵢ`.
+    d: f64,
+    /// ABA: `uᵢ = τᵢ − Aᵢᵀ pᴬᵢ`.
+    u: f64,
+}
+
+const ZERO6: Vector6<f64> = Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+
+impl Work {
+    /// The initial value of a workspace entry.
+    pub(crate) const ZERO: Work = Work {
+        t: Rp::IDENTITY,
+        c: ZERO6,
+        pa: ZERO6,
+        uu: ZERO6,
+        d: 0.0,
+        u: 0.0,
+    };
+}
+
+/// Number of links kept on the stack by the per-call workspaces (heap beyond).
+pub(crate) const STACK_LINKS: usize = 8;
+
+/// Relative threshold of the ABA's singularity test (`docs/SPEC.md` §2 and §6 rule 1):
+/// `Dᵢ ≤ 64ε · max|Iᴬᵢ| · ‖Aᵢ‖₁²` means `Dᵢ` is zero (or negative) up to the rounding of
+/// the inertias: the mass matrix is not positive definite.
+pub(crate) const SINGULAR_RTOL: f64 = 64.0 * f64::EPSILON;
+
+/// A chain for the dynamics: its joints and `M_{n,n+1}` (whose inverse maps `F_tip` into
+/// frame {n}).
+#[derive(Clone, Debug)]
+pub(crate) struct Chain<J> {
+    /// The joints (a `Vec` or a borrowed slice).
+    pub(crate) joints: J,
+    /// `M_{n,n+1}`.
+    pub(crate) tip: Rp,
+}
+
+impl Chain<Vec<Joint>> {
+    /// The chain of already-checked lists, kept (for `Model` and the trajectory functions).
+    pub(crate) fn build(mlist: &[Matrix4<f64>], glist: &[Matrix6<f64>], slist: &[f64]) -> Self {
+        let n = glist.len();
+        let mut joints = vec![Joint::ZERO; n];
+        build_joints(mlist, glist, slist, &mut joints);
+        Chain {
+            joints,
+            tip: Rp::of(&mlist[n]),
+        }
+    }
+}
+
+/// Runs `f` on the chain of already-checked lists and a workspace, both on the stack for
+/// up to [`STACK_LINKS`] links (one heap allocation each beyond).
+#[inline(always)]
+pub(crate) fn with_chain<R>(
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &[f64],
+    f: impl FnOnce(&Chain<&[Joint]>, &mut [Work]) -> R,
+) -> R {
+    let n = glist.len();
+    let mut js = [Joint::ZERO; STACK_LINKS];
+    let mut ws = [Work::ZERO; STACK_LINKS];
+    let (mut jh, mut wh) = (Vec::new(), Vec::new());
+    let (joints, work): (&mut [Joint], &mut [Work]) = if n <= STACK_LINKS {
+        (&mut js[..n], &mut ws[..n])
+    } else {
+        jh.resize(n, Joint::ZERO);
+        wh.resize(n, Work::ZERO);
+        (&mut jh, &mut wh)
+    };
+    build_joints(mlist, glist, slist, joints);
+    f(
+        &Chain {
+            joints: &*joints,
+            tip: Rp::of(&mlist[n]),
+        },
+        work,
+    )
+}
+
+impl<J: AsRef<[Joint]>> Chain<J> {
+    /// `T_{i−1,i} = M_{i−1,i} e^{[Aᵢ]θᵢ}`, the inverse of Eq. 8.50's `T_{i,i−1}`.
+    #[inline(always)]
+    fn joint_transform(j: &Joint, th: f64) -> Rp {
+        j.m.mul(&j.a.e.exp(th))
+    }
+
+    /// Forward pass, transforms only (Eq. 8.50).
+    #[inline]
+    fn transforms(&self, work: &mut [Work], theta: &[f64]) {
+        for ((j, w), &th) in self.joints.as_ref().iter().zip(work.iter_mut()).zip(theta) {
+            w.t = Self::joint_transform(j, th);
+        }
+    }
+
+    /// Forward pass with velocities: Eqs. 8.50–8.51 and the velocity-product term of 8.52.
+    /// Stores `Vᵢ`'s contributions `cᵢ = [ad_{Vᵢ}]Aᵢθ̇ᵢ` and `−[ad_{Vᵢ}]ᵀ𝒢ᵢVᵢ` (in `pa`).
+    #[inline]
+    fn velocities(&self, work: &mut [Work], theta: &[f64], dtheta: &[f64]) {
+        let mut v = Vector6::zeros();
+        for (i, (j, w)) in self.joints.as_ref().iter().zip(work.iter_mut()).enumerate() {
+            w.t = Self::joint_transform(j, theta[i]);
+            let dq = dtheta[i];
+            v = w.t.inv_ad(&v) + j.a.s * dq;
+            w.c = ad_mul(&v, &j.a.s) * dq;
+            w.pa = -ad_tr_mul(&v, &j.g.mul(&v));
+        }
+    }
+
+    /// The RNEA (Eqs. 8.50–8.54): joint forces for the given motion, gravity and tip
+    /// wrench, `None` standing for a zero vector. Writes n torques into `out`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn rnea(
+        &self,
+        work: &mut [Work],
+        theta: &[f64],
+        dtheta: Option<&[f64]>,
+        ddtheta: Option<&[f64]>,
+        g: &Vector3<f64>,
+        ftip: Option<&Vector6<f64>>,
+        out: &mut [f64],
+    ) {
+        let joints = self.joints.as_ref();
+        let n = joints.len();
+        // Forward pass (Eqs. 8.50–8.52), V₀ = 0, V̇₀ = (0, −g).
+        let mut v = Vector6::zeros();
+        let mut vd = join(&Vector3::zeros(), &(-g));
+        for (i, (j, w)) in joints.iter().zip(work.iter_mut()).enumerate() {
+            w.t = Self::joint_transform(j, theta[i]);
+            vd = w.t.inv_ad(&vd);
+            if let Some(dth) = dtheta {
+                let dq = dth[i];
+                v = w.t.inv_ad(&v) + j.a.s * dq;
+                vd += ad_mul(&v, &j.a.s) * dq;
+            }
+            if let Some(dd) = ddtheta {
+                vd += j.a.s * dd[i];
+            }
+            let mut f = j.g.mul(&vd);
+            if dtheta.is_some() {
+                f -= ad_tr_mul(&v, &j.g.mul(&v));
+            }
+            w.pa = f;
+        }
+        // Backward wrenches (Eqs. 8.53–8.54), F_{n+1} = F_tip.
+        let mut f = match ftip {
+            Some(ft) => self.tip.inv_ad_tr(ft),
+            None => Vector6::zeros(),
+        };
+        for i in (0..n).rev() {
+            if i + 1 < n {
+                f = work[i + 1].t.inv_ad_tr(&f);
+            }
+            f += work[i].pa;
+            out[i] = f.dot(&joints[i].a.s);
+        }
+    }
+
+    /// The composite-rigid-body algorithm: `M(θ)` (n×n, exactly symmetric) into `out`:
+    /// `Iᶜᵢ = 𝒢ᵢ + [Ad_{T_{i+1,i}}]ᵀ Iᶜᵢ₊₁ [Ad_{T_{i+1,i}}]`, `M_{ji} = Aⱼᵀ [Ad_{T_{i,j}}]ᵀ Iᶜᵢ Aᵢ`.
+    pub(crate) fn crba(&self, work: &mut [Work], theta: &[f64], out: &mut DMatrix<f64>) {
+        self.transforms(work, theta);
+        let joints = self.joints.as_ref();
+        let n = joints.len();
+        if n == 0 {
+            return;
+        }
+        let mut ic = joints[n - 1].g;
+        for i in (0..n).rev() {
+            let mut f = ic.mul(&joints[i].a.s);
+            out[(i, i)] = joints[i].a.s.dot(&f);
+            for j in (0..i).rev() {
+                f = work[j + 1].t.inv_ad_tr(&f);
+                let mji = joints[j].a.s.dot(&f);
+                out[(j, i)] = mji;
+                out[(i, j)] = mji;
+            }
+            if i > 0 {
+                ic = ic.inward(&work[i].t, &joints[i - 1].g);
+            }
+        }
+    }
+
+    /// The articulated-body algorithm: θ̈ for the given torques into `out`. Fails with
+    /// [`Error::Singular`] (naming `function`) when an articulated inertia
+    /// `Dᵢ = Aᵢᵀ Iᴬᵢ Aᵢ` is not positive ([`SINGULAR_RTOL`]).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn aba(
+        &self,
+        function: &'static str,
+        work: &mut [Work],
+        theta: &[f64],
+        dtheta: &[f64],
+        tau: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        out: &mut [f64],
+    ) -> Result<()> {
+        self.velocities(work, theta, dtheta);
+        let joints = self.joints.as_ref();
+        let n = joints.len();
+        if n == 0 {
+            return Ok(());
+        }
+        // Inward pass from Iᴬₙ = 𝒢ₙ, pᴬₙ = −[ad_{Vₙ}]ᵀ𝒢ₙVₙ + [Ad_{T_{n+1,n}}]ᵀF_tip.
+        let mut ia = joints[n - 1].g.matrix();
+        let mut pa = work[n - 1].pa + self.tip.inv_ad_tr(ftip);
+        for i in (0..n).rev() {
+            let a = joints[i].a.s;
+            let uu = ia * a;
+            let d = a.dot(&uu);
+            let l1: f64 = a.iter().map(|x| x.abs()).sum();
+            let scale = amax(ia.as_slice()) * l1 * l1;
+            if scale.is_finite() && d <= SINGULAR_RTOL * scale {
+                return Err(Error::singular(
+                    function,
+                    format!(
+                        "the mass matrix is not positive definite: the articulated inertia of \
+                         joint {} is {} (Aᵢᵀ Iᴬᵢ Aᵢ must be > 0)",
+                        i + 1,
+                        crate::checks::fmt_g(d)
+                    ),
+                ));
+            }
+            let u = tau[i] - a.dot(&pa);
+            let w = &mut work[i];
+            w.uu = uu;
+            w.d = d;
+            w.u = u;
+            if i > 0 {
+                let (t, c) = (w.t, w.c);
+                let inv_d = 1.0 / d;
+                let iam = ia - uu * (uu.transpose() * inv_d);
+                let pam = pa + iam * c + uu * (u * inv_d);
+                ia = joints[i - 1].g.matrix() + t.inv_congruence(&iam);
+                pa = work[i - 1].pa + t.inv_ad_tr(&pam);
+            }
+        }
+        // Outward pass: accelerations.
+        let mut vd = join(&Vector3::zeros(), &(-g));
+        for ((j, w), q) in joints.iter().zip(work.iter()).zip(out.iter_mut()) {
+            vd = w.t.inv_ad(&vd) + w.c;
+            let qdd = (w.u - w.uu.dot(&vd)) / w.d;
+            *q = qdd;
+            vd += j.a.s * qdd;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,320 @@
+//! The shape and domain checks of `docs/SPEC.md` §2 and §6 (crate-private), with the one
+//! wording every Rust path uses (`"FKinSpace: thetalist has 2 entries but Slist has 3
+//! columns"`), numbers printed as C's `%g` prints them ([`fmt_g`]), and fallible
+//! allocation of outputs sized by the caller ([`alloc_matrix`]).
+
+use crate::error::{Error, Result};
+use nalgebra::{DMatrix, DVector, Matrix4, Matrix6};
+
+/// The largest `intRes` accepted (ForwardDynamicsTrajectory, SimulateControl): bounded
+/// work per trajectory row (`docs/SPEC.md` §6 rule 7).
+pub(crate) const MAX_INT_RES: usize = 1_000_000;
+
+/// `x` as C's `printf("%g", x)` prints it: 6 significant digits, trailing zeros dropped,
+/// the exponent form `1e-300` / `1e+06` when the decimal exponent is below −4 or at least 6;
+/// `nan`, `inf`, `-inf`.
+pub(crate) fn fmt_g(x: f64) -> String {
+    if x.is_nan() {
+        return "nan".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf" } else { "-inf" }.into();
+    }
+    if x == 0.0 {
+        return if x.is_sign_negative() { "-0" } else { "0" }.into();
+    }
+    // Round to 6 significant digits first: the exponent is the rounded value's.
+    let e = format!("{x:.5e}");
+    let (mant, exp) = e.split_once('e').unwrap_or((&e, "0"));
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let strip = |s: &str| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s.to_string()
+        }
+    };
+    if !(-4..6).contains(&exp) {
+        let sign = if exp < 0 { '-' } else { '+' };
+        format!("{}e{sign}{:02}", strip(mant), exp.abs())
+    } else {
+        let decimals = (5 - exp).max(0) as usize;
+        strip(&format!("{x:.decimals$}"))
+    }
+}
+
+/// Checks that a screw list (`Slist`, `Blist`) has 6 rows; returns its number of columns,
+/// the number of joints n (n = 0 is allowed).
+pub(crate) fn check_screw_list(
+    function: &'static str,
+    name: &str,
+    list: &DMatrix<f64>,
+) -> Result<usize> {
+    if list.nrows() != 6 {
+        return Err(Error::dimension(
+            function,
+            format!(
+                "{name} has {} rows but must have 6 (one screw axis per column), it is {}x{}",
+                list.nrows(),
+                list.nrows(),
+                list.ncols()
+            ),
+        ));
+    }
+    Ok(list.ncols())
+}
+
+/// Checks that a vector argument `name` of length `len` has `n` entries, `n` being the
+/// number of `unit` of `other` (e.g. `"thetalist"`, 3, `"Slist"`, `"columns"` →
+/// `"thetalist has 2 entries but Slist has 3 columns"`).
+pub(crate) fn check_count(
+    function: &'static str,
+    name: &str,
+    len: usize,
+    n: usize,
+    other: &str,
+    unit: &str,
+) -> Result<()> {
+    if len != n {
+        return Err(Error::dimension(
+            function,
+            format!("{name} has {len} entries but {other} has {n} {unit}"),
+        ));
+    }
+    Ok(())
+}
+
+/// [`check_count`] for a `DVector`.
+pub(crate) fn check_len(
+    function: &'static str,
+    name: &str,
+    v: &DVector<f64>,
+    n: usize,
+    other: &str,
+    unit: &str,
+) -> Result<()> {
+    check_count(function, name, v.len(), n, other, unit)
+}
+
+/// What a joint vector's length is compared with: `"Slist has n columns"`.
+pub(crate) const SLIST_COLUMNS: (&str, &str) = ("Slist", "columns");
+
+/// A joint vector must have n entries, n being the number of `against.1` of `against.0`.
+pub(crate) fn check_vec(
+    function: &'static str,
+    name: &str,
+    v: &DVector<f64>,
+    n: usize,
+    against: (&str, &str),
+) -> Result<()> {
+    check_len(function, name, v, n, against.0, against.1)
+}
+
+/// `Mlist` must have n+1 frames and `Glist` n inertias.
+pub(crate) fn check_lists(
+    function: &'static str,
+    mname: &str,
+    mlist: &[Matrix4<f64>],
+    gname: &str,
+    glist: &[Matrix6<f64>],
+    n: usize,
+) -> Result<()> {
+    if mlist.len() != n + 1 {
+        return Err(Error::dimension(
+            function,
+            format!(
+                "{mname} has {} frames but Slist has {n} columns (expected {} frames)",
+                mlist.len(),
+                n + 1
+            ),
+        ));
+    }
+    if glist.len() != n {
+        return Err(Error::dimension(
+            function,
+            format!(
+                "{gname} has {} inertia matrices but Slist has {n} columns (expected {n})",
+                glist.len()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// An N×k trajectory matrix must have the expected shape.
+pub(crate) fn check_mat(
+    function: &'static str,
+    name: &str,
+    m: &DMatrix<f64>,
+    rows: usize,
+    cols: usize,
+    why: &str,
+) -> Result<()> {
+    if m.nrows() != rows || m.ncols() != cols {
+        return Err(Error::dimension(
+            function,
+            format!(
+                "{name} is {}×{} but {why} (expected {rows}×{cols})",
+                m.nrows(),
+                m.ncols()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// An output matrix's shape, written into by a `Model` method.
+pub(crate) fn check_out_shape(
+    function: &'static str,
+    name: &str,
+    m: &DMatrix<f64>,
+    rows: usize,
+    cols: usize,
+) -> Result<()> {
+    if m.shape() != (rows, cols) {
+        return Err(Error::dimension(
+            function,
+            format!(
+                "{name} is {}x{} but must be {rows}x{cols}",
+                m.nrows(),
+                m.ncols()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks a tolerance-like argument: `x ≥ 0` (NaN is rejected).
+pub(crate) fn check_nonnegative(function: &'static str, name: &str, x: f64) -> Result<()> {
+    if x >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            function,
+            format!("{name} must be >= 0, got {name} = {}", fmt_g(x)),
+        ))
+    }
+}
+
+/// Checks a strictly positive argument: `x > 0` (NaN is rejected).
+pub(crate) fn check_positive(function: &'static str, name: &str, x: f64) -> Result<()> {
+    if x > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            function,
+            format!("{name} must be > 0, got {name} = {}", fmt_g(x)),
+        ))
+    }
+}
+
+/// `dt > 0` (a NaN is rejected too).
+pub(crate) fn check_dt(function: &'static str, dt: f64) -> Result<()> {
+    check_positive(function, "dt", dt)
+}
+
+/// `1 ≤ intRes ≤ 1 000 000` ([`MAX_INT_RES`]).
+pub(crate) fn check_int_res(function: &'static str, int_res: usize) -> Result<()> {
+    if !(1..=MAX_INT_RES).contains(&int_res) {
+        return Err(Error::invalid(
+            function,
+            format!("intRes must be in [1, {MAX_INT_RES}], got intRes = {int_res}"),
+        ));
+    }
+    Ok(())
+}
+
+/// A zero `rows×cols` matrix, allocated fallibly: a size that overflows or does not fit
+/// in memory is [`Error::InvalidArgument`] naming `what`, never an abort.
+pub(crate) fn alloc_matrix(
+    function: &'static str,
+    what: &str,
+    rows: usize,
+    cols: usize,
+) -> Result<DMatrix<f64>> {
+    let mut data: Vec<f64> = Vec::new();
+    match rows.checked_mul(cols) {
+        Some(len) if data.try_reserve_exact(len).is_ok() => {
+            data.resize(len, 0.0);
+            Ok(DMatrix::from_vec(rows, cols, data))
+        }
+        _ => Err(Error::invalid(
+            function,
+            format!("{what} is {rows}×{cols}: too large to allocate"),
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_print_like_percent_g() {
+        // The strings C's printf("%g", x) gives for these values.
+        for (x, want) in [
+            (-1e-300, "-1e-300"),
+            (0.0, "0"),
+            (1e-3, "0.001"),
+            (1e-5, "1e-05"),
+            (123456.0, "123456"),
+            (1234567.0, "1.23457e+06"),
+            (0.5, "0.5"),
+            (-2.25, "-2.25"),
+            (999999.5, "1e+06"),
+            (1e300, "1e+300"),
+            (f64::NAN, "nan"),
+            (f64::NEG_INFINITY, "-inf"),
+            (3.0, "3"),
+            (0.0001234567, "0.000123457"),
+        ] {
+            assert_eq!(fmt_g(x), want, "{x:e}");
+        }
+    }
+
+    #[test]
+    fn checks() {
+        assert_eq!(check_screw_list("F", "Slist", &DMatrix::zeros(6, 3)), Ok(3));
+        let e = check_screw_list("FKinSpace", "Slist", &DMatrix::zeros(5, 3)).unwrap_err();
+        assert_eq!(e.category(), "dimension_mismatch");
+        assert!(e.to_string().starts_with("FKinSpace: Slist has 5 rows"));
+        let e = check_len(
+            "FKinSpace",
+            "thetalist",
+            &DVector::zeros(2),
+            3,
+            "Slist",
+            "columns",
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "FKinSpace: thetalist has 2 entries but Slist has 3 columns"
+        );
+        assert!(check_nonnegative("IKinBody", "eomg", 0.0).is_ok());
+        assert!(check_nonnegative("IKinBody", "eomg", f64::NAN).is_err());
+        assert_eq!(
+            check_nonnegative("IKinBody", "eomg", -1e-300)
+                .unwrap_err()
+                .to_string(),
+            "IKinBody: eomg must be >= 0, got eomg = -1e-300"
+        );
+        assert!(check_positive("EulerStep", "dt", 0.0).is_err());
+        assert!(check_positive("EulerStep", "dt", 1e-3).is_ok());
+        assert!(check_int_res("F", 1).is_ok());
+        assert!(check_int_res("F", MAX_INT_RES).is_ok());
+        for bad in [0, MAX_INT_RES + 1, usize::MAX] {
+            assert_eq!(
+                check_int_res("F", bad).unwrap_err().category(),
+                "invalid_argument"
+            );
+        }
+        assert_eq!(alloc_matrix("F", "x", 2, 3).unwrap(), DMatrix::zeros(2, 3));
+        for (r, c) in [(usize::MAX, 2), (1 << 40, 1 << 20)] {
+            assert_eq!(
+                alloc_matrix("F", "x", r, c).unwrap_err().category(),
+                "invalid_argument"
+            );
+        }
+    }
+}
