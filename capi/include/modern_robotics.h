@@ -73,7 +73,7 @@ typedef enum mr_status {
 
 /**
  * An opaque prepared robot (see the module docs). Created by [`mr_model_new`], released
- * by [`mr_model_free`].
+ * by [`mr_model_free`]; shareable between threads (its functions take `const mr_model*`).
  */
 typedef struct mr_model mr_model;
 
@@ -692,7 +692,8 @@ enum mr_status mr_model_new(const double *m,
  *
  * # Safety
  *
- * `model` must be null or a live handle from `mr_model_new`, not used afterwards.
+ * `model` must be null or a live handle from `mr_model_new`, not used afterwards (and not
+ * in use by another thread).
  */
 void mr_model_free(struct mr_model *model);
 
@@ -716,10 +717,10 @@ enum mr_status mr_model_dof(const struct mr_model *model, size_t *n_out);
  *
  * # Safety
  *
- * `model` a live handle not used concurrently; `thetalist` `thetalist_len` doubles;
- * `t_out` 16 writable doubles.
+ * `model` a live handle (it may be used by other threads at the same time); `thetalist`
+ * `thetalist_len` doubles; `t_out` 16 writable doubles.
  */
-enum mr_status mr_model_fkin_space(struct mr_model *model,
+enum mr_status mr_model_fkin_space(const struct mr_model *model,
                                    const double *thetalist,
                                    size_t thetalist_len,
                                    double *t_out);
@@ -735,7 +736,7 @@ enum mr_status mr_model_fkin_space(struct mr_model *model,
  *
  * As for `mr_model_fkin_space`; `js_out` writable for `js_cap` doubles.
  */
-enum mr_status mr_model_jacobian_space(struct mr_model *model,
+enum mr_status mr_model_jacobian_space(const struct mr_model *model,
                                        const double *thetalist,
                                        size_t thetalist_len,
                                        double *js_out,
@@ -753,7 +754,7 @@ enum mr_status mr_model_jacobian_space(struct mr_model *model,
  * As for `mr_model_fkin_space`; `g` 3 and `ftip` 6 doubles; `taulist_out` writable for
  * `taulist_cap` doubles.
  */
-enum mr_status mr_model_inverse_dynamics(struct mr_model *model,
+enum mr_status mr_model_inverse_dynamics(const struct mr_model *model,
                                          const double *thetalist,
                                          size_t thetalist_len,
                                          const double *dthetalist,
@@ -776,7 +777,7 @@ enum mr_status mr_model_inverse_dynamics(struct mr_model *model,
  *
  * As for `mr_model_fkin_space`; `m_out` writable for `m_cap` doubles.
  */
-enum mr_status mr_model_mass_matrix(struct mr_model *model,
+enum mr_status mr_model_mass_matrix(const struct mr_model *model,
                                     const double *thetalist,
                                     size_t thetalist_len,
                                     double *m_out,
@@ -794,7 +795,7 @@ enum mr_status mr_model_mass_matrix(struct mr_model *model,
  *
  * As for `mr_model_inverse_dynamics`.
  */
-enum mr_status mr_model_forward_dynamics(struct mr_model *model,
+enum mr_status mr_model_forward_dynamics(const struct mr_model *model,
                                          const double *thetalist,
                                          size_t thetalist_len,
                                          const double *dthetalist,

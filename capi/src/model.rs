@@ -1,83 +1,114 @@
-//! The reusable robot model (`modern_robotics::model::Model`) through the C ABI, as an
-//! opaque handle: `mr_model_new` prepares a robot once (M, Slist, Mlist, Glist, in the
+//! The reusable robot model (`modern_robotics::model::SharedModel`) through the C ABI, as
+//! an opaque handle: `mr_model_new` prepares a robot once (M, Slist, Mlist, Glist, in the
 //! same buffers as the reference-shaped functions take them), the `mr_model_*` calls
-//! compute FKinSpace, JacobianSpace, InverseDynamics, MassMatrix and ForwardDynamics for it
-//! without allocating, and `mr_model_free` releases it.
+//! compute FKinSpace, JacobianSpace, InverseDynamics, MassMatrix and ForwardDynamics for it,
+//! and `mr_model_free` releases it.
 //!
-//! The handle owns a workspace: a call mutates it, so one handle must not be used by two
-//! threads at once (give each thread its own, or lock). Inputs are copied into the handle's
-//! buffers before anything is computed, so outputs may alias inputs, as everywhere else in
-//! this interface; outputs are written only on `MR_STATUS_OK`.
+//! The handle is immutable after `mr_model_new`: every call takes `const mr_model*`, and the
+//! scratch memory of a call (copies of the inputs, the workspace of the dynamics, the
+//! result before it is copied out) is per thread, grown on demand the first time a thread
+//! meets a larger model and then reused, so a call allocates nothing after the first. Any
+//! number of threads may therefore call one shared handle at once (`docs/SPEC.md` §6
+//! rule 9); only `mr_model_free` must not race with other calls on the same handle.
+//!
+//! Every size-only check (lengths, capacities) comes before any work. Inputs are copied
+//! into the scratch before anything is computed, so outputs may alias inputs, as everywhere
+//! else in this interface; outputs are written only on `MR_STATUS_OK`.
 
-use modern_robotics::model::Model;
+use std::cell::RefCell;
+
+use modern_robotics::model::{SharedModel, Workspace};
 use modern_robotics::Error;
-use nalgebra::DMatrix;
 
 use crate::boundary::{call, mr_status, Fail};
 use crate::buffers::{dmat, frames4, frames6, mat4, vec3, vec6, Out, Scalar};
 
 /// An opaque prepared robot (see the module docs). Created by [`mr_model_new`], released
-/// by [`mr_model_free`].
+/// by [`mr_model_free`]; shareable between threads (its functions take `const mr_model*`).
 #[allow(non_camel_case_types)]
 pub struct mr_model {
-    model: Model,
-    /// Copies of the joint-vector inputs (n each).
+    model: SharedModel,
+}
+
+/// The per-thread scratch of the `mr_model_*` calls.
+#[derive(Default)]
+struct Scratch {
+    /// Copies of up to three joint-vector inputs (n each).
     a: Vec<f64>,
     b: Vec<f64>,
     c: Vec<f64>,
-    /// n results.
+    /// The result (n, 6n or n² numbers).
     out: Vec<f64>,
-    /// 6×n Jacobian.
-    js: DMatrix<f64>,
-    /// n×n mass matrix.
-    mm: DMatrix<f64>,
+    /// The workspace of the dynamics.
+    ws: Workspace,
 }
 
-/// Copies `len` doubles at `p` into `dst` (which holds n): a length other than n is a
-/// dimension mismatch of `function`'s argument `arg`.
-///
-/// # Safety
-///
-/// If `len > 0`, `p` must be null or point to `len` readable doubles.
-unsafe fn read(
-    function: &'static str,
-    p: *const f64,
-    len: usize,
-    arg: &'static str,
-    dst: &mut [f64],
-) -> Result<(), Fail> {
-    if len != dst.len() {
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
+
+/// `v` with at least `len` entries (grown, never shrunk), as its first `len`.
+fn sized(v: &mut Vec<f64>, len: usize) -> &mut [f64] {
+    if v.len() < len {
+        v.resize(len, 0.0);
+    }
+    &mut v[..len]
+}
+
+/// Runs `f` on this thread's scratch. A call re-entered on the same thread (impossible
+/// through this interface) would get a fresh scratch instead of a panic.
+fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut s) => f(&mut s),
+        Err(_) => f(&mut Scratch::default()),
+    })
+}
+
+/// A joint-vector argument `arg` of length `len` must have n entries.
+fn expect(function: &'static str, arg: &'static str, len: usize, n: usize) -> Result<(), Fail> {
+    if len != n {
         return Err(Fail::Core(Error::dimension(
             function,
-            format!(
-                "{arg} has {len} entries but the model has {} joints",
-                dst.len()
-            ),
+            format!("{arg} has {len} entries but the model has {n} joints"),
         )));
     }
-    if len == 0 {
-        return Ok(());
-    }
-    if p.is_null() {
-        return Err(Fail::Null { arg, len });
-    }
-    // SAFETY: non-null, `len` readable doubles by the caller's contract; `dst` is owned by
-    // the handle, so the two do not overlap.
-    unsafe { std::ptr::copy_nonoverlapping(p, dst.as_mut_ptr(), len) };
     Ok(())
 }
 
-/// The handle behind `model`, or `Fail::Null`.
+/// Copies the n doubles at `p` (argument `arg`, length already checked) into `dst`.
 ///
 /// # Safety
 ///
-/// `model` must be null or a live handle from [`mr_model_new`], not used concurrently.
-unsafe fn handle<'a>(model: *mut mr_model) -> Result<&'a mut mr_model, Fail> {
-    // SAFETY: forwarded contract.
-    unsafe { model.as_mut() }.ok_or(Fail::Null {
-        arg: "model",
-        len: 1,
-    })
+/// If `dst` is not empty, `p` must be null or point to `dst.len()` readable doubles.
+unsafe fn read(p: *const f64, arg: &'static str, dst: &mut [f64]) -> Result<(), Fail> {
+    if dst.is_empty() {
+        return Ok(());
+    }
+    if p.is_null() {
+        return Err(Fail::Null {
+            arg,
+            len: dst.len(),
+        });
+    }
+    // SAFETY: non-null, `dst.len()` readable doubles by the caller's contract; `dst` is
+    // this thread's scratch, so the two do not overlap.
+    unsafe { std::ptr::copy_nonoverlapping(p, dst.as_mut_ptr(), dst.len()) };
+    Ok(())
+}
+
+/// The model behind `model`, or `Fail::Null`.
+///
+/// # Safety
+///
+/// `model` must be null or a live handle from [`mr_model_new`].
+unsafe fn handle<'a>(model: *const mr_model) -> Result<&'a SharedModel, Fail> {
+    // SAFETY: forwarded contract; the handle is only read.
+    unsafe { model.as_ref() }
+        .map(|h| &h.model)
+        .ok_or(Fail::Null {
+            arg: "model",
+            len: 1,
+        })
 }
 
 /// Prepares the robot `(M, Slist, Mlist, Glist)` once for many calls.
@@ -118,17 +149,8 @@ pub unsafe extern "C" fn mr_model_new(
                 frames6(glist, glist_len, "Glist")?,
             )
         };
-        let model = Model::new(&m, &s, ml, gl)?;
-        let n = model.dof();
-        let h = Box::new(mr_model {
-            model,
-            a: vec![0.0; n],
-            b: vec![0.0; n],
-            c: vec![0.0; n],
-            out: vec![0.0; n],
-            js: DMatrix::zeros(6, n),
-            mm: DMatrix::zeros(n, n),
-        });
+        let model = SharedModel::new(&m, &s, ml, gl)?;
+        let h = Box::new(mr_model { model });
         // SAFETY: `model_out` is non-null and writable (caller's contract).
         unsafe { out.write(Box::into_raw(h)) };
         Ok(())
@@ -139,7 +161,8 @@ pub unsafe extern "C" fn mr_model_new(
 ///
 /// # Safety
 ///
-/// `model` must be null or a live handle from `mr_model_new`, not used afterwards.
+/// `model` must be null or a live handle from `mr_model_new`, not used afterwards (and not
+/// in use by another thread).
 #[no_mangle]
 pub unsafe extern "C" fn mr_model_free(model: *mut mr_model) {
     if !model.is_null() {
@@ -159,13 +182,10 @@ pub unsafe extern "C" fn mr_model_free(model: *mut mr_model) {
 pub unsafe extern "C" fn mr_model_dof(model: *const mr_model, n_out: *mut usize) -> mr_status {
     call("Model::dof", || {
         let out = Scalar::new(n_out, "n_out")?;
-        // SAFETY: null or a live handle (caller's contract); only read.
-        let h = unsafe { model.as_ref() }.ok_or(Fail::Null {
-            arg: "model",
-            len: 1,
-        })?;
+        // SAFETY: null or a live handle (caller's contract).
+        let h = unsafe { handle(model) }?;
         // SAFETY: non-null, writable.
-        unsafe { out.write(h.model.dof()) };
+        unsafe { out.write(h.dof()) };
         Ok(())
     })
 }
@@ -178,11 +198,11 @@ pub unsafe extern "C" fn mr_model_dof(model: *const mr_model, n_out: *mut usize)
 ///
 /// # Safety
 ///
-/// `model` a live handle not used concurrently; `thetalist` `thetalist_len` doubles;
-/// `t_out` 16 writable doubles.
+/// `model` a live handle (it may be used by other threads at the same time); `thetalist`
+/// `thetalist_len` doubles; `t_out` 16 writable doubles.
 #[no_mangle]
 pub unsafe extern "C" fn mr_model_fkin_space(
-    model: *mut mr_model,
+    model: *const mr_model,
     thetalist: *const f64,
     thetalist_len: usize,
     t_out: *mut f64,
@@ -192,9 +212,14 @@ pub unsafe extern "C" fn mr_model_fkin_space(
         let out = Out::fixed(t_out, 16, "t_out")?;
         // SAFETY: caller's contract (see above).
         let h = unsafe { handle(model) }?;
-        // SAFETY: `thetalist` holds `thetalist_len` doubles (caller's contract).
-        unsafe { read(F, thetalist, thetalist_len, "thetalist", &mut h.a) }?;
-        let t = h.model.fkin_space(&h.a)?;
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        let t = with_scratch(|s| -> Result<_, Fail> {
+            let a = sized(&mut s.a, n);
+            // SAFETY: `thetalist` holds n doubles (checked length, caller's contract).
+            unsafe { read(thetalist, "thetalist", a) }?;
+            Ok(h.fkin_space(a)?)
+        })?;
         // SAFETY: 16 writable doubles.
         unsafe { out.write(t.as_slice()) };
         Ok(())
@@ -212,7 +237,7 @@ pub unsafe extern "C" fn mr_model_fkin_space(
 /// As for `mr_model_fkin_space`; `js_out` writable for `js_cap` doubles.
 #[no_mangle]
 pub unsafe extern "C" fn mr_model_jacobian_space(
-    model: *mut mr_model,
+    model: *const mr_model,
     thetalist: *const f64,
     thetalist_len: usize,
     js_out: *mut f64,
@@ -223,13 +248,19 @@ pub unsafe extern "C" fn mr_model_jacobian_space(
         let out = Out::sized(js_out, js_cap, "js_out")?;
         // SAFETY: caller's contract.
         let h = unsafe { handle(model) }?;
-        // SAFETY: `thetalist` holds `thetalist_len` doubles (caller's contract).
-        unsafe { read(F, thetalist, thetalist_len, "thetalist", &mut h.a) }?;
-        out.fits(h.js.len())?;
-        h.model.jacobian_space_into(&h.a, &mut h.js)?;
-        // SAFETY: checked to fit.
-        unsafe { out.write(h.js.as_slice()) };
-        Ok(())
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        out.fits(6 * n)?;
+        with_scratch(|s| {
+            let a = sized(&mut s.a, n);
+            // SAFETY: `thetalist` holds n doubles (checked length, caller's contract).
+            unsafe { read(thetalist, "thetalist", a) }?;
+            let js = sized(&mut s.out, 6 * n);
+            h.jacobian_space_into_slice(a, js)?;
+            // SAFETY: checked to fit.
+            unsafe { out.write(js) };
+            Ok(())
+        })
     })
 }
 
@@ -246,7 +277,7 @@ pub unsafe extern "C" fn mr_model_jacobian_space(
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn mr_model_inverse_dynamics(
-    model: *mut mr_model,
+    model: *const mr_model,
     thetalist: *const f64,
     thetalist_len: usize,
     dthetalist: *const f64,
@@ -263,20 +294,34 @@ pub unsafe extern "C" fn mr_model_inverse_dynamics(
         let out = Out::sized(taulist_out, taulist_cap, "taulist_out")?;
         // SAFETY: caller's contract.
         let h = unsafe { handle(model) }?;
-        // SAFETY: each joint vector holds its stated length (caller's contract).
-        unsafe {
-            read(F, thetalist, thetalist_len, "thetalist", &mut h.a)?;
-            read(F, dthetalist, dthetalist_len, "dthetalist", &mut h.b)?;
-            read(F, ddthetalist, ddthetalist_len, "ddthetalist", &mut h.c)?;
-        }
-        // SAFETY: 3 and 6 readable doubles.
-        let (g, ftip) = unsafe { (vec3(g, "g")?, vec6(ftip, "Ftip")?) };
-        out.fits(h.out.len())?;
-        h.model
-            .inverse_dynamics_into(&h.a, &h.b, &h.c, &g, &ftip, &mut h.out)?;
-        // SAFETY: checked to fit.
-        unsafe { out.write(&h.out) };
-        Ok(())
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        expect(F, "dthetalist", dthetalist_len, n)?;
+        expect(F, "ddthetalist", ddthetalist_len, n)?;
+        out.fits(n)?;
+        with_scratch(|s| {
+            let Scratch {
+                a,
+                b,
+                c,
+                out: o,
+                ws,
+            } = s;
+            let (a, b, c) = (sized(a, n), sized(b, n), sized(c, n));
+            // SAFETY: each joint vector holds n doubles (checked, caller's contract); 3
+            // and 6 readable doubles for g and Ftip.
+            let (g, ftip) = unsafe {
+                read(thetalist, "thetalist", a)?;
+                read(dthetalist, "dthetalist", b)?;
+                read(ddthetalist, "ddthetalist", c)?;
+                (vec3(g, "g")?, vec6(ftip, "Ftip")?)
+            };
+            let tau = sized(o, n);
+            h.inverse_dynamics_into(ws, a, b, c, &g, &ftip, tau)?;
+            // SAFETY: checked to fit.
+            unsafe { out.write(tau) };
+            Ok(())
+        })
     })
 }
 
@@ -291,7 +336,7 @@ pub unsafe extern "C" fn mr_model_inverse_dynamics(
 /// As for `mr_model_fkin_space`; `m_out` writable for `m_cap` doubles.
 #[no_mangle]
 pub unsafe extern "C" fn mr_model_mass_matrix(
-    model: *mut mr_model,
+    model: *const mr_model,
     thetalist: *const f64,
     thetalist_len: usize,
     m_out: *mut f64,
@@ -302,13 +347,20 @@ pub unsafe extern "C" fn mr_model_mass_matrix(
         let out = Out::sized(m_out, m_cap, "m_out")?;
         // SAFETY: caller's contract.
         let h = unsafe { handle(model) }?;
-        // SAFETY: `thetalist` holds `thetalist_len` doubles (caller's contract).
-        unsafe { read(F, thetalist, thetalist_len, "thetalist", &mut h.a) }?;
-        out.fits(h.mm.len())?;
-        h.model.mass_matrix_into(&h.a, &mut h.mm)?;
-        // SAFETY: checked to fit.
-        unsafe { out.write(h.mm.as_slice()) };
-        Ok(())
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        out.fits(n * n)?;
+        with_scratch(|s| {
+            let Scratch { a, out: o, ws, .. } = s;
+            let a = sized(a, n);
+            // SAFETY: `thetalist` holds n doubles (checked length, caller's contract).
+            unsafe { read(thetalist, "thetalist", a) }?;
+            let mm = sized(o, n * n);
+            h.mass_matrix_into_slice(ws, a, mm)?;
+            // SAFETY: checked to fit.
+            unsafe { out.write(mm) };
+            Ok(())
+        })
     })
 }
 
@@ -325,7 +377,7 @@ pub unsafe extern "C" fn mr_model_mass_matrix(
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn mr_model_forward_dynamics(
-    model: *mut mr_model,
+    model: *const mr_model,
     thetalist: *const f64,
     thetalist_len: usize,
     dthetalist: *const f64,
@@ -342,20 +394,34 @@ pub unsafe extern "C" fn mr_model_forward_dynamics(
         let out = Out::sized(ddthetalist_out, ddthetalist_cap, "ddthetalist_out")?;
         // SAFETY: caller's contract.
         let h = unsafe { handle(model) }?;
-        // SAFETY: each joint vector holds its stated length (caller's contract).
-        unsafe {
-            read(F, thetalist, thetalist_len, "thetalist", &mut h.a)?;
-            read(F, dthetalist, dthetalist_len, "dthetalist", &mut h.b)?;
-            read(F, taulist, taulist_len, "taulist", &mut h.c)?;
-        }
-        // SAFETY: 3 and 6 readable doubles.
-        let (g, ftip) = unsafe { (vec3(g, "g")?, vec6(ftip, "Ftip")?) };
-        out.fits(h.out.len())?;
-        h.model
-            .forward_dynamics_into(&h.a, &h.b, &h.c, &g, &ftip, &mut h.out)?;
-        // SAFETY: checked to fit.
-        unsafe { out.write(&h.out) };
-        Ok(())
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        expect(F, "dthetalist", dthetalist_len, n)?;
+        expect(F, "taulist", taulist_len, n)?;
+        out.fits(n)?;
+        with_scratch(|s| {
+            let Scratch {
+                a,
+                b,
+                c,
+                out: o,
+                ws,
+            } = s;
+            let (a, b, c) = (sized(a, n), sized(b, n), sized(c, n));
+            // SAFETY: each joint vector holds n doubles (checked, caller's contract); 3
+            // and 6 readable doubles for g and Ftip.
+            let (g, ftip) = unsafe {
+                read(thetalist, "thetalist", a)?;
+                read(dthetalist, "dthetalist", b)?;
+                read(taulist, "taulist", c)?;
+                (vec3(g, "g")?, vec6(ftip, "Ftip")?)
+            };
+            let dd = sized(o, n);
+            h.forward_dynamics_into(ws, a, b, c, &g, &ftip, dd)?;
+            // SAFETY: checked to fit.
+            unsafe { out.write(dd) };
+            Ok(())
+        })
     })
 }
 
@@ -363,6 +429,212 @@ pub unsafe extern "C" fn mr_model_forward_dynamics(
 mod tests {
     use super::*;
     use crate::*;
+
+    /// The reference's InverseDynamics docstring robot (3 joints), as C buffers:
+    /// (M, Slist 6×3, Mlist 4 frames, Glist 3 inertias), column-major.
+    fn robot3() -> ([f64; 16], [f64; 18], Vec<f64>, Vec<f64>) {
+        let m01 = [
+            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.089159, 1.0,
+        ];
+        let m12 = [
+            0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.28, 0.13585, 0.0, 1.0,
+        ];
+        let m23 = [
+            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -0.1197, 0.395, 1.0,
+        ];
+        let m34 = [
+            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.14225, 1.0,
+        ];
+        let diag = |d: [f64; 6]| {
+            let mut g = [0.0; 36];
+            for k in 0..6 {
+                g[k * 7] = d[k];
+            }
+            g
+        };
+        let glist: Vec<f64> = [
+            diag([0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7]),
+            diag([0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393]),
+            diag([0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275]),
+        ]
+        .concat();
+        let slist = [
+            1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, -0.089, 0.0, 0.0, 0.0, 1.0, 0.0, -0.089,
+            0.0, 0.425,
+        ];
+        let mut m = [0.0; 16];
+        for k in [0, 5, 10, 15] {
+            m[k] = 1.0;
+        }
+        m[12] = 0.1;
+        m[14] = 0.5;
+        (m, slist, [m01, m12, m23, m34].concat(), glist)
+    }
+
+    /// Everything one handle computes at state k, through the C functions, as one vector
+    /// (FK 16, Jacobian 18, ID 3, MassMatrix 9, FD 3).
+    ///
+    /// # Safety
+    ///
+    /// `h` is a live 3-joint handle.
+    unsafe fn everything(h: *const mr_model, k: usize) -> Vec<f64> {
+        let x = k as f64 * 0.013;
+        let th = [0.1 + x, -0.4 + 2.0 * x, 0.9 - x];
+        let dth = [0.3 - x, 0.2, x];
+        let acc = [1.0, -x, 0.5];
+        let (g, ftip) = ([0.0, 0.0, -9.8], [0.1, -0.2, x, 1.0, 0.0, -1.0]);
+        let mut out = vec![0.0; 49];
+        let (fk, rest) = out.split_at_mut(16);
+        let (js, rest) = rest.split_at_mut(18);
+        let (id, rest) = rest.split_at_mut(3);
+        let (mm, fd) = rest.split_at_mut(9);
+        // SAFETY: every buffer holds the stated number of doubles; `h` is live.
+        unsafe {
+            assert_eq!(
+                mr_model_fkin_space(h, th.as_ptr(), 3, fk.as_mut_ptr()),
+                mr_status::MR_STATUS_OK
+            );
+            assert_eq!(
+                mr_model_jacobian_space(h, th.as_ptr(), 3, js.as_mut_ptr(), 18),
+                mr_status::MR_STATUS_OK
+            );
+            assert_eq!(
+                mr_model_inverse_dynamics(
+                    h,
+                    th.as_ptr(),
+                    3,
+                    dth.as_ptr(),
+                    3,
+                    acc.as_ptr(),
+                    3,
+                    g.as_ptr(),
+                    ftip.as_ptr(),
+                    id.as_mut_ptr(),
+                    3
+                ),
+                mr_status::MR_STATUS_OK
+            );
+            assert_eq!(
+                mr_model_mass_matrix(h, th.as_ptr(), 3, mm.as_mut_ptr(), 9),
+                mr_status::MR_STATUS_OK
+            );
+            assert_eq!(
+                mr_model_forward_dynamics(
+                    h,
+                    th.as_ptr(),
+                    3,
+                    dth.as_ptr(),
+                    3,
+                    acc.as_ptr(),
+                    3,
+                    g.as_ptr(),
+                    ftip.as_ptr(),
+                    fd.as_mut_ptr(),
+                    3
+                ),
+                mr_status::MR_STATUS_OK
+            );
+        }
+        out
+    }
+
+    /// A `const mr_model*` shared by several threads gives every thread the single-thread
+    /// answers (the scratch is per thread), also while each thread alternates with a second
+    /// handle of another size (the scratch grows and is reused).
+    #[test]
+    fn one_handle_hammered_by_threads_gives_the_single_thread_answers() {
+        struct Shared(*const mr_model);
+        // SAFETY: the handle is immutable and only read by the calls below.
+        unsafe impl Sync for Shared {}
+        let (m, slist, mlist, glist) = robot3();
+        let mut h: *mut mr_model = std::ptr::null_mut();
+        let mut one: *mut mr_model = std::ptr::null_mut();
+        let s1 = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+        let g1 = {
+            let mut g = [0.0; 36];
+            for k in 0..6 {
+                g[k * 7] = 1.0;
+            }
+            g
+        };
+        let m1 = [mlist[..16].to_vec(), mlist[..16].to_vec()].concat();
+        // SAFETY: every buffer holds the number of doubles its size says.
+        unsafe {
+            assert_eq!(
+                mr_model_new(
+                    m.as_ptr(),
+                    slist.as_ptr(),
+                    6,
+                    3,
+                    mlist.as_ptr(),
+                    4,
+                    glist.as_ptr(),
+                    3,
+                    &mut h
+                ),
+                mr_status::MR_STATUS_OK
+            );
+            assert_eq!(
+                mr_model_new(
+                    m.as_ptr(),
+                    s1.as_ptr(),
+                    6,
+                    1,
+                    m1.as_ptr(),
+                    2,
+                    g1.as_ptr(),
+                    1,
+                    &mut one
+                ),
+                mr_status::MR_STATUS_OK
+            );
+        }
+        const STATES: usize = 64;
+        // SAFETY: `h` is live until the end of this test.
+        let want: Vec<Vec<f64>> = (0..STATES).map(|k| unsafe { everything(h, k) }).collect();
+        let (shared, small) = (Shared(h), Shared(one));
+        std::thread::scope(|sc| {
+            for t in 0..4 {
+                let (shared, small, want) = (&shared, &small, &want);
+                sc.spawn(move || {
+                    for round in 0..100 {
+                        for k in 0..STATES {
+                            let k = (k + 7 * t + round) % STATES;
+                            // SAFETY: both handles are live while the scope runs.
+                            let got = unsafe { everything(shared.0, k) };
+                            assert_eq!(got, want[k], "thread {t}, state {k}");
+                            if k.is_multiple_of(8) {
+                                let (th, mut tau) = ([0.3], [0.0]);
+                                // SAFETY: as above; one joint, 1-double buffers.
+                                let st = unsafe {
+                                    mr_model_inverse_dynamics(
+                                        small.0,
+                                        th.as_ptr(),
+                                        1,
+                                        th.as_ptr(),
+                                        1,
+                                        th.as_ptr(),
+                                        1,
+                                        [0.0; 3].as_ptr(),
+                                        [0.0; 6].as_ptr(),
+                                        tau.as_mut_ptr(),
+                                        1,
+                                    )
+                                };
+                                assert_eq!(st, mr_status::MR_STATUS_OK);
+                                assert!((tau[0] - 0.3).abs() < 1e-15);
+                            }
+                        }
+                    }
+                });
+            }
+        });
+        // SAFETY: live handles, released once, no thread uses them any more.
+        unsafe {
+            mr_model_free(h);
+            mr_model_free(one);
+        }
+    }
     #[test]
     fn handle_matches_the_reference_shaped_functions() {
         // The reference's InverseDynamics docstring robot (3 joints).

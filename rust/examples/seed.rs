@@ -1,4 +1,4 @@
-//! The seed program of issue 2: forward kinematics and the space Jacobian of a 3-joint arm.
+//! The seed program of the project brief: forward kinematics and the space Jacobian of a 3-joint arm.
 //!
 //! Run with `cargo run -p modern_robotics --example seed`. The printed values equal the
 //! Python reference's `FKinSpace(M, Slist, thetalist)` and `JacobianSpace(Slist, thetalist)`

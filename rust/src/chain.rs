@@ -12,7 +12,7 @@
 //!   for up to [`STACK_LINKS`] links) with [`build_joints`]; `Model` builds them once with
 //!   the same function.
 
-use nalgebra::{DMatrix, Matrix4, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::error::{Error, Result};
 use crate::spatial::{ad_mul, ad_tr_mul, amax, join, Inertia, Rp, Screw};
@@ -52,8 +52,8 @@ impl Axis {
     }
 }
 
-/// The screw axes of a chain, one per joint.
-pub(crate) trait Axes {
+/// The screw axes of a chain, one per joint, given as axes with their exponentials.
+pub(crate) trait ExpAxes {
     /// Axis `i` as given.
     fn raw(&self, i: usize) -> Vector6<f64>;
     /// `e^{[Sᵢ]θ}`.
@@ -63,7 +63,7 @@ pub(crate) trait Axes {
 /// A 6×n screw list read in place (column-major, 6n numbers).
 pub(crate) struct Columns<'a>(pub(crate) &'a [f64]);
 
-impl Axes for Columns<'_> {
+impl ExpAxes for Columns<'_> {
     #[inline(always)]
     fn raw(&self, i: usize) -> Vector6<f64> {
         Vector6::from_column_slice(&self.0[6 * i..6 * i + 6])
@@ -74,7 +74,7 @@ impl Axes for Columns<'_> {
     }
 }
 
-impl Axes for [Axis] {
+impl ExpAxes for [Axis] {
     #[inline(always)]
     fn raw(&self, i: usize) -> Vector6<f64> {
         self[i].s
@@ -85,13 +85,170 @@ impl Axes for [Axis] {
     }
 }
 
-/// `e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ}` (the product of exponentials of Eqs. 4.14 and 4.16).
+/// A chain description for the space-frame kinematics: how the running product
+/// `e^{[S₁]θ₁} ⋯ e^{[Sᵢ]θᵢ}` advances joint by joint (in whatever form the description keeps
+/// it) and what the space Jacobian's column i is given the running product before joint i.
+pub(crate) trait Axes {
+    /// The running product before joint 1.
+    fn start(&self) -> Rp;
+    /// The running product after joint i from the one before it.
+    fn step(&self, i: usize, t: &Rp, theta: f64) -> Rp;
+    /// `[Ad_{e^{[S₁]θ₁} ⋯ e^{[S_{i−1}]θ_{i−1}}}] Sᵢ` from the running product before joint i.
+    fn space_column(&self, i: usize, t: &Rp) -> Vector6<f64>;
+}
+
+impl<A: ExpAxes + ?Sized> Axes for A {
+    #[inline(always)]
+    fn start(&self) -> Rp {
+        Rp::IDENTITY
+    }
+    #[inline(always)]
+    fn step(&self, i: usize, t: &Rp, theta: f64) -> Rp {
+        let e = self.exp(i, theta);
+        if i == 0 {
+            e
+        } else {
+            t.mul(&e)
+        }
+    }
+    #[inline(always)]
+    fn space_column(&self, i: usize, t: &Rp) -> Vector6<f64> {
+        let s = self.raw(i);
+        if i == 0 {
+            s
+        } else {
+            t.ad(&s)
+        }
+    }
+}
+
+/// One joint of [`LocalAxes`]: the joint moves about (revolute, with pitch `h`) or along
+/// (prismatic) the z axis of its own frame `Xᵢ`, at `w` units per unit of θ, and `c` is the
+/// constant transform to the next joint's frame, `Cᵢ = Xᵢ⁻¹ Xᵢ₊₁`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LocalJoint {
+    c: Rp,
+    w: f64,
+    h: f64,
+    revolute: bool,
+}
+
+/// A screw list in the local-axis form: `e^{[Sᵢ]θ} = Xᵢ Z(wᵢθ) Xᵢ⁻¹` with a frame `Xᵢ` whose
+/// z axis is the joint's axis (its origin on the axis) and `Z(φ)` the rotation about z by φ
+/// with the translation `hφ` along it (or the translation φ along z), so that
+/// `e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} T = X₁ Z₁ C₁ Z₂ C₂ ⋯ Zₙ Cₙ` with the constants `Cᵢ = Xᵢ⁻¹Xᵢ₊₁`,
+/// `Cₙ = Xₙ⁻¹ T`: each joint costs one `sin_cos`, a rotation of two columns and one constant
+/// product. Built once (by `Model`) from any screw list.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct LocalAxes {
+    first: Rp,
+    joints: Vec<LocalJoint>,
+}
+
+/// A frame whose z axis is the unit vector `u` (the other two axes any right-handed
+/// orthonormal completion) and whose origin is `p`.
+fn frame_about(u: &Vector3<f64>, p: Vector3<f64>) -> Rp {
+    let a = if u[0].abs() < 0.9 {
+        Vector3::new(1.0, 0.0, 0.0)
+    } else {
+        Vector3::new(0.0, 1.0, 0.0)
+    };
+    let e1 = a - u * a.dot(u);
+    let e1 = e1 / crate::spatial::norm(e1.as_slice());
+    let e2 = u.cross(&e1);
+    Rp {
+        r: nalgebra::Matrix3::from_columns(&[e1, e2, *u]),
+        p,
+    }
+}
+
+impl LocalAxes {
+    /// The local form of the 6×n screw list `slist` (column-major), `tail` multiplied in
+    /// after the last joint.
+    pub(crate) fn build(slist: &[f64], tail: &Rp) -> LocalAxes {
+        let n = slist.len() / 6;
+        // (Xᵢ, w, h, revolute) per joint.
+        let parts: Vec<(Rp, f64, f64, bool)> = (0..n)
+            .map(|i| {
+                let e = Screw::of(&slist[6 * i..6 * i + 6]);
+                if e.n2 == 0.0 {
+                    // Prismatic: z along v/‖v‖ at speed ‖v‖ (a zero axis does not move).
+                    let speed = crate::spatial::norm(e.v.as_slice());
+                    let u = if speed > 0.0 {
+                        e.v / speed
+                    } else {
+                        Vector3::new(0.0, 0.0, 1.0)
+                    };
+                    (frame_about(&u, Vector3::zeros()), speed, 0.0, false)
+                } else {
+                    // Revolute (S = w(ω̂, v̂)): pitch ω̂·v̂, and ω̂ × v̂ is a point of the axis.
+                    let x = frame_about(&e.om, e.om.cross(&e.v));
+                    (x, e.w, e.om.dot(&e.v), true)
+                }
+            })
+            .collect();
+        let joints = (0..n)
+            .map(|i| {
+                let next = if i + 1 < n { parts[i + 1].0 } else { *tail };
+                let (x, w, h, revolute) = parts[i];
+                LocalJoint {
+                    c: x.inv().mul(&next),
+                    w,
+                    h,
+                    revolute,
+                }
+            })
+            .collect();
+        LocalAxes {
+            first: parts.first().map_or(*tail, |p| p.0),
+            joints,
+        }
+    }
+}
+
+impl Axes for LocalAxes {
+    #[inline(always)]
+    fn start(&self) -> Rp {
+        self.first
+    }
+    #[inline(always)]
+    fn step(&self, i: usize, t: &Rp, theta: f64) -> Rp {
+        let j = &self.joints[i];
+        let phi = j.w * theta;
+        let (r0, r1, r2) = (t.r.column(0), t.r.column(1), t.r.column(2));
+        let moved = if j.revolute {
+            let (s, c) = phi.sin_cos();
+            Rp {
+                r: nalgebra::Matrix3::from_columns(&[r0 * c + r1 * s, r1 * c - r0 * s, r2.into()]),
+                p: t.p + r2 * (j.h * phi),
+            }
+        } else {
+            Rp {
+                r: t.r,
+                p: t.p + r2 * phi,
+            }
+        };
+        moved.mul(&j.c)
+    }
+    #[inline(always)]
+    fn space_column(&self, i: usize, t: &Rp) -> Vector6<f64> {
+        let j = &self.joints[i];
+        let z: Vector3<f64> = t.r.column(2).into();
+        if j.revolute {
+            join(&(z * j.w), &((t.p.cross(&z) + z * j.h) * j.w))
+        } else {
+            join(&Vector3::zeros(), &(z * j.w))
+        }
+    }
+}
+
+/// `e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ}` (the product of exponentials of Eqs. 4.14 and 4.16), times
+/// whatever the description multiplies in after the last joint.
 #[inline(always)]
 pub(crate) fn product<A: Axes + ?Sized>(axes: &A, theta: &[f64]) -> Rp {
-    let mut t = Rp::IDENTITY;
+    let mut t = axes.start();
     for (i, &th) in theta.iter().enumerate() {
-        let e = axes.exp(i, th);
-        t = if i == 0 { e } else { t.mul(&e) };
+        t = axes.step(i, &t, th);
     }
     t
 }
@@ -136,14 +293,12 @@ pub(crate) fn jacobian_space<A: Axes + ?Sized>(
     full: bool,
 ) -> Rp {
     let n = theta.len();
-    let mut t = Rp::IDENTITY;
+    let mut t = axes.start();
     for (i, &th) in theta.iter().enumerate() {
-        let s = axes.raw(i);
-        let col = if i == 0 { s } else { t.ad(&s) };
+        let col = axes.space_column(i, &t);
         out[6 * i..6 * i + 6].copy_from_slice(col.as_slice());
         if full || i + 1 < n {
-            let e = axes.exp(i, th);
-            t = if i == 0 { e } else { t.mul(&e) };
+            t = axes.step(i, &t, th);
         }
     }
     t
@@ -153,7 +308,7 @@ pub(crate) fn jacobian_space<A: Axes + ?Sized>(
 /// `[Ad_{e^{−[Bₙ]θₙ} ⋯ e^{−[B_{i+1}]θ_{i+1}}}] Bᵢ`. Returns `e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ}`
 /// when `full`.
 #[inline(always)]
-pub(crate) fn jacobian_body<A: Axes + ?Sized>(
+pub(crate) fn jacobian_body<A: ExpAxes + ?Sized>(
     axes: &A,
     theta: &[f64],
     out: &mut [f64],
@@ -389,9 +544,10 @@ impl<J: AsRef<[Joint]>> Chain<J> {
         }
     }
 
-    /// The composite-rigid-body algorithm: `M(θ)` (n×n, exactly symmetric) into `out`:
+    /// The composite-rigid-body algorithm: `M(θ)` (n×n, exactly symmetric) into `out`
+    /// (n² numbers, column-major):
     /// `Iᶜᵢ = 𝒢ᵢ + [Ad_{T_{i+1,i}}]ᵀ Iᶜᵢ₊₁ [Ad_{T_{i+1,i}}]`, `M_{ji} = Aⱼᵀ [Ad_{T_{i,j}}]ᵀ Iᶜᵢ Aᵢ`.
-    pub(crate) fn crba(&self, work: &mut [Work], theta: &[f64], out: &mut DMatrix<f64>) {
+    pub(crate) fn crba(&self, work: &mut [Work], theta: &[f64], out: &mut [f64]) {
         self.transforms(work, theta);
         let joints = self.joints.as_ref();
         let n = joints.len();
@@ -401,12 +557,12 @@ impl<J: AsRef<[Joint]>> Chain<J> {
         let mut ic = joints[n - 1].g;
         for i in (0..n).rev() {
             let mut f = ic.mul(&joints[i].a.s);
-            out[(i, i)] = joints[i].a.s.dot(&f);
+            out[i + n * i] = joints[i].a.s.dot(&f);
             for j in (0..i).rev() {
                 f = work[j + 1].t.inv_ad_tr(&f);
                 let mji = joints[j].a.s.dot(&f);
-                out[(j, i)] = mji;
-                out[(i, j)] = mji;
+                out[j + n * i] = mji;
+                out[i + n * j] = mji;
             }
             if i > 0 {
                 ic = ic.inward(&work[i].t, &joints[i - 1].g);
@@ -478,5 +634,53 @@ impl<J: AsRef<[Joint]>> Chain<J> {
             vd += j.a.s * qdd;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rigid_body::{adjoint, matrix_exp6, vec_to_se3};
+
+    /// The local-axis form gives the product of the matrix exponentials and the space
+    /// Jacobian's columns `[Ad_{T_{i−1}}]Sᵢ`, for axes along and off the coordinate axes,
+    /// with pitch, of non-unit ω, prismatic and zero, and a tail.
+    #[test]
+    fn local_axes_are_the_product_of_exponentials() {
+        let cols: [[f64; 6]; 7] = [
+            [0.0, 0.0, 1.0, 0.0, -0.3, 0.0],
+            [1.0, 0.0, 0.0, 0.0, 0.2, 0.1],
+            [0.6, 0.0, 0.8, 0.3, 2.0, -0.5],
+            [0.0, 0.0, 0.0, 0.3, -0.4, 1.2],
+            [0.0, 3.0, 0.0, 1.0, 0.0, 0.4],
+            [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.95, -0.1, 0.3, 0.2, 0.2, 0.2],
+        ];
+        let slist: Vec<f64> = cols.iter().flatten().copied().collect();
+        let tail = Rp::of(&matrix_exp6(&vec_to_se3(&Vector6::new(
+            0.2, -0.1, 0.4, 1.0, 0.5, -2.0,
+        ))));
+        let local = LocalAxes::build(&slist, &tail);
+        for k in 0..5 {
+            let theta: Vec<f64> = (0..7)
+                .map(|i| 0.7 * i as f64 - 2.0 + 0.9 * k as f64)
+                .collect();
+            let mut t = Matrix4::identity();
+            let mut want = vec![0.0; 42];
+            for (i, c) in cols.iter().enumerate() {
+                let s = Vector6::from_column_slice(c);
+                want[6 * i..6 * i + 6].copy_from_slice((adjoint(&t) * s).as_slice());
+                t *= matrix_exp6(&vec_to_se3(&(s * theta[i])));
+            }
+            let t = t * tail.matrix();
+            let got = product(&local, &theta).matrix();
+            assert!((got - t).amax() < 1e-13, "{got} vs {t}");
+            let mut js = vec![0.0; 42];
+            jacobian_space(&local, &theta, &mut js, false);
+            for (a, b) in js.iter().zip(&want) {
+                assert!((a - b).abs() < 1e-13, "{a} vs {b}");
+            }
+        }
+        assert_eq!(product(&LocalAxes::build(&[], &tail), &[]), tail);
     }
 }

@@ -189,7 +189,7 @@ pub fn mass_matrix(
     // n×n from a 6×n input: allocated fallibly, so an absurd n is an error, not an abort.
     let mut m = alloc_matrix(F, "the mass matrix", n, n)?;
     with_chain(mlist, glist, slist.as_slice(), |chain, work| {
-        chain.crba(work, thetalist.as_slice(), &mut m)
+        chain.crba(work, thetalist.as_slice(), m.as_mut_slice())
     });
     Ok(m)
 }

@@ -98,8 +98,13 @@
 //!   n+1 `Matrix4`, `Glist` a slice of n `Matrix6`; trajectories are N×n `DMatrix` (one row
 //!   per time step) or `Vec<Matrix4>`.
 //! * The Lie-group objects are fixed-size (`Matrix3`, `Matrix4`, `Matrix6`, `Vector3`,
-//!   `Vector6`), and the per-joint loops do no heap allocation: forward kinematics is a
-//!   running `Matrix4` product, a Jacobian allocates only its output.
+//!   `Vector6`), and the per-joint loops do no heap allocation. Underneath the chapters is
+//!   one spatial layer (a rigid transform kept as `(R, p)`, one screw exponential, the `ad`
+//!   products, spatial inertias) and one chain kernel (FK, Jacobians, RNEA, CRBA, ABA over a
+//!   chain description and a workspace): the reference-shaped functions check shapes, view
+//!   their inputs as a chain (on the stack up to eight joints) and call the kernel;
+//!   [`model::Model`] / [`model::SharedModel`] store the same chain description, built once.
+//!   A Jacobian allocates only its output.
 //!
 //! ## Errors
 //!
@@ -108,8 +113,9 @@
 //! (`"FKinSpace: thetalist has 2 entries but Slist has 3 columns"`), in one of three
 //! categories ([`Error::category`]): `dimension_mismatch` (shapes disagree — checked first),
 //! `invalid_argument` (a value outside its domain: `Tf ≤ 0`, `N < 2`, `method ∉ {3, 5}`,
-//! `dt ≤ 0`, `intRes < 1`, `eomg < 0`, `ev < 0`, NaN in any of these) and `singular` (a mass
-//! matrix that is not positive definite in forward dynamics). Inverse kinematics that does
+//! `dt ≤ 0`, `intRes ∉ [1, 1 000 000]`, `eomg < 0`, `ev < 0`, NaN in any of these, an output
+//! too large to allocate) and `singular` (a mass matrix that is not positive definite in
+//! forward dynamics). Numbers in messages print as C's `%g` does (`eomg = -1e-300`). Inverse kinematics that does
 //! not converge is not an error: it returns `(θ, false)`, as the reference. No input of the
 //! right Rust types makes the crate panic, including empty chains (n = 0) and NaN; NaN and
 //! infinity propagate through the arithmetic.
@@ -118,10 +124,16 @@
 //!
 //! * [`NEAR_ZERO_TOL`] = 1e-6 is the reference's `NearZero` threshold; [`near_zero_with`],
 //!   [`test_if_so3_with`] and [`test_if_se3_with`] take another tolerance.
-//! * [`normalize`] returns a zero vector unchanged; [`axis_ang3`] and [`axis_ang6`] of zero
-//!   are `(0, 0)` (the reference returns NaN).
-//! * [`matrix_exp3`] / [`matrix_exp6`] use series-exact coefficients for small angles (the
-//!   reference returns the identity below 1e-6).
+//! * Norms are scale-safe (no overflow or underflow: `normalize([1e308, 1e308])` is
+//!   `[1/√2, 1/√2]`). [`normalize`] returns a zero vector unchanged; [`axis_ang3`] and
+//!   [`axis_ang6`] of zero are `(0, 0)` (the reference returns NaN).
+//! * [`matrix_exp3`] / [`matrix_exp6`] evaluate Rodrigues' formula on the unit axis with
+//!   half-angle forms: exact for small angles (the reference returns the identity below
+//!   1e-6) and finite for every finite input.
+//! * Non-finite input propagates: [`matrix_log3`] of a matrix with a NaN or ∞ entry is all
+//!   NaN, [`distance_to_so3`] NaN, [`test_if_so3`] false (no clamp swallows it).
+//! * The dynamics use the symmetric part `½(𝒢 + 𝒢ᵀ)` of each spatial inertia, so the mass
+//!   matrix is symmetric and forward dynamics inverts inverse dynamics for any `Glist`.
 //! * [`matrix_log3`] is exact at θ = π for every axis, keeping the reference's choice of
 //!   the two logarithms `±π[ω̂]` (column 3 of `R + I` unless `1 + r₃₃` is near zero, then
 //!   column 2, then column 1); exact just below π (axis from the symmetric part of R; the

@@ -19,8 +19,10 @@
 //! [`forward_dynamics`](crate::forward_dynamics), write into caller-owned outputs, and never
 //! touch the heap once the workspace is sized.
 //!
-//! Precomputed: the space-frame screw axes prepared for their exponentials (`Sᵢ = wᵢ(ω̂ᵢ, v̂ᵢ)`,
-//! `‖ω̂ᵢ‖ = 1`), and for the dynamics (§8.3) the same per-joint description the free functions
+//! Precomputed: the space-frame screw axes in local-axis form (a frame `Xᵢ` per joint whose
+//! z axis is the joint's axis, so `e^{[Sᵢ]θ} = Xᵢ Z(θ) Xᵢ⁻¹` costs one `sin_cos` and a
+//! rotation of two columns, and the constants `Xᵢ⁻¹Xᵢ₊₁` and `Xₙ⁻¹M` multiplied once), and
+//! for the dynamics (§8.3) the same per-joint description the free functions
 //! build on each call: `Aᵢ = [Ad_{M_{0,i}⁻¹}]Sᵢ` prepared alike, `M_{i−1,i}`, the symmetric part
 //! of `𝒢ᵢ` (as the ten numbers of a rigid body when it has that form) and `M_{n,n+1}`.
 //!
@@ -32,8 +34,9 @@
 
 use nalgebra::{DMatrix, Matrix4, Matrix6, Vector3, Vector6};
 
-use crate::chain::{self, rp_mul_matrix, Axis, Chain, Joint, Work};
+use crate::chain::{self, rp_mul_matrix, Chain, Joint, LocalAxes, Work};
 use crate::checks::{check_count, check_lists, check_out_shape, check_screw_list};
+use crate::spatial::Rp;
 use crate::Result;
 
 /// An open chain prepared once for many kinematics and dynamics calls, immutable and
@@ -48,8 +51,10 @@ use crate::Result;
 pub struct SharedModel {
     /// `M` (its bottom row kept for the product `T·M`).
     home: Matrix4<f64>,
-    /// The space-frame axes `Sᵢ`, prepared.
-    s: Vec<Axis>,
+    /// Whether `M` is a rigid transform (bottom row `[0 0 0 1]`), then multiplied into `s`.
+    home_in_s: bool,
+    /// The space-frame axes `Sᵢ` in local-axis form.
+    s: LocalAxes,
     /// The chain of the dynamics.
     chain: Chain<Vec<Joint>>,
 }
@@ -107,19 +112,19 @@ impl SharedModel {
         const F: &str = "Model::new";
         let n = check_screw_list(F, "Slist", slist)?;
         check_lists(F, "Mlist", mlist, "Glist", glist, n)?;
-        let s = (0..n)
-            .map(|i| Axis::of(slist.fixed_view::<6, 1>(0, i).into_owned()))
-            .collect();
+        let home_in_s = m.fixed_view::<1, 4>(3, 0) == nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0);
+        let tail = if home_in_s { Rp::of(m) } else { Rp::IDENTITY };
         Ok(SharedModel {
             home: *m,
-            s,
+            home_in_s,
+            s: LocalAxes::build(slist.as_slice(), &tail),
             chain: Chain::build(mlist, glist, slist.as_slice()),
         })
     }
 
     /// Number of joints n.
     pub fn dof(&self) -> usize {
-        self.s.len()
+        self.chain.joints.len()
     }
 
     /// A workspace sized for this model.
@@ -140,13 +145,15 @@ impl SharedModel {
             thetalist.len(),
             self.dof(),
         )?;
-        if self.s.is_empty() {
+        if self.dof() == 0 {
             return Ok(self.home);
         }
-        Ok(rp_mul_matrix(
-            &chain::product(self.s.as_slice(), thetalist),
-            &self.home,
-        ))
+        let t = chain::product(&self.s, thetalist);
+        Ok(if self.home_in_s {
+            t.matrix()
+        } else {
+            rp_mul_matrix(&t, &self.home)
+        })
     }
 
     /// The space Jacobian (`JacobianSpace`, Eq. 5.11) into `js` (6×n): column i is
@@ -157,11 +164,22 @@ impl SharedModel {
     /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries or `js`
     /// is not 6×n.
     pub fn jacobian_space_into(&self, thetalist: &[f64], js: &mut DMatrix<f64>) -> Result<()> {
+        check_out_shape("Model::jacobian_space_into", "js", js, 6, self.dof())?;
+        self.jacobian_space_into_slice(thetalist, js.as_mut_slice())
+    }
+
+    /// [`SharedModel::jacobian_space_into`] into a column-major slice of 6n numbers.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries or `js`
+    /// does not have 6n.
+    pub fn jacobian_space_into_slice(&self, thetalist: &[f64], js: &mut [f64]) -> Result<()> {
         const F: &str = "Model::jacobian_space_into";
         let n = self.dof();
         check(F, "thetalist", thetalist.len(), n)?;
-        check_out_shape(F, "js", js, 6, n)?;
-        chain::jacobian_space(self.s.as_slice(), thetalist, js.as_mut_slice(), false);
+        check_count(F, "js", js.len(), 6 * n, "a 6×n Jacobian", "numbers")?;
+        chain::jacobian_space(&self.s, thetalist, js, false);
         Ok(())
     }
 
@@ -214,10 +232,27 @@ impl SharedModel {
         thetalist: &[f64],
         m: &mut DMatrix<f64>,
     ) -> Result<()> {
+        let n = self.dof();
+        check_out_shape("Model::mass_matrix_into", "m", m, n, n)?;
+        self.mass_matrix_into_slice(ws, thetalist, m.as_mut_slice())
+    }
+
+    /// [`SharedModel::mass_matrix_into`] into a column-major slice of n² numbers.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if `thetalist` does not have n entries or `m`
+    /// does not have n².
+    pub fn mass_matrix_into_slice(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        m: &mut [f64],
+    ) -> Result<()> {
         const F: &str = "Model::mass_matrix_into";
         let n = self.dof();
         check(F, "thetalist", thetalist.len(), n)?;
-        check_out_shape(F, "m", m, n, n)?;
+        check_count(F, "m", m.len(), n * n, "an n×n mass matrix", "numbers")?;
         self.chain.crba(ws.entries(n), thetalist, m);
         Ok(())
     }

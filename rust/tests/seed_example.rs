@@ -1,4 +1,4 @@
-//! The seed program of issue 2, compiled unchanged (with `m` defined), checked against the
+//! The seed program of the project brief, compiled unchanged (with `m` defined), checked against the
 //! Python reference's FKinSpace / JacobianSpace on the same inputs
 //! (`rust/tests/reference/gen_reference_values.py`).
 
@@ -8,10 +8,10 @@ use common::reference_values as rv;
 use common::{assert_close, dm, m4};
 
 #[test]
-#[rustfmt::skip] // keep the program exactly as issue 2 writes it
+#[rustfmt::skip] // keep the seed program exactly as written
 fn seed_program_matches_reference() {
     let m = nalgebra::Matrix4::from_row_slice(&rv::SEED_M);
-    // --- the program of issue 2, unchanged ---
+    // --- the seed program, unchanged ---
     use modern_robotics::{FKinSpace, JacobianSpace};
     use nalgebra::{DMatrix, DVector};
     let s_list = DMatrix::from_row_slice(6, 3, &[

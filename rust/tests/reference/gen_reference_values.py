@@ -43,7 +43,7 @@ print(f"//! modern_robotics {getattr(mr, '__version__', '1.1.1')}, numpy {np.__v
 print("#![allow(dead_code, clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]")
 print()
 
-# --- the seed program of issue 2 -------------------------------------------------------
+# --- the seed program of the project brief -------------------------------------------------------
 seed_m = np.array([[1, 0, 0, 2.0], [0, 0, -1, 1.0], [0, 1, 0, 0.5], [0, 0, 0, 1]])
 seed_s = np.array([[0, 0, 0], [0, 1, 1], [1, 0, 0], [0, 0, 0], [0, 0, 1], [0, 0, 0]], dtype=float)
 seed_theta = np.array([0.1, 0.2, 0.3])
