@@ -15,7 +15,7 @@
 use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::error::{Error, Result};
-use crate::spatial::{ad_mul, ad_tr_mul, amax, join, Inertia, Rp, Screw};
+use crate::spatial::{ad_mul, ad_tr_mul, amax_lanes, join, Inertia, Rp, Screw};
 
 // ---------------------------------------------------------------------------------------
 // Screw axes and the kinematics.
@@ -599,7 +599,7 @@ impl<J: AsRef<[Joint]>> Chain<J> {
             let uu = ia * a;
             let d = a.dot(&uu);
             let l1: f64 = a.iter().map(|x| x.abs()).sum();
-            let scale = amax(ia.as_slice()) * l1 * l1;
+            let scale = amax_lanes(&ia) * l1 * l1;
             if scale.is_finite() && d <= SINGULAR_RTOL * scale {
                 return Err(Error::singular(
                     function,

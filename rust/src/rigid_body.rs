@@ -11,7 +11,14 @@ use nalgebra::{
     Vector6,
 };
 
-use crate::spatial::{exp_twist, norm, unit};
+use crate::spatial::{exp_twist, norm, norm_sq_is_safe, unit};
+
+/// Are all of `x` finite? Branch-free: `Σ 0·xᵢ` is 0 for finite entries and NaN as soon as
+/// one is NaN or infinite.
+#[inline(always)]
+fn all_finite(x: &[f64]) -> bool {
+    x.iter().fold(0.0, |a, &e| a + 0.0 * e) == 0.0
+}
 
 /// The threshold of [`near_zero`]: `|z| < 1e-6` counts as zero (the reference's value).
 pub const NEAR_ZERO_TOL: f64 = 1e-6;
@@ -197,7 +204,7 @@ pub fn matrix_exp3(so3mat: &Matrix3<f64>) -> Matrix3<f64> {
 /// ```
 #[doc(alias = "MatrixLog3")]
 pub fn matrix_log3(r: &Matrix3<f64>) -> Matrix3<f64> {
-    if !r.iter().all(|x| x.is_finite()) {
+    if !all_finite(r.as_slice()) {
         return Matrix3::from_element(f64::NAN);
     }
     vec_to_so3(&log3_parts(r).wt)
@@ -294,7 +301,7 @@ fn atan2_upper(y: f64, x: f64) -> f64 {
 /// `cot(θ/2)` with one `atan2` and one `sqrt` (two just below π) and no 3×3 products.
 #[inline(always)]
 pub(crate) fn log3_parts(r: &Matrix3<f64>) -> Log3 {
-    if !r.iter().all(|x| x.is_finite()) {
+    if !all_finite(r.as_slice()) {
         // No branch below may turn a non-finite input into a finite answer (the clamp
         // would): NaN in, NaN out.
         return Log3 {
@@ -309,7 +316,12 @@ pub(crate) fn log3_parts(r: &Matrix3<f64>) -> Log3 {
         (r[(0, 2)] - r[(2, 0)]) / 2.0,
         (r[(1, 0)] - r[(0, 1)]) / 2.0,
     );
-    let s = norm(w.as_slice());
+    let s2 = w.norm_squared();
+    let s = if norm_sq_is_safe(s2) {
+        s2.sqrt()
+    } else {
+        norm(w.as_slice())
+    };
     if s <= LOG_SIN_TOL && c < 0.0 {
         // Exactly π: R + I = 2ω̂ω̂ᵀ, the reference's branch order picks the column. The
         // column is scaled by its own norm, which equals the reference's √(2(1 + rₖₖ)) for
@@ -640,7 +652,12 @@ pub fn matrix_exp6(se3mat: &Matrix4<f64>) -> Matrix4<f64> {
 /// ```
 #[doc(alias = "MatrixLog6")]
 pub fn matrix_log6(t: &Matrix4<f64>) -> Matrix4<f64> {
-    if !t.fixed_view::<3, 4>(0, 0).iter().all(|x| x.is_finite()) {
+    let c = t.as_slice();
+    if !(all_finite(&c[0..3])
+        && all_finite(&c[4..7])
+        && all_finite(&c[8..11])
+        && all_finite(&c[12..15]))
+    {
         let mut out = Matrix4::from_element(f64::NAN);
         out.fixed_view_mut::<1, 4>(3, 0).fill(0.0);
         return out;

@@ -38,6 +38,27 @@ pub(crate) fn amax(x: &[f64]) -> f64 {
     a
 }
 
+/// `max |xᵢ|` for the singularity test of the ABA, four lanes at a time (the compiler
+/// vectorises it). A NaN entry may or may not be seen: the test does not depend on it, since
+/// the pivot is then NaN and never counts as singular.
+#[inline(always)]
+pub(crate) fn amax_lanes(g: &Matrix6<f64>) -> f64 {
+    let mut m = [0.0f64; 4];
+    for c in g.as_slice().chunks_exact(4) {
+        for k in 0..4 {
+            let x = c[k].abs();
+            m[k] = if x > m[k] { x } else { m[k] };
+        }
+    }
+    let a = if m[0] > m[1] { m[0] } else { m[1] };
+    let b = if m[2] > m[3] { m[2] } else { m[3] };
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
 /// Is the plain sum of squares `n2` safe to take the square root of (see [`SAFE_SQ`])?
 #[inline(always)]
 pub(crate) fn norm_sq_is_safe(n2: f64) -> bool {
@@ -376,11 +397,12 @@ impl Screw {
                 w: 1.0,
             };
         }
-        let om = om / w;
+        let inv = 1.0 / w;
+        let om = om * inv;
         Screw {
             om,
             n2: om.norm_squared(),
-            v: v / w,
+            v: v * inv,
             w,
         }
     }
@@ -409,8 +431,16 @@ pub(crate) fn exp_twist(w: &Vector3<f64>, v: &Vector3<f64>) -> Rp {
             p: *v,
         };
     }
-    let om = w / theta;
-    exp_unit(&om, om.norm_squared(), &(v / theta), theta)
+    // One reciprocal instead of six divisions; 1/θ is finite for every θ > 0 that is not
+    // subnormal, and for a subnormal θ the divisions keep the axis of unit length.
+    if theta >= f64::MIN_POSITIVE {
+        let inv = 1.0 / theta;
+        let om = w * inv;
+        exp_unit(&om, om.norm_squared(), &(v * inv), theta)
+    } else {
+        let om = w / theta;
+        exp_unit(&om, om.norm_squared(), &(v / theta), theta)
+    }
 }
 
 // ---------------------------------------------------------------------------------------

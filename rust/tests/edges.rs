@@ -285,3 +285,14 @@ fn messages_print_numbers_like_percent_g() {
     .unwrap_err();
     assert!(e.message().contains("is 1e-300 "), "{e}");
 }
+
+/// The bottom row of `T` is not read by MatrixLog6, non-finite or not.
+#[test]
+fn matrix_log6_ignores_the_bottom_row() {
+    let mut t = Matrix4::identity();
+    t[(1, 3)] = 2.0;
+    let want = MatrixLog6(&t);
+    t[(3, 0)] = f64::NAN;
+    t[(3, 3)] = f64::INFINITY;
+    assert_eq!(MatrixLog6(&t), want);
+}
