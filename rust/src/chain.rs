@@ -12,6 +12,8 @@
 //!   for up to [`STACK_LINKS`] links) with [`build_joints`]; `Model` builds them once with
 //!   the same function.
 
+use core::mem::MaybeUninit;
+
 use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::error::{Error, Result};
@@ -31,17 +33,6 @@ pub(crate) struct Axis {
 }
 
 impl Axis {
-    /// The zero axis.
-    pub(crate) const ZERO: Axis = Axis {
-        s: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        e: Screw {
-            om: Vector3::new(0.0, 0.0, 0.0),
-            n2: 0.0,
-            v: Vector3::new(0.0, 0.0, 0.0),
-            w: 1.0,
-        },
-    };
-
     /// Prepares `s`.
     #[inline(always)]
     pub(crate) fn of(s: Vector6<f64>) -> Axis {
@@ -343,34 +334,28 @@ pub(crate) struct Joint {
     pub(crate) g: Inertia,
 }
 
-impl Joint {
-    /// An all-zero joint (the initial value of a buffer).
-    pub(crate) const ZERO: Joint = Joint {
-        a: Axis::ZERO,
-        m: Rp::IDENTITY,
-        g: Inertia::ZERO,
-    };
-}
-
-/// The joints of already-checked lists into `out` (n of them): one pass accumulating
-/// `M_{0,i} = M_{0,i−1} M_{i−1,i}` and `Aᵢ = [Ad_{M_{0,i}⁻¹}] Sᵢ`.
+/// The joints of already-checked lists, handed to `put` in order (n of them): one pass
+/// accumulating `M_{0,i} = M_{0,i−1} M_{i−1,i}` and `Aᵢ = [Ad_{M_{0,i}⁻¹}] Sᵢ`.
 #[inline(always)]
 pub(crate) fn build_joints(
     mlist: &[Matrix4<f64>],
     glist: &[Matrix6<f64>],
     slist: &[f64],
-    out: &mut [Joint],
+    mut put: impl FnMut(usize, Joint),
 ) {
     let mut m0 = Rp::IDENTITY;
-    for (i, j) in out.iter_mut().enumerate() {
+    for (i, g) in glist.iter().enumerate() {
         let mi = Rp::of(&mlist[i]);
         m0 = if i == 0 { mi } else { m0.mul(&mi) };
         let s = Vector6::from_column_slice(&slist[6 * i..6 * i + 6]);
-        *j = Joint {
-            a: Axis::of(m0.inv_ad(&s)),
-            m: mi,
-            g: Inertia::of(&glist[i]),
-        };
+        put(
+            i,
+            Joint {
+                a: Axis::of(m0.inv_ad(&s)),
+                m: mi,
+                g: Inertia::of(g),
+            },
+        );
     }
 }
 
@@ -427,8 +412,8 @@ impl Chain<Vec<Joint>> {
     /// The chain of already-checked lists, kept (for `Model` and the trajectory functions).
     pub(crate) fn build(mlist: &[Matrix4<f64>], glist: &[Matrix6<f64>], slist: &[f64]) -> Self {
         let n = glist.len();
-        let mut joints = vec![Joint::ZERO; n];
-        build_joints(mlist, glist, slist, &mut joints);
+        let mut joints = Vec::with_capacity(n);
+        build_joints(mlist, glist, slist, |_, j| joints.push(j));
         Chain {
             joints,
             tip: Rp::of(&mlist[n]),
@@ -446,20 +431,28 @@ pub(crate) fn with_chain<R>(
     f: impl FnOnce(&Chain<&[Joint]>, &mut [Work]) -> R,
 ) -> R {
     let n = glist.len();
-    let mut js = [Joint::ZERO; STACK_LINKS];
+    // The joints are written once each before use, so the stack buffer is not zeroed first.
+    let mut js = [const { MaybeUninit::<Joint>::uninit() }; STACK_LINKS];
     let mut ws = [Work::ZERO; STACK_LINKS];
     let (mut jh, mut wh) = (Vec::new(), Vec::new());
-    let (joints, work): (&mut [Joint], &mut [Work]) = if n <= STACK_LINKS {
-        (&mut js[..n], &mut ws[..n])
+    let (joints, work): (&[Joint], &mut [Work]) = if n <= STACK_LINKS {
+        build_joints(mlist, glist, slist, |i, j| {
+            js[i].write(j);
+        });
+        // SAFETY: `build_joints` wrote entries 0..n (one per inertia of the checked Glist,
+        // n = glist.len() ≤ STACK_LINKS); `MaybeUninit<Joint>` has the layout of `Joint`, and
+        // `Joint` is `Copy` (nothing to drop).
+        let init = unsafe { &*(std::ptr::from_ref(&js[..n]) as *const [Joint]) };
+        (init, &mut ws[..n])
     } else {
-        jh.resize(n, Joint::ZERO);
+        jh.reserve_exact(n);
+        build_joints(mlist, glist, slist, |_, j| jh.push(j));
         wh.resize(n, Work::ZERO);
-        (&mut jh, &mut wh)
+        (&jh, &mut wh)
     };
-    build_joints(mlist, glist, slist, joints);
     f(
         &Chain {
-            joints: &*joints,
+            joints,
             tip: Rp::of(&mlist[n]),
         },
         work,

@@ -575,13 +575,6 @@ pub(crate) enum Inertia {
 }
 
 impl Inertia {
-    /// The zero inertia.
-    pub(crate) const ZERO: Inertia = Inertia::Rigid(Rigid {
-        a: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        h: Vector3::new(0.0, 0.0, 0.0),
-        m: 0.0,
-    });
-
     /// The symmetric part of `g`, in rigid-body form when it has it.
     #[inline(always)]
     pub(crate) fn of(g: &Matrix6<f64>) -> Inertia {
