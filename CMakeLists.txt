@@ -26,6 +26,8 @@ add_subdirectory(cpp)
 if(MR_BUILD_CAPI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
   add_subdirectory(capi)
 endif()
+# The API check against each backend and the C++ tests run through the Rust backend.
+include(cmake/mr_backend_checks.cmake)
 if(MR_BUILD_CONFORMANCE)
   foreach(runner cpp capi)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/${runner}/CMakeLists.txt)

@@ -62,8 +62,11 @@ add_library(modern_robotics::capi_shared ALIAS modern_robotics_capi_shared)
 
 # The C++ mr:: API over the C ABI: same header names as modern_robotics::cpp.
 add_library(modern_robotics_rust INTERFACE)
+# capi/cpp/include (the bodies, and a backend.hpp selecting them) before the shared
+# declarations in cpp/include.
 target_include_directories(modern_robotics_rust INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/modern_robotics_rust>)
 target_include_directories(modern_robotics_rust SYSTEM INTERFACE ${ARMADILLO_INCLUDE_DIRS})
 target_link_libraries(modern_robotics_rust INTERFACE modern_robotics_capi ${ARMADILLO_LIBRARIES})
@@ -79,9 +82,12 @@ install(FILES ${MR_CAPI_STATIC_LIB} ${MR_CAPI_SHARED_LIB}
         DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/modern_robotics.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/cpp/include/modern_robotics
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/modern_robotics_rust
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "backend.hpp" EXCLUDE)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modern_robotics
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/modern_robotics_rust
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.hxx")
 install(EXPORT modern_robotics-capi-targets
         FILE modern_robotics-capi-targets.cmake
         NAMESPACE modern_robotics::

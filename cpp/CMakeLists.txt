@@ -112,7 +112,8 @@ if(MR_BUILD_TESTS)
   include(Catch)
   file(GLOB MR_CPP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(mr_cpp_tests ${MR_CPP_TEST_SOURCES})
-  target_link_libraries(mr_cpp_tests PRIVATE modern_robotics_cpp Catch2::Catch2)
+  find_package(Threads REQUIRED)
+  target_link_libraries(mr_cpp_tests PRIVATE modern_robotics_cpp Catch2::Catch2 Threads::Threads)
   # tests/ for the shared helpers; src/ so unit tests can reach the private kernels.
   target_include_directories(mr_cpp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
                              ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -128,8 +129,8 @@ if(MR_BUILD_TESTS)
     add_executable(mr_cpp_alloc_check ${CMAKE_CURRENT_SOURCE_DIR}/tests/alloc/alloc_check.cpp)
     target_link_libraries(mr_cpp_alloc_check PRIVATE modern_robotics_cpp ${CMAKE_DL_LIBS})
     target_compile_options(mr_cpp_alloc_check PRIVATE ${MR_CPP_WARNINGS})
-    add_test(NAME "cpp: no heap allocation per joint (FK, Jacobians)" COMMAND mr_cpp_alloc_check)
-    set_tests_properties("cpp: no heap allocation per joint (FK, Jacobians)"
+    add_test(NAME "cpp: no heap allocation per joint (FK, Jacobians, dynamics, Model)" COMMAND mr_cpp_alloc_check)
+    set_tests_properties("cpp: no heap allocation per joint (FK, Jacobians, dynamics, Model)"
                          PROPERTIES LABELS cpp)
   endif()
 endif()

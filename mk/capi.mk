@@ -26,7 +26,7 @@ CAPI_TEST_BUILD  := $(BUILD)/capi-tests
 CAPI_C_TESTS     := $(basename $(notdir $(wildcard $(CAPI_DIR)/tests/test_*.c)))
 CAPI_CFLAGS      := -std=c99 -Wall -Wextra -Werror -pedantic -pthread -g -I$(CAPI_DIR)/include
 CAPI_CXXFLAGS    := -std=c++17 -Wall -Wextra -Werror -pedantic -pthread -g \
-                    -I$(CAPI_DIR)/cpp/include -I$(CAPI_DIR)/include
+                    -I$(CAPI_DIR)/cpp/include -I$(ROOT)/cpp/include -I$(CAPI_DIR)/include
 CAPI_SYS_LIBS    := -lpthread -ldl -lm
 CAPI_SAN         := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 CAPI_FUNCTIONS   := $(CAPI_DIR)/tests/functions.txt

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#ifndef MR_BACKEND_RUST
+#if !MR_BACKEND_RUST
 #error "this test must be compiled against the Rust backend's headers"
 #endif
 

@@ -3,11 +3,12 @@
 
 #include <string>
 
-#include "dynamics_detail.hpp"
+#include "detail/chain.hpp"
+#include "detail/checks.hpp"
 
 namespace mr {
 
-namespace dd = dynamics_detail;
+namespace dd = detail;
 using arma::uword;
 
 arma::vec ComputedTorque(const arma::vec& thetalist, const arma::vec& dthetalist,
@@ -28,9 +29,9 @@ arma::vec ComputedTorque(const arma::vec& thetalist, const arma::vec& dthetalist
   dd::check_joint_vec(fn, "dthetalistd", dthetalistd, n);
   dd::check_joint_vec(fn, "ddthetalistd", ddthetalistd, n);
 
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   // θ̈_cmd = θ̈_d + Kp e + Ki (eint + e) + Kd ė; τ = M θ̈_cmd + h = RNEA(θ, θ̇, θ̈_cmd, g, 0).
   arma::vec acc(n);
   for (uword i = 0; i < n; ++i) {
@@ -38,10 +39,9 @@ arma::vec ComputedTorque(const arma::vec& thetalist, const arma::vec& dthetalist
     acc[i] = ddthetalistd[i] + (Kp * e + Ki * (eint[i] + e) +
                                 Kd * (dthetalistd[i] - dthetalist[i]));
   }
-  dd::link_transforms(model, work, dd::view(thetalist));
   arma::vec tau(n);
-  dd::rnea(model, work, dd::view(dthetalist), dd::view(acc), dd::view(g), dd::zero_view(),
-           tau.memptr(), 1);
+  dd::rnea(chain, work, dd::view(thetalist), dd::view(dthetalist), dd::view(acc), dd::view(g),
+           dd::zeros_view(), tau.memptr(), 1);
   return tau;
 }
 
@@ -74,13 +74,15 @@ std::pair<arma::mat, arma::mat> SimulateControl(
   dd::check_dt(fn, dt);
   dd::check_intres(fn, intRes);
 
-  dd::Model actual;
-  dd::build_model(actual, Mlist, Glist, Slist);
-  dd::Model model;
-  dd::build_model(model, Mtildelist, Gtildelist, Slist);
-  dd::Work work(n);
-  arma::mat taumat(N, n);
-  arma::mat thetamat(N, n);
+  dd::Chain& actual = dd::scratch_chain(0);
+  dd::build_chain(actual, Mlist, Glist, Slist);
+  dd::Chain& model = dd::scratch_chain(1);
+  dd::build_chain(model, Mtildelist, Gtildelist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
+  arma::mat taumat =
+      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
+  arma::mat thetamat =
+      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
   arma::vec theta = thetalist;
   arma::vec dtheta = dthetalist;
   arma::vec eint(n, arma::fill::zeros);
@@ -95,13 +97,11 @@ std::pair<arma::mat, arma::mat> SimulateControl(
       acc[i] = ddthetamatd.at(k, i) + (Kp * e + Ki * (eint[i] + e) +
                                        Kd * (dthetamatd.at(k, i) - dtheta[i]));
     }
-    dd::link_transforms(model, work, dd::view(theta));
-    dd::rnea(model, work, dd::view(dtheta), dd::view(acc), dd::view(gtilde), dd::zero_view(),
-             tau.memptr(), 1);
+    dd::rnea(model, work, dd::view(theta), dd::view(dtheta), dd::view(acc), dd::view(gtilde),
+             dd::zeros_view(), tau.memptr(), 1);
     // The plant, on the actual robot.
     for (int j = 0; j < intRes; ++j) {
-      dd::link_transforms(actual, work, dd::view(theta));
-      dd::aba(actual, work, dd::view(dtheta), dd::view(tau), dd::view(g),
+      dd::aba(actual, work, dd::view(theta), dd::view(dtheta), dd::view(tau), dd::view(g),
               dd::row_view(Ftipmat, k), ddtheta.memptr(), 1, fn);
       for (uword i = 0; i < n; ++i) {
         theta[i] += h * dtheta[i];

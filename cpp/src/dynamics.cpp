@@ -1,14 +1,15 @@
-// Chapter 8: dynamics of open chains. The recursions live in dynamics_detail.hpp; this
-// file checks the shapes and domains and wires the public functions to them.
+// Chapter 8: dynamics of open chains. Each function checks shapes and domains, describes
+// its inputs as a chain (detail/chain.hpp) and calls the one RNEA, CRBA or ABA there.
 #include "modern_robotics/dynamics.hpp"
 
 #include <string>
 
-#include "dynamics_detail.hpp"
+#include "detail/chain.hpp"
+#include "detail/checks.hpp"
 
 namespace mr {
 
-namespace dd = dynamics_detail;
+namespace dd = detail;
 using arma::uword;
 
 namespace {
@@ -37,13 +38,12 @@ arma::vec InverseDynamics(const arma::vec& thetalist, const arma::vec& dthetalis
   dd::check_len(fn, "Ftip", Ftip, 6);
   dd::check_mlist(fn, Mlist, n);
   dd::check_glist(fn, Glist, n);
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
-  dd::link_transforms(model, work, dd::view(thetalist));
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   arma::vec tau(n);
-  dd::rnea(model, work, dd::view(dthetalist), dd::view(ddthetalist), dd::view(g),
-           dd::view(Ftip), tau.memptr(), 1);
+  dd::rnea(chain, work, dd::view(thetalist), dd::view(dthetalist), dd::view(ddthetalist),
+           dd::view(g), dd::view(Ftip), tau.memptr(), 1);
   return tau;
 }
 
@@ -53,12 +53,11 @@ arma::mat MassMatrix(const arma::vec& thetalist, const std::vector<arma::mat>& M
   const uword n = dd::check_slist(fn, Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   check_chain(fn, Mlist, Glist, Slist);
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
-  dd::link_transforms(model, work, dd::view(thetalist));
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   arma::mat M(n, n);
-  dd::crba(model, work, M.memptr());
+  dd::crba(chain, work, dd::view(thetalist), M.memptr());
   return M;
 }
 
@@ -70,13 +69,12 @@ arma::vec VelQuadraticForces(const arma::vec& thetalist, const arma::vec& dtheta
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
   check_chain(fn, Mlist, Glist, Slist);
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
-  dd::link_transforms(model, work, dd::view(thetalist));
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   arma::vec tau(n);
-  dd::rnea(model, work, dd::view(dthetalist), dd::zero_view(), dd::zero_view(),
-           dd::zero_view(), tau.memptr(), 1);
+  dd::rnea(chain, work, dd::view(thetalist), dd::view(dthetalist), dd::zeros_view(),
+           dd::zeros_view(), dd::zeros_view(), tau.memptr(), 1);
   return tau;
 }
 
@@ -88,13 +86,12 @@ arma::vec GravityForces(const arma::vec& thetalist, const arma::vec& g,
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_len(fn, "g", g, 3);
   check_chain(fn, Mlist, Glist, Slist);
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
-  dd::link_transforms(model, work, dd::view(thetalist));
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   arma::vec tau(n);
-  dd::rnea(model, work, dd::zero_view(), dd::zero_view(), dd::view(g), dd::zero_view(),
-           tau.memptr(), 1);
+  dd::rnea(chain, work, dd::view(thetalist), dd::zeros_view(), dd::zeros_view(), dd::view(g),
+           dd::zeros_view(), tau.memptr(), 1);
   return tau;
 }
 
@@ -106,13 +103,12 @@ arma::vec EndEffectorForces(const arma::vec& thetalist, const arma::vec& Ftip,
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_len(fn, "Ftip", Ftip, 6);
   check_chain(fn, Mlist, Glist, Slist);
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
-  dd::link_transforms(model, work, dd::view(thetalist));
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   arma::vec tau(n);
-  dd::rnea(model, work, dd::zero_view(), dd::zero_view(), dd::zero_view(), dd::view(Ftip),
-           tau.memptr(), 1);
+  dd::rnea(chain, work, dd::view(thetalist), dd::zeros_view(), dd::zeros_view(),
+           dd::zeros_view(), dd::view(Ftip), tau.memptr(), 1);
   return tau;
 }
 
@@ -128,13 +124,12 @@ arma::vec ForwardDynamics(const arma::vec& thetalist, const arma::vec& dthetalis
   dd::check_len(fn, "g", g, 3);
   dd::check_len(fn, "Ftip", Ftip, 6);
   check_chain(fn, Mlist, Glist, Slist);
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
-  dd::link_transforms(model, work, dd::view(thetalist));
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   arma::vec ddtheta(n);
-  dd::aba(model, work, dd::view(dthetalist), dd::view(taulist), dd::view(g), dd::view(Ftip),
-          ddtheta.memptr(), 1, fn);
+  dd::aba(chain, work, dd::view(thetalist), dd::view(dthetalist), dd::view(taulist),
+          dd::view(g), dd::view(Ftip), ddtheta.memptr(), 1, fn);
   return ddtheta;
 }
 
@@ -170,14 +165,14 @@ arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma::mat& 
   dd::check_len(fn, "g", g, 3);
   dd::check_traj(fn, "Ftipmat", Ftipmat, N, 6, "6", "N = thetamat");
   check_chain(fn, Mlist, Glist, Slist);
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
   arma::mat taumat(N, n);
   for (uword k = 0; k < N; ++k) {
-    dd::link_transforms(model, work, dd::row_view(thetamat, k));
-    dd::rnea(model, work, dd::row_view(dthetamat, k), dd::row_view(ddthetamat, k),
-             dd::view(g), dd::row_view(Ftipmat, k), taumat.memptr() + k, N);
+    dd::rnea(chain, work, dd::row_view(thetamat, k), dd::row_view(dthetamat, k),
+             dd::row_view(ddthetamat, k), dd::view(g), dd::row_view(Ftipmat, k),
+             taumat.memptr() + k, N);
   }
   return taumat;
 }
@@ -201,11 +196,13 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
   dd::check_dt(fn, dt);
   dd::check_intres(fn, intRes);
 
-  dd::Model model;
-  dd::build_model(model, Mlist, Glist, Slist);
-  dd::Work work(n);
-  arma::mat thetamat(N, n);
-  arma::mat dthetamat(N, n);
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
+  arma::mat thetamat =
+      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
+  arma::mat dthetamat =
+      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
   arma::vec theta = thetalist;
   arma::vec dtheta = dthetalist;
   arma::vec ddtheta(n);
@@ -214,9 +211,8 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
   const double h = 1.0 * dt / intRes;
   for (uword k = 0; k + 1 < N; ++k) {
     for (int j = 0; j < intRes; ++j) {
-      dd::link_transforms(model, work, dd::view(theta));
-      dd::aba(model, work, dd::view(dtheta), dd::row_view(taumat, k), dd::view(g),
-              dd::row_view(Ftipmat, k), ddtheta.memptr(), 1, fn);
+      dd::aba(chain, work, dd::view(theta), dd::view(dtheta), dd::row_view(taumat, k),
+              dd::view(g), dd::row_view(Ftipmat, k), ddtheta.memptr(), 1, fn);
       // EulerStep: θ ← θ + h θ̇ (with the old θ̇), θ̇ ← θ̇ + h θ̈.
       for (uword i = 0; i < n; ++i) {
         theta[i] += h * dtheta[i];

@@ -4,9 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "detail/chain.hpp"
 #include "detail/checks.hpp"
-#include "detail/kin.hpp"
-#include "detail/lie.hpp"
 #include "detail/pinv.hpp"
 
 namespace mr {
@@ -151,21 +150,37 @@ void newton_step(const double* J, arma::uword n, const double* V, double* dtheta
   for (arma::uword i = 0; i < n; ++i) dtheta[i] = step[i];
 }
 
-// The body error twist [V_b] = log(T_sb⁻¹ T_sd) (textbook §6.2.2), 6 doubles.
-void body_error(const detail::Pose& Tsb, const detail::Pose& Tsd, double* Vb) {
-  detail::Pose Tbd;
-  detail::pose_mul(detail::pose_inv(Tsb), Tsd, Tbd);
-  double m[16];
-  detail::pose_to44(Tbd, m);
-  detail::log6_raw(m, Vb);
+// The body error twist V_b with [V_b] = log(T_sb⁻¹ T_sd) (textbook §6.2.2).
+detail::V6 body_error(const detail::Rp& Tsb, const detail::Rp& Tsd) {
+  return detail::log6(Tsb.inv() * Tsd);
 }
 
 // The reference's `norm(ω) > eomg or norm(v) > ev`, written so that a NaN error counts as
 // "not converged" (the reference would report success on NaN).
-bool error_too_large(const double* V, double eomg, double ev) {
-  const double nw = detail::norm3(V[0], V[1], V[2]);
-  const double nv = detail::norm3(V[3], V[4], V[5]);
-  return !(nw <= eomg && nv <= ev);
+bool error_too_large(const detail::V6& V, double eomg, double ev) {
+  return !(detail::norm3(V.w) <= eomg && detail::norm3(V.v) <= ev);
+}
+
+// The reference's Newton–Raphson iteration: `evaluate(θ, J, V)` writes the Jacobian J
+// (6×n) and the error twist V at θ, in the frame of the Jacobian; the error is checked
+// before the first step, and at most kMaxIterations steps θ ← θ + J⁺V are taken.
+template <class Evaluate>
+std::pair<arma::vec, bool> newton(arma::vec thetalist, double eomg, double ev,
+                                  const Evaluate& evaluate) {
+  const arma::uword n = thetalist.n_elem;
+  std::vector<double> J(6 * n);
+  std::vector<double> dtheta(n);
+  detail::V6 V = evaluate(thetalist, J.data());
+  bool err = error_too_large(V, eomg, ev);
+  for (int it = 0; err && it < kMaxIterations; ++it) {
+    double v[6];
+    detail::store6(V, v);
+    newton_step(J.data(), n, v, dtheta.data());
+    for (arma::uword i = 0; i < n; ++i) thetalist[i] += dtheta[i];
+    V = evaluate(thetalist, J.data());
+    err = error_too_large(V, eomg, ev);
+  }
+  return {thetalist, !err};
 }
 
 }  // namespace
@@ -174,87 +189,30 @@ std::pair<arma::vec, bool> IKinBody(const arma::mat& Blist, const arma::mat& M,
                                     const arma::mat& T, const arma::vec& thetalist0,
                                     double eomg, double ev) {
   check_ik("IKinBody", "Blist", Blist, M, T, thetalist0, eomg, ev);
-  const arma::uword n = Blist.n_cols;
-  const detail::Pose Tsd = detail::pose_from44(T.memptr());
-  const detail::Pose Mp = detail::pose_from44(M.memptr());
-  const double* B = Blist.memptr();
-  arma::vec thetalist = thetalist0;
-  std::vector<double> J(6 * n);
-  std::vector<double> dtheta(n);
-  double Vb[6];
-  // One backward pass gives J_b (textbook Eq. 5.18) and T_sb = M (E_n⁻¹ ⋯ E_1⁻¹)⁻¹.
-  auto evaluate = [&]() {
-    detail::Pose Tinv = detail::pose_identity();
-    detail::Pose E;
-    detail::Pose C;
-    if (n > 0) {
-      for (int r = 0; r < 6; ++r) J[6 * (n - 1) + r] = B[6 * (n - 1) + r];
-    }
-    for (arma::uword i = n; i-- > 0;) {
-      detail::pose_exp(B + 6 * i, -thetalist[i], E);
-      detail::pose_mul(Tinv, E, C);
-      Tinv = C;
-      if (i > 0) {
-        detail::pose_adjoint_apply(Tinv, B + 6 * (i - 1), &J[6 * (i - 1)]);
-      }
-    }
-    detail::Pose Tsb;
-    detail::pose_mul(Mp, detail::pose_inv(Tinv), Tsb);
-    body_error(Tsb, Tsd, Vb);
-  };
-  evaluate();
-  bool err = error_too_large(Vb, eomg, ev);
-  for (int it = 0; err && it < kMaxIterations; ++it) {
-    newton_step(J.data(), n, Vb, dtheta.data());
-    for (arma::uword i = 0; i < n; ++i) thetalist[i] += dtheta[i];
-    evaluate();
-    err = error_too_large(Vb, eomg, ev);
-  }
-  return {thetalist, !err};
+  const detail::Rp Tsd = detail::rp_of44(T.memptr());
+  const detail::Rp Mp = detail::rp_of44(M.memptr());
+  const detail::ListAxis axis{Blist.memptr()};
+  // One backward pass gives J_b (textbook Eq. 5.18) and T_sb = M (e^{−[Bₙ]θₙ} ⋯ e^{−[B₁]θ₁})⁻¹.
+  return newton(thetalist0, eomg, ev, [&](const arma::vec& theta, double* J) {
+    const detail::Rp Tinv = detail::jacobian_body(Blist.n_cols, axis, detail::view(theta), J);
+    return body_error(Mp * Tinv.inv(), Tsd);
+  });
 }
 
 std::pair<arma::vec, bool> IKinSpace(const arma::mat& Slist, const arma::mat& M,
                                      const arma::mat& T, const arma::vec& thetalist0,
                                      double eomg, double ev) {
   check_ik("IKinSpace", "Slist", Slist, M, T, thetalist0, eomg, ev);
-  const arma::uword n = Slist.n_cols;
-  const detail::Pose Tsd = detail::pose_from44(T.memptr());
-  const detail::Pose Mp = detail::pose_from44(M.memptr());
-  const double* S = Slist.memptr();
-  arma::vec thetalist = thetalist0;
-  std::vector<double> J(6 * n);
-  std::vector<double> dtheta(n);
-  double Vs[6];
-  // One forward pass gives J_s (textbook Eq. 5.11) and T_sb = E_1 ⋯ E_n M (Eq. 4.14).
-  auto evaluate = [&]() {
-    detail::Pose P = detail::pose_identity();
-    detail::Pose E;
-    detail::Pose C;
-    for (arma::uword i = 0; i < n; ++i) {
-      if (i == 0) {
-        for (int r = 0; r < 6; ++r) J[r] = S[r];
-      } else {
-        detail::pose_adjoint_apply(P, S + 6 * i, &J[6 * i]);
-      }
-      detail::pose_exp(S + 6 * i, thetalist[i], E);
-      detail::pose_mul(P, E, C);
-      P = C;
-    }
-    detail::Pose Tsb;
-    detail::pose_mul(P, Mp, Tsb);
-    double Vb[6];
-    body_error(Tsb, Tsd, Vb);
-    detail::pose_adjoint_apply(Tsb, Vb, Vs);
-  };
-  evaluate();
-  bool err = error_too_large(Vs, eomg, ev);
-  for (int it = 0; err && it < kMaxIterations; ++it) {
-    newton_step(J.data(), n, Vs, dtheta.data());
-    for (arma::uword i = 0; i < n; ++i) thetalist[i] += dtheta[i];
-    evaluate();
-    err = error_too_large(Vs, eomg, ev);
-  }
-  return {thetalist, !err};
+  const detail::Rp Tsd = detail::rp_of44(T.memptr());
+  const detail::Rp Mp = detail::rp_of44(M.memptr());
+  const detail::ListAxis axis{Slist.memptr()};
+  // One forward pass gives J_s (textbook Eq. 5.11) and T_sb = e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M
+  // (Eq. 4.14); V_s = [Ad_{T_sb}] V_b.
+  return newton(thetalist0, eomg, ev, [&](const arma::vec& theta, double* J) {
+    const detail::Rp Tsb =
+        detail::jacobian_space(Slist.n_cols, axis, detail::view(theta), J) * Mp;
+    return Tsb.ad(body_error(Tsb, Tsd));
+  });
 }
 
 }  // namespace mr

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "detail/checks.hpp"
-#include "detail/kin.hpp"
 #include "detail/lie.hpp"
+#include "detail/spatial.hpp"
 
 namespace mr {
 
@@ -42,14 +42,32 @@ std::pair<arma::vec, double> AxisAng3(const arma::vec& expc3) {
   return {expc3 / theta, theta};
 }
 
+namespace {
+
+detail::M3 m3_of(const arma::mat& R) {
+  detail::M3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.a[i][j] = R(i, j);
+  return m;
+}
+
+arma::mat so3_of(const detail::V3& w) { return detail::skew(w.x, w.y, w.z); }
+
+}  // namespace
+
 arma::mat MatrixExp3(const arma::mat& so3mat) {
   require_shape("MatrixExp3", "so3mat", so3mat, 3, 3);
-  return detail::exp3(detail::vee(detail::to33(so3mat)));
+  const detail::V3 w{so3mat(2, 1), so3mat(0, 2), so3mat(1, 0)};
+  const detail::Rp E = detail::screw_exp(detail::screw_of(detail::V6{w, {}}), 1.0);
+  arma::mat R(3, 3, arma::fill::none);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = E.r.a[i][j];
+  return R;
 }
 
 arma::mat MatrixLog3(const arma::mat& R) {
   require_shape("MatrixLog3", "R", R, 3, 3);
-  return detail::skew(detail::log3(detail::to33(R)));
+  return so3_of(detail::log3(m3_of(R)).wt);
 }
 
 arma::mat RpToTrans(const arma::mat& R, const arma::vec& p) {
@@ -72,7 +90,9 @@ std::pair<arma::mat, arma::vec> TransToRp(const arma::mat& T) {
 
 arma::mat TransInv(const arma::mat& T) {
   require_shape("TransInv", "T", T, 4, 4);
-  return detail::trans_inv(detail::to44(T));
+  arma::mat out(4, 4, arma::fill::none);
+  detail::store44(detail::rp_of44(T.memptr()).inv(), out.memptr());
+  return out;
 }
 
 arma::mat VecTose3(const arma::vec& V) {
@@ -93,15 +113,15 @@ arma::vec se3ToVec(const arma::mat& se3mat) {
 
 arma::mat Adjoint(const arma::mat& T) {
   require_shape("Adjoint", "T", T, 4, 4);
-  return detail::adjoint(detail::to44(T));
+  return detail::adjoint(detail::mat44(T));
 }
 
 arma::vec ScrewToAxis(const arma::vec& q, const arma::vec& s, double h) {
   require_size("ScrewToAxis", "q", q, 3);
   require_size("ScrewToAxis", "s", s, 3);
-  const detail::vec3 sv = detail::to3(s);
-  const detail::vec3 v = detail::cross3(detail::to3(q), sv) + h * sv;
-  return arma::vec{s[0], s[1], s[2], v[0], v[1], v[2]};
+  const detail::V3 sv{s[0], s[1], s[2]};
+  const detail::V3 v = detail::cross(detail::V3{q[0], q[1], q[2]}, sv) + sv * h;
+  return arma::vec{s[0], s[1], s[2], v.x, v.y, v.z};
 }
 
 std::pair<arma::vec, double> AxisAng6(const arma::vec& expc6) {
@@ -115,18 +135,16 @@ std::pair<arma::vec, double> AxisAng6(const arma::vec& expc6) {
 arma::mat MatrixExp6(const arma::mat& se3mat) {
   require_shape("MatrixExp6", "se3mat", se3mat, 4, 4);
   const double* m = se3mat.memptr();
-  const double s[6] = {m[6], m[8], m[1], m[12], m[13], m[14]};  // (ω, v) of [S]
-  detail::Pose T;
-  detail::pose_exp(s, 1.0, T);
+  const detail::V6 S{{m[6], m[8], m[1]}, {m[12], m[13], m[14]}};  // (ω, v) of [S]
   arma::mat out(4, 4, arma::fill::none);
-  detail::pose_to44(T, out.memptr());
+  detail::store44(detail::screw_exp(detail::screw_of(S), 1.0), out.memptr());
   return out;
 }
 
 arma::mat MatrixLog6(const arma::mat& T) {
   require_shape("MatrixLog6", "T", T, 4, 4);
-  double s[6];
-  detail::log6_raw(T.memptr(), s);
+  const detail::V6 S = detail::log6(detail::rp_of44(T.memptr()));
+  const double s[6] = {S.w.x, S.w.y, S.w.z, S.v.x, S.v.y, S.v.z};
   arma::mat m(4, 4, arma::fill::none);
   double* o = m.memptr();
   o[0] = 0.0;   o[4] = -s[2]; o[8] = s[1];   o[12] = s[3];

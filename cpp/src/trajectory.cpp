@@ -5,22 +5,19 @@
 #include <sstream>
 #include <string>
 
-#include "dynamics_detail.hpp"
+#include "detail/checks.hpp"
+#include "detail/spatial.hpp"
 #include "modern_robotics/rigid_body.hpp"
 
 namespace mr {
 
-namespace dd = dynamics_detail;
+namespace dd = detail;
 using arma::uword;
 
 namespace {
 
 void check_tf(const char* fn, double Tf) {
-  if (!(Tf > 0.0)) {
-    std::ostringstream s;
-    s << "Tf must be > 0 (got " << Tf << ")";
-    dd::fail_value(fn, s.str());
-  }
+  if (!(Tf > 0.0)) dd::fail_value(fn, "Tf must be > 0 (got " + dd::num(Tf) + ")");
 }
 
 /// The domains shared by the three trajectories: Tf > 0, N ≥ 2, method ∈ {3, 5}.
@@ -61,6 +58,17 @@ double scaling(double Tf, int N, int method, int i) {
   return method == 3 ? cubic(Tf, t) : quintic(Tf, t);
 }
 
+/// N 4×4 frames, frame i written by fill(i, memptr); an N too large to allocate is
+/// mr::invalid_value.
+template <class Fill>
+std::vector<arma::mat> frames(const char* fn, int N, const Fill& fill) {
+  return dd::allocate_output(fn, "the list of N frames", [&] {
+    std::vector<arma::mat> traj(static_cast<std::size_t>(N), arma::mat(4, 4, arma::fill::none));
+    for (int i = 0; i < N; ++i) fill(i, traj[static_cast<std::size_t>(i)].memptr());
+    return traj;
+  });
+}
+
 }  // namespace
 
 double CubicTimeScaling(double Tf, double t) {
@@ -82,8 +90,9 @@ arma::mat JointTrajectory(const arma::vec& thetastart, const arma::vec& thetaend
   }
   check_traj_domain(fn, Tf, N, method);
   const uword n = thetastart.n_elem;
-  arma::mat traj(static_cast<uword>(N), n);
-  for (int i = 0; i < N; ++i) {
+  arma::mat traj = dd::allocate_output(fn, "the N x n output",
+                                       [&] { return arma::mat(static_cast<uword>(N), n); });
+  for (int i = 0; n > 0 && i < N; ++i) {  // n = 0: nothing to compute
     const double s = scaling(Tf, N, method, i);
     for (uword j = 0; j < n; ++j) {
       traj.at(static_cast<uword>(i), j) = s * thetaend[j] + (1.0 - s) * thetastart[j];
@@ -100,30 +109,11 @@ std::vector<arma::mat> ScrewTrajectory(const arma::mat& Xstart, const arma::mat&
   check_traj_domain(fn, Tf, N, method);
   // The screw motion [S]θ = log(Xstart⁻¹ Xend), computed once (the reference recomputes
   // the same value at every sample).
-  const arma::mat se3 = MatrixLog6(TransInv(Xstart) * Xend);
-  dd::vec6 S;
-  S[0] = se3.at(2, 1);
-  S[1] = se3.at(0, 2);
-  S[2] = se3.at(1, 0);
-  S[3] = se3.at(0, 3);
-  S[4] = se3.at(1, 3);
-  S[5] = se3.at(2, 3);
-  const dd::mat44 X0(Xstart);
-  std::vector<arma::mat> traj;
-  traj.reserve(static_cast<std::size_t>(N));
-  for (int i = 0; i < N; ++i) {
-    const double s = scaling(Tf, N, method, i);
-    dd::mat33 R;
-    dd::vec3 p;
-    dd::exp6(S, s, R, p);
-    dd::mat44 E(arma::fill::zeros);
-    E.submat(0, 0, 2, 2) = R;
-    E.submat(0, 3, 2, 3) = p;
-    E.at(3, 3) = 1.0;
-    const dd::mat44 X = X0 * E;
-    traj.emplace_back(X);
-  }
-  return traj;
+  const dd::Rp X0 = dd::rp_of44(Xstart.memptr());
+  const dd::Screw S = dd::screw_of(dd::log6(X0.inv() * dd::rp_of44(Xend.memptr())));
+  return frames(fn, N, [&](int i, double* out) {
+    dd::store44(X0 * dd::screw_exp(S, scaling(Tf, N, method, i)), out);
+  });
 }
 
 std::vector<arma::mat> CartesianTrajectory(const arma::mat& Xstart, const arma::mat& Xend,
@@ -132,31 +122,17 @@ std::vector<arma::mat> CartesianTrajectory(const arma::mat& Xstart, const arma::
   check_frame(fn, "Xstart", Xstart);
   check_frame(fn, "Xend", Xend);
   check_traj_domain(fn, Tf, N, method);
-  const dd::mat33 Rstart = Xstart.submat(0, 0, 2, 2);
-  const dd::mat33 Rend = Xend.submat(0, 0, 2, 2);
-  const dd::vec3 pstart = Xstart.submat(0, 3, 2, 3);
-  const dd::vec3 pend = Xend.submat(0, 3, 2, 3);
-  const dd::mat33 Rrel = Rstart.t() * Rend;
-  const arma::mat so3 = MatrixLog3(Rrel);
-  dd::vec6 W(arma::fill::zeros);  // [ω̂θ; 0]: a pure rotation
-  W[0] = so3.at(2, 1);
-  W[1] = so3.at(0, 2);
-  W[2] = so3.at(1, 0);
-  std::vector<arma::mat> traj;
-  traj.reserve(static_cast<std::size_t>(N));
-  for (int i = 0; i < N; ++i) {
+  const dd::Rp Xs = dd::rp_of44(Xstart.memptr());
+  const dd::Rp Xe = dd::rp_of44(Xend.memptr());
+  dd::Rp Rs;  // the rotations alone
+  Rs.r = Xs.r;
+  const dd::Screw W = dd::screw_of(dd::V6{dd::log3(dd::mul(dd::transpose(Xs.r), Xe.r)).wt, {}});
+  return frames(fn, N, [&](int i, double* out) {
     const double s = scaling(Tf, N, method, i);
-    dd::mat33 E;
-    dd::vec3 unused;
-    dd::exp6(W, s, E, unused);
-    const dd::mat33 R = Rstart * E;
-    dd::mat44 X(arma::fill::zeros);
-    X.submat(0, 0, 2, 2) = R;
-    for (int k = 0; k < 3; ++k) X.at(k, 3) = s * pend[k] + (1.0 - s) * pstart[k];
-    X.at(3, 3) = 1.0;
-    traj.emplace_back(X);
-  }
-  return traj;
+    dd::Rp X = Rs * dd::screw_exp(W, s);
+    X.p = Xe.p * s + Xs.p * (1.0 - s);
+    dd::store44(X, out);
+  });
 }
 
 }  // namespace mr

@@ -1,5 +1,5 @@
 // Chapters 4–6: the reference's docstring examples (core.py, modern_robotics 1.1.1), the
-// design example of issue 3 (expected values from running the reference), IK behaviour.
+// original design example (expected values from running the reference), IK behaviour.
 #include <catch2/catch.hpp>
 
 #include "modern_robotics/forward_kinematics.hpp"
@@ -45,7 +45,7 @@ TEST_CASE("FKinSpace / FKinBody: an empty chain returns M", "[kinematics][FKinSp
   MR_REQUIRE_APPROX(mr::FKinBody(kM, empty, arma::vec()), kM, 0.0);
 }
 
-TEST_CASE("FKinSpace / JacobianSpace: the design example of issue 3",
+TEST_CASE("FKinSpace / JacobianSpace: the original design example",
           "[kinematics][FKinSpace][JacobianSpace]") {
   // Its first screw axis is all zeros. Expected: the reference (modern_robotics 1.1.1),
   // see examples/downstream-cpp/expected.py.

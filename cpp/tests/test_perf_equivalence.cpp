@@ -1,4 +1,4 @@
-// Equivalence of the optimized kernels (issue 6) with the textbook definitions built from
+// Equivalence of the optimized kernels with the textbook definitions built from
 // the library's own building blocks: the product of exponentials (Eq. 4.14/4.16) from
 // MatrixExp6, the Jacobian columns (Eq. 5.11/5.18) from Adjoint, and the Newton–Raphson IK
 // of §6.2.2 with an SVD pseudo-inverse every iteration (the reference's algorithm). The

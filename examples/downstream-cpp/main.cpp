@@ -1,4 +1,4 @@
-// The original design's example (issue 3), unchanged once M is defined: forward
+// The original design's example, unchanged once M is defined: forward
 // kinematics and the space Jacobian of a 3-joint chain. M is the home configuration of
 // the reference's FKinSpace docstring example. Prints T_end and the Jacobian to 8 decimals;
 // expected.txt holds the reference's (modern_robotics 1.1.1) numbers for comparison.

@@ -7,6 +7,8 @@
 #ifndef MODERN_ROBOTICS_CONTROL_HPP
 #define MODERN_ROBOTICS_CONTROL_HPP
 
+#include <modern_robotics/backend.hpp>
+
 #include <armadillo>
 #include <utility>
 #include <vector>
@@ -81,5 +83,9 @@ std::pair<arma::mat, arma::mat> SimulateControl(
     double Kp, double Ki, double Kd, double dt, int intRes);
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/control.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_CONTROL_HPP

@@ -20,6 +20,8 @@
 #ifndef MODERN_ROBOTICS_DYNAMICS_HPP
 #define MODERN_ROBOTICS_DYNAMICS_HPP
 
+#include <modern_robotics/backend.hpp>
+
 #include <armadillo>
 #include <utility>
 #include <vector>
@@ -172,5 +174,9 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
     const std::vector<arma::mat>& Glist, const arma::mat& Slist, double dt, int intRes);
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/dynamics.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_DYNAMICS_HPP

@@ -7,6 +7,8 @@
 #ifndef MODERN_ROBOTICS_FORWARD_KINEMATICS_HPP
 #define MODERN_ROBOTICS_FORWARD_KINEMATICS_HPP
 
+#include <modern_robotics/backend.hpp>
+
 #include <armadillo>
 
 #include "modern_robotics/errors.hpp"
@@ -35,5 +37,9 @@ arma::mat FKinBody(const arma::mat& M, const arma::mat& Blist, const arma::vec& 
 arma::mat FKinSpace(const arma::mat& M, const arma::mat& Slist, const arma::vec& thetalist);
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/forward_kinematics.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_FORWARD_KINEMATICS_HPP

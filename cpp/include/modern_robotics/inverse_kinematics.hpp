@@ -9,6 +9,8 @@
 #ifndef MODERN_ROBOTICS_INVERSE_KINEMATICS_HPP
 #define MODERN_ROBOTICS_INVERSE_KINEMATICS_HPP
 
+#include <modern_robotics/backend.hpp>
+
 #include <armadillo>
 #include <utility>
 
@@ -53,5 +55,9 @@ std::pair<arma::vec, bool> IKinSpace(const arma::mat& Slist, const arma::mat& M,
                                      double eomg, double ev);
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/inverse_kinematics.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_INVERSE_KINEMATICS_HPP

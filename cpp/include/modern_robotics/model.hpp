@@ -1,6 +1,8 @@
-// A reusable robot model: what depends only on the robot, computed once, plus a workspace
-// reused by every call, so that repeated kinematics and dynamics on one robot allocate
-// nothing (the C++ twin of the Rust crate's modern_robotics::model::Model).
+/// \file model.hpp
+/// \brief mr::Model, a robot prepared once for repeated kinematics and dynamics (the C++
+/// twin of the Rust crate's modern_robotics::model::Model). Both backends implement this
+/// one declaration: the C++ library from a chain description built once, the Rust
+/// backend (modern_robotics::rust) over an `mr_model` handle of the C ABI.
 #ifndef MODERN_ROBOTICS_MODEL_HPP
 #define MODERN_ROBOTICS_MODEL_HPP
 
@@ -9,11 +11,13 @@
 #include <memory>
 #include <vector>
 
+#include <modern_robotics/backend.hpp>
+
 #include "modern_robotics/errors.hpp"
 
 namespace mr {
 
-/// An open chain prepared once for many kinematics and dynamics calls.
+/// \brief An open chain prepared once for many kinematics and dynamics calls.
 ///
 /// Built from the reference's description of the robot — the home end-effector frame `M`
 /// (4×4), the space-frame screw axes `Slist` (6×n), the n+1 link frames `Mlist`
@@ -27,19 +31,34 @@ namespace mr {
 /// The methods compute what FKinSpace, JacobianSpace, InverseDynamics, MassMatrix and
 /// ForwardDynamics compute (same formulas, equal to rounding) and write into the caller's
 /// output. They allocate nothing when the output already has its size (6×n, n×n, n);
-/// otherwise it is resized once. Joint vectors must have n entries.
+/// otherwise it is resized once. Joint vectors must have n entries. Every spatial inertia
+/// is used through its symmetric part ½(G + Gᵀ).
+///
+/// Threads: every method is const and keeps its scratch per calling thread, so one Model
+/// may be shared (by const reference) by any number of threads without a lock; distinct
+/// output objects per thread, as for any function.
 ///
 /// \throws mr::dimension_mismatch (constructor) if Slist is not 6×n, M is not 4×4, Mlist
 ///         does not hold n+1 4×4 frames or Glist n 6×6 matrices; (methods) if a joint vector
 ///         does not have n entries, g does not have 3 or Ftip 6.
 class Model {
  public:
+  /// \brief Prepares the robot.
+  /// \param[in] M home end-effector frame, 4×4
+  /// \param[in] Slist space-frame screw axes, 6×n
+  /// \param[in] Mlist n+1 link frames M_{i−1,i}, each 4×4
+  /// \param[in] Glist n spatial inertias, each 6×6
   Model(const arma::mat& M, const arma::mat& Slist, const std::vector<arma::mat>& Mlist,
         const std::vector<arma::mat>& Glist);
+  /// \brief Releases the model.
   ~Model();
+  /// \brief A Model for the same robot.
   Model(const Model& other);
+  /// \brief This Model now describes `other`'s robot.
   Model& operator=(const Model& other);
+  /// \brief Takes over `other`'s state (`other` may then only be destroyed or assigned).
   Model(Model&&) noexcept;
+  /// \brief Move-assignment (`other` may then only be destroyed or assigned).
   Model& operator=(Model&&) noexcept;
 
   /// Number of joints n.
@@ -56,25 +75,30 @@ class Model {
   /// τ = M(θ)θ̈ + c(θ, θ̇) + g(θ) + Jᵀ(θ)F_tip.
   void InverseDynamics(const arma::vec& thetalist, const arma::vec& dthetalist,
                        const arma::vec& ddthetalist, const arma::vec& g, const arma::vec& Ftip,
-                       arma::vec& taulist);
+                       arma::vec& taulist) const;
 
   /// The joint-space mass matrix (MassMatrix, Eq. 8.1) into Mmat (n×n), by the
   /// composite-rigid-body algorithm.
-  void MassMatrix(const arma::vec& thetalist, arma::mat& Mmat);
+  void MassMatrix(const arma::vec& thetalist, arma::mat& Mmat) const;
 
   /// Forward dynamics (ForwardDynamics, Eq. 8.1 solved for θ̈) into ddthetalist (n), by the
   /// articulated-body algorithm.
-  /// \throws mr::singular_error if the mass matrix is not positive definite (an articulated
-  ///         inertia Aᵢᵀ Iᴬᵢ Aᵢ ≤ 0); non-finite inputs propagate instead.
+  /// \throws mr::singular_error if the mass matrix is not positive definite to working
+  ///         precision (an articulated inertia Dᵢ = Aᵢᵀ Iᴬᵢ Aᵢ ≤ 64ε·max|Iᴬᵢ|·‖Aᵢ‖₁², as
+  ///         the free ForwardDynamics); non-finite inputs propagate instead.
   void ForwardDynamics(const arma::vec& thetalist, const arma::vec& dthetalist,
                        const arma::vec& taulist, const arma::vec& g, const arma::vec& Ftip,
-                       arma::vec& ddthetalist);
+                       arma::vec& ddthetalist) const;
 
  private:
-  struct Impl;
+  struct Impl;  ///< the backend's state: a prepared chain, or a C ABI handle
   std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/model.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_MODEL_HPP

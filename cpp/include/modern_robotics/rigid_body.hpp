@@ -11,6 +11,8 @@
 #ifndef MODERN_ROBOTICS_RIGID_BODY_HPP
 #define MODERN_ROBOTICS_RIGID_BODY_HPP
 
+#include <modern_robotics/backend.hpp>
+
 #include <armadillo>
 #include <utility>
 
@@ -211,5 +213,9 @@ bool TestIfSE3(const arma::mat& mat);
 arma::mat ad(const arma::vec& V);
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/rigid_body.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_RIGID_BODY_HPP

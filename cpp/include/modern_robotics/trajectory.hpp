@@ -11,6 +11,8 @@
 #ifndef MODERN_ROBOTICS_TRAJECTORY_HPP
 #define MODERN_ROBOTICS_TRAJECTORY_HPP
 
+#include <modern_robotics/backend.hpp>
+
 #include <armadillo>
 #include <vector>
 
@@ -75,5 +77,9 @@ std::vector<arma::mat> CartesianTrajectory(const arma::mat& Xstart, const arma::
                                            double Tf, int N, int method);
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/trajectory.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_TRAJECTORY_HPP

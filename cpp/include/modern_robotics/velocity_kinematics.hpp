@@ -7,6 +7,8 @@
 #ifndef MODERN_ROBOTICS_VELOCITY_KINEMATICS_HPP
 #define MODERN_ROBOTICS_VELOCITY_KINEMATICS_HPP
 
+#include <modern_robotics/backend.hpp>
+
 #include <armadillo>
 
 #include "modern_robotics/errors.hpp"
@@ -32,5 +34,9 @@ arma::mat JacobianBody(const arma::mat& Blist, const arma::vec& thetalist);
 arma::mat JacobianSpace(const arma::mat& Slist, const arma::vec& thetalist);
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/velocity_kinematics.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_VELOCITY_KINEMATICS_HPP

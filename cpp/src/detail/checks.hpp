@@ -8,8 +8,11 @@
 
 #include <armadillo>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
+#include <new>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "modern_robotics/errors.hpp"
 
@@ -60,11 +63,11 @@ inline void require_joint_vector(const char* fn, const char* arg, const arma::ve
   }
 }
 
-/// A scalar as the default stream prints it ("-1", "0.5", "nan").
+/// A scalar as C's %g prints it ("-1", "0.5", "-1e-300", "nan"; SPEC §6 rule 8).
 inline std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
 }
 
 /// Throws mr::invalid_value unless x ≥ 0 (NaN fails): "IKinBody: eomg must be >= 0 but is -1".
@@ -72,6 +75,114 @@ inline void require_nonnegative(const char* fn, const char* arg, double x) {
   if (!(x >= 0.0)) {
     throw invalid_value(std::string(fn) + ": " + arg + " must be >= 0 but is " + num(x));
   }
+}
+
+inline std::string shape(const arma::mat& m) { return shape_of(m); }
+
+[[noreturn]] inline void fail_dim(const char* fn, const std::string& what) {
+  throw dimension_mismatch(std::string(fn) + ": " + what);
+}
+
+[[noreturn]] inline void fail_value(const char* fn, const std::string& what) {
+  throw invalid_value(std::string(fn) + ": " + what);
+}
+
+/// Slist must be 6×n; returns n.
+inline arma::uword check_slist(const char* fn, const arma::mat& Slist, const char* name = "Slist") {
+  if (Slist.n_rows != 6) {
+    fail_dim(fn, std::string(name) + " is " + shape(Slist) + " but must have 6 rows");
+  }
+  return Slist.n_cols;
+}
+
+/// A joint vector must have n entries.
+inline void check_joint_vec(const char* fn, const char* name, const arma::vec& v, arma::uword n) {
+  if (v.n_elem != n) {
+    fail_dim(fn, std::string(name) + " has " + std::to_string(v.n_elem) +
+                     " entries but Slist has " + std::to_string(n) + " columns");
+  }
+}
+
+/// A fixed-length vector (g: 3, Ftip: 6).
+inline void check_len(const char* fn, const char* name, const arma::vec& v, arma::uword len) {
+  if (v.n_elem != len) {
+    fail_dim(fn, std::string(name) + " has " + std::to_string(v.n_elem) +
+                     " entries but must have " + std::to_string(len));
+  }
+}
+
+/// Mlist: n+1 frames, each 4×4.
+inline void check_mlist(const char* fn, const std::vector<arma::mat>& Mlist, arma::uword n,
+                        const char* name = "Mlist") {
+  if (Mlist.size() != n + 1) {
+    fail_dim(fn, std::string(name) + " has " + std::to_string(Mlist.size()) +
+                     " matrices but Slist has " + std::to_string(n) + " columns (expected " +
+                     std::to_string(n + 1) + ")");
+  }
+  for (std::size_t i = 0; i < Mlist.size(); ++i) {
+    if (Mlist[i].n_rows != 4 || Mlist[i].n_cols != 4) {
+      fail_dim(fn, std::string(name) + "[" + std::to_string(i) + "] is " + shape(Mlist[i]) +
+                       " but must be 4x4");
+    }
+  }
+}
+
+/// Glist: n matrices, each 6×6.
+inline void check_glist(const char* fn, const std::vector<arma::mat>& Glist, arma::uword n,
+                        const char* name = "Glist") {
+  if (Glist.size() != n) {
+    fail_dim(fn, std::string(name) + " has " + std::to_string(Glist.size()) +
+                     " matrices but Slist has " + std::to_string(n) + " columns");
+  }
+  for (std::size_t i = 0; i < Glist.size(); ++i) {
+    if (Glist[i].n_rows != 6 || Glist[i].n_cols != 6) {
+      fail_dim(fn, std::string(name) + "[" + std::to_string(i) + "] is " + shape(Glist[i]) +
+                       " but must be 6x6");
+    }
+  }
+}
+
+/// An N×cols trajectory matrix (all of them share N = rows).
+inline void check_traj(const char* fn, const char* name, const arma::mat& m, arma::uword rows,
+                       arma::uword cols, const char* what_cols, const char* rows_from) {
+  if (m.n_rows != rows || m.n_cols != cols) {
+    fail_dim(fn, std::string(name) + " is " + shape(m) + " but must be " +
+                     std::to_string(rows) + "x" + std::to_string(cols) + " (" + rows_from +
+                     " rows, " + what_cols + ")");
+  }
+}
+
+/// dt > 0 (NaN rejected).
+inline void check_dt(const char* fn, double dt) {
+  if (!(dt > 0.0)) fail_value(fn, "dt must be > 0 (got " + num(dt) + ")");
+}
+
+/// The largest intRes accepted (SPEC §6 rule 7: the work of one call is bounded).
+constexpr int kMaxIntRes = 1000000;
+
+/// 1 <= intRes <= kMaxIntRes, reported as passed.
+inline void check_intres(const char* fn, int intRes) {
+  if (intRes < 1 || intRes > kMaxIntRes) {
+    fail_value(fn, "intRes must be >= 1 and <= " + std::to_string(kMaxIntRes) + " (got " +
+                       std::to_string(intRes) + ")");
+  }
+}
+
+
+/// Runs `make` (which allocates an output) and turns an allocation failure into
+/// mr::invalid_value (SPEC §6 rule 7: an output too large to allocate is invalid_argument,
+/// never std::bad_alloc).
+template <class Make>
+auto allocate_output(const char* fn, const char* what, Make make) -> decltype(make()) {
+  try {
+    return make();
+  } catch (const std::bad_alloc&) {
+  } catch (const std::length_error&) {
+  } catch (const std::logic_error& e) {
+    // Armadillo reports a size it cannot represent as std::logic_error.
+    if (dynamic_cast<const std::invalid_argument*>(&e) != nullptr) throw;
+  }
+  throw invalid_value(std::string(fn) + ": " + what + " is too large to allocate");
 }
 
 }  // namespace mr::detail

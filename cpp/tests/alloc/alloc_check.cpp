@@ -1,6 +1,8 @@
-// Checks that the per-joint loops of FKinSpace, FKinBody, JacobianSpace and JacobianBody
-// allocate nothing: the number of heap allocations of one call must not depend on the
-// number of joints. Counts Armadillo's allocations (posix_memalign, interposed here and
+// Checks that the per-joint loops of FKinSpace, FKinBody, JacobianSpace, JacobianBody and
+// of the dynamics (InverseDynamics, MassMatrix, ForwardDynamics) allocate nothing: the
+// number of heap allocations of one call must not depend on the number of joints, and is
+// at most one (the output); mr::Model's methods allocate nothing once their outputs have
+// their sizes. Counts Armadillo's allocations (posix_memalign, interposed here and
 // forwarded to the C library) and global operator new. Built only without sanitizers
 // (they interpose the allocator themselves). Exit status 0 = pass.
 #include <dlfcn.h>
@@ -9,7 +11,11 @@
 #include <cstdlib>
 #include <new>
 
+#include <vector>
+
+#include "modern_robotics/dynamics.hpp"
 #include "modern_robotics/forward_kinematics.hpp"
+#include "modern_robotics/model.hpp"
 #include "modern_robotics/velocity_kinematics.hpp"
 
 namespace {
@@ -45,7 +51,15 @@ struct Inputs {
   arma::mat M;
   arma::mat S;
   arma::vec theta;
+  std::vector<arma::mat> Mlist, Glist;
+  arma::vec g{0, 0, -9.8};
+  arma::vec Ftip = arma::vec(6, arma::fill::zeros);
   explicit Inputs(arma::uword n) : M(4, 4, arma::fill::eye), S(6, n), theta(n) {
+    arma::mat Mi(4, 4, arma::fill::eye);
+    Mi(2, 3) = 0.1;
+    arma::vec d{0.02, 0.03, 0.01, 1.5, 1.5, 1.5};
+    for (arma::uword j = 0; j <= n; ++j) Mlist.push_back(Mi);
+    for (arma::uword j = 0; j < n; ++j) Glist.push_back(arma::diagmat(d));
     for (arma::uword j = 0; j < n; ++j) {
       const double a = 0.1 * static_cast<double>(j + 1);
       S(0, j) = 0.0;
@@ -62,7 +76,7 @@ struct Inputs {
 }  // namespace
 
 int main() {
-  const Inputs small(10);  // > 2 joints: a 6×n Jacobian then lives on the heap too
+  const Inputs small(20);  // > 16 entries: the n-vector outputs then live on the heap too
   const Inputs large(40);
   volatile double sink = 0.0;
   struct Case {
@@ -79,11 +93,40 @@ int main() {
        count([&] { sink = sink + mr::JacobianSpace(large.S, large.theta)(0, 0); })},
       {"JacobianBody", count([&] { sink = sink + mr::JacobianBody(small.S, small.theta)(0, 0); }),
        count([&] { sink = sink + mr::JacobianBody(large.S, large.theta)(0, 0); })},
+      {"InverseDynamics", count([&] { sink = sink + mr::InverseDynamics(small.theta, small.theta, small.theta, small.g, small.Ftip, small.Mlist, small.Glist, small.S)[0]; }),
+       count([&] { sink = sink + mr::InverseDynamics(large.theta, large.theta, large.theta, large.g, large.Ftip, large.Mlist, large.Glist, large.S)[0]; })},
+      {"MassMatrix", count([&] { sink = sink + mr::MassMatrix(small.theta, small.Mlist, small.Glist, small.S)(0, 0); }),
+       count([&] { sink = sink + mr::MassMatrix(large.theta, large.Mlist, large.Glist, large.S)(0, 0); })},
+      {"ForwardDynamics", count([&] { sink = sink + mr::ForwardDynamics(small.theta, small.theta, small.theta, small.g, small.Ftip, small.Mlist, small.Glist, small.S)[0]; }),
+       count([&] { sink = sink + mr::ForwardDynamics(large.theta, large.theta, large.theta, large.g, large.Ftip, large.Mlist, large.Glist, large.S)[0]; })},
   };
   int failures = 0;
+  // Every reference-shaped function allocates at most its output (one allocation per call).
+  for (const Case& c : cases) {
+    if (c.a > 1) {
+      std::printf("%-15s allocates %lu times per call (at most 1)  FAIL\n", c.name, c.a);
+      ++failures;
+    }
+  }
+  // mr::Model: nothing at all once the outputs have their sizes.
+  for (const Inputs* in : {&small, &large}) {
+    const mr::Model model(in->M, in->S, in->Mlist, in->Glist);
+    arma::mat T, J, Mm;
+    arma::vec tau, dd;
+    const unsigned long a = count([&] {
+      model.FKinSpace(in->theta, T);
+      model.JacobianSpace(in->theta, J);
+      model.InverseDynamics(in->theta, in->theta, in->theta, in->g, in->Ftip, tau);
+      model.MassMatrix(in->theta, Mm);
+      model.ForwardDynamics(in->theta, in->theta, in->theta, in->g, in->Ftip, dd);
+    });
+    std::printf("Model (%llu joints) allocations: %lu  %s\n",
+                static_cast<unsigned long long>(in->S.n_cols), a, a == 0 ? "ok" : "FAIL");
+    failures += a == 0 ? 0 : 1;
+  }
   for (const Case& c : cases) {
     const bool ok = c.a == c.b;
-    std::printf("%-14s allocations: %lu with 10 joints, %lu with 40 joints  %s\n", c.name, c.a,
+    std::printf("%-14s allocations: %lu with 20 joints, %lu with 40 joints  %s\n", c.name, c.a,
                 c.b, ok ? "ok" : "FAIL (allocates per joint)");
     failures += ok ? 0 : 1;
   }

@@ -9,6 +9,8 @@
 
 #include <armadillo>
 #include <cstddef>
+#include <initializer_list>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -102,22 +104,9 @@ inline std::vector<double> pack(const char* fn, const char* arg,
   return buf;
 }
 
-/// \brief Splits N consecutive column-major 4×4 frames into a list of matrices.
-/// \param[in] buf 16·N doubles
-/// \param[in] n_frames N
-/// \return the N frames
-inline std::vector<arma::mat> unpack_frames(const std::vector<double>& buf,
-                                            std::size_t n_frames) {
-  std::vector<arma::mat> frames;
-  frames.reserve(n_frames);
-  for (std::size_t i = 0; i < n_frames; ++i) {
-    frames.emplace_back(buf.data() + 16 * i, 4, 4);
-  }
-  return frames;
-}
-
 /// \brief A count argument (N, intRes) as the C ABI's size_t; a negative value becomes 0,
-/// which every function rejects as invalid_argument after its shape checks.
+/// which every function rejects as invalid_argument after its shape checks (check_counts
+/// then reports the value the caller passed).
 /// \param[in] v the int argument
 /// \return max(v, 0)
 inline std::size_t count_arg(int v) { return v < 0 ? 0 : static_cast<std::size_t>(v); }
@@ -126,6 +115,60 @@ inline std::size_t count_arg(int v) { return v < 0 ? 0 : static_cast<std::size_t
 /// \param[in] v the int argument
 /// \return max(v, 0)
 inline unsigned method_arg(int v) { return v < 0 ? 0u : static_cast<unsigned>(v); }
+
+/// \brief An int argument the layer passed to the C ABI through count_arg or method_arg.
+struct Passed {
+  const char* name;  ///< the argument's name as the C ABI's message spells it ("N", "intRes")
+  int value;         ///< what the caller passed
+};
+
+/// \brief check() for a call whose int arguments went through count_arg / method_arg:
+/// when the C ABI rejects a clamped negative argument, the message reports the value the
+/// caller passed ("(got -5)", SPEC §6 rule 8), not the 0 the C ABI saw.
+/// \param[in] status the status of the mr_* call
+/// \param[in] passed the clamped arguments, with the caller's values
+inline void check_counts(mr_status status, std::initializer_list<Passed> passed) {
+  if (status == MR_STATUS_OK) return;
+  if (status == MR_STATUS_INVALID_ARGUMENT) {
+    const char* last = mr_last_error();
+    std::string msg = (last != nullptr) ? last : "";
+    for (const Passed& p : passed) {
+      if (p.value >= 0) continue;
+      const std::string key = std::string(p.name) + " must";
+      const std::size_t at = msg.find(key);
+      if (at == std::string::npos) continue;
+      const std::string got0 = "(got 0)";
+      const std::size_t g = msg.find(got0, at);
+      const std::string got = "(got " + std::to_string(p.value) + ")";
+      if (g != std::string::npos) {
+        msg.replace(g, got0.size(), got);
+      } else {
+        msg += " " + got;
+      }
+      throw invalid_value(msg);
+    }
+  }
+  throw_status(status);
+}
+
+/// \brief Runs `make` (which allocates an output) and turns an allocation failure into
+/// mr::invalid_value (SPEC §6 rule 7: an output too large to allocate is invalid_argument,
+/// never std::bad_alloc).
+/// \param[in] fn the function's textbook name
+/// \param[in] make a callable returning the allocated output
+/// \return what make returns
+template <class Make>
+auto allocate(const char* fn, Make make) -> decltype(make()) {
+  try {
+    return make();
+  } catch (const std::bad_alloc&) {
+  } catch (const std::length_error&) {
+  } catch (const std::logic_error& e) {
+    // Armadillo reports a size it cannot represent as std::logic_error.
+    if (dynamic_cast<const std::invalid_argument*>(&e) != nullptr) throw;
+  }
+  throw invalid_value(std::string(fn) + ": the output is too large to allocate");
+}
 
 }  // namespace detail
 }  // namespace mr

@@ -1,36 +1,18 @@
-/// \file dynamics.hpp
-/// \brief Chapter 8 of Modern Robotics, dynamics of open chains — Rust backend (inline
-/// over the mr_* dynamics functions of `<modern_robotics.h>`).
-///
-/// Conventions as in the C++ library: Slist 6×n (space frame), Mlist n+1 4×4 frames
-/// M_{i,i+1}, Glist n 6×6 spatial inertias, g a 3-vector, Ftip a 6-vector wrench in frame
-/// {n+1}; trajectory matrices N×n, one time step per row (Ftipmat N×6). The element shapes
-/// of Mlist/Glist and the lengths of g/Ftip are checked here, everything else by the Rust
-/// crate; all throw mr::dimension_mismatch, then mr::invalid_value for domains.
-#ifndef MODERN_ROBOTICS_RUST_DYNAMICS_HPP
-#define MODERN_ROBOTICS_RUST_DYNAMICS_HPP
+// The Rust backend's bodies of <modern_robotics/dynamics.hpp> (declarations and their
+// documentation are there): each function checks what the C ABI cannot see (the shapes of
+// fixed-size arguments passed as plain pointers), calls the mr_ function of
+// <modern_robotics.h> and turns a failed status into the mr:: exception of its category.
+// Included by that header when MR_BACKEND_RUST is 1; not to be included directly.
+#ifndef MODERN_ROBOTICS_RUST_DYNAMICS_HXX
+#define MODERN_ROBOTICS_RUST_DYNAMICS_HXX
 
 #include <armadillo>
 #include <utility>
 #include <vector>
-
 #include "modern_robotics/detail/capi_bridge.hpp"
-#include "modern_robotics/errors.hpp"
 
 namespace mr {
 
-/// \brief InverseDynamics: τ = M(θ)θ̈ + c(θ, θ̇) + g(θ) + Jᵀ(θ)F_tip by the RNEA
-/// (Eqs. 8.50–8.56).
-/// \param[in] thetalist n-vector θ
-/// \param[in] dthetalist n-vector θ̇
-/// \param[in] ddthetalist n-vector θ̈
-/// \param[in] g 3-vector gravity
-/// \param[in] Ftip 6-vector tip wrench
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \return the n-vector τ
-/// \throws mr::dimension_mismatch on any shape mismatch
 inline arma::vec InverseDynamics(const arma::vec& thetalist, const arma::vec& dthetalist,
                                  const arma::vec& ddthetalist, const arma::vec& g,
                                  const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
@@ -49,13 +31,6 @@ inline arma::vec InverseDynamics(const arma::vec& thetalist, const arma::vec& dt
   return tau;
 }
 
-/// \brief MassMatrix: the n×n joint-space mass matrix M(θ) (Eq. 8.1).
-/// \param[in] thetalist n-vector θ
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \return M(θ), n×n
-/// \throws mr::dimension_mismatch on any shape mismatch
 inline arma::mat MassMatrix(const arma::vec& thetalist, const std::vector<arma::mat>& Mlist,
                             const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
   const char* fn = "MassMatrix";
@@ -68,14 +43,6 @@ inline arma::mat MassMatrix(const arma::vec& thetalist, const std::vector<arma::
   return M;
 }
 
-/// \brief VelQuadraticForces: the Coriolis and centripetal terms c(θ, θ̇).
-/// \param[in] thetalist n-vector θ
-/// \param[in] dthetalist n-vector θ̇
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \return the n-vector c(θ, θ̇)
-/// \throws mr::dimension_mismatch on any shape mismatch
 inline arma::vec VelQuadraticForces(const arma::vec& thetalist, const arma::vec& dthetalist,
                                     const std::vector<arma::mat>& Mlist,
                                     const std::vector<arma::mat>& Glist,
@@ -91,14 +58,6 @@ inline arma::vec VelQuadraticForces(const arma::vec& thetalist, const arma::vec&
   return c;
 }
 
-/// \brief GravityForces: the joint torques g(θ) holding the chain against gravity.
-/// \param[in] thetalist n-vector θ
-/// \param[in] g 3-vector gravity
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \return the n-vector g(θ)
-/// \throws mr::dimension_mismatch on any shape mismatch
 inline arma::vec GravityForces(const arma::vec& thetalist, const arma::vec& g,
                                const std::vector<arma::mat>& Mlist,
                                const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
@@ -113,14 +72,6 @@ inline arma::vec GravityForces(const arma::vec& thetalist, const arma::vec& g,
   return out;
 }
 
-/// \brief EndEffectorForces: the joint torques Jᵀ(θ)F_tip creating the tip wrench.
-/// \param[in] thetalist n-vector θ
-/// \param[in] Ftip 6-vector tip wrench
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \return the n-vector Jᵀ F_tip
-/// \throws mr::dimension_mismatch on any shape mismatch
 inline arma::vec EndEffectorForces(const arma::vec& thetalist, const arma::vec& Ftip,
                                    const std::vector<arma::mat>& Mlist,
                                    const std::vector<arma::mat>& Glist,
@@ -137,18 +88,6 @@ inline arma::vec EndEffectorForces(const arma::vec& thetalist, const arma::vec& 
   return out;
 }
 
-/// \brief ForwardDynamics: θ̈ = M(θ)⁻¹(τ − c(θ, θ̇) − g(θ) − Jᵀ(θ)F_tip).
-/// \param[in] thetalist n-vector θ
-/// \param[in] dthetalist n-vector θ̇
-/// \param[in] taulist n-vector τ
-/// \param[in] g 3-vector gravity
-/// \param[in] Ftip 6-vector tip wrench
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \return the n-vector θ̈
-/// \throws mr::dimension_mismatch on any shape mismatch
-/// \throws mr::singular_error if the mass matrix is not positive definite
 inline arma::vec ForwardDynamics(const arma::vec& thetalist, const arma::vec& dthetalist,
                                  const arma::vec& taulist, const arma::vec& g,
                                  const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
@@ -167,14 +106,6 @@ inline arma::vec ForwardDynamics(const arma::vec& thetalist, const arma::vec& dt
   return dd;
 }
 
-/// \brief EulerStep: (θ + Δt θ̇, θ̇ + Δt θ̈) (§8.5).
-/// \param[in] thetalist n-vector θ
-/// \param[in] dthetalist n-vector θ̇
-/// \param[in] ddthetalist n-vector θ̈
-/// \param[in] dt time step, > 0
-/// \return the next (θ, θ̇)
-/// \throws mr::dimension_mismatch if the lengths differ
-/// \throws mr::invalid_value if dt is not > 0
 inline std::pair<arma::vec, arma::vec> EulerStep(const arma::vec& thetalist,
                                                  const arma::vec& dthetalist,
                                                  const arma::vec& ddthetalist, double dt) {
@@ -186,17 +117,6 @@ inline std::pair<arma::vec, arma::vec> EulerStep(const arma::vec& thetalist,
   return {a, b};
 }
 
-/// \brief InverseDynamicsTrajectory: row k is InverseDynamics of row k of the inputs.
-/// \param[in] thetamat N×n θ
-/// \param[in] dthetamat N×n θ̇
-/// \param[in] ddthetamat N×n θ̈
-/// \param[in] g 3-vector gravity
-/// \param[in] Ftipmat N×6 tip wrenches
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \return the N×n torques
-/// \throws mr::dimension_mismatch on any shape mismatch
 inline arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma::mat& dthetamat,
                                            const arma::mat& ddthetamat, const arma::vec& g,
                                            const arma::mat& Ftipmat,
@@ -217,22 +137,6 @@ inline arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma
   return tau;
 }
 
-/// \brief ForwardDynamicsTrajectory: simulates the chain under the torque history taumat
-/// with intRes Euler steps per row (§8.5).
-/// \param[in] thetalist n-vector initial θ
-/// \param[in] dthetalist n-vector initial θ̇
-/// \param[in] taumat N×n torques, N ≥ 1
-/// \param[in] g 3-vector gravity
-/// \param[in] Ftipmat N×6 tip wrenches
-/// \param[in] Mlist n+1 4×4 frames
-/// \param[in] Glist n 6×6 inertias
-/// \param[in] Slist 6×n screw axes
-/// \param[in] dt time between rows, > 0
-/// \param[in] intRes Euler steps per row, ≥ 1
-/// \return (thetamat, dthetamat), both N×n
-/// \throws mr::dimension_mismatch on any shape mismatch
-/// \throws mr::invalid_value if N < 1, dt is not > 0 or intRes < 1
-/// \throws mr::singular_error if the mass matrix becomes singular
 inline std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
     const arma::vec& thetalist, const arma::vec& dthetalist, const arma::mat& taumat,
     const arma::vec& g, const arma::mat& Ftipmat, const std::vector<arma::mat>& Mlist,
@@ -243,15 +147,16 @@ inline std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
   const std::vector<double> gl = detail::pack(fn, "Glist", Glist, 6, 6);
   arma::mat th(taumat.n_rows, Slist.n_cols);
   arma::mat dth(taumat.n_rows, Slist.n_cols);
-  detail::check(mr_forward_dynamics_trajectory(
+  detail::check_counts(mr_forward_dynamics_trajectory(
       thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(), dthetalist.n_elem,
       taumat.memptr(), taumat.n_rows, taumat.n_cols, g.memptr(), Ftipmat.memptr(),
       Ftipmat.n_rows, Ftipmat.n_cols, m.data(), Mlist.size(), gl.data(), Glist.size(),
       Slist.memptr(), Slist.n_rows, Slist.n_cols, dt, detail::count_arg(intRes), th.memptr(),
-      th.n_elem, dth.memptr(), dth.n_elem));
+      th.n_elem, dth.memptr(), dth.n_elem),
+      {{"intRes", intRes}});
   return {th, dth};
 }
 
 }  // namespace mr
 
-#endif  // MODERN_ROBOTICS_RUST_DYNAMICS_HPP
+#endif  // MODERN_ROBOTICS_RUST_DYNAMICS_HXX

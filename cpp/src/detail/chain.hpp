@@ -1,0 +1,368 @@
+// The chain algorithms of the library (private header, not installed): forward
+// kinematics and the Jacobians (Ch. 4–5, also the inner loop of IK), and the recursive
+// Newton–Euler (RNEA), composite-rigid-body (CRBA) and articulated-body (ABA) algorithms
+// (Ch. 8), over a chain description plus a per-thread workspace.
+//
+// The reference-shaped functions check shapes, describe their inputs as a Chain (or pass
+// their screw lists column by column) and call these kernels; mr::Model holds a Chain
+// built once and calls the same kernels. Nothing here allocates once the workspace of the
+// calling thread has grown to the number of joints.
+//
+// Conventions (those of the reference, core.py): Slist holds the space-frame screw axes,
+// Mlist[i] = M_{i,i+1} the home link frames relative to the previous one (Mlist[n] the
+// end-effector relative to link n), Glist[i] the spatial inertia of link i+1 in its own
+// frame. Joint i's screw axis in link frame {i} is A_i = [Ad_{M_{0,i}⁻¹}] S_i, and
+// T_{i,i−1} = e^{−[A_i]θ_i} M_{i,i−1}.
+#ifndef MODERN_ROBOTICS_DETAIL_CHAIN_HPP
+#define MODERN_ROBOTICS_DETAIL_CHAIN_HPP
+
+#include <armadillo>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "detail/checks.hpp"
+#include "detail/spatial.hpp"
+#include "modern_robotics/errors.hpp"
+
+namespace mr::detail {
+
+/// A strided read-only view of n doubles (an arma::vec, or one row of an N×n matrix); a
+/// null pointer reads as all zeros.
+struct VecView {
+  const double* p = nullptr;
+  std::size_t stride = 1;
+  double operator[](std::size_t j) const { return p ? p[j * stride] : 0.0; }
+};
+inline VecView view(const arma::vec& v) { return VecView{v.memptr(), 1}; }
+inline VecView row_view(const arma::mat& m, arma::uword row) {
+  return VecView{m.memptr() + row, m.n_rows};
+}
+inline VecView zeros_view() { return VecView{nullptr, 1}; }
+
+// ---------------------------------------------------------------------------------------
+// Chapters 4–5: products of exponentials. `axis(i)` returns joint i's prepared Screw (the
+// free functions prepare a column of their screw list, mr::Model returns a stored one).
+
+/// e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} (Eq. 4.14 without M).
+template <class Axis>
+Rp poe_space(std::size_t n, const Axis& axis, VecView theta) {
+  Rp t;
+  for (std::size_t i = 0; i < n; ++i) t = t * screw_exp(axis(i), theta[i]);
+  return t;
+}
+
+/// M e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ} (Eq. 4.16).
+template <class Axis>
+Rp fk_body(const Rp& M, std::size_t n, const Axis& axis, VecView theta) {
+  Rp t = M;
+  for (std::size_t i = 0; i < n; ++i) t = t * screw_exp(axis(i), theta[i]);
+  return t;
+}
+
+/// The space Jacobian (Eq. 5.11) into J (6×n column-major): J_i = [Ad_{e^{[S₁]θ₁}⋯e^{[S_{i−1}]θ_{i−1}}}] S_i.
+/// Returns the whole product e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} (so T_sb = that · M).
+template <class Axis>
+Rp jacobian_space(std::size_t n, const Axis& axis, VecView theta, double* J) {
+  Rp t;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Screw a = axis(i);
+    store6(i == 0 ? a.s : t.ad(a.s), J + 6 * i);
+    t = t * screw_exp(a, theta[i]);
+  }
+  return t;
+}
+
+/// The body Jacobian (Eq. 5.18) into J (6×n column-major):
+/// J_i = [Ad_{e^{−[Bₙ]θₙ}⋯e^{−[B_{i+1}]θ_{i+1}}}] B_i. Returns the whole product
+/// e^{−[Bₙ]θₙ} ⋯ e^{−[B₁]θ₁} = (e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ})⁻¹.
+template <class Axis>
+Rp jacobian_body(std::size_t n, const Axis& axis, VecView theta, double* J) {
+  Rp t;
+  for (std::size_t i = n; i-- > 0;) {
+    const Screw a = axis(i);
+    store6(i + 1 == n ? a.s : t.ad(a.s), J + 6 * i);
+    t = t * screw_exp(a, -theta[i]);
+  }
+  return t;
+}
+
+/// The i-th column of a 6×n column-major screw list, prepared (the free functions' axis).
+struct ListAxis {
+  const double* s;
+  Screw operator()(std::size_t i) const { return screw_of(v6_of(s + 6 * i)); }
+};
+
+// ---------------------------------------------------------------------------------------
+// Chapter 8: the chain and its dynamics.
+
+/// A rigid-body spatial inertia G = [I_o, [h]; −[h], m·1] (mass m, first moment h = m c,
+/// rotational inertia I_o about the frame's origin): ten numbers instead of 36.
+struct Rigid {
+  double m = 0;
+  V3 h;
+  M3 io;
+
+  /// true (and `out` filled) when the symmetric g has exactly the rigid-body form.
+  static bool of(const M6& g, Rigid& out) {
+    const double m = g.a[3][3];
+    const V3 h{g.a[2][4], g.a[0][5], g.a[1][3]};
+    const M3 hx = skew(h);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (g.a[i][j + 3] != hx.a[i][j] || g.a[i + 3][j] != -hx.a[i][j] ||
+            g.a[i + 3][j + 3] != (i == j ? m : 0.0))
+          return false;
+        out.io.a[i][j] = g.a[i][j];
+      }
+    out.m = m;
+    out.h = h;
+    return true;
+  }
+  /// G V = (I_o ω + h × v, m v − h × ω).
+  V6 mul(const V6& x) const {
+    return {detail::mul(io, x.w) + cross(h, x.v), x.v * m - cross(h, x.w)};
+  }
+  /// [Ad_t]ᵀ G [Ad_t]: with (R′, p′) = t⁻¹ and h′ = R′h + m p′,
+  /// I_o′ = R′ I_o R′ᵀ − ([R′h][p′] + [p′][R′h]) − m [p′]².
+  Rigid moved(const Rp& t) const {
+    const M3 r = transpose(t.r);
+    const V3 p = -detail::mul(r, t.p);
+    const V3 hr = detail::mul(r, h);
+    const M3 rot = detail::mul(detail::mul(r, io), t.r);
+    const double pv[3] = {p.x, p.y, p.z}, hv[3] = {hr.x, hr.y, hr.z};
+    const double hp = 2.0 * dot(hr, p), p2 = dot(p, p);
+    Rigid out;
+    out.m = m;
+    out.h = hr + p * m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        out.io.a[i][j] = rot.a[i][j] -
+                         (pv[i] * hv[j] + pv[j] * hv[i] - (i == j ? hp : 0.0)) -
+                         m * (pv[i] * pv[j] - (i == j ? p2 : 0.0));
+    return out;
+  }
+  /// This + o (inertias of two bodies in one frame add).
+  void add(const Rigid& o) {
+    m += o.m;
+    h = h + o.h;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) io.a[i][j] += o.io.a[i][j];
+  }
+};
+
+/// The θ-independent description of joint/link i.
+struct Joint {
+  Screw a;       ///< A_i in link frame {i}, prepared for its exponential
+  Rp m;          ///< M_{i,i−1} = M_{i−1,i}⁻¹
+  M6 g;          ///< ½(G_i + G_iᵀ)
+  bool rigid;    ///< g has the rigid-body form ...
+  Rigid rg;      ///< ... and here it is
+  V6 g_mul(const V6& x) const { return rigid ? rg.mul(x) : mul(g, x); }
+};
+
+/// An open chain for the dynamics: n joints and the tip frame.
+struct Chain {
+  std::vector<Joint> joints;
+  Rp tip;  ///< M_{n+1,n}
+  bool all_rigid = true;
+  std::size_t n = 0;
+};
+
+/// Fills `c` from shape-checked Slist (6×n), Mlist (n+1 4×4) and Glist (n 6×6). Reuses
+/// the storage of `c` (no allocation once it has held n joints).
+inline void build_chain(Chain& c, const std::vector<arma::mat>& Mlist,
+                        const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
+  const std::size_t n = Slist.n_cols;
+  c.n = n;
+  c.joints.resize(n);
+  c.all_rigid = true;
+  Rp m0i;
+  for (std::size_t i = 0; i < n; ++i) {
+    Joint& j = c.joints[i];
+    const Rp mi = rp_of44(Mlist[i].memptr());
+    m0i = m0i * mi;
+    j.a = screw_of(m0i.inv().ad(v6_of(Slist.colptr(i))));
+    j.m = mi.inv();
+    j.g = sym6_of(Glist[i].memptr());
+    j.rigid = Rigid::of(j.g, j.rg);
+    c.all_rigid = c.all_rigid && j.rigid;
+  }
+  c.tip = rp_of44(Mlist[n].memptr()).inv();
+}
+
+/// The per-link state of one evaluation.
+struct LinkState {
+  Rp t;        ///< T_{i,i−1}
+  V6 v;        ///< twist V_i
+  V6 vd;       ///< acceleration V̇_i
+  V6 c;        ///< [ad_{V_i}] A_i θ̇_i
+  V6 f;        ///< wrench F_i (RNEA) / bias force p^A_i (ABA)
+  M6 ia;       ///< composite (CRBA) or articulated (ABA) inertia
+  Rigid ic;    ///< composite inertia in rigid-body form (CRBA on rigid links)
+  V6 uu;       ///< I^A_i A_i (ABA)
+  double d = 0, u = 0;
+};
+
+/// The calling thread's workspace, grown to n links (so a shared const chain or
+/// mr::Model may be used from many threads). `slot` selects one of two independent
+/// workspaces (SimulateControl runs a model and the plant side by side).
+inline std::vector<LinkState>& workspace(std::size_t n, int slot = 0) {
+  thread_local std::vector<LinkState> ws[2];
+  std::vector<LinkState>& w = ws[slot];
+  if (w.size() < n) w.resize(n);
+  return w;
+}
+
+/// The calling thread's scratch chains for the reference-shaped functions.
+inline Chain& scratch_chain(int slot = 0) {
+  thread_local Chain chains[2];
+  return chains[slot];
+}
+
+/// T_{i,i−1} = e^{−[A_i]θ_i} M_{i,i−1}.
+inline Rp link_transform(const Joint& l, double theta) { return screw_exp(l.a, -theta) * l.m; }
+
+/// Outward pass: T_{i,i−1}, V_i, c_i = [ad_{V_i}] A_i θ̇_i and f_i = −[ad_{V_i}]ᵀ G_i V_i.
+inline void outward(const Chain& ch, LinkState* w, VecView theta, VecView dtheta) {
+  V6 vprev;
+  for (std::size_t i = 0; i < ch.n; ++i) {
+    const Joint& l = ch.joints[i];
+    LinkState& s = w[i];
+    s.t = link_transform(l, theta[i]);
+    const V6 adq = l.a.s * dtheta[i];
+    const V6 v = s.t.ad(vprev) + adq;
+    s.v = v;
+    s.c = ad_mul(v, adq);
+    s.f = -ad_tr_mul(v, l.g_mul(v));
+    vprev = v;
+  }
+}
+
+/// RNEA (Eqs. 8.50–8.56): τ = M(θ)θ̈ + c(θ, θ̇) + g(θ) + Jᵀ(θ) F_tip; τ_i → tau[i·stride].
+inline void rnea(const Chain& ch, LinkState* w, VecView theta, VecView dtheta,
+                 VecView ddtheta, VecView g, VecView ftip, double* tau, std::size_t stride) {
+  outward(ch, w, theta, dtheta);
+  V6 vdprev{{0, 0, 0}, {-g[0], -g[1], -g[2]}};
+  for (std::size_t i = 0; i < ch.n; ++i) {
+    LinkState& s = w[i];
+    const Joint& l = ch.joints[i];
+    const V6 vd = s.t.ad(vdprev) + s.c + l.a.s * ddtheta[i];
+    s.vd = vd;
+    s.f = s.f + l.g_mul(vd);
+    vdprev = vd;
+  }
+  V6 fnext{{ftip[0], ftip[1], ftip[2]}, {ftip[3], ftip[4], ftip[5]}};
+  const Rp* tnext = &ch.tip;
+  for (std::size_t k = ch.n; k-- > 0;) {
+    const V6 fi = tnext->ad_tr(fnext) + w[k].f;
+    tau[k * stride] = dot(fi, ch.joints[k].a.s);
+    fnext = fi;
+    tnext = &w[k].t;
+  }
+}
+
+/// CRBA: the mass matrix M(θ) (Eq. 8.1) into the n×n column-major Mout, from composite
+/// inertias I^C_i = G_i + [Ad_{T_{i+1,i}}]ᵀ I^C_{i+1} [Ad_{T_{i+1,i}}]; M_{ij} = M_{ji} =
+/// A_jᵀ X_{i,j}ᵀ I^C_i A_i (j ≤ i). Symmetric by construction.
+inline void crba(const Chain& ch, LinkState* w, VecView theta, double* Mout) {
+  const std::size_t n = ch.n;
+  for (std::size_t i = 0; i < n; ++i) w[i].t = link_transform(ch.joints[i], theta[i]);
+  for (std::size_t i = n; i-- > 0;) {
+    const V6& a = ch.joints[i].a.s;
+    V6 f;
+    if (ch.all_rigid) {
+      Rigid ic = ch.joints[i].rg;
+      if (i + 1 < n) ic.add(w[i + 1].ic.moved(w[i + 1].t));
+      w[i].ic = ic;
+      f = ic.mul(a);
+    } else {
+      M6 ic = ch.joints[i].g;
+      if (i + 1 < n) {
+        const M6 child = w[i + 1].t.congruence(w[i + 1].ia);
+        for (int r = 0; r < 6; ++r)
+          for (int c = 0; c < 6; ++c) ic.a[r][c] += child.a[r][c];
+      }
+      w[i].ia = ic;
+      f = mul(ic, a);
+    }
+    Mout[i + n * i] = dot(f, a);
+    for (std::size_t j = i; j-- > 0;) {
+      f = w[j + 1].t.ad_tr(f);
+      const double mij = dot(f, ch.joints[j].a.s);
+      Mout[i + n * j] = mij;
+      Mout[j + n * i] = mij;
+    }
+  }
+}
+
+/// Relative threshold of the singularity test: D_i ≤ kSingularRtol · max|I^A_i| · ‖A_i‖₁²
+/// (SPEC §2 and §6 rule 1).
+constexpr double kSingularRtol = 64.0 * std::numeric_limits<double>::epsilon();
+
+/// ABA (Featherstone's articulated-body algorithm in the link frames of §8.3): θ̈ with
+/// M(θ)θ̈ = τ − c(θ, θ̇) − g(θ) − Jᵀ(θ)F_tip in O(n); θ̈_i → ddtheta[i·stride].
+/// Throws mr::singular_error naming `fn` when an articulated inertia D_i = A_iᵀ I^A_i A_i is
+/// at or below kSingularRtol · max|I^A_i| · ‖A_i‖₁² (the mass matrix is then not positive
+/// definite to working precision); non-finite inputs propagate instead.
+inline void aba(const Chain& ch, LinkState* w, VecView theta, VecView dtheta, VecView tau,
+                VecView g, VecView ftip, double* ddtheta, std::size_t stride, const char* fn) {
+  const std::size_t n = ch.n;
+  if (n == 0) return;
+  outward(ch, w, theta, dtheta);
+  for (std::size_t i = 0; i < n; ++i) w[i].ia = ch.joints[i].g;
+  const V6 ft{{ftip[0], ftip[1], ftip[2]}, {ftip[3], ftip[4], ftip[5]}};
+  w[n - 1].f = w[n - 1].f + ch.tip.ad_tr(ft);
+  for (std::size_t i = n; i-- > 0;) {
+    const V6& a = ch.joints[i].a.s;
+    LinkState& s = w[i];
+    const V6 uu = mul(s.ia, a);
+    const double dd = dot(a, uu);
+    double amax = 0.0;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) amax = std::fmax(amax, std::fabs(s.ia.a[r][c]));
+    const double l1 = std::fabs(a.w.x) + std::fabs(a.w.y) + std::fabs(a.w.z) +
+                      std::fabs(a.v.x) + std::fabs(a.v.y) + std::fabs(a.v.z);
+    const double scale = amax * l1 * l1;
+    if (std::isfinite(scale) && dd <= kSingularRtol * scale) {
+      throw singular_error(std::string(fn) +
+                           ": the mass matrix is singular (not positive definite): the "
+                           "articulated inertia of joint " +
+                           std::to_string(i + 1) + " is " + num(dd) +
+                           ", at or below 64 eps max|IA| |A|_1^2 = " +
+                           num(kSingularRtol * scale));
+    }
+    const double u = tau[i] - dot(a, s.f);
+    s.uu = uu;
+    s.d = dd;
+    s.u = u;
+    if (i > 0) {
+      const double inv_d = 1.0 / dd;
+      const double uv[6] = {uu.w.x, uu.w.y, uu.w.z, uu.v.x, uu.v.y, uu.v.z};
+      M6 ia2 = s.ia;
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) ia2.a[r][c] -= uv[r] * uv[c] * inv_d;
+      const V6 pa2 = s.f + mul(ia2, s.c) + uu * (u * inv_d);
+      LinkState& parent = w[i - 1];
+      const M6 moved = s.t.congruence(ia2);
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) parent.ia.a[r][c] += moved.a[r][c];
+      parent.f = parent.f + s.t.ad_tr(pa2);
+    }
+  }
+  V6 vdprev{{0, 0, 0}, {-g[0], -g[1], -g[2]}};
+  for (std::size_t i = 0; i < n; ++i) {
+    LinkState& s = w[i];
+    const V6 vd = s.t.ad(vdprev) + s.c;
+    const double qdd = (s.u - dot(s.uu, vd)) / s.d;
+    ddtheta[i * stride] = qdd;
+    s.vd = vd + ch.joints[i].a.s * qdd;
+    vdprev = s.vd;
+  }
+}
+
+}  // namespace mr::detail
+
+#endif  // MODERN_ROBOTICS_DETAIL_CHAIN_HPP

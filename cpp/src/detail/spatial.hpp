@@ -1,0 +1,396 @@
+// The rigid-body algebra every algorithm of the library is written in (private header, not
+// installed): one set of small fixed-size types (V3, M3, V6, M6, the rigid transform Rp),
+// the adjoint maps, the spatial cross products, the one screw exponential and the one
+// SO(3)/SE(3) logarithm. Everything is plain doubles on the stack: no Armadillo object and
+// no heap allocation, so the per-joint loops of the chain algorithms (chain.hpp) allocate
+// nothing.
+//
+// Conventions: twists are V6{ω, v} (angular first), wrenches V6{m, f}; M3 is row-major
+// (a[row][col]); loaders and stores take Armadillo's column-major buffers.
+#ifndef MODERN_ROBOTICS_DETAIL_SPATIAL_HPP
+#define MODERN_ROBOTICS_DETAIL_SPATIAL_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace mr::detail {
+
+/// A 3-vector.
+struct V3 {
+  double x = 0, y = 0, z = 0;
+};
+/// A 3×3 matrix, row-major.
+struct M3 {
+  double a[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+};
+/// A twist [ω; v] or a wrench [m; f].
+struct V6 {
+  V3 w, v;
+};
+/// A 6×6 matrix (spatial inertias), row-major.
+struct M6 {
+  double a[6][6] = {};
+};
+
+inline V3 operator+(const V3& p, const V3& q) { return {p.x + q.x, p.y + q.y, p.z + q.z}; }
+inline V3 operator-(const V3& p, const V3& q) { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
+inline V3 operator-(const V3& p) { return {-p.x, -p.y, -p.z}; }
+inline V3 operator*(const V3& p, double s) { return {p.x * s, p.y * s, p.z * s}; }
+inline double dot(const V3& p, const V3& q) { return p.x * q.x + p.y * q.y + p.z * q.z; }
+/// p × q.
+inline V3 cross(const V3& p, const V3& q) {
+  return {p.y * q.z - p.z * q.y, p.z * q.x - p.x * q.z, p.x * q.y - p.y * q.x};
+}
+inline V6 operator+(const V6& p, const V6& q) { return {p.w + q.w, p.v + q.v}; }
+inline V6 operator-(const V6& p) { return {-p.w, -p.v}; }
+inline V6 operator*(const V6& p, double s) { return {p.w * s, p.v * s}; }
+inline double dot(const V6& p, const V6& q) { return dot(p.w, q.w) + dot(p.v, q.v); }
+
+/// m p.
+inline V3 mul(const M3& m, const V3& p) {
+  return {m.a[0][0] * p.x + m.a[0][1] * p.y + m.a[0][2] * p.z,
+          m.a[1][0] * p.x + m.a[1][1] * p.y + m.a[1][2] * p.z,
+          m.a[2][0] * p.x + m.a[2][1] * p.y + m.a[2][2] * p.z};
+}
+/// mᵀ p.
+inline V3 tmul(const M3& m, const V3& p) {
+  return {m.a[0][0] * p.x + m.a[1][0] * p.y + m.a[2][0] * p.z,
+          m.a[0][1] * p.x + m.a[1][1] * p.y + m.a[2][1] * p.z,
+          m.a[0][2] * p.x + m.a[1][2] * p.y + m.a[2][2] * p.z};
+}
+/// p q.
+inline M3 mul(const M3& p, const M3& q) {
+  M3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      r.a[i][j] = p.a[i][0] * q.a[0][j] + p.a[i][1] * q.a[1][j] + p.a[i][2] * q.a[2][j];
+  return r;
+}
+/// mᵀ.
+inline M3 transpose(const M3& m) {
+  M3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.a[i][j] = m.a[j][i];
+  return r;
+}
+/// [w], the so(3) matrix of w (Eq. 3.30).
+inline M3 skew(const V3& w) {
+  M3 r;
+  r.a[0][1] = -w.z;
+  r.a[0][2] = w.y;
+  r.a[1][0] = w.z;
+  r.a[1][2] = -w.x;
+  r.a[2][0] = -w.y;
+  r.a[2][1] = w.x;
+  return r;
+}
+/// The 3×3 identity.
+inline M3 identity3() {
+  M3 r;
+  r.a[0][0] = r.a[1][1] = r.a[2][2] = 1.0;
+  return r;
+}
+
+/// m x for a 6×6 m.
+inline V6 mul(const M6& m, const V6& x) {
+  const double xv[6] = {x.w.x, x.w.y, x.w.z, x.v.x, x.v.y, x.v.z};
+  double r[6];
+  for (int i = 0; i < 6; ++i) {
+    double s = 0;
+    for (int j = 0; j < 6; ++j) s += m.a[i][j] * xv[j];
+    r[i] = s;
+  }
+  return {{r[0], r[1], r[2]}, {r[3], r[4], r[5]}};
+}
+
+/// [ad_V] X = [ω × x_ω; v × x_ω + ω × x_v] (Eq. 8.38).
+inline V6 ad_mul(const V6& v, const V6& x) {
+  return {cross(v.w, x.w), cross(v.v, x.w) + cross(v.w, x.v)};
+}
+/// [ad_V]ᵀ F = [−(ω × m + v × f); −ω × f].
+inline V6 ad_tr_mul(const V6& v, const V6& f) {
+  return {-(cross(v.w, f.w) + cross(v.v, f.v)), -cross(v.w, f.v)};
+}
+
+/// ‖(x, y, z)‖ without overflow or underflow (SPEC §6 rule 3): the plain √(x² + y² + z²)
+/// where that is exact to rounding, std::hypot otherwise. NaN propagates.
+inline double norm3(double x, double y, double z) {
+  const double r = std::sqrt(x * x + y * y + z * z);
+  if (r > 1e-150 && r < 1e150) return r;
+  return std::hypot(x, y, z);
+}
+inline double norm3(const V3& p) { return norm3(p.x, p.y, p.z); }
+
+/// A rigid transformation T = (R, p) (Eq. 3.62).
+struct Rp {
+  M3 r = identity3();
+  V3 p;
+
+  /// T⁻¹ = (Rᵀ, −Rᵀp) (Eq. 3.64).
+  Rp inv() const {
+    Rp t;
+    t.r = transpose(r);
+    t.p = -mul(t.r, p);
+    return t;
+  }
+  /// T T' = (R R', R p' + p).
+  Rp operator*(const Rp& o) const {
+    Rp t;
+    t.r = mul(r, o.r);
+    t.p = mul(r, o.p) + p;
+    return t;
+  }
+  /// [Ad_T] V = [Rω; p × Rω + Rv] (Eq. 3.83).
+  V6 ad(const V6& v) const {
+    const V3 w = mul(r, v.w);
+    return {w, cross(p, w) + mul(r, v.v)};
+  }
+  /// [Ad_T]ᵀ F = [Rᵀ(m − p × f); Rᵀ f] (the wrench map of Eq. 3.98).
+  V6 ad_tr(const V6& f) const { return {tmul(r, f.w - cross(p, f.v)), tmul(r, f.v)}; }
+  /// [Ad_T]ᵀ G [Ad_T] for a symmetric 6×6 G = [A B; Bᵀ C], by 3×3 blocks:
+  /// [Rᵀ(A + BP + (BP)ᵀ − PCP)R, Rᵀ(B − PC)R; ·ᵀ, RᵀCR] with P = [p].
+  M6 congruence(const M6& g) const {
+    M3 a, b, c;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        a.a[i][j] = g.a[i][j];
+        b.a[i][j] = g.a[i][j + 3];
+        c.a[i][j] = g.a[i + 3][j + 3];
+      }
+    const M3 pm = skew(p);
+    const M3 bp = mul(b, pm);
+    const M3 pc = mul(pm, c);
+    const M3 pcp = mul(pc, pm);
+    M3 a1, b1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        a1.a[i][j] = a.a[i][j] + bp.a[i][j] + bp.a[j][i] - pcp.a[i][j];
+        b1.a[i][j] = b.a[i][j] - pc.a[i][j];
+      }
+    const M3 rt = transpose(r);
+    const M3 a2 = mul(mul(rt, a1), r), b2 = mul(mul(rt, b1), r), c2 = mul(mul(rt, c), r);
+    M6 out;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        out.a[i][j] = a2.a[i][j];
+        out.a[i][j + 3] = b2.a[i][j];
+        out.a[j + 3][i] = b2.a[i][j];
+        out.a[i + 3][j + 3] = c2.a[i][j];
+      }
+    return out;
+  }
+};
+
+/// (R, p) of a column-major 4×4 buffer (the bottom row is not read).
+inline Rp rp_of44(const double* m) {
+  Rp t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.r.a[i][j] = m[i + 4 * j];
+  t.p = {m[12], m[13], m[14]};
+  return t;
+}
+/// Writes T as a column-major 4×4 buffer with bottom row (0, 0, 0, 1).
+inline void store44(const Rp& t, double* m) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[i + 4 * j] = t.r.a[i][j];
+  m[3] = m[7] = m[11] = 0.0;
+  m[12] = t.p.x;
+  m[13] = t.p.y;
+  m[14] = t.p.z;
+  m[15] = 1.0;
+}
+/// A V6 from 6 consecutive doubles (ω first).
+inline V6 v6_of(const double* s) { return {{s[0], s[1], s[2]}, {s[3], s[4], s[5]}}; }
+/// Writes a V6 as 6 consecutive doubles.
+inline void store6(const V6& s, double* out) {
+  out[0] = s.w.x, out[1] = s.w.y, out[2] = s.w.z;
+  out[3] = s.v.x, out[4] = s.v.y, out[5] = s.v.z;
+}
+/// The symmetric part ½(G + Gᵀ) of a column-major 6×6 buffer (SPEC §6 rule 2: every
+/// algorithm uses the symmetric part of each spatial inertia).
+inline M6 sym6_of(const double* g) {
+  M6 out;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) out.a[i][j] = 0.5 * (g[i + 6 * j] + g[j + 6 * i]);
+  return out;
+}
+
+/// A screw axis S = (ω, v) prepared for its exponential: S = w (ω̂, v̂) with w = ‖ω‖ and
+/// ω̂ a unit vector, or, for ω = 0 (a pure translation), w = 1, ω̂ = 0, v̂ = v.
+struct Screw {
+  V6 s;       ///< the axis S itself
+  V3 w_hat;   ///< ω̂
+  V3 v_hat;   ///< v̂
+  double w;   ///< the scale w
+};
+
+/// Prepares S for screw_exp (‖ω‖ scale-safe, SPEC §6 rules 3 and 4).
+inline Screw screw_of(const V6& s) {
+  Screw a{s, {}, s.v, 1.0};
+  const double w = norm3(s.w);
+  if (w != 0.0) {
+    const double inv = 1.0 / w;
+    a.w = w;
+    a.w_hat = s.w * inv;
+    a.v_hat = s.v * inv;
+  }
+  return a;
+}
+
+/// e^{[S]θ}: Rodrigues' formula (Eq. 3.51) and Eq. 3.88 on the unit axis, with φ = wθ:
+/// R = I + sin φ [ω̂] + (1 − cos φ) [ω̂]², p = (Iφ + (1 − cos φ)[ω̂] + (φ − sin φ)[ω̂]²) v̂.
+/// One sincos of φ/2 gives sin φ = 2 sin(φ/2) cos(φ/2) and 1 − cos φ = 2 sin²(φ/2) without
+/// cancellation; φ − sin φ by its series for small φ. A finite input gives a finite
+/// result for every φ; NaN and ±∞ propagate. The only exponential of the library: MatrixExp3,
+/// MatrixExp6, FK, the Jacobians, the dynamics, the trajectories and IK all call it.
+inline Rp screw_exp(const Screw& a, double theta) {
+  const double phi = a.w * theta;
+  const double h = 0.5 * phi;
+  double sh, ch;
+#ifdef __GLIBC__
+  ::sincos(h, &sh, &ch);
+#else
+  sh = std::sin(h);
+  ch = std::cos(h);
+#endif
+  const double s = 2.0 * sh * ch;
+  const double omc = 2.0 * sh * sh;
+  double pms;  // φ − sin φ
+  if (std::fabs(phi) < 1e-2) {
+    const double p2 = phi * phi;
+    pms = phi * p2 * (1.0 / 6.0 - p2 * (1.0 / 120.0 - p2 * (1.0 / 5040.0 - p2 / 362880.0)));
+  } else {
+    pms = phi - s;
+  }
+  const double x = a.w_hat.x, y = a.w_hat.y, z = a.w_hat.z;
+  // [ω̂]² = ω̂ω̂ᵀ − ‖ω̂‖² I, written so that it is exactly the square of [ω̂].
+  const double xx = -(y * y + z * z), yy = -(x * x + z * z), zz = -(x * x + y * y);
+  const double xy = x * y, xz = x * z, yz = y * z;
+  Rp t;
+  t.r.a[0][0] = 1.0 + omc * xx;
+  t.r.a[0][1] = omc * xy - s * z;
+  t.r.a[0][2] = omc * xz + s * y;
+  t.r.a[1][0] = omc * xy + s * z;
+  t.r.a[1][1] = 1.0 + omc * yy;
+  t.r.a[1][2] = omc * yz - s * x;
+  t.r.a[2][0] = omc * xz - s * y;
+  t.r.a[2][1] = omc * yz + s * x;
+  t.r.a[2][2] = 1.0 + omc * zz;
+  const V3& v = a.v_hat;
+  const V3 kv = cross(a.w_hat, v);
+  const V3 k2v = cross(a.w_hat, kv);
+  t.p = v * phi + kv * omc + k2v * pms;
+  return t;
+}
+
+/// The threshold of NearZero (the reference's 1e-6).
+constexpr double kNearZero = 1e-6;
+/// sin θ below which the rotation vector is read off the skew part directly.
+constexpr double kLogSinTol = 1e-12;
+
+/// The rotation vector ω̂θ of R with θ ∈ [0, π] (SPEC §3.4; textbook §3.2.3.3), with the
+/// angle θ_a of the branch taken and cot(θ_a/2) where 0 < θ_a < π (else cot_half = 0).
+/// At θ = π (sin θ below kLogSinTol, cos θ < 0) the reference's branch order picks a column
+/// of R + I (column 3 unless 1 + r₃₃ is near zero, else column 2, else column 1) and divides
+/// it by its own norm. Any non-finite entry gives an all-NaN answer (SPEC §6 rule 6).
+struct Log3 {
+  V3 wt;
+  double theta = 0.0;
+  double cot_half = 0.0;
+};
+inline Log3 log3(const M3& R) {
+  Log3 out;
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) sum += R.a[i][j] * 0.0;
+  if (sum != 0.0) {  // NaN: some entry is NaN or ±∞
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.wt = {nan, nan, nan};
+    out.theta = out.cot_half = nan;
+    return out;
+  }
+  double c = 0.5 * (R.a[0][0] + R.a[1][1] + R.a[2][2] - 1.0);
+  if (c > 1.0) c = 1.0;
+  if (c < -1.0) c = -1.0;
+  const V3 w{0.5 * (R.a[2][1] - R.a[1][2]), 0.5 * (R.a[0][2] - R.a[2][0]),
+             0.5 * (R.a[1][0] - R.a[0][1])};
+  const double s = norm3(w);
+  if (s <= kLogSinTol && c < 0.0) {
+    V3 col;
+    if (!(std::fabs(1.0 + R.a[2][2]) < kNearZero)) {
+      col = {R.a[0][2], R.a[1][2], 1.0 + R.a[2][2]};
+    } else if (!(std::fabs(1.0 + R.a[1][1]) < kNearZero)) {
+      col = {R.a[0][1], 1.0 + R.a[1][1], R.a[2][1]};
+    } else {
+      col = {1.0 + R.a[0][0], R.a[1][0], R.a[2][0]};
+    }
+    const double pi = 3.14159265358979323846;
+    out.wt = col * (pi / norm3(col));
+    out.theta = pi;
+    return out;
+  }
+  if (s <= kLogSinTol) {  // θ/sin θ → 1: exactly zero for R = I
+    out.wt = w;
+    out.theta = s;
+    return out;
+  }
+  const double theta = std::atan2(s, c);
+  const double r = std::sqrt(s * s + c * c);
+  out.theta = theta;
+  out.cot_half = (c >= 0.0) ? (r + c) / s : s / (r - c);
+  if (c < 0.0) {
+    // θ > π/2: the axis from the symmetric part B = (R + Rᵀ)/2 − cI = (1 − c) ω̂ω̂ᵀ.
+    int k = 0;
+    double bkk = R.a[0][0] - c;
+    for (int i = 1; i < 3; ++i) {
+      if (R.a[i][i] - c > bkk) {
+        bkk = R.a[i][i] - c;
+        k = i;
+      }
+    }
+    const double f = 1.0 / std::sqrt(bkk * (1.0 - c));
+    double o[3];
+    for (int i = 0; i < 3; ++i) o[i] = (i == k) ? f * bkk : f * 0.5 * (R.a[i][k] + R.a[k][i]);
+    V3 omg{o[0], o[1], o[2]};
+    if (dot(omg, w) < 0.0) omg = -omg;
+    out.wt = omg * theta;
+    return out;
+  }
+  out.wt = w * (theta / s);
+  return out;
+}
+
+/// Sθ = (ω̂θ, vθ) of T (SPEC §3.5; textbook Eqs. 3.91–3.92):
+/// vθ = G⁻¹(θ)θ p = (I − [ω̂θ]/2 + (1/θ² − cot(θ/2)/(2θ)) [ω̂θ]²) p.
+/// A non-finite entry of R or p gives all NaN (SPEC §6 rule 6).
+inline V6 log6(const Rp& T) {
+  const Log3 l = log3(T.r);
+  const V3& w = l.wt;
+  const V3& p = T.p;
+  if (std::isnan(l.theta) || p.x * 0.0 + p.y * 0.0 + p.z * 0.0 != 0.0) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {{nan, nan, nan}, {nan, nan, nan}};
+  }
+  const double theta = norm3(w);
+  if (theta == 0.0) return {w, p};
+  double k;
+  if (theta < 1e-3) {
+    const double t2 = theta * theta;
+    k = 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0;
+  } else {
+    // cot(θ/2) from log3's atan2 arguments when θ = ‖ω̂θ‖ is that angle (to rounding, for
+    // an orthonormal R), else from tan.
+    const double cot = (std::fabs(theta - l.theta) <= 1e-15 * theta && l.cot_half != 0.0)
+                           ? l.cot_half
+                           : 1.0 / std::tan(0.5 * theta);
+    k = 1.0 / (theta * theta) - 0.5 * cot / theta;
+  }
+  const V3 a = cross(w, p);
+  const V3 b = cross(w, a);
+  return {w, p - a * 0.5 + b * k};
+}
+
+}  // namespace mr::detail
+
+#endif  // MODERN_ROBOTICS_DETAIL_SPATIAL_HPP
