@@ -4,6 +4,12 @@
 #   make cmake-build          configure + build build/cmake (Release), the shared CMake build
 #   make test-cpp             the Catch2 tests (ctest label "cpp") in build/cmake
 #   make test-cpp-asan        the same tests built with ASan + UBSan in build/cmake-asan
+#   make test-cpp-api         both backends define the one API: builds and runs
+#                             mr_api_check_cpp and mr_api_check_rust (one generated translation
+#                             unit taking the address of every declared function and Model
+#                             member, linked against each backend)
+#   make test-cpp-layer       the C++ tests written against the public API only
+#                             (cpp/tests/test_edges_both_backends.cpp) through the Rust backend
 #   make test-cpp-downstream  install build/cmake to build/install, then build and run
 #                             examples/downstream-cpp (copied outside the source tree)
 #                             against it — modern_robotics::cpp, ::cpp_static and the
@@ -15,8 +21,8 @@ CMAKE_ASAN_DIR    := $(BUILD)/cmake-asan
 MR_INSTALL_PREFIX := $(BUILD)/install
 DOWNSTREAM_SRC    := $(ROOT)/examples/downstream-cpp
 
-.PHONY: cmake-build test-cpp test-cpp-asan test-cpp-downstream cpp-install
-TEST_TARGETS += test-cpp test-cpp-asan test-cpp-downstream
+.PHONY: cmake-build test-cpp test-cpp-asan test-cpp-api test-cpp-layer test-cpp-downstream cpp-install
+TEST_TARGETS += test-cpp test-cpp-asan test-cpp-api test-cpp-layer test-cpp-downstream
 
 cmake-build: deps-apt
 	cmake -S $(ROOT) -B $(CMAKE_BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
@@ -32,6 +38,13 @@ test-cpp-asan: deps-apt
 	cmake --build $(CMAKE_ASAN_DIR) -j$(JOBS) --target mr_cpp_tests
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --test-dir $(CMAKE_ASAN_DIR) -L cpp --output-on-failure
+
+test-cpp-api: cmake-build
+	$(CMAKE_BUILD_DIR)/mr_api_check_cpp
+	$(CMAKE_BUILD_DIR)/mr_api_check_rust
+
+test-cpp-layer: cmake-build
+	$(CMAKE_BUILD_DIR)/mr_cpp_layer_tests
 
 cpp-install: cmake-build
 	cmake --install $(CMAKE_BUILD_DIR) --prefix $(MR_INSTALL_PREFIX)

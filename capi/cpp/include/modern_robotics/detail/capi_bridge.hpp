@@ -116,36 +116,55 @@ inline std::size_t count_arg(int v) { return v < 0 ? 0 : static_cast<std::size_t
 /// \return max(v, 0)
 inline unsigned method_arg(int v) { return v < 0 ? 0u : static_cast<unsigned>(v); }
 
-/// \brief An int argument the layer passed to the C ABI through count_arg or method_arg.
+/// \brief The largest intRes accepted (SPEC §6 rule 7: the work of one call is bounded).
+inline constexpr int kMaxIntRes = 1000000;
+
+/// \brief intRes as the C ABI's size_t: a value outside [1, kMaxIntRes] becomes 0, which
+/// the C ABI rejects as invalid_argument after its shape checks (check_counts then reports
+/// the bound and the value the caller passed), so no call runs unbounded.
+/// \param[in] v the int argument
+/// \return v, or 0 when v is out of range
+inline std::size_t intres_arg(int v) {
+  return (v < 1 || v > kMaxIntRes) ? 0 : static_cast<std::size_t>(v);
+}
+
+/// \brief An int argument the layer passed to the C ABI through count_arg, method_arg or
+/// intres_arg.
 struct Passed {
   const char* name;  ///< the argument's name as the C ABI's message spells it ("N", "intRes")
   int value;         ///< what the caller passed
+  int max = -1;      ///< the largest value passed through unchanged (-1: no bound)
 };
 
-/// \brief check() for a call whose int arguments went through count_arg / method_arg:
-/// when the C ABI rejects a clamped negative argument, the message reports the value the
-/// caller passed ("(got -5)", SPEC §6 rule 8), not the 0 the C ABI saw.
+/// \brief check() for a call whose int arguments went through count_arg / method_arg /
+/// intres_arg: when the C ABI rejects an argument the layer replaced by 0, the message
+/// reports the value the caller passed ("(got -5)", SPEC §6 rule 8), not the 0 the C ABI
+/// saw, and the bound where there is one.
 /// \param[in] status the status of the mr_* call
-/// \param[in] passed the clamped arguments, with the caller's values
+/// \param[in] passed the replaced arguments, with the caller's values
 inline void check_counts(mr_status status, std::initializer_list<Passed> passed) {
   if (status == MR_STATUS_OK) return;
   if (status == MR_STATUS_INVALID_ARGUMENT) {
     const char* last = mr_last_error();
-    std::string msg = (last != nullptr) ? last : "";
+    const std::string msg = (last != nullptr) ? last : "";
     for (const Passed& p : passed) {
-      if (p.value >= 0) continue;
-      const std::string key = std::string(p.name) + " must";
-      const std::size_t at = msg.find(key);
-      if (at == std::string::npos) continue;
-      const std::string got0 = "(got 0)";
-      const std::size_t g = msg.find(got0, at);
-      const std::string got = "(got " + std::to_string(p.value) + ")";
-      if (g != std::string::npos) {
-        msg.replace(g, got0.size(), got);
-      } else {
-        msg += " " + got;
+      const bool replaced = p.value < 0 || (p.max >= 0 && p.value > p.max);
+      if (!replaced || msg.find(std::string(p.name) + " must") == std::string::npos) continue;
+      const std::size_t colon = msg.find(": ");
+      const std::string fn = colon == std::string::npos ? msg : msg.substr(0, colon);
+      const std::string got = " (got " + std::to_string(p.value) + ")";
+      if (p.max >= 0) {
+        throw invalid_value(fn + ": " + p.name + " must be >= 1 and <= " +
+                            std::to_string(p.max) + got);
       }
-      throw invalid_value(msg);
+      std::string out = msg;
+      const std::size_t g = out.find("(got 0)");
+      if (g != std::string::npos) {
+        out.replace(g, 7, got.substr(1));
+      } else {
+        out += got;
+      }
+      throw invalid_value(out);
     }
   }
   throw_status(status);

@@ -57,8 +57,8 @@ inline std::pair<arma::mat, arma::mat> SimulateControl(
       thetamatd.n_rows, thetamatd.n_cols, dthetamatd.memptr(), dthetamatd.n_rows,
       dthetamatd.n_cols, ddthetamatd.memptr(), ddthetamatd.n_rows, ddthetamatd.n_cols,
       gtilde.memptr(), mt.data(), Mtildelist.size(), gt.data(), Gtildelist.size(), Kp, Ki, Kd,
-      dt, detail::count_arg(intRes), tau.memptr(), tau.n_elem, th.memptr(), th.n_elem),
-      {{"intRes", intRes}});
+      dt, detail::intres_arg(intRes), tau.memptr(), tau.n_elem, th.memptr(), th.n_elem),
+      {{"intRes", intRes, detail::kMaxIntRes}});
   return {tau, th};
 }
 

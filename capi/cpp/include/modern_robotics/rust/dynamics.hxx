@@ -151,9 +151,9 @@ inline std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
       thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(), dthetalist.n_elem,
       taumat.memptr(), taumat.n_rows, taumat.n_cols, g.memptr(), Ftipmat.memptr(),
       Ftipmat.n_rows, Ftipmat.n_cols, m.data(), Mlist.size(), gl.data(), Glist.size(),
-      Slist.memptr(), Slist.n_rows, Slist.n_cols, dt, detail::count_arg(intRes), th.memptr(),
+      Slist.memptr(), Slist.n_rows, Slist.n_cols, dt, detail::intres_arg(intRes), th.memptr(),
       th.n_elem, dth.memptr(), dth.n_elem),
-      {{"intRes", intRes}});
+      {{"intRes", intRes, detail::kMaxIntRes}});
   return {th, dth};
 }
 
