@@ -68,11 +68,12 @@ arma::vec ComputedTorque(const arma::vec& thetalist, const arma::vec& dthetalist
 /// \param[in] Ki          integral gain
 /// \param[in] Kd          derivative gain
 /// \param[in] dt          time between rows of the reference, > 0
-/// \param[in] intRes      Euler steps per row, ≥ 1
+/// \param[in] intRes      Euler steps per row, 1 ≤ intRes ≤ 1 000 000
 /// \return (taumat, thetamat): the commanded torques and the actual joint variables, both
 ///         N×n (row k of thetamat is the state after applying τ_k)
 /// \throws mr::dimension_mismatch on any shape mismatch
-/// \throws mr::invalid_value if N < 1, dt is not > 0 or intRes < 1
+/// \throws mr::invalid_value if N < 1, dt is not > 0, intRes is outside [1, 1 000 000] or
+///         the N×n outputs are too large to allocate
 /// \throws mr::singular_error if the actual robot's mass matrix is singular
 std::pair<arma::mat, arma::mat> SimulateControl(
     const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& g,

@@ -8,7 +8,9 @@
 ///   i+1 (at its centre of mass) relative to link i (`Mlist[0]` relative to the space
 ///   frame); `Mlist[n]` is the end-effector frame {n+1} relative to link n.
 /// - `Glist` holds n 6×6 spatial inertias G_i, expressed in the link frames (rotational
-///   block first, §8.2.1).
+///   block first, §8.2.1). Every function uses the symmetric part ½(G_i + G_iᵀ) of each
+///   (the reference's answer for a symmetric G_i; for a non-symmetric one the mass matrix is
+///   still symmetric and ForwardDynamics inverts InverseDynamics).
 /// - `g` is the 3-vector of gravitational acceleration (e.g. `{0, 0, -9.8}`); `Ftip` the
 ///   6-vector wrench `[m; f]` the end-effector applies to the environment, in frame {n+1}.
 ///
@@ -112,8 +114,10 @@ arma::vec EndEffectorForces(const arma::vec& thetalist, const arma::vec& Ftip,
 /// \param[in] Slist      6×n screw axes in the space frame
 /// \return the n-vector of joint accelerations θ̈
 /// \throws mr::dimension_mismatch on any shape mismatch
-/// \throws mr::singular_error if the mass matrix is not positive definite (an articulated
-///         inertia A_iᵀ I^A_i A_i ≤ 0: e.g. all-zero inertias, or a zero screw axis)
+/// \throws mr::singular_error if the mass matrix is not positive definite to working
+///         precision: an articulated inertia Dᵢ = A_iᵀ I^A_i A_i ≤ 64ε·max|I^A_i|·‖A_i‖₁²
+///         (all-zero or near-zero inertias, a zero screw axis); the same test in every
+///         ForwardDynamics path and in mr::Model
 arma::vec ForwardDynamics(const arma::vec& thetalist, const arma::vec& dthetalist,
                           const arma::vec& taulist, const arma::vec& g, const arma::vec& Ftip,
                           const std::vector<arma::mat>& Mlist,
@@ -163,10 +167,11 @@ arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma::mat& 
 /// \param[in] Glist      n matrices, each 6×6
 /// \param[in] Slist      6×n screw axes in the space frame
 /// \param[in] dt         time between rows of taumat, > 0
-/// \param[in] intRes     number of Euler steps per row, ≥ 1
+/// \param[in] intRes     number of Euler steps per row, 1 ≤ intRes ≤ 1 000 000
 /// \return (thetamat, dthetamat), both N×n
 /// \throws mr::dimension_mismatch on any shape mismatch
-/// \throws mr::invalid_value if N < 1, dt is not > 0 or intRes < 1
+/// \throws mr::invalid_value if N < 1, dt is not > 0, intRes is outside [1, 1 000 000] or
+///         the N×n outputs are too large to allocate
 /// \throws mr::singular_error if the mass matrix is singular along the way
 std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
     const arma::vec& thetalist, const arma::vec& dthetalist, const arma::mat& taumat,

@@ -45,7 +45,8 @@ double QuinticTimeScaling(double Tf, double t);
 /// \param[in] method     3 (cubic) or 5 (quintic) time scaling
 /// \return the N×n trajectory, one sample per row: row 0 is thetastart, row N−1 thetaend
 /// \throws mr::dimension_mismatch if thetastart and thetaend differ in length
-/// \throws mr::invalid_value if Tf ≤ 0, N < 2 or method is not 3 or 5
+/// \throws mr::invalid_value if Tf ≤ 0, N < 2, method is not 3 or 5, or the output is
+///         too large to allocate (messages report the values passed)
 arma::mat JointTrajectory(const arma::vec& thetastart, const arma::vec& thetaend, double Tf,
                           int N, int method);
 
@@ -58,7 +59,8 @@ arma::mat JointTrajectory(const arma::vec& thetastart, const arma::vec& thetaend
 /// \param[in] method 3 (cubic) or 5 (quintic) time scaling
 /// \return N 4×4 frames, the first Xstart and the last Xend (to rounding)
 /// \throws mr::dimension_mismatch if Xstart or Xend is not 4×4
-/// \throws mr::invalid_value if Tf ≤ 0, N < 2 or method is not 3 or 5
+/// \throws mr::invalid_value if Tf ≤ 0, N < 2, method is not 3 or 5, or the output is
+///         too large to allocate (messages report the values passed)
 std::vector<arma::mat> ScrewTrajectory(const arma::mat& Xstart, const arma::mat& Xend,
                                        double Tf, int N, int method);
 
@@ -72,7 +74,8 @@ std::vector<arma::mat> ScrewTrajectory(const arma::mat& Xstart, const arma::mat&
 /// \param[in] method 3 (cubic) or 5 (quintic) time scaling
 /// \return N 4×4 frames, the first Xstart and the last Xend (to rounding)
 /// \throws mr::dimension_mismatch if Xstart or Xend is not 4×4
-/// \throws mr::invalid_value if Tf ≤ 0, N < 2 or method is not 3 or 5
+/// \throws mr::invalid_value if Tf ≤ 0, N < 2, method is not 3 or 5, or the output is
+///         too large to allocate (messages report the values passed)
 std::vector<arma::mat> CartesianTrajectory(const arma::mat& Xstart, const arma::mat& Xend,
                                            double Tf, int N, int method);
 
