@@ -36,7 +36,7 @@ test-cpp-asan: deps-apt
 	  -DMR_SANITIZE=address,undefined -DMR_BUILD_CAPI=OFF -DMR_BUILD_CONFORMANCE=OFF \
 	  -DMR_BUILD_BENCH=OFF
 	cmake --build $(CMAKE_ASAN_DIR) -j$(JOBS) --target mr_cpp_tests
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --test-dir $(CMAKE_ASAN_DIR) -L cpp --output-on-failure
 
 test-cpp-api: cmake-build

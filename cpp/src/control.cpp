@@ -80,9 +80,9 @@ std::pair<arma::mat, arma::mat> SimulateControl(
   dd::build_chain(model, Mtildelist, Gtildelist, Slist);
   dd::LinkState* work = dd::workspace(n).data();
   arma::mat taumat =
-      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
+      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
   arma::mat thetamat =
-      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
+      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
   arma::vec theta = thetalist;
   arma::vec dtheta = dthetalist;
   arma::vec eint(n, arma::fill::zeros);

@@ -200,9 +200,9 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
   dd::build_chain(chain, Mlist, Glist, Slist);
   dd::LinkState* work = dd::workspace(n).data();
   arma::mat thetamat =
-      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
+      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
   arma::mat dthetamat =
-      dd::allocate_output(fn, "the N x n output", [&] { return arma::mat(N, n); });
+      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
   arma::vec theta = thetalist;
   arma::vec dtheta = dthetalist;
   arma::vec ddtheta(n);

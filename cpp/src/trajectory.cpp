@@ -62,7 +62,7 @@ double scaling(double Tf, int N, int method, int i) {
 /// mr::invalid_value.
 template <class Fill>
 std::vector<arma::mat> frames(const char* fn, int N, const Fill& fill) {
-  return dd::allocate_output(fn, "the list of N frames", [&] {
+  return dd::allocate_output(fn, "the list of N frames", 1.0 * N * sizeof(arma::mat), [&] {
     std::vector<arma::mat> traj(static_cast<std::size_t>(N), arma::mat(4, 4, arma::fill::none));
     for (int i = 0; i < N; ++i) fill(i, traj[static_cast<std::size_t>(i)].memptr());
     return traj;
@@ -90,7 +90,7 @@ arma::mat JointTrajectory(const arma::vec& thetastart, const arma::vec& thetaend
   }
   check_traj_domain(fn, Tf, N, method);
   const uword n = thetastart.n_elem;
-  arma::mat traj = dd::allocate_output(fn, "the N x n output",
+  arma::mat traj = dd::allocate_output(fn, "the N x n output", 8.0 * N * n,
                                        [&] { return arma::mat(static_cast<uword>(N), n); });
   for (int i = 0; n > 0 && i < N; ++i) {  // n = 0: nothing to compute
     const double s = scaling(Tf, N, method, i);

@@ -169,20 +169,28 @@ inline void check_intres(const char* fn, int intRes) {
 }
 
 
-/// Runs `make` (which allocates an output) and turns an allocation failure into
-/// mr::invalid_value (SPEC §6 rule 7: an output too large to allocate is invalid_argument,
-/// never std::bad_alloc).
+/// The largest output one call allocates, in bytes (64 GiB): a larger one is
+/// mr::invalid_value before any allocation is tried, so the answer does not depend on the
+/// machine's memory or on how its allocator fails.
+constexpr double kMaxOutputBytes = 68719476736.0;
+
+/// Runs `make` (which allocates an output of about `bytes` bytes) and turns an output too
+/// large to allocate into mr::invalid_value (SPEC §6 rule 7: never std::bad_alloc).
+[[noreturn]] inline void fail_too_large(const char* fn, const char* what, double bytes) {
+  throw invalid_value(std::string(fn) + ": " + what + " (" + num(bytes) +
+                      " bytes) is too large to allocate");
+}
 template <class Make>
-auto allocate_output(const char* fn, const char* what, Make make) -> decltype(make()) {
+auto allocate_output(const char* fn, const char* what, double bytes, Make make)
+    -> decltype(make()) {
+  if (!(bytes <= kMaxOutputBytes)) fail_too_large(fn, what, bytes);
   try {
     return make();
   } catch (const std::bad_alloc&) {
+    fail_too_large(fn, what, bytes);
   } catch (const std::length_error&) {
-  } catch (const std::logic_error& e) {
-    // Armadillo reports a size it cannot represent as std::logic_error.
-    if (dynamic_cast<const std::invalid_argument*>(&e) != nullptr) throw;
+    fail_too_large(fn, what, bytes);
   }
-  throw invalid_value(std::string(fn) + ": " + what + " is too large to allocate");
 }
 
 }  // namespace mr::detail

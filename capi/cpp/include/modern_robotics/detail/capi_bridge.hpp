@@ -170,23 +170,28 @@ inline void check_counts(mr_status status, std::initializer_list<Passed> passed)
   throw_status(status);
 }
 
-/// \brief Runs `make` (which allocates an output) and turns an allocation failure into
-/// mr::invalid_value (SPEC §6 rule 7: an output too large to allocate is invalid_argument,
-/// never std::bad_alloc).
+/// \brief The largest output one call allocates, in bytes (64 GiB, as the C++ library):
+/// a larger one is mr::invalid_value before any allocation is tried.
+inline constexpr double kMaxOutputBytes = 68719476736.0;
+
+/// \brief Runs `make` (which allocates an output of about `bytes` bytes) and turns an
+/// output too large to allocate into mr::invalid_value (SPEC §6 rule 7: never
+/// std::bad_alloc).
 /// \param[in] fn the function's textbook name
+/// \param[in] bytes the size of the output
 /// \param[in] make a callable returning the allocated output
 /// \return what make returns
 template <class Make>
-auto allocate(const char* fn, Make make) -> decltype(make()) {
+auto allocate(const char* fn, double bytes, Make make) -> decltype(make()) {
+  const std::string msg = std::string(fn) + ": the output is too large to allocate";
+  if (!(bytes <= kMaxOutputBytes)) throw invalid_value(msg);
   try {
     return make();
   } catch (const std::bad_alloc&) {
+    throw invalid_value(msg);
   } catch (const std::length_error&) {
-  } catch (const std::logic_error& e) {
-    // Armadillo reports a size it cannot represent as std::logic_error.
-    if (dynamic_cast<const std::invalid_argument*>(&e) != nullptr) throw;
+    throw invalid_value(msg);
   }
-  throw invalid_value(std::string(fn) + ": the output is too large to allocate");
 }
 
 }  // namespace detail

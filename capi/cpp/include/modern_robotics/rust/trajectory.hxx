@@ -29,7 +29,7 @@ inline double QuinticTimeScaling(double Tf, double t) {
 inline arma::mat JointTrajectory(const arma::vec& thetastart, const arma::vec& thetaend,
                                  double Tf, int N, int method) {
   const std::size_t rows = detail::count_arg(N);
-  arma::mat traj = detail::allocate("JointTrajectory", [&] {
+  arma::mat traj = detail::allocate("JointTrajectory", 8.0 * rows * thetastart.n_elem, [&] {
     return arma::mat(rows, thetastart.n_elem, arma::fill::none);
   });
   detail::check_counts(
@@ -46,9 +46,9 @@ inline std::vector<arma::mat> ScrewTrajectory(const arma::mat& Xstart, const arm
   detail::expect_shape("ScrewTrajectory", "Xend", Xend, 4, 4);
   const std::size_t n = detail::count_arg(N);
   std::vector<double> buf =
-      detail::allocate("ScrewTrajectory", [&] { return std::vector<double>(16 * n); });
+      detail::allocate("ScrewTrajectory", 128.0 * n, [&] { return std::vector<double>(16 * n); });
   std::vector<arma::mat> frames = detail::allocate(
-      "ScrewTrajectory", [&] { return std::vector<arma::mat>(n, arma::mat(4, 4, arma::fill::none)); });
+      "ScrewTrajectory", 1.0 * n * sizeof(arma::mat), [&] { return std::vector<arma::mat>(n, arma::mat(4, 4, arma::fill::none)); });
   detail::check_counts(mr_screw_trajectory(Xstart.memptr(), Xend.memptr(), Tf, n,
                                     detail::method_arg(method), buf.data(), buf.size()),
                        {{"N", N}, {"method", method}});
@@ -63,9 +63,9 @@ inline std::vector<arma::mat> CartesianTrajectory(const arma::mat& Xstart,
   detail::expect_shape("CartesianTrajectory", "Xend", Xend, 4, 4);
   const std::size_t n = detail::count_arg(N);
   std::vector<double> buf =
-      detail::allocate("CartesianTrajectory", [&] { return std::vector<double>(16 * n); });
+      detail::allocate("CartesianTrajectory", 128.0 * n, [&] { return std::vector<double>(16 * n); });
   std::vector<arma::mat> frames = detail::allocate(
-      "CartesianTrajectory", [&] { return std::vector<arma::mat>(n, arma::mat(4, 4, arma::fill::none)); });
+      "CartesianTrajectory", 1.0 * n * sizeof(arma::mat), [&] { return std::vector<arma::mat>(n, arma::mat(4, 4, arma::fill::none)); });
   detail::check_counts(mr_cartesian_trajectory(Xstart.memptr(), Xend.memptr(), Tf, n,
                                         detail::method_arg(method), buf.data(), buf.size()),
                        {{"N", N}, {"method", method}});
