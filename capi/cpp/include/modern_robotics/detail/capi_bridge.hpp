@@ -9,6 +9,8 @@
 
 #include <armadillo>
 #include <cstddef>
+#include <initializer_list>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -102,22 +104,9 @@ inline std::vector<double> pack(const char* fn, const char* arg,
   return buf;
 }
 
-/// \brief Splits N consecutive column-major 4×4 frames into a list of matrices.
-/// \param[in] buf 16·N doubles
-/// \param[in] n_frames N
-/// \return the N frames
-inline std::vector<arma::mat> unpack_frames(const std::vector<double>& buf,
-                                            std::size_t n_frames) {
-  std::vector<arma::mat> frames;
-  frames.reserve(n_frames);
-  for (std::size_t i = 0; i < n_frames; ++i) {
-    frames.emplace_back(buf.data() + 16 * i, 4, 4);
-  }
-  return frames;
-}
-
 /// \brief A count argument (N, intRes) as the C ABI's size_t; a negative value becomes 0,
-/// which every function rejects as invalid_argument after its shape checks.
+/// which every function rejects as invalid_argument after its shape checks (check_counts
+/// then reports the value the caller passed).
 /// \param[in] v the int argument
 /// \return max(v, 0)
 inline std::size_t count_arg(int v) { return v < 0 ? 0 : static_cast<std::size_t>(v); }
@@ -126,6 +115,84 @@ inline std::size_t count_arg(int v) { return v < 0 ? 0 : static_cast<std::size_t
 /// \param[in] v the int argument
 /// \return max(v, 0)
 inline unsigned method_arg(int v) { return v < 0 ? 0u : static_cast<unsigned>(v); }
+
+/// \brief The largest intRes accepted (SPEC §6 rule 7: the work of one call is bounded).
+inline constexpr int kMaxIntRes = 1000000;
+
+/// \brief intRes as the C ABI's size_t: a value outside [1, kMaxIntRes] becomes 0, which
+/// the C ABI rejects as invalid_argument after its shape checks (check_counts then reports
+/// the bound and the value the caller passed), so no call runs unbounded.
+/// \param[in] v the int argument
+/// \return v, or 0 when v is out of range
+inline std::size_t intres_arg(int v) {
+  return (v < 1 || v > kMaxIntRes) ? 0 : static_cast<std::size_t>(v);
+}
+
+/// \brief An int argument the layer passed to the C ABI through count_arg, method_arg or
+/// intres_arg.
+struct Passed {
+  const char* name;  ///< the argument's name as the C ABI's message spells it ("N", "intRes")
+  int value;         ///< what the caller passed
+  int max = -1;      ///< the largest value passed through unchanged (-1: no bound)
+};
+
+/// \brief check() for a call whose int arguments went through count_arg / method_arg /
+/// intres_arg: when the C ABI rejects an argument the layer replaced by 0, the message
+/// reports the value the caller passed ("(got -5)", SPEC §6 rule 8), not the 0 the C ABI
+/// saw, and the bound where there is one.
+/// \param[in] status the status of the mr_* call
+/// \param[in] passed the replaced arguments, with the caller's values
+inline void check_counts(mr_status status, std::initializer_list<Passed> passed) {
+  if (status == MR_STATUS_OK) return;
+  if (status == MR_STATUS_INVALID_ARGUMENT) {
+    const char* last = mr_last_error();
+    const std::string msg = (last != nullptr) ? last : "";
+    for (const Passed& p : passed) {
+      const bool replaced = p.value < 0 || (p.max >= 0 && p.value > p.max);
+      if (!replaced || msg.find(std::string(p.name) + " must") == std::string::npos) continue;
+      const std::size_t colon = msg.find(": ");
+      const std::string fn = colon == std::string::npos ? msg : msg.substr(0, colon);
+      const std::string got = " (got " + std::to_string(p.value) + ")";
+      if (p.max >= 0) {
+        throw invalid_value(fn + ": " + p.name + " must be >= 1 and <= " +
+                            std::to_string(p.max) + got);
+      }
+      std::string out = msg;
+      const std::size_t g = out.find("(got 0)");
+      if (g != std::string::npos) {
+        out.replace(g, 7, got.substr(1));
+      } else {
+        out += got;
+      }
+      throw invalid_value(out);
+    }
+  }
+  throw_status(status);
+}
+
+/// \brief The largest output one call allocates, in bytes (64 GiB, as the C++ library):
+/// a larger one is mr::invalid_value before any allocation is tried.
+inline constexpr double kMaxOutputBytes = 68719476736.0;
+
+/// \brief Runs `make` (which allocates an output of about `bytes` bytes) and turns an
+/// output too large to allocate into mr::invalid_value (SPEC §6 rule 7: never
+/// std::bad_alloc).
+/// \param[in] fn the function's textbook name
+/// \param[in] bytes the size of the output
+/// \param[in] make a callable returning the allocated output
+/// \return what make returns
+template <class Make>
+auto allocate(const char* fn, double bytes, Make make) -> decltype(make()) {
+  const std::string msg = std::string(fn) + ": the output is too large to allocate";
+  if (!(bytes <= kMaxOutputBytes)) throw invalid_value(msg);
+  try {
+    return make();
+  } catch (const std::bad_alloc&) {
+    throw invalid_value(msg);
+  } catch (const std::length_error&) {
+    throw invalid_value(msg);
+  }
+}
 
 }  // namespace detail
 }  // namespace mr
