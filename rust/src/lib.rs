@@ -145,6 +145,7 @@ pub use error::{Error, Result};
 pub(crate) mod linalg;
 
 pub mod forward_kinematics;
+pub mod ik_robust;
 pub mod inverse_kinematics;
 pub mod rigid_body;
 pub mod velocity_kinematics;
@@ -166,6 +167,11 @@ pub use rigid_body::{
 
 pub use forward_kinematics::textbook::*;
 pub use forward_kinematics::{fkin_body, fkin_space};
+pub use ik_robust::textbook::*;
+pub use ik_robust::{
+    ik_error_twist, ikin_body_limited, ikin_space_limited, IkForm, IkOptions, IkReport, IkSolver,
+    IkTolerance,
+};
 pub use inverse_kinematics::textbook::*;
 pub use inverse_kinematics::{ikin_body, ikin_space, IK_MAX_ITERATIONS};
 pub use velocity_kinematics::textbook::*;

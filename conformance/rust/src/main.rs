@@ -11,6 +11,7 @@
 
 mod check;
 mod dispatch;
+mod ik;
 mod value;
 
 use check::{num_json, CaseCheck, Stats, Tol, CATEGORIES, FLAGS};
@@ -112,6 +113,9 @@ fn run_file(run: &mut Run, path: &Path) {
         Some(f) => f.to_owned(),
         None => return run.error(&file, "\"function\" missing".into()),
     };
+    if function == ik::FUNCTION {
+        return ik::run_doc(run, &file, &doc);
+    }
     if !dispatch::FUNCTIONS.contains(&function.as_str()) {
         return run.error(&file, format!("unknown function '{function}'"));
     }
@@ -335,7 +339,10 @@ fn main() {
     let fixtures = opts.fixtures.display().to_string();
     match fixture_files(&opts.fixtures) {
         Ok(files) if files.is_empty() => run.error(&fixtures, "no *.json fixture files".into()),
-        Ok(files) => files.iter().for_each(|f| run_file(&mut run, f)),
+        Ok(files) => {
+            files.iter().for_each(|f| run_file(&mut run, f));
+            ik::run_dir(&mut run, &opts.fixtures);
+        }
         Err(e) => run.error(&fixtures, e),
     }
 

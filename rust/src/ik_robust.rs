@@ -1,0 +1,873 @@
+//! Inverse kinematics for real arms: joint limits, random restarts and a time budget.
+//!
+//! [`ikin_space`](crate::ikin_space) and [`ikin_body`](crate::ikin_body) are the textbook's
+//! Newton–Raphson iteration (§6.2) exactly as the reference runs it: twenty steps from one
+//! guess, no joint limits. From the middle of the joint limits they miss a large share of
+//! reachable targets and often answer outside the limits. [`IkSolver`] is what to use on a
+//! real arm:
+//!
+//! * **Damped least squares (Levenberg–Marquardt)** with error-dependent damping
+//!   (Sugihara 2011): with the error `e = (ω, p_d − p)` — `ω` the rotation vector of
+//!   `R_d Rᵀ` (the rotation that takes the current orientation to the target, Eq. 3.58) and
+//!   `p_d − p` the position error, both in the space frame — and the geometric Jacobian
+//!   `J` of the tip (the space Jacobian of Eq. 5.11 with each column's linear part moved to
+//!   the tip point, `vᵢ + ωᵢ × p`), each step is
+//!   `Δθ = Jᵀ (J Jᵀ + λ I)⁻¹ e` with `λ = μ (½‖e‖² + λ₀)`, the 6×6 form of
+//!   `(JᵀJ + λI)⁻¹ Jᵀ e`. The damping shrinks with the error, so far from the target the
+//!   step is a short gradient-like move and near it a Gauss–Newton step with quadratic
+//!   convergence; `λ₀` keeps `J Jᵀ + λI` positive definite at singularities. A step that
+//!   does not reduce the error is rejected and `μ` grows tenfold (it shrinks again on
+//!   success).
+//! * **Joint limits by projection.** After each step every joint is brought into its limits:
+//!   a revolute joint whose range spans a full turn is first wrapped by multiples of a turn,
+//!   then every joint is clamped into `[lower, upper]`. Iterates, and so the answer, always
+//!   lie within the limits.
+//! * **Random restarts.** When an attempt stalls (eight steps in a row without a 0.1 %
+//!   error reduction, or 100 steps without converging), the next attempt starts from a
+//!   joint vector drawn uniformly within the limits (a continuous joint draws from one turn
+//!   around zero, a half-bounded one from one turn next to its bound) by a SplitMix64
+//!   generator seeded with [`IkOptions::seed`] at the start of every call: the same
+//!   inputs, options and seed give the same answer in the same build whenever the iteration
+//!   cap, not the clock, ends the search.
+//! * **Polish.** Once the tolerance is met, up to three more Gauss–Newton steps (with a
+//!   vanishing damping) are taken while they reduce the error, so a converged answer is the
+//!   nearby exact solution to far below the tolerance, not merely within it.
+//!
+//! The tolerance is measured as KDL's `diffRelative` does (and TRAC-IK after it): the
+//! position error `R_dᵀ (p − p_d)` and the rotation vector of `R_dᵀ R`, both in the target
+//! frame, every one of the six components within [`IkTolerance::Components`] (default
+//! `1e-5`, metres and radians). [`IkTolerance::Norms`] is the reference's alternative,
+//! `‖ω‖ ≤ eomg` and `‖p − p_d‖ ≤ ev`, on the same error.
+//!
+//! A body-form chain (`M`, `Blist`) is solved as the space-form chain with
+//! `Sᵢ = [Ad_M] Bᵢ` (Eq. 4.16 and `M e^{[B]θ} = e^{[Ad_M B]θ} M`): the same forward
+//! kinematics, so the same answers.
+//!
+//! The solver owns its workspace: [`IkSolver::new`] allocates, [`IkSolver::solve`] does not.
+
+use crate::error::{Error, Result};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
+use std::f64::consts::PI;
+use std::time::{Duration, Instant};
+
+const TWO_PI: f64 = 2.0 * PI;
+/// The bias `λ₀` of the error-dependent damping.
+const DAMPING_BIAS: f64 = 1e-6;
+/// Steps without a 0.1 % error reduction after which an attempt is abandoned.
+const STALL_STEPS: usize = 8;
+/// Steps after which an attempt that has not converged is abandoned.
+const ATTEMPT_STEPS: usize = 100;
+/// Gauss–Newton steps taken after the tolerance is met.
+const POLISH_STEPS: usize = 3;
+/// How far a target's rotation may be from orthonormal (`‖RᵀR − I‖_F`), and its bottom row
+/// from `[0 0 0 1]`, before the target is rejected.
+pub const IK_RIGID_TOL: f64 = 1e-6;
+
+/// Whether the screw axes are given in the space frame (`Slist`, Eq. 4.14) or the
+/// end-effector frame (`Blist`, Eq. 4.16).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IkForm {
+    /// `T(θ) = e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M`.
+    Space,
+    /// `T(θ) = M e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ}`.
+    Body,
+}
+
+/// When the pose error counts as solved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum IkTolerance {
+    /// Every component of the error twist in the target frame (KDL's `diffRelative`:
+    /// position error `R_dᵀ(p − p_d)` in metres, rotation vector of `R_dᵀ R` in radians)
+    /// within this bound. The default, `1e-5`, is TRAC-IK's.
+    Components(f64),
+    /// The reference's test on the same error: `‖ω‖ ≤ eomg` and `‖p − p_d‖ ≤ ev`.
+    Norms {
+        /// Bound on the norm of the rotation error (radians).
+        eomg: f64,
+        /// Bound on the norm of the position error (metres).
+        ev: f64,
+    },
+}
+
+/// Options of [`IkSolver`]. `IkOptions::default()`: components within `1e-5`, a 5 ms
+/// budget, no iteration cap, seed `0x5EED`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IkOptions {
+    /// When a pose is solved (default `Components(1e-5)`).
+    pub tolerance: IkTolerance,
+    /// Wall-clock budget of one call (default 5 ms). `None`: no time limit (then
+    /// `max_iterations` must be set).
+    pub max_time: Option<Duration>,
+    /// Cap on the number of steps over all attempts of one call (default `None`). With a
+    /// cap and no time limit the answer is fully deterministic.
+    pub max_iterations: Option<usize>,
+    /// Seed of the restart generator (SplitMix64), re-seeded at every call.
+    pub seed: u64,
+}
+
+impl Default for IkOptions {
+    fn default() -> Self {
+        IkOptions {
+            tolerance: IkTolerance::Components(1e-5),
+            max_time: Some(Duration::from_millis(5)),
+            max_iterations: None,
+            seed: 0x5EED,
+        }
+    }
+}
+
+/// What one call found. The joint vector itself goes to the caller's buffer.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IkReport {
+    /// The returned θ meets the tolerance.
+    pub success: bool,
+    /// Steps taken over all attempts (including rejected and polishing steps).
+    pub iterations: usize,
+    /// Random restarts taken (0: the answer comes from the caller's guess).
+    pub restarts: usize,
+    /// The error of the returned θ in the target frame, `[ω; v]` as KDL's `diffRelative`
+    /// (rotation vector of `R_dᵀ R`, then `R_dᵀ (p − p_d)`).
+    pub error: [f64; 6],
+}
+
+impl IkReport {
+    /// The largest absolute component of [`IkReport::error`].
+    pub fn max_error(&self) -> f64 {
+        self.error.iter().fold(0.0, |a, &b| a.max(b.abs()))
+    }
+}
+
+/// One joint's screw, pre-split for the exponential: `S = k (ω̂, v̂)` with `‖ω̂‖ = 1` (or
+/// `ω̂ = 0`, `k = ‖v‖` for a prismatic axis).
+#[derive(Debug, Clone, Copy)]
+struct Axis {
+    w: Vector3<f64>,
+    v: Vector3<f64>,
+    k: f64,
+    revolute: bool,
+    /// A pure rotation by a turn (`2π/k`) is the identity: θ may be wrapped by it.
+    period: Option<f64>,
+}
+
+impl Axis {
+    fn new(s: &Vector6<f64>) -> Axis {
+        let w = Vector3::new(s[0], s[1], s[2]);
+        let v = Vector3::new(s[3], s[4], s[5]);
+        let nw = w.norm();
+        if nw > 0.0 {
+            let pitch_free = w.dot(&v).abs() <= 1e-12 * nw * (nw + v.norm());
+            Axis {
+                w: w / nw,
+                v: v / nw,
+                k: nw,
+                revolute: true,
+                period: pitch_free.then_some(TWO_PI / nw),
+            }
+        } else {
+            let nv = v.norm();
+            Axis {
+                w: Vector3::zeros(),
+                v: if nv > 0.0 { v / nv } else { v },
+                k: nv,
+                revolute: false,
+                period: None,
+            }
+        }
+    }
+
+    /// `e^{[S]θ}` as (R, p) (Eq. 3.51 and 3.88 on the unit axis).
+    #[inline]
+    fn exp(&self, theta: f64) -> (Matrix3<f64>, Vector3<f64>) {
+        let t = self.k * theta;
+        if !self.revolute {
+            return (Matrix3::identity(), self.v * t);
+        }
+        let (s, c) = t.sin_cos();
+        let w = skew(&self.w);
+        let w2 = w * w;
+        let r = Matrix3::identity() + w * s + w2 * (1.0 - c);
+        let p = (Matrix3::identity() * t + w * (1.0 - c) + w2 * (t - s)) * self.v;
+        (r, p)
+    }
+}
+
+#[inline]
+fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -w[2], w[1], w[2], 0.0, -w[0], -w[1], w[0], 0.0)
+}
+
+/// The rotation vector of `R` (Eq. 3.58–3.61), robust near 0 and π; non-finite in,
+/// non-finite out.
+fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
+    let w = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * 0.5;
+    let s = w.norm();
+    let c = (r.trace() - 1.0) * 0.5;
+    if !(s.is_finite() && c.is_finite()) {
+        return Vector3::repeat(f64::NAN);
+    }
+    let theta = s.atan2(c);
+    if c >= 0.0 {
+        // θ ≤ π/2: θ/sin θ is well conditioned (→ 1 at 0).
+        if s <= 1e-300 {
+            return w;
+        }
+        return w * (theta / s);
+    }
+    // θ > π/2: the axis from the symmetric part B = (R+Rᵀ)/2 − c I = (1 − c) ω̂ω̂ᵀ.
+    let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
+    let mut k = 0;
+    for i in 1..3 {
+        if b[(i, i)] > b[(k, k)] {
+            k = i;
+        }
+    }
+    let denom = (b[(k, k)] * (1.0 - c)).max(0.0).sqrt();
+    if denom <= 0.0 {
+        return Vector3::repeat(f64::NAN);
+    }
+    let mut axis = Vector3::new(b[(0, k)], b[(1, k)], b[(2, k)]) / denom;
+    axis /= axis.norm();
+    if axis.dot(&w) < 0.0 {
+        axis = -axis;
+    }
+    axis * theta
+}
+
+/// The error of pose (R, p) against the target (R_d, p_d) in the target frame, as KDL's
+/// `diffRelative(target, current)`: `[rotvec(R_dᵀ R); R_dᵀ (p − p_d)]`.
+pub fn ik_error_twist(target: &Matrix4<f64>, current: &Matrix4<f64>) -> [f64; 6] {
+    let rd = target.fixed_view::<3, 3>(0, 0).into_owned();
+    let pd = target.fixed_view::<3, 1>(0, 3).into_owned();
+    let r = current.fixed_view::<3, 3>(0, 0).into_owned();
+    let p = current.fixed_view::<3, 1>(0, 3).into_owned();
+    local_error(&rd, &pd, &r, &p)
+}
+
+fn local_error(
+    rd: &Matrix3<f64>,
+    pd: &Vector3<f64>,
+    r: &Matrix3<f64>,
+    p: &Vector3<f64>,
+) -> [f64; 6] {
+    let w = rotation_vector(&(rd.transpose() * r));
+    let v = rd.transpose() * (p - pd);
+    [w[0], w[1], w[2], v[0], v[1], v[2]]
+}
+
+/// Does the error meet the tolerance? NaN never does.
+fn within(tol: &IkTolerance, e: &[f64; 6]) -> bool {
+    match *tol {
+        IkTolerance::Components(t) => e.iter().all(|x| x.abs() <= t),
+        IkTolerance::Norms { eomg, ev } => {
+            let w = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
+            let v = (e[3] * e[3] + e[4] * e[4] + e[5] * e[5]).sqrt();
+            w <= eomg && v <= ev
+        }
+    }
+}
+
+/// SplitMix64 (Steele, Lea, Flood 2014): the restart generator.
+#[derive(Debug, Clone)]
+struct SplitMix64(u64);
+
+impl SplitMix64 {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1): the top 53 bits.
+    fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+/// An inverse-kinematics solver for one chain with joint limits; see the
+/// [module documentation](self) for the algorithm. Build once, call
+/// [`solve`](IkSolver::solve) many times: a call allocates nothing.
+#[derive(Debug, Clone)]
+#[doc(alias = "IKSolver")]
+pub struct IkSolver {
+    axes: Vec<Axis>,
+    m_r: Matrix3<f64>,
+    m_p: Vector3<f64>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    options: IkOptions,
+    // Workspace, one entry per joint.
+    jac: Vec<Vector6<f64>>,
+    theta: Vec<f64>,
+    trial: Vec<f64>,
+    best: Vec<f64>,
+    held: Vec<bool>,
+}
+
+/// The pose and the space-frame error of one joint vector.
+struct Eval {
+    r: Matrix3<f64>,
+    p: Vector3<f64>,
+    /// `[rotvec(R_d Rᵀ); p_d − p]`, space frame.
+    e: Vector6<f64>,
+    /// `½‖e‖²`.
+    cost: f64,
+}
+
+fn check_finite(function: &'static str, what: &str, x: &[f64]) -> Result<()> {
+    if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        return Err(Error::invalid(
+            function,
+            format!("{what}[{i}] = {} is not finite", x[i]),
+        ));
+    }
+    Ok(())
+}
+
+impl IkSolver {
+    /// A solver for the chain `(M, screws)` (`screws` = `Slist` for [`IkForm::Space`],
+    /// `Blist` for [`IkForm::Body`], 6×n) with joint limits `lower ≤ θ ≤ upper`
+    /// (`-∞`/`+∞` for an unbounded side).
+    ///
+    /// Errors: `screws` not 6 rows, or `lower`/`upper` not n entries → dimension_mismatch;
+    /// a non-finite entry in `M` or the screws, a NaN limit, `lower > upper`, a lower
+    /// bound of `+∞` or upper of `-∞`, or bad options (a tolerance that is not a positive
+    /// finite number, neither a time budget nor an iteration cap) → invalid_argument.
+    pub fn new(
+        form: IkForm,
+        m: &Matrix4<f64>,
+        screws: &DMatrix<f64>,
+        lower: &[f64],
+        upper: &[f64],
+        options: IkOptions,
+    ) -> Result<IkSolver> {
+        const F: &str = "IkSolver::new";
+        let list = if form == IkForm::Space {
+            "Slist"
+        } else {
+            "Blist"
+        };
+        if screws.nrows() != 6 {
+            return Err(Error::dimension(
+                F,
+                format!(
+                    "{list} must have 6 rows (got {}x{})",
+                    screws.nrows(),
+                    screws.ncols()
+                ),
+            ));
+        }
+        let n = screws.ncols();
+        for (name, l) in [("lower", lower), ("upper", upper)] {
+            if l.len() != n {
+                return Err(Error::dimension(
+                    F,
+                    format!("{name} has {} entries but {list} has {n} columns", l.len()),
+                ));
+            }
+        }
+        check_finite(F, "M", m.as_slice())?;
+        check_finite(F, list, screws.as_slice())?;
+        for i in 0..n {
+            let (lo, hi) = (lower[i], upper[i]);
+            if lo.is_nan() || hi.is_nan() {
+                return Err(Error::invalid(F, format!("joint {i}: a limit is NaN")));
+            }
+            if lo > hi {
+                return Err(Error::invalid(
+                    F,
+                    format!("joint {i}: lower = {lo} > upper = {hi}"),
+                ));
+            }
+            if lo == f64::INFINITY || hi == f64::NEG_INFINITY {
+                return Err(Error::invalid(
+                    F,
+                    format!("joint {i}: limits [{lo}, {hi}] admit no value"),
+                ));
+            }
+        }
+        check_options(F, &options)?;
+        let ad_m = if form == IkForm::Body {
+            Some(adjoint(m))
+        } else {
+            None
+        };
+        let axes = (0..n)
+            .map(|i| {
+                let b = screws.fixed_view::<6, 1>(0, i).into_owned();
+                Axis::new(&ad_m.map_or(b, |a| a * b))
+            })
+            .collect();
+        Ok(IkSolver {
+            axes,
+            m_r: m.fixed_view::<3, 3>(0, 0).into_owned(),
+            m_p: m.fixed_view::<3, 1>(0, 3).into_owned(),
+            lower: lower.to_vec(),
+            upper: upper.to_vec(),
+            options,
+            jac: vec![Vector6::zeros(); n],
+            theta: vec![0.0; n],
+            trial: vec![0.0; n],
+            best: vec![0.0; n],
+            held: vec![false; n],
+        })
+    }
+
+    /// The number of joints.
+    pub fn dof(&self) -> usize {
+        self.axes.len()
+    }
+
+    /// The options in force.
+    pub fn options(&self) -> &IkOptions {
+        &self.options
+    }
+
+    /// Replaces the options (same checks as [`IkSolver::new`]).
+    pub fn set_options(&mut self, options: IkOptions) -> Result<()> {
+        check_options("IkSolver::set_options", &options)?;
+        self.options = options;
+        Ok(())
+    }
+
+    /// The lower joint limits.
+    pub fn lower(&self) -> &[f64] {
+        &self.lower
+    }
+
+    /// The upper joint limits.
+    pub fn upper(&self) -> &[f64] {
+        &self.upper
+    }
+
+    /// Solves `T(θ) = target` from `guess`, writing θ to `theta` (n entries; written on
+    /// success and on non-convergence alike, never on an error). θ always lies within the
+    /// limits; when no attempt met the tolerance within the budget it is the best joint
+    /// vector found (least squared error) and `success` is false.
+    ///
+    /// Errors: `guess` or `theta` not n entries → dimension_mismatch; a non-finite entry in
+    /// `target` or `guess`, a target that is not rigid (`‖RᵀR − I‖_F > 1e-6`, `det R < 0`
+    /// or a bottom row other than `[0 0 0 1]` to 1e-6), a guess outside the limits
+    /// (rejected, not clamped: the caller decides what a guess outside means) →
+    /// invalid_argument.
+    pub fn solve(
+        &mut self,
+        target: &Matrix4<f64>,
+        guess: &[f64],
+        theta: &mut [f64],
+    ) -> Result<IkReport> {
+        const F: &str = "IkSolver::solve";
+        let n = self.dof();
+        if guess.len() != n {
+            return Err(Error::dimension(
+                F,
+                format!(
+                    "guess has {} entries but the chain has {n} joints",
+                    guess.len()
+                ),
+            ));
+        }
+        if theta.len() != n {
+            return Err(Error::dimension(
+                F,
+                format!(
+                    "theta has {} entries but the chain has {n} joints",
+                    theta.len()
+                ),
+            ));
+        }
+        check_finite(F, "T", target.as_slice())?;
+        check_finite(F, "guess", guess)?;
+        check_rigid(F, target)?;
+        for (i, (&g, (&lo, &hi))) in guess
+            .iter()
+            .zip(self.lower.iter().zip(&self.upper))
+            .enumerate()
+        {
+            if !(g >= lo && g <= hi) {
+                return Err(Error::invalid(
+                    F,
+                    format!("guess[{i}] = {g} is outside the limits [{lo}, {hi}]"),
+                ));
+            }
+        }
+        let report = self.run(target, guess);
+        theta.copy_from_slice(&self.best);
+        Ok(report)
+    }
+
+    /// [`IkSolver::solve`] returning θ as a new vector (one allocation).
+    pub fn solve_vec(
+        &mut self,
+        target: &Matrix4<f64>,
+        guess: &DVector<f64>,
+    ) -> Result<(DVector<f64>, IkReport)> {
+        let mut theta = DVector::zeros(self.dof());
+        let report = self.solve(target, guess.as_slice(), theta.as_mut_slice())?;
+        Ok((theta, report))
+    }
+
+    /// FK and the tip Jacobian at `theta` (into `self.jac`), and the error against the
+    /// target.
+    fn eval(&mut self, which: Which, rd: &Matrix3<f64>, pd: &Vector3<f64>, jac: bool) -> Eval {
+        let theta = match which {
+            Which::Theta => &self.theta,
+            Which::Trial => &self.trial,
+        };
+        let mut r = Matrix3::identity();
+        let mut p = Vector3::zeros();
+        for (i, ax) in self.axes.iter().enumerate() {
+            if jac {
+                // Column i of the space Jacobian (Eq. 5.11): [Ad_{T_{i-1}}] Sᵢ.
+                let w = r * ax.w * ax.k;
+                let v = p.cross(&w) + r * ax.v * ax.k;
+                self.jac[i] = Vector6::new(w[0], w[1], w[2], v[0], v[1], v[2]);
+            }
+            let (ri, pi) = ax.exp(theta[i]);
+            p += r * pi;
+            r *= ri;
+        }
+        p += r * self.m_p;
+        r *= self.m_r;
+        if jac {
+            // Linear part at the tip point: v + ω × p.
+            for c in self.jac.iter_mut() {
+                let w = Vector3::new(c[0], c[1], c[2]);
+                let v = Vector3::new(c[3], c[4], c[5]) + w.cross(&p);
+                c[3] = v[0];
+                c[4] = v[1];
+                c[5] = v[2];
+            }
+        }
+        let w = rotation_vector(&(rd * r.transpose()));
+        let dp = pd - p;
+        let e = Vector6::new(w[0], w[1], w[2], dp[0], dp[1], dp[2]);
+        let cost = 0.5 * e.norm_squared();
+        Eval { r, p, e, cost }
+    }
+
+    /// One damped step from `self.theta` into `self.trial` (projected into the limits). A
+    /// joint that sits at a limit and whose step points outward is held there and its
+    /// column left out of the solve (an active set, re-solved at most twice), so the other
+    /// joints take up the motion it cannot make.
+    fn step(&mut self, e: &Vector6<f64>, lambda: f64) -> bool {
+        let n = self.axes.len();
+        self.held.iter_mut().for_each(|h| *h = false);
+        let mut y = Vector6::zeros();
+        for _round in 0..3 {
+            let mut a = Matrix6::identity() * lambda;
+            for (c, &h) in self.jac.iter().zip(&self.held) {
+                if !h {
+                    a += c * c.transpose();
+                }
+            }
+            y = match a.cholesky() {
+                Some(ch) => ch.solve(e),
+                None => return false,
+            };
+            let mut changed = false;
+            for i in 0..n {
+                if self.held[i] {
+                    continue;
+                }
+                let d = self.jac[i].dot(&y);
+                let t = self.theta[i];
+                if (t >= self.upper[i] && d > 0.0) || (t <= self.lower[i] && d < 0.0) {
+                    self.held[i] = true;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        for i in 0..n {
+            let d = if self.held[i] {
+                0.0
+            } else {
+                self.jac[i].dot(&y)
+            };
+            self.trial[i] = self.project(i, self.theta[i] + d);
+        }
+        true
+    }
+
+    /// Brings θᵢ into the limits: wrap by turns where that lands inside, then clamp.
+    #[inline]
+    fn project(&self, i: usize, t: f64) -> f64 {
+        let (lo, hi) = (self.lower[i], self.upper[i]);
+        if !t.is_finite() {
+            return t;
+        }
+        let mut t = t;
+        if let Some(turn) = self.axes[i].period {
+            if t > hi && lo.is_finite() {
+                let k = ((t - lo) / turn).floor();
+                let w = t - k * turn;
+                if w >= lo && w <= hi {
+                    t = w;
+                }
+            } else if t < lo && hi.is_finite() {
+                let k = ((hi - t) / turn).floor();
+                let w = t + k * turn;
+                if w >= lo && w <= hi {
+                    t = w;
+                }
+            }
+        }
+        t.clamp(lo, hi)
+    }
+
+    fn random_start(&mut self, rng: &mut SplitMix64) {
+        for i in 0..self.axes.len() {
+            let (lo, hi) = (self.lower[i], self.upper[i]);
+            let span = if self.axes[i].revolute {
+                self.axes[i].period.unwrap_or(TWO_PI)
+            } else {
+                2.0
+            };
+            let (a, b) = match (lo.is_finite(), hi.is_finite()) {
+                (true, true) => (lo, hi),
+                (true, false) => (lo, lo + span),
+                (false, true) => (hi - span, hi),
+                (false, false) => (-0.5 * span, 0.5 * span),
+            };
+            self.theta[i] = (a + (b - a) * rng.uniform()).clamp(lo, hi);
+        }
+    }
+
+    fn run(&mut self, target: &Matrix4<f64>, guess: &[f64]) -> IkReport {
+        let start = Instant::now();
+        let tol = self.options.tolerance;
+        let max_iter = self.options.max_iterations.unwrap_or(usize::MAX);
+        let deadline = self.options.max_time.map(|d| start + d);
+        let rd = target.fixed_view::<3, 3>(0, 0).into_owned();
+        let pd = target.fixed_view::<3, 1>(0, 3).into_owned();
+        let mut rng = SplitMix64(self.options.seed);
+
+        self.theta.copy_from_slice(guess);
+        let mut best_cost = f64::INFINITY;
+        let mut best_err = [f64::NAN; 6];
+        let mut iterations = 0usize;
+        let mut restarts = 0usize;
+
+        'attempts: loop {
+            let mut cur = self.eval(Which::Theta, &rd, &pd, true);
+            let mut mu = 1.0f64;
+            let mut stall = 0usize;
+            let mut steps = 0usize;
+            loop {
+                let err = local_error(&rd, &pd, &cur.r, &cur.p);
+                if cur.cost < best_cost || best_cost.is_nan() {
+                    best_cost = cur.cost;
+                    best_err = err;
+                    self.best.copy_from_slice(&self.theta);
+                }
+                if within(&tol, &err) {
+                    self.polish(&rd, &pd, &mut cur, &mut iterations, max_iter);
+                    let err = local_error(&rd, &pd, &cur.r, &cur.p);
+                    self.best.copy_from_slice(&self.theta);
+                    return IkReport {
+                        success: within(&tol, &err),
+                        iterations,
+                        restarts,
+                        error: err,
+                    };
+                }
+                if iterations >= max_iter || deadline.is_some_and(|d| Instant::now() >= d) {
+                    break 'attempts;
+                }
+                if stall >= STALL_STEPS || steps >= ATTEMPT_STEPS || !cur.cost.is_finite() {
+                    break;
+                }
+                iterations += 1;
+                steps += 1;
+                let lambda = mu * (cur.cost + DAMPING_BIAS);
+                if !self.step(&cur.e, lambda) {
+                    break;
+                }
+                let next = self.eval(Which::Trial, &rd, &pd, false);
+                if next.cost < cur.cost {
+                    stall = if next.cost < cur.cost * 0.999 {
+                        0
+                    } else {
+                        stall + 1
+                    };
+                    std::mem::swap(&mut self.theta, &mut self.trial);
+                    cur = self.eval(Which::Theta, &rd, &pd, true);
+                    mu = (mu * 0.1).max(1.0);
+                } else {
+                    stall += 1;
+                    mu *= 10.0;
+                }
+            }
+            restarts += 1;
+            self.random_start(&mut rng);
+        }
+        IkReport {
+            success: false,
+            iterations,
+            restarts,
+            error: best_err,
+        }
+    }
+
+    /// Gauss–Newton steps (vanishing damping) while they reduce the error.
+    fn polish(
+        &mut self,
+        rd: &Matrix3<f64>,
+        pd: &Vector3<f64>,
+        cur: &mut Eval,
+        iterations: &mut usize,
+        max_iter: usize,
+    ) {
+        for _ in 0..POLISH_STEPS {
+            if *iterations >= max_iter || cur.cost == 0.0 {
+                return;
+            }
+            *iterations += 1;
+            // A damping far below the Jacobian's scale but large enough for the Cholesky
+            // factorisation of J Jᵀ + λI when J has fewer than six columns.
+            let scale = self.jac.iter().map(|c| c.norm_squared()).sum::<f64>();
+            if !self.step(&cur.e, 1e-12 * (scale + 1.0)) {
+                return;
+            }
+            let next = self.eval(Which::Trial, rd, pd, false);
+            if next.cost >= cur.cost || next.cost.is_nan() {
+                return;
+            }
+            std::mem::swap(&mut self.theta, &mut self.trial);
+            *cur = self.eval(Which::Theta, rd, pd, true);
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Which {
+    Theta,
+    Trial,
+}
+
+fn adjoint(t: &Matrix4<f64>) -> Matrix6<f64> {
+    let r = t.fixed_view::<3, 3>(0, 0).into_owned();
+    let p = t.fixed_view::<3, 1>(0, 3).into_owned();
+    let mut a = Matrix6::zeros();
+    a.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+    a.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+    a.fixed_view_mut::<3, 3>(3, 0).copy_from(&(skew(&p) * r));
+    a
+}
+
+fn check_options(function: &'static str, o: &IkOptions) -> Result<()> {
+    let ok = |x: f64| x.is_finite() && x > 0.0;
+    match o.tolerance {
+        IkTolerance::Components(t) if !ok(t) => {
+            return Err(Error::invalid(
+                function,
+                format!("tolerance = {t} must be a positive finite number"),
+            ))
+        }
+        IkTolerance::Norms { eomg, ev } if !(ok(eomg) && ok(ev)) => {
+            return Err(Error::invalid(
+                function,
+                format!("eomg = {eomg}, ev = {ev} must be positive finite numbers"),
+            ))
+        }
+        _ => {}
+    }
+    if o.max_time.is_none() && o.max_iterations.is_none() {
+        return Err(Error::invalid(
+            function,
+            "neither a time budget nor an iteration cap: the search would not end",
+        ));
+    }
+    Ok(())
+}
+
+fn check_rigid(function: &'static str, t: &Matrix4<f64>) -> Result<()> {
+    let r = t.fixed_view::<3, 3>(0, 0).into_owned();
+    let off = (r.transpose() * r - Matrix3::identity()).norm();
+    let bottom =
+        (t[(3, 0)].abs() + t[(3, 1)].abs() + t[(3, 2)].abs() + (t[(3, 3)] - 1.0).abs()).max(0.0);
+    if !(off <= IK_RIGID_TOL && bottom <= IK_RIGID_TOL && r.determinant() > 0.0) {
+        return Err(Error::invalid(
+            function,
+            format!(
+                "T is not a rigid transform (‖RᵀR − I‖ = {off:e}, det R = {}, bottom row off by {bottom:e})",
+                r.determinant()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// One-shot solve in the space form (builds an [`IkSolver`], so it allocates): the joint
+/// vector and the report. The textbook-style name is `IKinSpaceLimited`.
+#[doc(alias = "IKinSpaceLimited")]
+#[allow(clippy::too_many_arguments)]
+pub fn ikin_space_limited(
+    slist: &DMatrix<f64>,
+    m: &Matrix4<f64>,
+    t: &Matrix4<f64>,
+    thetalist0: &DVector<f64>,
+    lower: &[f64],
+    upper: &[f64],
+    options: IkOptions,
+) -> Result<(DVector<f64>, IkReport)> {
+    IkSolver::new(IkForm::Space, m, slist, lower, upper, options)?.solve_vec(t, thetalist0)
+}
+
+/// One-shot solve in the body form; see [`ikin_space_limited`]. Textbook-style name
+/// `IKinBodyLimited`.
+#[doc(alias = "IKinBodyLimited")]
+#[allow(clippy::too_many_arguments)]
+pub fn ikin_body_limited(
+    blist: &DMatrix<f64>,
+    m: &Matrix4<f64>,
+    t: &Matrix4<f64>,
+    thetalist0: &DVector<f64>,
+    lower: &[f64],
+    upper: &[f64],
+    options: IkOptions,
+) -> Result<(DVector<f64>, IkReport)> {
+    IkSolver::new(IkForm::Body, m, blist, lower, upper, options)?.solve_vec(t, thetalist0)
+}
+
+/// Textbook-style names of the limited solvers.
+pub mod textbook {
+    pub use super::ikin_body_limited as IKinBodyLimited;
+    pub use super::ikin_space_limited as IKinSpaceLimited;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotation_vector_round_trip() {
+        for &(x, y, z) in &[
+            (0.3, -0.2, 0.1),
+            (0.0, 0.0, 3.1),
+            (2.0, -1.5, 1.0),
+            (1e-9, 0.0, 0.0),
+        ] {
+            let w = Vector3::new(x, y, z);
+            let ax = Axis::new(&Vector6::new(x, y, z, 0.0, 0.0, 0.0));
+            let (r, _) = ax.exp(1.0);
+            let back = rotation_vector(&r);
+            assert!((back - w).norm() < 1e-12, "{w:?} -> {back:?}");
+        }
+    }
+
+    #[test]
+    fn splitmix_is_the_published_sequence() {
+        // SplitMix64 seeded with 0 (Vigna's reference implementation).
+        let mut g = SplitMix64(0);
+        assert_eq!(g.next_u64(), 0xE220_A839_7B1D_CDAF);
+        assert_eq!(g.next_u64(), 0x6E78_9E6A_A1B9_65F4);
+    }
+}

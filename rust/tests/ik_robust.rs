@@ -1,0 +1,335 @@
+//! Properties of the robust IK solver (`IkSolver`) on the UR5 and the Panda with their URDF
+//! joint limits: a short fixed-seed smoke of what the conformance cases check at scale.
+
+use modern_robotics::{
+    fkin_body, fkin_space, ikin_space_limited, matrix_log3, so3_to_vec, IkForm, IkOptions,
+    IkSolver, IkTolerance,
+};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Vector3};
+use std::f64::consts::PI;
+use std::time::Duration;
+
+fn robot(file: &str) -> (Matrix4<f64>, DMatrix<f64>) {
+    let path = format!("{}/../fixtures/robots/{file}", env!("CARGO_MANIFEST_DIR"));
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let rows = |v: &serde_json::Value| -> Vec<Vec<f64>> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|r| {
+                r.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect()
+            })
+            .collect()
+    };
+    let m = rows(&doc["M"]);
+    let s = rows(&doc["Slist"]);
+    (
+        Matrix4::from_fn(|i, j| m[i][j]),
+        DMatrix::from_fn(6, s[0].len(), |i, j| s[i][j]),
+    )
+}
+
+/// The limits of the example-robot-data URDFs (conformance/ik/limits.json), written as the
+/// URDF writes them (2π and π rounded to 11 decimals).
+#[allow(clippy::approx_constant)]
+fn ur5() -> (Matrix4<f64>, DMatrix<f64>, Vec<f64>, Vec<f64>) {
+    let (m, s) = robot("ur5.json");
+    let t = 6.28318530718;
+    let lo = vec![-t, -t, -3.14159265359, -t, -t, -t];
+    let hi: Vec<f64> = lo.iter().map(|x| -x).collect();
+    (m, s, lo, hi)
+}
+
+fn panda() -> (Matrix4<f64>, DMatrix<f64>, Vec<f64>, Vec<f64>) {
+    let (m, s) = robot("panda.json");
+    let lo = vec![
+        -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973,
+    ];
+    let hi = vec![2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973];
+    (m, s, lo, hi)
+}
+
+/// A small linear congruential generator for the test's joint vectors (independent of the
+/// solver's restart generator).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The target-frame error (rotation vector of R_dᵀR, R_dᵀ(p − p_d)) from the crate's
+/// matrix logarithm, not the solver's.
+fn error(target: &Matrix4<f64>, fk: &Matrix4<f64>) -> [f64; 6] {
+    let rd: Matrix3<f64> = target.fixed_view::<3, 3>(0, 0).into_owned();
+    let r: Matrix3<f64> = fk.fixed_view::<3, 3>(0, 0).into_owned();
+    let w = so3_to_vec(&matrix_log3(&(rd.transpose() * r)));
+    let dp: Vector3<f64> = fk.fixed_view::<3, 1>(0, 3) - target.fixed_view::<3, 1>(0, 3);
+    let v = rd.transpose() * dp;
+    [w[0], w[1], w[2], v[0], v[1], v[2]]
+}
+
+fn capped(iterations: usize) -> IkOptions {
+    IkOptions {
+        max_time: None,
+        max_iterations: Some(iterations),
+        ..IkOptions::default()
+    }
+}
+
+fn smoke(chain: (Matrix4<f64>, DMatrix<f64>, Vec<f64>, Vec<f64>), queries: usize) {
+    let (m, s, lo, hi) = chain;
+    let n = lo.len();
+    let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, capped(20_000)).unwrap();
+    let guess: Vec<f64> = lo.iter().zip(&hi).map(|(a, b)| 0.5 * (a + b)).collect();
+    let mut rng = Lcg(7);
+    let mut theta = vec![0.0; n];
+    for _ in 0..queries {
+        let q = DVector::from_iterator(n, (0..n).map(|i| lo[i] + (hi[i] - lo[i]) * rng.next()));
+        let t = fkin_space(&m, &s, &q).unwrap();
+        let r = solver.solve(&t, &guess, &mut theta).unwrap();
+        assert!(r.success, "not solved: {r:?}");
+        for i in 0..n {
+            assert!(
+                theta[i] >= lo[i] && theta[i] <= hi[i],
+                "theta[{i}] = {} outside",
+                theta[i]
+            );
+        }
+        let fk = fkin_space(&m, &s, &DVector::from_column_slice(&theta)).unwrap();
+        let e = error(&t, &fk);
+        assert!(
+            e.iter().all(|x| x.abs() <= 1e-5),
+            "FK misses the target by {e:?}"
+        );
+    }
+}
+
+#[test]
+fn ur5_random_targets_from_the_middle_of_the_limits() {
+    smoke(ur5(), 200);
+}
+
+#[test]
+fn panda_random_targets_from_the_middle_of_the_limits() {
+    smoke(panda(), 200);
+}
+
+#[test]
+fn same_seed_same_answer() {
+    let (m, s, lo, hi) = panda();
+    let q = DVector::from_vec(vec![2.0, -1.5, 2.5, -0.2, -2.5, 3.5, 1.0]);
+    let t = fkin_space(&m, &s, &q).unwrap();
+    let guess = vec![0.0, 0.0, 0.0, -1.5, 0.0, 1.8, 0.0];
+    let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, capped(20_000)).unwrap();
+    let (mut a, mut b) = (vec![0.0; 7], vec![0.0; 7]);
+    let ra = solver.solve(&t, &guess, &mut a).unwrap();
+    let rb = solver.solve(&t, &guess, &mut b).unwrap();
+    assert!(ra.success);
+    assert_eq!(ra, rb);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_nearby_guess_gives_the_nearby_solution() {
+    let (m, s, lo, hi) = ur5();
+    let q = vec![0.4, -1.1, 1.3, -0.9, 1.2, 0.3];
+    let t = fkin_space(&m, &s, &DVector::from_column_slice(&q)).unwrap();
+    let guess: Vec<f64> = q
+        .iter()
+        .enumerate()
+        .map(|(i, x)| x + 0.08 * if i % 2 == 0 { 1.0 } else { -1.0 })
+        .collect();
+    let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, IkOptions::default()).unwrap();
+    let mut theta = vec![0.0; 6];
+    let r = solver.solve(&t, &guess, &mut theta).unwrap();
+    assert!(r.success && r.restarts == 0, "{r:?}");
+    for i in 0..6 {
+        assert!(
+            (theta[i] - q[i]).abs() < 1e-9,
+            "theta = {theta:?}, q = {q:?}"
+        );
+    }
+}
+
+#[test]
+fn body_form_solves_the_body_chain() {
+    let (m, s, lo, hi) = ur5();
+    // Blist = [Ad_{M⁻¹}] Slist (Eq. 4.16), from the crate's adjoint.
+    let b6 = modern_robotics::adjoint(&modern_robotics::trans_inv(&m)) * &s;
+    let blist = DMatrix::from_column_slice(6, 6, b6.as_slice());
+    let q = DVector::from_vec(vec![1.0, -0.5, 2.0, 0.7, -1.2, 2.5]);
+    let t = fkin_body(&m, &blist, &q).unwrap();
+    let (theta, r) = modern_robotics::ikin_body_limited(
+        &blist,
+        &m,
+        &t,
+        &DVector::zeros(6),
+        &lo,
+        &hi,
+        capped(20_000),
+    )
+    .unwrap();
+    assert!(r.success);
+    let e = error(&t, &fkin_body(&m, &blist, &theta).unwrap());
+    assert!(e.iter().all(|x| x.abs() <= 1e-5), "{e:?}");
+}
+
+#[test]
+fn a_turn_brings_the_answer_into_the_limits() {
+    // One revolute joint about z carrying a point at x = 1; limits [0, 2π]. The target is
+    // the rotation by −170°: the answer must be 190° (= −170° + 360°), not 0 or −170°. From
+    // 0.1 rad the shorter way to the target crosses 0, so the iterate leaves the limits and
+    // must be wrapped by a turn (not clamped at 0, which would need a restart).
+    let m = Matrix4::new(
+        1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    );
+    let s = DMatrix::from_column_slice(6, 1, &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    let want = -170.0f64.to_radians();
+    let t = fkin_space(&m, &s, &DVector::from_vec(vec![want])).unwrap();
+    let (theta, r) = ikin_space_limited(
+        &s,
+        &m,
+        &t,
+        &DVector::from_vec(vec![0.1]),
+        &[0.0],
+        &[2.0 * PI],
+        capped(1000),
+    )
+    .unwrap();
+    assert!(r.success && r.restarts == 0, "{r:?}");
+    assert!(
+        (theta[0] - (want + 2.0 * PI)).abs() < 1e-9,
+        "theta = {}",
+        theta[0]
+    );
+}
+
+#[test]
+fn unreachable_target_reports_failure_with_theta_in_the_limits() {
+    let (m, s, lo, hi) = ur5();
+    let mut t = Matrix4::identity();
+    t[(0, 3)] = 3.0; // the UR5 reaches about 0.95 m
+    for options in [
+        capped(3000),
+        IkOptions {
+            max_time: Some(Duration::from_micros(200)),
+            ..IkOptions::default()
+        },
+    ] {
+        let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, options).unwrap();
+        let mut theta = vec![f64::NAN; 6];
+        let r = solver.solve(&t, &[0.0; 6], &mut theta).unwrap();
+        assert!(!r.success);
+        assert!(r.restarts > 0);
+        for i in 0..6 {
+            assert!(theta[i] >= lo[i] && theta[i] <= hi[i]);
+        }
+        // The best θ found points the arm at the target: it is stretched along +x.
+        let fk = fkin_space(&m, &s, &DVector::from_column_slice(&theta)).unwrap();
+        assert!(fk[(0, 3)] > 0.8, "best reach {}", fk[(0, 3)]);
+    }
+}
+
+#[test]
+fn norm_tolerance_is_the_references_test() {
+    let (m, s, lo, hi) = ur5();
+    let q = DVector::from_vec(vec![0.3, -0.8, 1.0, 0.2, 0.9, -0.4]);
+    let t = fkin_space(&m, &s, &q).unwrap();
+    let opts = IkOptions {
+        tolerance: IkTolerance::Norms {
+            eomg: 1e-3,
+            ev: 1e-4,
+        },
+        ..capped(20_000)
+    };
+    let (theta, r) = ikin_space_limited(&s, &m, &t, &DVector::zeros(6), &lo, &hi, opts).unwrap();
+    assert!(r.success);
+    let e = error(&t, &fkin_space(&m, &s, &theta).unwrap());
+    assert!((e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt() <= 1e-3);
+    assert!((e[3] * e[3] + e[4] * e[4] + e[5] * e[5]).sqrt() <= 1e-4);
+}
+
+#[test]
+fn bad_input_is_an_error_and_writes_nothing() {
+    let (m, s, lo, hi) = ur5();
+    let ok = IkOptions::default();
+    let cat = |r: modern_robotics::Result<IkSolver>| r.unwrap_err().category();
+    let mut bad_lo = lo.clone();
+    bad_lo[2] = 4.0;
+    assert_eq!(
+        cat(IkSolver::new(IkForm::Space, &m, &s, &bad_lo, &hi, ok)),
+        "invalid_argument"
+    );
+    assert_eq!(
+        cat(IkSolver::new(IkForm::Space, &m, &s, &lo[..5], &hi, ok)),
+        "dimension_mismatch"
+    );
+    assert_eq!(
+        cat(IkSolver::new(
+            IkForm::Space,
+            &m,
+            &DMatrix::zeros(5, 6),
+            &lo,
+            &hi,
+            ok
+        )),
+        "dimension_mismatch"
+    );
+    let none = IkOptions {
+        max_time: None,
+        max_iterations: None,
+        ..ok
+    };
+    assert_eq!(
+        cat(IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, none)),
+        "invalid_argument"
+    );
+    let zero = IkOptions {
+        tolerance: IkTolerance::Components(0.0),
+        ..ok
+    };
+    assert_eq!(
+        cat(IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, zero)),
+        "invalid_argument"
+    );
+
+    let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, ok).unwrap();
+    let t = fkin_space(&m, &s, &DVector::zeros(6)).unwrap();
+    let mut theta = vec![7.0; 6];
+    let mut nan_t = t;
+    nan_t[(0, 3)] = f64::NAN;
+    let mut scaled = t;
+    scaled[(0, 0)] *= 1.01;
+    let mut outside = vec![0.0; 6];
+    outside[2] = 3.5;
+    let mut nan_g = vec![0.0; 6];
+    nan_g[0] = f64::NAN;
+    for (target, guess, want) in [
+        (nan_t, vec![0.0; 6], "invalid_argument"),
+        (scaled, vec![0.0; 6], "invalid_argument"),
+        (t, outside, "invalid_argument"),
+        (t, nan_g, "invalid_argument"),
+        (t, vec![0.0; 5], "dimension_mismatch"),
+    ] {
+        let e = solver.solve(&target, &guess, &mut theta).unwrap_err();
+        assert_eq!(e.category(), want, "{e}");
+        assert_eq!(theta, vec![7.0; 6], "an error wrote to theta");
+    }
+    assert_eq!(
+        solver
+            .solve(&t, &[0.0; 6], &mut theta[..5])
+            .unwrap_err()
+            .category(),
+        "dimension_mismatch"
+    );
+}
