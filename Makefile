@@ -31,6 +31,7 @@ include mk/deps.mk
 -include mk/fixtures.mk
 -include mk/conformance.mk
 -include mk/bench.mk
+-include mk/ik.mk
 
 .PHONY: help test
 help:

@@ -29,6 +29,27 @@
 #include <stddef.h>
 
 /**
+ * `form` of [`mr_ik_solver_new`]: the screw axes are Slist (space frame, Eq. 4.14).
+ */
+#define MR_IK_FORM_SPACE 0
+
+/**
+ * `form` of [`mr_ik_solver_new`]: the screw axes are Blist (end-effector frame, Eq. 4.16).
+ */
+#define MR_IK_FORM_BODY 1
+
+/**
+ * `tolerance_kind`: every component of the error twist (KDL's `diffRelative`: rotation
+ * vector of R_dᵀR and R_dᵀ(p − p_d), in the target frame) within `tolerance`.
+ */
+#define MR_IK_TOLERANCE_COMPONENTS 0
+
+/**
+ * `tolerance_kind`: the reference's test on the same error, ‖ω‖ ≤ eomg and ‖v‖ ≤ ev.
+ */
+#define MR_IK_TOLERANCE_NORMS 1
+
+/**
  * The result of every `mr_*` function. The numbers are stable (part of the ABI).
  *
  * The first three failures are the error categories shared by every surface of the project
@@ -72,10 +93,79 @@ typedef enum mr_status {
 } mr_status;
 
 /**
+ * An opaque prepared chain with its limits and workspace. Created by
+ * [`mr_ik_solver_new`], released by [`mr_ik_solver_free`].
+ */
+typedef struct mr_ik_solver mr_ik_solver;
+
+/**
  * An opaque prepared robot (see the module docs). Created by [`mr_model_new`], released
  * by [`mr_model_free`].
  */
 typedef struct mr_model mr_model;
+
+/**
+ * Options of the solver. Fill with [`mr_ik_options_default`], then change fields;
+ * `struct_size` must stay `sizeof(mr_ik_options)` (it lets later versions add fields).
+ */
+typedef struct mr_ik_options {
+    /**
+     * `sizeof(mr_ik_options)`, set by `mr_ik_options_default`.
+     */
+    size_t struct_size;
+    /**
+     * `MR_IK_TOLERANCE_COMPONENTS` (default) or `MR_IK_TOLERANCE_NORMS`.
+     */
+    unsigned int tolerance_kind;
+    /**
+     * Bound on every error component (default 1e-5; metres and radians).
+     */
+    double tolerance;
+    /**
+     * Bound on ‖ω‖ for `MR_IK_TOLERANCE_NORMS` (default 1e-5 rad).
+     */
+    double eomg;
+    /**
+     * Bound on ‖v‖ for `MR_IK_TOLERANCE_NORMS` (default 1e-5 m).
+     */
+    double ev;
+    /**
+     * Wall-clock budget of one solve in seconds (default 0.005); 0: no time limit.
+     */
+    double max_time_s;
+    /**
+     * Cap on the steps of one solve (default 0: no cap). With a cap and no time limit the
+     * answer is deterministic.
+     */
+    unsigned long long max_iterations;
+    /**
+     * Seed of the restart generator (SplitMix64, re-seeded at every solve; default 0x5EED).
+     */
+    unsigned long long seed;
+} mr_ik_options;
+
+/**
+ * What one solve found (θ goes to the caller's buffer).
+ */
+typedef struct mr_ik_result {
+    /**
+     * The returned θ meets the tolerance.
+     */
+    bool success;
+    /**
+     * Steps taken over all attempts.
+     */
+    unsigned long long iterations;
+    /**
+     * Random restarts taken (0: the answer comes from the caller's guess).
+     */
+    unsigned long long restarts;
+    /**
+     * The error of the returned θ in the target frame: rotation vector of R_dᵀR, then
+     * R_dᵀ(p − p_d).
+     */
+    double error[6];
+} mr_ik_result;
 
 #ifdef __cplusplus
 extern "C" {
@@ -590,6 +680,97 @@ enum mr_status mr_fkin_space(const double *m,
                              const double *thetalist,
                              size_t thetalist_len,
                              double *t_out);
+
+/**
+ * Fills `options_out` with the defaults: components within 1e-5, a 5 ms budget, no
+ * iteration cap, seed 0x5EED.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `options_out` must be null or writable.
+ */
+enum mr_status mr_ik_options_default(struct mr_ik_options *options_out);
+
+/**
+ * Prepares the chain `(M, screws)` with joint limits `lower ≤ θ ≤ upper` (±INFINITY for
+ * an unbounded side) for many solves.
+ *
+ * - `form`: `MR_IK_FORM_SPACE` (screws = Slist) or `MR_IK_FORM_BODY` (screws = Blist);
+ *   `m`: M, 16 doubles; `screws`, `screws_rows`, `screws_cols`: 6×n;
+ *   `lower`/`lower_len`, `upper`/`upper_len`: n limits each; `options`: from
+ *   `mr_ik_options_default` (NULL: the defaults).
+ * - `solver_out`: receives the new handle (release it with `mr_ik_solver_free`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (screws
+ * not 6 rows, limits not n entries); `MR_STATUS_INVALID_ARGUMENT` (form not 0/1, a
+ * non-finite M or screw, a NaN limit, lower > upper, bad options, neither a time budget
+ * nor an iteration cap).
+ *
+ * # Safety
+ *
+ * Every pointer must point to the number of doubles its sizes give (NULL allowed only for
+ * a count of 0, and for `options`); `solver_out` must be writable.
+ */
+enum mr_status mr_ik_solver_new(unsigned int form,
+                                const double *m,
+                                const double *screws,
+                                size_t screws_rows,
+                                size_t screws_cols,
+                                const double *lower,
+                                size_t lower_len,
+                                const double *upper,
+                                size_t upper_len,
+                                const struct mr_ik_options *options,
+                                struct mr_ik_solver **solver_out);
+
+/**
+ * Releases a handle from `mr_ik_solver_new` (NULL is accepted and ignored).
+ *
+ * # Safety
+ *
+ * `solver` must be null or a live handle, not used afterwards.
+ */
+void mr_ik_solver_free(struct mr_ik_solver *solver);
+
+/**
+ * The number of joints n of `solver`, into `n_out`.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `solver` must be null or a live handle; `n_out` must be writable.
+ */
+enum mr_status mr_ik_solver_dof(const struct mr_ik_solver *solver, size_t *n_out);
+
+/**
+ * Solves `T(θ) = t` from `guess`: θ into `theta_out` (capacity `theta_cap` ≥ n), the
+ * report into `result_out`. Allocates nothing.
+ *
+ * - `t`: the target, 16 doubles (column-major 4×4); `guess`/`guess_len`: n joint values
+ *   within the limits (a guess outside them is rejected, not clamped).
+ *
+ * Returns `MR_STATUS_OK` (also when the target was not reached: see
+ * `result_out->success`); `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (guess
+ * not n entries); `MR_STATUS_BUFFER_TOO_SMALL` (`theta_cap < n`);
+ * `MR_STATUS_INVALID_ARGUMENT` (a non-finite target or guess, a target that is not rigid,
+ * a guess outside the limits). Nothing is written unless `MR_STATUS_OK`.
+ *
+ * # Safety
+ *
+ * `solver` must be a live handle not used concurrently; `t` 16 readable doubles; `guess`
+ * `guess_len` readable doubles; `theta_out` `theta_cap` writable doubles; `result_out`
+ * writable.
+ */
+enum mr_status mr_ik_solve(struct mr_ik_solver *solver,
+                           const double *t,
+                           const double *guess,
+                           size_t guess_len,
+                           double *theta_out,
+                           size_t theta_cap,
+                           struct mr_ik_result *result_out);
 
 /**
  * IKinBody: Newton–Raphson inverse kinematics in the body frame (Algorithm of §6.2.2): at

@@ -35,6 +35,7 @@ mod buffers;
 pub mod control;
 pub mod dynamics;
 pub mod forward_kinematics;
+pub mod ik;
 pub mod inverse_kinematics;
 pub mod model;
 pub mod rigid_body;
@@ -45,6 +46,7 @@ pub use boundary::{mr_last_error, mr_last_error_message, mr_status, mr_status_st
 pub use control::*;
 pub use dynamics::*;
 pub use forward_kinematics::*;
+pub use ik::*;
 pub use inverse_kinematics::*;
 pub use model::*;
 pub use rigid_body::*;

@@ -25,6 +25,7 @@
 
 #include "check.hpp"
 #include "inputs.hpp"
+#include "ik.hpp"
 
 #ifndef MR_CONFORMANCE_BACKEND
 #define MR_CONFORMANCE_BACKEND "cpp"
@@ -374,6 +375,19 @@ struct Run {
   }
 };
 
+// Adds the results of the IK property cases (ik.hpp) to the run.
+void merge_ik(Run& run, const mrconf::IkRun& ik) {
+  run.files += ik.files;
+  if (ik.stats.cases == 0 && ik.errors.empty()) return;
+  mrconf::Stats& s = run.stats[mrconf::kIkFunction];
+  s.cases += ik.stats.cases;
+  s.passed += ik.stats.passed;
+  s.failed += ik.stats.failed;
+  s.max_abs_err = std::max(s.max_abs_err, ik.stats.max_abs_err);
+  for (const auto& f : ik.failures) run.failures.push_back(f);
+  for (const auto& e : ik.errors) run.error(e.at("file").get<std::string>(), e.at("message").get<std::string>());
+}
+
 std::string index_text(const std::vector<std::size_t>& idx) {
   std::string s;
   for (std::size_t i = 0; i < idx.size(); ++i) s += (i ? ", " : "") + std::to_string(idx[i]);
@@ -517,6 +531,11 @@ void run_file(Run& run, const fs::path& path) {
   if (!doc.contains("function") || !doc.at("function").is_string())
     return run.error(file, "\"function\" missing");
   const std::string function = doc.at("function").get<std::string>();
+  if (function == mrconf::kIkFunction) {
+    mrconf::IkRun ik;
+    mrconf::run_ik_doc(file, doc, ik);
+    return merge_ik(run, ik);
+  }
   if (!dispatch().count(function)) return run.error(file, "unknown function '" + function + "'");
   mrconf::Tol file_tol;
   if (doc.contains("tolerance")) {
@@ -573,6 +592,9 @@ int main(int argc, char** argv) {
     std::sort(files.begin(), files.end());
     if (files.empty()) run.error(opts.fixtures, "no *.json fixture files");
     for (const auto& f : files) run_file(run, f);
+    mrconf::IkRun ik;
+    mrconf::run_ik_dir(root / "ik", ik);
+    merge_ik(run, ik);
   } else {
     run.error(opts.fixtures, "cannot read: not a file or directory");
   }

@@ -20,5 +20,6 @@
 #include "modern_robotics/trajectory.hpp"
 #include "modern_robotics/control.hpp"
 #include "modern_robotics/model.hpp"
+#include "modern_robotics/ik_robust.hpp"
 
 #endif  // MODERN_ROBOTICS_RUST_MODERN_ROBOTICS_HPP

@@ -1,0 +1,334 @@
+//! The robust inverse-kinematics solver (`modern_robotics::IkSolver`) through the C ABI:
+//! joint limits, seeded random restarts, a time budget and/or an iteration cap (the
+//! algorithm is described in docs/SPEC.md, "Robust inverse kinematics").
+//!
+//! `mr_ik_options_default` fills the options; `mr_ik_solver_new` prepares a chain with its
+//! limits once (it allocates the workspace); `mr_ik_solve` solves one target without
+//! allocating; `mr_ik_solver_free` releases the handle. A handle owns a workspace: one
+//! handle must not be used by two threads at once. Outputs are written only on
+//! `MR_STATUS_OK`; a target that is not reached within the budget is not an error (the
+//! result's `success` is false and θ is the best joint vector found, within the limits).
+
+use modern_robotics::{Error, IkForm, IkOptions, IkReport, IkSolver, IkTolerance};
+use std::os::raw::{c_uint, c_ulonglong};
+use std::time::Duration;
+
+use crate::boundary::{call, mr_status, Fail};
+use crate::buffers::{dmat, dvec, mat4, Out, Scalar};
+
+/// `form` of [`mr_ik_solver_new`]: the screw axes are Slist (space frame, Eq. 4.14).
+pub const MR_IK_FORM_SPACE: c_uint = 0;
+/// `form` of [`mr_ik_solver_new`]: the screw axes are Blist (end-effector frame, Eq. 4.16).
+pub const MR_IK_FORM_BODY: c_uint = 1;
+/// `tolerance_kind`: every component of the error twist (KDL's `diffRelative`: rotation
+/// vector of R_dᵀR and R_dᵀ(p − p_d), in the target frame) within `tolerance`.
+pub const MR_IK_TOLERANCE_COMPONENTS: c_uint = 0;
+/// `tolerance_kind`: the reference's test on the same error, ‖ω‖ ≤ eomg and ‖v‖ ≤ ev.
+pub const MR_IK_TOLERANCE_NORMS: c_uint = 1;
+
+/// Options of the solver. Fill with [`mr_ik_options_default`], then change fields;
+/// `struct_size` must stay `sizeof(mr_ik_options)` (it lets later versions add fields).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+#[allow(non_camel_case_types)]
+pub struct mr_ik_options {
+    /// `sizeof(mr_ik_options)`, set by `mr_ik_options_default`.
+    pub struct_size: usize,
+    /// `MR_IK_TOLERANCE_COMPONENTS` (default) or `MR_IK_TOLERANCE_NORMS`.
+    pub tolerance_kind: c_uint,
+    /// Bound on every error component (default 1e-5; metres and radians).
+    pub tolerance: f64,
+    /// Bound on ‖ω‖ for `MR_IK_TOLERANCE_NORMS` (default 1e-5 rad).
+    pub eomg: f64,
+    /// Bound on ‖v‖ for `MR_IK_TOLERANCE_NORMS` (default 1e-5 m).
+    pub ev: f64,
+    /// Wall-clock budget of one solve in seconds (default 0.005); 0: no time limit.
+    pub max_time_s: f64,
+    /// Cap on the steps of one solve (default 0: no cap). With a cap and no time limit the
+    /// answer is deterministic.
+    pub max_iterations: c_ulonglong,
+    /// Seed of the restart generator (SplitMix64, re-seeded at every solve; default 0x5EED).
+    pub seed: c_ulonglong,
+}
+
+/// What one solve found (θ goes to the caller's buffer).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+#[allow(non_camel_case_types)]
+pub struct mr_ik_result {
+    /// The returned θ meets the tolerance.
+    pub success: bool,
+    /// Steps taken over all attempts.
+    pub iterations: c_ulonglong,
+    /// Random restarts taken (0: the answer comes from the caller's guess).
+    pub restarts: c_ulonglong,
+    /// The error of the returned θ in the target frame: rotation vector of R_dᵀR, then
+    /// R_dᵀ(p − p_d).
+    pub error: [f64; 6],
+}
+
+/// An opaque prepared chain with its limits and workspace. Created by
+/// [`mr_ik_solver_new`], released by [`mr_ik_solver_free`].
+#[allow(non_camel_case_types)]
+pub struct mr_ik_solver {
+    solver: IkSolver,
+    guess: Vec<f64>,
+    theta: Vec<f64>,
+}
+
+fn defaults() -> mr_ik_options {
+    let d = IkOptions::default();
+    mr_ik_options {
+        struct_size: std::mem::size_of::<mr_ik_options>(),
+        tolerance_kind: MR_IK_TOLERANCE_COMPONENTS,
+        tolerance: 1e-5,
+        eomg: 1e-5,
+        ev: 1e-5,
+        max_time_s: d.max_time.map_or(0.0, |t| t.as_secs_f64()),
+        max_iterations: 0,
+        seed: d.seed,
+    }
+}
+
+fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail> {
+    let bad = |m: String| Fail::Core(Error::invalid(function, m));
+    if o.struct_size != std::mem::size_of::<mr_ik_options>() {
+        return Err(bad(format!(
+            "options.struct_size = {} but sizeof(mr_ik_options) = {} (fill it with mr_ik_options_default)",
+            o.struct_size,
+            std::mem::size_of::<mr_ik_options>()
+        )));
+    }
+    let tolerance = match o.tolerance_kind {
+        MR_IK_TOLERANCE_COMPONENTS => IkTolerance::Components(o.tolerance),
+        MR_IK_TOLERANCE_NORMS => IkTolerance::Norms {
+            eomg: o.eomg,
+            ev: o.ev,
+        },
+        k => return Err(bad(format!("options.tolerance_kind = {k} is not 0 or 1"))),
+    };
+    if !(o.max_time_s >= 0.0 && o.max_time_s.is_finite()) {
+        return Err(bad(format!(
+            "options.max_time_s = {} must be a finite number >= 0",
+            o.max_time_s
+        )));
+    }
+    Ok(IkOptions {
+        tolerance,
+        max_time: (o.max_time_s > 0.0).then(|| Duration::from_secs_f64(o.max_time_s)),
+        max_iterations: (o.max_iterations > 0)
+            .then(|| usize::try_from(o.max_iterations).unwrap_or(usize::MAX)),
+        seed: o.seed,
+    })
+}
+
+/// Fills `options_out` with the defaults: components within 1e-5, a 5 ms budget, no
+/// iteration cap, seed 0x5EED.
+///
+/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+///
+/// # Safety
+///
+/// `options_out` must be null or writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_ik_options_default(options_out: *mut mr_ik_options) -> mr_status {
+    call("IKSolver", || {
+        let out = Scalar::new(options_out, "options_out")?;
+        // SAFETY: non-null and writable (caller's contract).
+        unsafe { out.write(defaults()) };
+        Ok(())
+    })
+}
+
+/// Prepares the chain `(M, screws)` with joint limits `lower ≤ θ ≤ upper` (±INFINITY for
+/// an unbounded side) for many solves.
+///
+/// - `form`: `MR_IK_FORM_SPACE` (screws = Slist) or `MR_IK_FORM_BODY` (screws = Blist);
+///   `m`: M, 16 doubles; `screws`, `screws_rows`, `screws_cols`: 6×n;
+///   `lower`/`lower_len`, `upper`/`upper_len`: n limits each; `options`: from
+///   `mr_ik_options_default` (NULL: the defaults).
+/// - `solver_out`: receives the new handle (release it with `mr_ik_solver_free`).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (screws
+/// not 6 rows, limits not n entries); `MR_STATUS_INVALID_ARGUMENT` (form not 0/1, a
+/// non-finite M or screw, a NaN limit, lower > upper, bad options, neither a time budget
+/// nor an iteration cap).
+///
+/// # Safety
+///
+/// Every pointer must point to the number of doubles its sizes give (NULL allowed only for
+/// a count of 0, and for `options`); `solver_out` must be writable.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_ik_solver_new(
+    form: c_uint,
+    m: *const f64,
+    screws: *const f64,
+    screws_rows: usize,
+    screws_cols: usize,
+    lower: *const f64,
+    lower_len: usize,
+    upper: *const f64,
+    upper_len: usize,
+    options: *const mr_ik_options,
+    solver_out: *mut *mut mr_ik_solver,
+) -> mr_status {
+    const F: &str = "IKSolver";
+    call(F, || {
+        let out = Scalar::new(solver_out, "solver_out")?;
+        // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
+        let (m, s, lo, hi) = unsafe {
+            (
+                mat4(m, "M")?,
+                dmat(screws, screws_rows, screws_cols, "screws")?,
+                dvec(lower, lower_len, "lower")?,
+                dvec(upper, upper_len, "upper")?,
+            )
+        };
+        // SAFETY: null or a readable mr_ik_options (caller's contract).
+        let opts = match unsafe { options.as_ref() } {
+            None => IkOptions::default(),
+            Some(o) => convert(F, o)?,
+        };
+        let form = match form {
+            MR_IK_FORM_SPACE => IkForm::Space,
+            MR_IK_FORM_BODY => IkForm::Body,
+            f => {
+                return Err(Fail::Core(Error::invalid(
+                    F,
+                    format!("form = {f} is not MR_IK_FORM_SPACE (0) or MR_IK_FORM_BODY (1)"),
+                )))
+            }
+        };
+        let solver = IkSolver::new(form, &m, &s, lo.as_slice(), hi.as_slice(), opts)?;
+        let n = solver.dof();
+        let h = Box::new(mr_ik_solver {
+            solver,
+            guess: vec![0.0; n],
+            theta: vec![0.0; n],
+        });
+        // SAFETY: non-null and writable (caller's contract).
+        unsafe { out.write(Box::into_raw(h)) };
+        Ok(())
+    })
+}
+
+/// Releases a handle from `mr_ik_solver_new` (NULL is accepted and ignored).
+///
+/// # Safety
+///
+/// `solver` must be null or a live handle, not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn mr_ik_solver_free(solver: *mut mr_ik_solver) {
+    if !solver.is_null() {
+        // SAFETY: a live handle from `Box::into_raw` in `mr_ik_solver_new`.
+        drop(unsafe { Box::from_raw(solver) });
+    }
+}
+
+/// The number of joints n of `solver`, into `n_out`.
+///
+/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+///
+/// # Safety
+///
+/// `solver` must be null or a live handle; `n_out` must be writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_ik_solver_dof(
+    solver: *const mr_ik_solver,
+    n_out: *mut usize,
+) -> mr_status {
+    call("IKSolver", || {
+        let out = Scalar::new(n_out, "n_out")?;
+        // SAFETY: null or a live handle (caller's contract).
+        let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
+            arg: "solver",
+            len: 1,
+        })?;
+        // SAFETY: non-null and writable.
+        unsafe { out.write(h.solver.dof()) };
+        Ok(())
+    })
+}
+
+/// Solves `T(θ) = t` from `guess`: θ into `theta_out` (capacity `theta_cap` ≥ n), the
+/// report into `result_out`. Allocates nothing.
+///
+/// - `t`: the target, 16 doubles (column-major 4×4); `guess`/`guess_len`: n joint values
+///   within the limits (a guess outside them is rejected, not clamped).
+///
+/// Returns `MR_STATUS_OK` (also when the target was not reached: see
+/// `result_out->success`); `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (guess
+/// not n entries); `MR_STATUS_BUFFER_TOO_SMALL` (`theta_cap < n`);
+/// `MR_STATUS_INVALID_ARGUMENT` (a non-finite target or guess, a target that is not rigid,
+/// a guess outside the limits). Nothing is written unless `MR_STATUS_OK`.
+///
+/// # Safety
+///
+/// `solver` must be a live handle not used concurrently; `t` 16 readable doubles; `guess`
+/// `guess_len` readable doubles; `theta_out` `theta_cap` writable doubles; `result_out`
+/// writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_ik_solve(
+    solver: *mut mr_ik_solver,
+    t: *const f64,
+    guess: *const f64,
+    guess_len: usize,
+    theta_out: *mut f64,
+    theta_cap: usize,
+    result_out: *mut mr_ik_result,
+) -> mr_status {
+    call("IKSolver", || {
+        // SAFETY: null or a live handle (caller's contract).
+        let h = unsafe { solver.as_mut() }.ok_or(Fail::Null {
+            arg: "solver",
+            len: 1,
+        })?;
+        let n = h.solver.dof();
+        // SAFETY: 16 readable doubles.
+        let target = unsafe { mat4(t, "T") }?;
+        if guess_len != n {
+            return Err(Fail::Core(Error::dimension(
+                "IKSolver",
+                format!("guess has {guess_len} entries but the chain has {n} joints"),
+            )));
+        }
+        if n > 0 {
+            if guess.is_null() {
+                return Err(Fail::Null {
+                    arg: "guess",
+                    len: n,
+                });
+            }
+            // SAFETY: n readable doubles; the handle's buffer does not overlap them.
+            unsafe { std::ptr::copy_nonoverlapping(guess, h.guess.as_mut_ptr(), n) };
+        }
+        let out = Out::sized(theta_out, theta_cap, "theta_out")?;
+        out.fits(n)?;
+        let res = Scalar::new(result_out, "result_out")?;
+        // Two outputs that overlap are refused (nothing written).
+        let (a0, a1) = (theta_out as usize, theta_out as usize + n * 8);
+        let (b0, b1) = (
+            result_out as usize,
+            result_out as usize + std::mem::size_of::<mr_ik_result>(),
+        );
+        if n > 0 && a0 < b1 && b0 < a1 {
+            return Err(Fail::Core(Error::invalid(
+                "IKSolver",
+                "theta_out and result_out overlap",
+            )));
+        }
+        let report: IkReport = h.solver.solve(&target, &h.guess, &mut h.theta)?;
+        // SAFETY: `fits(n)` succeeded; the buffers are writable (caller's contract).
+        unsafe {
+            out.write(&h.theta);
+            res.write(mr_ik_result {
+                success: report.success,
+                iterations: report.iterations as c_ulonglong,
+                restarts: report.restarts as c_ulonglong,
+                error: report.error,
+            });
+        }
+        Ok(())
+    })
+}

@@ -1,0 +1,171 @@
+/// \file ik_robust.hpp
+/// \brief Inverse kinematics for real arms: joint limits, seeded random restarts, a time
+/// budget and/or an iteration cap.
+///
+/// IKinSpace/IKinBody are the textbook's Newton–Raphson (§6.2), exactly as the reference
+/// runs it. mr::IkSolver is the solver for a real arm, the same algorithm as the Rust
+/// crate's `IkSolver` (docs/SPEC.md, "Robust inverse kinematics"):
+///  - damped least squares with error-dependent damping (Sugihara 2011):
+///    Δθ = Jᵀ (J Jᵀ + λI)⁻¹ e, λ = μ(½‖e‖² + 1e-6), e = (rotation vector of R_d Rᵀ,
+///    p_d − p) and J the space Jacobian (Eq. 5.11) with its linear part taken at the tip;
+///    a step that does not reduce the error is rejected and μ grows tenfold;
+///  - joint limits by projection: joints at a limit whose step points outward are held
+///    (an active set), every iterate is wrapped by turns where that lands inside the limits,
+///    then clamped;
+///  - random restarts within the limits (SplitMix64 seeded with IkOptions::seed at every
+///    call) when an attempt stalls (8 steps without a 0.1 % reduction, or 100 steps);
+///  - up to three Gauss–Newton polishing steps once the tolerance is met.
+/// The tolerance is measured as KDL's diffRelative: every component of (rotation vector of
+/// R_dᵀR, R_dᵀ(p − p_d)) within 1e-5 by default.
+#ifndef MODERN_ROBOTICS_IK_ROBUST_HPP
+#define MODERN_ROBOTICS_IK_ROBUST_HPP
+
+#include <armadillo>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace mr {
+
+/// \brief Whether the screw axes are Slist (space frame, Eq. 4.14) or Blist (end-effector
+/// frame, Eq. 4.16).
+enum class IkForm { Space, Body };
+
+/// \brief When the pose error counts as solved.
+struct IkTolerance {
+  /// \brief Which test applies.
+  enum class Kind {
+    Components,  ///< every component of the target-frame error within `components`
+    Norms        ///< the reference's test: ‖ω‖ ≤ eomg and ‖v‖ ≤ ev on the same error
+  };
+  Kind kind = Kind::Components;  ///< the test (default Components)
+  double components = 1e-5;      ///< bound on every component (metres and radians)
+  double eomg = 1e-5;            ///< bound on ‖ω‖ (radians) for Kind::Norms
+  double ev = 1e-5;              ///< bound on ‖v‖ (metres) for Kind::Norms
+};
+
+/// \brief Options of mr::IkSolver; the defaults are the Rust crate's.
+struct IkOptions {
+  IkTolerance tolerance;                      ///< default: components within 1e-5
+  std::optional<double> max_time_s = 0.005;   ///< wall-clock budget per call (default 5 ms)
+  std::optional<std::size_t> max_iterations;  ///< step cap per call (default none)
+  std::uint64_t seed = 0x5EED;                ///< seed of the restart generator
+};
+
+/// \brief What one call found (θ goes to the caller's vector).
+struct IkReport {
+  bool success = false;         ///< the returned θ meets the tolerance
+  std::size_t iterations = 0;   ///< steps over all attempts
+  std::size_t restarts = 0;     ///< random restarts taken
+  std::array<double, 6> error{};  ///< target-frame error of θ: rotvec(R_dᵀR), R_dᵀ(p − p_d)
+  /// \brief The largest absolute component of `error`.
+  double max_error() const;
+};
+
+/// \brief An inverse-kinematics solver for one chain with joint limits. Build once, call
+/// solve() many times: a call allocates nothing (when `theta` already has n entries).
+/// Not thread-safe: one solver per thread.
+class IkSolver {
+ public:
+  /// \brief Prepares the chain.
+  /// \param[in] form IkForm::Space (screws = Slist) or IkForm::Body (screws = Blist)
+  /// \param[in] M home configuration, 4×4
+  /// \param[in] screws 6×n screw axes
+  /// \param[in] lower n lower limits (-∞ allowed)
+  /// \param[in] upper n upper limits (+∞ allowed)
+  /// \param[in] options solver options
+  /// \throws mr::dimension_mismatch screws not 6 rows, M not 4×4, limits not n entries
+  /// \throws mr::invalid_value non-finite M or screws, NaN limit, lower > upper, bad options
+  IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws, const arma::vec& lower,
+           const arma::vec& upper, const IkOptions& options = IkOptions());
+
+  /// \brief Solves T(θ) = T from `guess` into `theta` (resized to n if it has another
+  /// size). θ lies within the limits; when no attempt met the tolerance within the budget it
+  /// is the best joint vector found and `success` is false.
+  /// \param[in] T target, 4×4 rigid transform
+  /// \param[in] guess n joint values within the limits (outside: rejected, not clamped)
+  /// \param[out] theta the answer (written only when no exception is thrown)
+  /// \return the report
+  /// \throws mr::dimension_mismatch T not 4×4 or guess not n entries
+  /// \throws mr::invalid_value non-finite T or guess, T not rigid, guess outside the limits
+  IkReport solve(const arma::mat& T, const arma::vec& guess, arma::vec& theta);
+
+  /// \brief solve() returning θ in a new vector.
+  /// \param[in] T target
+  /// \param[in] guess initial guess
+  /// \return θ and the report
+  std::pair<arma::vec, IkReport> solve(const arma::mat& T, const arma::vec& guess);
+
+  /// \brief The number of joints.
+  std::size_t dof() const { return n_; }
+  /// \brief The options in force.
+  const IkOptions& options() const { return options_; }
+
+ private:
+  struct Axis {
+    double w[3];
+    double v[3];
+    double k;
+    bool revolute;
+    double period;  // 0: no wrapping
+  };
+  struct Eval {
+    double r[9];  // row-major
+    double p[3];
+    double e[6];
+    double cost;
+  };
+  void eval(const std::vector<double>& theta, const double rd[9], const double pd[3], bool jac,
+            Eval& out);
+  bool step(const double e[6], double lambda);
+  double project(std::size_t i, double t) const;
+  void random_start(std::uint64_t& state);
+  IkReport run(const double rd[9], const double pd[3]);
+  void polish(const double rd[9], const double pd[3], Eval& cur, std::size_t& iterations,
+              std::size_t max_iter);
+
+  std::size_t n_;
+  std::vector<Axis> axes_;
+  double mr_[9];
+  double mp_[3];
+  std::vector<double> lower_, upper_;
+  IkOptions options_;
+  std::vector<std::array<double, 6>> jac_;
+  std::vector<double> theta_, trial_, best_;
+  std::vector<char> held_;
+};
+
+/// \brief One-shot solve in the space form (builds an IkSolver, so it allocates).
+/// \param[in] Slist 6×n screw axes in the space frame
+/// \param[in] M home configuration
+/// \param[in] T target
+/// \param[in] thetalist0 initial guess within the limits
+/// \param[in] lower lower limits
+/// \param[in] upper upper limits
+/// \param[in] options solver options
+/// \return θ and the report
+std::pair<arma::vec, IkReport> IKinSpaceLimited(const arma::mat& Slist, const arma::mat& M,
+                                                const arma::mat& T, const arma::vec& thetalist0,
+                                                const arma::vec& lower, const arma::vec& upper,
+                                                const IkOptions& options = IkOptions());
+
+/// \brief One-shot solve in the body form; see IKinSpaceLimited.
+/// \param[in] Blist 6×n screw axes in the end-effector frame
+/// \param[in] M home configuration
+/// \param[in] T target
+/// \param[in] thetalist0 initial guess within the limits
+/// \param[in] lower lower limits
+/// \param[in] upper upper limits
+/// \param[in] options solver options
+/// \return θ and the report
+std::pair<arma::vec, IkReport> IKinBodyLimited(const arma::mat& Blist, const arma::mat& M,
+                                               const arma::mat& T, const arma::vec& thetalist0,
+                                               const arma::vec& lower, const arma::vec& upper,
+                                               const IkOptions& options = IkOptions());
+
+}  // namespace mr
+
+#endif  // MODERN_ROBOTICS_IK_ROBUST_HPP
