@@ -96,6 +96,11 @@ def sample_q(rng, lo, hi, margin=0.0):
 
 
 def mid(lo, hi):
+    with np.errstate(invalid="ignore"):
+        return _mid(lo, hi)
+
+
+def _mid(lo, hi):
     return np.where(np.isfinite(lo) & np.isfinite(hi), (lo + hi) / 2,
                     np.where(np.isfinite(lo), lo, np.where(np.isfinite(hi), hi, 0.0)))
 
