@@ -20,7 +20,8 @@ IK_KDL_PKG    := liborocos-kdl-dev
 TEST_TARGETS += test-ik
 
 test-ik: deps-rust
-	cargo test -j $(JOBS) --release --locked -p modern_robotics --test ik_robust --test ik_robust_alloc --lib ik_robust
+	cargo test -j $(JOBS) --release --locked -p modern_robotics --test ik_robust --test ik_robust_alloc
+	cargo test -j $(JOBS) --release --locked -p modern_robotics --lib ik_robust
 	cargo build -j $(JOBS) --release --locked -p mr_conformance
 	$(ROOT)/target/release/mr_conformance fixtures/ik/IKSolver.json
 

@@ -219,21 +219,29 @@ fn unreachable_target_reports_failure_with_theta_in_the_limits() {
     let (m, s, lo, hi) = ur5();
     let mut t = Matrix4::identity();
     t[(0, 3)] = 3.0; // the UR5 reaches about 0.95 m
-    for options in [
-        capped(3000),
-        IkOptions {
-            max_time: Some(Duration::from_micros(200)),
-            ..IkOptions::default()
-        },
+                     // With an iteration cap the search is deterministic; with a (short) time budget only
+                     // the outcome is checked, not how far the search got (that depends on the machine).
+    for (options, capped_run) in [
+        (capped(3000), true),
+        (
+            IkOptions {
+                max_time: Some(Duration::from_micros(200)),
+                ..IkOptions::default()
+            },
+            false,
+        ),
     ] {
         let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, options).unwrap();
         let mut theta = vec![f64::NAN; 6];
         let r = solver.solve(&t, &[0.0; 6], &mut theta).unwrap();
         assert!(!r.success);
-        assert!(r.restarts > 0);
         for i in 0..6 {
             assert!(theta[i] >= lo[i] && theta[i] <= hi[i]);
         }
+        if !capped_run {
+            continue;
+        }
+        assert!(r.restarts > 0 && r.iterations == 3000, "{r:?}");
         // The best θ found points the arm at the target: it is stretched along +x.
         let fk = fkin_space(&m, &s, &DVector::from_column_slice(&theta)).unwrap();
         assert!(fk[(0, 3)] > 0.8, "best reach {}", fk[(0, 3)]);
