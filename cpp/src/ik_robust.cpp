@@ -264,6 +264,7 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
   lower_.assign(lower.begin(), lower.end());
   upper_.assign(upper.begin(), upper.end());
   jac_.assign(n_, std::array<double, 6>{});
+  jac_trial_.assign(n_, std::array<double, 6>{});
   theta_.assign(n_, 0.0);
   trial_.assign(n_, 0.0);
   best_.assign(n_, 0.0);
@@ -271,7 +272,7 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
 }
 
 void IkSolver::eval(const std::vector<double>& theta, const double rd[9], const double pd[3],
-                    bool jac, Eval& out) {
+                    std::vector<std::array<double, 6>>* jac, Eval& out) {
   double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   double p[3] = {0, 0, 0};
   for (std::size_t i = 0; i < n_; ++i) {
@@ -283,7 +284,7 @@ void IkSolver::eval(const std::vector<double>& theta, const double rd[9], const 
       mulv(r, w0, w);
       mulv(r, v0, rv);
       cross(p, w, pw);
-      auto& c = jac_[i];
+      auto& c = (*jac)[i];
       for (int k = 0; k < 3; ++k) {
         c[k] = w[k];
         c[3 + k] = pw[k] + rv[k];
@@ -324,7 +325,7 @@ void IkSolver::eval(const std::vector<double>& theta, const double rd[9], const 
   std::copy(rn, rn + 9, out.r);
   std::copy(p, p + 3, out.p);
   if (jac) {
-    for (auto& c : jac_) {
+    for (auto& c : *jac) {
       double wp[3];
       cross(c.data(), p, wp);
       for (int k = 0; k < 3; ++k) c[3 + k] += wp[k];
@@ -433,7 +434,7 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
   std::size_t iterations = 0, restarts = 0;
   Eval cur, next;
   while (true) {
-    eval(theta_, rd, pd, true, cur);
+    eval(theta_, rd, pd, &jac_, cur);
     double mu = 1.0;
     std::size_t stall = 0, steps = 0;
     bool out_of_budget = false;
@@ -464,11 +465,13 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
       ++steps;
       const double lambda = mu * (cur.cost + kDampingBias);
       if (!step(cur.e, lambda)) break;
-      eval(trial_, rd, pd, false, next);
+      // The trial's Jacobian comes with its pose: an accepted step needs no second pass.
+      eval(trial_, rd, pd, &jac_trial_, next);
       if (next.cost < cur.cost) {
         stall = next.cost < cur.cost * 0.999 ? 0 : stall + 1;
         std::swap(theta_, trial_);
-        eval(theta_, rd, pd, true, cur);
+        std::swap(jac_, jac_trial_);
+        cur = next;
         mu = std::max(mu * 0.1, 1.0);
       } else {
         ++stall;
@@ -495,10 +498,11 @@ void IkSolver::polish(const double rd[9], const double pd[3], Eval& cur, std::si
     for (const auto& c : jac_)
       for (double x : c) scale += x * x;
     if (!step(cur.e, 1e-12 * (scale + 1.0))) return;
-    eval(trial_, rd, pd, false, next);
+    eval(trial_, rd, pd, &jac_trial_, next);
     if (next.cost >= cur.cost || std::isnan(next.cost)) return;
     std::swap(theta_, trial_);
-    eval(theta_, rd, pd, true, cur);
+    std::swap(jac_, jac_trial_);
+    cur = next;
   }
 }
 

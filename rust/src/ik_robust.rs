@@ -302,6 +302,8 @@ pub struct IkSolver {
     options: IkOptions,
     // Workspace, one entry per joint.
     jac: Vec<Vector6<f64>>,
+    /// The Jacobian at `trial` (swapped with `jac` when a step is accepted).
+    jac_trial: Vec<Vector6<f64>>,
     theta: Vec<f64>,
     trial: Vec<f64>,
     best: Vec<f64>,
@@ -410,6 +412,7 @@ impl IkSolver {
             upper: upper.to_vec(),
             options,
             jac: vec![Vector6::zeros(); n],
+            jac_trial: vec![Vector6::zeros(); n],
             theta: vec![0.0; n],
             trial: vec![0.0; n],
             best: vec![0.0; n],
@@ -511,12 +514,12 @@ impl IkSolver {
         Ok((theta, report))
     }
 
-    /// FK and the tip Jacobian at `theta` (into `self.jac`), and the error against the
-    /// target.
+    /// FK and the tip Jacobian at `theta` (into `self.jac`) or at `trial` (into
+    /// `self.jac_trial`), and the error against the target.
     fn eval(&mut self, which: Which, rd: &Matrix3<f64>, pd: &Vector3<f64>, jac: bool) -> Eval {
-        let theta = match which {
-            Which::Theta => &self.theta,
-            Which::Trial => &self.trial,
+        let (theta, jacobian) = match which {
+            Which::Theta => (&self.theta, &mut self.jac),
+            Which::Trial => (&self.trial, &mut self.jac_trial),
         };
         let mut r = Matrix3::identity();
         let mut p = Vector3::zeros();
@@ -525,7 +528,7 @@ impl IkSolver {
                 // Column i of the space Jacobian (Eq. 5.11): [Ad_{T_{i-1}}] Sᵢ.
                 let w = r * ax.w * ax.k;
                 let v = p.cross(&w) + r * ax.v * ax.k;
-                self.jac[i] = Vector6::new(w[0], w[1], w[2], v[0], v[1], v[2]);
+                jacobian[i] = Vector6::new(w[0], w[1], w[2], v[0], v[1], v[2]);
             }
             let (ri, pi) = ax.exp(theta[i]);
             p += r * pi;
@@ -535,7 +538,7 @@ impl IkSolver {
         r *= self.m_r;
         if jac {
             // Linear part at the tip point: v + ω × p.
-            for c in self.jac.iter_mut() {
+            for c in jacobian.iter_mut() {
                 let w = Vector3::new(c[0], c[1], c[2]);
                 let v = Vector3::new(c[3], c[4], c[5]) + w.cross(&p);
                 c[3] = v[0];
@@ -690,7 +693,9 @@ impl IkSolver {
                 if !self.step(&cur.e, lambda) {
                     break;
                 }
-                let next = self.eval(Which::Trial, &rd, &pd, false);
+                // The trial's Jacobian is computed with its pose (one pass over the
+                // joints); an accepted step then needs no second pass.
+                let next = self.eval(Which::Trial, &rd, &pd, true);
                 if next.cost < cur.cost {
                     stall = if next.cost < cur.cost * 0.999 {
                         0
@@ -698,7 +703,8 @@ impl IkSolver {
                         stall + 1
                     };
                     std::mem::swap(&mut self.theta, &mut self.trial);
-                    cur = self.eval(Which::Theta, &rd, &pd, true);
+                    std::mem::swap(&mut self.jac, &mut self.jac_trial);
+                    cur = next;
                     mu = (mu * 0.1).max(1.0);
                 } else {
                     stall += 1;
@@ -736,12 +742,13 @@ impl IkSolver {
             if !self.step(&cur.e, 1e-12 * (scale + 1.0)) {
                 return;
             }
-            let next = self.eval(Which::Trial, rd, pd, false);
+            let next = self.eval(Which::Trial, rd, pd, true);
             if next.cost >= cur.cost || next.cost.is_nan() {
                 return;
             }
             std::mem::swap(&mut self.theta, &mut self.trial);
-            *cur = self.eval(Which::Theta, rd, pd, true);
+            std::mem::swap(&mut self.jac, &mut self.jac_trial);
+            *cur = next;
         }
     }
 }

@@ -118,8 +118,8 @@ class IkSolver {
     double e[6];
     double cost;
   };
-  void eval(const std::vector<double>& theta, const double rd[9], const double pd[3], bool jac,
-            Eval& out);
+  void eval(const std::vector<double>& theta, const double rd[9], const double pd[3],
+            std::vector<std::array<double, 6>>* jac, Eval& out);
   bool step(const double e[6], double lambda);
   double project(std::size_t i, double t) const;
   void random_start(std::uint64_t& state);
@@ -133,7 +133,7 @@ class IkSolver {
   double mp_[3];
   std::vector<double> lower_, upper_;
   IkOptions options_;
-  std::vector<std::array<double, 6>> jac_;
+  std::vector<std::array<double, 6>> jac_, jac_trial_;
   std::vector<double> theta_, trial_, best_;
   std::vector<char> held_;
 };
