@@ -123,7 +123,7 @@ int main(void) {
         CHECK(none == NULL);
     }
 
-    /* The body form with the default options (NULL): the same chain as Blist. */
+    /* The body form: the same chain as Blist. */
     {
         double minv[16], ad[36], b[36], tb[16];
         CHECK_OK(mr_trans_inv(m, minv));
@@ -134,7 +134,11 @@ int main(void) {
             for (k = 0; k < 6; ++k) b[i] += ad[k * 6 + r0] * s[c0 * 6 + k];
         }
         CHECK_OK(mr_fkin_body(m, b, 6, 6, q, 6, tb));
+        /* NULL options are the defaults (a 5 ms budget: too short to rely on under
+         * valgrind, so the solve below uses the iteration cap of `o`). */
         CHECK_OK(mr_ik_solver_new(MR_IK_FORM_BODY, m, b, 6, 6, lo, 6, hi, 6, NULL, &solver));
+        mr_ik_solver_free(solver);
+        CHECK_OK(mr_ik_solver_new(MR_IK_FORM_BODY, m, b, 6, 6, lo, 6, hi, 6, &o, &solver));
         CHECK_OK(mr_ik_solve(solver, tb, zero, 6, theta, 6, &r));
         CHECK(r.success);
         CHECK_OK(mr_fkin_body(m, b, 6, 6, theta, 6, fk));
