@@ -34,6 +34,7 @@ include mk/deps.mk
 -include mk/fuzz.mk
 -include mk/urdf.mk
 -include mk/python.mk
+-include mk/ik.mk
 
 .PHONY: help test
 help:

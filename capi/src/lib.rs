@@ -41,6 +41,7 @@ mod checks;
 pub mod control;
 pub mod dynamics;
 pub mod forward_kinematics;
+pub mod ik;
 pub mod inverse_kinematics;
 pub mod model;
 pub mod rigid_body;
@@ -52,6 +53,7 @@ pub use boundary::{mr_last_error, mr_last_error_message, mr_status, mr_status_st
 pub use control::*;
 pub use dynamics::*;
 pub use forward_kinematics::*;
+pub use ik::*;
 pub use inverse_kinematics::*;
 pub use model::*;
 pub use rigid_body::*;

@@ -27,5 +27,6 @@
 #include "modern_robotics/control.hpp"
 #include "modern_robotics/model.hpp"
 #include "modern_robotics/robot.hpp"
+#include "modern_robotics/ik_robust.hpp"
 
 #endif  // MODERN_ROBOTICS_MODERN_ROBOTICS_HPP
