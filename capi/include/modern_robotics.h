@@ -13,10 +13,15 @@
  *  - n = number of joints = columns of Slist/Blist. N = number of rows of a trajectory.
  *  - Inputs first, then outputs. Run-time sized outputs come with their capacity in
  *    doubles (MR_STATUS_BUFFER_TOO_SMALL if it is too small). Outputs are written only when
- *    the call returns MR_STATUS_OK. Outputs may alias inputs.
+ *    the call returns MR_STATUS_OK. Outputs may alias inputs (every input is read before any
+ *    output is written). Two outputs of one call must not overlap (the bytes of their
+ *    results): MR_STATUS_INVALID_ARGUMENT, nothing written.
  *  - A pointer may be NULL only when the number of doubles it refers to is 0.
- *  - Shapes are checked before domains (the first failing check wins); NaN and infinity
- *    propagate through the arithmetic.
+ *  - Sizes before work: every stated length, shape and capacity is compared before any
+ *    input is read, any memory is allocated or anything is computed. A size that overflows,
+ *    or an input too large to allocate, is MR_STATUS_INVALID_ARGUMENT (never an abort).
+ *  - Then domains (the first failing check wins); NaN and infinity propagate through the
+ *    arithmetic. int_res is at most 1000000 (MR_STATUS_INVALID_ARGUMENT above).
  *  - No Rust panic crosses this interface (MR_STATUS_PANIC).
  */
 
@@ -67,8 +72,9 @@ typedef enum mr_status {
     MR_STATUS_DIMENSION_MISMATCH = 1,
     /**
      * A value outside its domain (`Tf <= 0`, `N < 2`, `method` not 3 or 5, `dt <= 0`,
-     * `intRes < 1`, `eomg < 0`, a NaN in a domain argument, a size whose byte count
-     * overflows). Category `invalid_argument`.
+     * `intRes` not in `1..=1000000`, `eomg < 0`, a NaN in a domain argument, a size whose
+     * byte count overflows, an input too large to allocate, two outputs that overlap).
+     * Category `invalid_argument`.
      */
     MR_STATUS_INVALID_ARGUMENT = 2,
     /**
@@ -86,11 +92,28 @@ typedef enum mr_status {
      */
     MR_STATUS_BUFFER_TOO_SMALL = 5,
     /**
-     * A Rust panic was caught at the boundary (a bug, or an allocation whose size
-     * overflows); nothing was written.
+     * A Rust panic was caught at the boundary (a bug); nothing was written.
      */
     MR_STATUS_PANIC = 6,
 } mr_status;
+
+/**
+ * The type of a joint of an `mr_robot` (the numbers are stable).
+ */
+typedef enum mr_joint_type {
+    /**
+     * A revolute joint with position limits (URDF `revolute`).
+     */
+    MR_JOINT_REVOLUTE = 0,
+    /**
+     * A revolute joint without position limits (URDF `continuous`).
+     */
+    MR_JOINT_CONTINUOUS = 1,
+    /**
+     * A prismatic joint (URDF `prismatic`).
+     */
+    MR_JOINT_PRISMATIC = 2,
+} mr_joint_type;
 
 /**
  * An opaque prepared chain with its limits and workspace. Created by
@@ -100,9 +123,15 @@ typedef struct mr_ik_solver mr_ik_solver;
 
 /**
  * An opaque prepared robot (see the module docs). Created by [`mr_model_new`], released
- * by [`mr_model_free`].
+ * by [`mr_model_free`]; shareable between threads (its functions take `const mr_model*`).
  */
 typedef struct mr_model mr_model;
+
+/**
+ * An imported robot (see the module docs). Created by [`mr_robot_from_urdf`] or
+ * [`mr_robot_from_urdf_file`], released by [`mr_robot_free`].
+ */
+typedef struct mr_robot mr_robot;
 
 /**
  * Options of the solver. Fill with [`mr_ik_options_default`], then change fields;
@@ -175,11 +204,12 @@ extern "C" {
  * A static, NUL-terminated description of a status (`"MR_STATUS_OK: success"`, …). Total:
  * never fails and never touches the last-error message.
  *
- * `status` must be one of the `mr_status` enumerators (passing any other integer converted
- * to `mr_status` is undefined behaviour, as for any C enum parameter of a Rust function).
- * The returned pointer is valid for the lifetime of the program; do not free it.
+ * `status` is taken as an `int` so that any value is safe to pass: a value that is not one
+ * of the `mr_status` enumerators (7, -1, `INT_MAX`, …) gives the fixed string
+ * `"unknown status"`. A C or C++ caller passes its `mr_status` as it is (an enum converts
+ * to `int`). The returned pointer is valid for the lifetime of the program; do not free it.
  */
-const char *mr_status_str(enum mr_status status);
+const char *mr_status_str(int status);
 
 /**
  * The message of the most recent `mr_*` call on the calling thread, NUL-terminated:
@@ -267,14 +297,16 @@ enum mr_status mr_computed_torque(const double *thetalist,
  *   trajectory (N >= 1).
  * - `gtilde` (3), `mtildelist`/`mtildelist_len`, `gtildelist`/`gtildelist_len`: the
  *   controller's model (n+1 frames, n inertias).
- * - `kp`, `ki`, `kd`: gains. `dt`: time step, `> 0`. `int_res`: Euler steps per row, `>= 1`.
+ * - `kp`, `ki`, `kd`: gains. `dt`: time step, `> 0`. `int_res`: Euler steps per row, `1 ..= 1 000 000`.
  * - `taumat_out`, `taumat_cap`: receives the N×n commanded torques, column-major
  *   (`>= N * n`). `thetamat_out`, `thetamat_cap`: receives the N×n actual joint values.
  *
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
- * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0;
+ * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0 or above
+ * 1 000 000;
  * `MR_STATUS_SINGULAR` if the true robot's mass matrix is singular;
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -520,7 +552,8 @@ enum mr_status mr_forward_dynamics(const double *thetalist,
  *
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` if the
  * lengths differ; `MR_STATUS_INVALID_ARGUMENT` if `dt` is not `> 0` (NaN included);
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -591,13 +624,15 @@ enum mr_status mr_inverse_dynamics_trajectory(const double *thetamat,
  * - `taumat`, `taumat_rows`, `taumat_cols`: N×n torques (N >= 1).
  * - `g` (3): gravity. `ftipmat`, `ftipmat_rows`, `ftipmat_cols`: N×6 tip wrenches.
  * - `mlist`/`mlist_len`, `glist`/`glist_len`, `slist`/`slist_rows`/`slist_cols`: the robot.
- * - `dt`: the time between rows, `> 0`; `int_res`: Euler steps per row, `>= 1`.
+ * - `dt`: the time between rows, `> 0`; `int_res`: Euler steps per row, `1 ..= 1 000 000`.
  * - `thetamat_out`, `thetamat_cap`: receives the N×n joint values, column-major
  *   (`>= N * n`). `dthetamat_out`, `dthetamat_cap`: receives the N×n joint rates.
  *
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
- * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0;
- * `MR_STATUS_SINGULAR` if the mass matrix becomes singular; `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_INVALID_ARGUMENT` if N < 1, `dt` is not `> 0` or `int_res` is 0 or above
+ * 1 000 000;
+ * `MR_STATUS_SINGULAR` if the mass matrix becomes singular; `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -787,7 +822,8 @@ enum mr_status mr_ik_solve(struct mr_ik_solver *solver,
  * Returns `MR_STATUS_OK` (whether or not it converged); `MR_STATUS_NULL_POINTER`;
  * `MR_STATUS_DIMENSION_MISMATCH` if Blist is not 6×n or `thetalist0_len != n`;
  * `MR_STATUS_INVALID_ARGUMENT` if `eomg` or `ev` is negative or NaN;
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -822,7 +858,8 @@ enum mr_status mr_ikin_body(const double *blist,
  * Returns `MR_STATUS_OK` (whether or not it converged); `MR_STATUS_NULL_POINTER`;
  * `MR_STATUS_DIMENSION_MISMATCH` if Slist is not 6×n or `thetalist0_len != n`;
  * `MR_STATUS_INVALID_ARGUMENT` if `eomg` or `ev` is negative or NaN;
- * `MR_STATUS_BUFFER_TOO_SMALL`.
+ * `MR_STATUS_BUFFER_TOO_SMALL`;
+ * `MR_STATUS_INVALID_ARGUMENT` if the two outputs overlap (nothing is written).
  *
  * # Safety
  *
@@ -873,7 +910,8 @@ enum mr_status mr_model_new(const double *m,
  *
  * # Safety
  *
- * `model` must be null or a live handle from `mr_model_new`, not used afterwards.
+ * `model` must be null or a live handle from `mr_model_new`, not used afterwards (and not
+ * in use by another thread).
  */
 void mr_model_free(struct mr_model *model);
 
@@ -897,10 +935,10 @@ enum mr_status mr_model_dof(const struct mr_model *model, size_t *n_out);
  *
  * # Safety
  *
- * `model` a live handle not used concurrently; `thetalist` `thetalist_len` doubles;
- * `t_out` 16 writable doubles.
+ * `model` a live handle (it may be used by other threads at the same time); `thetalist`
+ * `thetalist_len` doubles; `t_out` 16 writable doubles.
  */
-enum mr_status mr_model_fkin_space(struct mr_model *model,
+enum mr_status mr_model_fkin_space(const struct mr_model *model,
                                    const double *thetalist,
                                    size_t thetalist_len,
                                    double *t_out);
@@ -916,7 +954,7 @@ enum mr_status mr_model_fkin_space(struct mr_model *model,
  *
  * As for `mr_model_fkin_space`; `js_out` writable for `js_cap` doubles.
  */
-enum mr_status mr_model_jacobian_space(struct mr_model *model,
+enum mr_status mr_model_jacobian_space(const struct mr_model *model,
                                        const double *thetalist,
                                        size_t thetalist_len,
                                        double *js_out,
@@ -934,7 +972,7 @@ enum mr_status mr_model_jacobian_space(struct mr_model *model,
  * As for `mr_model_fkin_space`; `g` 3 and `ftip` 6 doubles; `taulist_out` writable for
  * `taulist_cap` doubles.
  */
-enum mr_status mr_model_inverse_dynamics(struct mr_model *model,
+enum mr_status mr_model_inverse_dynamics(const struct mr_model *model,
                                          const double *thetalist,
                                          size_t thetalist_len,
                                          const double *dthetalist,
@@ -957,7 +995,7 @@ enum mr_status mr_model_inverse_dynamics(struct mr_model *model,
  *
  * As for `mr_model_fkin_space`; `m_out` writable for `m_cap` doubles.
  */
-enum mr_status mr_model_mass_matrix(struct mr_model *model,
+enum mr_status mr_model_mass_matrix(const struct mr_model *model,
                                     const double *thetalist,
                                     size_t thetalist_len,
                                     double *m_out,
@@ -975,7 +1013,7 @@ enum mr_status mr_model_mass_matrix(struct mr_model *model,
  *
  * As for `mr_model_inverse_dynamics`.
  */
-enum mr_status mr_model_forward_dynamics(struct mr_model *model,
+enum mr_status mr_model_forward_dynamics(const struct mr_model *model,
                                          const double *thetalist,
                                          size_t thetalist_len,
                                          const double *dthetalist,
@@ -1070,7 +1108,8 @@ enum mr_status mr_so3_to_vec(const double *so3mat, double *out);
  * - `omghat_out`: 3 doubles, receives ω̂.
  * - `theta_out`: receives θ.
  *
- * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ * Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+ * two outputs overlap (nothing is written). The input may alias either output.
  *
  * # Safety
  *
@@ -1131,7 +1170,8 @@ enum mr_status mr_rp_to_trans(const double *r, const double *p, double *out);
  * - `r_out`: 9 doubles, receives R (column-major).
  * - `p_out`: 3 doubles, receives p.
  *
- * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ * Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+ * two outputs overlap (nothing is written). The input may alias either output.
  *
  * # Safety
  *
@@ -1222,7 +1262,8 @@ enum mr_status mr_screw_to_axis(const double *q, const double *s, double h, doub
  * - `s_out`: 6 doubles, receives S.
  * - `theta_out`: receives θ.
  *
- * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ * Returns `MR_STATUS_OK`, `MR_STATUS_NULL_POINTER`, or `MR_STATUS_INVALID_ARGUMENT` if the
+ * two outputs overlap (nothing is written). The input may alias either output.
  *
  * # Safety
  *
@@ -1363,6 +1404,238 @@ enum mr_status mr_test_if_se3(const double *mat, bool *out);
  * `v` must point to 6 readable doubles and `out` to 36 writable doubles.
  */
 enum mr_status mr_ad(const double *v, double *out);
+
+/**
+ * Imports the chain from `base` to `tip` of the URDF document `urdf` (docs/SPEC.md §8).
+ *
+ * - `urdf`: the document, NUL-terminated UTF-8 text.
+ * - `base`, `tip`: link names, or NULL for the defaults (the root link; the single leaf
+ *   below the base).
+ * - `robot_out`: receives the new robot (release it with `mr_robot_free`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `urdf` or `robot_out` is NULL;
+ * `MR_STATUS_INVALID_ARGUMENT` for every malformed input of SPEC §8 (the message, from
+ * `mr_last_error`, names the element and its line). Nothing is written on failure.
+ *
+ * # Safety
+ *
+ * `urdf` (and `base`, `tip` unless NULL) must be NUL-terminated strings; `robot_out` must
+ * be writable.
+ */
+enum mr_status mr_robot_from_urdf(const char *urdf,
+                                  const char *base,
+                                  const char *tip,
+                                  struct mr_robot **robot_out);
+
+/**
+ * As `mr_robot_from_urdf`, reading the document from the file at `path`.
+ *
+ * Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also if the file
+ * cannot be read.
+ *
+ * # Safety
+ *
+ * `path` (and `base`, `tip` unless NULL) must be NUL-terminated strings; `robot_out` must
+ * be writable.
+ */
+enum mr_status mr_robot_from_urdf_file(const char *path,
+                                       const char *base,
+                                       const char *tip,
+                                       struct mr_robot **robot_out);
+
+/**
+ * Releases a robot (NULL is accepted and ignored).
+ *
+ * # Safety
+ *
+ * `robot` must be NULL or a live robot from `mr_robot_from_urdf*`, not used afterwards.
+ */
+void mr_robot_free(struct mr_robot *robot);
+
+/**
+ * The number of joints n, into `n_out`.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `n_out` writable.
+ */
+enum mr_status mr_robot_dof(const struct mr_robot *robot, size_t *n_out);
+
+/**
+ * The home configuration M of the tip in the base frame: 16 doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_m(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The space-frame screw axes Slist (Eq. 4.14): 6×n, 6n doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_slist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The body-frame screw axes Blist (Eq. 4.16): 6×n, 6n doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_blist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The n+1 link frames Mlist (at the centres of mass; the last the tip relative to
+ * link n): 16(n+1) doubles, the layout `mr_inverse_dynamics` takes.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_mlist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The n spatial inertias Glist = diag(I_com, m·I₃) (Eq. 8.32): 36n doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_glist(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * Gravity in the base frame, [0, 0, −9.81]: 3 doubles.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if `cap` is
+ * below that size (nothing is written then).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `out` writable for `cap` doubles (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_g(const struct mr_robot *robot, double *out, size_t cap);
+
+/**
+ * The joint limits, n doubles each: `lower`, `upper` (−∞/+∞ for continuous joints),
+ * `velocity`, `effort` (+∞ where the URDF gives none). Any of the four may be NULL to skip
+ * it.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `robot` is NULL;
+ * `MR_STATUS_BUFFER_TOO_SMALL` if `cap < n` while an output is not NULL (nothing written).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; each non-NULL output writable for `cap` doubles.
+ */
+enum mr_status mr_robot_limits(const struct mr_robot *robot,
+                               double *lower_out,
+                               double *upper_out,
+                               double *velocity_out,
+                               double *effort_out,
+                               size_t cap);
+
+/**
+ * The joint types, n values, into `types_out` (capacity `cap`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` if
+ * `cap < n` (nothing written).
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `types_out` writable for `cap` values (NULL if `cap` is 0).
+ */
+enum mr_status mr_robot_types(const struct mr_robot *robot,
+                              enum mr_joint_type *types_out,
+                              size_t cap);
+
+/**
+ * The robot's name (`<robot name>`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+ * written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+ * `len_out` writable.
+ */
+enum mr_status mr_robot_name(const struct mr_robot *robot, char *buf, size_t cap, size_t *len_out);
+
+/**
+ * The base link's name (the space frame).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+ * written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+ * `len_out` writable.
+ */
+enum mr_status mr_robot_base(const struct mr_robot *robot, char *buf, size_t cap, size_t *len_out);
+
+/**
+ * The tip link's name (the end-effector frame of M).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+ * written). With `buf == NULL` and `cap == 0`, only the length is stored in `len_out`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+ * `len_out` writable.
+ */
+enum mr_status mr_robot_tip(const struct mr_robot *robot, char *buf, size_t cap, size_t *len_out);
+
+/**
+ * The name of joint `joint` (0-based, base to tip).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` if
+ * `joint >= n`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing written). With `buf == NULL` and
+ * `cap == 0`, only the length is stored.
+ *
+ * # Safety
+ *
+ * As for `mr_robot_name`.
+ */
+enum mr_status mr_robot_joint_name(const struct mr_robot *robot,
+                                   size_t joint,
+                                   char *buf,
+                                   size_t cap,
+                                   size_t *len_out);
+
+/**
+ * Prepares an `mr_model` for the robot (`mr_model_new(M, Slist, Mlist, Glist)`); release it
+ * with `mr_model_free`.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `model_out` writable.
+ */
+enum mr_status mr_robot_model(const struct mr_robot *robot, struct mr_model **model_out);
 
 /**
  * CubicTimeScaling: `s(t) = 3(t/Tf)² − 2(t/Tf)³` (Eq. 9.4 with zero end velocities); `t`
