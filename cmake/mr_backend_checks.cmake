@@ -7,7 +7,8 @@
 #       cpp/include/modern_robotics/*.hpp, that takes the address of every declared free
 #       function and of every mr::Model member, linked against each backend: it links only
 #       if that backend defines everything the one set of headers declares. It prints how
-#       many functions it checked and fails unless that is the reference's 47.
+#       many functions it checked and fails unless every declared one is defined and they
+#       include at least the reference's 47 (the rest: RobotFromURDF, the robust IK).
 #   mr_cpp_layer_tests
 #       the C++ tests written against the public API only (cpp/tests/test_edges_both_backends.cpp,
 #       also part of mr_cpp_tests), compiled against modern_robotics::rust.
@@ -53,7 +54,7 @@ ${_mr_api_body}  take(\"Model::dof\", &mr::Model::dof);
   const int functions = count - 6;
   std::printf(\"%s backend: %d declared functions and 6 mr::Model members defined\\n\",
               MR_BACKEND_RUST ? \"rust\" : \"cpp\", functions);
-  return functions == ${_mr_api_count} && ${_mr_api_count} == 47 ? 0 : 1;
+  return functions == ${_mr_api_count} && ${_mr_api_count} >= 47 ? 0 : 1;
 }
 ")
 file(CONFIGURE OUTPUT ${_mr_api_src} CONTENT "${_mr_api_text}")

@@ -29,7 +29,8 @@ ik-fixtures: deps-venv
 	$(PYTHON) conformance/ik/generate_ik.py --out fixtures/ik/IKSolver.json
 
 ik-bench-deps: deps-venv
-	@dpkg -s $(IK_KDL_PKG) >/dev/null 2>&1 || flock /tmp/apt.lock apt-get install -y --no-install-recommends $(IK_KDL_PKG)
+	@dpkg -s $(IK_KDL_PKG) >/dev/null 2>&1 || { $(SUDO) apt-get update -qq; \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $(IK_KDL_PKG); }
 	@test -x $(IK_RTB_VENV)/bin/python || python3 -m venv $(IK_RTB_VENV)
 	@$(IK_RTB_VENV)/bin/python -m pip install -q --disable-pip-version-check -r bench/ik/requirements.txt
 

@@ -594,6 +594,14 @@ int main(int argc, char** argv) {
     std::sort(files.begin(), files.end());
     if (files.empty()) run.error(opts.fixtures, "no *.json fixture files");
     for (const auto& f : files) run_file(run, f);
+    // Beyond the reference: robots imported from URDF (fixtures/urdf/), then the IK
+    // property cases (fixtures/ik/), each run when its directory exists.
+    std::vector<fs::path> urdf_files;
+    if (fs::is_directory(root / "urdf", ec))
+      for (const auto& e : fs::directory_iterator(root / "urdf", ec))
+        if (e.is_regular_file() && e.path().extension() == ".json") urdf_files.push_back(e.path());
+    std::sort(urdf_files.begin(), urdf_files.end());
+    for (const auto& f : urdf_files) run_file(run, f);
     mrconf::IkRun ik;
     mrconf::run_ik_dir(root / "ik", ik);
     merge_ik(run, ik);

@@ -344,6 +344,15 @@ fn main() {
         Ok(files) if files.is_empty() => run.error(&fixtures, "no *.json fixture files".into()),
         Ok(files) => {
             files.iter().for_each(|f| run_file(&mut run, f));
+            // Beyond the reference: robots imported from URDF (fixtures/urdf/), then the
+            // IK property cases (fixtures/ik/), each run when its directory exists.
+            let urdf_dir = opts.fixtures.join("urdf");
+            if urdf_dir.is_dir() {
+                match fixture_files(&urdf_dir) {
+                    Ok(files) => files.iter().for_each(|f| run_file(&mut run, f)),
+                    Err(e) => run.error(&urdf_dir.display().to_string(), e),
+                }
+            }
             ik::run_dir(&mut run, &opts.fixtures);
         }
         Err(e) => run.error(&fixtures, e),
