@@ -115,15 +115,15 @@ capi-symbols: capi-build
 	  | grep -oE 'mr_[a-z0-9_]+' | sort -u); \
 	n=0; while read -r f; do \
 	  [ -n "$$f" ] || continue; n=$$((n + 1)); \
-	  echo "$$exported" | grep -qx "$$f" || { echo "not exported: $$f"; missing=1; }; \
-	  echo "$$declared" | grep -qx "$$f" || { echo "not declared: $$f"; missing=1; }; \
+	  grep -qx "$$f" <<< "$$exported" || { echo "not exported: $$f"; missing=1; }; \
+	  grep -qx "$$f" <<< "$$declared" || { echo "not declared: $$f"; missing=1; }; \
 	done < $(CAPI_FUNCTIONS); \
 	[ "$$n" = 47 ] || { echo "functions.txt lists $$n functions, not 47"; missing=1; }; \
 	for f in $$exported; do \
-	  echo "$$declared" | grep -qx "$$f" || { echo "exported but not declared in the header: $$f"; missing=1; }; \
+	  grep -qx "$$f" <<< "$$declared" || { echo "exported but not declared in the header: $$f"; missing=1; }; \
 	done; \
 	for f in mr_status_str mr_last_error mr_last_error_message; do \
-	  echo "$$exported" | grep -qx "$$f" || { echo "not exported: $$f"; missing=1; }; \
+	  grep -qx "$$f" <<< "$$exported" || { echo "not exported: $$f"; missing=1; }; \
 	done; \
 	[ "$$missing" = 0 ]; \
 	echo "capi-symbols: all 47 mr_ functions exported by libmodern_robotics_capi.so and declared in modern_robotics.h"

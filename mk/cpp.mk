@@ -35,7 +35,7 @@ test-cpp-asan: deps-apt
 	cmake -S $(ROOT) -B $(CMAKE_ASAN_DIR) -DCMAKE_BUILD_TYPE=Debug \
 	  -DMR_SANITIZE=address,undefined -DMR_BUILD_CAPI=OFF -DMR_BUILD_CONFORMANCE=OFF \
 	  -DMR_BUILD_BENCH=OFF
-	cmake --build $(CMAKE_ASAN_DIR) -j$(JOBS) --target mr_cpp_tests
+	cmake --build $(CMAKE_ASAN_DIR) -j$(JOBS) --target mr_cpp_tests mr_api_check_cpp
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --test-dir $(CMAKE_ASAN_DIR) -L cpp --output-on-failure
 

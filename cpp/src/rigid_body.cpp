@@ -2,6 +2,7 @@
 #include "modern_robotics/rigid_body.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "detail/checks.hpp"
 #include "detail/lie.hpp"
@@ -58,6 +59,9 @@ arma::mat so3_of(const detail::V3& w) { return detail::skew(w.x, w.y, w.z); }
 arma::mat MatrixExp3(const arma::mat& so3mat) {
   require_shape("MatrixExp3", "so3mat", so3mat, 3, 3);
   const detail::V3 w{so3mat(2, 1), so3mat(0, 2), so3mat(1, 0)};
+  // A NaN or an infinity in ω reaches every entry through θ and the axis (SPEC §6 rule 6).
+  if (!(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)))
+    return arma::mat(3, 3, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
   const detail::Rp E = detail::screw_exp(detail::screw_of(detail::V6{w, {}}), 1.0);
   arma::mat R(3, 3, arma::fill::none);
   for (int i = 0; i < 3; ++i)
@@ -67,6 +71,8 @@ arma::mat MatrixExp3(const arma::mat& so3mat) {
 
 arma::mat MatrixLog3(const arma::mat& R) {
   require_shape("MatrixLog3", "R", R, 3, 3);
+  // Any non-finite entry: all NaN, the diagonal included (SPEC §6 rule 6).
+  if (!R.is_finite()) return arma::mat(3, 3, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
   return so3_of(detail::log3(m3_of(R)).wt);
 }
 
@@ -143,6 +149,13 @@ arma::mat MatrixExp6(const arma::mat& se3mat) {
 
 arma::mat MatrixLog6(const arma::mat& T) {
   require_shape("MatrixLog6", "T", T, 4, 4);
+  // A non-finite entry in the top three rows: those rows all NaN, the bottom row zero
+  // (SPEC §6 rule 6).
+  if (!T.rows(0, 2).is_finite()) {
+    arma::mat m(4, 4, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
+    m.row(3).zeros();
+    return m;
+  }
   const detail::V6 S = detail::log6(detail::rp_of44(T.memptr()));
   const double s[6] = {S.w.x, S.w.y, S.w.z, S.v.x, S.v.y, S.v.z};
   arma::mat m(4, 4, arma::fill::none);
@@ -197,6 +210,7 @@ arma::mat ProjectToSE3(const arma::mat& mat) {
 
 double DistanceToSO3(const arma::mat& mat) {
   require_shape("DistanceToSO3", "mat", mat, 3, 3);
+  if (!mat.is_finite()) return std::numeric_limits<double>::quiet_NaN();  // SPEC §6 rule 6
   const detail::mat33 m = detail::to33(mat);
   if (detail::det3(m) > 0.0) {
     detail::mat33 d = m.t() * m;
@@ -208,6 +222,7 @@ double DistanceToSO3(const arma::mat& mat) {
 
 double DistanceToSE3(const arma::mat& mat) {
   require_shape("DistanceToSE3", "mat", mat, 4, 4);
+  if (!mat.is_finite()) return std::numeric_limits<double>::quiet_NaN();  // SPEC §6 rule 6
   const detail::mat33 R = mat.submat(0, 0, 2, 2);
   if (detail::det3(R) > 0.0) {
     const detail::mat33 RtR = R.t() * R;

@@ -101,9 +101,9 @@ pub(crate) fn unit(x: &[f64], out: &mut [f64]) -> bool {
         return false;
     }
     if !a.is_finite() {
-        for (o, e) in out.iter_mut().zip(x) {
-            *o = e / a;
-        }
+        // An infinity (or a NaN): the norm, and so every entry of the unit vector, depends
+        // on it, and every entry is NaN (docs/SPEC.md §6 rule 6).
+        out.iter_mut().for_each(|o| *o = f64::NAN);
         return true;
     }
     let s: f64 = x.iter().map(|e| (e / a) * (e / a)).sum();

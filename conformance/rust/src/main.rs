@@ -11,8 +11,8 @@
 
 mod check;
 mod dispatch;
-mod urdf;
 mod ik;
+mod urdf;
 mod value;
 
 use check::{num_json, CaseCheck, Stats, Tol, CATEGORIES, FLAGS};
