@@ -18,6 +18,8 @@ bool NearZero(double z) noexcept { return std::fabs(z) < kNearZeroTol; }
 arma::vec Normalize(const arma::vec& V) {
   const double n = detail::norm2(V);
   if (n == 0.0) return V;
+  // An infinite (or NaN) norm reaches every entry: all NaN (SPEC §6 rule 6).
+  if (!std::isfinite(n)) return arma::vec(V.n_elem, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
   return V / n;
 }
 
