@@ -154,6 +154,42 @@ struct Out {
   size_t needed = 0;      // doubles of the result
 };
 
+// Makes the column-major 4×4 frame m rigid: its rotation block becomes the Gram–Schmidt
+// orthonormalization of its first two columns (third = first × second, so det = +1), the
+// identity when those columns are not finite or nearly parallel or zero; the translation is
+// kept; the bottom row becomes (0, 0, 0, 1). A frame that is already in SE(3) comes out
+// equal to it up to rounding, so the fixtures' seeds keep their meaning.
+void rigid_frame(double* m) {
+  double c0[3] = {m[0], m[1], m[2]}, c1[3] = {m[4], m[5], m[6]};
+  auto unit = [](double* x) {
+    double s = std::max({std::fabs(x[0]), std::fabs(x[1]), std::fabs(x[2])});
+    if (!std::isfinite(s) || s < 1e-150) return false;
+    for (int i = 0; i < 3; ++i) x[i] /= s;
+    double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    for (int i = 0; i < 3; ++i) x[i] /= r;
+    return true;
+  };
+  bool ok = unit(c0) && unit(c1);
+  if (ok) {
+    double d = c0[0] * c1[0] + c0[1] * c1[1] + c0[2] * c1[2];
+    for (int i = 0; i < 3; ++i) c1[i] -= d * c0[i];
+    ok = std::fabs(d) < 0.999 && unit(c1);
+  }
+  if (!ok) {
+    c0[0] = 1, c0[1] = 0, c0[2] = 0;
+    c1[0] = 0, c1[1] = 1, c1[2] = 0;
+  }
+  const double c2[3] = {c0[1] * c1[2] - c0[2] * c1[1], c0[2] * c1[0] - c0[0] * c1[2],
+                        c0[0] * c1[1] - c0[1] * c1[0]};
+  for (int i = 0; i < 3; ++i) {
+    m[i] = c0[i];
+    m[4 + i] = c1[i];
+    m[8 + i] = c2[i];
+  }
+  m[3] = m[7] = m[11] = 0.0;
+  m[15] = 1.0;
+}
+
 struct Ctx {
   Src src;
   std::vector<std::unique_ptr<double[]>> blocks;
@@ -206,6 +242,15 @@ struct Ctx {
   In vec(size_t n) { return mat(n, 1, Kind::vector); }
   // Mlist (k 4x4 frames) or Glist (k 6x6 inertias) as a (16 or 36) × k matrix.
   In list(size_t dim, size_t k) { return mat(dim * dim, k, Kind::list); }
+  // An Mlist: in fuzz_diff every 4×4 frame is made rigid (see rigid_frame), since the
+  // dynamics invert the frames as rigid transforms and the two backends need not agree on
+  // what a non-rigid "inverse" is; fuzz_capi keeps the raw doubles.
+  In frames(size_t k) {
+    In a = list(4, k);
+    if (in_diff_mode() && a.rows == 16)
+      for (size_t f = 0; f < a.cols; ++f) rigid_frame(a.block.get() + 16 * f);
+    return a;
+  }
 
   // A fixed-size output of n doubles: exact, or NULL (mode 14, coverage only).
   void fixed_out(Out& o, size_t n) {
@@ -408,9 +453,30 @@ bool same(double a, double b, double tol) {
   return std::fabs(a - b) <= tol;
 }
 
+// The largest finite |input| for which fn's output values are compared (above it only the
+// outcome, success or error category, is). The chain and dynamics functions are
+// polynomials of high degree in their inputs (products of n exponentials, velocities
+// squared times inertias times lengths), so their rounding error grows like a power of the
+// inputs' magnitude, not linearly as the tolerance does; an overflowing intermediate
+// becomes ±∞ or NaN (or cancels) depending on the order of operations. Inputs up to 10³
+// keep these far from both; the Chapter 3 functions and the time scalings are compared up
+// to 10¹⁰⁰ (so the scale-safe norms and large angles of docs/SPEC.md §6 rules 3–4 are),
+// beyond which every product of two inputs may overflow.
+double value_bound(const std::string& fn) {
+  static const std::set<std::string> chain = {
+      "FKinBody", "FKinSpace", "JacobianBody", "JacobianSpace", "IKinBody", "IKinSpace",
+      "InverseDynamics", "MassMatrix", "VelQuadraticForces", "GravityForces",
+      "EndEffectorForces", "ForwardDynamics", "InverseDynamicsTrajectory",
+      "ForwardDynamicsTrajectory", "ComputedTorque", "SimulateControl"};
+  return chain.count(fn) ? 1e3 : 1e100;
+}
+
 // Runs the C++ call, maps its exception to a category, compares with the C ABI's answer.
+// `accept`, when given, decides about outputs that differ (both backends succeeded): true
+// when both answers are right although not equal.
 void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const Out*>& outs,
-             const std::function<Flat()>& cpp) {
+             const std::function<Flat()>& cpp,
+             const std::function<bool(const Flat&)>& accept = nullptr) {
   std::string cat = "ok";
   Flat res;
   try {
@@ -434,6 +500,7 @@ void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const
     return;
   }
   if (st != MR_STATUS_OK) return;
+  if (c.magnitude > value_bound(fn)) return;
   double tol = 1e-6 * (1.0 + c.magnitude);
   if (res.size() != outs.size()) fail(fn, "harness: output count");
   for (size_t k = 0; k < outs.size(); ++k) {
@@ -447,6 +514,7 @@ void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const
     for (size_t e = 0; e < o->needed; ++e) {
       double a = o->p[e], b = res[k][e];
       if (!same(a, b, tol + 1e-6 * std::fabs(b))) {
+        if (accept && accept(res)) return;
         bool nan_side = std::isnan(a) != std::isnan(b);
         bool inf_side = !nan_side && (std::isinf(a) || std::isinf(b));
         std::string kind = nan_side ? "NaN in one backend only"
@@ -463,8 +531,45 @@ void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const
 }
 
 #define DIFF(fn, outs, expr) compare(fn, c, st, outs, [&]() -> Flat { return F(expr); })
+
+// Whether θ solves the IK task within (eomg, ev) as the reference's stopping rule states it:
+// the error twist from FK(θ) to T, in the body frame (IKinBody) or the space frame
+// (IKinSpace), has ‖ω‖ ≤ eomg and ‖v‖ ≤ ev (with a 10⁻⁶ relative slack for rounding).
+bool ik_solves(bool space, const arma::mat& S, const arma::mat& M, const arma::mat& T,
+               const arma::vec& theta, double eomg, double ev) {
+  try {
+    const arma::mat Tsb = space ? mr::FKinSpace(M, S, theta) : mr::FKinBody(M, S, theta);
+    arma::vec V = mr::se3ToVec(mr::MatrixLog6(mr::TransInv(Tsb) * T));
+    if (space) V = mr::Adjoint(Tsb) * V;
+    const double w = arma::norm(V.head(3)), v = arma::norm(V.tail(3));
+    return w <= eomg * (1 + 1e-6) + 1e-12 && v <= ev * (1 + 1e-6) + 1e-12;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 #else
 #define DIFF(fn, outs, expr) ((void)0)
+#endif
+
+#if MR_FUZZ_DIFF
+// Whether the SO(3) projection of the 3×3 block (leading dimension ld) of m is unique and
+// well conditioned: a block holding NaN or ±∞ (both backends must then agree on rejecting
+// or propagating it), or one whose singular values σ₁ ≥ σ₂ ≥ σ₃ satisfy σ₃ > 10⁻³σ₁,
+// σ₁ − σ₂ > 10⁻³σ₁ and σ₂ − σ₃ > 10⁻³σ₁. For a rank-deficient block, or (when det < 0,
+// so that the reference flips U's last column) equal σ₂ and σ₃, U and V are not unique and
+// the two backends' SVD routines may rightly return different projections.
+bool projection_is_unique(const double* m, size_t ld) {
+  arma::mat b(3, 3);
+  for (size_t j = 0; j < 3; ++j)
+    for (size_t i = 0; i < 3; ++i) b(i, j) = m[i + ld * j];
+  if (!b.is_finite()) return true;
+  double scale = arma::abs(b).max();
+  if (scale == 0.0) return false;
+  arma::vec sv;
+  if (!arma::svd(sv, b / scale)) return false;
+  const double gap = 1e-3 * sv(0);
+  return sv(2) > gap && sv(0) - sv(1) > gap && sv(1) - sv(2) > gap;
+}
 #endif
 
 // Values passed to the C++ library as int (N, method, intRes) must fit; huge ones are
@@ -594,8 +699,25 @@ int run(Ctx& c, unsigned which) {
     }
     FIXED1(16, "MatrixExp6", mr_matrix_exp6, 16, 16, mr::MatrixExp6(A4(a)))
     FIXED1(17, "MatrixLog6", mr_matrix_log6, 16, 16, mr::MatrixLog6(A4(a)))
-    FIXED1(18, "ProjectToSO3", mr_project_to_so3, 9, 9, mr::ProjectToSO3(A3(a)))
-    FIXED1(19, "ProjectToSE3", mr_project_to_se3, 16, 16, mr::ProjectToSE3(A4(a)))
+    case 18:
+    case 19: {  // ProjectToSO3, ProjectToSE3
+      bool se3 = which == 19;
+      In a = c.fixed(se3 ? 16 : 9);
+      Out o;
+      c.fixed_out(o, se3 ? 16 : 9);
+      st = se3 ? mr_project_to_se3(a.ptr(), o.p) : mr_project_to_so3(a.ptr(), o.p);
+      const char* name = se3 ? "ProjectToSE3" : "ProjectToSO3";
+      CHECK_CALL(name);
+#if MR_FUZZ_DIFF
+      // The projection is U·Vᵀ of an SVD (the last column of U negated when det < 0): unique
+      // only when the 3×3 block's singular values are apart from each other and from 0.
+      if (projection_is_unique(a.block.get(), se3 ? 4 : 3)) {
+        if (se3) DIFF(name, {&o}, mr::ProjectToSE3(A4(a)));
+        else DIFF(name, {&o}, mr::ProjectToSO3(A3(a)));
+      }
+#endif
+      break;
+    }
     FIXED1(20, "DistanceToSO3", mr_distance_to_so3, 9, 1, mr::DistanceToSO3(A3(a)))
     FIXED1(21, "DistanceToSE3", mr_distance_to_se3, 16, 1, mr::DistanceToSE3(A4(a)))
     case 22:
@@ -676,9 +798,27 @@ int run(Ctx& c, unsigned which) {
         *okout.p = (okp != nullptr && *okp) ? 1.0 : 0.0;
         okout.needed = 1;
       }
-      DIFF(name, (std::vector<const Out*>{&o, &okout}),
-           space ? mr::IKinSpace(A(s), A4(m), A4(t), V(th0), eomg, ev)
-                 : mr::IKinBody(A(s), A4(m), A4(t), V(th0), eomg, ev));
+#if MR_FUZZ_DIFF
+      // Newton–Raphson amplifies rounding differences wherever the Jacobian is near
+      // singular or the start is far, so the two backends' iterates may part: outputs that
+      // differ are accepted when either backend did not converge, or when both converged
+      // and each answer solves the task (ik_solves); the outcome (ok or the error category)
+      // is always compared, and equal answers are never questioned.
+      auto ik_accept = [&](const Flat& r) {
+        bool c_ok = st == MR_STATUS_OK && okout.p != nullptr && *okout.p == 1.0;
+        bool cpp_ok = r.size() == 2 && r[1].size() == 1 && r[1][0] == 1.0;
+        if (!(c_ok && cpp_ok)) return true;
+        arma::vec c_th(o.p, o.needed), cpp_th(r[0]);
+        return ik_solves(space, A(s), A4(m), A4(t), c_th, eomg, ev) &&
+               ik_solves(space, A(s), A4(m), A4(t), cpp_th, eomg, ev);
+      };
+      compare(name, c, st, {&o, &okout},
+              [&]() -> Flat {
+                return F(space ? mr::IKinSpace(A(s), A4(m), A4(t), V(th0), eomg, ev)
+                               : mr::IKinBody(A(s), A4(m), A4(t), V(th0), eomg, ev));
+              },
+              ik_accept);
+#endif
       break;
     }
     FIXED1(30, "ad", mr_ad, 6, 36, mr::ad(V(a)))
@@ -696,7 +836,7 @@ int run(Ctx& c, unsigned which) {
       In third = (which == 31 || which == 36) ? c.vec(n) : In{};  // ddthetalist / taulist
       In g = (which == 31 || which == 34 || which == 36) ? c.fixed(3) : In{};
       In ftip = (which == 31 || which == 35 || which == 36) ? c.fixed(6) : In{};
-      In ml = c.list(4, n + 1);
+      In ml = c.frames(n + 1);
       In gl = c.list(6, n);
       In s = c.mat(6, n);
       Out o;
@@ -779,7 +919,7 @@ int run(Ctx& c, unsigned which) {
       In th = c.mat(rows, n), dth = c.mat(rows, n), ddth = c.mat(rows, n);
       In g = c.fixed(3);
       In ft = c.mat(rows, 6);
-      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      In ml = c.frames(n + 1), gl = c.list(6, n), s = c.mat(6, n);
       Out o;
       c.out(o, th.rows * s.cols);
       st = mr_inverse_dynamics_trajectory(th.ptr(), th.srows, th.scols, dth.ptr(), dth.srows,
@@ -800,7 +940,7 @@ int run(Ctx& c, unsigned which) {
       In tau = c.mat(rows, n);
       In g = c.fixed(3);
       In ft = c.mat(rows, 6);
-      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      In ml = c.frames(n + 1), gl = c.list(6, n), s = c.mat(6, n);
       double dt = c.value();
       uint64_t int_res = c.src.count();
       // Bounded work in the harness too: at most 20000 Euler steps of ForwardDynamics.
@@ -872,7 +1012,7 @@ int run(Ctx& c, unsigned which) {
       if (n > kMaxJoints) return 0;
       In th = c.vec(n), dth = c.vec(n), ei = c.vec(n);
       In g = c.fixed(3);
-      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      In ml = c.frames(n + 1), gl = c.list(6, n), s = c.mat(6, n);
       In thd = c.vec(n), dthd = c.vec(n), ddthd = c.vec(n);
       double kp = c.value(), ki = c.value(), kd = c.value();
       Out o;
@@ -894,10 +1034,10 @@ int run(Ctx& c, unsigned which) {
       In th = c.vec(n), dth = c.vec(n);
       In g = c.fixed(3);
       In ft = c.mat(rows, 6);
-      In ml = c.list(4, n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      In ml = c.frames(n + 1), gl = c.list(6, n), s = c.mat(6, n);
       In thd = c.mat(rows, n), dthd = c.mat(rows, n), ddthd = c.mat(rows, n);
       In gt = c.fixed(3);
-      In mtl = c.list(4, n + 1), gtl = c.list(6, n);
+      In mtl = c.frames(n + 1), gtl = c.list(6, n);
       double kp = c.value(), ki = c.value(), kd = c.value(), dt = c.value();
       uint64_t int_res = c.src.count();
       if (int_res <= 1000000 && int_res * std::max<size_t>(rows, 1) > 20000) return 0;

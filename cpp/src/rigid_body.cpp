@@ -1,6 +1,7 @@
 // Chapter 3: rigid-body motions (and the basic helpers NearZero, Normalize).
 #include "modern_robotics/rigid_body.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "detail/checks.hpp"
@@ -14,11 +15,31 @@ using detail::require_size;
 
 bool NearZero(double z) noexcept { return std::fabs(z) < kNearZeroTol; }
 
-arma::vec Normalize(const arma::vec& V) {
-  const double n = detail::norm2(V);
-  if (n == 0.0) return V;
-  return V / n;
+namespace {
+
+/// V/‖V‖, scale-safe (SPEC §6 rule 3): V/√(ΣVᵢ²) where that sum is in [1e-290, 1e290],
+/// else V is first divided by a = max|Vᵢ| and then by ‖V/a‖, so tiny (subnormal) and huge
+/// vectors keep every digit. V itself when ‖V‖ = 0; NaN/∞ arithmetic for a non-finite entry.
+arma::vec unit_vector(const arma::vec& V) {
+  const double n2 = arma::dot(V, V);
+  if (n2 >= 1e-290 && n2 <= 1e290) return V / std::sqrt(n2);
+  double a = 0.0;
+  for (arma::uword i = 0; i < V.n_elem; ++i) {
+    if (std::isnan(V[i])) {
+      a = V[i];
+      break;
+    }
+    a = std::max(a, std::fabs(V[i]));
+  }
+  if (a == 0.0) return V;
+  if (!std::isfinite(a)) return V / a;
+  const arma::vec s = V / a;
+  return s / std::sqrt(arma::dot(s, s));
 }
+
+}  // namespace
+
+arma::vec Normalize(const arma::vec& V) { return unit_vector(V); }
 
 arma::mat RotInv(const arma::mat& R) {
   require_shape("RotInv", "R", R, 3, 3);
@@ -39,7 +60,7 @@ std::pair<arma::vec, double> AxisAng3(const arma::vec& expc3) {
   require_size("AxisAng3", "expc3", expc3, 3);
   const double theta = detail::norm2(expc3);
   if (theta == 0.0) return {arma::vec(3, arma::fill::zeros), 0.0};
-  return {expc3 / theta, theta};
+  return {unit_vector(expc3), theta};
 }
 
 namespace {
@@ -67,6 +88,8 @@ arma::mat MatrixExp3(const arma::mat& so3mat) {
 
 arma::mat MatrixLog3(const arma::mat& R) {
   require_shape("MatrixLog3", "R", R, 3, 3);
+  // SPEC §6 rule 6: a non-finite entry anywhere gives an all-NaN result (the diagonal too).
+  if (!R.is_finite()) return arma::mat(3, 3, arma::fill::value(arma::datum::nan));
   return so3_of(detail::log3(m3_of(R)).wt);
 }
 
@@ -143,6 +166,13 @@ arma::mat MatrixExp6(const arma::mat& se3mat) {
 
 arma::mat MatrixLog6(const arma::mat& T) {
   require_shape("MatrixLog6", "T", T, 4, 4);
+  // SPEC §6 rule 6: a non-finite entry in the top three rows gives NaN in all of them
+  // (bottom row zero); the bottom row of T is not read.
+  if (!T.rows(0, 2).is_finite()) {
+    arma::mat m(4, 4, arma::fill::value(arma::datum::nan));
+    m.row(3).zeros();
+    return m;
+  }
   const detail::V6 S = detail::log6(detail::rp_of44(T.memptr()));
   const double s[6] = {S.w.x, S.w.y, S.w.z, S.v.x, S.v.y, S.v.z};
   arma::mat m(4, 4, arma::fill::none);

@@ -114,10 +114,11 @@ inline V6 ad_tr_mul(const V6& v, const V6& f) {
 }
 
 /// ‖(x, y, z)‖ without overflow or underflow (SPEC §6 rule 3): the plain √(x² + y² + z²)
-/// where that is exact to rounding, std::hypot otherwise. NaN propagates.
+/// where that is exact to rounding, std::hypot otherwise. NaN propagates (the plain sum is
+/// NaN exactly when an entry is; libstdc++'s three-argument hypot would drop it).
 inline double norm3(double x, double y, double z) {
   const double r = std::sqrt(x * x + y * y + z * z);
-  if (r > 1e-150 && r < 1e150) return r;
+  if ((r > 1e-150 && r < 1e150) || std::isnan(r)) return r;
   return std::hypot(x, y, z);
 }
 inline double norm3(const V3& p) { return norm3(p.x, p.y, p.z); }
@@ -232,8 +233,15 @@ inline Screw screw_of(const V6& s) {
   if (w != 0.0) {
     const double inv = 1.0 / w;
     a.w = w;
-    a.w_hat = s.w * inv;
-    a.v_hat = s.v * inv;
+    if (std::isfinite(inv) || !std::isfinite(w)) {
+      a.w_hat = s.w * inv;
+      a.v_hat = s.v * inv;
+    } else {
+      // ‖ω‖ so small (subnormal) that 1/‖ω‖ overflows: divide instead, so ω̂ stays a unit
+      // vector and v̂ finite, as for any other finite screw.
+      a.w_hat = {s.w.x / w, s.w.y / w, s.w.z / w};
+      a.v_hat = {s.v.x / w, s.v.y / w, s.v.z / w};
+    }
   }
   return a;
 }
