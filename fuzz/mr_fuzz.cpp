@@ -141,6 +141,7 @@ struct In {
   size_t srows = 0, scols = 0; // stated shape
   bool null = false;
   bool huge = false;           // a stated size exceeds what is held
+  uint8_t mode = 0;            // the mode byte of a fixed-size input
   const double* ptr() const { return null ? nullptr : block.get(); }
   size_t slen() const { return srows * scols; }
 };
@@ -190,6 +191,47 @@ void rigid_frame(double* m) {
   m[15] = 1.0;
 }
 
+// The 3×3 block (leading dimension ld) of m made a rotation the way rigid_frame does
+// (left alone when it holds NaN or ±∞, which SPEC §6 rule 6 covers).
+void rigid_rotation(double* m, size_t ld) {
+  double f[16];
+  for (size_t j = 0; j < 3; ++j)
+    for (size_t i = 0; i < 3; ++i) {
+      f[i + 4 * j] = m[i + ld * j];
+      if (!std::isfinite(f[i + 4 * j])) return;
+    }
+  rigid_frame(f);
+  for (size_t j = 0; j < 3; ++j)
+    for (size_t i = 0; i < 3; ++i) m[i + ld * j] = f[i + 4 * j];
+  if (ld == 4) m[3] = m[7] = m[11] = 0.0, m[15] = 1.0;
+}
+
+// Whether the 4×4 frame m has the bottom row (0, 0, 0, 1) of SE(3).
+bool rigid_bottom_row(const double* m) {
+  return m[3] == 0.0 && m[7] == 0.0 && m[11] == 0.0 && m[15] == 1.0;
+}
+
+// Whether the 3×3 block (leading dimension ld) of m is a rotation to within 1e-9 (RᵀR = I,
+// det R > 0) or holds NaN or ±∞.
+bool rotation_or_nonfinite(const double* m, size_t ld) {
+  double r[3][3];
+  for (size_t j = 0; j < 3; ++j)
+    for (size_t i = 0; i < 3; ++i) {
+      r[i][j] = m[i + ld * j];
+      if (!std::isfinite(r[i][j])) return true;
+    }
+  double e = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double d = r[0][i] * r[0][j] + r[1][i] * r[1][j] + r[2][i] * r[2][j] - (i == j ? 1.0 : 0.0);
+      e = std::max(e, std::fabs(d));
+    }
+  double det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
+               r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+               r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+  return e <= 1e-9 && det > 0.0;
+}
+
 struct Ctx {
   Src src;
   std::vector<std::unique_ptr<double[]>> blocks;
@@ -201,9 +243,12 @@ struct Ctx {
 
   explicit Ctx(const uint8_t* d, size_t n) : src{d, n} {}
 
+  bool nonfinite = false;  // an input value is NaN or ±∞
+
   double value() {
     double v = src.value();
     if (std::isfinite(v)) magnitude = std::max(magnitude, std::fabs(v));
+    else nonfinite = true;
     return v;
   }
 
@@ -265,6 +310,7 @@ struct Ctx {
   In fixed(size_t n) {
     In a;
     uint8_t mode = src.u8() % 16;
+    a.mode = mode;
     a.rows = n;
     a.cols = 1;
     a.srows = n;
@@ -461,7 +507,10 @@ bool same(double a, double b, double tol) {
 // becomes ±∞ or NaN (or cancels) depending on the order of operations. Inputs up to 10³
 // keep these far from both; the Chapter 3 functions and the time scalings are compared up
 // to 10¹⁰⁰ (so the scale-safe norms and large angles of docs/SPEC.md §6 rules 3–4 are),
-// beyond which every product of two inputs may overflow.
+// beyond which every product of two inputs may overflow. For the chain and dynamics
+// functions, values are compared only for finite inputs too: docs/SPEC.md §6 rule 6 fixes
+// how NaN and ±∞ propagate through Chapter 3, not through a product of n exponentials
+// (where 0·∞ in one evaluation order and a skipped term in another are both right).
 double value_bound(const std::string& fn) {
   static const std::set<std::string> chain = {
       "FKinBody", "FKinSpace", "JacobianBody", "JacobianSpace", "IKinBody", "IKinSpace",
@@ -494,13 +543,18 @@ void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const
   // the corpus), only not compared.
   if (excluded().count(fn)) return;
   std::string rcat = category(st);
+  // Outside the range where values are compared, the singularity test's own arithmetic may
+  // overflow: only the size and argument checks (the other categories) are compared there.
+  bool values_comparable =
+      c.magnitude <= value_bound(fn) && !(c.nonfinite && value_bound(fn) < 1e100);
+  if (!values_comparable && (rcat == "singular" || cat == "singular")) return;
   if (rcat != cat) {
     difference(fn, "category " + rcat + " (C ABI) vs " + cat.substr(0, 60) + " (C++)",
                std::string("C ABI: ") + mr_last_error());
     return;
   }
   if (st != MR_STATUS_OK) return;
-  if (c.magnitude > value_bound(fn)) return;
+  if (!values_comparable) return;
   double tol = 1e-6 * (1.0 + c.magnitude);
   if (res.size() != outs.size()) fail(fn, "harness: output count");
   for (size_t k = 0; k < outs.size(); ++k) {
@@ -637,7 +691,26 @@ int run(Ctx& c, unsigned which) {
       break;
     }
     FIXED1(6, "MatrixExp3", mr_matrix_exp3, 9, 9, mr::MatrixExp3(A3(a)))
-    FIXED1(7, "MatrixLog3", mr_matrix_log3, 9, 9, mr::MatrixLog3(A3(a)))
+    case 7:
+    case 17: {  // MatrixLog3, MatrixLog6
+      bool se3 = which == 17;
+      size_t ld = se3 ? 4 : 3;
+      In a = c.fixed(se3 ? 16 : 9);
+      // fuzz_diff: an odd mode byte makes the rotation block a rotation (rigid_rotation).
+      if (in_diff_mode() && (a.mode & 1)) rigid_rotation(a.block.get(), ld);
+      Out o;
+      c.fixed_out(o, se3 ? 16 : 9);
+      st = se3 ? mr_matrix_log6(a.ptr(), o.p) : mr_matrix_log3(a.ptr(), o.p);
+      const char* name = se3 ? "MatrixLog6" : "MatrixLog3";
+      CHECK_CALL(name);
+      // The logarithm is compared on SO(3) (and for non-finite input, §6 rule 6); off it the
+      // backends' closed forms (§6 rule 5) part, and fixtures pin their values instead.
+      if (rotation_or_nonfinite(a.block.get(), ld)) {
+        if (se3) DIFF(name, {&o}, mr::MatrixLog6(A4(a)));
+        else DIFF(name, {&o}, mr::MatrixLog3(A3(a)));
+      }
+      break;
+    }
     case 8: {  // RpToTrans
       In r = c.fixed(9), p = c.fixed(3);
       Out o;
@@ -698,7 +771,6 @@ int run(Ctx& c, unsigned which) {
       break;
     }
     FIXED1(16, "MatrixExp6", mr_matrix_exp6, 16, 16, mr::MatrixExp6(A4(a)))
-    FIXED1(17, "MatrixLog6", mr_matrix_log6, 16, 16, mr::MatrixLog6(A4(a)))
     case 18:
     case 19: {  // ProjectToSO3, ProjectToSE3
       bool se3 = which == 19;
@@ -992,6 +1064,8 @@ int run(Ctx& c, unsigned which) {
     case 44: {  // ScrewTrajectory, CartesianTrajectory
       bool cart = which == 44;
       In a = c.fixed(16), b = c.fixed(16);
+      if (in_diff_mode() && (a.mode & 1)) rigid_rotation(a.block.get(), 4);
+      if (in_diff_mode() && (b.mode & 1)) rigid_rotation(b.block.get(), 4);
       double tf = c.value();
       uint64_t steps = c.src.count(), method = c.src.count();
       uint64_t needed = steps <= kMaxOut / 16 ? steps * 16 : kMaxOut + 1;
@@ -1001,7 +1075,12 @@ int run(Ctx& c, unsigned which) {
           a.ptr(), b.ptr(), tf, size_t(steps), unsigned(method), o.p, o.cap);
       const char* name = cart ? "CartesianTrajectory" : "ScrewTrajectory";
       CHECK_CALL(name);
-      if (needed <= kMaxOut && fits_int(steps) && fits_int(method))
+      // Both take a logarithm of the rotation from start to end: compared for frames in
+      // SE(3) (a rotation, and the bottom row (0, 0, 0, 1), which the C ABI multiplies
+      // through as the reference's 4×4 products do and the C++ library takes as given).
+      if (needed <= kMaxOut && fits_int(steps) && fits_int(method) &&
+          rotation_or_nonfinite(a.block.get(), 4) && rotation_or_nonfinite(b.block.get(), 4) &&
+          rigid_bottom_row(a.block.get()) && rigid_bottom_row(b.block.get()))
         DIFF(name, {&o},
              cart ? mr::CartesianTrajectory(A4(a), A4(b), tf, int(steps), int(method))
                   : mr::ScrewTrajectory(A4(a), A4(b), tf, int(steps), int(method)));

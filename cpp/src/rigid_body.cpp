@@ -227,6 +227,7 @@ arma::mat ProjectToSE3(const arma::mat& mat) {
 
 double DistanceToSO3(const arma::mat& mat) {
   require_shape("DistanceToSO3", "mat", mat, 3, 3);
+  if (!mat.is_finite()) return arma::datum::nan;  // SPEC §6 rule 6
   const detail::mat33 m = detail::to33(mat);
   if (detail::det3(m) > 0.0) {
     detail::mat33 d = m.t() * m;
@@ -238,6 +239,7 @@ double DistanceToSO3(const arma::mat& mat) {
 
 double DistanceToSE3(const arma::mat& mat) {
   require_shape("DistanceToSE3", "mat", mat, 4, 4);
+  if (!mat.is_finite()) return arma::datum::nan;  // SPEC §6 rule 6
   const detail::mat33 R = mat.submat(0, 0, 2, 2);
   if (detail::det3(R) > 0.0) {
     const detail::mat33 RtR = R.t() * R;

@@ -45,8 +45,8 @@ TEST_CASE("FKinBody keeps the bottom row of a home frame that is not in SE(3)", 
 }
 
 TEST_CASE("FKin with no joints returns the home frame unchanged", "[fk][edges]") {
-  const arma::mat none(6, 0);
-  const arma::vec theta0(0);
+  const arma::mat none(6, arma::uword(0));
+  const arma::vec theta0(arma::uword(0));
   REQUIRE(arma::approx_equal(mr::FKinSpace(kMGeneral, none, theta0), kMGeneral, "absdiff", 0.0));
   REQUIRE(arma::approx_equal(mr::FKinBody(kMGeneral, none, theta0), kMGeneral, "absdiff", 0.0));
 }

@@ -397,12 +397,18 @@ impl Screw {
                 w: 1.0,
             };
         }
-        let inv = 1.0 / w;
-        let om = om * inv;
+        // As in `exp_twist`: 1/w overflows for a subnormal w, so divide there instead (the
+        // axis stays of unit length and v/w finite).
+        let (om, v) = if w >= f64::MIN_POSITIVE || !w.is_finite() {
+            let inv = 1.0 / w;
+            (om * inv, v * inv)
+        } else {
+            (om / w, v / w)
+        };
         Screw {
             om,
             n2: om.norm_squared(),
-            v: v * inv,
+            v,
             w,
         }
     }

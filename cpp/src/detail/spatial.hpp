@@ -119,6 +119,8 @@ inline V6 ad_tr_mul(const V6& v, const V6& f) {
 inline double norm3(double x, double y, double z) {
   const double r = std::sqrt(x * x + y * y + z * z);
   if ((r > 1e-150 && r < 1e150) || std::isnan(r)) return r;
+  // libstdc++'s three-argument hypot gives NaN for an infinite entry (∞/∞): ∞ it is.
+  if (std::isinf(x) || std::isinf(y) || std::isinf(z)) return HUGE_VAL;
   return std::hypot(x, y, z);
 }
 inline double norm3(const V3& p) { return norm3(p.x, p.y, p.z); }
