@@ -50,7 +50,7 @@ FUZZ_ENV          := ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1:abo
 FUZZ_SECONDS      ?= 60
 FUZZ_SMOKE_RUNS   ?= 4000
 FUZZ_MAX_LEN      ?= 65536
-FUZZ_DIFF_EXCLUDE ?= AxisAng3,AxisAng6,CartesianTrajectory,ComputedTorque,EndEffectorForces,FKinBody,FKinSpace,ForwardDynamics,ForwardDynamicsTrajectory,GravityForces,IKinBody,IKinSpace,InverseDynamics,InverseDynamicsTrajectory,JacobianBody,JacobianSpace,MassMatrix,MatrixExp3,MatrixExp6,MatrixLog3,MatrixLog6,Normalize,ProjectToSE3,ProjectToSO3,ScrewTrajectory,SimulateControl,VelQuadraticForces
+FUZZ_DIFF_EXCLUDE ?= ScrewTrajectory
 
 .PHONY: fuzz-deps fuzz-build fuzz-seeds fuzz test-fuzz-smoke fuzz-diff-report
 TEST_TARGETS += test-fuzz-smoke

@@ -127,7 +127,7 @@ TEST_CASE("NaN and infinity propagate without crashing", "[errors][rigid_body][k
   REQUIRE_NOTHROW(mr::MatrixLog3(R));
   REQUIRE_NOTHROW(mr::ProjectToSO3(R));
   REQUIRE(mr::ProjectToSO3(R).has_nan());
-  REQUIRE(mr::DistanceToSO3(R) == 1e9);  // det is NaN, not > 0: the reference's large number
+  REQUIRE(std::isnan(mr::DistanceToSO3(R)));  // SPEC §6 rule 6: NaN in, NaN out
   arma::mat T = m44;
   T(1, 3) = inf;
   REQUIRE_NOTHROW(mr::MatrixLog6(T));
