@@ -169,6 +169,7 @@ arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma::mat& 
   dd::build_chain(chain, Mlist, Glist, Slist);
   dd::LinkState* work = dd::workspace(n).data();
   arma::mat taumat(N, n);
+  if (taumat.n_elem == 0) return taumat;  // no joints or no rows: nothing to write (and no storage)
   for (uword k = 0; k < N; ++k) {
     dd::rnea(chain, work, dd::row_view(thetamat, k), dd::row_view(dthetamat, k),
              dd::row_view(ddthetamat, k), dd::view(g), dd::row_view(Ftipmat, k),

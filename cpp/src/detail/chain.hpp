@@ -38,6 +38,9 @@ struct VecView {
 };
 inline VecView view(const arma::vec& v) { return VecView{v.memptr(), 1}; }
 inline VecView row_view(const arma::mat& m, arma::uword row) {
+  // An empty matrix may have no storage (memptr() null; offsetting it is undefined): its
+  // rows read as zeros, like zeros_view().
+  if (m.n_elem == 0) return VecView{nullptr, m.n_rows};
   return VecView{m.memptr() + row, m.n_rows};
 }
 inline VecView zeros_view() { return VecView{nullptr, 1}; }
