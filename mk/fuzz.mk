@@ -16,8 +16,13 @@
 # library, built by the project's CMake with the same sanitizers, against the C ABI).
 #
 # FUZZ_DIFF_EXCLUDE: textbook names (comma-separated) whose outputs fuzz_diff does not
-# compare in `make test-fuzz-smoke` and `make fuzz` — the functions where the two backends
-# are known to differ on this branch (docs/SPEC.md §6 rules 1–6, being fixed elsewhere).
+# compare in `make test-fuzz-smoke` and `make fuzz`. One function is left, for one known
+# difference (fuzz/README.md "What is not compared"):
+#   ScrewTrajectory  a start frame whose rotation differs from the end's by a subnormal angle
+#                    (e.g. an entry 5e-324): the C++ library prepares the screw once, so
+#                    v/‖ω‖ overflows to ∞ and s = 0 gives 0·∞ = NaN; the Rust crate scales
+#                    the twist by s first and returns Xstart. Fixing it is a change to
+#                    cpp/src/trajectory.cpp's screw stepping.
 # Empty it (`make test-fuzz-smoke FUZZ_DIFF_EXCLUDE=`) to compare every function.
 
 FUZZ_CC           ?= clang-14
