@@ -1,8 +1,8 @@
 // Chapter 3: rigid-body motions (and the basic helpers NearZero, Normalize).
 #include "modern_robotics/rigid_body.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "detail/checks.hpp"
 #include "detail/lie.hpp"
@@ -15,13 +15,32 @@ using detail::require_size;
 
 bool NearZero(double z) noexcept { return std::fabs(z) < kNearZeroTol; }
 
-arma::vec Normalize(const arma::vec& V) {
-  const double n = detail::norm2(V);
-  if (n == 0.0) return V;
-  // An infinite (or NaN) norm reaches every entry: all NaN (SPEC §6 rule 6).
-  if (!std::isfinite(n)) return arma::vec(V.n_elem, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
-  return V / n;
+namespace {
+
+/// V/‖V‖, scale-safe (SPEC §6 rule 3): V/√(ΣVᵢ²) where that sum is in [1e-290, 1e290],
+/// else V is first divided by a = max|Vᵢ| and then by ‖V/a‖, so tiny (subnormal) and huge
+/// vectors keep every digit. V itself when ‖V‖ = 0; all NaN for a non-finite entry (the
+/// norm, and so every entry, depends on it: SPEC §6 rule 6).
+arma::vec unit_vector(const arma::vec& V) {
+  const double n2 = arma::dot(V, V);
+  if (n2 >= 1e-290 && n2 <= 1e290) return V / std::sqrt(n2);
+  double a = 0.0;
+  for (arma::uword i = 0; i < V.n_elem; ++i) {
+    if (std::isnan(V[i])) {
+      a = V[i];
+      break;
+    }
+    a = std::max(a, std::fabs(V[i]));
+  }
+  if (a == 0.0) return V;
+  if (!std::isfinite(a)) return arma::vec(V.n_elem, arma::fill::value(arma::datum::nan));
+  const arma::vec s = V / a;
+  return s / std::sqrt(arma::dot(s, s));
 }
+
+}  // namespace
+
+arma::vec Normalize(const arma::vec& V) { return unit_vector(V); }
 
 arma::mat RotInv(const arma::mat& R) {
   require_shape("RotInv", "R", R, 3, 3);
@@ -42,7 +61,7 @@ std::pair<arma::vec, double> AxisAng3(const arma::vec& expc3) {
   require_size("AxisAng3", "expc3", expc3, 3);
   const double theta = detail::norm2(expc3);
   if (theta == 0.0) return {arma::vec(3, arma::fill::zeros), 0.0};
-  return {expc3 / theta, theta};
+  return {unit_vector(expc3), theta};
 }
 
 namespace {
@@ -61,9 +80,6 @@ arma::mat so3_of(const detail::V3& w) { return detail::skew(w.x, w.y, w.z); }
 arma::mat MatrixExp3(const arma::mat& so3mat) {
   require_shape("MatrixExp3", "so3mat", so3mat, 3, 3);
   const detail::V3 w{so3mat(2, 1), so3mat(0, 2), so3mat(1, 0)};
-  // A NaN or an infinity in ω reaches every entry through θ and the axis (SPEC §6 rule 6).
-  if (!(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)))
-    return arma::mat(3, 3, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
   const detail::Rp E = detail::screw_exp(detail::screw_of(detail::V6{w, {}}), 1.0);
   arma::mat R(3, 3, arma::fill::none);
   for (int i = 0; i < 3; ++i)
@@ -73,8 +89,8 @@ arma::mat MatrixExp3(const arma::mat& so3mat) {
 
 arma::mat MatrixLog3(const arma::mat& R) {
   require_shape("MatrixLog3", "R", R, 3, 3);
-  // Any non-finite entry: all NaN, the diagonal included (SPEC §6 rule 6).
-  if (!R.is_finite()) return arma::mat(3, 3, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
+  // SPEC §6 rule 6: a non-finite entry anywhere gives an all-NaN result (the diagonal too).
+  if (!R.is_finite()) return arma::mat(3, 3, arma::fill::value(arma::datum::nan));
   return so3_of(detail::log3(m3_of(R)).wt);
 }
 
@@ -145,16 +161,25 @@ arma::mat MatrixExp6(const arma::mat& se3mat) {
   const double* m = se3mat.memptr();
   const detail::V6 S{{m[6], m[8], m[1]}, {m[12], m[13], m[14]}};  // (ω, v) of [S]
   arma::mat out(4, 4, arma::fill::none);
+  if (S.w.x == 0.0 && S.w.y == 0.0 && S.w.z == 0.0) {
+    // A pure translation: [I v; 0 1], each p entry from its own v entry only (a NaN in one
+    // v entry stays there, SPEC §6 rule 6; the screw product would spread it by 0·NaN).
+    out.eye();
+    out(0, 3) = S.v.x;
+    out(1, 3) = S.v.y;
+    out(2, 3) = S.v.z;
+    return out;
+  }
   detail::store44(detail::screw_exp(detail::screw_of(S), 1.0), out.memptr());
   return out;
 }
 
 arma::mat MatrixLog6(const arma::mat& T) {
   require_shape("MatrixLog6", "T", T, 4, 4);
-  // A non-finite entry in the top three rows: those rows all NaN, the bottom row zero
-  // (SPEC §6 rule 6).
+  // SPEC §6 rule 6: a non-finite entry in the top three rows gives NaN in all of them
+  // (bottom row zero); the bottom row of T is not read.
   if (!T.rows(0, 2).is_finite()) {
-    arma::mat m(4, 4, arma::fill::value(std::numeric_limits<double>::quiet_NaN()));
+    arma::mat m(4, 4, arma::fill::value(arma::datum::nan));
     m.row(3).zeros();
     return m;
   }
@@ -212,7 +237,7 @@ arma::mat ProjectToSE3(const arma::mat& mat) {
 
 double DistanceToSO3(const arma::mat& mat) {
   require_shape("DistanceToSO3", "mat", mat, 3, 3);
-  if (!mat.is_finite()) return std::numeric_limits<double>::quiet_NaN();  // SPEC §6 rule 6
+  if (!mat.is_finite()) return arma::datum::nan;  // SPEC §6 rule 6
   const detail::mat33 m = detail::to33(mat);
   if (detail::det3(m) > 0.0) {
     detail::mat33 d = m.t() * m;
@@ -224,7 +249,7 @@ double DistanceToSO3(const arma::mat& mat) {
 
 double DistanceToSE3(const arma::mat& mat) {
   require_shape("DistanceToSE3", "mat", mat, 4, 4);
-  if (!mat.is_finite()) return std::numeric_limits<double>::quiet_NaN();  // SPEC §6 rule 6
+  if (!mat.is_finite()) return arma::datum::nan;  // SPEC §6 rule 6
   const detail::mat33 R = mat.submat(0, 0, 2, 2);
   if (detail::det3(R) > 0.0) {
     const detail::mat33 RtR = R.t() * R;
