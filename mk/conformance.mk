@@ -21,7 +21,7 @@
 CONFORMANCE_OUT      := $(BUILD)/conformance
 CONFORMANCE_RUST     := $(ROOT)/target/release/mr_conformance
 CONFORMANCE_CPP_DIR  := $(BUILD)/cmake/conformance/cpp
-# The C++ side is built by helper C1's `cmake-build` (mk/cpp.mk) when that file exists.
+# The C++ side is built by mk/cpp.mk's `cmake-build` when that file exists.
 CONFORMANCE_CMAKE    := $(if $(wildcard $(ROOT)/mk/cpp.mk),cmake-build,)
 CONFORMANCE_PYTHON   := $(if $(wildcard $(ROOT)/mk/python.mk),$(ROOT)/conformance/python/mr_conformance_python,)
 CONFORMANCE_PY_BUILD := $(if $(CONFORMANCE_PYTHON),python-install,)
