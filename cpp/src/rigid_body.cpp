@@ -161,16 +161,7 @@ arma::mat MatrixExp6(const arma::mat& se3mat) {
   const double* m = se3mat.memptr();
   const detail::V6 S{{m[6], m[8], m[1]}, {m[12], m[13], m[14]}};  // (ω, v) of [S]
   arma::mat out(4, 4, arma::fill::none);
-  if (S.w.x == 0.0 && S.w.y == 0.0 && S.w.z == 0.0) {
-    // A pure translation: [I v; 0 1], each p entry from its own v entry only (a NaN in one
-    // v entry stays there, SPEC §6 rule 6; the screw product would spread it by 0·NaN).
-    out.eye();
-    out(0, 3) = S.v.x;
-    out(1, 3) = S.v.y;
-    out(2, 3) = S.v.z;
-    return out;
-  }
-  detail::store44(detail::screw_exp(detail::screw_of(S), 1.0), out.memptr());
+  detail::store44(detail::exp6(S), out.memptr());
   return out;
 }
 

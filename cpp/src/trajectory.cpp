@@ -108,11 +108,14 @@ std::vector<arma::mat> ScrewTrajectory(const arma::mat& Xstart, const arma::mat&
   check_frame(fn, "Xend", Xend);
   check_traj_domain(fn, Tf, N, method);
   // The screw motion [S]θ = log(Xstart⁻¹ Xend), computed once (the reference recomputes
-  // the same value at every sample).
+  // the same value at every sample). Each sample is e^{[S]θ s} of the scaled twist, as the
+  // reference's MatrixExp6(log · s): at s = 0 it is Xstart exactly, even where ‖ω‖ is so
+  // small (subnormal) that the unit screw's v/‖ω‖ overflows.
   const dd::Rp X0 = dd::rp_of44(Xstart.memptr());
-  const dd::Screw S = dd::screw_of(dd::log6(X0.inv() * dd::rp_of44(Xend.memptr())));
+  const dd::V6 S = dd::log6(X0.inv() * dd::rp_of44(Xend.memptr()));
   return frames(fn, N, [&](int i, double* out) {
-    dd::store44(X0 * dd::screw_exp(S, scaling(Tf, N, method, i)), out);
+    const double s = scaling(Tf, N, method, i);
+    dd::store44(X0 * dd::exp6(dd::V6{S.w * s, S.v * s}), out);
   });
 }
 

@@ -294,6 +294,20 @@ inline Rp screw_exp(const Screw& a, double theta) {
   return t;
 }
 
+/// e^{[S]} of a twist S = (ω, v) that carries its own scale, as MatrixExp6 (Eq. 3.88) takes
+/// it: ω = 0 exactly is a pure translation (I, v), each p entry from its own v entry (a NaN in
+/// one v entry stays there, SPEC §6 rule 6; the screw product would spread it by 0·NaN);
+/// otherwise the unit screw of S by screw_of, at θ = 1. A twist scaled to zero (s = 0 in a
+/// trajectory) is so always the identity, however small its ω was before scaling.
+inline Rp exp6(const V6& s) {
+  Rp t;
+  if (s.w.x == 0.0 && s.w.y == 0.0 && s.w.z == 0.0) {
+    t.p = s.v;
+    return t;
+  }
+  return screw_exp(screw_of(s), 1.0);
+}
+
 /// The threshold of NearZero (the reference's 1e-6).
 constexpr double kNearZero = 1e-6;
 /// sin θ below which the rotation vector is read off the skew part directly.
