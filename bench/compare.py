@@ -125,7 +125,9 @@ def machine_lines(res):
         f"**CPU: {m.get('cpu_model') or 'unknown'}** ({freq}; {m.get('cpus')} CPUs, every "
         f"worker pinned to CPU {m.get('pinned_cpu')}); kernel {m.get('kernel')}; 1-minute load "
         f"{m.get('load_1min_start', 0):.2f} at the start, {m.get('load_1min_end', 0):.2f} at the end "
-        f"(threshold {meth.get('max_load')}).",
+        f"(threshold {meth.get('max_load')}); the other CPUs "
+        + (f"{m['other_cpus_busy_pct']:.1f} % busy while timing."
+           if m.get("other_cpus_busy_pct") is not None else "not read."),
         "",
         f"Toolchain: {m.get('rustc')}; {m.get('cxx')}; Python {m.get('python')}, numpy "
         f"{py.get('numpy', m.get('numpy'))}, modern_robotics {py.get('modern_robotics', '?')}; "

@@ -195,6 +195,36 @@ def machine(cpu):
     return info
 
 
+def cpu_times():
+    """{cpu: (busy, total)} jiffies of every CPU, from /proc/stat (None where unreadable)."""
+    try:
+        with open("/proc/stat") as f:
+            lines = [l.split() for l in f if l.startswith("cpu") and l[3].isdigit()]
+    except OSError:
+        return None
+    out = {}
+    for f in lines:
+        v = [int(x) for x in f[1:]]
+        idle = v[3] + (v[4] if len(v) > 4 else 0)  # idle + iowait
+        out[int(f[0][3:])] = (sum(v[:8]) - idle, sum(v[:8]))
+    return out
+
+
+def others_busy(before, after, pinned):
+    """Percent busy of the CPUs other than the pinned one between two cpu_times() readings:
+    how much other work shared the machine (caches, memory bandwidth) while timing."""
+    if not before or not after:
+        return None
+    busy = total = 0
+    for cpu, (b1, t1) in after.items():
+        if cpu == pinned or cpu not in before:
+            continue
+        b0, t0 = before[cpu]
+        busy += b1 - b0
+        total += t1 - t0
+    return round(100.0 * busy / total, 1) if total else None
+
+
 def quantiles(xs):
     """(q1, median, q3) of a non-empty list."""
     if len(xs) == 1:
@@ -272,7 +302,9 @@ def main():
               "or set MR_BENCH_MAX_LOAD higher (numbers will then be noisy).", file=sys.stderr)
         return 3
 
-    env = dict(os.environ, MR_BENCH_STATES=os.path.abspath(args.states))
+    # A fixed hash seed: the Python workers' dict and set layouts (and so their speed) are
+    # then the same in every worker process, run after run.
+    env = dict(os.environ, MR_BENCH_STATES=os.path.abspath(args.states), PYTHONHASHSEED="0")
     log = sys.stdout
     mach = machine(cpu)
     workers, owner = [], {}
@@ -324,6 +356,7 @@ def main():
         rng = random.Random(args.seed)
         blocks = {key: [] for key in owner}
         t0 = time.monotonic()
+        stat0 = cpu_times()
         if args.schedule == "interleaved":
             for r in range(rounds):
                 if r and r % per_segment == 0:
@@ -362,6 +395,7 @@ def main():
             w.close()
 
     mach["load_1min_end"] = os.getloadavg()[0]
+    mach["other_cpus_busy_pct"] = others_busy(stat0, cpu_times(), cpu)
     out_rows = {}
     for row, cs in rows.items():
         cols, winners = {}, {}

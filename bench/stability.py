@@ -84,7 +84,11 @@ def main():
              f"{m.get('pinned_cpu')}; {meth['schedule']}, {meth['rounds']} rounds per run in "
              f"{meth.get('segments', 1)} worker segment(s), "
              f"blocks of {meth['block_ms']:g} ms; load at the runs' starts: " +
-             ", ".join(f"{r['machine']['load_1min_start']:.2f}" for r in runs) + ".", "",
+             ", ".join(f"{r['machine']['load_1min_start']:.2f}" for r in runs) +
+             "; the other CPUs busy while timing: " +
+             ", ".join("?" if r["machine"].get("other_cpus_busy_pct") is None
+                       else f"{r['machine']['other_cpus_busy_pct']:.1f} %" for r in runs) +
+             ".", "",
              "| row | ratio | " + " | ".join(f"run {i + 1}" for i in range(len(runs))) +
              " | max deviation | verdict |",
              "|---|---|" + "---:|" * len(runs) + "---:|---|"]
