@@ -14,8 +14,8 @@ backend), and writes
 
 Exit status 1 if any case failed, a runner reported an error (unknown flag, unknown
 function, unreadable file), a backend named in ``--expect`` has no results, or a function
-was run by one backend and not by another (except the functions of ``NOT_IN``, beyond the
-reference, which the Python package does not have yet). Standard library only.
+was run by one backend and not by another (every backend runs every function, the URDF
+import and the robust IK included). Standard library only.
 
     python3 conformance/report.py --expect rust,cpp,capi --out build/conformance \\
         build/conformance/rust.json build/conformance/cpp.json build/conformance/capi.json
@@ -41,14 +41,6 @@ ORDER = [
     "CartesianTrajectory", "ComputedTorque", "SimulateControl",
 ]
 BACKEND_ORDER = ["rust", "cpp", "capi", "python"]
-# Beyond the reference: capabilities that some backends do not have yet (the Python package
-# has neither the URDF import nor the robust IK). A backend listed here for a function is not
-# required to run it; every other backend that has results must.
-NOT_IN = {
-    "RobotFromURDF": {"python"},
-    "RobotFromURDFStates": {"python"},
-    "IKSolver": {"python"},
-}
 MAX_MD_FAILURES = 20
 KEYS = ("cases", "passed", "failed", "max_abs_err", "max_rel_err")
 
@@ -118,7 +110,7 @@ def main(argv: list[str]) -> int:
         for e in errors:
             problems.append(f"backend '{b}': {e.get('file')}: {e.get('message')}")
         for f in functions:
-            if f not in d["functions"] and b not in NOT_IN.get(f, ()):
+            if f not in d["functions"]:
                 others = [o for o in backends if f in docs[o]["functions"]]
                 problems.append(f"backend '{b}' has no results for {f} (run by {', '.join(others)})")
 

@@ -17,6 +17,15 @@ The call is what a user writes: ``mr.<Function>(**inputs)`` with the fixture's i
 keyword arguments (the reference's parameter names), nested lists passed as they are (the
 package converts them), the strings "NaN", "Infinity", "-Infinity" turned into floats, and
 ``[]`` for an N x n matrix turned into a 0 x n array (n from Slist, 6 for Ftipmat).
+
+Beyond the 47 reference files, as the Rust runner does: the files of the ``urdf/``
+subdirectory (``RobotFromURDF``: the imported robot's n, M, Slist, Blist and limits, or the
+rejection of a malformed document; ``RobotFromURDFStates``: FKinSpace, JacobianSpace,
+InverseDynamics, MassMatrix and ForwardDynamics of the package on the imported robot at
+every row of the state matrices) through ``mr.Robot.from_urdf``, then the property cases of
+``ik/`` (``IKSolver``, format in conformance/ik/README.md) through ``mr.IkSolver``: the error
+category, or success as expected, θ within the limits, the package's FKinSpace/FKinBody of θ
+within the tolerance, and the nearby solution when one is given.
 """
 
 from __future__ import annotations
@@ -62,6 +71,15 @@ ROW_MATRICES = {
 }
 
 NON_FINITE = {"NaN": math.nan, "Infinity": math.inf, "-Infinity": -math.inf}
+
+# Beyond the reference: the URDF import (fixtures/urdf/) and the robust IK (fixtures/ik/).
+URDF_FUNCTIONS = ("RobotFromURDF", "RobotFromURDFStates")
+IK_FUNCTION = "IKSolver"
+IK_FLAGS = ("robot", "random", "near", "body", "redundant", "continuous", "norms", "edge",
+            "unreachable", "error")
+# Slack on the tolerance check of the independent FK: the solver's FK and the package's
+# FKinSpace/FKinBody may differ by rounding.
+FK_SLACK = 1e-12
 
 EXCEPTIONS = (
     (mr.DimensionMismatch, "dimension_mismatch"),
@@ -138,7 +156,69 @@ def parameters(function: str) -> list[str]:
     return list(inspect.signature(getattr(mr, function)).parameters)
 
 
+def _opt_str(raw: dict, name: str):
+    v = raw.get(name)
+    if v is None or isinstance(v, str):
+        return v
+    raise Fixture(f"input {name} is not a string")
+
+
+def convert_urdf_inputs(function: str, raw: dict) -> dict:
+    """urdf (the document), base and tip (str or null); the state matrices as they are."""
+    kwargs = {"urdf": _opt_str(raw, "urdf"), "base": _opt_str(raw, "base"),
+              "tip": _opt_str(raw, "tip")}
+    if kwargs["urdf"] is None:
+        raise Fixture("input 'urdf' is missing")
+    if function == "RobotFromURDFStates":
+        for name in ("thetamat", "dthetamat", "ddthetamat", "taumat"):
+            if name not in raw:
+                raise Fixture(f"input {name} missing")
+            kwargs[name] = leaves(raw[name], name)
+    return kwargs
+
+
+def robot_from_urdf(urdf, base, tip):
+    """The importer's outputs, as the fixtures name them (limits ±inf where unbounded)."""
+    r = mr.Robot.from_urdf(urdf, base=base, tip=tip)
+    return {"n": r.dof, "M": r.M, "Slist": r.Slist, "Blist": r.Blist, "lower": r.lower,
+            "upper": r.upper, "velocity": r.velocity, "effort": r.effort}
+
+
+def robot_from_urdf_states(urdf, base, tip, thetamat, dthetamat, ddthetamat, taumat):
+    """The package's functions on the imported robot at every row of the state matrices."""
+    r = mr.Robot.from_urdf(urdf, base=base, tip=tip)
+    n = r.dof
+    mats = []
+    for name, v in (("thetamat", thetamat), ("dthetamat", dthetamat),
+                    ("ddthetamat", ddthetamat), ("taumat", taumat)):
+        try:
+            a = np.zeros((0, n)) if v == [] else np.asarray(v, dtype=float)
+        except (ValueError, TypeError) as e:
+            raise Fixture(f"input {name}: not a matrix ({e})") from None
+        if a.ndim != 2 or a.shape[1] != n:
+            raise Fixture(f"input {name} has shape {a.shape} but the robot has {n} joints")
+        mats.append(a)
+    if len({a.shape[0] for a in mats}) != 1:
+        raise Fixture("the state matrices have different numbers of rows")
+    M, S, Ml, Gl, g = r.M, r.Slist, r.Mlist, r.Glist, r.g
+    ftip = np.zeros(6)
+    out = {"FKinSpace": [], "JacobianSpace": [], "InverseDynamics": [], "MassMatrix": [],
+           "ForwardDynamics": []}
+    for q, dq, ddq, tau in zip(*mats):
+        out["FKinSpace"].append(mr.FKinSpace(M, S, q))
+        out["JacobianSpace"].append(mr.JacobianSpace(S, q))
+        out["InverseDynamics"].append(mr.InverseDynamics(q, dq, ddq, g, ftip, Ml, Gl, S))
+        out["MassMatrix"].append(mr.MassMatrix(q, Ml, Gl, S))
+        out["ForwardDynamics"].append(mr.ForwardDynamics(q, dq, tau, g, ftip, Ml, Gl, S))
+    return out
+
+
+URDF_CALLS = {"RobotFromURDF": robot_from_urdf, "RobotFromURDFStates": robot_from_urdf_states}
+
+
 def convert_inputs(function: str, raw: dict) -> dict:
+    if function in URDF_FUNCTIONS:
+        return convert_urdf_inputs(function, raw)
     kwargs = {}
     for p in parameters(function):
         if p not in raw:
@@ -278,7 +358,19 @@ class Run:
 
 
 def call(function, kwargs):
-    """(outputs as [(name, value)], None) or (None, (category, message)) for a package error."""
+    """(outputs as [(name, value)], None) or (None, (category, message)) for a package error
+    (category "fixture" for a problem of the fixture found during the call)."""
+    if function in URDF_CALLS:
+        try:
+            named = URDF_CALLS[function](**kwargs)
+        except Fixture as exc:
+            return None, ("fixture", str(exc))
+        except Exception as exc:  # noqa: BLE001 -- every exception is reported
+            for cls, cat in EXCEPTIONS:
+                if isinstance(exc, cls):
+                    return None, (cat, str(exc))
+            return None, (None, f"{type(exc).__name__}: {exc}")
+        return [(k, to_plain(v)) for k, v in named.items()], None
     try:
         result = getattr(mr, function)(**kwargs)
     except Exception as exc:  # noqa: BLE001 -- every exception is reported
@@ -334,7 +426,9 @@ def run_case(run, file, function, case, file_tol):
             check.fail("fixture", None, str(e))
         else:
             outs, err = call(function, kwargs)
-            if err is not None and err[0] is None:
+            if err is not None and err[0] == "fixture":
+                check.fail("fixture", None, err[1])
+            elif err is not None and err[0] is None:
                 check.fail("exception", None, f"the call raised {err[1]}")
             elif expected_error is not None:
                 if expected_error not in CATEGORIES:
@@ -401,7 +495,9 @@ def run_file(run, path):
     function = doc.get("function")
     if not isinstance(function, str):
         return run.error(path, '"function" missing')
-    if function not in mr.FUNCTIONS:
+    if function == IK_FUNCTION:
+        return run_ik_doc(run, path, doc)
+    if function not in mr.FUNCTIONS and function not in URDF_FUNCTIONS:
         return run.error(path, f"unknown function '{function}'")
     base = (1e-6, 1e-6)
     try:
@@ -413,6 +509,249 @@ def run_file(run, path):
         return run.error(path, '"cases" missing or not a list')
     for case in cases:
         run_case(run, path, function, case, file_tol)
+
+
+# --- the IK property cases (fixtures/ik/, conformance/ik/README.md) -----------------------
+
+def ik_number(v):
+    """A JSON leaf as a float: numbers and the non-finite spellings (any case), else None."""
+    if isinstance(v, bool):
+        return None
+    if isinstance(v, (int, float)):
+        return float(v)
+    if isinstance(v, str):
+        return {"nan": math.nan, "+nan": math.nan, "-nan": math.nan, "infinity": math.inf,
+                "+infinity": math.inf, "inf": math.inf, "+inf": math.inf,
+                "-infinity": -math.inf, "-inf": -math.inf}.get(v.lower())
+    return None
+
+
+def ik_nums(v, what):
+    if not isinstance(v, list):
+        raise Fixture(f"{what} missing or not a list")
+    out = []
+    for x in v:
+        f = ik_number(x)
+        if f is None:
+            raise Fixture(f"{what}: {json.dumps(x)} is not a number")
+        out.append(f)
+    return out
+
+
+def ik_limits(v, what, inf):
+    """A limit list: null is ±inf (the sign of inf)."""
+    if not isinstance(v, list):
+        raise Fixture(f"{what} missing or not a list")
+    return [inf if x is None else ik_nums([x], what)[0] for x in v]
+
+
+def ik_matrix(v, what):
+    if not isinstance(v, list):
+        raise Fixture(f"{what} missing or not a list")
+    rows = [ik_nums(r, what) for r in v]
+    ncols = len(rows[0]) if rows else 0
+    if any(len(r) != ncols for r in rows):
+        raise Fixture(f"{what}: ragged rows")
+    return np.array(rows, dtype=float).reshape(len(rows), ncols)
+
+
+def ik_mat4(v, what):
+    m = ik_matrix(v, what)
+    if m.shape != (4, 4):
+        raise Fixture(f"{what} is not 4x4")
+    return m
+
+
+def ik_options(v):
+    """The case's options as IkSolver keywords, and the tolerance as ("components", t) or
+    ("norms", eomg, ev)."""
+    if not isinstance(v, dict):
+        raise Fixture("options missing or not an object")
+    tol = v.get("tolerance")
+    if not isinstance(tol, dict):
+        raise Fixture("options.tolerance missing")
+    t, eomg, ev = (ik_number(tol[k]) if k in tol else None
+                   for k in ("components", "eomg", "ev"))
+    if t is not None and eomg is None and ev is None:
+        kwargs, kind = {"tolerance": t}, ("components", t)
+    elif t is None and eomg is not None and ev is not None:
+        kwargs, kind = {"eomg": eomg, "ev": ev}, ("norms", eomg, ev)
+    else:
+        raise Fixture("options.tolerance: give components, or eomg and ev")
+    mi = v.get("max_iterations")
+    if mi is not None and (isinstance(mi, bool) or not isinstance(mi, int) or mi < 0):
+        raise Fixture("options.max_iterations is not an integer")
+    mt = v.get("max_time_s")
+    if mt is not None:
+        mt = ik_number(mt)
+        if mt is None:
+            raise Fixture("options.max_time_s is not a number")
+    seed = v.get("seed")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        seed = 0
+    kwargs.update(max_iterations=mi, max_time=mt, seed=seed)
+    return kwargs, kind
+
+
+def diff_relative(target, current):
+    """The error of current against target in the target frame (KDL's diffRelative), from
+    the package's MatrixLog3."""
+    rd, r = target[:3, :3], current[:3, :3]
+    w = mr.so3ToVec(mr.MatrixLog3(rd.T @ r))
+    v = rd.T @ (current[:3, 3] - target[:3, 3])
+    return [float(x) for x in (*w, *v)]
+
+
+def ik_check_properties(check, exp, kind, form, M, screws, lower, upper, T, theta, report):
+    want = exp.get("success") if isinstance(exp, dict) else None
+    if not isinstance(want, bool):
+        return check.fail("fixture", None, "expected.success missing")
+    if report.success != want:
+        check.fail("success", "success",
+                   f"success {str(report.success).lower()} expected {str(want).lower()} "
+                   f"(max error {rust_e(report.max_error)} after {report.iterations} "
+                   f"iterations, {report.restarts} restarts)")
+    for i, (t, lo, hi) in enumerate(zip(theta, lower, upper)):
+        if not (lo <= t <= hi):
+            check.fail("limits", "thetalist", f"theta[{i}] = {t} outside [{lo}, {hi}]")
+    if not (want and report.success):
+        return
+    try:
+        fk = (mr.FKinSpace if form == "space" else mr.FKinBody)(M, screws, theta)
+    except Exception as exc:  # noqa: BLE001 -- every exception is reported
+        check.fail("fk", None, f"FK of the answer failed: {exc}")
+    else:
+        e = diff_relative(T, fk)
+        if kind[0] == "components":
+            ok = all(abs(x) <= kind[1] + FK_SLACK for x in e)
+        else:
+            w, v = math.hypot(*e[:3]), math.hypot(*e[3:])
+            ok = w <= kind[1] + FK_SLACK and v <= kind[2] + FK_SLACK
+        check.max_abs = max(check.max_abs, max((abs(x) for x in e), default=0.0))
+        if not ok:
+            check.fail("fk", "thetalist", f"FK of the answer misses the target by {e}")
+    if "thetalist_near" in exp:
+        tol = ik_number(exp.get("near_tol"))
+        tol = 1e-6 if tol is None else tol
+        try:
+            near = ik_nums(exp["thetalist_near"], "thetalist_near")
+        except Fixture as err:
+            return check.fail("fixture", None, str(err))
+        if len(near) != len(theta):
+            return check.fail("fixture", None, "thetalist_near has the wrong length")
+        for i, (a, b) in enumerate(zip(theta, near)):
+            if math.isnan(b):
+                ok = math.isnan(a)
+            elif math.isinf(b):
+                ok = a == b
+            else:
+                ok = abs(a - b) <= tol
+            if not ok:
+                check.fail("near", "thetalist",
+                           f"theta[{i}] = {a} is not the nearby solution {b} (tol {rust_e(tol)})")
+
+
+def ik_case(case, check):
+    flags = case.get("flags")
+    if isinstance(flags, list):
+        for f in flags:
+            if not (isinstance(f, str) and f in IK_FLAGS):
+                return check.fail("flag", None, f"unknown flag {json.dumps(f)}")
+    inp = case.get("input")
+    if not isinstance(inp, dict):
+        return check.fail("fixture", None, '"input" missing')
+    expected, expected_error = case.get("expected"), case.get("expected_error")
+    try:
+        form = inp.get("form")
+        if form not in ("space", "body"):
+            raise Fixture('form must be "space" or "body"')
+        key = "Slist" if form == "space" else "Blist"
+        screws = ik_matrix(inp.get(key), key)
+        if screws.shape[0] == 0:
+            screws = np.zeros((6, 0))
+        M = ik_mat4(inp.get("M"), "M")
+        lower = ik_limits(inp.get("lower"), "lower", -math.inf)
+        upper = ik_limits(inp.get("upper"), "upper", math.inf)
+        T = ik_mat4(inp.get("T"), "T")
+        guess = ik_nums(inp.get("thetalist0"), "thetalist0")
+        options, kind = ik_options(inp.get("options"))
+    except Fixture as err:
+        return check.fail("fixture", None, str(err))
+    err = None
+    try:
+        solver = mr.IkSolver(screws, M, lower, upper, form=form, **options)
+        theta, _, report = solver.solve(T, guess, report=True)
+    except Exception as exc:  # noqa: BLE001 -- every exception is reported
+        for cls, cat in EXCEPTIONS:
+            if isinstance(exc, cls):
+                err = (cat, str(exc))
+                break
+        else:
+            return check.fail("exception", None, f"the call raised {type(exc).__name__}: {exc}")
+    if err is not None and expected is None and expected_error is not None:
+        if expected_error not in CATEGORIES:
+            check.fail("fixture", None, f"unknown error category {json.dumps(expected_error)}")
+        elif err[0] != expected_error:
+            check.fail("error", None, f"expected error {expected_error}, got {err[0]}: {err[1]}")
+    elif err is None and expected is None and expected_error is not None:
+        check.fail("error", None,
+                   f"expected error {json.dumps(expected_error)} but the call succeeded")
+    elif err is not None and expected is not None and expected_error is None:
+        check.fail("error", None, f"unexpected error {err[0]}: {err[1]}")
+    elif err is None and expected is not None and expected_error is None:
+        ik_check_properties(check, expected, kind, form, M, screws, lower, upper, T,
+                            [float(x) for x in theta], report)
+    else:
+        check.fail("fixture", None, 'give exactly one of "expected" and "expected_error"')
+
+
+def run_ik_doc(run, file, doc):
+    """The cases of one IK property document, reported as the function IKSolver."""
+    if doc.get("kind") != "ik_properties":
+        return run.error(file, 'an IKSolver fixture needs "kind": "ik_properties"')
+    cases = doc.get("cases")
+    if not isinstance(cases, list):
+        return run.error(file, '"cases" missing or not a list')
+    for case in cases:
+        obj = case if isinstance(case, dict) else {}
+        cid = obj.get("id")
+        comment = obj.get("comment") if isinstance(obj.get("comment"), str) else ""
+        check = CaseCheck()
+        ik_case(obj, check)
+        st = run.stats.setdefault(IK_FUNCTION, {"cases": 0, "passed": 0, "failed": 0,
+                                                "max_abs_err": 0.0, "max_rel_err": 0.0})
+        st["cases"] += 1
+        st["max_abs_err"] = max(st["max_abs_err"], check.max_abs)
+        if check.passed():
+            st["passed"] += 1
+            continue
+        st["failed"] += 1
+        for f in check.failures:
+            print(f"FAIL {file} {IK_FUNCTION} case {json.dumps(cid)} ({json.dumps(comment)}) "
+                  f"{f['kind']}: {f['message']}")
+            run.failures.append({"file": file, "function": IK_FUNCTION, "id": cid,
+                                 "comment": comment, **f,
+                                 "tolerance": {"abs": 0.0, "rel": 0.0}})
+
+
+def run_ik_dir(run, fixtures):
+    """Every *.json of fixtures/ik/ (when it exists) as an IK property document."""
+    sub = os.path.join(fixtures, "ik")
+    if not os.path.isdir(sub):
+        return
+    for f in sorted(os.path.join(sub, x) for x in os.listdir(sub)
+                    if x.endswith(".json") and os.path.isfile(os.path.join(sub, x))):
+        run.files += 1
+        try:
+            with open(f, encoding="utf-8") as fh:
+                doc = json.load(fh)
+        except (OSError, json.JSONDecodeError) as e:
+            run.error(f, f"cannot read: {e}")
+            continue
+        if not isinstance(doc, dict):
+            run.error(f, "cannot read: not a JSON object")
+            continue
+        run_ik_doc(run, f, doc)
 
 
 def usage():
@@ -450,6 +789,15 @@ def main(argv):
         run.error(fixtures, f"cannot read {fixtures}")
     for f in files:
         run_file(run, f)
+    if files and os.path.isdir(fixtures):
+        # Beyond the reference: robots imported from URDF (urdf/), then the IK property
+        # cases (ik/), each run when its directory exists.
+        urdf_dir = os.path.join(fixtures, "urdf")
+        if os.path.isdir(urdf_dir):
+            for f in sorted(os.path.join(urdf_dir, x) for x in os.listdir(urdf_dir)
+                            if x.endswith(".json") and os.path.isfile(os.path.join(urdf_dir, x))):
+                run_file(run, f)
+        run_ik_dir(run, fixtures)
     cases = sum(s["cases"] for s in run.stats.values())
     passed = sum(s["passed"] for s in run.stats.values())
     failed = cases - passed

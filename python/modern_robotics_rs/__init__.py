@@ -17,12 +17,20 @@ right, the exact answer where it is not (NaN at θ = π, tiny rotations dropped,
 Beyond the reference, :class:`Model` prepares a robot once and evaluates FK, the space
 Jacobian, inverse and forward dynamics and the mass matrix per state or over N states at
 once (``*_batch``: the GIL released, every core used, bit-identical to the per-state calls).
+:class:`Robot` imports an open chain from URDF (``Robot.from_urdf_file("ur5.urdf")``) as
+``M``, ``Slist``, ``Blist``, ``Mlist``, ``Glist``, ``g`` and joint limits, ready for the
+functions above; :class:`IkSolver` (and ``IKinSpaceLimited`` / ``IKinBodyLimited``) solves
+inverse kinematics within joint limits, with restarts and a time budget (``solve_batch``
+over N targets on every core).
 """
 
 from ._core import (  # noqa: F401
     DimensionMismatch,
+    IkReport,
+    IkSolver,
     InvalidArgument,
     Model,
+    Robot,
     ModernRoboticsError,
     Singular,
     # Chapter 3 and helpers
@@ -40,6 +48,8 @@ from ._core import (  # noqa: F401
     CartesianTrajectory,
     # Chapter 11
     ComputedTorque, SimulateControl,
+    # Beyond the reference: IK within joint limits (one-shot forms of IkSolver)
+    IKinSpaceLimited, IKinBodyLimited,
 )
 
 __version__ = "0.1.0"
@@ -57,7 +67,11 @@ FUNCTIONS = (
     "CartesianTrajectory", "ComputedTorque", "SimulateControl",
 )
 
+#: Functions beyond the reference (not in FUNCTIONS): the one-shot robust IK.
+BEYOND_REFERENCE = ("IKinSpaceLimited", "IKinBodyLimited")
+
 __all__ = [
     "DimensionMismatch", "InvalidArgument", "Model", "ModernRoboticsError", "Singular",
-    "FUNCTIONS", *FUNCTIONS,
+    "Robot", "IkSolver", "IkReport",
+    "FUNCTIONS", *FUNCTIONS, "BEYOND_REFERENCE", *BEYOND_REFERENCE,
 ]

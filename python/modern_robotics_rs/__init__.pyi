@@ -4,7 +4,8 @@ Shapes use the textbook's names: n joints, N states or time steps. Every array a
 accepts anything numpy.asarray turns into a real array (lists, any real dtype, any order).
 """
 
-from typing import Final, Optional
+import os
+from typing import Final, Literal, Mapping, Optional, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -15,6 +16,7 @@ Count = int | np.integer | float
 
 __version__: Final[str]
 FUNCTIONS: Final[tuple[str, ...]]
+BEYOND_REFERENCE: Final[tuple[str, ...]]
 
 class ModernRoboticsError(ValueError):
     """Base class of the errors the Modern Robotics functions raise."""
@@ -205,5 +207,192 @@ class Model:
                                out: Optional[F64] = None,
                                threads: Optional[int] = None) -> F64:
         """Nxn; Ftip a 6-vector for every state or Nx6; raises Singular naming the state."""
+
+class Robot:
+    """An open chain imported from URDF, in Modern Robotics form (docs/SPEC.md §8).
+
+    Every matrix is in the base link's frame {0}; n joints. The properties feed the
+    reference-shaped functions directly, e.g.
+    InverseDynamics(theta, dtheta, ddtheta, robot.g, Ftip, robot.Mlist, robot.Glist,
+    robot.Slist). Limits a joint does not have are -inf/+inf (never NaN or None).
+    """
+
+    @staticmethod
+    def from_urdf(text: str, base: Optional[str] = None, tip: Optional[str] = None,
+                  lock: Optional[Mapping[str, Real]] = None) -> "Robot":
+        """The chain base -> tip (defaults: the root link, the single leaf below it) of a
+        URDF document; lock holds joints off the chain at the given values (default 0).
+        Raises InvalidArgument (naming element and line) for a malformed document,
+        TypeError if text is not a str."""
+    @staticmethod
+    def from_urdf_file(path: str | os.PathLike[str], base: Optional[str] = None,
+                       tip: Optional[str] = None,
+                       lock: Optional[Mapping[str, Real]] = None) -> "Robot":
+        """from_urdf of the file at path; OSError (FileNotFoundError, ...) if unreadable."""
+    @staticmethod
+    def from_json(text: str) -> "Robot":
+        """The robot JSON of to_json() / mr-urdf (InvalidArgument, DimensionMismatch)."""
+    def to_json(self) -> str:
+        """The robot JSON (SPEC §8.9); from_json(to_json()) == self."""
+    @property
+    def name(self) -> str:
+        """The name attribute of <robot>."""
+    @property
+    def base(self) -> str:
+        """The base link, frame {0}."""
+    @property
+    def tip(self) -> str:
+        """The tip link, the end-effector frame of M."""
+    @property
+    def dof(self) -> int:
+        """Number of joints n."""
+    @property
+    def joints(self) -> list[str]:
+        """The n joint names, base to tip."""
+    @property
+    def types(self) -> list[str]:
+        """The n joint types: "revolute", "continuous" or "prismatic"."""
+    @property
+    def M(self) -> F64:
+        """Home configuration of the tip frame, 4x4 (Eq. 4.13)."""
+    @property
+    def Slist(self) -> F64:
+        """Space-frame screw axes, 6xn (Eq. 4.14)."""
+    @property
+    def Blist(self) -> F64:
+        """Body-frame screw axes [Ad_{M^-1}] Slist, 6xn (Eq. 4.16)."""
+    @property
+    def Mlist(self) -> F64:
+        """Link frames M_{i-1,i} at the centres of mass, (n+1)x4x4."""
+    @property
+    def Glist(self) -> F64:
+        """Spatial inertias diag(I_com, m I3), nx6x6 (Eq. 8.32)."""
+    @property
+    def g(self) -> F64:
+        """Gravity in {0}, (3,): [0, 0, -9.81]."""
+    @property
+    def lower(self) -> F64:
+        """Lower position limits, (n,); -inf where unbounded (continuous joints)."""
+    @property
+    def upper(self) -> F64:
+        """Upper position limits, (n,); +inf where unbounded (continuous joints)."""
+    @property
+    def velocity(self) -> F64:
+        """Velocity limits, (n,); +inf where the URDF gives none."""
+    @property
+    def effort(self) -> F64:
+        """Effort limits, (n,); +inf where the URDF gives none."""
+    def model(self) -> Model:
+        """Model(M, Slist, Mlist, Glist) of this chain."""
+    def ik_solver(self, form: str = "space", *, tolerance: Optional[Real] = 1e-05,
+                  eomg: Optional[Real] = None, ev: Optional[Real] = None,
+                  max_time: Optional[Real] = 0.005, max_iterations: Optional[int] = None,
+                  seed: Optional[int] = 0x5EED) -> "IkSolver":
+        """IkSolver.from_robot(self, form, **options): the URDF limits, continuous joints
+        unbounded."""
+    def __eq__(self, other: object) -> bool: ...
+
+class IkReport:
+    """What one IkSolver.solve found."""
+
+    @property
+    def success(self) -> bool:
+        """The returned thetalist meets the tolerance."""
+    @property
+    def iterations(self) -> int:
+        """Steps over all attempts (rejected and polishing steps included)."""
+    @property
+    def restarts(self) -> int:
+        """Random restarts (0: the answer comes from the caller's guess)."""
+    @property
+    def error(self) -> F64:
+        """Error twist (6,) in the target frame: rotvec(R_d^T R), R_d^T (p - p_d)."""
+    @property
+    def max_error(self) -> float:
+        """max |error_i|."""
+
+class IkSolver:
+    """Inverse kinematics within joint limits (docs/SPEC.md §9): damped least squares
+    with error-dependent damping, limits by projection, seeded restarts, a time budget.
+
+    IkSolver(screws, M, lower=None, upper=None, form="space", **options): screws Slist
+    (form="space") or Blist (form="body"), 6xn; M 4x4; lower/upper (n,) (None or -inf/+inf:
+    unbounded). Options: tolerance=1e-5 (every error component) or eomg and ev (norms);
+    max_time=0.005 s (None: no limit); max_iterations=None; seed=0x5EED. One thread at a
+    time per solver; solve_batch spreads targets across cores.
+    """
+
+    def __init__(self, screws: ArrayLike, M: ArrayLike, lower: Optional[ArrayLike] = None,
+                 upper: Optional[ArrayLike] = None, form: str = "space", *,
+                 tolerance: Optional[Real] = 1e-05, eomg: Optional[Real] = None,
+                 ev: Optional[Real] = None, max_time: Optional[Real] = 0.005,
+                 max_iterations: Optional[int] = None, seed: Optional[int] = 0x5EED) -> None: ...
+    @staticmethod
+    def from_robot(robot: Robot, form: str = "space", *, tolerance: Optional[Real] = 1e-05,
+                   eomg: Optional[Real] = None, ev: Optional[Real] = None,
+                   max_time: Optional[Real] = 0.005, max_iterations: Optional[int] = None,
+                   seed: Optional[int] = 0x5EED) -> "IkSolver":
+        """The solver of robot's chain with its URDF limits (continuous joints unbounded)."""
+    @property
+    def dof(self) -> int:
+        """Number of joints n."""
+    @property
+    def form(self) -> str:
+        """"space" or "body"."""
+    @property
+    def lower(self) -> F64:
+        """Lower limits (n,)."""
+    @property
+    def upper(self) -> F64:
+        """Upper limits (n,)."""
+    @property
+    def options(self) -> dict[str, object]:
+        """The options as keywords: IkSolver(..., **solver.options)."""
+    def set_options(self, *, tolerance: Optional[Real] = None, eomg: Optional[Real] = None,
+                    ev: Optional[Real] = None, max_time: Optional[Real] = None,
+                    max_iterations: Optional[int] = None, seed: Optional[int] = None) -> None:
+        """Changes the options given; the others stay."""
+    @overload
+    def solve(self, T: ArrayLike, thetalist0: Optional[ArrayLike] = None, *,
+              seed: Optional[int] = None, report: Literal[False] = False) -> tuple[F64, bool]: ...
+    @overload
+    def solve(self, T: ArrayLike, thetalist0: Optional[ArrayLike] = None, *,
+              seed: Optional[int] = None,
+              report: Literal[True]) -> tuple[F64, bool, IkReport]: ...
+    def solve(self, T: ArrayLike, thetalist0: Optional[ArrayLike] = None, *,
+              seed: Optional[int] = None, report: bool = False):
+        """(thetalist (n,), success[, IkReport]) with T(thetalist) = T, thetalist within the
+        limits, from thetalist0 (default: 0 clamped into the limits); the GIL released."""
+    def solve_batch(self, Ts: ArrayLike, thetalist0s: Optional[ArrayLike] = None, *,
+                    seed: Optional[int] = None, out: Optional[F64] = None,
+                    threads: Optional[int] = None, report: bool = False) -> tuple:
+        """(thetamat Nxn, success (N,) bool[, {"iterations", "restarts", "error" Nx6}]) for
+        Ts Nx4x4 on every core; row k bit-identical to solve(Ts[k], ...) under an iteration
+        cap without a time budget."""
+
+@overload
+def IKinSpaceLimited(Slist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+                     lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None, *,
+                     report: Literal[False] = False, **options: object) -> tuple[F64, bool]: ...
+@overload
+def IKinSpaceLimited(Slist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+                     lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None, *,
+                     report: Literal[True], **options: object) -> tuple[F64, bool, IkReport]: ...
+def IKinSpaceLimited(Slist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+                     lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None, *,
+                     report: bool = False, **options: object):
+    """One-shot IkSolver(Slist, M, lower, upper, "space", **options).solve(T, thetalist0)."""
+@overload
+def IKinBodyLimited(Blist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+                    lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None, *,
+                    report: Literal[False] = False, **options: object) -> tuple[F64, bool]: ...
+@overload
+def IKinBodyLimited(Blist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+                    lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None, *,
+                    report: Literal[True], **options: object) -> tuple[F64, bool, IkReport]: ...
+def IKinBodyLimited(Blist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,
+                    lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None, *,
+                    report: bool = False, **options: object):
+    """One-shot IkSolver(Blist, M, lower, upper, "body", **options).solve(T, thetalist0)."""
 
 __all__: list[str]

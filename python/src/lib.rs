@@ -4,6 +4,9 @@
 //! * the 47 functions of the reference `modern_robotics` 1.1.1 under its names, argument
 //!   names and order, returning what it returns (`functions`);
 //! * `Model` with per-state and batched, multi-core methods (`model`);
+//! * `Robot`, an open chain imported from URDF or read from the robot JSON (`robot`);
+//! * `IkSolver`, `IkReport`, `IKinSpaceLimited`, `IKinBodyLimited`: the robust inverse
+//!   kinematics with joint limits (`ik`);
 //! * the exceptions `ModernRoboticsError` (a `ValueError`) and its subclasses
 //!   `DimensionMismatch`, `InvalidArgument`, `Singular` (`errors`).
 //!
@@ -12,7 +15,9 @@
 mod convert;
 mod errors;
 mod functions;
+mod ik;
 mod model;
+mod robot;
 
 use pyo3::prelude::*;
 
@@ -30,6 +35,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InvalidArgument", py.get_type::<errors::InvalidArgument>())?;
     m.add("Singular", py.get_type::<errors::Singular>())?;
     m.add_class::<model::PyModel>()?;
+    m.add_class::<robot::PyRobot>()?;
+    ik::register(m)?;
     functions::register(m)?;
     Ok(())
 }

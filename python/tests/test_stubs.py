@@ -22,7 +22,8 @@ def test_stubs_and_py_typed_are_installed():
 
 def test_stub_functions_match_the_module():
     tree = stub()
-    funcs = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
+    funcs = {n.name: n for n in tree.body
+             if isinstance(n, ast.FunctionDef) and n.name not in mr.BEYOND_REFERENCE}
     assert set(funcs) == set(mr.FUNCTIONS)
     for name, node in funcs.items():
         assert [a.arg for a in node.args.args] == list(inspect.signature(getattr(mr, name)).parameters), name
