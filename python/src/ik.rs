@@ -51,7 +51,10 @@ fn parse_form(obj: Option<&Any<'_>>, function: &str) -> PyResult<IkForm> {
     let s = obj.downcast::<PyString>().map_err(|_| {
         PyTypeError::new_err(format!(
             "{function}: form must be \"space\" or \"body\" (got {})",
-            obj.get_type().name().map(|n| n.to_string()).unwrap_or_default()
+            obj.get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_default()
         ))
     })?;
     match &*s.to_cow()? {
@@ -642,7 +645,7 @@ impl PyIkSolver {
             let (targets, guesses) = (&targets[..], &guesses[..]);
             let reports = &mut reports[..];
             let first = py.allow_threads(|| {
-                let work = move || {
+                let mut work = move || {
                     if n == 0 {
                         // No θ to write: every row is the same empty solve.
                         return reports
@@ -846,4 +849,3 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(IKinBodyLimited, m)?)?;
     Ok(())
 }
-

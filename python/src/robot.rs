@@ -15,7 +15,7 @@ use numpy::ndarray::Array3;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
 use pyo3::exceptions::{PyOSError, PyTypeError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyByteArray, PyDict, PyString, PyTuple};
+use pyo3::types::{PyByteArray, PyBytes, PyDict, PyString, PyTuple};
 
 use crate::convert::{out_mat, out_vec, scalar};
 use crate::errors::{invalid_argument, to_py};
@@ -86,7 +86,10 @@ fn urdf_options(
             let d = l.downcast::<PyDict>().map_err(|_| {
                 PyTypeError::new_err(format!(
                     "{URDF}: lock must be a dict of joint name -> value (got {})",
-                    l.get_type().name().map(|n| n.to_string()).unwrap_or_default()
+                    l.get_type()
+                        .name()
+                        .map(|n| n.to_string())
+                        .unwrap_or_default()
                 ))
             })?;
             for (k, v) in d.iter() {
@@ -179,16 +182,16 @@ impl PyRobot {
         let p: std::path::PathBuf = path.extract().map_err(|_| {
             PyTypeError::new_err(format!(
                 "{URDF}: path must be a str or os.PathLike (got {})",
-                path.get_type().name().map(|n| n.to_string()).unwrap_or_default()
+                path.get_type()
+                    .name()
+                    .map(|n| n.to_string())
+                    .unwrap_or_default()
             ))
         })?;
         let opts = urdf_options(base, tip, lock)?;
         let bytes = std::fs::read(&p).map_err(|e| os_error(py, e, &p))?;
         let text = String::from_utf8(bytes).map_err(|e| {
-            invalid_argument(format!(
-                "{URDF}: {} is not UTF-8 text ({e})",
-                p.display()
-            ))
+            invalid_argument(format!("{URDF}: {} is not UTF-8 text ({e})", p.display()))
         })?;
         let robot = Robot::from_urdf_with(&text, &opts).map_err(to_py)?;
         Ok(PyRobot { robot })

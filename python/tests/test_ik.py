@@ -24,7 +24,7 @@ def seeded():
     return np.random.default_rng(31415)
 
 
-@pytest.fixture(scope="module", params=[("ur5_robot.urdf", None), ("panda.urdf", "panda_hand_tcp"),
+@pytest.fixture(scope="module", params=[("ur5_robot.urdf", "tool0"), ("panda.urdf", "panda_hand_tcp"),
                                         ("continuous.urdf", None)])
 def robot(request):
     name, tip = request.param
@@ -74,7 +74,7 @@ def test_reachable_targets_are_solved_within_limits(robot, form):
 
 
 def test_default_guess_and_norm_tolerance():
-    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"))
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     q = np.array([0.3, -1.1, 1.4, -0.6, 1.2, 0.4])
     T = ref.FKinSpace(r.M, r.Slist, q)
     ik = mr.IkSolver(r.Slist, r.M, r.lower, r.upper, eomg=1e-7, ev=1e-7, **CAP)
@@ -86,7 +86,7 @@ def test_default_guess_and_norm_tolerance():
 
 
 def test_unbounded_solver_and_unreachable_targets():
-    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"))
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     far = np.eye(4)
     far[:3, 3] = [4.0, 1.0, 2.0]  # 4.6 m from the base; the UR5 reaches under 1 m
     ik = r.ik_solver(max_time=None, max_iterations=2000)
@@ -101,7 +101,7 @@ def test_unbounded_solver_and_unreachable_targets():
 
 
 def test_limits_are_respected_where_the_unlimited_solution_is_outside():
-    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"))
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     q = np.array([0.3, -1.1, 1.4, -0.6, 1.2, 0.4])
     T = ref.FKinSpace(r.M, r.Slist, q)
     lower, upper = r.lower.copy(), r.upper.copy()
@@ -129,7 +129,7 @@ def test_same_inputs_same_answer_and_seed_override():
 
 
 def test_options_round_trip_and_set_options():
-    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"))
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     ik = mr.IkSolver(r.Slist, r.M, r.lower, r.upper)
     assert ik.options == {"tolerance": 1e-5, "eomg": None, "ev": None, "max_time": 0.005,
                           "max_iterations": None, "seed": 0x5EED}
@@ -148,7 +148,7 @@ def test_options_round_trip_and_set_options():
 
 
 def test_limited_functions_equal_the_solver():
-    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"))
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     q = np.array([0.3, -1.1, 1.4, -0.6, 1.2, 0.4])
     guess = q + 0.05
     for form, fn, screws, fk in (("space", mr.IKinSpaceLimited, r.Slist, ref.FKinSpace),
@@ -165,7 +165,7 @@ def test_limited_functions_equal_the_solver():
 
 
 def test_bad_inputs_raise():
-    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"))
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     S, M, lo, hi = r.Slist, r.M, r.lower, r.upper
     T = ref.FKinSpace(M, S, np.zeros(6))
     ctor = [
@@ -273,7 +273,7 @@ def test_solve_batch_is_bit_identical_to_solve(robot):
 
 
 def test_solve_batch_bad_inputs():
-    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"))
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     Ts, guesses = batch_inputs(r, 4, seeded())
     ik = r.ik_solver(**CAP)
     bad = Ts.copy()

@@ -79,7 +79,7 @@ def test_panda_matches_the_committed_json():
 
 
 def test_properties_have_the_textbook_shapes():
-    r = mr.Robot.from_urdf_file(UR5)
+    r = mr.Robot.from_urdf_file(UR5, tip="tool0")
     n = r.dof
     assert (r.name, r.base, r.tip, n) == ("ur5", "world", "tool0", 6)
     assert r.joints == ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
@@ -117,7 +117,7 @@ def in_limits(robot, count):
     return RNG.uniform(lo, hi, (count, robot.dof))
 
 
-@pytest.mark.parametrize("path,tip", [(UR5, None), (PANDA, "panda_hand_tcp")])
+@pytest.mark.parametrize("path,tip", [(UR5, "tool0"), (PANDA, "panda_hand_tcp")])
 def test_properties_feed_the_dynamics_functions(path, tip):
     r = mr.Robot.from_urdf_file(path, tip=tip)
     model = r.model()
@@ -176,7 +176,7 @@ def test_json_and_pickle_round_trips():
         np.testing.assert_array_equal(getattr(back, key), getattr(r, key))
     assert pickle.loads(pickle.dumps(r)) == r
     assert copy.deepcopy(r) == r
-    assert r != mr.Robot.from_urdf_file(UR5)
+    assert r != mr.Robot.from_urdf_file(UR5, tip="tool0")
     # Shapes that disagree with n, and text that is not robot JSON.
     doc["Slist"] = doc["Slist"][:5]
     with pytest.raises(mr.DimensionMismatch):
@@ -205,6 +205,8 @@ def test_bad_inputs(tmp_path):
             mr.Robot.from_urdf(bad)
     with pytest.raises(mr.InvalidArgument, match="nope"):
         mr.Robot.from_urdf(text, tip="nope")
+    with pytest.raises(mr.InvalidArgument, match="leaves"):
+        mr.Robot.from_urdf(text)  # three leaves: the tip must be named
     with pytest.raises(mr.InvalidArgument):
         mr.Robot.from_urdf(text, base="tool0", tip="world")  # the tip is not below the base
     for bad in (None, text.encode(), 42, ["<robot/>"]):
@@ -235,7 +237,7 @@ def test_bad_inputs(tmp_path):
         mr.Robot.from_urdf_file(3.5)
     copy_ = tmp_path / "ur5 copy.urdf"
     copy_.write_text(text, encoding="utf-8")
-    assert mr.Robot.from_urdf_file(copy_) == mr.Robot.from_urdf(text)
+    assert mr.Robot.from_urdf_file(copy_, tip="tool0") == mr.Robot.from_urdf(text, tip="tool0")
 
 
 def python_blocks(section):
