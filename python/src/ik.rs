@@ -284,8 +284,9 @@ impl PyIkReport {
 /// seconds (None: no time limit); max_iterations=None (a cap on the steps of one solve);
 /// seed=0x5EED (the restart generator, re-seeded at every solve).
 ///
-/// One solver is used by one thread at a time (a second thread's call raises
-/// RuntimeError); solve_batch spreads many targets across cores.
+/// solve uses the solver's own workspace, so one solver serves one thread at a time (a
+/// second thread's call meanwhile raises RuntimeError; build one solver per thread);
+/// solve_batch works on copies and spreads many targets across cores.
 #[pyclass(name = "IkSolver", module = "modern_robotics_rs")]
 pub struct PyIkSolver {
     solver: IkSolver,
@@ -549,7 +550,7 @@ impl PyIkSolver {
     #[pyo3(signature = (Ts, thetalist0s=None, *, seed=None, out=None, threads=None, report=false))]
     #[allow(clippy::too_many_arguments)]
     fn solve_batch<'py>(
-        &mut self,
+        &self,
         py: Python<'py>,
         Ts: &Any<'py>,
         thetalist0s: Option<&Any<'py>>,
