@@ -603,6 +603,17 @@ impl PyIkSolver {
             }
         };
         let seed = seed_arg(seed, F)?;
+        let pool = match threads {
+            None => None,
+            Some(t) => Some(
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build()
+                    .map_err(|e| {
+                        invalid_argument(format!("{F}: threads = {t}: no thread pool ({e})"))
+                    })?,
+            ),
+        };
         let res = match out {
             None => unsafe { PyArrayDyn::<f64>::new(py, &[count_n, n][..], false) },
             Some(o) => {
@@ -688,13 +699,9 @@ impl PyIkSolver {
                         .flatten()
                         .min_by_key(|(k, _)| *k)
                 };
-                match threads {
+                match &pool {
                     None => work(),
-                    Some(t) => rayon::ThreadPoolBuilder::new()
-                        .num_threads(t)
-                        .build()
-                        .expect("a thread pool of a positive size")
-                        .install(work),
+                    Some(p) => p.install(work),
                 }
             });
             if let Some((k, e)) = first {
