@@ -78,6 +78,17 @@ def test_panda_matches_the_committed_json():
                                    rtol=1e-9, err_msg=key)
 
 
+def test_ur5_matches_the_capstone_json():
+    # fixtures/robots/ur5.json: the Modern Robotics capstone's UR5 parameters, written
+    # independently of the URDF; the chain base_link -> tool0 is the same robot.
+    with open(os.path.join(FIXTURES, "robots", "ur5.json"), encoding="utf-8") as f:
+        want = json.load(f)
+    robot = mr.Robot.from_urdf_file(UR5, base="base_link", tip="tool0")
+    for key in ("M", "Slist", "Mlist", "Glist", "g"):
+        np.testing.assert_allclose(getattr(robot, key), np.array(want[key]), atol=1e-9,
+                                   rtol=1e-9, err_msg=key)
+
+
 def test_properties_have_the_textbook_shapes():
     r = mr.Robot.from_urdf_file(UR5, tip="tool0")
     n = r.dof
