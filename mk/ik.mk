@@ -6,8 +6,20 @@
 #                         fixtures in `make conformance` and their tests in test-capi)
 #   make ik-fixtures      regenerate fixtures/ik/IKSolver.json (conformance/ik/generate_ik.py)
 #   make bench-ik         TRAC-IK's protocol on the UR5 and the Panda (10,000 queries each):
-#                         Rust, C++, C ABI, IKinSpace, KDL NR_JL, RTB ik_LM; writes
-#                         build/bench/ik.json, ik.md, ik.svg. Not part of `make test`.
+#                         Rust, C++, C ABI, IKinSpace, KDL NR_JL, RTB ik_LM, timed in
+#                         interleaved rounds by bench/ik/driver.py (every contestant on the
+#                         same chunk of queries each round, order shuffled per round, all
+#                         workers pinned to IK_CPU); writes build/bench/ik.json, ik.md, ik.svg.
+#                         Not part of `make test`.
+#   make bench-ik-quick   the same on 1,000 queries per robot (10 rounds): for developers
+#   make bench-ik-stability  three runs (build/bench/ik-stability/run-{1,2,3}), per robot and
+#                         ratio the three values, their largest deviation, verdict ±10 %
+#                         (IK_QUERIES=1000 for three quick runs)
+#
+# IK_QUERIES (10000), IK_ROUNDS (default about 100 queries a round), IK_SEED (the shuffles'
+# seed; default from the clock, recorded), IK_CPU (1) the CPU the workers are pinned to.
+# Timing refuses to start when the 1-minute load average is above MR_BENCH_MAX_LOAD (0.5),
+# after waiting up to MR_BENCH_SETTLE (300) seconds for it to fall.
 
 IK_BENCH_DIR  := $(BUILD)/bench/ik
 IK_BENCH_OUT  := $(BUILD)/bench
@@ -15,8 +27,19 @@ IK_QUERIES    ?= 10000
 IK_CPU        ?= 1
 IK_RTB_VENV   := $(IK_BENCH_DIR)/venv
 IK_KDL_PKG    := liborocos-kdl-dev
+IK_ROUNDS     ?=
+IK_SEED       ?=
+IK_STABILITY  := $(IK_BENCH_OUT)/ik-stability
+# The driver's workers, one per family; {queries} is the robot's query file.
+IK_WORKERS    := --worker "rust=$(ROOT)/target/release/mr_bench_ik --worker {queries}" \
+                 --worker "cpp=$(IK_BENCH_DIR)/bench_ik --worker {queries}" \
+                 --worker "rtb=$(IK_RTB_VENV)/bin/python $(ROOT)/bench/ik/bench_rtb.py --worker {queries}"
+IK_DRIVER     := $(PYTHON) bench/ik/driver.py --targets-dir $(IK_BENCH_DIR) --cpu $(IK_CPU) \
+                 $(if $(IK_ROUNDS),--rounds $(IK_ROUNDS)) $(if $(IK_SEED),--seed $(IK_SEED)) \
+                 $(IK_WORKERS)
 
-.PHONY: test-ik ik-fixtures bench-ik ik-bench-build ik-bench-deps
+.PHONY: test-ik ik-fixtures bench-ik bench-ik-quick bench-ik-stability ik-bench-build \
+        ik-bench-deps ik-bench-targets
 TEST_TARGETS += test-ik
 
 test-ik: deps-rust
@@ -43,13 +66,16 @@ ik-bench-build: ik-bench-deps
 	  $(ROOT)/target/release/libmodern_robotics_capi.a -lorocos-kdl -larmadillo -lpthread -ldl -lm \
 	  -o $(IK_BENCH_DIR)/bench_ik
 
-bench-ik: ik-bench-build
+ik-bench-targets: deps-venv
 	$(PYTHON) bench/ik/make_targets.py --out-dir $(IK_BENCH_DIR) --n $(IK_QUERIES)
-	@set -e; for r in UR5 Panda; do \
-	  echo "=== $$r ==="; \
-	  taskset -c $(IK_CPU) $(ROOT)/target/release/mr_bench_ik $(IK_BENCH_DIR)/targets_$$r.txt $(IK_BENCH_DIR)/$$r; \
-	  taskset -c $(IK_CPU) $(IK_BENCH_DIR)/bench_ik $(IK_BENCH_DIR)/targets_$$r.txt $(IK_BENCH_DIR)/$$r; \
-	  OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 taskset -c $(IK_CPU) $(IK_RTB_VENV)/bin/python \
-	    bench/ik/bench_rtb.py $(IK_BENCH_DIR)/targets_$$r.txt $(IK_BENCH_DIR)/$$r; \
-	done
+
+bench-ik: ik-bench-build ik-bench-targets
+	$(IK_DRIVER) --out-dir $(IK_BENCH_DIR)
 	$(PYTHON) bench/ik/report.py --dir $(IK_BENCH_DIR) --out-dir $(IK_BENCH_OUT)
+
+bench-ik-quick:
+	$(MAKE) --no-print-directory bench-ik IK_QUERIES=1000
+
+bench-ik-stability: ik-bench-build ik-bench-targets
+	$(PYTHON) bench/ik/stability.py --runs 3 --targets-dir $(IK_BENCH_DIR) \
+	  --out-dir $(IK_STABILITY) -- $(IK_DRIVER)

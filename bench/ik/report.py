@@ -5,7 +5,16 @@ A query counts as solved when the solver's θ (i) lies within the joint limits a
 forward kinematics, computed here by the pinned Python reference (FKinSpace), meets the
 target with every component of the error twist ≤ 1e-5 as KDL's diffRelative measures it
 (rotation vector of R_dᵀR, R_dᵀ(p − p_d)). The solver's own success flag is not used.
-Time statistics are over all queries (mean, p50, p99) and over solved ones (mean).
+Time statistics are over all queries (mean, p50, p99, wall time) and over solved ones (mean).
+
+When the run was timed in interleaved rounds (bench/ik/driver.py, which leaves rounds.json
+beside the results), the report adds, per robot and contestant, the time per query as the
+median over rounds of each round's mean (thread CPU time, with quartiles; wall time too), and
+per pair of contestants (PAIRS) the median of the per-round ratios of their CPU times on the
+same chunk, with quartiles: the contestants of a round were timed within seconds of each
+other, so a drift of the machine's speed cancels in the ratio. Those ratios are what the IK
+speed comparisons are judged on. The machine (CPU model, reported MHz, load at start and end,
+compilers), the rounds and the seed of the shuffles are recorded too.
 """
 
 import argparse
@@ -13,6 +22,7 @@ import json
 import math
 import os
 import platform
+import statistics
 
 import modern_robotics as mr
 import numpy as np
@@ -22,6 +32,11 @@ LABELS = {"rust": "Rust IkSolver", "cpp": "C++ mr::IkSolver", "capi": "C ABI mr_
           "ikin_space": "IKinSpace (reference algorithm)", "kdl": "KDL ChainIkSolverPos_NR_JL",
           "rtb_lm": "RTB ik_LM (Sugihara)"}
 TOL = 1e-5
+# Ratios of time per query reported per robot (numerator, denominator), where both exist.
+PAIRS = [("rust", "kdl"), ("rust", "rtb_lm"), ("cpp", "rust"), ("capi", "rust"),
+         ("rust", "ikin_space"), ("cpp", "kdl")]
+# Relative standard error of a median ratio that makes three runs agree within ±10 %.
+TARGET_SE = 0.03
 
 
 def read_targets(path):
@@ -56,6 +71,57 @@ def cpu_model():
     except OSError:
         pass
     return platform.processor() or "unknown"
+
+
+def quartiles(xs):
+    """(q1, median, q3) of a non-empty list."""
+    if len(xs) == 1:
+        return xs[0], xs[0], xs[0]
+    q = statistics.quantiles(xs, n=4, method="inclusive")
+    return q[0], statistics.median(xs), q[2]
+
+
+def spread(xs):
+    """The median of xs with its quartiles, relative IQR, standard error and rounds for ±10 %."""
+    q1, med, q3 = quartiles(xs)
+    iqr_rel = (q3 - q1) / med if med else None
+    # Standard error of a median ≈ 1.2533·σ/√n, with σ ≈ IQR/1.349 for a normal spread.
+    sigma = iqr_rel / 1.349 if iqr_rel is not None else None
+    return {"median": med, "q1": q1, "q3": q3, "iqr_rel": iqr_rel,
+            "se_rel": 1.2533 * sigma / math.sqrt(len(xs)) if sigma is not None else None,
+            "rounds": len(xs),
+            "rounds_for_10pct": math.ceil((1.2533 * sigma / TARGET_SE) ** 2)
+            if sigma is not None else None}
+
+
+def round_stats(record, solvers):
+    """Per solver the time per query over rounds; per pair the per-round CPU-time ratios."""
+    per_query = {c: [] for c in solvers}
+    per_query_wall = {c: [] for c in solvers}
+    for rd in record["rounds"]:
+        for c in solvers:
+            per_query[c].append(rd["cpu_ns"][c] / rd["count"] / 1e3)
+            per_query_wall[c].append(rd["wall_ns"][c] / rd["count"] / 1e3)
+    times = {}
+    for c in solvers:
+        st = spread(per_query[c])
+        wall = spread(per_query_wall[c])
+        times[c] = {"round_us": {k: st[k] for k in ("median", "q1", "q3")},
+                    "round_wall_us": {k: wall[k] for k in ("median", "q1", "q3")}}
+    ratios = {}
+    for a, b in PAIRS:
+        if a in per_query and b in per_query:
+            ratios[f"{a}/{b}"] = spread([x / y for x, y in zip(per_query[a], per_query[b])
+                                         if y > 0])
+    return times, ratios
+
+
+def _rtb_versions(doc):
+    """The RTB worker's Python, numpy and toolbox versions, from the first robot that has them."""
+    info = doc["machine"].get("workers", {}).get("rtb")
+    if not info:
+        return {"not run": ""}
+    return {k: info[k] for k in ("python", "numpy", "roboticstoolbox") if k in info}
 
 
 def svg(curves, budgets, out):
@@ -98,22 +164,54 @@ def svg(curves, budgets, out):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--dir", required=True, help="directory with targets_*.txt and results")
+    ap.add_argument("--targets-dir", default=None,
+                    help="where targets_<robot>.txt are (default: --dir)")
     ap.add_argument("--out-dir", required=True)
+    ap.add_argument("--quiet", action="store_true", help="do not print ik.md")
     args = ap.parse_args()
+    targets_dir = args.targets_dir or args.dir
+    rounds_doc = None
+    rounds_path = os.path.join(args.dir, "rounds.json")
+    if os.path.exists(rounds_path):
+        with open(rounds_path) as f:
+            rounds_doc = json.load(f)
     budgets = list(np.logspace(math.log10(0.05), math.log10(5.0), 41))
     doc = {"protocol": "TRAC-IK: q uniform within the URDF limits (numpy default_rng(20111215)), "
                        "target = FK(q), guess = middle of the limits, solved = every error-twist "
                        "component <= 1e-5 and theta within the limits (checked here by the "
                        "reference FKinSpace), 5 ms budget, one thread",
            "cpu": cpu_model(), "load_average": os.getloadavg(), "robots": {}}
+    if rounds_doc is not None:
+        records = list(rounds_doc["robots"].values())
+        doc["machine"] = dict(rounds_doc["machine"],
+                              workers=records[0].get("workers", {}) if records else {})
+        doc["method"] = dict(rounds_doc["method"], pairs=[f"{a}/{b}" for a, b in PAIRS])
+        doc["ratios"] = {}
+        doc["rounds"] = {}
     curves = {}
     rows = []
     for robot in ["UR5", "Panda"]:
-        n, lo, hi, M, S, T = read_targets(os.path.join(args.dir, f"targets_{robot}.txt"))
+        n, lo, hi, M, S, T = read_targets(os.path.join(targets_dir, f"targets_{robot}.txt"))
         doc["robots"][robot] = {}
+        record = (rounds_doc or {}).get("robots", {}).get(robot)
+        times = {}
+        if record is not None:
+            if record["queries"] != len(T):
+                raise SystemExit(f"{rounds_path}: {record['queries']} {robot} queries timed, "
+                                 f"{len(T)} in the targets file")
+            solvers = [c for c in SOLVERS if c in record["contestants"]]
+            times, doc["ratios"][robot] = round_stats(record, solvers)
+            doc["rounds"][robot] = {
+                "rounds": len(record["rounds"]), "segments": record["segments"],
+                "queries_per_round": {"min": min(rd["count"] for rd in record["rounds"]),
+                                      "max": max(rd["count"] for rd in record["rounds"])},
+                "orders": [rd["order"] for rd in record["rounds"]],
+                "timed_seconds": record["timed_seconds"],
+                "load_1min_start": record["load_1min_start"],
+                "load_1min_end": record["load_1min_end"]}
         for solver in SOLVERS:
             path = os.path.join(args.dir, f"{robot}.{solver}.txt")
-            if not os.path.exists(path):
+            if not os.path.exists(path) or (record is not None and solver not in times):
                 continue
             d = np.loadtxt(path, ndmin=2)
             if len(d) != len(T):
@@ -124,28 +222,67 @@ def main():
                   "mean_success_us": float(us[ok].mean()) if ok.any() else None,
                   "p50_us": float(np.percentile(us, 50)), "p99_us": float(np.percentile(us, 99)),
                   "queries": int(len(T)), "reported_success": int(d[:, 1].sum())}
+            st.update(times.get(solver, {}))
             doc["robots"][robot][solver] = st
             curves[(robot, solver)] = [float(np.mean(ok & (us <= b * 1000))) for b in budgets]
             rows.append((robot, solver, st))
     os.makedirs(args.out_dir, exist_ok=True)
     with open(os.path.join(args.out_dir, "ik.json"), "w") as f:
         json.dump(doc, f, indent=1)
-    fmt = lambda x: "—" if x is None else f"{x:.1f}"
-    md = ["# IK benchmark (make bench-ik)", "",
-          f"CPU: {doc['cpu']}; load average at the end of the run: "
-          f"{', '.join(f'{x:.1f}' for x in doc['load_average'])} (the machine is shared).", "",
-          doc["protocol"] + ".", "",
-          "| robot | solver | solve rate | mean µs (all) | mean µs (solved) | p50 µs | p99 µs |",
-          "|---|---|---|---|---|---|---|"]
+    fmt = lambda x: "—" if x is None else f"{x:.1f}"  # noqa: E731
+    md = ["# IK benchmark (make bench-ik)", ""]
+    mach = doc.get("machine")
+    if mach is not None:
+        meth = doc["method"]
+        rd = doc["rounds"]
+        md += [f"CPU: {mach.get('cpu_model')} ({mach.get('cpu_mhz')} MHz reported), every worker "
+               f"pinned to CPU {mach.get('pinned_cpu')} of {mach.get('cpus')}; 1-minute load "
+               f"{mach['load_1min_start']:.2f} at the start, {mach.get('load_1min_end', 0):.2f} "
+               f"at the end (refused above {meth['max_load']:g}); {mach.get('rustc')}; "
+               f"{mach.get('cxx')}; KDL {mach.get('kdl')}; RTB worker: " +
+               ", ".join(f"{k} {v}" for k, v in _rtb_versions(doc).items()) + ".", "",
+               "Interleaved rounds (bench/ik/driver.py): " +
+               "; ".join(f"{robot} {r['rounds']} rounds of {r['queries_per_round']['min']}–"
+                         f"{r['queries_per_round']['max']} queries in {r['segments']} worker "
+                         f"segment(s), {r['timed_seconds']:.0f} s" for robot, r in rd.items()) +
+               f"; every round, every contestant on the same chunk, in an order shuffled per "
+               f"round (seed {meth['seed']}). Time per query: the median over rounds of each "
+               "round's mean (thread CPU time; quartiles in brackets). Ratios: the median of "
+               "the per-round ratios of CPU time on the same chunk, with quartiles — **the "
+               "speed comparisons are judged on these**. Per-query statistics (mean, p50, p99) "
+               "are wall times over all queries.", ""]
+    else:
+        md += [f"CPU: {doc['cpu']}; load average at the end of the run: "
+               f"{', '.join(f'{x:.1f}' for x in doc['load_average'])} (the machine is shared; "
+               "not timed in interleaved rounds: no rounds.json).", ""]
+    md += [doc["protocol"] + ".", "",
+           "| robot | solver | solve rate | µs/query (rounds' median, q1–q3) | mean µs (all) | "
+           "mean µs (solved) | p50 µs | p99 µs |",
+           "|---|---|---|---|---|---|---|---|"]
     for robot, solver, st in rows:
-        md.append(f"| {robot} | {LABELS[solver]} | {100 * st['solve_rate']:.2f} % | "
+        ru = st.get("round_us")
+        rcol = f"{ru['median']:.1f} ({ru['q1']:.1f}–{ru['q3']:.1f})" if ru else "—"
+        md.append(f"| {robot} | {LABELS[solver]} | {100 * st['solve_rate']:.2f} % | {rcol} | "
                   f"{fmt(st['mean_us'])} | {fmt(st['mean_success_us'])} | {fmt(st['p50_us'])} | "
                   f"{fmt(st['p99_us'])} |")
     md.append("")
+    if doc.get("ratios"):
+        md += ["| robot | ratio of time per query | median of per-round ratios | q1–q3 | "
+               "rounds | rounds for ±10 % |", "|---|---|---:|---:|---:|---:|"]
+        for robot, ratios in doc["ratios"].items():
+            for name, r in ratios.items():
+                md.append(f"| {robot} | {name} | {r['median']:.3f}× | {r['q1']:.3f}–{r['q3']:.3f} | "
+                          f"{r['rounds']} | {r['rounds_for_10pct']} |")
+        md += ["", "\"Rounds for ±10 %\": the rounds that would bring the median's standard "
+               "error (estimated from the quartiles) to 3 %, so that three runs agree within "
+               "±10 %. The round-to-round spread is mostly the chunks' own difficulty, which "
+               "is the same in every run (the queries are fixed), so this estimate is "
+               "pessimistic; `make bench-ik-stability` measures the repeatability.", ""]
     with open(os.path.join(args.out_dir, "ik.md"), "w") as f:
         f.write("\n".join(md))
     svg(curves, budgets, os.path.join(args.out_dir, "ik.svg"))
-    print("\n".join(md))
+    if not args.quiet:
+        print("\n".join(md))
 
 
 if __name__ == "__main__":
