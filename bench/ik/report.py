@@ -106,7 +106,10 @@ def round_stats(record, solvers):
     for c in solvers:
         st = spread(per_query[c])
         wall = spread(per_query_wall[c])
-        times[c] = {"round_us": {k: st[k] for k in ("median", "q1", "q3")},
+        total_us = sum(rd["cpu_ns"][c] for rd in record["rounds"]) / 1e3
+        queries = sum(rd["count"] for rd in record["rounds"])
+        times[c] = {"round_us": dict({k: st[k] for k in ("median", "q1", "q3")},
+                                     mean=total_us / queries),
                     "round_wall_us": {k: wall[k] for k in ("median", "q1", "q3")}}
     ratios = {}
     for a, b in PAIRS:
@@ -114,6 +117,12 @@ def round_stats(record, solvers):
             ratios[f"{a}/{b}"] = spread([x / y for x, y in zip(per_query[a], per_query[b])
                                          if y > 0])
     return times, ratios
+
+
+def _sizes(r):
+    """"100" or "99–100": the queries per round."""
+    lo, hi = r["queries_per_round"]["min"], r["queries_per_round"]["max"]
+    return f"{lo}" if lo == hi else f"{lo}–{hi}"
 
 
 def _rtb_versions(doc):
@@ -242,12 +251,13 @@ def main():
                f"{mach.get('cxx')}; KDL {mach.get('kdl')}; RTB worker: " +
                ", ".join(f"{k} {v}" for k, v in _rtb_versions(doc).items()) + ".", "",
                "Interleaved rounds (bench/ik/driver.py): " +
-               "; ".join(f"{robot} {r['rounds']} rounds of {r['queries_per_round']['min']}–"
-                         f"{r['queries_per_round']['max']} queries in {r['segments']} worker "
-                         f"segment(s), {r['timed_seconds']:.0f} s" for robot, r in rd.items()) +
+               "; ".join(f"{robot} {r['rounds']} rounds of {_sizes(r)} queries in "
+                         f"{r['segments']} worker segment(s), {r['timed_seconds']:.0f} s"
+                         for robot, r in rd.items()) +
                f"; every round, every contestant on the same chunk, in an order shuffled per "
                f"round (seed {meth['seed']}). Time per query: the median over rounds of each "
-               "round's mean (thread CPU time; quartiles in brackets). Ratios: the median of "
+               "round's mean (thread CPU time; quartiles in brackets; ik.json's "
+               "`round_us.mean` is the mean CPU time over all queries). Ratios: the median of "
                "the per-round ratios of CPU time on the same chunk, with quartiles — **the "
                "speed comparisons are judged on these**. Per-query statistics (mean, p50, p99) "
                "are wall times over all queries.", ""]
