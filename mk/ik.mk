@@ -60,11 +60,18 @@ ik-bench-deps: deps-venv
 ik-bench-build: ik-bench-deps
 	cargo build -j $(JOBS) --release --locked -p modern_robotics_capi
 	cargo build -j $(JOBS) --release --manifest-path bench/ik/rust/Cargo.toml --target-dir $(ROOT)/target
+	@$(MAKE) --no-print-directory $(IK_BENCH_DIR)/bench_ik
+
+# The C++ harness, rebuilt only when a source, a header or the C ABI's library changed (a
+# build just before timing lifts the load average the driver waits on).
+$(IK_BENCH_DIR)/bench_ik: bench/ik/cpp/bench_ik.cpp cpp/src/ik_robust.cpp \
+    $(wildcard cpp/include/modern_robotics/*.hpp) capi/include/modern_robotics.h \
+    $(ROOT)/target/release/libmodern_robotics_capi.a
 	@mkdir -p $(IK_BENCH_DIR)
 	g++ -std=c++17 -O3 -DNDEBUG -Wall -Wextra -Werror -I$(ROOT)/cpp/include -I$(ROOT)/capi/include \
 	  -I/usr/include/eigen3 bench/ik/cpp/bench_ik.cpp cpp/src/ik_robust.cpp \
 	  $(ROOT)/target/release/libmodern_robotics_capi.a -lorocos-kdl -larmadillo -lpthread -ldl -lm \
-	  -o $(IK_BENCH_DIR)/bench_ik
+	  -o $@
 
 ik-bench-targets: deps-venv
 	$(PYTHON) bench/ik/make_targets.py --out-dir $(IK_BENCH_DIR) --n $(IK_QUERIES)

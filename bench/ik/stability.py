@@ -119,8 +119,8 @@ def main():
                     need = max((s.get("rounds_for_10pct") or 0) for s in sts)
                     notes.append(f"{robot} {name}: the per-round ratios spread too widely for "
                                  f"{sts[0]['rounds']} rounds; about {need} rounds would make the "
-                                 "median's standard error 3 % (more queries, IK_QUERIES, or "
-                                 "smaller chunks, IK_ROUNDS)")
+                                 "median's standard error 3 % (more queries, IK_QUERIES, "
+                                 "give more rounds of the same size)")
     lines += ["", f"{good} of {total} ratios repeat within ±{100 * TOLERANCE:.0f} %."]
     if notes:
         lines += ["", "Why not:", ""] + [f"- {n}" for n in notes]
