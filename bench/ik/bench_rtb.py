@@ -25,11 +25,13 @@ answer carries the thread CPU time of the chunk's solves (time.thread_time_ns), 
 their wall times (ns) and how many the toolbox reported solved. A bad command gets
 "err <why>".
 
-ik_LM's random restarts draw from numpy's global generator: it is re-seeded before every
-query with SEED + the query's index (outside the clock), so a query's answer does not depend
-on how the queries are cut into rounds or on which process solves them.
+ik_LM's random restarts are drawn in the toolbox's C++ (Eigen's VectorX::Random, that is the C
+library's rand()): that generator is re-seeded (srand) before every query with SEED + the
+query's index (outside the clock), so a query's answer does not depend on how the queries are
+cut into rounds, on the warm-up, or on which process solves them.
 """
 
+import ctypes
 import os
 import sys
 import time
@@ -72,6 +74,7 @@ def ets_of(n, lo, hi, M, S):
 
 
 SEED = 20111215
+_LIBC = ctypes.CDLL(None)  # the process's C library, whose rand() the toolbox's C++ draws from
 CONTESTANTS = ("rtb_lm",)
 
 
@@ -98,7 +101,7 @@ class Bench:
         us, ok, qs = [0.0] * count, [False] * count, [None] * count
         cpu = 0
         for k in range(count):
-            np.random.seed(SEED + first + k)
+            _LIBC.srand(ctypes.c_uint(SEED + first + k))
             t = self.targets[first + k]
             c0 = time.thread_time_ns()
             t0 = time.perf_counter()
