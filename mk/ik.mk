@@ -12,6 +12,9 @@
 #                         workers pinned to IK_CPU); writes build/bench/ik.json, ik.md, ik.svg.
 #                         Not part of `make test`.
 #   make bench-ik-quick   the same on 1,000 queries per robot (10 rounds): for developers
+#   make ik-bench-selftest  the benchmark's bookkeeping checks (bench/ik/test_ik_bench.py:
+#                         rounds cover every query once, per-round ratio statistics; no
+#                         timing); run before every bench-ik
 #   make bench-ik-stability  three runs (build/bench/ik-stability/run-{1,2,3}), per robot and
 #                         ratio the three values, their largest deviation, verdict ±10 %
 #                         (IK_QUERIES=1000 for three quick runs)
@@ -39,7 +42,7 @@ IK_DRIVER     := $(PYTHON) bench/ik/driver.py --targets-dir $(IK_BENCH_DIR) --cp
                  $(IK_WORKERS)
 
 .PHONY: test-ik ik-fixtures bench-ik bench-ik-quick bench-ik-stability ik-bench-build \
-        ik-bench-deps ik-bench-targets
+        ik-bench-deps ik-bench-targets ik-bench-selftest
 TEST_TARGETS += test-ik
 
 test-ik: deps-rust
@@ -73,16 +76,19 @@ $(IK_BENCH_DIR)/bench_ik: bench/ik/cpp/bench_ik.cpp cpp/src/ik_robust.cpp \
 	  $(ROOT)/target/release/libmodern_robotics_capi.a -lorocos-kdl -larmadillo -lpthread -ldl -lm \
 	  -o $@
 
+ik-bench-selftest: deps-venv
+	$(PYTHON) -m pytest -q bench/ik/test_ik_bench.py
+
 ik-bench-targets: deps-venv
 	$(PYTHON) bench/ik/make_targets.py --out-dir $(IK_BENCH_DIR) --n $(IK_QUERIES)
 
-bench-ik: ik-bench-build ik-bench-targets
+bench-ik: ik-bench-build ik-bench-selftest ik-bench-targets
 	$(IK_DRIVER) --out-dir $(IK_BENCH_DIR)
 	$(PYTHON) bench/ik/report.py --dir $(IK_BENCH_DIR) --out-dir $(IK_BENCH_OUT)
 
 bench-ik-quick:
 	$(MAKE) --no-print-directory bench-ik IK_QUERIES=1000
 
-bench-ik-stability: ik-bench-build ik-bench-targets
+bench-ik-stability: ik-bench-build ik-bench-selftest ik-bench-targets
 	$(PYTHON) bench/ik/stability.py --runs 3 --targets-dir $(IK_BENCH_DIR) \
 	  --out-dir $(IK_STABILITY) -- $(IK_DRIVER)
