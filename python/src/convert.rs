@@ -7,14 +7,25 @@
 //! numbers raise `TypeError`; ragged nested lists raise `DimensionMismatch`; a shape that
 //! does not fit the argument raises `DimensionMismatch` naming the function, the argument
 //! and both shapes. Outputs are new C-ordered float64 arrays.
+//!
+//! The common case takes a fast path that costs a few nanoseconds: a NumPy array whose
+//! dtype is the native float64 descriptor and whose shape fits the argument is read
+//! element by element through its data pointer and strides (so C order, Fortran order and
+//! slices alike), straight into the fixed-size nalgebra value; a list or tuple of such
+//! arrays (`Mlist`, `Glist` as the reference's users write them) and a flat list of Python
+//! floats are read the same way. Everything else, and every input that is wrong, takes the
+//! general path above, so the accepted inputs, the values and the error messages are the
+//! same on both paths.
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector6};
 use numpy::ndarray::{ArrayViewD, Ix2};
-use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use numpy::npyffi::{self, PyArrayObject, PyArray_Descr};
+use numpy::{PyArray1, PyArray2, PyArrayDescr, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::GILOnceCell;
-use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
+use pyo3::types::{PyBool, PyFloat, PyInt, PyList, PyString, PyTuple};
+use std::marker::PhantomData;
 
 use crate::errors::{dimension_mismatch, invalid_argument};
 
@@ -84,6 +95,240 @@ pub fn float_array<'py>(
     Ok(a.downcast_into::<PyArrayDyn<f64>>()?)
 }
 
+// ------------------------------------------------------------------ the fast path
+
+/// NumPy's native float64 descriptor (`numpy.dtype(float)`), looked up once. The arrays a
+/// user makes with `dtype=float` (or from Python floats) carry this very object.
+static F64_DESCR: GILOnceCell<Py<PyArrayDescr>> = GILOnceCell::new();
+
+fn f64_descr(py: Python<'_>) -> *mut PyArray_Descr {
+    F64_DESCR
+        .get_or_init(py, || numpy::dtype::<f64>(py).unbind())
+        .as_ptr()
+        .cast()
+}
+
+/// The elements of a float64 NumPy array argument of at most three dimensions, read through
+/// its data pointer and byte strides (any order, any step, negative steps too).
+#[derive(Clone, Copy)]
+struct Strided<'a> {
+    data: *const u8,
+    ndim: usize,
+    shape: [usize; 3],
+    strides: [isize; 3],
+    /// The array object the data belongs to, alive and unchanged while this is used.
+    _array: PhantomData<&'a ()>,
+}
+
+impl Strided<'_> {
+    /// Element (i, j) of a 2-D array.
+    ///
+    /// # Safety
+    ///
+    /// `ndim == 2`, `i < shape[0]`, `j < shape[1]`.
+    #[inline(always)]
+    unsafe fn at2(&self, i: usize, j: usize) -> f64 {
+        let off = i as isize * self.strides[0] + j as isize * self.strides[1];
+        std::ptr::read_unaligned(self.data.offset(off).cast::<f64>())
+    }
+
+    /// Element (k, i, j) of a 3-D array.
+    ///
+    /// # Safety
+    ///
+    /// `ndim == 3` and every index inside its dimension.
+    #[inline(always)]
+    unsafe fn at3(&self, k: usize, i: usize, j: usize) -> f64 {
+        let off = k as isize * self.strides[0]
+            + i as isize * self.strides[1]
+            + j as isize * self.strides[2];
+        std::ptr::read_unaligned(self.data.offset(off).cast::<f64>())
+    }
+
+    /// The length and the byte stride of a vector: a 1-D array, or a 2-D column or row;
+    /// None for any other shape.
+    #[inline(always)]
+    fn as_vector(&self) -> Option<(usize, isize)> {
+        match self.ndim {
+            1 => Some((self.shape[0], self.strides[0])),
+            2 if self.shape[0] == 1 => Some((self.shape[1], self.strides[1])),
+            2 if self.shape[1] == 1 => Some((self.shape[0], self.strides[0])),
+            _ => None,
+        }
+    }
+
+    /// Element k of a vector of byte stride `stride` (from `as_vector`).
+    ///
+    /// # Safety
+    ///
+    /// `k` is below the length `as_vector` returned with `stride`.
+    #[inline(always)]
+    unsafe fn at_vec(&self, k: usize, stride: isize) -> f64 {
+        std::ptr::read_unaligned(self.data.offset(k as isize * stride).cast::<f64>())
+    }
+}
+
+/// The fast path's view of `obj`: Some when it is a NumPy array (or a subclass) with the
+/// native float64 descriptor and at most three dimensions; None sends the argument down the
+/// general path.
+#[inline(always)]
+fn strided<'a>(obj: &'a Bound<'_, PyAny>) -> Option<Strided<'a>> {
+    let py = obj.py();
+    // SAFETY: `obj` is checked to be an ndarray before its object is read as one; the
+    // fields read are those of every NumPy version's PyArrayObject. The data stays valid
+    // while `obj` (borrowed for 'a) is alive, and nothing writes to it while the GIL is held
+    // and no Python code runs, which is how the view is used.
+    unsafe {
+        if npyffi::PyArray_Check(py, obj.as_ptr()) == 0 {
+            return None;
+        }
+        let a = obj.as_ptr().cast::<PyArrayObject>();
+        if (*a).descr != f64_descr(py) {
+            return None;
+        }
+        let ndim = usize::try_from((*a).nd).ok()?;
+        if ndim > 3 {
+            return None;
+        }
+        let mut shape = [0usize; 3];
+        let mut strides = [0isize; 3];
+        for d in 0..ndim {
+            shape[d] = *(*a).dimensions.add(d) as usize;
+            strides[d] = *(*a).strides.add(d) as isize;
+        }
+        Some(Strided {
+            data: (*a).data.cast_const().cast(),
+            ndim,
+            shape,
+            strides,
+            _array: PhantomData,
+        })
+    }
+}
+
+/// A fixed-size matrix from the fast path, if `obj` takes it and has exactly R×C entries.
+#[inline(always)]
+fn fast_mat<const R: usize, const C: usize>(obj: &Bound<'_, PyAny>) -> Option<SMatrix<f64, R, C>> {
+    let v = strided(obj)?;
+    if v.ndim != 2 || v.shape[0] != R || v.shape[1] != C {
+        return None;
+    }
+    // SAFETY: 2-D, indices inside the checked shape.
+    Some(SMatrix::<f64, R, C>::from_fn(|i, j| unsafe { v.at2(i, j) }))
+}
+
+/// Reads the items of a list or tuple into `buf` if each is a Python float (or a float
+/// subclass such as `numpy.float64`) and they fit; their number, or None.
+fn fill_floats<'py>(
+    items: impl ExactSizeIterator<Item = Bound<'py, PyAny>>,
+    buf: &mut [f64],
+) -> Option<usize> {
+    let len = items.len();
+    if len > buf.len() {
+        return None;
+    }
+    for (k, x) in items.enumerate() {
+        buf[k] = x.downcast::<PyFloat>().ok()?.value();
+    }
+    Some(len)
+}
+
+/// The values of a flat list or tuple of Python floats, if `obj` is one with at most CAP
+/// items: None for anything else, so that other items (ints, nested lists, ...) take the
+/// general path.
+#[inline]
+fn float_items<const CAP: usize>(obj: &Bound<'_, PyAny>) -> Option<(usize, [f64; CAP])> {
+    let mut buf = [0.0; CAP];
+    let len = if let Ok(l) = obj.downcast::<PyList>() {
+        fill_floats(l.iter(), &mut buf)?
+    } else if let Ok(t) = obj.downcast::<PyTuple>() {
+        fill_floats(t.iter(), &mut buf)?
+    } else {
+        return None;
+    };
+    Some((len, buf))
+}
+
+/// Up to this many entries, a list of floats is read on the fast path (every joint vector
+/// of a real arm; longer lists take the general path).
+const LIST_CAP: usize = 64;
+
+/// A vector of length R from the fast path: an array (1-D, or a 2-D row or column) or a
+/// flat list or tuple of R floats.
+#[inline(always)]
+fn fast_fixed_vec<const R: usize>(obj: &Bound<'_, PyAny>) -> Option<SMatrix<f64, R, 1>> {
+    if let Some(v) = strided(obj) {
+        let (len, stride) = v.as_vector()?;
+        if len != R {
+            return None;
+        }
+        // SAFETY: k < len for this stride.
+        return Some(SMatrix::<f64, R, 1>::from_fn(|k, _| unsafe {
+            v.at_vec(k, stride)
+        }));
+    }
+    let (len, buf) = float_items::<LIST_CAP>(obj)?;
+    (len == R).then(|| SMatrix::<f64, R, 1>::from_fn(|k, _| buf[k]))
+}
+
+/// A vector of any length from the fast path (as `fast_fixed_vec`).
+#[inline(always)]
+fn fast_dvec(obj: &Bound<'_, PyAny>) -> Option<DVector<f64>> {
+    if let Some(v) = strided(obj) {
+        let (len, stride) = v.as_vector()?;
+        // SAFETY: k < len for this stride.
+        return Some(DVector::from_fn(len, |k, _| unsafe { v.at_vec(k, stride) }));
+    }
+    let (len, buf) = float_items::<LIST_CAP>(obj)?;
+    Some(DVector::from_column_slice(&buf[..len]))
+}
+
+/// A matrix of any size from the fast path: a 2-D array.
+#[inline(always)]
+fn fast_dmat(obj: &Bound<'_, PyAny>) -> Option<DMatrix<f64>> {
+    let v = strided(obj)?;
+    if v.ndim != 2 {
+        return None;
+    }
+    // SAFETY: 2-D, indices inside its shape.
+    Some(DMatrix::from_fn(v.shape[0], v.shape[1], |i, j| unsafe {
+        v.at2(i, j)
+    }))
+}
+
+/// A list of D×D matrices from the fast path: a k×D×D array, or a non-empty list or tuple
+/// of D×D arrays.
+fn fast_mat_list<const D: usize>(obj: &Bound<'_, PyAny>) -> Option<Vec<SMatrix<f64, D, D>>> {
+    if let Some(v) = strided(obj) {
+        if v.ndim != 3 || v.shape[1] != D || v.shape[2] != D {
+            return None;
+        }
+        return Some(
+            (0..v.shape[0])
+                // SAFETY: 3-D, indices inside its shape.
+                .map(|k| SMatrix::<f64, D, D>::from_fn(|i, j| unsafe { v.at3(k, i, j) }))
+                .collect(),
+        );
+    }
+    if let Ok(l) = obj.downcast::<PyList>() {
+        frames(l.iter())
+    } else if let Ok(t) = obj.downcast::<PyTuple>() {
+        frames(t.iter())
+    } else {
+        None
+    }
+}
+
+/// The frames of a non-empty sequence if each item takes `fast_mat`.
+fn frames<'py, const D: usize>(
+    items: impl ExactSizeIterator<Item = Bound<'py, PyAny>>,
+) -> Option<Vec<SMatrix<f64, D, D>>> {
+    if items.len() == 0 {
+        return None;
+    }
+    items.map(|x| fast_mat::<D, D>(&x)).collect()
+}
+
 /// The elements of a converted argument, read while the GIL is held and no Rust code
 /// writes to any array (rust-numpy's borrow tracking, a measurable part of a small call's
 /// cost, is not needed for that).
@@ -115,6 +360,9 @@ pub fn fixed_mat<const R: usize, const C: usize>(
     function: &str,
     name: &str,
 ) -> PyResult<SMatrix<f64, R, C>> {
+    if let Some(m) = fast_mat::<R, C>(obj) {
+        return Ok(m);
+    }
     let a = float_array(obj, function, name)?;
     // SAFETY: see `view`.
     let v = unsafe { view(&a) };
@@ -140,6 +388,9 @@ pub fn mat4(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Matr
 
 /// A vector argument of any length: a 1-D array (or a 2-D column or row).
 pub fn dvec(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DVector<f64>> {
+    if let Some(v) = fast_dvec(obj) {
+        return Ok(v);
+    }
     let a = float_array(obj, function, name)?;
     // SAFETY: see `view`.
     let v = unsafe { view(&a) };
@@ -158,6 +409,9 @@ pub fn fixed_vec<const R: usize>(
     function: &str,
     name: &str,
 ) -> PyResult<SMatrix<f64, R, 1>> {
+    if let Some(v) = fast_fixed_vec::<R>(obj) {
+        return Ok(v);
+    }
     let a = float_array(obj, function, name)?;
     // SAFETY: see `view`.
     let v = unsafe { view(&a) };
@@ -183,6 +437,9 @@ pub fn vec6(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<Vect
 
 /// A matrix argument of any size (`Slist`, `Blist`, …): 2-D.
 pub fn dmat(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DMatrix<f64>> {
+    if let Some(m) = fast_dmat(obj) {
+        return Ok(m);
+    }
     let a = float_array(obj, function, name)?;
     // SAFETY: see `view`.
     let v = unsafe { view(&a) };
@@ -204,6 +461,9 @@ pub fn rows_mat(
     name: &str,
     cols: usize,
 ) -> PyResult<DMatrix<f64>> {
+    if let Some(m) = fast_dmat(obj) {
+        return Ok(m);
+    }
     let a = float_array(obj, function, name)?;
     // SAFETY: see `view`.
     let v = unsafe { view(&a) };
@@ -227,6 +487,9 @@ pub fn mat_list<const D: usize>(
     function: &str,
     name: &str,
 ) -> PyResult<Vec<SMatrix<f64, D, D>>> {
+    if let Some(l) = fast_mat_list::<D>(obj) {
+        return Ok(l);
+    }
     let a = float_array(obj, function, name)?;
     // SAFETY: see `view`.
     let v = unsafe { view(&a) };
@@ -333,12 +596,11 @@ where
     // SAFETY: the new array is C-contiguous and owned here; every entry is written below
     // before it is returned.
     let a = unsafe { PyArray2::<f64>::new(py, [r, c], false) };
-    {
-        let s = unsafe { a.as_slice_mut() }.expect("a new array is contiguous");
-        for i in 0..r {
-            for j in 0..c {
-                s[i * c + j] = m[(i, j)];
-            }
+    let d = a.data();
+    for i in 0..r {
+        for j in 0..c {
+            // SAFETY: a new C-ordered r×c array: entry (i, j) at i·c + j, inside it.
+            unsafe { d.add(i * c + j).write(m[(i, j)]) };
         }
     }
     a
@@ -356,11 +618,10 @@ where
     let n = v.nrows();
     // SAFETY: as in out_mat.
     let a = unsafe { PyArray1::<f64>::new(py, [n], false) };
-    {
-        let s = unsafe { a.as_slice_mut() }.expect("a new array is contiguous");
-        for (d, x) in s.iter_mut().zip(v.iter()) {
-            *d = *x;
-        }
+    let d = a.data();
+    for (k, x) in v.iter().enumerate() {
+        // SAFETY: a new contiguous array of n entries; k < n.
+        unsafe { d.add(k).write(*x) };
     }
     a
 }

@@ -7,7 +7,11 @@
 //! row k of a batched result is bit-identical to the per-state call on row k. They write
 //! into `out=` (a C-contiguous, writeable float64 array of exactly the result's shape) when
 //! given, and return it; otherwise into a new array. `threads=k` runs on a pool of k
-//! threads; by default rayon's global pool (one thread per core, or `RAYON_NUM_THREADS`).
+//! threads (built on first use and kept for the next calls); by default rayon's global
+//! pool (one thread per core, or `RAYON_NUM_THREADS`). The rows are dealt out in blocks of
+//! consecutive rows, about four per thread (at least 32 rows each): each block clones the
+//! model once and runs its rows in a plain loop, so the cost of scheduling is a few tasks
+//! per call, not one per row.
 
 #![allow(non_snake_case)]
 
@@ -19,7 +23,9 @@ use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethod
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
+use rayon::ThreadPool;
 use std::borrow::Cow;
+use std::sync::{Arc, Mutex};
 
 use crate::convert::{array, dmat, dvec, glist, mat4, mlist, out_mat, out_vec, vec3};
 use crate::errors::{dimension_mismatch, invalid_argument, to_py};
@@ -127,55 +133,97 @@ fn output<'py>(
     }
 }
 
+/// The rows of one block: about four blocks per thread, for balance when the threads are
+/// not equally fast, and at least this many rows, so that a block's set-up (a copy of the
+/// model) is small beside its work.
+const MIN_BLOCK_ROWS: usize = 32;
+
+/// Blocks per thread.
+const BLOCKS_PER_THREAD: usize = 4;
+
+/// The pools of `threads=k` built so far, kept for the next calls (a pool's threads start
+/// once, not on every call). At most `POOL_CACHE` sizes are kept; beyond that a pool is
+/// built for the call and dropped after it.
+static POOLS: Mutex<Vec<(usize, Arc<ThreadPool>)>> = Mutex::new(Vec::new());
+const POOL_CACHE: usize = 16;
+
+/// The pool for `threads`: None for rayon's global pool; `threads = 0` is rejected.
+fn pool(threads: Option<usize>, function: &str) -> PyResult<Option<Arc<ThreadPool>>> {
+    let t = match threads {
+        None => return Ok(None),
+        Some(0) => {
+            return Err(invalid_argument(format!(
+                "{function}: threads = 0 (must be at least 1, or None for every core)"
+            )))
+        }
+        Some(t) => t,
+    };
+    let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, p)) = pools.iter().find(|(k, _)| *k == t) {
+        return Ok(Some(Arc::clone(p)));
+    }
+    let p = rayon::ThreadPoolBuilder::new()
+        .num_threads(t)
+        .thread_name(|i| format!("modern_robotics_rs-{i}"))
+        .build()
+        .map(Arc::new)
+        .map_err(|e| {
+            invalid_argument(format!(
+                "{function}: threads = {t}: cannot start the threads ({e})"
+            ))
+        })?;
+    if pools.len() < POOL_CACHE {
+        pools.push((t, Arc::clone(&p)));
+    }
+    Ok(Some(p))
+}
+
 /// Runs `body(model, scratch, k, chunk)` for every row k with its output chunk of `stride`
-/// entries, on `threads` threads (rayon's global pool if None). Returns the error of the
-/// lowest failing row, if any.
+/// entries, on `pool` (rayon's global pool if None), in blocks of consecutive rows. Returns
+/// the error of the lowest failing row, if any (a block stops at its first failing row).
 fn run_rows<S, F>(
     model: &Model,
-    threads: Option<usize>,
+    pool: Option<&ThreadPool>,
     out: &mut [f64],
     stride: usize,
     scratch: impl Fn() -> S + Sync + Send,
     body: F,
 ) -> Result<(), (usize, Error)>
 where
-    S: Send,
     F: Fn(&mut Model, &mut S, usize, &mut [f64]) -> modern_robotics::Result<()> + Sync + Send,
 {
     if stride == 0 || out.is_empty() {
         return Ok(());
     }
+    let rows = out.len() / stride;
+    let threads = pool.map_or_else(rayon::current_num_threads, |p| p.current_num_threads());
+    let block = rows
+        .div_ceil(BLOCKS_PER_THREAD * threads.max(1))
+        .max(MIN_BLOCK_ROWS);
     let mut work = move || {
-        out.par_chunks_mut(stride)
+        out.par_chunks_mut(stride * block)
             .enumerate()
-            .map_init(
-                || (model.clone(), scratch()),
-                |(m, s), (k, chunk)| body(m, s, k, chunk).err().map(|e| (k, e)),
-            )
-            .flatten()
+            .filter_map(|(b, rows_out)| {
+                let mut m = model.clone();
+                let mut s = scratch();
+                for (r, chunk) in rows_out.chunks_mut(stride).enumerate() {
+                    let k = b * block + r;
+                    if let Err(e) = body(&mut m, &mut s, k, chunk) {
+                        return Some((k, e));
+                    }
+                }
+                None
+            })
             .min_by_key(|(k, _)| *k)
     };
-    let first = match threads {
+    let first = match pool {
         None => work(),
-        Some(t) => rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build()
-            .expect("a thread pool of a positive size")
-            .install(work),
+        Some(p) => p.install(work),
     };
     match first {
         None => Ok(()),
         Some(e) => Err(e),
     }
-}
-
-fn check_threads(threads: Option<usize>, function: &str) -> PyResult<()> {
-    if threads == Some(0) {
-        return Err(invalid_argument(format!(
-            "{function}: threads = 0 (must be at least 1, or None for every core)"
-        )));
-    }
-    Ok(())
 }
 
 fn batch_error(function: &str, (k, e): (usize, Error)) -> PyErr {
@@ -351,7 +399,7 @@ impl PyModel {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.fkin_space_batch";
-        check_threads(threads, F)?;
+        let pool = pool(threads, F)?;
         let n = self.model.dof();
         let a = array(thetamat, F, "thetamat")?;
         let th = rows_of(&a, F, "thetamat", n)?;
@@ -366,7 +414,7 @@ impl PyModel {
             py.allow_threads(|| {
                 run_rows(
                     model,
-                    threads,
+                    pool.as_deref(),
                     o,
                     16,
                     || (),
@@ -398,7 +446,7 @@ impl PyModel {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.jacobian_space_batch";
-        check_threads(threads, F)?;
+        let pool = pool(threads, F)?;
         let n = self.model.dof();
         let a = array(thetamat, F, "thetamat")?;
         let th = rows_of(&a, F, "thetamat", n)?;
@@ -413,7 +461,7 @@ impl PyModel {
             py.allow_threads(|| {
                 run_rows(
                     model,
-                    threads,
+                    pool.as_deref(),
                     o,
                     6 * n,
                     || DMatrix::zeros(6, n),
@@ -441,7 +489,7 @@ impl PyModel {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.mass_matrix_batch";
-        check_threads(threads, F)?;
+        let pool = pool(threads, F)?;
         let n = self.model.dof();
         let a = array(thetamat, F, "thetamat")?;
         let th = rows_of(&a, F, "thetamat", n)?;
@@ -456,7 +504,7 @@ impl PyModel {
             py.allow_threads(|| {
                 run_rows(
                     model,
-                    threads,
+                    pool.as_deref(),
                     o,
                     n * n,
                     || DMatrix::zeros(n, n),
@@ -564,7 +612,7 @@ impl PyModel {
         forward: bool,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let f = function;
-        check_threads(threads, f)?;
+        let pool = pool(threads, f)?;
         let n = self.model.dof();
         let a0 = array(thetamat, f, "thetamat")?;
         let th = rows_of(&a0, f, "thetamat", n)?;
@@ -594,7 +642,7 @@ impl PyModel {
             py.allow_threads(|| {
                 run_rows(
                     model,
-                    threads,
+                    pool.as_deref(),
                     o,
                     n,
                     || (),
