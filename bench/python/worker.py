@@ -6,10 +6,19 @@ Contestants, on the shared benchmark states (build/bench/states.json, $MR_BENCH_
   python_rs  modern_robotics_rs, the drop-in package over the Rust crate (same function
              names), when it is importable; the column is left out quietly when it is not
 
-Each contestant is first checked against the reference's outputs stored in the states
-file (1e-9 relative above 1; IKinSpace's angles 1e-6 and its success flag exactly): the
-reference itself on the first states (a determinism check of the file), the drop-in on
-every state. On any disagreement the worker prints "fail ..." and exits 1.
+The timed calls are (function, arguments) pairs, the arguments built once before timing
+(float64 arrays, the lists Mlist and Glist of arrays, as the reference's users pass them),
+run in turn as `f(*args)` from an itertools.cycle: the loop costs about 20 ns a call, the
+same for both contestants, instead of the ~100 ns of a Python lambda with lookups, which
+would sit in both columns and hide the drop-in's own time. They are the calls of
+bench_reference.calls_for with the lambda taken away; the worker checks that both give the
+same outputs on the first state of every function.
+
+Each contestant is first checked, through the very pairs that are timed, against the
+reference's outputs stored in the states file (1e-9 relative above 1; IKinSpace's angles
+1e-6 and its success flag exactly): the reference itself on the first states (a
+determinism check of the file), the drop-in on every state. On any disagreement the worker
+prints "fail ..." and exits 1.
 
 Then it serves the line protocol of bench/common/worker.hpp on stdin/stdout: "list",
 "info", "time ROW CONTESTANT K" -> "ok NS null null" (the thread's CPU time per call,
@@ -18,6 +27,7 @@ garbage collection off inside the block; hardware counters are not read from Pyt
 """
 import gc
 import importlib
+import itertools
 import json
 import os
 import sys
@@ -46,6 +56,51 @@ def deviation(actual, expected):
     return float("nan") if np.isnan(d).any() else float(d.max())
 
 
+def timed_calls(robot, doc, lib):
+    """Per function, one (function, args) pair per state: the calls of
+    bench_reference.calls_for, with the same arguments, without the lambda."""
+    g = np.array(robot["g"], dtype=float)
+    M = np.array(robot["M"], dtype=float)
+    S = np.array(robot["Slist"], dtype=float)
+    Ml = [np.array(m, dtype=float) for m in robot["Mlist"]]
+    Gl = [np.array(m, dtype=float) for m in robot["Glist"]]
+    F = np.zeros(6)
+    st = {k: [np.array(x, dtype=float) for x in v] for k, v in robot["states"].items()}
+    eomg, ev = doc["eomg"], doc["ev"]
+    th, dth = st["thetalist"], st["dthetalist"]
+    idx = range(len(th))
+    return {
+        "MatrixExp6": [(lib.MatrixExp6, (st["se3mat"][i],)) for i in idx],
+        "MatrixLog6": [(lib.MatrixLog6, (st["T"][i],)) for i in idx],
+        "FKinSpace": [(lib.FKinSpace, (M, S, th[i])) for i in idx],
+        "JacobianSpace": [(lib.JacobianSpace, (S, th[i])) for i in idx],
+        "IKinSpace": [(lib.IKinSpace, (S, M, st["Tsd"][i], st["thetalist0"][i], eomg, ev))
+                      for i in idx],
+        "InverseDynamics": [(lib.InverseDynamics,
+                             (th[i], dth[i], st["ddthetalist"][i], g, F, Ml, Gl, S)) for i in idx],
+        "MassMatrix": [(lib.MassMatrix, (th[i], Ml, Gl, S)) for i in idx],
+        "ForwardDynamics": [(lib.ForwardDynamics,
+                             (th[i], dth[i], st["taulist"][i], g, F, Ml, Gl, S)) for i in idx],
+    }
+
+
+def same_as_calls_for(name, robot, doc, lib, pairs):
+    """True if the pairs give the outputs of bench_reference.calls_for on the first state."""
+    lambdas = calls_for(robot, doc, lib)
+    ok = True
+    for f in FUNCTIONS:
+        fn, args = pairs[f][0]
+        a, b = fn(*args), lambdas[f][0]()
+        if f == "IKinSpace":
+            same = np.array_equal(a[0], b[0]) and a[1] == b[1]
+        else:
+            same = np.array_equal(a, b)
+        if not same:
+            print(f"check {name} {robot['name']} {f}: the timed call differs from calls_for")
+            ok = False
+    return ok
+
+
 def check(name, robot, calls, states):
     """Worst deviation per function over the first `states` states; True if all agree."""
     ok = True
@@ -54,7 +109,8 @@ def check(name, robot, calls, states):
         worst, tol = 0.0, (IK_TOL if f == "IKinSpace" else TOL)
         for i in range(states):
             try:
-                got = calls[f][i]()
+                fn, args = calls[f][i]
+                got = fn(*args)
             except Exception as e:  # a drop-in that raises on valid input fails the check
                 print(f"check {name} {robot['name']} {f} state {i}: raised {e!r}")
                 worst = float("nan")
@@ -73,19 +129,14 @@ def check(name, robot, calls, states):
     return ok
 
 
-def looped(calls):
-    """A block runner: k calls on the next states in turn, keeping its place."""
-    state = {"i": 0}
-    n = len(calls)
+def looped(pairs):
+    """A block runner: k calls on the next states in turn, keeping its place (the cycle)."""
+    it = itertools.cycle(pairs)
+    islice = itertools.islice
 
     def run(k):
-        i = state["i"]
-        for _ in range(k):
-            calls[i]()
-            i += 1
-            if i == n:
-                i = 0
-        state["i"] = i
+        for fn, args in islice(it, k):
+            fn(*args)
     return run
 
 
@@ -96,7 +147,7 @@ def main():
         doc = json.load(f)
     libs = {"python": mr}
     info = [f"worker=python", f"python={sys.version.split()[0]}", f"numpy={np.__version__}",
-            "modern_robotics=1.1.1"]
+            "modern_robotics=1.1.1", "harness=cycle_of_function_args_pairs"]
     try:
         rs = importlib.import_module("modern_robotics_rs")
         libs["python_rs"] = rs
@@ -107,7 +158,8 @@ def main():
     ok = True
     for robot in doc["robots"]:
         for name, lib in libs.items():
-            calls = calls_for(robot, doc, lib)
+            calls = timed_calls(robot, doc, lib)
+            ok = same_as_calls_for(name, robot, doc, lib, calls) and ok
             n = len(calls["FKinSpace"])
             ok = check(name, robot, calls, min(n, REFERENCE_CHECK_STATES) if name == "python" else n) and ok
             for f in FUNCTIONS:

@@ -27,8 +27,9 @@ median states/s over the rounds with its quartiles; per round the ratio batch_al
 per-round ratios with its quartiles. The pools are built once, by the warm-up (the package
 keeps the pool of each ``threads=k``).
 
-Checks before any timing: the one-thread and the all-core batches are equal bit for bit,
-and the first 1000 rows equal the per-state ``Model.fkin_space`` and ``mr.FKinSpace`` calls.
+Checks before any timing: the one-, two- and all-thread batches are equal bit for bit, the
+first 1000 rows equal the per-state ``Model.fkin_space`` bit for bit and ``mr.FKinSpace``
+(the same product, evaluated in another order) within 1e-12.
 
 Also measured (best of --rounds passes): the per-call cost of crossing into the extension
 and converting NumPy arguments: a call that converts nothing (``NearZero(0.0)``), a 3-vector
@@ -167,8 +168,10 @@ def main(argv):
     k = min(1000, args.states)
     per_state = np.array([model.fkin_space(t) for t in th[:k]])
     free = np.array([mr.FKinSpace(M, Slist, t) for t in th[:k]])
-    if not (np.array_equal(out1[:k], per_state) and np.array_equal(out1[:k], free)):
-        raise SystemExit("fail: batched rows differ from the per-state calls")
+    if not np.array_equal(out1[:k], per_state):
+        raise SystemExit("fail: batched rows differ from the per-state Model.fkin_space")
+    if not np.allclose(out1[:k], free, rtol=0, atol=1e-12):
+        raise SystemExit("fail: batched rows differ from mr.FKinSpace by more than 1e-12")
 
     def loop():
         f = mr.FKinSpace
@@ -221,7 +224,7 @@ def main(argv):
            "loadavg_before": list(os.getloadavg()), "python": platform.python_version(),
            "numpy": np.__version__, "modern_robotics_rs": getattr(mr, "__version__", "?"),
            "clock": "time.perf_counter (wall)", "checks": "batch_1 == batch_all bit for bit; "
-           f"first {k} rows == Model.fkin_space == mr.FKinSpace bit for bit"}
+           f"first {k} rows == Model.fkin_space bit for bit, within 1e-12 of mr.FKinSpace"}
 
     order = list(contestants)
     shuffle = random.Random(args.seed)

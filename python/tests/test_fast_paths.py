@@ -51,6 +51,7 @@ def layouts(a):
     return out
 
 
+@pytest.mark.filterwarnings("ignore::PendingDeprecationWarning")  # np.matrix
 def test_fixed_size_matrix_arguments():
     T = mr.MatrixExp6(mr.VecTose3(RNG.uniform(-2, 2, 6)))
     want = mr.MatrixLog6(general(T))
