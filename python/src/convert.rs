@@ -194,7 +194,7 @@ fn strided<'a>(obj: &'a Bound<'_, PyAny>) -> Option<Strided<'a>> {
         let mut strides = [0isize; 3];
         for d in 0..ndim {
             shape[d] = *(*a).dimensions.add(d) as usize;
-            strides[d] = *(*a).strides.add(d) as isize;
+            strides[d] = *(*a).strides.add(d);
         }
         Some(Strided {
             data: (*a).data.cast_const().cast(),
