@@ -12,8 +12,8 @@
 //! dtype is the native float64 descriptor and whose shape fits the argument is read
 //! element by element through its data pointer and strides (so C order, Fortran order and
 //! slices alike), straight into the fixed-size nalgebra value; a list or tuple of such
-//! arrays (`Mlist`, `Glist` as the reference's users write them) and a flat list of Python
-//! floats are read the same way. Everything else, and every input that is wrong, takes the
+//! arrays (`Mlist`, `Glist` as the reference's users write them), a flat list of Python
+//! floats and a nested list of rows of floats (a matrix) are read the same way. Everything else, and every input that is wrong, takes the
 //! general path above, so the accepted inputs, the values and the error messages are the
 //! same on both paths.
 
@@ -209,7 +209,10 @@ fn strided<'a>(obj: &'a Bound<'_, PyAny>) -> Option<Strided<'a>> {
 /// A fixed-size matrix from the fast path, if `obj` takes it and has exactly R×C entries.
 #[inline(always)]
 fn fast_mat<const R: usize, const C: usize>(obj: &Bound<'_, PyAny>) -> Option<SMatrix<f64, R, C>> {
-    let v = strided(obj)?;
+    let Some(v) = strided(obj) else {
+        let (r, c, data) = float_rows(obj)?;
+        return (r == R && c == C).then(|| SMatrix::<f64, R, C>::from_row_slice(&data));
+    };
     if v.ndim != 2 || v.shape[0] != R || v.shape[1] != C {
         return None;
     }
@@ -253,6 +256,49 @@ fn float_items<const CAP: usize>(obj: &Bound<'_, PyAny>) -> Option<(usize, [f64;
 /// of a real arm; longer lists take the general path).
 const LIST_CAP: usize = 64;
 
+/// The values of a nested list (or tuple) of rows of Python floats, row-major, with the
+/// number of rows and columns: None unless every row is a list or tuple of floats of the
+/// same length.
+fn float_rows(obj: &Bound<'_, PyAny>) -> Option<(usize, usize, Vec<f64>)> {
+    fn row<'py>(
+        items: impl ExactSizeIterator<Item = Bound<'py, PyAny>>,
+        data: &mut Vec<f64>,
+    ) -> Option<usize> {
+        let len = items.len();
+        for x in items {
+            data.push(x.downcast::<PyFloat>().ok()?.value());
+        }
+        Some(len)
+    }
+    fn rows<'py>(
+        items: impl ExactSizeIterator<Item = Bound<'py, PyAny>>,
+    ) -> Option<(usize, usize, Vec<f64>)> {
+        let r = items.len();
+        let mut cols = None;
+        let mut data = Vec::new();
+        for x in items {
+            let c = if let Ok(l) = x.downcast::<PyList>() {
+                row(l.iter(), &mut data)?
+            } else if let Ok(t) = x.downcast::<PyTuple>() {
+                row(t.iter(), &mut data)?
+            } else {
+                return None;
+            };
+            if *cols.get_or_insert(c) != c {
+                return None;
+            }
+        }
+        Some((r, cols?, data))
+    }
+    if let Ok(l) = obj.downcast::<PyList>() {
+        rows(l.iter())
+    } else if let Ok(t) = obj.downcast::<PyTuple>() {
+        rows(t.iter())
+    } else {
+        None
+    }
+}
+
 /// A vector of length R from the fast path: an array (1-D, or a 2-D row or column) or a
 /// flat list or tuple of R floats.
 #[inline(always)]
@@ -286,7 +332,10 @@ fn fast_dvec(obj: &Bound<'_, PyAny>) -> Option<DVector<f64>> {
 /// A matrix of any size from the fast path: a 2-D array.
 #[inline(always)]
 fn fast_dmat(obj: &Bound<'_, PyAny>) -> Option<DMatrix<f64>> {
-    let v = strided(obj)?;
+    let Some(v) = strided(obj) else {
+        let (r, c, data) = float_rows(obj)?;
+        return Some(DMatrix::from_row_slice(r, c, &data));
+    };
     if v.ndim != 2 {
         return None;
     }

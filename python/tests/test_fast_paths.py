@@ -59,6 +59,14 @@ def test_fixed_size_matrix_arguments():
     for name, t in layouts(T).items():
         assert np.array_equal(mr.MatrixLog6(t), want), name
     assert np.array_equal(mr.MatrixLog6(T.tolist()), want)
+    assert np.array_equal(mr.MatrixLog6(tuple(tuple(r) for r in T.tolist())), want)
+    assert np.array_equal(mr.MatrixLog6([list(r) for r in T]), want)  # rows of np.float64
+    # Ints among the floats, or rows that are arrays, take the general path and are cast.
+    E = np.eye(4)
+    E[0, 3] = 2.0
+    ints = [[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+    assert np.array_equal(mr.MatrixLog6(ints), mr.MatrixLog6(general(E)))
+    assert np.array_equal(mr.MatrixLog6(list(T)), want)
     # An ndarray subclass (np.matrix is 2-D) takes the fast path too.
     assert np.array_equal(mr.MatrixLog6(np.asmatrix(T)), want)
 
@@ -140,5 +148,9 @@ def test_wrong_inputs_still_raise_the_general_paths_errors():
         mr.MassMatrix(np.zeros(6), list(r["Mlist"][:-1]), r["Glist"], r["Slist"])
     with pytest.raises(TypeError):
         mr.VecToso3([1.0, None, 3.0])
+    with pytest.raises(mr.DimensionMismatch, match="MatrixLog6: T"):
+        mr.MatrixLog6([[1.0, 0.0, 0.0, 0.0]] * 3 + [[0.0, 0.0, 1.0]])
+    with pytest.raises(mr.DimensionMismatch, match=r"MatrixLog6: T must be 4x4 \(got shape \(4, 3\)\)"):
+        mr.MatrixLog6([[1.0, 0.0, 0.0]] * 4)
     with pytest.raises(mr.DimensionMismatch):
         mr.FKinSpace(r["M"], r["Slist"], np.zeros(5))
