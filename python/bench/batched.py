@@ -35,7 +35,7 @@ Also measured (best of --rounds passes): the per-call cost of crossing into the 
 and converting NumPy arguments: a call that converts nothing (``NearZero(0.0)``), a 3-vector
 in and a 3x3 out (``VecToso3``), one 3x3 in and out (``RotInv``), FKinSpace with float64
 arrays and with nested lists, set against the compute time of one FK (the one-thread
-batched time per state).
+batched time per state in its fastest round).
 
 Prints the CPU model, the cores, the affinity and the load average; writes ``--out`` (JSON).
 The speed-up of all cores needs those cores idle: on a busy machine it measures the others'
@@ -272,8 +272,10 @@ def main(argv):
         "FKinSpace(nested lists)": (mr.FKinSpace, lists),
     }
     over = {label: per_call_us(fn, a, args.rounds) for label, (fn, a) in calls.items()}
-    compute = 1e6 / med["batch_1"]
-    over["FK compute (1-thread batched, per state)"] = compute
+    # The fastest round: on a machine shared with other work the per-call figures are the
+    # best of their passes too, so that the difference below compares like with like.
+    compute = 1e6 / max(rates["batch_1"])
+    over["FK compute (1-thread batched, per state, fastest round)"] = compute
     over["FKinSpace conversion and call (per call - compute)"] = (
         over["FKinSpace(float64 arrays)"] - compute)
     res["overhead_us"] = over
@@ -286,13 +288,13 @@ def main(argv):
     labels = {"loop": "per-call loop mr.FKinSpace", "loop_model": "per-call loop Model.fkin_space",
               "reference": "per-call loop, the reference",
               "batch_1": "fkin_space_batch, 1 thread", "batch_2": "fkin_space_batch, 2 threads",
-              "batch_all": f"fkin_space_batch, {args.threads} threads",
+              "batch_all": f"fkin_space_batch, all ({args.threads} threads)",
               "torch": "pytorch_mr.FKinSpace batched"}
     for c, q in res["states_per_s"].items():
         print(f"  {labels[c]:<36} {q['median']:>14,.0f} states/s  "
               f"[{q['q1']:,.0f} .. {q['q3']:,.0f}]")
     s = res["speedup_all_over_1"]
-    print(f"  speed-up {args.threads} threads / 1 thread: {s['median']:.2f}x "
+    print(f"  speed-up all ({args.threads} threads) / 1 thread: {s['median']:.2f}x "
           f"[{s['q1']:.2f} .. {s['q3']:.2f}]")
     s = res["speedup_2_over_1"]
     print(f"  speed-up 2 threads / 1 thread: {s['median']:.2f}x [{s['q1']:.2f} .. {s['q3']:.2f}]")
