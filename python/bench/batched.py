@@ -33,7 +33,7 @@ first 1000 rows equal the per-state ``Model.fkin_space`` bit for bit and ``mr.FK
 
 Also measured (best of --rounds passes): the per-call cost of crossing into the extension
 and converting NumPy arguments: a call that converts nothing (``NearZero(0.0)``), a 3-vector
-in and a 3x3 out (``VecToso3``), one 3x3 in and out (``RotInv``), FKinSpace with float64
+in and out (``Normalize``), a 3-vector in and a 3x3 out (``VecToso3``), one 3x3 in and out (``RotInv``), FKinSpace with float64
 arrays and with nested lists, set against the compute time of one FK (the one-thread
 batched time per state in its fastest round).
 
@@ -266,6 +266,7 @@ def main(argv):
     lists = [(M.tolist(), Slist.tolist(), t.tolist()) for t in th[:2000]]
     calls = {
         "NearZero(0.0): no array": (mr.NearZero, [(0.0,)] * 20000),
+        "Normalize(3-vector float64) -> 3-vector": (mr.Normalize, [(w,)] * 20000),
         "VecToso3(3-vector float64) -> 3x3": (mr.VecToso3, [(w,)] * 20000),
         "RotInv(3x3 float64) -> 3x3": (mr.RotInv, [(R,)] * 20000),
         "FKinSpace(float64 arrays)": (mr.FKinSpace, [(M, Slist, t) for t in loop_th]),

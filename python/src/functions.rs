@@ -6,8 +6,9 @@
 #![allow(non_snake_case)]
 
 use modern_robotics as mr;
-use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyUntypedArrayMethods};
+use numpy::{
+    PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 
 use crate::convert::{
@@ -50,13 +51,30 @@ pub fn NearZero(z: &Any<'_>) -> PyResult<bool> {
 #[pyo3(signature = (V))]
 pub fn Normalize<'py>(py: Python<'py>, V: &Any<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let d = dvec(V, "Normalize", "V")?;
-    let shape = crate::convert::float_array(V, "Normalize", "V")?
-        .shape()
-        .to_vec();
+    // The shape of V (1-D, or a 2-D row or column: what dvec accepts), read off an array,
+    // or off the array numpy.asarray makes of it.
+    let dims = |s: &[usize]| (s.len(), s.first().copied(), s.get(1).copied());
+    let (nd, r, c) = match V.downcast::<PyUntypedArray>() {
+        Ok(a) => dims(a.shape()),
+        Err(_) => dims(crate::convert::float_array(V, "Normalize", "V")?.shape()),
+    };
     let n = mr::normalize(&d);
-    let out = ArrayD::from_shape_vec(IxDyn(&shape), n.as_slice().to_vec())
-        .expect("same number of elements");
-    Ok(out.into_pyarray(py))
+    let out = match (nd, r, c) {
+        (2, Some(r), Some(c)) => {
+            // SAFETY: a new C-ordered r×c array of d.len() entries, every one written below.
+            let a = unsafe { PyArray2::<f64>::new(py, [r, c], false) };
+            a.to_dyn().clone()
+        }
+        _ => out_vec(py, &n).to_dyn().clone(),
+    };
+    if nd == 2 {
+        let p = out.data();
+        for (k, x) in n.iter().enumerate() {
+            // SAFETY: k < d.len(), the new array's size.
+            unsafe { p.add(k).write(*x) };
+        }
+    }
+    Ok(out)
 }
 
 /// RotInv(R) -> ndarray 3x3
