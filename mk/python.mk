@@ -7,12 +7,16 @@
 #                         python/tests (the reference's docstring examples, a reference
 #                         script with only the import changed, bad inputs, Model and the
 #                         batched calls); part of `make test`
-#   make bench-python     batched UR5 FK over 10^6 states, one core and all cores, beside
-#                         the per-call loop; writes build/bench/python-batched.json. With
-#                         MR_PY_TORCH=1 also installs pytorch-mr (and torch, ~5 GB;
-#                         python/requirements-torch.txt) and times its batched FKinSpace in
-#                         the same run, e.g.
+#   make bench-python     batched UR5 FK over 10^6 states: the per-call loop, the batch on a
+#                         pool of one thread and on one of every usable core (and of two),
+#                         timed in interleaved rounds (medians, quartiles, the per-round
+#                         speed-up all cores / one thread), with the CPU model, cores and
+#                         load; writes build/bench/python-batched.json. Needs an idle
+#                         machine for the multi-core figure. With MR_PY_TORCH=1 also
+#                         installs pytorch-mr (and torch, ~5 GB; python/requirements-torch.txt)
+#                         and times its batched FKinSpace in the same rounds, e.g.
 #                         make bench-python MR_PY_TORCH=1 MR_PY_VENV=build/torch-venv
+#                         (MR_PY_BENCH_N states, MR_PY_BENCH_ROUNDS rounds)
 #
 # Needs the Rust toolchain (deps-rust) and pip's access to PyPI for maturin (pinned in
 # python/pyproject.toml) and the test requirements (python/requirements-test.txt).
@@ -23,6 +27,7 @@ MR_PY_STAMP   := $(MR_PY_VENV)/.modern_robotics_rs-installed
 MR_PY_SOURCES := $(shell find python/src python/modern_robotics_rs rust/src -type f 2>/dev/null) \
                  python/Cargo.toml python/pyproject.toml rust/Cargo.toml Cargo.lock
 MR_PY_BENCH_N ?= 1000000
+MR_PY_BENCH_ROUNDS ?= 9
 
 .PHONY: python-install test-python bench-python
 TEST_TARGETS += test-python
@@ -47,5 +52,6 @@ bench-python: python-install
 	@if [ "$(MR_PY_TORCH)" = 1 ]; then \
 	  $(MR_PY) -m pip install -q --disable-pip-version-check -r python/requirements-torch.txt; fi
 	@mkdir -p $(BUILD)/bench
-	$(MR_PY) python/bench/batched.py --states $(MR_PY_BENCH_N) --out $(BUILD)/bench/python-batched.json
+	MR_PY_TORCH=$(MR_PY_TORCH) $(MR_PY) python/bench/batched.py --states $(MR_PY_BENCH_N) \
+	  --rounds $(MR_PY_BENCH_ROUNDS) --out $(BUILD)/bench/python-batched.json
 export MR_PYTHON := $(abspath $(MR_PY))
