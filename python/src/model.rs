@@ -133,12 +133,12 @@ fn output<'py>(
     }
 }
 
-/// The rows of one block: about four blocks per thread, for balance when the threads are
-/// not equally fast, and at least this many rows, so that a block's set-up (a copy of the
-/// model) is small beside its work.
+/// The fewest rows of a block, so that a block's set-up (a copy of the model and its
+/// workspace) stays small beside its work.
 const MIN_BLOCK_ROWS: usize = 32;
 
-/// Blocks per thread.
+/// Blocks per thread: a few, so that the work stays balanced when one thread is slowed
+/// (another process on its core) while the others take the remaining blocks.
 const BLOCKS_PER_THREAD: usize = 4;
 
 /// The pools of `threads=k` built so far, kept for the next calls (a pool's threads start
