@@ -7,6 +7,11 @@
 #                         python/tests (the reference's docstring examples, a reference
 #                         script with only the import changed, bad inputs, Model and the
 #                         batched calls); part of `make test`
+#   make test-python-fresh  what a user does: a new venv (build/python-fresh) with only the
+#                         reference and the test requirements, `pip install ./python` (pip's
+#                         own isolated build through maturin), then the reference's docstring
+#                         examples against the installed package, run from outside the source
+#                         tree; part of `make test`
 #   make bench-python     batched UR5 FK over 10^6 states: the per-call loop, the batch on a
 #                         pool of one thread and on one of every usable core (and of two),
 #                         timed in interleaved rounds (medians, quartiles, the per-round
@@ -29,8 +34,10 @@ MR_PY_SOURCES := $(shell find python/src python/modern_robotics_rs rust/src -typ
 MR_PY_BENCH_N ?= 1000000
 MR_PY_BENCH_ROUNDS ?= 9
 
-.PHONY: python-install test-python bench-python
-TEST_TARGETS += test-python
+.PHONY: python-install test-python test-python-fresh bench-python
+TEST_TARGETS += test-python test-python-fresh
+
+MR_PY_FRESH := $(BUILD)/python-fresh
 
 python-install: deps-venv deps-rust $(MR_PY_STAMP)
 
@@ -47,6 +54,18 @@ test-python: python-install
 	cargo clippy -q --locked -j $(JOBS) -p modern_robotics_py --all-targets -- -D warnings
 	cargo test -q --release --locked -j $(JOBS) -p modern_robotics_py
 	MPLBACKEND=Agg $(MR_PY) -m pytest -q python/tests
+
+test-python-fresh: deps-rust
+	rm -rf $(MR_PY_FRESH)
+	python3 -m venv $(MR_PY_FRESH)
+	$(MR_PY_FRESH)/bin/python -m pip install -q --disable-pip-version-check \
+	  -r conformance/requirements.txt -r python/requirements-test.txt
+	CARGO_BUILD_JOBS=$(JOBS) $(MR_PY_FRESH)/bin/python -m pip install -q \
+	  --disable-pip-version-check ./python
+	cd $(MR_PY_FRESH) && $(MR_PY_FRESH)/bin/python -c \
+	  "import modern_robotics_rs as m, sys; assert m.__file__.startswith(sys.prefix), m.__file__"
+	cd $(MR_PY_FRESH) && MPLBACKEND=Agg $(MR_PY_FRESH)/bin/python -m pytest -q -p no:cacheprovider \
+	  $(ROOT)/python/tests/test_docstring_examples.py
 
 bench-python: python-install
 	@if [ "$(MR_PY_TORCH)" = 1 ]; then \
