@@ -328,6 +328,26 @@ impl Rp {
 // The screw exponential.
 // ---------------------------------------------------------------------------------------
 
+/// `I + sin φ [ω̂] + (1 − cos φ)[ω̂]²` (Rodrigues, Eq. 3.51) from `s = sin φ` and
+/// `omc = 1 − cos φ`, with `[ω̂]² = ω̂ω̂ᵀ − n2·I`.
+#[inline(always)]
+fn rodrigues(om: &Vector3<f64>, n2: f64, s: f64, omc: f64) -> Matrix3<f64> {
+    let (x, y, z) = (om[0], om[1], om[2]);
+    let (oxy, oxz, oyz) = (omc * x * y, omc * x * z, omc * y * z);
+    let (sx, sy, sz) = (s * x, s * y, s * z);
+    Matrix3::new(
+        1.0 + omc * (x * x - n2),
+        oxy - sz,
+        oxz + sy,
+        oxy + sz,
+        1.0 + omc * (y * y - n2),
+        oyz - sx,
+        oxz - sy,
+        oyz + sx,
+        1.0 + omc * (z * z - n2),
+    )
+}
+
 /// `e^{[S]φ}` for a screw `S = (ω̂, v)` whose angular part is a unit vector or zero
 /// (Eqs. 3.51 and 3.88): `R = I + sin φ [ω̂] + (1 − cos φ)[ω̂]²`,
 /// `p = φ v + (1 − cos φ)[ω̂]v + (φ − sin φ)[ω̂]²v`. `n2` is `‖ω̂‖²` (1, or 0 for a
@@ -341,20 +361,7 @@ pub(crate) fn exp_unit(om: &Vector3<f64>, n2: f64, v: &Vector3<f64>, phi: f64) -
     let (sh, ch) = (0.5 * phi).sin_cos();
     let s = 2.0 * sh * ch;
     let omc = 2.0 * sh * sh;
-    let (x, y, z) = (om[0], om[1], om[2]);
-    let (oxy, oxz, oyz) = (omc * x * y, omc * x * z, omc * y * z);
-    let (sx, sy, sz) = (s * x, s * y, s * z);
-    let r = Matrix3::new(
-        1.0 + omc * (x * x - n2),
-        oxy - sz,
-        oxz + sy,
-        oxy + sz,
-        1.0 + omc * (y * y - n2),
-        oyz - sx,
-        oxz - sy,
-        oyz + sx,
-        1.0 + omc * (z * z - n2),
-    );
+    let r = rodrigues(om, n2, s, omc);
     let kv = om.cross(v);
     let k2v = om.cross(&kv);
     Rp {
@@ -363,19 +370,64 @@ pub(crate) fn exp_unit(om: &Vector3<f64>, n2: f64, v: &Vector3<f64>, phi: f64) -
     }
 }
 
+/// `e^{[S]θ}` for a screw `S = (w ω̂, v)` (unit `ω̂`, `w > 0`) whose `v/w` overflows: a
+/// rotation part so small next to `v` that [`exp_unit`]'s `v̂ = v/w` is infinite and
+/// `v̂ φ` would be `∞ · small` (NaN). With `φ = wθ`, Eq. 3.88 divided through by `w`
+/// (`1/w = θ/φ`) is
+/// `p = θ (v + ((1 − cos φ)/φ) [ω̂]v + ((φ − sin φ)/φ) [ω̂]²v)`, the rotation Rodrigues'
+/// formula on `ω̂` as in [`exp_unit`]. `(1 − cos φ)/φ = sin(φ/2) · sin(φ/2)/(φ/2)` (no
+/// cancellation, no underflow of φ²) and `(φ − sin φ)/φ` by its Taylor series below
+/// φ = 1e-2; both are 0 at φ = 0 (the identity with `p = θv = 0`). Here `φ < 1` wherever
+/// `p` is representable, and every term is a bounded multiple of `v`, so a finite θ gives a
+/// finite answer unless `p` itself overflows (then ±∞, never NaN).
+#[inline(never)]
+#[cold]
+fn exp_near_prismatic(om: &Vector3<f64>, n2: f64, v: &Vector3<f64>, phi: f64, theta: f64) -> Rp {
+    let h = 0.5 * phi;
+    let (sh, ch) = h.sin_cos();
+    let s = 2.0 * sh * ch;
+    let omc = 2.0 * sh * sh;
+    let r = rodrigues(om, n2, s, omc);
+    // (1 − cos φ)/φ and (φ − sin φ)/φ.
+    let b = if h == 0.0 { 0.0 } else { sh * (sh / h) };
+    let c = if phi.abs() < 1e-2 {
+        let p2 = phi * phi;
+        p2 * (1.0 / 6.0 - p2 * (1.0 / 120.0 - p2 * (1.0 / 5040.0 - p2 / 362880.0)))
+    } else {
+        1.0 - s / phi
+    };
+    let kv = om.cross(v);
+    let k2v = om.cross(&kv);
+    Rp {
+        r,
+        p: (v + kv * b + k2v * c) * theta,
+    }
+}
+
+/// Are all three entries finite?
+#[inline(always)]
+fn finite3(x: &Vector3<f64>) -> bool {
+    x[0].is_finite() && x[1].is_finite() && x[2].is_finite()
+}
+
 /// A screw axis `S = (ω, v)` prepared for its exponential: `S = w·(ω̂, v̂)` with
 /// `w = ‖ω‖` (scale-safe) and `‖ω̂‖ = 1`, or, for a prismatic axis (`ω = 0`), `w = 1`,
-/// `ω̂ = 0`, `v̂ = v`. Then `e^{[S]θ} = e^{[(ω̂, v̂)] wθ}` ([`exp_unit`]).
+/// `ω̂ = 0`, `v̂ = v`. Then `e^{[S]θ} = e^{[(ω̂, v̂)] wθ}` ([`exp_unit`]). When `v/w`
+/// overflows for a finite `S` (`‖ω‖` tiny next to `‖v‖`, e.g. `(0, 0, 1e-310, 1, 0, 0)`),
+/// `v` is kept as given and the exponential is [`exp_near_prismatic`] (`docs/SPEC.md` §6
+/// rule 4).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Screw {
     /// `ω̂`.
     pub(crate) om: Vector3<f64>,
     /// `‖ω̂‖²` (1 up to rounding, or 0).
     pub(crate) n2: f64,
-    /// `v̂`.
+    /// `v̂`, or `v` itself when `near_prismatic`.
     pub(crate) v: Vector3<f64>,
     /// `w`.
     pub(crate) w: f64,
+    /// `v/w` overflows: `v` holds `v`, and the exponential is [`exp_near_prismatic`].
+    pub(crate) near_prismatic: bool,
 }
 
 impl Screw {
@@ -386,7 +438,13 @@ impl Screw {
         let v = Vector3::new(s[3], s[4], s[5]);
         let n2 = om.norm_squared();
         if n2 == 1.0 {
-            return Screw { om, n2, v, w: 1.0 };
+            return Screw {
+                om,
+                n2,
+                v,
+                w: 1.0,
+                near_prismatic: false,
+            };
         }
         let w = norm(om.as_slice());
         if w == 0.0 {
@@ -395,33 +453,40 @@ impl Screw {
                 n2: 0.0,
                 v,
                 w: 1.0,
+                near_prismatic: false,
             };
         }
         // As in `exp_twist`: 1/w overflows for a subnormal w, so divide there instead (the
         // axis stays of unit length and v/w finite).
-        let (om, v) = if w >= f64::MIN_POSITIVE || !w.is_finite() {
+        let (om, vh) = if w >= f64::MIN_POSITIVE || !w.is_finite() {
             let inv = 1.0 / w;
             (om * inv, v * inv)
         } else {
             (om / w, v / w)
         };
+        let near_prismatic = !finite3(&vh) && w.is_finite() && finite3(&v);
         Screw {
             om,
             n2: om.norm_squared(),
-            v,
+            v: if near_prismatic { v } else { vh },
             w,
+            near_prismatic,
         }
     }
 
     /// `e^{[S]θ}`.
     #[inline(always)]
     pub(crate) fn exp(&self, theta: f64) -> Rp {
+        if self.near_prismatic {
+            return exp_near_prismatic(&self.om, self.n2, &self.v, self.w * theta, theta);
+        }
         exp_unit(&self.om, self.n2, &self.v, self.w * theta)
     }
 }
 
 /// `e^{[ξ]}` of a twist `ξ = (w, v)` of any magnitude (the angle folded in): with
-/// `θ = ‖w‖` (scale-safe), `e^{[(w/θ, v/θ)] θ}`; `(I, v)` when `θ = 0`. NaN or ∞ in `w`
+/// `θ = ‖w‖` (scale-safe), `e^{[(w/θ, v/θ)] θ}`; `(I, v)` when `θ = 0`; and
+/// [`exp_near_prismatic`] at angle 1 when `v/θ` overflows for a finite `ξ`. NaN or ∞ in `w`
 /// gives NaN everywhere.
 #[inline(always)]
 pub(crate) fn exp_twist(w: &Vector3<f64>, v: &Vector3<f64>) -> Rp {
@@ -439,14 +504,16 @@ pub(crate) fn exp_twist(w: &Vector3<f64>, v: &Vector3<f64>) -> Rp {
     }
     // One reciprocal instead of six divisions; 1/θ is finite for every θ > 0 that is not
     // subnormal, and for a subnormal θ the divisions keep the axis of unit length.
-    if theta >= f64::MIN_POSITIVE {
+    let (om, vh) = if theta >= f64::MIN_POSITIVE {
         let inv = 1.0 / theta;
-        let om = w * inv;
-        exp_unit(&om, om.norm_squared(), &(v * inv), theta)
+        (w * inv, v * inv)
     } else {
-        let om = w / theta;
-        exp_unit(&om, om.norm_squared(), &(v / theta), theta)
+        (w / theta, v / theta)
+    };
+    if !finite3(&vh) && theta.is_finite() && finite3(v) {
+        return exp_near_prismatic(&om, om.norm_squared(), v, theta, 1.0);
     }
+    exp_unit(&om, om.norm_squared(), &vh, theta)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -702,6 +769,63 @@ mod tests {
             assert!((got.r - want.r).amax() < 1e-15 && (got.p - want.p).amax() < 1e-15);
         }
         assert_eq!(Screw::of(&[1e-170, 0.0, 0.0, 0.0, 0.0, 0.0]).w, 1e-170);
+    }
+
+    /// `|got − want| ≤ 1e-12 · max(1, |want|)` entry by entry.
+    fn close4(got: &Matrix4<f64>, want: &Matrix4<f64>) -> bool {
+        got.iter()
+            .zip(want.iter())
+            .all(|(g, w)| (g - w).abs() <= 1e-12 * w.abs().max(1.0))
+    }
+
+    /// Axes whose ω is so small next to v that `v/‖ω‖` overflows: the exponential is still
+    /// the reference's `MatrixExp6(VecTose3(S θ))` (the values below are its output).
+    #[test]
+    fn near_prismatic_axes_match_the_reference() {
+        #[rustfmt::skip]
+        let cases: [([f64; 6], f64, Matrix4<f64>); 4] = [
+            ([0.0, 0.0, 1e-310, 1.0, 0.0, 0.0], 1.0, Matrix4::new(
+                1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)),
+            ([0.0, 0.0, 1e-310, 1.0, 0.0, 0.0], -2.5, Matrix4::new(
+                1.0, 0.0, 0.0, -2.5, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)),
+            ([0.0, 0.0, 1e-300, 1e9, 2e8, -3e8], 1e299, Matrix4::new(
+                0.9950041652780258, -0.09983341664682815, 0.0, 9.883424970243331e307,
+                0.09983341664682815, 0.9950041652780258, 0.0, 2.496251805133981e307,
+                0.0, 0.0, 1.0, -3e307,
+                0.0, 0.0, 0.0, 1.0)),
+            ([6e-306, 0.0, 8e-306, 0.0, 1e4, 0.0], 1e303, Matrix4::new(
+                0.9999680002666658, -0.007999866667333332, 2.3999800000673588e-05, -3.999966666778931e304,
+                0.007999866667333332, 0.9999500004166653, -0.005999900000499998, 9.999833334166665e306,
+                2.3999800000673588e-05, 0.005999900000499998, 0.9999820001499995, 2.9999750000841985e304,
+                0.0, 0.0, 0.0, 1.0)),
+        ];
+        for (s, theta, want) in cases {
+            let screw = Screw::of(&s);
+            assert!(screw.near_prismatic, "{s:?}");
+            let got = screw.exp(theta).matrix();
+            assert!(close4(&got, &want), "{s:?} θ = {theta}: {got} vs {want}");
+            let x = Vector6::from_column_slice(&s) * theta;
+            let twist = exp_twist(&top(&x), &bot(&x)).matrix();
+            assert!(
+                close4(&twist, &want),
+                "{s:?} θ = {theta}: {twist} vs {want}"
+            );
+            // θ = 0 is the identity, and a NaN angle is NaN everywhere.
+            assert_eq!(screw.exp(0.0), Rp::IDENTITY);
+            let nan = screw.exp(f64::NAN);
+            assert!(nan.r.iter().chain(nan.p.iter()).all(|e| e.is_nan()));
+        }
+        // MatrixExp6 of the subnormal rotation itself (the reference: [I, (1, 0, 0)]).
+        let e = exp_twist(
+            &Vector3::new(0.0, 0.0, 1e-310),
+            &Vector3::new(1.0, 0.0, 0.0),
+        );
+        let mut want = Matrix4::identity();
+        want[(0, 3)] = 1.0;
+        assert!(close4(&e.matrix(), &want), "{}", e.matrix());
+        // Ordinary axes do not take this path.
+        assert!(!Screw::of(&[0.0, 0.0, 1e-170, 0.0, 0.0, 1.0]).near_prismatic);
+        assert!(!Screw::of(&[0.0, 0.0, 1e-310, f64::INFINITY, 0.0, 0.0]).near_prismatic);
     }
 
     #[test]
