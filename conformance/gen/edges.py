@@ -13,6 +13,9 @@ Where the expected values come from:
 * large finite angles (rule 4): Rodrigues' formula on the unit axis with Python's math.sin
   and math.cos of the double angle (glibc reduces the argument exactly), cross-checked
   against mpmath at 1000 bits;
+* screw axes whose ω is so small next to v that v/‖ω‖ overflows (rule 4): the reference,
+  which is right there (checked against exact.exact / the independent float64 code where
+  they have the function);
 * MatrixLog3/MatrixLog6 at π and on inputs that are not rotations (rule 5): SPEC §3.4–3.5
   evaluated in mpmath (exact.mp_log3, exact.mp_log6);
 * non-finite input (rule 6): the NaN pattern the rule prescribes;
@@ -401,6 +404,69 @@ def gen_bounds(S):
         S.error(fn, "N = -1", "invalid_argument", {**base, "N": -1}, flags=["edge"])
 
 
+# --------------------------------------------------------------------------------------
+# Rule 4: screw axes whose v/|omega| overflows (omega tiny next to v)
+# --------------------------------------------------------------------------------------
+
+# A revolute axis about z with |omega| = 1e-310 (subnormal) and v = (1, 0, 0): in effect a
+# prismatic joint along x; then an ordinary revolute joint about z through (0.5, 0, 0).
+TINY_AXIS = [0.0, 0.0, 1e-310, 1.0, 0.0, 0.0]
+TINY_CHAIN = np.array([TINY_AXIS, [0.0, 0.0, 1.0, 0.0, -0.5, 0.0]]).T
+TINY_M = np.array([[1.0, 0, 0, 0.5], [0, 1.0, 0, 0], [0, 0, 1.0, 0.2], [0, 0, 0, 1.0]])
+
+
+def _se3(w, v):
+    m = np.zeros((4, 4))
+    m[:3, :3] = hat(w)
+    m[:3, 3] = v
+    return m
+
+
+def gen_near_prismatic(S):
+    tag = "v/|omega| overflows, the answer is finite (SPEC §6 rule 4)"
+    for w, v, what in (([0.0, 0.0, 1e-310], [1.0, 0.0, 0.0], "omega theta subnormal"),
+                       ([0.0, 0.0, 0.1], [1e308, 2e307, -3e307], "v theta near the largest "
+                        "double"),
+                       ([6e-3, 0.0, 8e-3], [0.0, 1e307, 0.0], "v theta near the largest "
+                        "double, an oblique axis")):
+        S.add("MatrixExp6", f"{what}: omega theta = {w!r}, v theta = {v!r}: {tag}", ["edge"],
+              {"se3mat": _se3(w, v)})
+    one = np.array([TINY_AXIS]).T
+    for fn, lst in (("FKinSpace", "Slist"), ("FKinBody", "Blist")):
+        S.add(fn, f"one joint, axis {TINY_AXIS!r}, theta = 2: {tag}", ["edge"],
+              {"M": TINY_M, lst: one, "thetalist": [2.0]})
+        S.add(fn, f"axes {TINY_AXIS!r} and a revolute joint about z: {tag}", ["edge"],
+              {"M": TINY_M, lst: TINY_CHAIN, "thetalist": [0.7, 1.1]})
+    for fn, lst in (("JacobianSpace", "Slist"), ("JacobianBody", "Blist")):
+        S.add(fn, f"axes {TINY_AXIS!r} and a revolute joint about z: {tag}", ["edge"],
+              {lst: TINY_CHAIN, "thetalist": [0.7, 1.1]})
+        S.add(fn, f"a revolute joint about z, then {TINY_AXIS!r}: {tag}", ["edge"],
+              {lst: TINY_CHAIN[:, ::-1].copy(), "thetalist": [1.1, -0.7]})
+    def tr(x, z):
+        T = np.eye(4)
+        T[0, 3], T[2, 3] = x, z
+        return T
+    S.add("InverseDynamics", f"axes {TINY_AXIS!r} and a revolute joint about z: {tag}",
+          ["edge"],
+          {"thetalist": [0.7, 1.1], "dthetalist": [0.3, -0.4], "ddthetalist": [1.0, 0.5],
+           "g": [0.0, -9.8, 0.0], "Ftip": [0.1, 0.2, 0.3, 1.0, 2.0, 3.0],
+           "Mlist": [tr(0.1, 0.0), tr(0.3, 0.1), tr(0.2, 0.0)],
+           "Glist": [np.diag([0.1, 0.2, 0.3, 2.0, 2.0, 2.0]),
+                     np.diag([0.05, 0.06, 0.07, 1.0, 1.0, 1.0])],
+           "Slist": TINY_CHAIN})
+    # Xend = Xstart · [Rz(1e-310), p]: the log's omega is 1e-310 next to v = p.
+    rz = np.eye(4)
+    rz[0, 1], rz[1, 0] = -1e-310, 1e-310
+    for xs, p, tf, n, method in ((np.eye(4), [1.0, 2.0, 3.0], 2.0, 3, 3),
+                                 (tr(1.0, 1.0), [-0.5, 0.25, 2.0], 1.0, 5, 5)):
+        xe = rz.copy()
+        xe[:3, 3] = p
+        xe = xs @ xe
+        S.add("ScrewTrajectory", f"Xend = Xstart [Rz(1e-310), {p!r}], N = {n}, method = "
+                                 f"{method}: {tag}", ["edge"],
+              {"Xstart": xs, "Xend": xe, "Tf": tf, "N": n, "method": method})
+
+
 def gen_edges(S):
     gen_singular(S)
     gen_nonsymmetric(S)
@@ -409,3 +475,4 @@ def gen_edges(S):
     gen_log_edges(S)
     gen_nonfinite(S)
     gen_bounds(S)
+    gen_near_prismatic(S)
