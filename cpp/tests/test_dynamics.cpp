@@ -753,3 +753,26 @@ TEST_CASE("Chapter 8 functions reject values outside their domains with mr::inva
         {fn, "taumat", "0 rows"});
   }
 }
+
+TEST_CASE("Dynamics: an axis with ‖ω‖ = 1e-310 next to v = (1, 0, 0)", "[dynamics][edge]") {
+  // SPEC §6 rule 4: v/‖ω‖ overflows in the joint's exponential; the answers are finite and
+  // the reference's (computed by the reference modern_robotics 1.1.1).
+  const arma::mat S = arma::mat{{0, 0, 1e-310, 1, 0, 0}, {0, 0, 1, 0, -0.5, 0}}.t();
+  auto tr = [](double x, double z) {
+    arma::mat t(4, 4, arma::fill::eye);
+    t(0, 3) = x;
+    t(2, 3) = z;
+    return t;
+  };
+  const std::vector<arma::mat> Mlist{tr(0.1, 0), tr(0.3, 0.1), tr(0.2, 0)};
+  const std::vector<arma::mat> Glist{arma::diagmat(arma::vec{0.1, 0.2, 0.3, 2, 2, 2}),
+                                     arma::diagmat(arma::vec{0.05, 0.06, 0.07, 1, 1, 1})};
+  const arma::vec th{0.7, 1.1}, dth{0.3, -0.4}, ddth{1.0, 0.5}, g{0, -9.8, 0};
+  const arma::vec F{0.1, 0.2, 0.3, 1, 2, 3};
+  MR_REQUIRE_APPROX(mr::InverseDynamics(th, dth, ddth, g, F, Mlist, Glist, S),
+                    (arma::vec{1.7229993072485872, 0.18459653700907785}), 1e-9);
+  MR_REQUIRE_APPROX(mr::MassMatrix(th, Mlist, Glist, S),
+                    (arma::mat{{3.0, 0.08912073600614352}, {0.08912073600614352, 0.08}}), 1e-9);
+  MR_REQUIRE_APPROX(mr::ForwardDynamics(th, dth, arma::vec{1, 2}, g, F, Mlist, Glist, S),
+                    (arma::vec{0.05355335364359022, 24.246893558809397}), 1e-9);
+}

@@ -150,3 +150,25 @@ TEST_CASE("IKinBody / IKinSpace: NaN never reports success", "[kinematics][IKinB
   const auto rs = mr::IKinSpace(slist3(), kM, T, arma::vec{1.5, 2.5, 3}, 0.01, 0.001);
   REQUIRE_FALSE(rs.second);
 }
+
+TEST_CASE("FK and Jacobians: an axis with ‖ω‖ = 1e-310 next to v = (1, 0, 0)",
+          "[kinematics][FKinSpace][FKinBody][JacobianSpace][JacobianBody][edge]") {
+  // SPEC §6 rule 4: v/‖ω‖ overflows; the answers are finite and the reference's (computed by
+  // the reference modern_robotics 1.1.1).
+  const arma::mat S = arma::mat{{0, 0, 1e-310, 1, 0, 0}, {0, 0, 1, 0, -0.5, 0}}.t();
+  const arma::mat M{{1, 0, 0, 0.5}, {0, 1, 0, 0}, {0, 0, 1, 0.2}, {0, 0, 0, 1}};
+  const arma::vec th{0.7, 1.1};
+  const double c = 0.45359612142557726, s = 0.8912073600614354;
+  MR_REQUIRE_APPROX(mr::FKinSpace(M, S, th),
+                    (arma::mat{{c, -s, 0, 1.2}, {s, c, 0, 0}, {0, 0, 1, 0.2}, {0, 0, 0, 1}}),
+                    1e-12);
+  MR_REQUIRE_APPROX(
+      mr::FKinBody(M, S, th),
+      (arma::mat{{c, -s, 0, 1.4732019392872113}, {s, c, 0, -0.4456036800307177}, {0, 0, 1, 0.2},
+                 {0, 0, 0, 1}}),
+      1e-12);
+  MR_REQUIRE_APPROX(mr::JacobianSpace(S, th),
+                    (arma::mat{{0, 0}, {0, 0}, {1e-310, 1}, {1, 0}, {0, -1.2}, {0, 0}}), 1e-12);
+  MR_REQUIRE_APPROX(mr::JacobianBody(S, th),
+                    (arma::mat{{0, 0}, {0, 0}, {1e-310, 1}, {c, 0}, {-s, -0.5}, {0, 0}}), 1e-12);
+}

@@ -230,3 +230,34 @@ TEST_CASE("ad: docstring example", "[rigid_body][ad]") {
                                {-5, 4, 0, -2, 1, 0}}),
                     kTol);
 }
+
+TEST_CASE("MatrixExp6: ω tiny next to v (v/‖ω‖ overflows) is finite, as the reference",
+          "[rigid_body][MatrixExp6][edge]") {
+  // SPEC §6 rule 4. Expected values computed by the reference modern_robotics 1.1.1.
+  const arma::mat sub{{0, -1e-310, 0, 1}, {1e-310, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
+  const arma::mat sub_want{{1, 0, 0, 1}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  const arma::mat got = mr::MatrixExp6(sub);
+  INFO("actual:\n" << mr_test::show(got));
+  REQUIRE(mr_test::approx_equal(got, sub_want, 1e-12, 1e-12));
+  // A normal rotation angle (0.1 rad) with v/θ beyond the largest double.
+  const arma::mat big{{0, -0.1, 0, 1e308}, {0.1, 0, 0, 2e307}, {0, 0, 0, -3e307}, {0, 0, 0, 0}};
+  const arma::mat big_want{
+      {0.9950041652780258, -0.09983341664682815, 0.0, 9.883424970243331e307},
+      {0.09983341664682815, 0.9950041652780258, 0.0, 2.4962518051339807e307},
+      {0, 0, 1, -3e307},
+      {0, 0, 0, 1}};
+  const arma::mat got_big = mr::MatrixExp6(big);
+  INFO("actual:\n" << mr_test::show(got_big));
+  REQUIRE(mr_test::approx_equal(got_big, big_want, 1e-12, 1e-12));
+  // An axis off the coordinate axes: MatrixExp6(VecTose3(S θ)), S = (6e-306, 0, 8e-306,
+  // 0, 1e4, 0), θ = 1e303 (rotation angle 0.01).
+  const arma::mat off = mr::VecTose3(arma::vec{6e-306, 0, 8e-306, 0, 1e4, 0} * 1e303);
+  const arma::mat off_want{
+      {0.9999680002666658, -0.007999866667333332, 2.3999800000673588e-05, -3.999966666778931e304},
+      {0.007999866667333332, 0.9999500004166653, -0.005999900000499998, 9.999833334166665e306},
+      {2.3999800000673588e-05, 0.005999900000499998, 0.9999820001499995, 2.9999750000841985e304},
+      {0, 0, 0, 1}};
+  const arma::mat got_off = mr::MatrixExp6(off);
+  INFO("actual:\n" << mr_test::show(got_off));
+  REQUIRE(mr_test::approx_equal(got_off, off_want, 1e-12, 1e-12));
+}

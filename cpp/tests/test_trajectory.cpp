@@ -311,3 +311,21 @@ TEST_CASE("Chapter 9 functions reject bad shapes and values", "[trajectory][erro
     }
   }
 }
+
+TEST_CASE("ScrewTrajectory: to a rotation by a subnormal angle plus a translation",
+          "[trajectory][ScrewTrajectory][edge]") {
+  // SPEC §6 rule 4: the log's ω is 1e-310 next to v = (1, 2, 3), so v/‖ω‖ overflows; every
+  // sample is finite, the reference's [I, s·p] (computed by the reference, see the file
+  // comment).
+  const arma::mat Xe{{1, -1e-310, 0, 1}, {1e-310, 1, 0, 2}, {0, 0, 1, 3}, {0, 0, 0, 1}};
+  const auto traj = mr::ScrewTrajectory(arma::eye(4, 4), Xe, 2.0, 3, 3);
+  REQUIRE(traj.size() == 3);
+  const double s[3] = {0.0, 0.5, 1.0};
+  for (int i = 0; i < 3; ++i) {
+    arma::mat want(4, 4, arma::fill::eye);
+    want(0, 3) = s[i];
+    want(1, 3) = 2.0 * s[i];
+    want(2, 3) = 3.0 * s[i];
+    MR_REQUIRE_APPROX(traj[i], want, 1e-12);
+  }
+}

@@ -220,17 +220,25 @@ inline M6 sym6_of(const double* g) {
 }
 
 /// A screw axis S = (ω, v) prepared for its exponential: S = w (ω̂, v̂) with w = ‖ω‖ and
-/// ω̂ a unit vector, or, for ω = 0 (a pure translation), w = 1, ω̂ = 0, v̂ = v.
+/// ω̂ a unit vector, or, for ω = 0 (a pure translation), w = 1, ω̂ = 0, v̂ = v. When v/w
+/// overflows for a finite S (‖ω‖ tiny next to ‖v‖, e.g. (0, 0, 1e-310, 1, 0, 0)), v̂ holds v
+/// itself and near_prismatic is set (SPEC §6 rule 4; screw_exp).
 struct Screw {
-  V6 s;       ///< the axis S itself
-  V3 w_hat;   ///< ω̂
-  V3 v_hat;   ///< v̂
-  double w;   ///< the scale w
+  V6 s;                         ///< the axis S itself
+  V3 w_hat;                     ///< ω̂
+  V3 v_hat;                     ///< v̂, or v when near_prismatic
+  double w;                     ///< the scale w
+  bool near_prismatic = false;  ///< v/w overflows: v_hat is v
 };
+
+/// Are all three entries finite?
+inline bool finite3(const V3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 /// Prepares S for screw_exp (‖ω‖ scale-safe, SPEC §6 rules 3 and 4).
 inline Screw screw_of(const V6& s) {
-  Screw a{s, {}, s.v, 1.0};
+  Screw a{s, {}, s.v, 1.0, false};
   const double w = norm3(s.w);
   if (w != 0.0) {
     const double inv = 1.0 / w;
@@ -244,6 +252,11 @@ inline Screw screw_of(const V6& s) {
       a.w_hat = {s.w.x / w, s.w.y / w, s.w.z / w};
       a.v_hat = {s.v.x / w, s.v.y / w, s.v.z / w};
     }
+    if (!finite3(a.v_hat) && std::isfinite(w) && finite3(s.v)) {
+      // v/w overflows although S is finite: keep v (screw_exp divides Eq. 3.88 by w).
+      a.v_hat = s.v;
+      a.near_prismatic = true;
+    }
   }
   return a;
 }
@@ -251,8 +264,10 @@ inline Screw screw_of(const V6& s) {
 /// e^{[S]θ}: Rodrigues' formula (Eq. 3.51) and Eq. 3.88 on the unit axis, with φ = wθ:
 /// R = I + sin φ [ω̂] + (1 − cos φ) [ω̂]², p = (Iφ + (1 − cos φ)[ω̂] + (φ − sin φ)[ω̂]²) v̂.
 /// One sincos of φ/2 gives sin φ = 2 sin(φ/2) cos(φ/2) and 1 − cos φ = 2 sin²(φ/2) without
-/// cancellation; φ − sin φ by its series for small φ. A finite input gives a finite
-/// result for every φ; NaN and ±∞ propagate. The only exponential of the library: MatrixExp3,
+/// cancellation; φ − sin φ by its series for small φ. For a near_prismatic screw (v/w
+/// overflows) p is that formula divided through by w, as θ times bounded multiples of v. A
+/// finite input gives a finite result for every φ (unless p itself overflows); NaN and ±∞
+/// propagate. The only exponential of the library: MatrixExp3,
 /// MatrixExp6, FK, the Jacobians, the dynamics, the trajectories and IK all call it.
 inline Rp screw_exp(const Screw& a, double theta) {
   const double phi = a.w * theta;
@@ -290,6 +305,16 @@ inline Rp screw_exp(const Screw& a, double theta) {
   const V3& v = a.v_hat;
   const V3 kv = cross(a.w_hat, v);
   const V3 k2v = cross(a.w_hat, kv);
+  if (a.near_prismatic) {
+    // v̂ = v/w overflows: Eq. 3.88 divided through by w (1/w = θ/φ),
+    // p = θ (v + ((1 − cos φ)/φ)[ω̂]v + ((φ − sin φ)/φ)[ω̂]²v), each coefficient 0 at φ = 0
+    // and (1 − cos φ)/φ = sin(φ/2) · sin(φ/2)/(φ/2). Here φ < 1 wherever p is representable
+    // and every term is a bounded multiple of v: never ∞ · 0.
+    const double b = (h == 0.0) ? 0.0 : sh * (sh / h);
+    const double c = (phi == 0.0) ? 0.0 : pms / phi;
+    t.p = (v + kv * b + k2v * c) * theta;
+    return t;
+  }
   t.p = v * phi + kv * omc + k2v * pms;
   return t;
 }
