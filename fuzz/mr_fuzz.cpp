@@ -19,8 +19,10 @@
 //    succeeds and the other fails; the error categories differ; or an output element
 //    differs by more than 1e-6 · (1 + the largest finite |input|) + 1e-6 · |C++ value| (the
 //    fixtures' abs + rel rule, the absolute part scaled to the inputs), where NaN equals NaN
-//    and an infinity equals the same infinity. See fuzz/README.md for MR_FUZZ_DIFF_EXCLUDE and
-//    MR_FUZZ_DIFF_REPORT.
+//    and an infinity equals the same infinity; except that for the functions whose answer is
+//    finite for every finite input (MatrixExp3/6, FK, the Jacobians, the screw and Cartesian
+//    trajectories) a NaN in either backend's output for an all-finite input is a difference.
+//    See fuzz/README.md for MR_FUZZ_DIFF_EXCLUDE and MR_FUZZ_DIFF_REPORT.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -557,6 +559,27 @@ void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const
   }
   if (st != MR_STATUS_OK) return;
   if (!values_comparable) return;
+  // NaN matches NaN below, which would hide a bug both backends share. These functions
+  // have a finite answer for every finite input in the compared range (docs/SPEC.md §6
+  // rules 3-4: scale-safe norms, a unit axis, the exponential of a screw whose v/‖ω‖
+  // overflows): a NaN from either backend is a finding there.
+  static const std::set<std::string> finite_out = {
+      "MatrixExp3", "MatrixExp6",    "FKinBody",        "FKinSpace",
+      "JacobianBody", "JacobianSpace", "ScrewTrajectory", "CartesianTrajectory"};
+  if (!c.nonfinite && finite_out.count(fn)) {
+    for (size_t k = 0; k < outs.size() && k < res.size(); ++k) {
+      for (size_t e = 0; e < outs[k]->needed; ++e) {
+        const double a = outs[k]->p[e], b = e < res[k].size() ? res[k][e] : 0.0;
+        if (std::isnan(a) || std::isnan(b)) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "output %zu element %zu: C ABI %.17g, C++ %.17g", k, e,
+                        a, b);
+          difference(fn, "NaN for a finite input", buf);
+          return;
+        }
+      }
+    }
+  }
   double tol = 1e-6 * (1.0 + c.magnitude);
   // The two integrators (Euler steps of ForwardDynamics) carry each step's rounding
   // difference into the next, growing it with the number of steps: 10⁻⁴ relative there.
