@@ -122,6 +122,9 @@ pub(crate) struct LocalJoint {
     w: f64,
     h: f64,
     revolute: bool,
+    /// The axis has no finite point (its `v/‖ω‖` overflows): `Xᵢ = I` and the joint moves
+    /// by the exponential of [`LocalAxes::general`]'s entry.
+    general: bool,
 }
 
 /// A screw list in the local-axis form: `e^{[Sᵢ]θ} = Xᵢ Z(wᵢθ) Xᵢ⁻¹` with a frame `Xᵢ` whose
@@ -129,11 +132,15 @@ pub(crate) struct LocalJoint {
 /// with the translation `hφ` along it (or the translation φ along z), so that
 /// `e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} T = X₁ Z₁ C₁ Z₂ C₂ ⋯ Zₙ Cₙ` with the constants `Cᵢ = Xᵢ⁻¹Xᵢ₊₁`,
 /// `Cₙ = Xₙ⁻¹ T`: each joint costs one `sin_cos`, a rotation of two columns and one constant
-/// product. Built once (by `Model`) from any screw list.
+/// product. Built once (by `Model`) from any screw list. An axis whose `v/‖ω‖` overflows has
+/// no finite point to put `Xᵢ` on: such a joint keeps its own exponential (`Xᵢ = I`).
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct LocalAxes {
     first: Rp,
     joints: Vec<LocalJoint>,
+    /// Per joint, the axis and its prepared exponential; empty unless some joint is
+    /// `general`.
+    general: Vec<Axis>,
 }
 
 /// A frame whose z axis is the unit vector `u` (the other two axes any right-handed
@@ -158,11 +165,14 @@ impl LocalAxes {
     /// after the last joint.
     pub(crate) fn build(slist: &[f64], tail: &Rp) -> LocalAxes {
         let n = slist.len() / 6;
-        // (Xᵢ, w, h, revolute) per joint.
-        let parts: Vec<(Rp, f64, f64, bool)> = (0..n)
+        // (Xᵢ, w, h, revolute, general) per joint.
+        let parts: Vec<(Rp, f64, f64, bool, bool)> = (0..n)
             .map(|i| {
                 let e = Screw::of(&slist[6 * i..6 * i + 6]);
-                if e.n2 == 0.0 {
+                if e.near_prismatic {
+                    // No finite point on the axis: the joint's own exponential, Xᵢ = I.
+                    (Rp::IDENTITY, e.w, 0.0, false, true)
+                } else if e.n2 == 0.0 {
                     // Prismatic: z along v/‖v‖ at speed ‖v‖ (a zero axis does not move).
                     let speed = crate::spatial::norm(e.v.as_slice());
                     let u = if speed > 0.0 {
@@ -170,29 +180,38 @@ impl LocalAxes {
                     } else {
                         Vector3::new(0.0, 0.0, 1.0)
                     };
-                    (frame_about(&u, Vector3::zeros()), speed, 0.0, false)
+                    (frame_about(&u, Vector3::zeros()), speed, 0.0, false, false)
                 } else {
                     // Revolute (S = w(ω̂, v̂)): pitch ω̂·v̂, and ω̂ × v̂ is a point of the axis.
                     let x = frame_about(&e.om, e.om.cross(&e.v));
-                    (x, e.w, e.om.dot(&e.v), true)
+                    (x, e.w, e.om.dot(&e.v), true, false)
                 }
             })
             .collect();
         let joints = (0..n)
             .map(|i| {
                 let next = if i + 1 < n { parts[i + 1].0 } else { *tail };
-                let (x, w, h, revolute) = parts[i];
+                let (x, w, h, revolute, general) = parts[i];
                 LocalJoint {
                     c: x.inv().mul(&next),
                     w,
                     h,
                     revolute,
+                    general,
                 }
             })
             .collect();
+        let general = if parts.iter().any(|p| p.4) {
+            (0..n)
+                .map(|i| Axis::of(Vector6::from_column_slice(&slist[6 * i..6 * i + 6])))
+                .collect()
+        } else {
+            Vec::new()
+        };
         LocalAxes {
             first: parts.first().map_or(*tail, |p| p.0),
             joints,
+            general,
         }
     }
 }
@@ -205,6 +224,9 @@ impl Axes for LocalAxes {
     #[inline(always)]
     fn step(&self, i: usize, t: &Rp, theta: f64) -> Rp {
         let j = &self.joints[i];
+        if j.general {
+            return t.mul(&self.general[i].e.exp(theta)).mul(&j.c);
+        }
         let phi = j.w * theta;
         let (r0, r1, r2) = (t.r.column(0), t.r.column(1), t.r.column(2));
         let moved = if j.revolute {
@@ -224,6 +246,9 @@ impl Axes for LocalAxes {
     #[inline(always)]
     fn space_column(&self, i: usize, t: &Rp) -> Vector6<f64> {
         let j = &self.joints[i];
+        if j.general {
+            return t.ad(&self.general[i].s);
+        }
         let z: Vector3<f64> = t.r.column(2).into();
         if j.revolute {
             join(&(z * j.w), &((t.p.cross(&z) + z * j.h) * j.w))
@@ -637,10 +662,10 @@ mod tests {
 
     /// The local-axis form gives the product of the matrix exponentials and the space
     /// Jacobian's columns `[Ad_{T_{i−1}}]Sᵢ`, for axes along and off the coordinate axes,
-    /// with pitch, of non-unit ω, prismatic and zero, and a tail.
+    /// with pitch, of non-unit ω, prismatic and zero, one whose v/‖ω‖ overflows, and a tail.
     #[test]
     fn local_axes_are_the_product_of_exponentials() {
-        let cols: [[f64; 6]; 7] = [
+        let cols: [[f64; 6]; 8] = [
             [0.0, 0.0, 1.0, 0.0, -0.3, 0.0],
             [1.0, 0.0, 0.0, 0.0, 0.2, 0.1],
             [0.6, 0.0, 0.8, 0.3, 2.0, -0.5],
@@ -648,6 +673,7 @@ mod tests {
             [0.0, 3.0, 0.0, 1.0, 0.0, 0.4],
             [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             [0.95, -0.1, 0.3, 0.2, 0.2, 0.2],
+            [0.0, 0.0, 1e-310, 1.0, 0.0, 0.0],
         ];
         let slist: Vec<f64> = cols.iter().flatten().copied().collect();
         let tail = Rp::of(&matrix_exp6(&vec_to_se3(&Vector6::new(
@@ -655,11 +681,11 @@ mod tests {
         ))));
         let local = LocalAxes::build(&slist, &tail);
         for k in 0..5 {
-            let theta: Vec<f64> = (0..7)
+            let theta: Vec<f64> = (0..8)
                 .map(|i| 0.7 * i as f64 - 2.0 + 0.9 * k as f64)
                 .collect();
             let mut t = Matrix4::identity();
-            let mut want = vec![0.0; 42];
+            let mut want = vec![0.0; 48];
             for (i, c) in cols.iter().enumerate() {
                 let s = Vector6::from_column_slice(c);
                 want[6 * i..6 * i + 6].copy_from_slice((adjoint(&t) * s).as_slice());
@@ -668,7 +694,7 @@ mod tests {
             let t = t * tail.matrix();
             let got = product(&local, &theta).matrix();
             assert!((got - t).amax() < 1e-13, "{got} vs {t}");
-            let mut js = vec![0.0; 42];
+            let mut js = vec![0.0; 48];
             jacobian_space(&local, &theta, &mut js, false);
             for (a, b) in js.iter().zip(&want) {
                 assert!((a - b).abs() < 1e-13, "{a} vs {b}");

@@ -1,8 +1,9 @@
 //! Screw axes whose rotation part is so small next to the linear part that `v/‖ω‖`
-//! overflows (`docs/SPEC.md` §6 rule 4): the exponential, the kinematics, the dynamics and
-//! the screw trajectory give the reference's finite answer. Every expected value is the
-//! output of the reference `modern_robotics` 1.1.1 on the same input.
+//! overflows (`docs/SPEC.md` §6 rule 4): the exponential, the kinematics, the dynamics, the
+//! screw trajectory and `Model` give the reference's finite answer. Every expected value is
+//! the output of the reference `modern_robotics` 1.1.1 on the same input.
 
+use modern_robotics::model::Model;
 use modern_robotics::{
     FKinBody, FKinSpace, ForwardDynamics, InverseDynamics, JacobianBody, JacobianSpace, MassMatrix,
     MatrixExp6, ScrewTrajectory,
@@ -206,4 +207,60 @@ fn screw_trajectory_to_a_subnormal_rotation() {
         want[(2, 3)] = 3.0 * s;
         assert_close(x.iter(), want.iter(), "ScrewTrajectory");
     }
+}
+
+#[test]
+fn model_with_a_near_prismatic_axis() {
+    let m = m4([
+        [1.0, 0.0, 0.0, 0.5],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.2],
+        [0.0, 0.0, 0.0, 1.0],
+    ]);
+    let tr = |x: f64, z: f64| {
+        let mut t = Matrix4::identity();
+        t[(0, 3)] = x;
+        t[(2, 3)] = z;
+        t
+    };
+    let mlist = vec![tr(0.1, 0.0), tr(0.3, 0.1), tr(0.2, 0.0)];
+    let glist = vec![
+        Matrix6::from_diagonal(&Vector6::new(0.1, 0.2, 0.3, 2.0, 2.0, 2.0)),
+        Matrix6::from_diagonal(&Vector6::new(0.05, 0.06, 0.07, 1.0, 1.0, 1.0)),
+    ];
+    let mut model = Model::new(&m, &slist(), &mlist, &glist).unwrap();
+    let th = [0.7, 1.1];
+    let (c, s) = (0.45359612142557726, 0.8912073600614354);
+    let fks = m4([
+        [c, -s, 0.0, 1.2],
+        [s, c, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.2],
+        [0.0, 0.0, 0.0, 1.0],
+    ]);
+    assert_close(
+        model.fkin_space(&th).unwrap().iter(),
+        fks.iter(),
+        "Model FK",
+    );
+    let mut js = DMatrix::zeros(6, 2);
+    model.jacobian_space_into(&th, &mut js).unwrap();
+    let want = DMatrix::from_row_slice(
+        6,
+        2,
+        &[
+            0.0, 0.0, 0.0, 0.0, 1e-310, 1.0, 1.0, 0.0, 0.0, -1.2, 0.0, 0.0,
+        ],
+    );
+    assert_close(js.iter(), want.iter(), "Model Jacobian");
+    let mut tau = [0.0; 2];
+    let f = Vector6::new(0.1, 0.2, 0.3, 1.0, 2.0, 3.0);
+    let g = Vector3::new(0.0, -9.8, 0.0);
+    model
+        .inverse_dynamics_into(&th, &[0.3, -0.4], &[1.0, 0.5], &g, &f, &mut tau)
+        .unwrap();
+    assert_close(
+        tau.iter(),
+        [1.7229993072485872, 0.18459653700907785].iter(),
+        "Model InverseDynamics",
+    );
 }
