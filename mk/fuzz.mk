@@ -16,14 +16,9 @@
 # library, built by the project's CMake with the same sanitizers, against the C ABI).
 #
 # FUZZ_DIFF_EXCLUDE: textbook names (comma-separated) whose outputs fuzz_diff does not
-# compare in `make test-fuzz-smoke` and `make fuzz`. One function is left, for one known
-# difference (fuzz/README.md "What is not compared"):
-#   ScrewTrajectory  a start frame whose rotation differs from the end's by a subnormal angle
-#                    (e.g. an entry 5e-324): the C++ library prepares the screw once, so
-#                    v/‖ω‖ overflows to ∞ and s = 0 gives 0·∞ = NaN; the Rust crate scales
-#                    the twist by s first and returns Xstart. Fixing it is a change to
-#                    cpp/src/trajectory.cpp's screw stepping.
-# Empty it (`make test-fuzz-smoke FUZZ_DIFF_EXCLUDE=`) to compare every function.
+# compare in `make test-fuzz-smoke` and `make fuzz`. Empty by default: every function is
+# compared (the last known difference, ScrewTrajectory at s = 0 for a subnormal rotation
+# angle, is fixed). Set it to leave a function out while a difference is investigated.
 
 FUZZ_CC           ?= clang-14
 FUZZ_CXX          ?= clang++-14
@@ -55,7 +50,7 @@ FUZZ_ENV          := ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1:abo
 FUZZ_SECONDS      ?= 60
 FUZZ_SMOKE_RUNS   ?= 4000
 FUZZ_MAX_LEN      ?= 65536
-FUZZ_DIFF_EXCLUDE ?= ScrewTrajectory
+FUZZ_DIFF_EXCLUDE ?=
 
 .PHONY: fuzz-deps fuzz-build fuzz-seeds fuzz test-fuzz-smoke fuzz-diff-report
 TEST_TARGETS += test-fuzz-smoke
