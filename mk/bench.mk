@@ -46,11 +46,12 @@ $(BENCH_VENV)/.installed: bench/requirements.txt
 # The Python package over the Rust crate (column python_rs), when python/ has one: installed
 # into the bench venv; without it the column is left out quietly. A package that does not
 # build is reported and left out too (the other columns do not depend on it).
-BENCH_PYRS_SRC := $(wildcard python/pyproject.toml python/Cargo.toml python/src/*.rs python/*/*.py)
+BENCH_PYRS_SRC := $(wildcard python/pyproject.toml python/Cargo.toml python/src/*.rs python/*/*.py \
+                    rust/Cargo.toml rust/src/*.rs rust/src/*/*.rs) Cargo.lock
 $(BENCH_VENV)/.python-rs: $(BENCH_VENV)/.installed $(BENCH_PYRS_SRC)
 	@if [ -f python/pyproject.toml ]; then \
 	  echo "installing ./python (modern_robotics_rs) into the bench venv"; \
-	  $(BENCH_PY) -m pip install -q --disable-pip-version-check ./python \
+	  $(BENCH_PY) -m pip install -q --disable-pip-version-check --force-reinstall --no-deps ./python \
 	    || echo "bench: ./python did not install; the python_rs column is left out"; \
 	fi
 	@touch $@
