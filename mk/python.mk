@@ -32,7 +32,7 @@ MR_PY_STAMP   := $(MR_PY_VENV)/.modern_robotics_rs-installed
 MR_PY_SOURCES := $(shell find python/src python/modern_robotics_rs rust/src -type f 2>/dev/null) \
                  python/Cargo.toml python/pyproject.toml rust/Cargo.toml Cargo.lock
 MR_PY_BENCH_N ?= 1000000
-MR_PY_BENCH_ROUNDS ?= 9
+MR_PY_BENCH_ROUNDS ?= 25
 
 .PHONY: python-install test-python test-python-fresh bench-python
 TEST_TARGETS += test-python test-python-fresh

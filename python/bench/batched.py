@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Batched UR5 forward kinematics through modern_robotics_rs: states per second.
 
-    python python/bench/batched.py [--states 1000000] [--rounds 9] [--threads K] [--out FILE.json]
+    python python/bench/batched.py [--states 1000000] [--rounds 25] [--threads K] [--out FILE.json]
     (--repeat is another name of --rounds)
 
 On the same random UR5 states (fixtures/robots/ur5.json, seed fixed), the contestants are
@@ -136,7 +136,7 @@ def main(argv):
                     help="states of the per-call loops in each round")
     ap.add_argument("--reference-states", type=int, default=100,
                     help="states of the reference's per-call loop in each round")
-    ap.add_argument("--rounds", "--repeat", type=int, default=9)
+    ap.add_argument("--rounds", "--repeat", type=int, default=25)
     ap.add_argument("--threads", type=int, default=affinity(),
                     help="threads of the all-core batch (default: the CPUs this process may use)")
     ap.add_argument("--seed", type=int, default=12345)
