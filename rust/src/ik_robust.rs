@@ -46,6 +46,7 @@
 //! The solver owns its workspace: [`IkSolver::new`] allocates, [`IkSolver::solve`] does not.
 
 use crate::error::{Error, Result};
+use crate::spatial::{bot, norm, skew, top, Screw};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 use std::f64::consts::PI;
 use std::time::{Duration, Instant};
@@ -137,15 +138,17 @@ impl IkReport {
     }
 }
 
-/// One joint's screw, pre-split for the exponential: `S = k (ω̂, v̂)` with `‖ω̂‖ = 1` (or
-/// `ω̂ = 0`, `k = ‖v‖` for a prismatic axis).
+/// One joint's screw: as given (for the Jacobian's columns) and prepared for the crate's one
+/// exponential ([`Screw`], `rust/src/spatial.rs`), with what the limit handling needs.
 #[derive(Debug, Clone, Copy)]
 struct Axis {
-    w: Vector3<f64>,
-    v: Vector3<f64>,
-    k: f64,
+    /// `S = (ω, v)` as given.
+    s: Vector6<f64>,
+    /// `S` prepared for `e^{[S]θ}` (Eq. 3.51 and 3.88; scale-safe, SPEC §6 rules 3 and 4).
+    screw: Screw,
+    /// `ω ≠ 0`.
     revolute: bool,
-    /// A pure rotation by a turn (`2π/k`) is the identity: θ may be wrapped by it.
+    /// A pure rotation by a turn (`2π/‖ω‖`) is the identity: θ may be wrapped by it.
     period: Option<f64>,
 }
 
@@ -153,47 +156,23 @@ impl Axis {
     fn new(s: &Vector6<f64>) -> Axis {
         let w = Vector3::new(s[0], s[1], s[2]);
         let v = Vector3::new(s[3], s[4], s[5]);
-        let nw = w.norm();
-        if nw > 0.0 {
-            let pitch_free = w.dot(&v).abs() <= 1e-12 * nw * (nw + v.norm());
-            Axis {
-                w: w / nw,
-                v: v / nw,
-                k: nw,
-                revolute: true,
-                period: pitch_free.then_some(TWO_PI / nw),
-            }
-        } else {
-            let nv = v.norm();
-            Axis {
-                w: Vector3::zeros(),
-                v: if nv > 0.0 { v / nv } else { v },
-                k: nv,
-                revolute: false,
-                period: None,
-            }
+        let nw = norm(w.as_slice());
+        let revolute = nw > 0.0;
+        let pitch_free = revolute && w.dot(&v).abs() <= 1e-12 * nw * (nw + v.norm());
+        Axis {
+            s: *s,
+            screw: Screw::of(s.as_slice()),
+            revolute,
+            period: pitch_free.then_some(TWO_PI / nw),
         }
     }
 
-    /// `e^{[S]θ}` as (R, p) (Eq. 3.51 and 3.88 on the unit axis).
+    /// `e^{[S]θ}` as (R, p).
     #[inline]
     fn exp(&self, theta: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let t = self.k * theta;
-        if !self.revolute {
-            return (Matrix3::identity(), self.v * t);
-        }
-        let (s, c) = t.sin_cos();
-        let w = skew(&self.w);
-        let w2 = w * w;
-        let r = Matrix3::identity() + w * s + w2 * (1.0 - c);
-        let p = (Matrix3::identity() * t + w * (1.0 - c) + w2 * (t - s)) * self.v;
-        (r, p)
+        let t = self.screw.exp(theta);
+        (t.r, t.p)
     }
-}
-
-#[inline]
-fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -w[2], w[1], w[2], 0.0, -w[0], -w[1], w[0], 0.0)
 }
 
 /// The rotation vector of `R` (Eq. 3.58–3.61), robust near 0 and π; non-finite in,
@@ -526,8 +505,8 @@ impl IkSolver {
         for (i, ax) in self.axes.iter().enumerate() {
             if jac {
                 // Column i of the space Jacobian (Eq. 5.11): [Ad_{T_{i-1}}] Sᵢ.
-                let w = r * ax.w * ax.k;
-                let v = p.cross(&w) + r * ax.v * ax.k;
+                let w = r * top(&ax.s);
+                let v = p.cross(&w) + r * bot(&ax.s);
                 jacobian[i] = Vector6::new(w[0], w[1], w[2], v[0], v[1], v[2]);
             }
             let (ri, pi) = ax.exp(theta[i]);

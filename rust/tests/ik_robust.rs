@@ -341,3 +341,32 @@ fn bad_input_is_an_error_and_writes_nothing() {
         "dimension_mismatch"
     );
 }
+
+#[test]
+fn an_axis_whose_v_over_omega_overflows_is_solved_like_a_prismatic_one() {
+    // Joint 2 is (0, 0, 1e-310, 1, 0, 0): ‖ω‖ is subnormal, so v/‖ω‖ overflows, and its
+    // exponential is (far below the tolerance) a slide along x. The target comes from the
+    // crate's FKinSpace, which the fixtures pin to the reference for such axes.
+    let m = Matrix4::new(
+        1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0, 1.0,
+    );
+    let s = DMatrix::from_column_slice(
+        6,
+        3,
+        &[
+            0.0, 0.0, 1.0, 0.0, 0.0, 0.0, // revolute about z through the origin
+            0.0, 0.0, 1e-310, 1.0, 0.0, 0.0, // v/‖ω‖ overflows: a slide along x
+            0.0, 0.0, 1.0, 0.0, -1.0, 0.0, // revolute about z through (1, 0, 0)
+        ],
+    );
+    let (lo, hi) = ([-PI, -1.0, -PI], [PI, 1.0, PI]);
+    let q = DVector::from_vec(vec![0.4, 0.25, -0.3]);
+    let t = fkin_space(&m, &s, &q).unwrap();
+    assert!(t.iter().all(|x| x.is_finite()), "{t}");
+    let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, capped(20_000)).unwrap();
+    let mut theta = vec![0.0; 3];
+    let r = solver.solve(&t, &[0.0, 0.0, 0.0], &mut theta).unwrap();
+    assert!(r.success, "not solved: {r:?}");
+    let back = fkin_space(&m, &s, &DVector::from_column_slice(&theta)).unwrap();
+    assert!((back - t).abs().max() < 1e-5, "{theta:?}");
+}
