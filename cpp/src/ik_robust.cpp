@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "detail/spatial.hpp"
 #include "modern_robotics/errors.hpp"
 
 namespace mr {
@@ -239,27 +240,18 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
       }
     }
     Axis& a = axes_[c];
-    const double nw = norm3(s);
-    const double nv = norm3(s + 3);
-    if (nw > 0.0) {
-      const double dot = s[0] * s[3] + s[1] * s[4] + s[2] * s[5];
-      const bool pitch_free = std::abs(dot) <= 1e-12 * nw * (nw + nv);
-      for (int i = 0; i < 3; ++i) {
-        a.w[i] = s[i] / nw;
-        a.v[i] = s[3 + i] / nw;
-      }
-      a.k = nw;
-      a.revolute = true;
-      a.period = pitch_free ? kTwoPi / nw : 0.0;
-    } else {
-      for (int i = 0; i < 3; ++i) {
-        a.w[i] = 0.0;
-        a.v[i] = nv > 0.0 ? s[3 + i] / nv : s[3 + i];
-      }
-      a.k = nv;
-      a.revolute = false;
-      a.period = 0.0;
-    }
+    const detail::Screw sc = detail::screw_of(detail::V6{{s[0], s[1], s[2]}, {s[3], s[4], s[5]}});
+    std::copy(s, s + 6, a.s);
+    a.w_hat[0] = sc.w_hat.x, a.w_hat[1] = sc.w_hat.y, a.w_hat[2] = sc.w_hat.z;
+    a.v_hat[0] = sc.v_hat.x, a.v_hat[1] = sc.v_hat.y, a.v_hat[2] = sc.v_hat.z;
+    a.w = sc.w;
+    a.near_prismatic = sc.near_prismatic;
+    const double nw = detail::norm3(sc.s.w);
+    a.revolute = nw > 0.0;
+    const double dot = s[0] * s[3] + s[1] * s[4] + s[2] * s[5];
+    const bool pitch_free =
+        a.revolute && std::abs(dot) <= 1e-12 * nw * (nw + detail::norm3(sc.s.v));
+    a.period = pitch_free ? kTwoPi / nw : 0.0;
   }
   lower_.assign(lower.begin(), lower.end());
   upper_.assign(upper.begin(), upper.end());
@@ -278,8 +270,8 @@ void IkSolver::eval(const std::vector<double>& theta, const double rd[9], const 
   for (std::size_t i = 0; i < n_; ++i) {
     const Axis& ax = axes_[i];
     if (jac) {
-      double w0[3] = {ax.w[0] * ax.k, ax.w[1] * ax.k, ax.w[2] * ax.k};
-      double v0[3] = {ax.v[0] * ax.k, ax.v[1] * ax.k, ax.v[2] * ax.k};
+      const double* w0 = ax.s;
+      const double* v0 = ax.s + 3;
       double w[3], rv[3], pw[3];
       mulv(r, w0, w);
       mulv(r, v0, rv);
@@ -290,26 +282,17 @@ void IkSolver::eval(const std::vector<double>& theta, const double rd[9], const 
         c[3 + k] = pw[k] + rv[k];
       }
     }
-    // e^{[S]θ} on the unit axis (Eq. 3.51, 3.88).
-    const double t = ax.k * theta[i];
-    double ri[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    double pi[3];
-    if (!ax.revolute) {
-      for (int k = 0; k < 3; ++k) pi[k] = ax.v[k] * t;
-    } else {
-      const double s = std::sin(t), c = std::cos(t);
-      const double* w = ax.w;
-      const double W[9] = {0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0};
-      double W2[9];
-      mul33(W, W, W2);
-      double G[9];
-      for (int k = 0; k < 9; ++k) {
-        const double id = (k % 4 == 0) ? 1.0 : 0.0;
-        ri[k] = id + W[k] * s + W2[k] * (1.0 - c);
-        G[k] = id * t + W[k] * (1.0 - c) + W2[k] * (t - s);
-      }
-      mulv(G, ax.v, pi);
-    }
+    // e^{[S]θ}: the library's one exponential (Eq. 3.51, 3.88; detail/spatial.hpp).
+    detail::Screw sc;
+    sc.s = {{ax.s[0], ax.s[1], ax.s[2]}, {ax.s[3], ax.s[4], ax.s[5]}};
+    sc.w_hat = {ax.w_hat[0], ax.w_hat[1], ax.w_hat[2]};
+    sc.v_hat = {ax.v_hat[0], ax.v_hat[1], ax.v_hat[2]};
+    sc.w = ax.w;
+    sc.near_prismatic = ax.near_prismatic;
+    const detail::Rp e = detail::screw_exp(sc, theta[i]);
+    double ri[9];
+    for (int k = 0; k < 9; ++k) ri[k] = e.r.a[k / 3][k % 3];
+    const double pi[3] = {e.p.x, e.p.y, e.p.z};
     double rp[3];
     mulv(r, pi, rp);
     for (int k = 0; k < 3; ++k) p[k] += rp[k];

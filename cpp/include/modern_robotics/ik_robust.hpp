@@ -105,10 +105,14 @@ class IkSolver {
   const IkOptions& options() const { return options_; }
 
  private:
+  // One joint's screw: as given (for the Jacobian) and prepared, once, for the library's one
+  // exponential (the fields of the screw that detail::screw_of makes of it).
   struct Axis {
-    double w[3];
-    double v[3];
-    double k;
+    double s[6];        // S = (ω, v) as given
+    double w_hat[3];    // ω̂
+    double v_hat[3];    // v̂ (or v where v/‖ω‖ overflows)
+    double w;           // ‖ω‖ (1 for a prismatic axis)
+    bool near_prismatic;
     bool revolute;
     double period;  // 0: no wrapping
   };
