@@ -40,14 +40,13 @@ import json
 import math
 import os
 import platform
-import queue
 import random
 import shlex
 import statistics
-import subprocess
 import sys
-import threading
 import time
+
+from benchlib import LineWorker, WorkerError, cpu_times, machine, others_busy, wait_for_quiet
 
 # Ratios reported per row (numerator, denominator), where both columns exist on the row.
 RATIOS = (
@@ -71,33 +70,21 @@ QUICK = (24, 4.0, 1)
 TARGET_SE = 0.03
 
 
-class WorkerError(RuntimeError):
-    """A worker failed its checks, died, or answered out of protocol."""
-
-
 # How long a worker may take to check its contestants and say "ready", and to answer one
 # request: a worker silent for longer is stuck, and the run stops instead of hanging.
 READY_TIMEOUT_S = 600
 REPLY_TIMEOUT_S = 120
 
 
-class Worker:
-    """One persistent worker process, pinned to `cpu`."""
+class Worker(LineWorker):
+    """One persistent worker process, pinned to `cpu`: it checks its contestants, then says
+    "ready", and answers "time" requests (bench/common/worker.hpp)."""
 
     def __init__(self, family, cmd, cpu, env, log):
-        self.family = family
-        self.cmd = cmd
-        self.log = log
-        pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None else None
-        self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     text=True, bufsize=1, env=env, preexec_fn=pin)
-        # A reader thread turns the worker's stdout into a queue of lines ("" at its end),
-        # so that every wait for a line can time out.
-        self.lines = queue.Queue()
-        threading.Thread(target=self._read, daemon=True).start()
+        super().__init__(family, cmd, cpu, env)
         self.checks = []
         while True:
-            line = self._line(READY_TIMEOUT_S, "to finish its checks")
+            line = self.line(READY_TIMEOUT_S, "to finish its checks")
             if not line:
                 rc = self.proc.wait()
                 raise WorkerError(f"{family} worker ({shlex.join(cmd)}) exited with status {rc} "
@@ -113,29 +100,8 @@ class Worker:
         self.info = dict(kv.split("=", 1) for kv in self.ask("info").split()[1:] if "=" in kv)
         self.rows = [tuple(x.rsplit(":", 1)) for x in self.ask("list").split()[1:]]
 
-    def _read(self):
-        for line in self.proc.stdout:
-            self.lines.put(line)
-        self.lines.put("")
-
-    def _line(self, timeout, what):
-        try:
-            return self.lines.get(timeout=timeout)
-        except queue.Empty:
-            self.proc.kill()
-            raise WorkerError(f"{self.family} worker did not answer within {timeout} s "
-                              f"({what}); stopped it") from None
-
     def ask(self, line):
-        try:
-            self.proc.stdin.write(line + "\n")
-            self.proc.stdin.flush()
-        except OSError as e:
-            raise WorkerError(f"{self.family} worker: cannot send '{line}': {e}") from None
-        reply = self._line(REPLY_TIMEOUT_S, f"on '{line}'")
-        if not reply:
-            raise WorkerError(f"{self.family} worker died on '{line}'")
-        reply = reply.strip()
+        reply = self.request(line, REPLY_TIMEOUT_S)
         if reply.startswith("err"):
             raise WorkerError(f"{self.family} worker: {reply} (on '{line}')")
         return reply
@@ -145,84 +111,6 @@ class Worker:
         _, ns, cy, ins = self.ask(f"time {row} {contestant} {k}").split()
         val = lambda s: None if s == "null" else float(s)  # noqa: E731
         return float(ns), val(cy), val(ins)
-
-    def close(self):
-        try:
-            self.proc.stdin.write("quit\n")
-            self.proc.stdin.flush()
-        except OSError:
-            pass
-        try:
-            self.proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-
-
-def first_line(cmd):
-    try:
-        out = subprocess.run(cmd, capture_output=True, text=True, timeout=20)
-        return (out.stdout or out.stderr).strip().splitlines()[0]
-    except (OSError, IndexError, subprocess.TimeoutExpired):
-        return None
-
-
-def machine(cpu):
-    info = {"cpu_model": None, "cpu_mhz": None, "cpus": os.cpu_count(), "pinned_cpu": cpu,
-            "kernel": platform.release(), "load_1min_start": os.getloadavg()[0]}
-    try:
-        with open("/proc/cpuinfo") as f:
-            blocks = f.read().strip().split("\n\n")
-        for b in blocks:
-            kv = dict((k.strip(), v.strip()) for k, _, v in (l.partition(":") for l in b.splitlines()))
-            if cpu is None or kv.get("processor") == str(cpu):
-                info["cpu_model"] = kv.get("model name")
-                info["cpu_mhz"] = float(kv["cpu MHz"]) if "cpu MHz" in kv else None
-                break
-    except OSError:
-        pass
-    freq = f"/sys/devices/system/cpu/cpu{cpu if cpu is not None else 0}/cpufreq/scaling_cur_freq"
-    if os.path.exists(freq):
-        with open(freq) as f:
-            info["cpu_scaling_cur_khz"] = int(f.read().strip())
-    info["rustc"] = first_line(["rustc", "--version"])
-    info["cxx"] = first_line([os.environ.get("CXX", "g++"), "--version"])
-    info["python"] = platform.python_version()
-    try:
-        import numpy
-        info["numpy"] = numpy.__version__
-    except ImportError:
-        info["numpy"] = None
-    return info
-
-
-def cpu_times():
-    """{cpu: (busy, total)} jiffies of every CPU, from /proc/stat (None where unreadable)."""
-    try:
-        with open("/proc/stat") as f:
-            lines = [l.split() for l in f if l.startswith("cpu") and l[3].isdigit()]
-    except OSError:
-        return None
-    out = {}
-    for f in lines:
-        v = [int(x) for x in f[1:]]
-        idle = v[3] + (v[4] if len(v) > 4 else 0)  # idle + iowait
-        out[int(f[0][3:])] = (sum(v[:8]) - idle, sum(v[:8]))
-    return out
-
-
-def others_busy(before, after, pinned):
-    """Percent busy of the CPUs other than the pinned one between two cpu_times() readings:
-    how much other work shared the machine (caches, memory bandwidth) while timing."""
-    if not before or not after:
-        return None
-    busy = total = 0
-    for cpu, (b1, t1) in after.items():
-        if cpu == pinned or cpu not in before:
-            continue
-        b0, t0 = before[cpu]
-        busy += b1 - b0
-        total += t1 - t0
-    return round(100.0 * busy / total, 1) if total else None
 
 
 def quantiles(xs):
@@ -288,18 +176,7 @@ def main():
 
     # A build or a previous run just before lifts the 1-minute average for a minute or two:
     # wait for it to settle, then refuse if it has not.
-    t_wait = time.monotonic()
-    load = os.getloadavg()[0]
-    while (not args.check_only and load > args.max_load
-           and time.monotonic() - t_wait < args.settle):
-        print(f"driver.py: the 1-minute load average is {load:.2f}, above {args.max_load:g}; "
-              f"waiting for it to settle (up to {args.settle:.0f} s)", flush=True)
-        time.sleep(min(15.0, max(1.0, args.settle - (time.monotonic() - t_wait))))
-        load = os.getloadavg()[0]
-    if not args.check_only and load > args.max_load:
-        print(f"driver.py: refusing to time: the 1-minute load average is {load:.2f}, above "
-              f"{args.max_load:g}; other work would be measured too. Wait for a quiet machine, "
-              "or set MR_BENCH_MAX_LOAD higher (numbers will then be noisy).", file=sys.stderr)
+    if not args.check_only and not wait_for_quiet("driver.py", args.max_load, args.settle):
         return 3
 
     # A fixed hash seed: the Python workers' dict and set layouts (and so their speed) are
@@ -307,6 +184,12 @@ def main():
     env = dict(os.environ, MR_BENCH_STATES=os.path.abspath(args.states), PYTHONHASHSEED="0")
     log = sys.stdout
     mach = machine(cpu)
+    mach["python"] = platform.python_version()
+    try:
+        import numpy
+        mach["numpy"] = numpy.__version__
+    except ImportError:
+        mach["numpy"] = None
     workers, owner = [], {}
 
     def start_workers():

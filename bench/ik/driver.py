@@ -34,36 +34,24 @@ import argparse
 import json
 import os
 import platform
-import queue
 import random
 import shlex
-import subprocess
 import sys
-import threading
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from benchlib import LineWorker, WorkerError, first_line, machine as machine_base, wait_for_quiet  # noqa: E402
 
 READY_TIMEOUT_S = 300
 REPLY_TIMEOUT_S = 900
 
 
-class WorkerError(RuntimeError):
-    """A worker failed, died, or answered out of protocol."""
-
-
-class Worker:
+class Worker(LineWorker):
     """One persistent worker process on one query file, pinned to `cpu`."""
 
     def __init__(self, family, cmd, cpu, env):
-        self.family = family
-        pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None else None
-        try:
-            self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                         text=True, bufsize=1, env=env, preexec_fn=pin)
-        except OSError as e:
-            raise WorkerError(f"{family} worker ({shlex.join(cmd)}): {e}") from None
-        self.lines = queue.Queue()
-        threading.Thread(target=self._read, daemon=True).start()
-        line = self._line(READY_TIMEOUT_S, "to read its queries").strip()
+        super().__init__(family, cmd, cpu, env)
+        line = self.line(READY_TIMEOUT_S, "to read its queries").strip()
         if line != "ready":
             rc = self.proc.wait()
             raise WorkerError(f"{family} worker ({shlex.join(cmd)}) did not start "
@@ -71,28 +59,8 @@ class Worker:
         self.info = dict(kv.split("=", 1) for kv in self.ask("info").split()[1:] if "=" in kv)
         self.contestants = self.ask("list").split()[1:]
 
-    def _read(self):
-        for line in self.proc.stdout:
-            self.lines.put(line)
-        self.lines.put("")
-
-    def _line(self, timeout, what):
-        try:
-            return self.lines.get(timeout=timeout)
-        except queue.Empty:
-            self.proc.kill()
-            raise WorkerError(f"{self.family} worker did not answer within {timeout} s "
-                              f"({what}); stopped it") from None
-
     def ask(self, line):
-        try:
-            self.proc.stdin.write(line + "\n")
-            self.proc.stdin.flush()
-        except OSError as e:
-            raise WorkerError(f"{self.family} worker: cannot send '{line}': {e}") from None
-        reply = self._line(REPLY_TIMEOUT_S, f"on '{line}'").strip()
-        if not reply:
-            raise WorkerError(f"{self.family} worker died on '{line}'")
+        reply = self.request(line, REPLY_TIMEOUT_S)
         if not reply.startswith(("ok", "info", "contestants")):
             raise WorkerError(f"{self.family} worker: {reply} (on '{line}')")
         return reply
@@ -102,48 +70,10 @@ class Worker:
         _, cpu, wall, solved = self.ask(f"run {contestant} {first} {count} {out}").split()
         return int(cpu), float(wall), int(solved)
 
-    def close(self):
-        try:
-            self.proc.stdin.write("quit\n")
-            self.proc.stdin.flush()
-        except OSError:
-            pass
-        try:
-            self.proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
-
-
-def first_line(cmd):
-    try:
-        out = subprocess.run(cmd, capture_output=True, text=True, timeout=20)
-        return (out.stdout or out.stderr).strip().splitlines()[0]
-    except (OSError, IndexError, subprocess.TimeoutExpired):
-        return None
-
 
 def machine(cpu):
     """The CPU model and reported frequency of the pinned CPU, the load, compiler versions."""
-    info = {"cpu_model": None, "cpu_mhz": None, "cpus": os.cpu_count(), "pinned_cpu": cpu,
-            "kernel": platform.release(), "load_1min_start": os.getloadavg()[0]}
-    try:
-        with open("/proc/cpuinfo") as f:
-            blocks = f.read().strip().split("\n\n")
-        for b in blocks:
-            kv = {k.strip(): v.strip() for k, _, v in (ln.partition(":") for ln in b.splitlines())}
-            if cpu is None or kv.get("processor") == str(cpu):
-                info["cpu_model"] = kv.get("model name")
-                info["cpu_mhz"] = float(kv["cpu MHz"]) if "cpu MHz" in kv else None
-                break
-    except OSError:
-        pass
-    freq = f"/sys/devices/system/cpu/cpu{cpu if cpu is not None else 0}/cpufreq/scaling_cur_freq"
-    if os.path.exists(freq):
-        with open(freq) as f:
-            info["cpu_scaling_cur_khz"] = int(f.read().strip())
-    info["rustc"] = first_line(["rustc", "--version"])
-    info["cxx"] = first_line([os.environ.get("CXX", "g++"), "--version"])
+    info = machine_base(cpu)
     info["kdl"] = first_line(["dpkg-query", "-W", "-f", "${Version}", "liborocos-kdl-dev"])
     info["python_driver"] = platform.python_version()
     return info
@@ -169,23 +99,6 @@ def chunks(count, rounds):
 def default_rounds(count):
     """About 100 queries a round, at least 10 rounds and at most 200 (never more than queries)."""
     return max(1, min(count, max(10, min(200, count // 100))))
-
-
-def wait_for_quiet(max_load, settle):
-    """True when the 1-minute load average is (or falls within `settle` s) under max_load."""
-    t0 = time.monotonic()
-    load = os.getloadavg()[0]
-    while load > max_load and time.monotonic() - t0 < settle:
-        print(f"ik/driver.py: the 1-minute load average is {load:.2f}, above {max_load:g}; "
-              f"waiting for it to settle (up to {settle:.0f} s)", flush=True)
-        time.sleep(min(15.0, max(1.0, settle - (time.monotonic() - t0))))
-        load = os.getloadavg()[0]
-    if load > max_load:
-        print(f"ik/driver.py: refusing to time: the 1-minute load average is {load:.2f}, above "
-              f"{max_load:g}; other work would be measured too. Wait for a quiet machine, or "
-              "set MR_BENCH_MAX_LOAD higher (the numbers will then be noisy).", file=sys.stderr)
-        return False
-    return True
 
 
 def bench_robot(robot, args, cpu, env, rng):
@@ -304,7 +217,7 @@ def main():
     seed = args.seed if args.seed is not None else time.time_ns() % (1 << 31)
     os.makedirs(args.out_dir, exist_ok=True)
 
-    if not wait_for_quiet(args.max_load, args.settle):
+    if not wait_for_quiet("ik/driver.py", args.max_load, args.settle):
         return 3
     mach = machine(args.cpu)
     env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1", MKL_NUM_THREADS="1")
