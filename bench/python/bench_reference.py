@@ -32,8 +32,8 @@ FUNCTIONS = ("MatrixExp6", "MatrixLog6", "FKinSpace", "JacobianSpace", "IKinSpac
 SLOW = ("IKinSpace", "MassMatrix", "ForwardDynamics")
 
 
-def calls_for(robot, doc, lib=mr):
-    """One zero-argument callable per (function, state), built before timing: `lib` is the
+def call_pairs(robot, doc, lib=mr):
+    """Per function, one (function, args) pair per state, built before timing: `lib` is the
     reference `modern_robotics` or a drop-in with the same function names."""
     g = np.array(robot["g"], dtype=float)
     M = np.array(robot["M"], dtype=float)
@@ -43,23 +43,27 @@ def calls_for(robot, doc, lib=mr):
     F = np.zeros(6)
     st = {k: [np.array(x, dtype=float) for x in v] for k, v in robot["states"].items()}
     eomg, ev = doc["eomg"], doc["ev"]
-    n = len(st["thetalist"])
-    idx = range(n)
+    th, dth = st["thetalist"], st["dthetalist"]
+    idx = range(len(th))
     return {
-        "MatrixExp6": [lambda i=i: lib.MatrixExp6(st["se3mat"][i]) for i in idx],
-        "MatrixLog6": [lambda i=i: lib.MatrixLog6(st["T"][i]) for i in idx],
-        "FKinSpace": [lambda i=i: lib.FKinSpace(M, S, st["thetalist"][i]) for i in idx],
-        "JacobianSpace": [lambda i=i: lib.JacobianSpace(S, st["thetalist"][i]) for i in idx],
-        "IKinSpace": [lambda i=i: lib.IKinSpace(S, M, st["Tsd"][i], st["thetalist0"][i], eomg, ev)
+        "MatrixExp6": [(lib.MatrixExp6, (st["se3mat"][i],)) for i in idx],
+        "MatrixLog6": [(lib.MatrixLog6, (st["T"][i],)) for i in idx],
+        "FKinSpace": [(lib.FKinSpace, (M, S, th[i])) for i in idx],
+        "JacobianSpace": [(lib.JacobianSpace, (S, th[i])) for i in idx],
+        "IKinSpace": [(lib.IKinSpace, (S, M, st["Tsd"][i], st["thetalist0"][i], eomg, ev))
                       for i in idx],
-        "InverseDynamics": [lambda i=i: lib.InverseDynamics(
-            st["thetalist"][i], st["dthetalist"][i], st["ddthetalist"][i], g, F, Ml, Gl, S)
-            for i in idx],
-        "MassMatrix": [lambda i=i: lib.MassMatrix(st["thetalist"][i], Ml, Gl, S) for i in idx],
-        "ForwardDynamics": [lambda i=i: lib.ForwardDynamics(
-            st["thetalist"][i], st["dthetalist"][i], st["taulist"][i], g, F, Ml, Gl, S)
-            for i in idx],
+        "InverseDynamics": [(lib.InverseDynamics,
+                             (th[i], dth[i], st["ddthetalist"][i], g, F, Ml, Gl, S)) for i in idx],
+        "MassMatrix": [(lib.MassMatrix, (th[i], Ml, Gl, S)) for i in idx],
+        "ForwardDynamics": [(lib.ForwardDynamics,
+                             (th[i], dth[i], st["taulist"][i], g, F, Ml, Gl, S)) for i in idx],
     }
+
+
+def calls_for(robot, doc, lib=mr):
+    """One zero-argument callable per (function, state): the pairs of call_pairs."""
+    return {f: [lambda fn=fn, args=args: fn(*args) for fn, args in pairs]
+            for f, pairs in call_pairs(robot, doc, lib).items()}
 
 
 def time_calls(calls, repeats):

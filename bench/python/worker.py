@@ -10,9 +10,8 @@ The timed calls are (function, arguments) pairs, the arguments built once before
 (float64 arrays, the lists Mlist and Glist of arrays, as the reference's users pass them),
 run in turn as `f(*args)` from an itertools.cycle: the loop costs about 20 ns a call, the
 same for both contestants, instead of the ~100 ns of a Python lambda with lookups, which
-would sit in both columns and hide the drop-in's own time. They are the calls of
-bench_reference.calls_for with the lambda taken away; the worker checks that both give the
-same outputs on the first state of every function.
+would sit in both columns and hide the drop-in's own time. They are
+bench_reference.call_pairs, of which bench_reference.calls_for makes its lambdas.
 
 Each contestant is first checked, through the very pairs that are timed, against the
 reference's outputs stored in the states file (1e-9 relative above 1; IKinSpace's angles
@@ -37,7 +36,7 @@ import modern_robotics as mr
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench_reference import FUNCTIONS, calls_for  # noqa: E402
+from bench_reference import FUNCTIONS, call_pairs  # noqa: E402
 
 TOL = 1e-9
 IK_TOL = 1e-6
@@ -54,51 +53,6 @@ def deviation(actual, expected):
         return 0.0
     d = np.abs(a - e) / np.maximum(1.0, np.abs(e))
     return float("nan") if np.isnan(d).any() else float(d.max())
-
-
-def timed_calls(robot, doc, lib):
-    """Per function, one (function, args) pair per state: the calls of
-    bench_reference.calls_for, with the same arguments, without the lambda."""
-    g = np.array(robot["g"], dtype=float)
-    M = np.array(robot["M"], dtype=float)
-    S = np.array(robot["Slist"], dtype=float)
-    Ml = [np.array(m, dtype=float) for m in robot["Mlist"]]
-    Gl = [np.array(m, dtype=float) for m in robot["Glist"]]
-    F = np.zeros(6)
-    st = {k: [np.array(x, dtype=float) for x in v] for k, v in robot["states"].items()}
-    eomg, ev = doc["eomg"], doc["ev"]
-    th, dth = st["thetalist"], st["dthetalist"]
-    idx = range(len(th))
-    return {
-        "MatrixExp6": [(lib.MatrixExp6, (st["se3mat"][i],)) for i in idx],
-        "MatrixLog6": [(lib.MatrixLog6, (st["T"][i],)) for i in idx],
-        "FKinSpace": [(lib.FKinSpace, (M, S, th[i])) for i in idx],
-        "JacobianSpace": [(lib.JacobianSpace, (S, th[i])) for i in idx],
-        "IKinSpace": [(lib.IKinSpace, (S, M, st["Tsd"][i], st["thetalist0"][i], eomg, ev))
-                      for i in idx],
-        "InverseDynamics": [(lib.InverseDynamics,
-                             (th[i], dth[i], st["ddthetalist"][i], g, F, Ml, Gl, S)) for i in idx],
-        "MassMatrix": [(lib.MassMatrix, (th[i], Ml, Gl, S)) for i in idx],
-        "ForwardDynamics": [(lib.ForwardDynamics,
-                             (th[i], dth[i], st["taulist"][i], g, F, Ml, Gl, S)) for i in idx],
-    }
-
-
-def same_as_calls_for(name, robot, doc, lib, pairs):
-    """True if the pairs give the outputs of bench_reference.calls_for on the first state."""
-    lambdas = calls_for(robot, doc, lib)
-    ok = True
-    for f in FUNCTIONS:
-        fn, args = pairs[f][0]
-        a, b = fn(*args), lambdas[f][0]()
-        if f == "IKinSpace":
-            same = np.array_equal(a[0], b[0]) and a[1] == b[1]
-        else:
-            same = np.array_equal(a, b)
-        if not same:
-            print(f"check {name} {robot['name']} {f}: the timed call differs from calls_for")
-            ok = False
-    return ok
 
 
 def check(name, robot, calls, states):
@@ -158,8 +112,7 @@ def main():
     ok = True
     for robot in doc["robots"]:
         for name, lib in libs.items():
-            calls = timed_calls(robot, doc, lib)
-            ok = same_as_calls_for(name, robot, doc, lib, calls) and ok
+            calls = call_pairs(robot, doc, lib)
             n = len(calls["FKinSpace"])
             ok = check(name, robot, calls, min(n, REFERENCE_CHECK_STATES) if name == "python" else n) and ok
             for f in FUNCTIONS:
