@@ -8,7 +8,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from gen.driver import main  # noqa: E402
-
 if __name__ == "__main__":
+    from gen.kernels import pin_process  # noqa: E402
+
+    pin_process([str(Path(__file__).resolve())] + sys.argv[1:])
+    from gen.driver import main  # noqa: E402
+
     sys.exit(main())

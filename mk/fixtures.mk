@@ -2,14 +2,23 @@
 #
 #   make fixtures        regenerate fixtures/*.json from the pinned Python reference
 #   make test-fixtures   regenerate into build/fixtures-regen, compare every value with the
-#                        committed files (1e-12), then run the pytest suite (schema, totals,
-#                        every case not flagged reference_defect/beyond_reference recomputed
-#                        through the reference, every flagged case checked independently)
+#                        committed files (1e-12); regenerate again with this machine's own
+#                        arithmetic in the generator's process (its native OpenBLAS kernel,
+#                        numpy SIMD and libm: what the pin of conformance/gen/kernels.py
+#                        replaces) and compare that too; then run the pytest suite (schema,
+#                        totals, every case not flagged reference_defect/beyond_reference
+#                        recomputed through the reference, every flagged case checked
+#                        independently)
 #
 # The generator is the package conformance/gen (python -m conformance.gen, run from the
 # repository root); each file's generator_sha256 covers every module of it.
 
 FIXTURES_REGEN := $(BUILD)/fixtures-regen
+# The generator's own process with the machine's arithmetic instead of the pinned one (an
+# empty value means "the default": autodetected kernel, every SIMD target, libm's choice).
+NATIVE_ARITH   := OPENBLAS_CORETYPE= NPY_DISABLE_CPU_FEATURES= GLIBC_TUNABLES=
+# Off x86-64 the canonical kernel does not exist: reference_output is compared by shape.
+COMPARE_OPTS   := $(if $(filter x86_64,$(shell uname -m)),,--loose-records)
 
 .PHONY: fixtures test-fixtures fixtures-regen-check fixtures-pytest
 TEST_TARGETS += test-fixtures
@@ -20,7 +29,10 @@ fixtures: deps-venv
 fixtures-regen-check: deps-venv
 	@rm -rf $(FIXTURES_REGEN) && mkdir -p $(FIXTURES_REGEN)
 	$(PYTHON) -m conformance.gen --quiet --out $(FIXTURES_REGEN)
-	$(PYTHON) conformance/compare_fixtures.py fixtures $(FIXTURES_REGEN)
+	$(PYTHON) conformance/compare_fixtures.py $(COMPARE_OPTS) fixtures $(FIXTURES_REGEN)
+	@rm -rf $(FIXTURES_REGEN)-native && mkdir -p $(FIXTURES_REGEN)-native
+	$(NATIVE_ARITH) $(PYTHON) -m conformance.gen --quiet --out $(FIXTURES_REGEN)-native
+	$(PYTHON) conformance/compare_fixtures.py $(COMPARE_OPTS) fixtures $(FIXTURES_REGEN)-native
 
 fixtures-pytest: deps-venv
 	$(PYTHON) -m pytest -q -p no:cacheprovider conformance/tests

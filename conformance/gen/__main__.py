@@ -2,6 +2,10 @@
 
 import sys
 
-from .driver import main
+from .kernels import pin_process
+
+pin_process(["-m", "conformance.gen"] + sys.argv[1:])
+
+from .driver import main  # noqa: E402 - after the pin: numpy loads with its settings
 
 sys.exit(main())

@@ -2,11 +2,10 @@
 
 import numpy as np
 
-import modern_robotics as mr
 
 from .ch8 import dyn_error_cases, finite_diff_traj
 from .float64 import fdt_stable
-from .inputs import DOC3, PANDA, UR5, rand_robot, rand_theta, rng_for
+from .inputs import DOC3, PANDA, UR5, joint_trajectory, rand_robot, rand_theta, rng_for
 from .jsonio import input_json
 from .reference import call_ref
 
@@ -60,7 +59,7 @@ def desired_traj(robot, rng, N, Tf):
     n = robot["n"]
     th0 = rand_theta(rng, n, 1.0)
     th1 = th0 + rng.uniform(-0.5, 0.5, n)
-    traj = np.array(mr.JointTrajectory(th0, th1, Tf, N, 5))
+    traj = joint_trajectory(th0, th1, Tf, N)
     dt = Tf / (N - 1.0)
     d, dd = finite_diff_traj(traj, dt)
     return th0, traj, d, dd, dt
@@ -83,7 +82,7 @@ def gen_simulatecontrol(S):
     thetalist = np.array([0.1, 0.1, 0.1])
     thetaend = np.array([np.pi / 2, np.pi, 1.5 * np.pi])
     Tf, N = 1, 100
-    traj = np.array(mr.JointTrajectory(thetalist, thetaend, Tf, N, 5))
+    traj = joint_trajectory(thetalist, thetaend, Tf, N)
     dt = Tf / (N - 1.0)
     d, dd = finite_diff_traj(traj, dt)
     Mhat = np.array([[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.1], [0, 0, 0, 1]],

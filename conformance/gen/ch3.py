@@ -8,8 +8,8 @@ import numpy as np
 import modern_robotics as mr
 
 from .common import N_RANDOM, TINY_TOL
-from .inputs import (PANDA, UR5, hat, pi_minus, pi_rot, rand_rot, rand_T, rng_for, rot,
-                     unit)
+from .inputs import (PANDA, UR5, hat, mm, norm, pi_minus, pi_rot, rand_rot, rand_T, rng_for, rot,
+                     trace3, unit)
 
 
 def gen_near_zero(S):
@@ -140,7 +140,7 @@ def pi_axes(rng):
     axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -1, 0], [3, 4, 0], [0, 1, 1],
             [0, 2, -1], [1, 0, 1], [-1, 0, 2], [1, 1, 1], [1, -2, 3], [-2, 1, 0.5],
             [1, 1e-4, 2e-4], [1e-4, 1, 0]]
-    axes = [np.array(a, float) / np.linalg.norm(a) for a in axes]
+    axes = [np.array(a, float) / norm(a) for a in axes]
     axes += [unit(rng) for _ in range(9)]
     return axes
 
@@ -342,7 +342,7 @@ def gen_matrixlog6(S):
     nan_axes = []
     while len(nan_axes) < 5:
         w = unit(rng)
-        if (np.trace(pi_rot(w)) - 1) / 2.0 < -1:
+        if (trace3(pi_rot(w)) - 1) / 2.0 < -1:
             nan_axes.append(w)
     for w in nan_axes:
         S.add(fn, f"rotation by exactly pi about {np.round(w, 4).tolist()}: the reference "
@@ -365,7 +365,7 @@ def gen_matrixlog6(S):
 def negdet_matrix(rng, sv):
     """U0 diag(sv) V0ᵀ with det < 0 and distinct singular values."""
     U0, V0 = rand_rot(rng), rand_rot(rng)
-    return U0 @ np.diag([sv[0], sv[1], -sv[2]]) @ V0.T
+    return mm(U0, np.diag([sv[0], sv[1], -sv[2]]), V0.T)
 
 
 def gen_projecttoso3(S):
@@ -436,7 +436,7 @@ def gen_distance(S, fn, k):
     S.add(fn, "exact rotation by pi", ["edge", "exact_pi"],
           {"mat": pi_rot([1, 2, 2]) if k == 3 else mr.RpToTrans(pi_rot([1, 2, 2]), [1, 0, 0])})
     R = rand_rot(rng)
-    neg = R @ np.diag([1.0, 1.0, -1.0])
+    neg = mm(R, np.diag([1.0, 1.0, -1.0]))
     S.add(fn, "det < 0 (a reflection): the reference's large number 1e9", ["edge"],
           {"mat": neg if k == 3 else mr.RpToTrans(neg, [0.5, 0.5, 0.5])})
     sing = np.diag([1.0, 1.0, 0.0])

@@ -9,8 +9,8 @@ import modern_robotics as mr
 
 from .common import GenerationError
 from .float64 import ik_stable
-from .inputs import (DOCK, DOCK_M, PANDA, UR5, rand_robot, rand_theta, rng_for, rot,
-                     unit)
+from .inputs import (DOCK, DOCK_M, PANDA, UR5, canonical_ref, mm, rand_robot, rand_theta,
+                     rng_for, rot, unit)
 from .jsonio import input_json
 from .reference import call_ref
 
@@ -18,7 +18,10 @@ from .reference import call_ref
 def gen_ik(S, fn):
     space = fn == "IKinSpace"
     key = "Slist" if space else "Blist"
-    fk = mr.FKinSpace if space else mr.FKinBody
+    fk_fn = "FKinSpace" if space else "FKinBody"
+
+    def fk(M, screws, th):
+        return canonical_ref(fk_fn, M=M, **{key: screws}, thetalist=th)
     rng = rng_for(fn)
     check_rng = np.random.default_rng(zlib.crc32(fn.encode()))
 
@@ -65,8 +68,9 @@ def gen_ik(S, fn):
                 break
             k = screws.shape[1]
             th = rand_theta(rng, k, 2.0)
-            T = fk(robot["M"], screws, th) @ mr.RpToTrans(rot(unit(rng), rng.uniform(0.03, 0.1)),
-                                                         rng.uniform(-0.02, 0.02, 3))
+            off = mr.RpToTrans(rot(unit(rng), rng.uniform(0.03, 0.1)),
+                               rng.uniform(-0.02, 0.02, 3))
+            T = mm(fk(robot["M"], screws, th), off)
             th0 = th + rng.uniform(-0.1, 0.1, k)
             kept += add(f"{name}: unreachable target (success false)",
                         ["robot" if robot is not chains[-1][0] else "random", "unreachable"],

@@ -5,7 +5,8 @@ import numpy as np
 import modern_robotics as mr
 
 from .float64 import fdt_stable
-from .inputs import (DOC3, PANDA, UR5, mass_cond, rand_robot, rand_theta, rng_for)
+from .inputs import (DOC3, PANDA, UR5, canonical_ref, joint_trajectory, mass_cond, rand_robot,
+                     rand_theta, rng_for)
 from .jsonio import input_json
 from .reference import SIGNATURES, call_ref
 
@@ -147,8 +148,8 @@ def gen_idtraj(S):
     rng = rng_for(fn)
     # The docstring example, N = 1000.
     N, Tf = 1000, 3
-    traj = mr.JointTrajectory(np.array([0, 0, 0]), np.array([np.pi / 2] * 3), Tf, N, 5)
-    d, dd = finite_diff_traj(np.array(traj), Tf / (N - 1.0))
+    traj = joint_trajectory([0, 0, 0], [np.pi / 2] * 3, Tf, N)
+    d, dd = finite_diff_traj(traj, Tf / (N - 1.0))
     S.add(fn, "docstring example (N = 1000); rows 1-3 have joint values below 1e-6, where "
               "the reference's MatrixExp6 drops the rotation (torques off by up to 7e-5)",
           ["docstring", "tiny_angle"], mode="defect", inputs=
@@ -225,7 +226,8 @@ def gen_fdtraj(S):
     def robot_inputs(robot, N, dt, intRes, tau_scale=2.0):
         n = robot["n"]
         th = rand_theta(rng, n, 1.5)
-        grav = mr.GravityForces(th, robot["g"], robot["Mlist"], robot["Glist"], robot["Slist"])
+        grav = canonical_ref("GravityForces", thetalist=th, g=robot["g"], Mlist=robot["Mlist"],
+                             Glist=robot["Glist"], Slist=robot["Slist"])
         tau = grav + rng.uniform(-tau_scale, tau_scale, (N, n))
         return {"thetalist": th, "dthetalist": rng.uniform(-0.5, 0.5, n), "taumat": tau,
                 "g": robot["g"], "Ftipmat": rng.uniform(-0.5, 0.5, (N, 6)),

@@ -6,7 +6,7 @@ import numpy as np
 
 import modern_robotics as mr
 
-from .inputs import UR5, pi_rot, rand_T, rand_theta, rng_for, rot, unit
+from .inputs import UR5, canonical_ref, mm, norm, pi_rot, rand_T, rand_theta, rng_for, rot, unit
 
 
 def gen_timescaling(S, fn):
@@ -81,13 +81,13 @@ def gen_se3traj(S, fn):
     for N, m in [(3, 3), (5, 5), (4, 3), (6, 5), (2, 3), (8, 5), (5, 3), (3, 5), (7, 3),
                  (4, 5), (10, 3), (6, 3), (2, 5), (4, 3), (5, 5), (3, 3)]:
         Xs = rand_T(rng)
-        Xe = Xs @ rand_T(rng, lo=0.1, hi=2.8)  # relative rotation well below pi
+        Xe = mm(Xs, rand_T(rng, lo=0.1, hi=2.8))  # relative rotation well below pi
         S.add(fn, f"random start and end, N = {N}, method {m}", ["random"],
               {"Xstart": Xs, "Xend": Xe, "Tf": float(rng.uniform(0.5, 5)), "N": N, "method": m})
     for m in (3, 5):
         Xs = rand_T(rng)
         S.add(fn, f"N = 2, method {m}", ["edge"],
-              {"Xstart": Xs, "Xend": Xs @ rand_T(rng, hi=2.0), "Tf": 1.0, "N": 2, "method": m})
+              {"Xstart": Xs, "Xend": mm(Xs, rand_T(rng, hi=2.0)), "Tf": 1.0, "N": 2, "method": m})
         S.add(fn, f"start equals end, method {m}", ["edge"],
               {"Xstart": Xs, "Xend": Xs, "Tf": 2.0, "N": 4, "method": m})
     S.add(fn, "pure translation", ["edge"],
@@ -98,7 +98,7 @@ def gen_se3traj(S, fn):
            "Tf": 1.0, "N": 5, "method": 3})
     Xs = rand_T(rng)
     S.add(fn, "tiny relative rotation (1e-9 rad)", ["edge", "tiny_angle"],
-          {"Xstart": Xs, "Xend": Xs @ mr.RpToTrans(rot(unit(rng), 1e-9), [0.5, 0, 0]),
+          {"Xstart": Xs, "Xend": mm(Xs, mr.RpToTrans(rot(unit(rng), 1e-9), [0.5, 0, 0])),
            "Tf": 1.0, "N": 3, "method": 5})
     # Start and end an exact pi rotation apart: the reference's logarithm fails there (its
     # trace test), the exact trajectory turns about the SPEC's branch axis.
@@ -106,14 +106,14 @@ def gen_se3traj(S, fn):
                      ([0.6, 0.8, 0], None), ([2, 1, 2], "random"), ([1, 2, 3], "random")]:
         Xs = np.eye(4) if start is None else rand_T(rng)
         P = mr.RpToTrans(pi_rot(w), rng.uniform(-1, 1, 3))
-        axis = np.round(np.array(w) / np.linalg.norm(w), 4).tolist()
+        axis = np.round(np.array(w) / norm(w), 4).tolist()
         S.add(fn, f"end = start rotated by exactly pi about {axis}"
                   + (" (random start)" if start else " (start I)"),
-              ["edge", "exact_pi"], {"Xstart": Xs, "Xend": Xs @ P, "Tf": 2.0, "N": 5,
+              ["edge", "exact_pi"], {"Xstart": Xs, "Xend": mm(Xs, P), "Tf": 2.0, "N": 5,
                                      "method": 3 if len(S.cases[fn]) % 2 else 5}, mode="auto")
     S.add(fn, "UR5 home to a random pose", ["robot"],
-          {"Xstart": UR5["M"], "Xend": mr.FKinSpace(UR5["M"], UR5["Slist"],
-                                                    rand_theta(rng, 6, 1.0)),
+          {"Xstart": UR5["M"], "Xend": canonical_ref("FKinSpace", M=UR5["M"], Slist=UR5["Slist"],
+                                                      thetalist=rand_theta(rng, 6, 1.0)),
            "Tf": 2.0, "N": 6, "method": 5})
     base = {"Xstart": np.eye(4), "Xend": mr.RpToTrans(rot([0, 0, 1], 1.0), [1, 2, 3]),
             "Tf": 2.0, "N": 5, "method": 3}

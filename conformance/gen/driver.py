@@ -11,6 +11,7 @@ import numpy as np
 from . import ch3, ch4_5, ch6, ch8, ch9, ch11, edges
 from .common import DEFAULT_OUT, FUNCTIONS, GENERATOR, PACKAGE_DIR, GenerationError
 from .jsonio import render
+from .oracle import kernel_names
 from .suite import Suite
 
 
@@ -108,7 +109,11 @@ def main(argv=None):
                     "defect" if "reference_defect" in c["flags"] else
                     "beyond" if "beyond_reference" in c["flags"] else "ok")
                 kinds[key] = kinds.get(key, 0) + 1
-            print(f"{fn:28s} {len(cases):4d} cases {kinds} dropped {S.dropped[fn]}")
-    print(f"wrote {len(FUNCTIONS)} files, {total} cases to {out}")
+            print(f"{fn:28s} {len(cases):4d} cases {kinds} dropped {S.dropped[fn]}"
+                  f" (unstable across kernels {S.unstable_count[fn]})")
+    unstable = sum(S.unstable_count.values())
+    print(f"wrote {len(FUNCTIONS)} files, {total} cases to {out}; the reference under "
+          f"{len(kernel_names())} kernels ({', '.join(kernel_names())}), "
+          f"{unstable} cases dropped as unstable across them")
     return 0
 

@@ -31,7 +31,7 @@ import numpy as np
 from .common import FILE_TOL, GenerationError
 from .exact import exact
 from .float64 import aba_singular, fdt_stable, independent
-from .inputs import DOC3, UR5, hat, pi_rot, rot
+from .inputs import DOC3, UR5, hat, mm, norm, pi_rot, rot
 from .jsonio import input_json, scaled, violation
 from .reference import SIGNATURES, call_ref
 
@@ -263,7 +263,7 @@ def large_angle_exp(omega_theta, v_theta=None):
     w = [x / theta for x in omega_theta]
     s, c = _sin_cos_checked(theta)
     W = hat(w)
-    R = np.eye(3) + s * W + (1 - c) * (W @ W)
+    R = np.eye(3) + s * W + (1 - c) * mm(W, W)
     if v_theta is None:
         return R.tolist()
     with mpmath.workdps(50):
@@ -325,7 +325,7 @@ def gen_log_edges(S):
               must_differ=False)
     for w in ROUNDED_PI_AXES:
         R = rot(w, mpmath.mp.pi)
-        axis = np.round(np.array(w, float) / np.linalg.norm(w), 6).tolist()
+        axis = np.round(np.array(w, float) / norm(w), 6).tolist()
         S.add("MatrixLog3", f"rotation by pi about {axis}, correctly rounded (R carries "
                             "rounding)", ["edge", "exact_pi"], {"R": R}, mode="auto")
         T = np.eye(4)
@@ -461,7 +461,7 @@ def gen_near_prismatic(S):
                                  (tr(1.0, 1.0), [-0.5, 0.25, 2.0], 1.0, 5, 5)):
         xe = rz.copy()
         xe[:3, 3] = p
-        xe = xs @ xe
+        xe = mm(xs, xe)
         S.add("ScrewTrajectory", f"Xend = Xstart [Rz(1e-310), {p!r}], N = {n}, method = "
                                  f"{method}: {tag}", ["edge"],
               {"Xstart": xs, "Xend": xe, "Tf": tf, "N": n, "method": method})

@@ -22,9 +22,43 @@ def hat(w):
     return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
 
 
+def norm(v):
+    """The Euclidean norm, the same to the last bit on every processor (numpy's goes through
+    the BLAS dot kernel, whose summation order depends on the CPU)."""
+    return math.sqrt(math.fsum(float(x) * float(x) for x in np.ravel(v)))
+
+
+def mm(*mats):
+    """The matrix product A·B·…, each entry a math.fsum of rounded products: the same to
+    the last bit on every processor (numpy's @ goes through the BLAS kernel of the CPU)."""
+    out = np.asarray(mats[0], float)
+    for B in mats[1:]:
+        B = np.asarray(B, float)
+        vec = B.ndim == 1
+        B2 = B.reshape(-1, 1) if vec else B
+        A2 = out.reshape(1, -1) if out.ndim == 1 else out
+        res = np.array([[math.fsum(float(a) * float(b) for a, b in zip(row, col))
+                         for col in B2.T] for row in A2])
+        out = res.ravel() if (vec or out.ndim == 1) else res
+    return out
+
+
+def canonical_ref(fn, **inputs):
+    """The reference's single output on inputs under the canonical kernel (oracle.py), as an
+    array: inputs computed by the reference, the same on every processor."""
+    from .jsonio import input_json  # noqa: PLC0415
+    from .reference import call_ref  # noqa: PLC0415
+    return np.array(call_ref(fn, {k: input_json(k, v) for k, v in inputs.items()})["result"])
+
+
+def body_screws(M, S):
+    """Blist = [Ad_{M⁻¹}] Slist (Eq. 4.15), through the canonical reference."""
+    return mm(canonical_ref("Adjoint", T=canonical_ref("TransInv", T=M)), S)
+
+
 def unit(rng, k=3):
     v = rng.normal(size=k)
-    return v / np.linalg.norm(v)
+    return v / norm(v)
 
 
 def rot(axis, angle):
@@ -45,6 +79,21 @@ def rand_rot(rng, lo=0.1, hi=3.0):
     return rot(unit(rng), rng.uniform(lo, hi))
 
 
+def joint_trajectory(start, end, Tf, N):
+    """The quintic joint trajectory of JointTrajectory(start, end, Tf, N, 5), correctly
+    rounded (mpmath), as an N×n array. The reference's own float evaluation goes through
+    libm's pow, whose last bit differs between processors; derivatives taken by finite
+    differences of it would differ by 1e-10."""
+    start = [mpmath.mpf(float(x)) for x in start]
+    end = [mpmath.mpf(float(x)) for x in end]
+    rows = []
+    for i in range(N):
+        tau = mpmath.mpf(i) / (N - 1)
+        s = 10 * tau ** 3 - 15 * tau ** 4 + 6 * tau ** 5
+        rows.append([float(s * e + (1 - s) * a) for a, e in zip(start, end)])
+    return np.array(rows)
+
+
 def rand_T(rng, scale=2.0, lo=0.1, hi=3.0):
     return mr.RpToTrans(rand_rot(rng, lo, hi), rng.uniform(-scale, scale, 3))
 
@@ -52,15 +101,20 @@ def rand_T(rng, scale=2.0, lo=0.1, hi=3.0):
 def pi_rot(w):
     """Exactly symmetric rotation by pi about w: 2 w wᵀ − I."""
     w = np.asarray(w, float)
-    w = w / np.linalg.norm(w)
+    w = w / norm(w)
     return 2.0 * np.outer(w, w) - np.eye(3)
+
+
+def trace3(R):
+    """tr R summed in the reference's order (numpy's trace of a 3×3), in plain floats."""
+    return (float(R[0][0]) + float(R[1][1])) + float(R[2][2])
 
 
 def load_robot(name):
     d = json.loads((ROOT / "fixtures" / "robots" / f"{name}.json").read_text())
     M = np.array(d["M"], float)
     S = np.array(d["Slist"], float)
-    B = mr.Adjoint(mr.TransInv(M)) @ S
+    B = body_screws(M, S)
     return {"name": d["name"], "n": int(d["n"]), "g": np.array(d["g"], float), "M": M,
             "Slist": S, "Blist": B, "Mlist": np.array(d["Mlist"], float),
             "Glist": np.array(d["Glist"], float)}
@@ -96,7 +150,7 @@ UR5["name"], PANDA["name"] = "UR5", "Panda"
 
 def rand_inertia(rng):
     R = rand_rot(rng, 0.0, math.pi)
-    Ib = R @ np.diag(rng.uniform(0.01, 0.3, 3)) @ R.T
+    Ib = mm(R, np.diag(rng.uniform(0.01, 0.3, 3)), R.T)
     m = rng.uniform(0.5, 6.0)
     G = np.zeros((6, 6))
     G[:3, :3] = Ib
@@ -120,15 +174,16 @@ def rand_robot(rng, n, prismatic=0.15):
             S[3:, i] = -np.cross(w, q)
     M = np.eye(4)
     for F in Mlist:
-        M = M @ F
-    B = mr.Adjoint(mr.TransInv(M)) @ S
+        M = mm(M, F)
+    B = body_screws(M, S)
     return {"name": f"random {n}-joint chain", "n": n, "M": M, "Slist": S, "Blist": B,
             "Mlist": np.array(Mlist), "Glist": np.array([rand_inertia(rng) for _ in range(n)]),
             "g": np.array([0.0, 0.0, -9.81]) + rng.uniform(-0.5, 0.5, 3)}
 
 
 def mass_cond(robot, th):
-    Mm = mr.MassMatrix(th, robot["Mlist"], robot["Glist"], robot["Slist"])
+    Mm = canonical_ref("MassMatrix", thetalist=th, Mlist=robot["Mlist"], Glist=robot["Glist"],
+                       Slist=robot["Slist"])
     return np.linalg.cond(Mm)
 
 

@@ -6,13 +6,14 @@ from .exact import exact
 from .float64 import independent
 from .jsonio import (all_finite, decode_nonfinite, encode_nonfinite, input_json, scaled,
                      violation)
-from .reference import SIGNATURES, call_ref, call_ref_recorded
+from .reference import SIGNATURES, call_ref_all, call_ref_recorded
 
 
 class Suite:
     def __init__(self):
         self.cases = {fn: [] for fn in FUNCTIONS}
         self.dropped = {fn: 0 for fn in FUNCTIONS}
+        self.unstable_count = {fn: 0 for fn in FUNCTIONS}
 
     def _check_inputs(self, fn, inputs):
         if list(inputs) != SIGNATURES[fn]:
@@ -34,7 +35,13 @@ class Suite:
         or a case classified by comparing the reference with the exact value ("auto").
         ``expected``, if given, replaces exact() as the exact value of a "defect" case.
         Mode "beyond": ``expected`` (required) follows a decision of docs/SPEC.md; see
-        beyond()."""
+        beyond(). ``ref``, if given, must be call_ref(fn, inputs) (the caller has looked at
+        it already).
+
+        The reference is evaluated under every kernel (oracle.py): the canonical answer is
+        the one written, and the case is kept only if every kernel's answer gets the same
+        classification (and, for an ordinary case, agrees with the canonical one within 1%
+        of the tolerance); otherwise it is dropped as unstable (see unstable())."""
         inputs = {k: input_json(k, v) for k, v in inputs.items()}
         self._check_inputs(fn, inputs)
         flags = list(flags)
@@ -43,16 +50,20 @@ class Suite:
             return
         tol_used = tol or FILE_TOL
         ex = exact(fn, inputs) if expected is None else expected
-        try:
-            ref = call_ref(fn, inputs) if ref is None else ref
-            ref_bad = not all_finite(ref)
-        except Exception:  # noqa: BLE001
-            ref, ref_bad = None, True
+        refs = call_ref_all(fn, inputs)
+        ref = refs[0]
         if ex is None:
             if mode != "ref":
                 raise GenerationError(f"{fn}: no exact value for a {mode} case ({comment})")
-            if ref_bad:
-                raise GenerationError(f"{fn}: reference failed on an ordinary case ({comment})")
+            if any(r is None or not all_finite(r) for r in refs):
+                if ref is None or not all_finite(ref):
+                    raise GenerationError(
+                        f"{fn}: reference failed on an ordinary case ({comment})")
+                self.unstable(fn)
+                return
+            if any(violation(r, ref, scaled(tol_used, 0.01)) > 0 for r in refs[1:]):
+                self.unstable(fn)
+                return
             alt = independent(fn, inputs)
             if alt is not None and violation(ref, alt, scaled(tol_used, 0.01)) > 0:
                 raise GenerationError(
@@ -62,20 +73,24 @@ class Suite:
         else:
             # Clearly wrong: off by more than twice the tolerance. Clearly right: within 1%
             # of it. In between a correct implementation could fail either way, so such a
-            # case is not kept.
-            clearly_wrong = ref_bad or violation(ref, ex, scaled(tol_used, 2.0)) > 0
-            clearly_right = not ref_bad and violation(ref, ex, scaled(tol_used, 0.01)) <= 0
-            if mode == "ref" and not clearly_right:
+            # case is not kept; nor is one that another kernel would classify otherwise.
+            kinds = {self._classify(r, ex, tol_used) for r in refs}
+            kind = self._classify(ref, ex, tol_used)
+            if mode == "ref" and kind != "right":
                 raise GenerationError(
                     f"{fn}: reference differs from the exact value on an ordinary case "
                     f"({comment}): ref={ref} exact={ex}")
-            if mode == "defect" and not clearly_wrong:
+            if mode == "defect" and kind != "wrong":
                 raise GenerationError(
                     f"{fn}: reference is not clearly off on a defect case ({comment})")
-            if mode == "auto" and not (clearly_wrong or clearly_right):
+            if mode == "auto" and kind == "between":
                 self.drop(fn)
                 return
-            defect = clearly_wrong
+            if len(kinds) > 1 or (kind == "right" and any(
+                    violation(r, ref, scaled(tol_used, 0.01)) > 0 for r in refs[1:])):
+                self.unstable(fn)
+                return
+            defect = kind == "wrong"
             expected = ex if defect else ref
         case = {"comment": comment, "input": inputs}
         if defect:
@@ -90,6 +105,16 @@ class Suite:
             case["tolerance"] = dict(tol)
         case["flags"] = self._nonfinite_flag(fn, comment, flags, inputs)
         self._append(fn, case, case["flags"])
+
+    @staticmethod
+    def _classify(ref, ex, tol):
+        """"wrong" (raised, non-finite or off by more than twice tol), "right" (within 1%
+        of tol) or "between"."""
+        if ref is None or not all_finite(ref) or violation(ref, ex, scaled(tol, 2.0)) > 0:
+            return "wrong"
+        if violation(ref, ex, scaled(tol, 0.01)) <= 0:
+            return "right"
+        return "between"
 
     @staticmethod
     def _nonfinite_flag(fn, comment, flags, inputs):
@@ -111,15 +136,17 @@ class Suite:
         if expected is None:
             raise GenerationError(f"{fn}: a beyond case needs an expected value ({comment})")
         tol_used = tol or FILE_TOL
-        try:
-            ref = call_ref(fn, inputs)
-        except Exception:  # noqa: BLE001
-            ref = None
-        if ref is None:
-            differs, agrees = True, False
-        else:
-            differs = violation(ref, expected, scaled(tol_used, 2.0)) > 0
-            agrees = violation(ref, expected, scaled(tol_used, 0.01)) <= 0
+        verdicts = set()
+        for ref in call_ref_all(fn, inputs):
+            if ref is None:
+                verdicts.add((True, False))
+            else:
+                verdicts.add((violation(ref, expected, scaled(tol_used, 2.0)) > 0,
+                              violation(ref, expected, scaled(tol_used, 0.01)) <= 0))
+        if len(verdicts) > 1:
+            self.unstable(fn)
+            return
+        differs, agrees = verdicts.pop()
         if not (differs or agrees):
             raise GenerationError(f"{fn}: the reference is neither clearly off nor clearly "
                                   f"right on a beyond case ({comment})")
@@ -150,11 +177,19 @@ class Suite:
             rec = call_ref_recorded(fn, inputs)
             if "raised" not in rec and all_finite(rec):
                 raise GenerationError(f"{fn}: reference did not fail on defect case {comment}")
+            if any(r is not None and all_finite(r) for r in call_ref_all(fn, inputs)):
+                self.unstable(fn)
+                return
             flags = ["reference_defect"] + flags
             case["reference_output"] = rec
         elif beyond:
             # The SPEC rejects an input the reference accepts: record what it returns. An
-            # input the reference also rejects (it raises) is an ordinary error case.
+            # input the reference also rejects (it raises) is an ordinary error case; one it
+            # rejects under some kernels only is not kept.
+            raised = {r is None for r in call_ref_all(fn, inputs)}
+            if len(raised) > 1:
+                self.unstable(fn)
+                return
             rec = call_ref_recorded(fn, inputs)
             if "raised" not in rec:
                 flags = ["beyond_reference"] + flags
@@ -163,4 +198,13 @@ class Suite:
         self._append(fn, case, case["flags"])
 
     def drop(self, fn):
+        """A case not kept: the reference neither clearly right nor clearly wrong, or an
+        iterative case that hinges on rounding (the stability filters)."""
         self.dropped[fn] += 1
+
+    def unstable(self, fn):
+        """A case not kept because the reference's answer is classified differently, or
+        differs by more than 1% of the tolerance, under another kernel (kernels.py): on
+        another processor the generator would decide otherwise."""
+        self.dropped[fn] += 1
+        self.unstable_count[fn] += 1

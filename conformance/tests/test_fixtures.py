@@ -21,6 +21,7 @@ import hashlib
 import importlib.metadata
 import json
 import math
+import sys
 
 import jsonschema
 import mpmath
@@ -29,6 +30,9 @@ import pytest
 
 from conftest import FIXTURE_DIR, ROOT, fixture_files, load
 import refcheck as rc
+
+sys.path.insert(0, str(ROOT / "conformance"))
+from gen import reference as gen_reference  # noqa: E402
 
 SCHEMA = json.loads((ROOT / "conformance" / "schema" / "fixture.schema.json").read_text())
 VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
@@ -350,7 +354,12 @@ BEYOND = cases_where(is_beyond)
 
 @pytest.mark.parametrize("fn,case", DEFECTS + BEYOND)
 def test_defect_reference_output_is_current(fn, case):
-    assert _same_recorded(rc.recorded(fn, case["input"]), case["reference_output"])
+    """reference_output is what the reference returns under the generator's canonical
+    kernel (conformance/gen/kernels.py), the same on every x86-64 processor; a chaotic
+    record (a reference that blows up) differs under this process's own arithmetic, so it
+    is recomputed there, not here."""
+    assert _same_recorded(gen_reference.call_ref_recorded(fn, case["input"]),
+                          case["reference_output"])
 
 
 @pytest.mark.parametrize("fn,case", DEFECTS)

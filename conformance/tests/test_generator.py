@@ -161,3 +161,52 @@ def test_threshold_arithmetic_of_the_singular_cases():
         ((i, D, thr),) = float64.aba_pivots([0.3], ch["Mlist"], ch["Glist"], ch["Slist"])
         assert D == izz and thr == 64 * np.finfo(float).eps
         assert float64.aba_singular([0.3], ch["Mlist"], ch["Glist"], ch["Slist"]) is singular
+
+
+def test_a_case_classified_otherwise_under_another_kernel_is_dropped(suite, monkeypatch):
+    """If one kernel's reference is clearly wrong and another's clearly right, the case
+    is not kept in either class: on another processor the generator would decide
+    otherwise."""
+    R = gi.rot([0, 0, 1], 1.0)
+    inputs = {"R": jsonio.input_json("R", R)}
+    right = reference.call_ref("MatrixLog3", inputs)
+    wrong = {"result": [[0.0] * 3] * 3}
+    monkeypatch.setattr(suite_mod, "call_ref_all", lambda fn, inp: [right, wrong])
+    suite.add("MatrixLog3", "flips", ["edge"], {"R": R}, mode="auto")
+    monkeypatch.setattr(suite_mod, "call_ref_all", lambda fn, inp: [wrong, right])
+    suite.add("MatrixLog3", "flips the other way", ["edge"], {"R": R}, mode="auto")
+    assert suite.cases["MatrixLog3"] == []
+    assert suite.unstable_count["MatrixLog3"] == 2 and suite.dropped["MatrixLog3"] == 2
+
+
+def test_an_ordinary_value_that_moves_under_another_kernel_is_dropped(suite, monkeypatch):
+    r = gi.DOC3
+    inputs = {"thetalist": [0.1, 0.2, 0.3], "Mlist": r["Mlist"], "Glist": r["Glist"],
+              "Slist": r["Slist"]}
+    ref = reference.call_ref("MassMatrix", jsonio_inputs("MassMatrix", inputs))
+    moved = {"result": [[x + 1e-7 for x in row] for row in ref["result"]]}
+    monkeypatch.setattr(suite_mod, "call_ref_all", lambda fn, inp: [ref, ref, moved])
+    suite.add("MassMatrix", "moves", ["robot"], inputs)
+    assert suite.cases["MassMatrix"] == [] and suite.unstable_count["MassMatrix"] == 1
+    monkeypatch.setattr(suite_mod, "call_ref_all", lambda fn, inp: [ref, ref, ref])
+    suite.add("MassMatrix", "stays", ["robot"], inputs)
+    assert len(suite.cases["MassMatrix"]) == 1
+
+
+def test_the_kernels_really_differ():
+    """The workers run different arithmetic: a far unreachable UR5 target, whose Newton
+    iterates depend on the last bits, ends elsewhere under at least two of them, while the
+    canonical answer is the same on every call."""
+    from gen import oracle  # noqa: PLC0415
+    rng = np.random.default_rng(5)
+    robot = gi.UR5
+    th = gi.rand_theta(rng, 6, 2.0)
+    T = mr.FKinSpace(robot["M"], robot["Slist"], th)
+    T[:3, 3] *= 2.0
+    inputs = {k: jsonio.input_json(k, v) for k, v in
+              {"Slist": robot["Slist"], "M": robot["M"], "T": T, "thetalist0": th,
+               "eomg": 1e-3, "ev": 1e-4}.items()}
+    answers = [v["thetalist"] for _, v in oracle.evaluate("IKinSpace", inputs)]
+    assert len(oracle.kernel_names()) >= 2
+    assert len({tuple(a) for a in answers}) >= 2
+    assert reference.call_ref("IKinSpace", inputs)["thetalist"] == answers[0]
