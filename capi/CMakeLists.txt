@@ -119,7 +119,9 @@ if(MR_BUILD_TESTS)
     target_compile_options(capi_${_name} PRIVATE -Wall -Wextra -Werror -pedantic)
     target_link_libraries(capi_${_name} PRIVATE modern_robotics_capi Threads::Threads)
     add_test(NAME "capi: ${_name}" COMMAND capi_${_name})
-    set_tests_properties("capi: ${_name}" PROPERTIES LABELS capi ENVIRONMENT RUST_BACKTRACE=0)
+    # The URDF files by absolute path, so ctest passes from any working directory.
+    set_tests_properties("capi: ${_name}" PROPERTIES LABELS capi ENVIRONMENT
+                         "RUST_BACKTRACE=0;MR_URDF_DIR=${PROJECT_SOURCE_DIR}/fixtures/robots/urdf")
   endforeach()
   unset(_src)
   unset(_name)

@@ -1,9 +1,9 @@
 /* Robots from URDF through the C ABI (mr_robot_*): every malformed file is rejected with
  * MR_STATUS_INVALID_ARGUMENT, a one-line message and nothing written; a small robot's
  * parts equal values computed by hand; the getters' statuses, buffer checks and the model
- * built from a robot. Run from the repository root (or set MR_URDF_DIR to
- * fixtures/robots/urdf). The Pinocchio comparison of these numbers is the capi column of
- * the conformance suite (fixtures/urdf/). C99. */
+ * built from a robot. MR_URDF_DIR names fixtures/robots/urdf (ctest sets it; without it
+ * the path is taken relative to the repository root). The Pinocchio comparison of these
+ * numbers is the capi column of the conformance suite (fixtures/urdf/). C99. */
 #include <stdlib.h>
 
 #include "test_util.h"
