@@ -83,6 +83,45 @@ pub(crate) fn pinv(a: &DMatrix<f64>) -> DMatrix<f64> {
 /// declines and the caller uses the SVD pseudo-inverse.
 const QR_RCOND: f64 = 1e-3;
 
+/// 2^-600 and 2^600: the band of the largest squared column norm of `J` in which
+/// [`pinv_solve_qr`] factorises `J` unscaled.
+const TWO_M600: f64 = 2.409919865102884e-181;
+const TWO_P600: f64 = 4.149515568880993e180;
+
+/// `a` divided by the power of two that is at most `max|a_i|` (and more than half of it),
+/// which is returned; `None`, `a` unchanged, if an entry is not finite or all are 0. Exact:
+/// times the reciprocal, or divided by the power itself when the reciprocal overflows
+/// (a subnormal power).
+#[cold]
+#[inline(never)]
+fn scale_to_unit(a: &mut [f64]) -> Option<f64> {
+    let mut amax = 0.0f64;
+    for e in a.iter() {
+        if !e.is_finite() {
+            return None;
+        }
+        amax = amax.max(e.abs());
+    }
+    if amax == 0.0 {
+        return None;
+    }
+    let c = if amax >= f64::MIN_POSITIVE {
+        f64::from_bits(amax.to_bits() & 0x7ff0_0000_0000_0000)
+    } else {
+        f64::from_bits(1u64 << (63 - amax.to_bits().leading_zeros()))
+    };
+    divide_by_pow2(a, c);
+    Some(c)
+}
+
+/// `a / c` for a power of two `c`, exactly (times `1/c`, or divided when `1/c` overflows).
+fn divide_by_pow2(a: &mut [f64], c: f64) {
+    let inv = 1.0 / c;
+    for e in a.iter_mut() {
+        *e = if inv.is_finite() { *e * inv } else { *e / c };
+    }
+}
+
 /// `x = J⁺ V` for a 6×n `J` (the column-major slice `j`, 6n numbers) without the SVD, when
 /// `J` has full rank and is well conditioned: Householder QR with column pivoting of the
 /// tall one of `J` (n ≤ 6: the least-squares solution `x = P R⁻¹ Qᵀ V`) and `Jᵀ` (n > 6:
@@ -92,9 +131,23 @@ const QR_RCOND: f64 = 1e-3;
 /// number, which the check below keeps under ~1e3: near-singular Jacobians, where rounding
 /// differences would be amplified, take the SVD path).
 ///
+/// Scaling: when the largest squared column norm of `J` lies outside [2^-600, 2^600], the
+/// factorisation starts again on `J / c`, `c` the power of two with `c ≤ max|J_ij| < 2c`,
+/// and returns `(J/c)⁺ V / c`. Scaling by a power of two is exact, so this is the unscaled
+/// computation without its under- and overflows: unscaled, the squared column norms of a
+/// tiny `J` (entries below ~1e-154) lose their digits to underflow (a well-conditioned 6×3
+/// `J` of size 1e-160 was accepted with a step wrong in the fifth digit) and those of a huge
+/// one (above ~1e154) overflow. Inside the band `J` is used as it is: what can underflow
+/// there is below 2^-600 relative to the largest column and changes neither the decision
+/// nor an accepted step, and the common case pays one comparison.
+///
 /// `work` holds at least 6n numbers, `x` n. Returns `false`, leaving `x` unspecified, when
-/// n = 0, an entry is not finite, or the pivoted diagonal says `|r_kk| < 1e-3 |r_11|`
-/// (ill conditioned or rank deficient): then the caller falls back to [`pinv`]. Allocates nothing.
+/// n = 0, an entry is not finite, `J` = 0, or the pivoted diagonal says
+/// `|r_kk| < 1e-3 |r_11|` (ill conditioned or rank deficient): then the caller falls back to
+/// [`pinv`]. Accepting means `σ_min ≥ |r_kk| / 21.4` (pivoted QR, k ≤ 6) and
+/// `σ_max ≤ √6 |r_11|`, so `σ_min > 1.9·10⁻⁵ σ_max`, far above the pseudo-inverse's cut-off
+/// (rounding moves this by a few ε): the fast path never stands in for a `J⁺` that drops a
+/// singular value, whether from duplicate or parallel axes or tiny columns. Allocates nothing.
 pub(crate) fn pinv_solve_qr(j: &[f64], v: &Vector6<f64>, work: &mut [f64], x: &mut [f64]) -> bool {
     let n = j.len() / 6;
     if n == 0 || !v.iter().all(|e| e.is_finite()) {
@@ -118,7 +171,10 @@ pub(crate) fn pinv_solve_qr(j: &[f64], v: &Vector6<f64>, work: &mut [f64], x: &m
     for (c, p) in perm.iter_mut().enumerate().take(k) {
         *p = c;
     }
-    for step in 0..k {
+    // The power of two J has been divided by (1: unscaled).
+    let mut pow2 = 1.0;
+    let mut step = 0;
+    while step < k {
         // Pivot: the remaining column of largest norm below row `step`.
         let mut best = step;
         let mut best_norm = -1.0;
@@ -126,12 +182,24 @@ pub(crate) fn pinv_solve_qr(j: &[f64], v: &Vector6<f64>, work: &mut [f64], x: &m
             let col = &a[m * c + step..m * c + m];
             let nrm: f64 = col.iter().map(|e| e * e).sum();
             if !nrm.is_finite() {
-                return false;
+                best_norm = f64::INFINITY;
+                break;
             }
             if nrm > best_norm {
                 best_norm = nrm;
                 best = c;
             }
+        }
+        if step == 0 && pow2 == 1.0 && !(TWO_M600..=TWO_P600).contains(&best_norm) {
+            // Too small or too large to square safely (or not finite): start again on J/c.
+            match scale_to_unit(a) {
+                Some(c) => pow2 = c,
+                None => return false,
+            }
+            continue;
+        }
+        if !best_norm.is_finite() {
+            return false;
         }
         if best != step {
             for i in 0..m {
@@ -165,6 +233,7 @@ pub(crate) fn pinv_solve_qr(j: &[f64], v: &Vector6<f64>, work: &mut [f64], x: &m
                 a[i + m * c] -= s * a[i + m * step];
             }
         }
+        step += 1;
     }
     if diag[k - 1].abs() < QR_RCOND * diag[0].abs() {
         return false;
@@ -211,6 +280,10 @@ pub(crate) fn pinv_solve_qr(j: &[f64], v: &Vector6<f64>, work: &mut [f64], x: &m
         for c in 0..k {
             x[perm[c]] = z[c];
         }
+    }
+    if pow2 != 1.0 {
+        // x solved (J/c) x = V, i.e. x = c J⁺V.
+        divide_by_pow2(x, pow2);
     }
     x.iter().all(|e| e.is_finite())
 }
@@ -540,5 +613,204 @@ mod tests {
         let j = DMatrix::<f64>::identity(6, 3);
         let v = Vector6::new(1.0, f64::INFINITY, 0.0, 0.0, 0.0, 0.0);
         assert!(!pinv_solve_qr(j.as_slice(), &v, &mut work, &mut x));
+    }
+
+    /// A well-conditioned 6×3 Jacobian (σ ratios 1 : 0.97 : 0.49) and a twist, shared by the
+    /// tests below.
+    fn j63() -> DMatrix<f64> {
+        DMatrix::from_row_slice(
+            6,
+            3,
+            &[
+                0.9, -0.2, 0.3, 0.1, 0.8, -0.4, -0.3, 0.2, 0.7, 0.5, -0.6, 0.1, 0.2, 0.4, -0.9,
+                -0.7, 0.3, 0.5,
+            ],
+        )
+    }
+
+    fn twist() -> Vector6<f64> {
+        Vector6::new(0.3, -1.2, 0.5, 2.0, -0.7, 0.9)
+    }
+
+    fn solve_qr(j: &DMatrix<f64>, v: &Vector6<f64>) -> Option<DVector<f64>> {
+        let n = j.ncols();
+        let (mut work, mut x) = (vec![0.0; 6 * n], vec![0.0; n]);
+        pinv_solve_qr(j.as_slice(), v, &mut work, &mut x).then(|| DVector::from_vec(x))
+    }
+
+    fn assert_rel(x: &DVector<f64>, expected: &[f64], tol: f64, what: &str) {
+        let e = DVector::from_column_slice(expected);
+        let err = (x - &e).amax() / e.amax();
+        assert!(err < tol, "{what}: {x} vs {e}: relative error {err:e}");
+    }
+
+    /// A well-conditioned Jacobian far from unit size takes the QR path and gives J⁺V to
+    /// rounding. Unscaled, the squared column norms of the 1e-160 one were subnormal (the
+    /// step came out wrong in the fifth digit) and those of the 1e-300 and 1e200 ones 0 and
+    /// ∞ (declined).
+    #[test]
+    #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+    fn pinv_solve_qr_scales_tiny_and_huge_jacobians() {
+        // numpy 2.4.6, the pinv modern_robotics 1.1.1 calls:
+        // np.linalg.pinv(J63 * s) @ V.
+        let cases: [(f64, [f64; 3]); 4] = [
+            (
+                1.0,
+                [
+                    -0.11167157218071577,
+                    -1.3407005508408074,
+                    0.8093225391536243,
+                ],
+            ),
+            (
+                1e-160,
+                [
+                    -1.1167157218071603e159,
+                    -1.3407005508408081e160,
+                    8.0932253915362360e159,
+                ],
+            ),
+            (
+                1e-300,
+                [
+                    -1.1167157218071632e299,
+                    -1.3407005508408082e300,
+                    8.0932253915362357e299,
+                ],
+            ),
+            (
+                1e200,
+                [
+                    -1.1167157218071579e-201,
+                    -1.3407005508408078e-200,
+                    8.0932253915362441e-201,
+                ],
+            ),
+        ];
+        for (s, expected) in cases {
+            let j = j63() * s;
+            let x = solve_qr(&j, &twist()).unwrap_or_else(|| panic!("declined at scale {s:e}"));
+            assert_rel(&x, &expected, 1e-14, &format!("scale {s:e}"));
+        }
+        // Wide (7 joints): the minimum-norm solution, at unit size and at 1e-160.
+        let w = DMatrix::from_row_slice(
+            6,
+            7,
+            &[
+                -0.5, -0.4, 0.2, 0.8, -0.8, -0.2, 0.4, 0.4, 1.5, -0.6, 0.0, 0.6, -1.0, -0.4, -0.4,
+                0.2, 1.3, -0.8, -0.2, 0.4, 1.0, 1.0, -0.6, 0.0, 1.1, -1.0, -0.4, 0.2, 0.2, 0.8,
+                -0.8, -0.2, 0.9, 1.0, -0.6, -0.6, 0.0, 0.6, -1.0, -0.4, 0.7, 0.8,
+            ],
+        );
+        // numpy 2.4.6: np.linalg.pinv(W * s) @ V.
+        let wide: [(f64, [f64; 7]); 2] = [
+            (
+                1.0,
+                [
+                    1.1186977715717714,
+                    -0.2461333503158516,
+                    -0.3093145247851472,
+                    -0.4409250188034598,
+                    -1.278150616699129,
+                    0.4533328797554184,
+                    0.6091113706278084,
+                ],
+            ),
+            (
+                1e-160,
+                [
+                    1.1186977715717723e160,
+                    -2.4613335031585164e159,
+                    -3.0931452478514674e159,
+                    -4.4092501880345959e159,
+                    -1.2781506166991291e160,
+                    4.5333287975541901e159,
+                    6.0911137062780926e159,
+                ],
+            ),
+        ];
+        for (s, expected) in wide {
+            let j = &w * s;
+            let x = solve_qr(&j, &twist()).unwrap_or_else(|| panic!("wide declined at {s:e}"));
+            assert_rel(&x, &expected, 1e-13, &format!("wide, scale {s:e}"));
+        }
+    }
+
+    /// Whenever numpy's pseudo-inverse drops a singular value (σ ≤ 1e-15 σ_max) the QR path
+    /// declines, and the SVD fallback gives numpy's step: duplicate columns (two joints on
+    /// one screw), parallel ones (the same axis scaled, reversed), a column of subnormal and
+    /// tiny entries beside unit ones (a near-zero screw), one 1e-16 times the others', and a
+    /// wide Jacobian of rank 5 (seven joints without any ω_z).
+    #[test]
+    #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+    fn pinv_solve_qr_declines_rank_deficient_jacobians() {
+        let base = j63();
+        let with_col1 = |col: [f64; 6]| {
+            let mut j = base.clone();
+            j.set_column(1, &Vector6::from_column_slice(&col));
+            j
+        };
+        let c0 = base.column(0).into_owned();
+        let mut dup = base.clone();
+        dup.set_column(2, &c0);
+        let mut par = base.clone();
+        par.set_column(2, &(&c0 * -2.5));
+        let subnormal = with_col1([
+            4.286431497749850e-312,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -2.563716009921789e-69,
+        ]);
+        let denormal_only = with_col1([5e-324, 0.0, -5e-324, 0.0, 3e-320, 0.0]);
+        let tiny = with_col1([1e-170, -2e-170, 0.0, 3e-170, 0.0, 1e-170]);
+        let small = with_col1([1e-16, -2e-16, 0.0, 3e-16, 0.0, 1e-16]);
+        // numpy 2.4.6: np.linalg.pinv(J) @ V for each J (its σ_min / σ_max: 4e-17, 4e-17,
+        // 1.3e-17, 1.4e-17, 1.3e-17, 1.8e-16, all dropped).
+        let cases: [(&str, DMatrix<f64>, [f64; 3]); 6] = [
+            (
+                "duplicate",
+                dup,
+                [-0.2502632133080647, -1.82354179827332, -0.2502632133080644],
+            ),
+            (
+                "parallel",
+                par,
+                [-0.0690381278091214, -1.823541798273321, 0.1725953195228037],
+            ),
+            (
+                "subnormal",
+                subnormal,
+                [0.5016331261194815, 0.0, 1.3429564850911393],
+            ),
+            (
+                "denormal-only",
+                denormal_only,
+                [0.5016331261194816, 0.0, 1.3429564850911393],
+            ),
+            ("tiny", tiny, [0.5016331261194815, 0.0, 1.3429564850911384]),
+            (
+                "small",
+                small,
+                [
+                    0.5016331261194815,
+                    -2.908109032113945e-16,
+                    1.3429564850911384,
+                ],
+            ),
+        ];
+        for (what, j, expected) in cases {
+            assert!(
+                solve_qr(&j, &twist()).is_none(),
+                "{what}: the QR path accepted {j}"
+            );
+            let x = pinv(&j) * twist();
+            let e = DVector::from_column_slice(&expected);
+            assert!((&x - &e).amax() < 1e-13, "{what}: {x} vs {e}");
+        }
+        let mut w = DMatrix::from_fn(6, 7, |r, c| ((r * 7 + c * 3) % 11) as f64 / 5.0 - 1.0);
+        w.row_mut(2).fill(0.0);
+        assert!(solve_qr(&w, &twist()).is_none(), "rank-5 wide accepted");
     }
 }
