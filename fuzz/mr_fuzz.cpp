@@ -635,6 +635,20 @@ bool ik_solves(bool space, const arma::mat& S, const arma::mat& M, const arma::m
     return false;
   }
 }
+
+// Whether FK(θ) is fixed by the inputs to within the IK tolerances, rather than by rounding:
+// a joint turned so far that a few ulps of its angle |θᵢ|·‖Sᵢ‖ exceed min(eomg, ev) (Newton
+// steps through a Jacobian whose smallest kept singular value sits at the pseudo-inverse's
+// cut-off reach |θ| ~ 10¹⁴) has an FK, and so an ik_solves verdict, that depends on how each
+// backend rounds the angle. Such answers are not compared.
+bool fk_determined(const arma::mat& S, const arma::vec& theta, double eomg, double ev) {
+  const double tol = std::min(eomg, ev);
+  for (arma::uword i = 0; i < theta.n_elem && i < S.n_cols; ++i) {
+    const double angle = std::fabs(theta(i)) * arma::abs(S.col(i)).max();
+    if (!(16 * std::numeric_limits<double>::epsilon() * angle <= tol)) return false;
+  }
+  return true;
+}
 #else
 #define DIFF(fn, outs, expr) ((void)0)
 #endif
@@ -910,13 +924,16 @@ int run(Ctx& c, unsigned which) {
       // Newton–Raphson amplifies rounding differences wherever the Jacobian is near
       // singular or the start is far, so the two backends' iterates may part: outputs that
       // differ are accepted when either backend did not converge, or when both converged
-      // and each answer solves the task (ik_solves); the outcome (ok or the error category)
+      // and each answer solves the task (ik_solves) or has an FK that rounding decides
+      // (fk_determined); the outcome (ok or the error category)
       // is always compared, and equal answers are never questioned.
       auto ik_accept = [&](const Flat& r) {
         bool c_ok = st == MR_STATUS_OK && okout.p != nullptr && *okout.p == 1.0;
         bool cpp_ok = r.size() == 2 && r[1].size() == 1 && r[1][0] == 1.0;
         if (!(c_ok && cpp_ok)) return true;
         arma::vec c_th(o.p, o.needed), cpp_th(r[0]);
+        if (!fk_determined(A(s), c_th, eomg, ev) || !fk_determined(A(s), cpp_th, eomg, ev))
+          return true;
         return ik_solves(space, A(s), A4(m), A4(t), c_th, eomg, ev) &&
                ik_solves(space, A(s), A4(m), A4(t), cpp_th, eomg, ev);
       };
