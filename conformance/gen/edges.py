@@ -31,7 +31,7 @@ import numpy as np
 from .common import FILE_TOL, GenerationError
 from .exact import exact
 from .float64 import aba_singular, fdt_stable, independent
-from .inputs import DOC3, UR5, hat, mm, norm, pi_rot, rot
+from .inputs import DOC3, UR5, body_screws, canonical_ref, hat, mm, norm, pi_rot, rot
 from .jsonio import input_json, scaled, violation
 from .reference import SIGNATURES, call_ref
 
@@ -467,6 +467,48 @@ def gen_near_prismatic(S):
               {"Xstart": xs, "Xend": xe, "Tf": tf, "N": n, "method": method})
 
 
+def gen_ik_rank_deficient(S):
+    """IKinBody/IKinSpace on chains whose Jacobian is rank-deficient everywhere: a duplicated
+    axis, an axis parallel to another (same direction, another point: for a revolute pair the
+    columns differ, but a duplicated prismatic direction does not), and a column of subnormal
+    entries (numerically zero beside the others). The Newton step is numpy's minimum-norm
+    pseudo-inverse step; a case is kept only where the stability filter (float64.ik_stable:
+    another implementation, lstsq instead of pinv, starts 1e-12 away) finds the answer
+    independent of rounding, and only if its reference answer converged."""
+    from .float64 import ik_stable  # noqa: PLC0415
+    base = UR5["Slist"]
+    dup = np.column_stack([base[:, :3], base[:, 2], base[:, 3:]])
+    prism = np.column_stack([base, np.r_[0, 0, 0, 0, 0, 1.0], np.r_[0, 0, 0, 0, 0, 1.0]])
+    tiny = np.column_stack([base, np.r_[4.9e-324, 0, 0, 0, 0, -2.5e-310]])
+    chains = [(dup, "UR5 with joint 3 duplicated (columns 3 and 4 equal)"),
+              (prism, "UR5 plus two equal prismatic z axes"),
+              (tiny, "UR5 plus a joint whose screw is subnormal")]
+    for fn in ("IKinSpace", "IKinBody"):
+        rng = edges_rng(fn, "rank deficient")
+        check_rng = edges_rng(fn, "rank deficient check")
+        space = fn == "IKinSpace"
+        key = "Slist" if space else "Blist"
+        for Sl, name in chains:
+            screws = Sl if space else body_screws(UR5["M"], Sl)
+            kept = 0
+            for _ in range(6):
+                th = rng.uniform(-1.5, 1.5, Sl.shape[1])
+                T = canonical_ref("FKinSpace", M=UR5["M"], Slist=Sl, thetalist=th)
+                vals = _inputs(fn, {key: screws, "M": UR5["M"], "T": T,
+                                    "thetalist0": th + rng.uniform(-0.1, 0.1, len(th)),
+                                    "eomg": 1e-3, "ev": 1e-4})
+                inputs = {k: input_json(k, v) for k, v in vals.items()}
+                ref = call_ref(fn, inputs)
+                if not ref["success"] or not ik_stable(fn, inputs, ref, check_rng):
+                    S.drop(fn)
+                    continue
+                S.add(fn, f"{name}: rank-deficient Jacobian, guess within 0.1 rad",
+                      ["edge", "singular"], inputs)
+                kept += 1
+                if kept == 2:
+                    break
+
+
 def gen_edges(S):
     gen_singular(S)
     gen_nonsymmetric(S)
@@ -476,3 +518,4 @@ def gen_edges(S):
     gen_nonfinite(S)
     gen_bounds(S)
     gen_near_prismatic(S)
+    gen_ik_rank_deficient(S)
