@@ -93,7 +93,8 @@ fn boxed(robot: Robot) -> Box<mr_robot> {
 ///
 /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `urdf` or `robot_out` is NULL;
 /// `MR_STATUS_INVALID_ARGUMENT` for every malformed input of SPEC §8 (the message, from
-/// `mr_last_error`, names the element and its line). Nothing is written on failure.
+/// `mr_last_error`, names the element and its line), among them a document whose elements
+/// nest more than 64 deep (checked without recursion). Nothing is written on failure.
 ///
 /// # Safety
 ///

@@ -5,6 +5,7 @@
 // the home configuration, assign each link to the chain body it moves with, and sum the
 // inertias of each body about its centre of mass.
 #include "modern_robotics/robot.hpp"
+#include "modern_robotics/rigid_body.hpp"
 
 #include <tinyxml2.h>
 
@@ -269,8 +270,83 @@ arma::mat66 adjoint(const arma::mat44& t) {
   return a;
 }
 
+/// The deepest element nesting a URDF document may have (`<robot>` is depth 1), the Rust
+/// importer's `URDF_MAX_DEPTH` (docs/SPEC.md §8 rule 8); below tinyxml2's own limit
+/// (TINYXML2_MAX_ELEMENT_DEPTH, 100 in tinyxml2 9), so both importers accept and reject
+/// the same documents with the same message.
+constexpr std::size_t kMaxDepth = 64;
+
+/// Rejects a document nested deeper than kMaxDepth in one pass over the bytes, before
+/// tinyxml2 (which recurses once per level) parses it: start tags (`<a …>` +1, `<a …/>` 0,
+/// quoted attribute values skipped), end tags (−1); comments, CDATA sections, processing
+/// instructions and declarations (`<!…>`) hold no elements. Anything else a malformed
+/// document holds is left to tinyxml2. The same scan as the Rust importer's check_depth.
+void check_depth(const std::string& text) {
+  const std::size_t n = text.size();
+  const auto starts = [&](std::size_t at, const char* pat) {
+    return text.compare(at, std::char_traits<char>::length(pat), pat) == 0;
+  };
+  // The index just past `pat` searched from `from`, or npos.
+  const auto past = [&](std::size_t from, const char* pat) {
+    const std::size_t e = from <= n ? text.find(pat, from) : std::string::npos;
+    return e == std::string::npos ? e : e + std::char_traits<char>::length(pat);
+  };
+  const auto newlines = [&](std::size_t from, std::size_t to) {
+    const auto at = [&](std::size_t k) { return text.begin() + static_cast<std::ptrdiff_t>(k); };
+    return static_cast<std::size_t>(std::count(at(from), at(to), '\n'));
+  };
+  std::size_t i = 0, depth = 0, line = 1, counted = 0;
+  for (;;) {
+    const std::size_t start = text.find('<', i);
+    if (start == std::string::npos) return;
+    std::size_t end;
+    if (starts(start, "<!--")) {
+      end = past(start + 4, "-->");
+    } else if (starts(start, "<![CDATA[")) {
+      end = past(start + 9, "]]>");
+    } else if (starts(start, "<?")) {
+      end = past(start + 2, "?>");
+    } else if (starts(start, "<!") || starts(start, "</")) {
+      if (text[start + 1] == '/' && depth > 0) --depth;
+      end = past(start + 2, ">");
+    } else {
+      // A start tag: up to the first '>' outside a quoted attribute value.
+      char quote = 0;
+      end = std::string::npos;
+      for (std::size_t j = start + 1; j < n; ++j) {
+        const char c = text[j];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          end = j + 1;
+          break;
+        }
+      }
+      const bool empty = end != std::string::npos && end >= 2 && text[end - 2] == '/';
+      if (!empty && ++depth > kMaxDepth) {
+        line += newlines(counted, start);
+        std::size_t k = start + 1;
+        while (k < n && k - start <= 64 &&
+               std::isspace(static_cast<unsigned char>(text[k])) == 0 && text[k] != '/' &&
+               text[k] != '>')
+          ++k;
+        fail("<" + text.substr(start + 1, k - start - 1) + "> (line " + std::to_string(line) +
+             "): the elements nest " + std::to_string(depth) + " deep, more than the limit of " +
+             std::to_string(kMaxDepth));
+      }
+    }
+    if (end == std::string::npos) return;
+    line += newlines(counted, start);
+    counted = start;
+    i = end;
+  }
+}
+
 Robot import(const std::string& text, const std::string& base_name,
              const std::string& tip_name) {
+  check_depth(text);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     const char* err = doc.ErrorStr();
@@ -342,9 +418,11 @@ Robot import(const std::string& text, const std::string& base_name,
     if (movable(j.kind) || j.kind == Kind::Planar) {
       const XMLElement* a = child(e, "axis");
       if (a != nullptr) j.axis = triple(a, "xyz", j.axis);
-      const double norm = arma::norm(j.axis);
-      if (norm == 0.0) fail(j.at + ": the joint axis is zero");
-      j.axis /= norm;
+      // Scale-safe (SPEC §6 rule 3, mr::Normalize): `1e200 0 0` and `5e-324 0 0` are
+      // `1 0 0`; only an axis whose every component is exactly 0 has no direction (each
+      // number is checked finite).
+      if (!arma::any(j.axis != 0.0)) fail(j.at + ": the joint axis is zero");
+      j.axis = Normalize(arma::vec(j.axis));
     }
     const XMLElement* l = child(e, "limit");
     const bool needs = j.kind == Kind::Revolute || j.kind == Kind::Prismatic;

@@ -163,3 +163,86 @@ TEST_CASE("RobotFromURDF: continuous joints are unbounded; default and explicit 
   CHECK(panda.dof() == 7);
   CHECK(panda.base == "panda_link0");
 }
+
+namespace {
+
+std::string repeat(const std::string& s, std::size_t n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+/// one_dof.urdf with <x> nested inside <robot> so that the deepest element is at `depth`
+/// (<robot> is depth 1).
+std::string nested(std::size_t depth) {
+  return replace(slurp(kDir + "one_dof.urdf"), "</robot>",
+                 repeat("<x>", depth - 1) + repeat("</x>", depth - 1) + "</robot>");
+}
+
+}  // namespace
+
+TEST_CASE("RobotFromURDF: the element nesting limit is 64, as in the Rust importer", "[urdf]") {
+  const mr::Robot want = mr::RobotFromURDF(kDir + "one_dof.urdf");
+  const mr::Robot r = mr::RobotFromURDF(nested(64));
+  CHECK(arma::abs(r.Slist - want.Slist).max() == 0);
+  CHECK(arma::abs(r.Glist.at(0) - want.Glist.at(0)).max() == 0);
+  // Siblings, empty elements, and markup in comments, CDATA, processing instructions and
+  // quoted attribute values are not levels.
+  const std::string noise = repeat("<e/><e></e>", 1000) + "<!-- " + repeat("<x>", 1000) +
+                            " --><y a=\"x>\" b='/>'><![CDATA[" + repeat("<x>", 1000) +
+                            "]]></y>";
+  // (tinyxml2 takes a processing instruction only among the leading declarations.)
+  CHECK(mr::RobotFromURDF(replace(replace(nested(63), "</robot>", noise + "</robot>"),
+                                  "?>", "?><?pi <x> ?>"))
+            .dof() == 1);
+  const std::string msg =
+      "RobotFromURDF: <x> (line 25): the elements nest 65 deep, more than the limit of 64";
+  for (std::size_t depth : {65, 5000, 30000}) {
+    CAPTURE(depth);
+    CHECK_THROWS_AS(mr::RobotFromURDF(nested(depth)), mr::invalid_value);
+    CHECK_THROWS_WITH(mr::RobotFromURDF(nested(depth)), msg);
+  }
+  // A "/>" inside a quoted attribute value does not make the element empty.
+  CHECK_THROWS_WITH(
+      mr::RobotFromURDF(replace(nested(64), "<x></x>", "<x><x a=\"/>\" b='/>'></x></x>")), msg);
+  CHECK_THROWS_WITH(mr::RobotFromURDF("<robot name=\"r\"><link name=\"a\"/>" +
+                                      repeat("<x>", 30000) + repeat("</x>", 30000) + "</robot>"),
+                    Catch::Contains("(line 1)") && Catch::Contains("limit of 64"));
+  CHECK_THROWS_WITH(
+      mr::RobotFromURDF("<robot name=\"r\">\n" + repeat("<x>", 63) + "\n<deep attr=\"v\">\n"),
+      Catch::Contains("<deep> (line 3): the elements nest 65 deep"));
+}
+
+TEST_CASE("RobotFromURDF normalises the joint axis scale-safely, as the Rust importer",
+          "[urdf]") {
+  const std::string base = slurp(kDir + "one_dof.urdf");
+  const mr::Robot want = mr::RobotFromURDF(base);
+  const auto with_axis = [&](const std::string& xyz) {
+    return mr::RobotFromURDF(
+        replace(base, "<axis xyz=\"1 0 0\"/>", "<axis xyz=\"" + xyz + "\"/>"));
+  };
+  for (const char* xyz :
+       {"1e200 0 0", "1e-200 0 0", "5e-324 0 0", "1.7976931348623157e308 0 0"}) {
+    CAPTURE(xyz);
+    const mr::Robot r = with_axis(xyz);
+    CHECK(arma::abs(r.Slist - want.Slist).max() == 0);
+    CHECK(arma::abs(r.Blist - want.Blist).max() == 0);
+  }
+  const arma::mat ref34 = with_axis("3 4 0").Slist;
+  for (const char* xyz : {"3e300 4e300 0", "3e-320 4e-320 0"}) {
+    CAPTURE(xyz);
+    CHECK(arma::abs(with_axis(xyz).Slist - ref34).max() < 1e-15);
+  }
+  for (const char* xyz : {"0 0 0", "-0 0 -0"}) {
+    CAPTURE(xyz);
+    CHECK_THROWS_AS(with_axis(xyz), mr::invalid_value);
+    CHECK_THROWS_WITH(with_axis(xyz), Catch::Contains("the joint axis is zero"));
+  }
+}

@@ -222,8 +222,8 @@ class Robot:
                   lock: Optional[Mapping[str, Real]] = None) -> "Robot":
         """The chain base -> tip (defaults: the root link, the single leaf below it) of a
         URDF document; lock holds joints off the chain at the given values (default 0).
-        Raises InvalidArgument (naming element and line) for a malformed document,
-        TypeError if text is not a str."""
+        Raises InvalidArgument (naming element and line) for a malformed document
+        (including elements nested more than 64 deep), TypeError if text is not a str."""
     @staticmethod
     def from_urdf_file(path: str | os.PathLike[str], base: Optional[str] = None,
                        tip: Optional[str] = None,

@@ -149,7 +149,8 @@ impl PyRobot {
     /// joints off the chain (fingers, a second arm) to the values they are held at
     /// (default 0). Raises InvalidArgument naming the element and its line for a
     /// malformed document (not XML, an unknown link, a cycle, a floating joint on the
-    /// chain, a revolute joint without <limit>, ...), TypeError if text is not a str.
+    /// chain, a revolute joint without <limit>, elements nested more than 64 deep, ...),
+    /// TypeError if text is not a str.
     #[staticmethod]
     #[pyo3(signature = (text, base=None, tip=None, lock=None))]
     fn from_urdf(

@@ -2,7 +2,7 @@
 //! defaults and options, values computed by hand, and the UR5 against the capstone's
 //! parameters. (The Pinocchio comparisons live in the conformance fixtures, fixtures/urdf/.)
 
-use modern_robotics::{FKinSpace, JointType, Robot, UrdfOptions};
+use modern_robotics::{FKinSpace, JointType, Robot, UrdfOptions, URDF_MAX_DEPTH};
 use nalgebra::{DVector, Matrix3, Matrix4, Rotation3, Vector3};
 use std::path::PathBuf;
 
@@ -487,4 +487,124 @@ fn ur5_agrees_with_the_capstone_parameters() {
         .flat_map(|g| g.transpose().as_slice().to_vec())
         .collect();
     assert!(max_diff(&gl, &flat(&capstone["Glist"])) < 1e-12);
+}
+
+/// one_dof.urdf with `<x>` nested inside `<robot>` so that the deepest element is at
+/// `depth` (`<robot>` is depth 1).
+fn nested(depth: usize) -> String {
+    let open = "<x>".repeat(depth - 1);
+    let close = "</x>".repeat(depth - 1);
+    read("one_dof.urdf").replace("</robot>", &format!("{open}{close}</robot>"))
+}
+
+/// Runs `f` on a thread with a 256 KiB stack (roxmltree needs ~6 KiB per level in a debug
+/// build, so a recursive parse of 30000 levels would overflow it many times over).
+fn on_small_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
+    std::thread::Builder::new()
+        .stack_size(256 * 1024)
+        .spawn(f)
+        .unwrap()
+        .join()
+        .unwrap()
+}
+
+#[test]
+fn nesting_up_to_the_depth_limit_is_accepted() {
+    assert_eq!(URDF_MAX_DEPTH, 64);
+    let r = Robot::from_urdf(&nested(URDF_MAX_DEPTH), None, None).unwrap();
+    let want = Robot::from_urdf(&read("one_dof.urdf"), None, None).unwrap();
+    assert_eq!(r, want);
+    // Only nesting counts: many siblings, empty elements, and markup inside comments, CDATA,
+    // processing instructions and quoted attribute values are not levels.
+    let noise = format!(
+        "{}<!-- {} --><y a=\"x>\" b='/>'><![CDATA[{}]]></y>",
+        "<e/><e></e>".repeat(1000),
+        "<x>".repeat(1000),
+        "<x>".repeat(1000)
+    );
+    // (The processing instruction among the leading declarations: tinyxml2 takes it only
+    // there.)
+    let text = nested(URDF_MAX_DEPTH - 1)
+        .replace("</robot>", &format!("{noise}</robot>"))
+        .replacen("?>", "?><?pi <x> ?>", 1);
+    assert_eq!(Robot::from_urdf(&text, None, None).unwrap(), want);
+}
+
+#[test]
+fn nesting_deeper_than_the_limit_is_rejected_without_recursing() {
+    for depth in [URDF_MAX_DEPTH + 1, 5_000, 30_000] {
+        let text = nested(depth);
+        let e = on_small_stack(move || Robot::from_urdf(&text, None, None).unwrap_err());
+        assert_eq!(e.category(), "invalid_argument", "{depth}");
+        let msg = e.to_string();
+        assert_eq!(
+            msg,
+            "RobotFromURDF: <x> (line 25): the elements nest 65 deep, more than the limit of 64",
+            "{depth}"
+        );
+    }
+    // The brief's document: nothing but a link and 30000 levels.
+    let text = format!(
+        "<robot name=\"r\"><link name=\"a\"/>{}{}</robot>",
+        "<x>".repeat(30_000),
+        "</x>".repeat(30_000)
+    );
+    let e = on_small_stack(move || Robot::from_urdf(&text, None, None).unwrap_err());
+    assert!(e.to_string().contains("(line 1)"), "{e}");
+    assert!(e.to_string().contains("limit of 64"), "{e}");
+    // A "/>" inside a quoted attribute value does not make the element empty.
+    let text = nested(URDF_MAX_DEPTH).replace("<x></x>", "<x><x a=\"/>\" b='/>'></x></x>");
+    let e = Robot::from_urdf(&text, None, None).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("<x> (line 25): the elements nest 65 deep"),
+        "{e}"
+    );
+    // The line is that of the first element too deep, its name as written.
+    let text = format!(
+        "<robot name=\"r\">\n{}\n<deep attr=\"v\">\n",
+        "<x>".repeat(URDF_MAX_DEPTH - 1)
+    );
+    let e = Robot::from_urdf(&text, None, None).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("<deep> (line 3): the elements nest 65 deep"),
+        "{e}"
+    );
+}
+
+#[test]
+fn joint_axis_is_normalised_scale_safely() {
+    let base = read("one_dof.urdf");
+    let want = Robot::from_urdf(&base, None, None).unwrap();
+    for xyz in [
+        "1e200 0 0",
+        "1e-200 0 0",
+        "5e-324 0 0",
+        "1.7976931348623157e308 0 0",
+    ] {
+        let text = base.replace("<axis xyz=\"1 0 0\"/>", &format!("<axis xyz=\"{xyz}\"/>"));
+        let r = Robot::from_urdf(&text, None, None).unwrap_or_else(|e| panic!("{xyz}: {e}"));
+        assert_eq!(r.slist(), want.slist(), "{xyz}");
+        assert_eq!(r, want, "{xyz}");
+    }
+    // Large and tiny axes off a coordinate direction normalise like (3, 4, 0).
+    let unit = |xyz: &str| {
+        let text = base.replace("<axis xyz=\"1 0 0\"/>", &format!("<axis xyz=\"{xyz}\"/>"));
+        Robot::from_urdf(&text, None, None).unwrap().slist().clone()
+    };
+    let ref34 = unit("3 4 0");
+    for xyz in ["3e300 4e300 0", "3e-320 4e-320 0"] {
+        assert!(
+            max_diff(unit(xyz).as_slice(), ref34.as_slice()) < 1e-15,
+            "{xyz}"
+        );
+    }
+    // Only an axis whose every component is exactly 0 is zero.
+    for xyz in ["0 0 0", "-0 0 -0"] {
+        let text = base.replace("<axis xyz=\"1 0 0\"/>", &format!("<axis xyz=\"{xyz}\"/>"));
+        let e = Robot::from_urdf(&text, None, None).unwrap_err();
+        assert_eq!(e.category(), "invalid_argument");
+        assert!(e.to_string().contains("the joint axis is zero"), "{e}");
+    }
 }

@@ -52,7 +52,8 @@ struct Robot {
 /// \param[in] base the base link ("" = the root link)
 /// \param[in] tip the tip link ("" = the single leaf below the base)
 /// \throws mr::invalid_value (a std::invalid_argument) naming the element and its line for
-///         every malformed input of SPEC §8, or if the file cannot be read.
+///         every malformed input of SPEC §8 (including elements nested more than 64
+///         deep, checked before tinyxml2 parses), or if the file cannot be read.
 Robot RobotFromURDF(const std::string& text_or_path, const std::string& base = "",
                     const std::string& tip = "");
 

@@ -47,7 +47,7 @@
 mod json;
 mod urdf;
 
-pub use urdf::UrdfOptions;
+pub use urdf::{UrdfOptions, URDF_MAX_DEPTH};
 
 use crate::error::{Error, Result};
 use crate::model::Model;
@@ -129,11 +129,13 @@ impl Robot {
     /// # Errors
     ///
     /// [`Error::InvalidArgument`] naming the element (and its line) for every malformed
-    /// input listed in `docs/SPEC.md` ("Robots from URDF"): not XML, no `<robot>`, an unknown
+    /// input listed in `docs/SPEC.md` ("Robots from URDF"): not XML, elements nested deeper
+    /// than [`URDF_MAX_DEPTH`] (checked without recursion), no `<robot>`, an unknown
     /// link, a link with two parents, a cycle, a base or tip that is not found, a tip not
     /// below the base, several leaves when no tip is given, a floating, planar or mimic
     /// joint on the chain, a revolute or prismatic joint without `<limit>`, `lower > upper`,
-    /// a zero axis, a negative mass, an inertia that is not positive semi-definite or breaks
+    /// an axis whose components are all exactly 0 (any other finite axis is normalised
+    /// scale-safely), a negative mass, an inertia that is not positive semi-definite or breaks
     /// the triangle inequality, an attribute that is not a finite number.
     pub fn from_urdf(text: &str, base: Option<&str>, tip: Option<&str>) -> Result<Robot> {
         let mut opts = UrdfOptions::new();

@@ -11,10 +11,19 @@
 use super::{JointType, Robot, URDF_GRAVITY};
 use crate::error::{Error, Result};
 use crate::rigid_body::{adjoint, rp_to_trans, trans_inv};
+use crate::spatial::unit;
 use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, SymmetricEigen, Vector3, Vector6};
 
 /// The function name carried by every import error.
 pub(crate) const FUNCTION: &str = "RobotFromURDF";
+
+/// The deepest element nesting a URDF document may have (`<robot>` is depth 1, a
+/// `<link>` 2, its `<visual>` 3, …; real URDFs stay below 10). Deeper documents are
+/// `invalid_argument` before any XML parser sees them (`docs/SPEC.md` §8 rule 8): roxmltree
+/// (like tinyxml2) parses elements recursively, so an unbounded depth overflows the
+/// stack. At 64 levels roxmltree needs about 45 KiB of stack in a release build and 380 KiB
+/// in a debug build; the C++ importer checks the same limit (tinyxml2's own is 100).
+pub const URDF_MAX_DEPTH: usize = 64;
 
 /// How to cut a chain out of a URDF tree: base and tip links, and the values at which the
 /// joints off the chain are held.
@@ -430,12 +439,13 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
             if let Some(a) = child(doc, node, "axis")? {
                 axis = triple(doc, a, "xyz", axis)?;
             }
-            let norm = axis.norm();
-            // NaN cannot occur (every number is checked finite), so this is norm == 0.
-            if norm == 0.0 {
+            // Scale-safe (docs/SPEC.md §6 rule 3): `1e200 0 0` and `5e-324 0 0` are `1 0 0`;
+            // only an axis whose every component is exactly 0 has no direction (each number
+            // is checked finite, so no NaN reaches here).
+            let raw = axis;
+            if !unit(raw.as_slice(), axis.as_mut_slice()) {
                 return Err(err(format!("{at}: the joint axis is zero")));
             }
-            axis /= norm;
         }
         if let Some(l) = child(doc, node, "limit")? {
             let lower = opt_number(doc, l, "lower")?.unwrap_or(0.0);
@@ -552,7 +562,86 @@ fn motion(kind: Kind, axis: &Vector3<f64>, q: f64) -> Matrix4<f64> {
     }
 }
 
+/// Rejects a document nested deeper than [`URDF_MAX_DEPTH`], in one pass over the bytes
+/// without recursion, before roxmltree (which recurses once per level) parses it.
+///
+/// It tracks only what can change the depth: start tags (`<a …>` +1, `<a …/>` 0, quoted
+/// attribute values skipped), end tags (−1), and comments, CDATA sections, processing
+/// instructions and declarations (`<!…>`), which hold no elements. It never rejects a
+/// document for anything else: whatever it misreads in a malformed document is then
+/// roxmltree's error, and it never counts fewer levels than an XML parser nests.
+fn check_depth(text: &str) -> Result<()> {
+    let b = text.as_bytes();
+    let find = |from: usize, pat: &[u8]| -> Option<usize> {
+        b.get(from..)?
+            .windows(pat.len())
+            .position(|w| w == pat)
+            .map(|k| from + k)
+    };
+    let (mut i, mut depth, mut line, mut counted) = (0usize, 0usize, 1usize, 0usize);
+    while let Some(k) = b[i..].iter().position(|&c| c == b'<') {
+        let start = i + k;
+        let rest = &b[start..];
+        // The end of this markup: the index just past it, or the end of the text.
+        let end = if rest.starts_with(b"<!--") {
+            find(start + 4, b"-->").map(|e| e + 3)
+        } else if rest.starts_with(b"<![CDATA[") {
+            find(start + 9, b"]]>").map(|e| e + 3)
+        } else if rest.starts_with(b"<?") {
+            find(start + 2, b"?>").map(|e| e + 2)
+        } else if rest.starts_with(b"<!") || rest.starts_with(b"</") {
+            if rest[1] == b'/' {
+                depth = depth.saturating_sub(1);
+            }
+            find(start + 2, b">").map(|e| e + 1)
+        } else {
+            // A start tag: up to the first '>' outside a quoted attribute value.
+            let mut quote = None;
+            let mut e = None;
+            for (j, &c) in rest.iter().enumerate().skip(1) {
+                match (quote, c) {
+                    (Some(q), _) if c == q => quote = None,
+                    (Some(_), _) => {}
+                    (None, b'"' | b'\'') => quote = Some(c),
+                    (None, b'>') => {
+                        e = Some(start + j + 1);
+                        break;
+                    }
+                    _ => {}
+                }
+            }
+            let empty = e.is_some_and(|e| e >= 2 && b[e - 2] == b'/');
+            if !empty {
+                depth += 1;
+                if depth > URDF_MAX_DEPTH {
+                    line += b[counted..start].iter().filter(|&&c| c == b'\n').count();
+                    let name: String = text[start + 1..]
+                        .chars()
+                        .take_while(|c| !c.is_whitespace() && *c != '/' && *c != '>')
+                        .take(64)
+                        .collect();
+                    return Err(err(format!(
+                        "<{name}> (line {line}): the elements nest {depth} deep, more than \
+                         the limit of {URDF_MAX_DEPTH}"
+                    )));
+                }
+            }
+            e
+        };
+        match end {
+            Some(e) => {
+                line += b[counted..start].iter().filter(|&&c| c == b'\n').count();
+                counted = start;
+                i = e;
+            }
+            None => break,
+        }
+    }
+    Ok(())
+}
+
 pub(crate) fn import(text: &str, opts: &UrdfOptions) -> Result<Robot> {
+    check_depth(text)?;
     let doc = roxmltree::Document::parse(text).map_err(|e| err(format!("not XML: {e}")))?;
     let tree = parse(&doc)?;
     let nl = tree.links.len();
