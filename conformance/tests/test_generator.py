@@ -56,17 +56,23 @@ def test_error_defect_must_make_the_reference_fail(suite):
                     defect=True)
 
 
-def test_ik_stability_filter_rejects_a_wandering_case():
-    """A far unreachable target for the full UR5: the Newton iterates depend on the last
-    bits, so the case must not be kept."""
+def wandering_ur5_target():
+    """IKinSpace inputs: a target twice beyond the UR5's reach, started at the joint values
+    of the unscaled pose; the Newton iterates wander, so they depend on the last bits."""
     rng = np.random.default_rng(5)
     robot = gi.UR5
     th = gi.rand_theta(rng, 6, 2.0)
     T = mr.FKinSpace(robot["M"], robot["Slist"], th)
     T[:3, 3] *= 2.0
-    inputs = {k: jsonio.input_json(k, v) for k, v in
-              {"Slist": robot["Slist"], "M": robot["M"], "T": T, "thetalist0": th,
-               "eomg": 1e-3, "ev": 1e-4}.items()}
+    return {k: jsonio.input_json(k, v) for k, v in
+            {"Slist": robot["Slist"], "M": robot["M"], "T": T, "thetalist0": th,
+             "eomg": 1e-3, "ev": 1e-4}.items()}
+
+
+def test_ik_stability_filter_rejects_a_wandering_case():
+    """A far unreachable target for the full UR5: the Newton iterates depend on the last
+    bits, so the case must not be kept."""
+    inputs = wandering_ur5_target()
     ref = reference.call_ref("IKinSpace", inputs)
     assert ref["success"] is False
     assert not float64.ik_stable("IKinSpace", inputs, ref, np.random.default_rng(1))
@@ -198,14 +204,7 @@ def test_the_kernels_really_differ():
     iterates depend on the last bits, ends elsewhere under at least two of them, while the
     canonical answer is the same on every call."""
     from gen import oracle  # noqa: PLC0415
-    rng = np.random.default_rng(5)
-    robot = gi.UR5
-    th = gi.rand_theta(rng, 6, 2.0)
-    T = mr.FKinSpace(robot["M"], robot["Slist"], th)
-    T[:3, 3] *= 2.0
-    inputs = {k: jsonio.input_json(k, v) for k, v in
-              {"Slist": robot["Slist"], "M": robot["M"], "T": T, "thetalist0": th,
-               "eomg": 1e-3, "ev": 1e-4}.items()}
+    inputs = wandering_ur5_target()
     answers = [v["thetalist"] for _, v in oracle.evaluate("IKinSpace", inputs)]
     assert len(oracle.kernel_names()) >= 2
     assert len({tuple(a) for a in answers}) >= 2
