@@ -13,10 +13,10 @@ process starts:
 * ``NPY_DISABLE_CPU_FEATURES``: numpy's dispatch targets to leave unused;
 * ``GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX,-AVX2,-FMA,...``: libm's SSE2 code.
 
-The generator evaluates the reference only in worker processes started with one of the fixed
-:data:`KERNELS` (``oracle``): the first, :data:`CANONICAL` (the SSE3 kernel every x86-64
-processor runs, numpy's baseline loops, libm's SSE2 code), gives every value written to a
-file; the others are evaluated beside it, and a case is kept only if it is classified the
+The generator evaluates the reference only in worker processes, one per entry of the fixed
+list ``_X86_KERNELS`` (``kernel_envs``, ``oracle``): the first, the canonical one (the SSE3
+kernel every x86-64 processor runs, numpy's baseline loops, libm's SSE2 code), gives every
+value written to a file; the others are evaluated beside it, and a case is kept only if it is classified the
 same under each of them (``suite``). The set is fixed, not "this machine's default", so the
 decisions are the same on every processor that can run all of them (every x86-64 processor
 since 2013: AVX2 and FMA). The generator's own process is pinned to the canonical settings
