@@ -291,11 +291,7 @@ void check_depth(const std::string& text) {
     const std::size_t e = from <= n ? text.find(pat, from) : std::string::npos;
     return e == std::string::npos ? e : e + std::char_traits<char>::length(pat);
   };
-  const auto newlines = [&](std::size_t from, std::size_t to) {
-    const auto at = [&](std::size_t k) { return text.begin() + static_cast<std::ptrdiff_t>(k); };
-    return static_cast<std::size_t>(std::count(at(from), at(to), '\n'));
-  };
-  std::size_t i = 0, depth = 0, line = 1, counted = 0;
+  std::size_t i = 0, depth = 0;
   for (;;) {
     const std::size_t start = text.find('<', i);
     if (start == std::string::npos) return;
@@ -326,7 +322,9 @@ void check_depth(const std::string& text) {
       }
       const bool empty = end != std::string::npos && end >= 2 && text[end - 2] == '/';
       if (!empty && ++depth > kMaxDepth) {
-        line += newlines(counted, start);
+        const std::size_t line =
+            1 + static_cast<std::size_t>(std::count(
+                    text.begin(), text.begin() + static_cast<std::ptrdiff_t>(start), '\n'));
         std::size_t k = start + 1;
         while (k < n && k - start <= 64 &&
                std::isspace(static_cast<unsigned char>(text[k])) == 0 && text[k] != '/' &&
@@ -338,8 +336,6 @@ void check_depth(const std::string& text) {
       }
     }
     if (end == std::string::npos) return;
-    line += newlines(counted, start);
-    counted = start;
     i = end;
   }
 }

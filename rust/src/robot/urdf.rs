@@ -578,7 +578,7 @@ fn check_depth(text: &str) -> Result<()> {
             .position(|w| w == pat)
             .map(|k| from + k)
     };
-    let (mut i, mut depth, mut line, mut counted) = (0usize, 0usize, 1usize, 0usize);
+    let (mut i, mut depth) = (0usize, 0usize);
     while let Some(k) = b[i..].iter().position(|&c| c == b'<') {
         let start = i + k;
         let rest = &b[start..];
@@ -614,7 +614,7 @@ fn check_depth(text: &str) -> Result<()> {
             if !empty {
                 depth += 1;
                 if depth > URDF_MAX_DEPTH {
-                    line += b[counted..start].iter().filter(|&&c| c == b'\n').count();
+                    let line = 1 + b[..start].iter().filter(|&&c| c == b'\n').count();
                     let name: String = text[start + 1..]
                         .chars()
                         .take_while(|c| !c.is_whitespace() && *c != '/' && *c != '>')
@@ -629,11 +629,7 @@ fn check_depth(text: &str) -> Result<()> {
             e
         };
         match end {
-            Some(e) => {
-                line += b[counted..start].iter().filter(|&&c| c == b'\n').count();
-                counted = start;
-                i = e;
-            }
+            Some(e) => i = e,
             None => break,
         }
     }
