@@ -243,6 +243,21 @@ mod tests {
         assert!(err <= tol, "{what}: {theta} vs {e}: error {err:e}");
     }
 
+    /// IKinSpace and IKinBody on the same list (the two forms coincide for M = I), labelled.
+    fn both_forms(
+        list: &DMatrix<f64>,
+        m: &Matrix4<f64>,
+        t: &Matrix4<f64>,
+        theta0: &DVector<f64>,
+        eomg: f64,
+        ev: f64,
+    ) -> [(&'static str, (DVector<f64>, bool)); 2] {
+        [
+            ("space", ikin_space(list, m, t, theta0, eomg, ev).unwrap()),
+            ("body", ikin_body(list, m, t, theta0, eomg, ev).unwrap()),
+        ]
+    }
+
     /// Three prismatic joints whose screws are 1e-160 long: the Jacobian is well conditioned
     /// but tiny, so the QR step must scale it (unscaled, its squared column norms were
     /// subnormal and the step wrong in the fifth digit; the Newton loop then needs more
@@ -265,16 +280,7 @@ mod tests {
             5.2083333333333333e159,
         ];
         let m = Matrix4::identity();
-        for (what, (theta, ok)) in [
-            (
-                "space",
-                ikin_space(&list, &m, &t, &theta0, 1e-6, 1e-6).unwrap(),
-            ),
-            (
-                "body",
-                ikin_body(&list, &m, &t, &theta0, 1e-6, 1e-6).unwrap(),
-            ),
-        ] {
+        for (what, (theta, ok)) in both_forms(&list, &m, &t, &theta0, 1e-6, 1e-6) {
             assert!(ok, "{what}");
             assert_close(&(theta / 1e159), &expected.map(|e| e / 1e159), 1e-14, what);
         }
@@ -312,16 +318,7 @@ mod tests {
         // modern_robotics 1.1.1: IKinSpace / IKinBody(list, I, T, zeros(4), 1e-9, 1e-9), both
         // [0.5, 0.6500000000000001, 0.6500000000000001, 0.2] after 2 steps.
         let expected = [0.5, 0.6500000000000001, 0.6500000000000001, 0.2];
-        for (what, (theta, ok)) in [
-            (
-                "space",
-                ikin_space(&list, &m, &t, &theta0, 1e-9, 1e-9).unwrap(),
-            ),
-            (
-                "body",
-                ikin_body(&list, &m, &t, &theta0, 1e-9, 1e-9).unwrap(),
-            ),
-        ] {
+        for (what, (theta, ok)) in both_forms(&list, &m, &t, &theta0, 1e-9, 1e-9) {
             assert!(ok, "{what}");
             assert_close(&theta, &expected, 1e-12, what);
         }
