@@ -76,7 +76,7 @@ def gen_simulatecontrol(S):
         if not fdt_stable(fn, inputs, ref, check_rng):
             S.drop(fn)
             return
-        S.add(fn, comment, flags, inputs, ref=ref)
+        S.add(fn, comment, flags, inputs)
 
     # The docstring example, N = 100.
     thetalist = np.array([0.1, 0.1, 0.1])

@@ -36,7 +36,7 @@ def gen_ik(S, fn):
         if not ik_stable(fn, inputs, ref, check_rng):
             S.drop(fn)
             return False
-        S.add(fn, comment, flags, inputs, ref=ref)
+        S.add(fn, comment, flags, inputs)
         return True
 
     doc_T = np.array([[0, 1, 0, -5], [1, 0, 0, 4], [0, 0, -1, 1.6858], [0, 0, 0, 1]], float)

@@ -212,7 +212,7 @@ def gen_fdtraj(S):
         if not fdt_stable(fn, inputs, ref, check_rng):
             S.drop(fn)
             return
-        S.add(fn, comment, flags, inputs, ref=ref)
+        S.add(fn, comment, flags, inputs)
 
     taumat = np.array([[3.63, -6.58, -5.57], [3.74, -5.55, -5.5], [4.31, -0.68, -5.19],
                        [5.18, 5.63, -4.31], [5.85, 8.17, -2.59], [5.78, 2.79, -1.7],

@@ -29,14 +29,13 @@ class Suite:
         ordered.update(case)
         self.cases[fn].append(ordered)
 
-    def add(self, fn, comment, flags, inputs, tol=None, mode="ref", ref=None, expected=None,
+    def add(self, fn, comment, flags, inputs, tol=None, mode="ref", expected=None,
             must_differ=True):
         """An ordinary case (mode "ref"), a case that must be a reference defect ("defect")
         or a case classified by comparing the reference with the exact value ("auto").
         ``expected``, if given, replaces exact() as the exact value of a "defect" case.
         Mode "beyond": ``expected`` (required) follows a decision of docs/SPEC.md; see
-        beyond(). ``ref``, if given, must be call_ref(fn, inputs) (the caller has looked at
-        it already).
+        beyond().
 
         The reference is evaluated under every kernel (oracle.py): the canonical answer is
         the one written, and the case is kept only if every kernel's answer gets the same
