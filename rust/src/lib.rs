@@ -197,7 +197,7 @@ pub use control::textbook::*;
 pub use dynamics::textbook::*;
 pub use trajectory::textbook::*;
 
-pub use robot::{JointType, Robot, UrdfOptions, URDF_MAX_DEPTH};
+pub use robot::{InertiaCheck, JointType, Robot, UrdfOptions, URDF_MAX_DEPTH, URDF_MAX_FILE_BYTES};
 
 pub use control::{computed_torque, simulate_control};
 pub use dynamics::{

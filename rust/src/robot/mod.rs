@@ -47,9 +47,11 @@
 mod json;
 mod urdf;
 
-pub use urdf::{UrdfOptions, URDF_MAX_DEPTH};
+pub use urdf::{InertiaCheck, UrdfOptions, URDF_MAX_DEPTH, URDF_MAX_FILE_BYTES};
 
-use crate::error::{Error, Result};
+#[cfg(doc)]
+use crate::error::Error;
+use crate::error::Result;
 use crate::model::Model;
 use nalgebra::{DMatrix, Matrix4, Matrix6, Vector3};
 
@@ -170,14 +172,30 @@ impl Robot {
         base: Option<&str>,
         tip: Option<&str>,
     ) -> Result<Robot> {
-        let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Error::invalid(
-                urdf::FUNCTION,
-                format!("cannot read {}: {e}", path.display()),
-            )
-        })?;
-        Robot::from_urdf(&text, base, tip)
+        let mut opts = UrdfOptions::new();
+        if let Some(b) = base {
+            opts = opts.base(b);
+        }
+        if let Some(t) = tip {
+            opts = opts.tip(t);
+        }
+        Robot::from_urdf_file_with(path, &opts)
+    }
+
+    /// Reads the URDF file at `path` and imports it as [`Robot::from_urdf_with`] does.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidArgument`] if the path is not a regular file (a directory, a FIFO, a
+    /// device: looked at before opening, so it never blocks), is larger than
+    /// [`URDF_MAX_FILE_BYTES`], cannot be read or is not UTF-8, and every error of
+    /// [`Robot::from_urdf_with`].
+    pub fn from_urdf_file_with(
+        path: impl AsRef<std::path::Path>,
+        options: &UrdfOptions,
+    ) -> Result<Robot> {
+        let text = urdf::read_file(path.as_ref())?;
+        urdf::import(&text, options)
     }
 
     /// The robot's name (the `name` attribute of `<robot>`).

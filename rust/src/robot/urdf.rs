@@ -9,10 +9,12 @@
 //!    and sum the inertias of each body about its centre of mass.
 
 use super::{JointType, Robot, URDF_GRAVITY};
+use crate::checks::fmt_g;
 use crate::error::{Error, Result};
 use crate::rigid_body::{adjoint, rp_to_trans, trans_inv};
 use crate::spatial::unit;
 use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, SymmetricEigen, Vector3, Vector6};
+use std::collections::HashMap;
 
 /// The function name carried by every import error.
 pub(crate) const FUNCTION: &str = "RobotFromURDF";
@@ -25,13 +27,110 @@ pub(crate) const FUNCTION: &str = "RobotFromURDF";
 /// in a debug build; the C++ importer checks the same limit (tinyxml2's own is 100).
 pub const URDF_MAX_DEPTH: usize = 64;
 
-/// How to cut a chain out of a URDF tree: base and tip links, and the values at which the
-/// joints off the chain are held.
+/// The largest URDF file `Robot::from_urdf_file` reads: 64 MiB (`docs/SPEC.md` §8 rule 11).
+pub const URDF_MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// Reads the text of the URDF file at `path` within the limits of `docs/SPEC.md` §8 rule 11,
+/// as `Robot::from_urdf_file` does.
+///
+/// The path's metadata (symbolic links followed) is looked at before the file is opened, so
+/// a directory, a FIFO, a socket or a device is refused without blocking; a file larger
+/// than [`URDF_MAX_FILE_BYTES`] is refused before it is read, and the read stops at the
+/// limit if the file grows meanwhile.
+///
+/// # Errors
+///
+/// The operating system's error (`raw_os_error()` set) when the path does not exist or the
+/// file cannot be opened or read; an error of kind [`std::io::ErrorKind::InvalidInput`]
+/// whose message is the importer's (`"<path> is not a regular file"`, `"<path> is N bytes,
+/// more than the limit of 67108864 (64 MiB)"`) for a path that is not a regular file or a
+/// file that is too large, and of kind [`std::io::ErrorKind::InvalidData`] for a file that
+/// is not UTF-8 text.
+pub fn read_urdf_file(path: &std::path::Path) -> std::io::Result<String> {
+    use std::io::{Error as IoError, ErrorKind, Read};
+    let refuse = |kind: ErrorKind, m: String| IoError::new(kind, m);
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        return Err(refuse(
+            ErrorKind::InvalidInput,
+            format!("{} is not a regular file", path.display()),
+        ));
+    }
+    let too_large = |size: String| {
+        refuse(
+            ErrorKind::InvalidInput,
+            format!(
+                "{} is {size} bytes, more than the limit of {URDF_MAX_FILE_BYTES} (64 MiB)",
+                path.display()
+            ),
+        )
+    };
+    if meta.len() > URDF_MAX_FILE_BYTES {
+        return Err(too_large(meta.len().to_string()));
+    }
+    let file = std::fs::File::open(path)?;
+    // The size only bounds the reservation: the file may have changed since.
+    let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
+    file.take(URDF_MAX_FILE_BYTES + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > URDF_MAX_FILE_BYTES {
+        return Err(too_large(format!("at least {}", bytes.len())));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        refuse(
+            ErrorKind::InvalidData,
+            format!("{} is not UTF-8 text ({e})", path.display()),
+        )
+    })
+}
+
+/// [`read_urdf_file`] with its errors as the importer's `invalid_argument`.
+pub(crate) fn read_file(path: &std::path::Path) -> Result<String> {
+    read_urdf_file(path).map_err(|e| {
+        if e.raw_os_error().is_some() {
+            err(format!("cannot read {}: {e}", path.display()))
+        } else {
+            err(e.to_string())
+        }
+    })
+}
+
+/// The longest value of the document a message quotes whole (`docs/SPEC.md` §8 rule 8).
+const QUOTE_MAX_CHARS: usize = 64;
+
+/// A value of the document as a message quotes it: whole up to [`QUOTE_MAX_CHARS`]
+/// characters, else its first 64 characters followed by `...`, so that a 50 MB attribute
+/// still gives a one-line message. Every message that quotes a name, an attribute value or
+/// an element name goes through here.
+pub(crate) fn quote(value: &str) -> std::borrow::Cow<'_, str> {
+    match value.char_indices().nth(QUOTE_MAX_CHARS) {
+        None => std::borrow::Cow::Borrowed(value),
+        Some((cut, _)) => std::borrow::Cow::Owned(format!("{}...", &value[..cut])),
+    }
+}
+
+/// How the importer treats a non-physical inertia (not positive semi-definite, or breaking
+/// the triangle inequality of its principal moments) on a link that carries dynamics (a
+/// chain body or a link locked to one; `docs/SPEC.md` §8 rule 5). A negative mass is an
+/// error under both settings; links that move with the base or are not below it are never
+/// weighed.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub enum InertiaCheck {
+    /// A non-physical inertia is an error naming the link (the default).
+    #[default]
+    Strict,
+    /// Inertias are loaded as written, as Pinocchio does (CAD exports often carry
+    /// non-physical ones; `ForwardDynamics` may then report `singular`).
+    AsIs,
+}
+
+/// How to cut a chain out of a URDF tree: base and tip links, the values at which the
+/// joints off the chain are held, and how inertias are checked.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct UrdfOptions {
     base: Option<String>,
     tip: Option<String>,
     locked: Vec<(String, f64)>,
+    inertia: InertiaCheck,
 }
 
 impl UrdfOptions {
@@ -57,6 +156,13 @@ impl UrdfOptions {
     /// inertia of its subtree is lumped into the chain.
     pub fn lock(mut self, joint: impl Into<String>, value: f64) -> UrdfOptions {
         self.locked.push((joint.into(), value));
+        self
+    }
+
+    /// How a non-physical inertia on a link that carries dynamics is treated (default
+    /// [`InertiaCheck::Strict`]).
+    pub fn inertia(mut self, check: InertiaCheck) -> UrdfOptions {
+        self.inertia = check;
         self
     }
 }
@@ -131,9 +237,10 @@ fn err(message: String) -> Error {
 /// `<tag name="…"> (line L)`, the way every message names an element.
 fn describe(doc: &roxmltree::Document<'_>, node: roxmltree::Node<'_, '_>) -> String {
     let line = doc.text_pos_at(node.range().start).row;
+    let tag = quote(node.tag_name().name());
     match node.attribute("name") {
-        Some(n) => format!("<{} name=\"{}\"> (line {line})", node.tag_name().name(), n),
-        None => format!("<{}> (line {line})", node.tag_name().name()),
+        Some(n) => format!("<{tag} name=\"{}\"> (line {line})", quote(n)),
+        None => format!("<{tag}> (line {line})"),
     }
 }
 
@@ -157,13 +264,23 @@ impl core::fmt::Debug for At<'_> {
     }
 }
 
-/// Element children of `node` called `tag`.
+/// Whether `node` is the URDF element `tag`: an element of that name in no namespace (a
+/// `<g:link>` with `xmlns:g` declared is an unknown element, ignored like `<gazebo>`).
+fn is_urdf(node: roxmltree::Node<'_, '_>, tag: &str) -> bool {
+    node.is_element() && node.tag_name().namespace().is_none() && node.tag_name().name() == tag
+}
+
+/// Element children of `node` that are the URDF element `tag`.
 fn children<'a, 'i>(
     node: roxmltree::Node<'a, 'i>,
     tag: &'static str,
 ) -> impl Iterator<Item = roxmltree::Node<'a, 'i>> {
-    node.children()
-        .filter(move |c| c.is_element() && c.tag_name().name() == tag)
+    node.children().filter(move |c| is_urdf(*c, tag))
+}
+
+/// XML's white space (space, tab, CR, LF): the only padding a number may have.
+fn is_xml_space(c: char) -> bool {
+    matches!(c, ' ' | '\t' | '\r' | '\n')
 }
 
 /// The one child `tag` of `node` (an error if there are several).
@@ -191,11 +308,12 @@ fn number(
     attr: &str,
     text: &str,
 ) -> Result<f64> {
-    match text.trim().parse::<f64>() {
+    match text.trim_matches(is_xml_space).parse::<f64>() {
         Ok(x) if x.is_finite() => Ok(x),
         _ => Err(err(format!(
-            "{}: attribute {attr}=\"{text}\" is not a finite number",
-            describe(doc, node)
+            "{}: attribute {attr}=\"{}\" is not a finite number",
+            describe(doc, node),
+            quote(text)
         ))),
     }
 }
@@ -238,14 +356,20 @@ fn triple(
     };
     let mut v = Vector3::zeros();
     let mut count = 0;
-    for (k, word) in text.split_ascii_whitespace().enumerate() {
+    for (k, word) in text
+        .split(is_xml_space)
+        .filter(|w| !w.is_empty())
+        .enumerate()
+    {
         if k < 3 {
             v[k] = match word.parse::<f64>() {
                 Ok(x) if x.is_finite() => x,
                 _ => {
                     return Err(err(format!(
-                        "{}: attribute {attr}=\"{text}\": \"{word}\" is not a finite number",
-                        describe(doc, node)
+                        "{}: attribute {attr}=\"{}\": \"{}\" is not a finite number",
+                        describe(doc, node),
+                        quote(text),
+                        quote(word)
                     )))
                 }
             };
@@ -254,8 +378,9 @@ fn triple(
     }
     if count != 3 {
         return Err(err(format!(
-            "{}: attribute {attr}=\"{text}\" must hold 3 numbers (has {count})",
-            describe(doc, node)
+            "{}: attribute {attr}=\"{}\" must hold 3 numbers (has {count})",
+            describe(doc, node),
+            quote(text)
         )));
     }
     Ok(v)
@@ -330,13 +455,9 @@ fn read_inertial(
     let origin = origin(doc, node)?;
     let mass_node = child(doc, node, "mass")?
         .ok_or_else(|| err(format!("{}: <inertial> has no <mass>", describe(doc, link))))?;
+    // The physics (mass >= 0, a physical inertia) is checked later, only on the links that
+    // carry dynamics (`check_physics`); here only the syntax.
     let mass = req_number(doc, mass_node, "value")?;
-    if mass < 0.0 {
-        return Err(err(format!(
-            "{}: negative mass {mass}",
-            describe(doc, link)
-        )));
-    }
     let inode = child(doc, node, "inertia")?.ok_or_else(|| {
         err(format!(
             "{}: <inertial> has no <inertia>",
@@ -351,7 +472,6 @@ fn read_inertial(
         v[k] = req_number(doc, inode, a)?;
     }
     let inertia = Matrix3::new(v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5]);
-    check_inertia(|| describe(doc, link), &inertia)?;
     Ok(Some(Inertial {
         origin,
         mass,
@@ -364,11 +484,14 @@ struct Tree<'a> {
     name: String,
     links: Vec<Link<'a>>,
     joints: Vec<Joint<'a>>,
+    /// Link and joint indices by name (every by-name lookup is a hash lookup).
+    link_index: HashMap<&'a str, usize>,
+    joint_index: HashMap<&'a str, usize>,
 }
 
 fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
     let root = doc.root_element();
-    if root.tag_name().name() != "robot" {
+    if !is_urdf(root, "robot") {
         return Err(err(format!(
             "the document's root element is {}, not <robot>",
             describe(doc, root)
@@ -377,14 +500,17 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
     let name = root.attribute("name").unwrap_or("").to_owned();
 
     let mut links: Vec<Link<'a>> = Vec::new();
-    let mut index = std::collections::HashMap::new();
+    let mut index = HashMap::new();
     for node in children(root, "link") {
         let at = At { doc, node };
         let lname = node
             .attribute("name")
             .ok_or_else(|| err(format!("{at}: attribute name missing")))?;
         if index.insert(lname, links.len()).is_some() {
-            return Err(err(format!("{at}: a second link named \"{lname}\"")));
+            return Err(err(format!(
+                "{at}: a second link named \"{}\"",
+                quote(lname)
+            )));
         }
         links.push(Link {
             name: lname,
@@ -399,14 +525,17 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
     }
 
     let mut joints: Vec<Joint<'a>> = Vec::new();
-    let mut joint_names = std::collections::HashSet::new();
+    let mut joint_index = HashMap::new();
     for node in children(root, "joint") {
         let at = At { doc, node };
         let jname = node
             .attribute("name")
             .ok_or_else(|| err(format!("{at}: attribute name missing")))?;
-        if !joint_names.insert(jname) {
-            return Err(err(format!("{at}: a second joint named \"{jname}\"")));
+        if joint_index.insert(jname, joints.len()).is_some() {
+            return Err(err(format!(
+                "{at}: a second joint named \"{}\"",
+                quote(jname)
+            )));
         }
         let kind = match node.attribute("type") {
             Some("revolute") => Kind::Revolute,
@@ -415,7 +544,7 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
             Some("fixed") => Kind::Fixed,
             Some("floating") => Kind::Floating,
             Some("planar") => Kind::Planar,
-            Some(t) => return Err(err(format!("{at}: unknown joint type \"{t}\""))),
+            Some(t) => return Err(err(format!("{at}: unknown joint type \"{}\"", quote(t)))),
             None => return Err(err(format!("{at}: attribute type missing"))),
         };
         let end = |tag: &'static str| -> Result<usize> {
@@ -425,8 +554,9 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
                 .ok_or_else(|| err(format!("{}: attribute link missing", describe(doc, n))))?;
             index.get(l).copied().ok_or_else(|| {
                 err(format!(
-                    "{}: unknown link \"{l}\" in <{tag}> of {at}",
-                    describe(doc, n)
+                    "{}: unknown link \"{}\" in <{tag}> of {at}",
+                    describe(doc, n),
+                    quote(l)
                 ))
             })
         };
@@ -507,45 +637,57 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
         if let Some(p) = c.parent {
             return Err(err(format!(
                 "link \"{}\" has two parents: joints \"{}\" and \"{}\" ({})",
-                c.name, joints[p].name, joint.name, joint.at
+                quote(c.name),
+                quote(joints[p].name),
+                quote(joint.name),
+                joint.at
             )));
         }
         c.parent = Some(j);
         links[joint.parent].children.push(j);
     }
-    // Every link has at most one parent: a walk up from any link ends at a root within
-    // `links.len()` steps unless the link sits on (or below) a cycle.
+    // Every link has at most one parent, so the walk up from a link either ends at a root or
+    // runs into a cycle. Each walk stops at the first link already settled, marking the
+    // links it passes with its own number: meeting that number again is a cycle. Every link
+    // is passed once over all walks (linear in the document).
+    const UNSEEN: usize = usize::MAX;
+    let mut walk_of = vec![UNSEEN; links.len()];
     for start in 0..links.len() {
         let mut l = start;
-        let mut steps = 0;
-        while let Some(j) = links[l].parent {
-            l = joints[j].parent;
-            steps += 1;
-            if steps > links.len() {
-                return Err(err(format!(
-                    "the joints form a cycle through link \"{}\" ({})",
-                    links[l].name, links[l].at
-                )));
+        while walk_of[l] == UNSEEN {
+            walk_of[l] = start;
+            match links[l].parent {
+                Some(j) => l = joints[j].parent,
+                None => break,
             }
+        }
+        if walk_of[l] == start && links[l].parent.is_some() {
+            return Err(err(format!(
+                "the joints form a cycle through link \"{}\" ({})",
+                quote(links[l].name),
+                links[l].at
+            )));
         }
     }
     Ok(Tree {
         name,
         links,
         joints,
+        link_index: index,
+        joint_index,
     })
 }
 
 fn find_link(tree: &Tree<'_>, name: &str, role: &str) -> Result<usize> {
-    tree.links
-        .iter()
-        .position(|l| l.name == name)
-        .ok_or_else(|| err(format!("{role} link \"{name}\" not found")))
+    tree.link_index
+        .get(name)
+        .copied()
+        .ok_or_else(|| err(format!("{role} link \"{}\" not found", quote(name))))
 }
 
 fn names(tree: &Tree<'_>, list: &[usize]) -> String {
     list.iter()
-        .map(|&l| format!("\"{}\"", tree.links[l].name))
+        .map(|&l| format!("\"{}\"", quote(tree.links[l].name)))
         .collect::<Vec<_>>()
         .join(", ")
 }
@@ -566,8 +708,9 @@ fn motion(kind: Kind, axis: &Vector3<f64>, q: f64) -> Matrix4<f64> {
 /// without recursion, before roxmltree (which recurses once per level) parses it.
 ///
 /// It tracks only what can change the depth: start tags (`<a …>` +1, `<a …/>` 0, quoted
-/// attribute values skipped), end tags (−1), and comments, CDATA sections, processing
-/// instructions and declarations (`<!…>`), which hold no elements. It never rejects a
+/// attribute values skipped), end tags (−1), and comments, CDATA sections and processing
+/// instructions, which hold no elements. It also refuses a document type declaration
+/// (`<!DOCTYPE`, in any spelling), which no URDF document may have. It never rejects a
 /// document for anything else: whatever it misreads in a malformed document is then
 /// roxmltree's error, and it never counts fewer levels than an XML parser nests.
 fn check_depth(text: &str) -> Result<()> {
@@ -589,10 +732,17 @@ fn check_depth(text: &str) -> Result<()> {
             find(start + 9, b"]]>").map(|e| e + 3)
         } else if rest.starts_with(b"<?") {
             find(start + 2, b"?>").map(|e| e + 2)
-        } else if rest.starts_with(b"<!") || rest.starts_with(b"</") {
-            if rest[1] == b'/' {
-                depth = depth.saturating_sub(1);
-            }
+        } else if rest.starts_with(b"<!") {
+            // Outside comments, CDATA, processing instructions and attribute values (all
+            // skipped whole), `<!` opens a document type declaration (or a declaration that
+            // only a DTD may hold): refused, never expanded. roxmltree itself lets an empty
+            // `<!DOCTYPE robot>` through.
+            let line = 1 + b[..start].iter().filter(|&&c| c == b'\n').count();
+            return Err(err(format!(
+                "not XML (line {line}): a document type declaration (DTD) is not allowed"
+            )));
+        } else if rest.starts_with(b"</") {
+            depth = depth.saturating_sub(1);
             find(start + 2, b">").map(|e| e + 1)
         } else {
             // A start tag: up to the first '>' outside a quoted attribute value.
@@ -615,14 +765,14 @@ fn check_depth(text: &str) -> Result<()> {
                 depth += 1;
                 if depth > URDF_MAX_DEPTH {
                     let line = 1 + b[..start].iter().filter(|&&c| c == b'\n').count();
-                    let name: String = text[start + 1..]
-                        .chars()
-                        .take_while(|c| !c.is_whitespace() && *c != '/' && *c != '>')
-                        .take(64)
-                        .collect();
+                    let rest = &text[start + 1..];
+                    let name_end = rest
+                        .find(|c: char| is_xml_space(c) || c == '/' || c == '>')
+                        .unwrap_or(rest.len());
                     return Err(err(format!(
-                        "<{name}> (line {line}): the elements nest {depth} deep, more than \
-                         the limit of {URDF_MAX_DEPTH}"
+                        "<{}> (line {line}): the elements nest {depth} deep, more than \
+                         the limit of {URDF_MAX_DEPTH}",
+                        self::quote(&rest[..name_end])
                     )));
                 }
             }
@@ -636,9 +786,62 @@ fn check_depth(text: &str) -> Result<()> {
     Ok(())
 }
 
+/// Whether `c` is a character XML 1.0 allows in a document (its production `Char`: tab,
+/// LF, CR, U+0020–U+D7FF, U+E000–U+FFFD, U+10000–U+10FFFF; a `&str` holds no surrogates).
+fn is_xml_char(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r' | '\u{20}'..='\u{fffd}' | '\u{10000}'..)
+}
+
+/// Refuses a character that XML 1.0 does not allow (a NUL, a control character, U+FFFE),
+/// wherever it is: roxmltree does not check every part of the text.
+fn check_chars(text: &str) -> Result<()> {
+    match text.char_indices().find(|&(_, c)| !is_xml_char(c)) {
+        None => Ok(()),
+        Some((at, c)) => {
+            let line = 1 + text.as_bytes()[..at]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
+            Err(err(format!(
+                "not XML (line {line}): the character U+{:04X} is not allowed in XML",
+                c as u32
+            )))
+        }
+    }
+}
+
+/// roxmltree's error as the importer reports it: `not XML (line N): <its description>`,
+/// with the document's names in it shortened as [`quote`] does.
+fn xml_error(e: &roxmltree::Error) -> Error {
+    use roxmltree::Error as X;
+    let line = e.pos().row;
+    let description = match e {
+        X::DuplicatedNamespace(name, pos) => {
+            format!("namespace '{}' at {pos} is already defined", quote(name))
+        }
+        X::UnknownNamespace(name, pos) => {
+            format!("an unknown namespace prefix '{}' at {pos}", quote(name))
+        }
+        X::UnexpectedCloseTag(expected, actual, pos) => format!(
+            "expected '{}' tag, not '{}' at {pos}",
+            quote(expected),
+            quote(actual)
+        ),
+        X::UnknownEntityReference(name, pos) => {
+            format!("unknown entity reference '{}' at {pos}", quote(name))
+        }
+        X::DuplicatedAttribute(name, pos) => {
+            format!("attribute '{}' at {pos} is already defined", quote(name))
+        }
+        other => other.to_string(),
+    };
+    err(format!("not XML (line {line}): {description}"))
+}
+
 pub(crate) fn import(text: &str, opts: &UrdfOptions) -> Result<Robot> {
     check_depth(text)?;
-    let doc = roxmltree::Document::parse(text).map_err(|e| err(format!("not XML: {e}")))?;
+    check_chars(text)?;
+    let doc = roxmltree::Document::parse(text).map_err(|e| xml_error(&e))?;
     let tree = parse(&doc)?;
     let nl = tree.links.len();
 
@@ -747,27 +950,39 @@ pub(crate) fn import(text: &str, opts: &UrdfOptions) -> Result<Robot> {
     let mut q_locked = vec![0.0; tree.joints.len()];
     for (name, value) in &opts.locked {
         let j = tree
-            .joints
-            .iter()
-            .position(|j| j.name == name)
-            .ok_or_else(|| err(format!("locked joint \"{name}\" not found")))?;
+            .joint_index
+            .get(name.as_str())
+            .copied()
+            .ok_or_else(|| err(format!("locked joint \"{}\" not found", quote(name))))?;
         let joint = &tree.joints[j];
+        let at = joint.at;
         if on_path[j] {
             return Err(err(format!(
-                "{}: joint \"{name}\" is on the chain and cannot be locked",
-                joint.at
+                "{at}: joint \"{}\" is on the chain and cannot be locked",
+                quote(name)
             )));
         }
         if !value.is_finite() {
             return Err(err(format!(
-                "locked joint \"{name}\": value {value} is not finite"
+                "{at}: the locked value {} is not finite",
+                fmt_g(*value)
             )));
         }
         if joint.kind.movable().is_none() && *value != 0.0 {
             return Err(err(format!(
-                "{}: only revolute, continuous and prismatic joints can be locked at a value other than 0",
-                joint.at
+                "{at}: only revolute, continuous and prismatic joints can be locked at a value other than 0"
             )));
+        }
+        if matches!(joint.kind, Kind::Revolute | Kind::Prismatic) {
+            let lim = joint.limit.unwrap_or_default();
+            if !(lim.lower..=lim.upper).contains(value) {
+                return Err(err(format!(
+                    "{at}: the locked value {} is outside its limits [{}, {}]",
+                    fmt_g(*value),
+                    fmt_g(lim.lower),
+                    fmt_g(lim.upper)
+                )));
+            }
         }
         q_locked[j] = *value;
     }
@@ -804,6 +1019,27 @@ pub(crate) fn import(text: &str, opts: &UrdfOptions) -> Result<Robot> {
         for &j in &tree.links[l].children {
             let c = tree.joints[j].child;
             body[c] = body[l] + usize::from(rank[j] != usize::MAX);
+        }
+    }
+
+    // The physics of every link that carries dynamics (a chain body or a link locked to
+    // one), in document order; links that move with the base or are not below it are never
+    // weighed (docs/SPEC.md §8 rule 5).
+    for (l, link) in tree.links.iter().enumerate() {
+        if body[l] == 0 {
+            continue;
+        }
+        if let Some(inr) = &link.inertial {
+            if inr.mass < 0.0 {
+                return Err(err(format!(
+                    "{}: negative mass {}",
+                    link.at,
+                    fmt_g(inr.mass)
+                )));
+            }
+            if opts.inertia == InertiaCheck::Strict {
+                check_inertia(|| link.at.to_string(), &inr.inertia)?;
+            }
         }
     }
 
@@ -910,7 +1146,7 @@ pub(crate) fn import(text: &str, opts: &UrdfOptions) -> Result<Robot> {
         prev = *h;
     }
     mlist.push(trans_inv(&prev) * m);
-    let glist = (0..n)
+    let glist: Vec<Matrix6<f64>> = (0..n)
         .map(|i| {
             let mut g = Matrix6::zeros();
             let sym = 0.5 * (icom[i] + icom[i].transpose());
@@ -920,6 +1156,19 @@ pub(crate) fn import(text: &str, opts: &UrdfOptions) -> Result<Robot> {
             g
         })
         .collect();
+
+    let finite = |x: &f64| x.is_finite();
+    if !(m.iter().all(finite)
+        && slist.iter().all(finite)
+        && blist.iter().all(finite)
+        && mlist.iter().all(|f| f.iter().all(finite))
+        && glist.iter().all(|g: &Matrix6<f64>| g.iter().all(finite)))
+    {
+        return Err(err(
+            "the robot is not finite (an origin, a mass or an inertia too large to represent)"
+                .into(),
+        ));
+    }
 
     Ok(Robot {
         name: tree.name,
