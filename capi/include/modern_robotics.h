@@ -55,6 +55,19 @@
 #define MR_IK_TOLERANCE_NORMS 1
 
 /**
+ * `inertia` of [`mr_urdf_options`]: a non-physical inertia (not positive semi-definite,
+ * or breaking the triangle inequality) on a link that carries dynamics is
+ * `MR_STATUS_INVALID_ARGUMENT` naming the link (the default; docs/SPEC.md §8 rule 5).
+ */
+#define MR_INERTIA_STRICT 0
+
+/**
+ * `inertia` of [`mr_urdf_options`]: inertias are loaded as written, as Pinocchio does
+ * (a negative mass is still an error; `mr_forward_dynamics` may then be singular).
+ */
+#define MR_INERTIA_AS_IS 1
+
+/**
  * The result of every `mr_*` function. The numbers are stable (part of the ABI).
  *
  * The first three failures are the error categories shared by every surface of the project
@@ -195,6 +208,31 @@ typedef struct mr_ik_result {
      */
     double error[6];
 } mr_ik_result;
+
+/**
+ * The options of `mr_robot_from_urdf_opts` / `mr_robot_from_urdf_file_opts` besides the
+ * document. Fill with [`mr_urdf_options_default`], then change fields; `struct_size` must
+ * stay `sizeof(mr_urdf_options)` (it lets later versions add fields).
+ */
+typedef struct mr_urdf_options {
+    /**
+     * `sizeof(mr_urdf_options)`, set by `mr_urdf_options_default`.
+     */
+    size_t struct_size;
+    /**
+     * The base link, NUL-terminated UTF-8; NULL (the default): the root link.
+     */
+    const char *base;
+    /**
+     * The tip link, NUL-terminated UTF-8; NULL (the default): the single leaf below the base.
+     */
+    const char *tip;
+    /**
+     * `MR_INERTIA_STRICT` (default) or `MR_INERTIA_AS_IS`; any other value is
+     * `MR_STATUS_INVALID_ARGUMENT`.
+     */
+    int inertia;
+} mr_urdf_options;
 
 #ifdef __cplusplus
 extern "C" {
@@ -1406,6 +1444,53 @@ enum mr_status mr_test_if_se3(const double *mat, bool *out);
 enum mr_status mr_ad(const double *v, double *out);
 
 /**
+ * Fills `options_out` with the defaults: base and tip NULL (the root link, the single leaf
+ * below it), `MR_INERTIA_STRICT`.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `options_out` must be NULL or writable.
+ */
+enum mr_status mr_urdf_options_default(struct mr_urdf_options *options_out);
+
+/**
+ * Imports a chain of the URDF document `urdf` with the given options (docs/SPEC.md §8).
+ *
+ * - `urdf`: the document, NUL-terminated UTF-8 text.
+ * - `options`: from `mr_urdf_options_default`, then changed (NULL: the defaults).
+ * - `robot_out`: receives the new robot (release it with `mr_robot_free`).
+ *
+ * Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also for a
+ * `struct_size` that is not `sizeof(mr_urdf_options)` or an `inertia` that is neither
+ * `MR_INERTIA_STRICT` nor `MR_INERTIA_AS_IS`. Nothing is written on failure.
+ *
+ * # Safety
+ *
+ * `urdf` must be a NUL-terminated string; `options` NULL or a readable `mr_urdf_options`
+ * (its `base`, `tip` NULL or NUL-terminated strings); `robot_out` writable.
+ */
+enum mr_status mr_robot_from_urdf_opts(const char *urdf,
+                                       const struct mr_urdf_options *options,
+                                       struct mr_robot **robot_out);
+
+/**
+ * As `mr_robot_from_urdf_opts`, reading the document from the file at `path` (a regular
+ * file of at most 64 MiB: a directory, a FIFO or a device is refused without blocking).
+ *
+ * Returns what `mr_robot_from_urdf_opts` returns; `MR_STATUS_INVALID_ARGUMENT` also if the
+ * path is not a regular file, is larger than 64 MiB, or cannot be read.
+ *
+ * # Safety
+ *
+ * As `mr_robot_from_urdf_opts`, with `path` a NUL-terminated string.
+ */
+enum mr_status mr_robot_from_urdf_file_opts(const char *path,
+                                            const struct mr_urdf_options *options,
+                                            struct mr_robot **robot_out);
+
+/**
  * Imports the chain from `base` to `tip` of the URDF document `urdf` (docs/SPEC.md §8).
  *
  * - `urdf`: the document, NUL-terminated UTF-8 text.
@@ -1431,8 +1516,9 @@ enum mr_status mr_robot_from_urdf(const char *urdf,
 /**
  * As `mr_robot_from_urdf`, reading the document from the file at `path`.
  *
- * Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also if the file
- * cannot be read.
+ * Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also if the path
+ * is not a regular file (a directory, a FIFO or a device is refused without blocking), is
+ * larger than 64 MiB, or cannot be read.
  *
  * # Safety
  *

@@ -10,9 +10,9 @@
 //! (`MR_STATUS_BUFFER_TOO_SMALL`, nothing written). An `mr_robot` is immutable: it may be
 //! shared by threads.
 
-use std::ffi::{c_char, CStr};
+use std::ffi::{c_char, c_int, CStr};
 
-use modern_robotics::{Error, JointType, Robot};
+use modern_robotics::{Error, InertiaCheck, JointType, Robot, UrdfOptions};
 
 use crate::boundary::{call, mr_status, Fail};
 use crate::buffers::{Out, Scalar};
@@ -41,6 +41,167 @@ pub enum mr_joint_type {
 }
 
 const IMPORT: &str = "RobotFromURDF";
+
+/// `inertia` of [`mr_urdf_options`]: a non-physical inertia (not positive semi-definite,
+/// or breaking the triangle inequality) on a link that carries dynamics is
+/// `MR_STATUS_INVALID_ARGUMENT` naming the link (the default; docs/SPEC.md §8 rule 5).
+pub const MR_INERTIA_STRICT: c_int = 0;
+/// `inertia` of [`mr_urdf_options`]: inertias are loaded as written, as Pinocchio does
+/// (a negative mass is still an error; `mr_forward_dynamics` may then be singular).
+pub const MR_INERTIA_AS_IS: c_int = 1;
+
+/// The options of `mr_robot_from_urdf_opts` / `mr_robot_from_urdf_file_opts` besides the
+/// document. Fill with [`mr_urdf_options_default`], then change fields; `struct_size` must
+/// stay `sizeof(mr_urdf_options)` (it lets later versions add fields).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+#[allow(non_camel_case_types)]
+pub struct mr_urdf_options {
+    /// `sizeof(mr_urdf_options)`, set by `mr_urdf_options_default`.
+    pub struct_size: usize,
+    /// The base link, NUL-terminated UTF-8; NULL (the default): the root link.
+    pub base: *const c_char,
+    /// The tip link, NUL-terminated UTF-8; NULL (the default): the single leaf below the base.
+    pub tip: *const c_char,
+    /// `MR_INERTIA_STRICT` (default) or `MR_INERTIA_AS_IS`; any other value is
+    /// `MR_STATUS_INVALID_ARGUMENT`.
+    pub inertia: c_int,
+}
+
+/// The crate's options from a caller's `mr_urdf_options` (NULL: the defaults).
+///
+/// # Safety
+///
+/// `options` must be NULL or point to a readable `mr_urdf_options` whose `base` and `tip`
+/// are NULL or NUL-terminated strings.
+unsafe fn urdf_options(options: *const mr_urdf_options) -> Result<UrdfOptions, Fail> {
+    let mut opts = UrdfOptions::new();
+    if options.is_null() {
+        return Ok(opts);
+    }
+    let bad = |m: String| Fail::Core(Error::invalid(IMPORT, m));
+    // The size first, alone: a caller's older, smaller struct is never read past its end.
+    // SAFETY: non-null and readable for at least its first field (caller's contract).
+    let size = unsafe { std::ptr::addr_of!((*options).struct_size).read_unaligned() };
+    if size != std::mem::size_of::<mr_urdf_options>() {
+        return Err(bad(format!(
+            "options.struct_size = {size} but sizeof(mr_urdf_options) = {} (fill it with mr_urdf_options_default)",
+            std::mem::size_of::<mr_urdf_options>()
+        )));
+    }
+    // SAFETY: a whole mr_urdf_options (its size checked above; caller's contract).
+    let o = unsafe { options.read_unaligned() };
+    opts = opts.inertia(match o.inertia {
+        MR_INERTIA_STRICT => InertiaCheck::Strict,
+        MR_INERTIA_AS_IS => InertiaCheck::AsIs,
+        k => {
+            return Err(bad(format!(
+                "options.inertia = {k} is not MR_INERTIA_STRICT (0) or MR_INERTIA_AS_IS (1)"
+            )))
+        }
+    });
+    // SAFETY: NULL or NUL-terminated strings (caller's contract).
+    let (base, tip) = unsafe { (string(o.base, "base", true)?, string(o.tip, "tip", true)?) };
+    if let Some(b) = base {
+        opts = opts.base(b);
+    }
+    if let Some(t) = tip {
+        opts = opts.tip(t);
+    }
+    Ok(opts)
+}
+
+/// Fills `options_out` with the defaults: base and tip NULL (the root link, the single leaf
+/// below it), `MR_INERTIA_STRICT`.
+///
+/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+///
+/// # Safety
+///
+/// `options_out` must be NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_urdf_options_default(options_out: *mut mr_urdf_options) -> mr_status {
+    call(IMPORT, || {
+        let out = Scalar::new(options_out, "options_out")?;
+        // SAFETY: non-null and writable (caller's contract).
+        unsafe {
+            out.write(mr_urdf_options {
+                struct_size: std::mem::size_of::<mr_urdf_options>(),
+                base: std::ptr::null(),
+                tip: std::ptr::null(),
+                inertia: MR_INERTIA_STRICT,
+            })
+        };
+        Ok(())
+    })
+}
+
+/// Imports a chain of the URDF document `urdf` with the given options (docs/SPEC.md §8).
+///
+/// - `urdf`: the document, NUL-terminated UTF-8 text.
+/// - `options`: from `mr_urdf_options_default`, then changed (NULL: the defaults).
+/// - `robot_out`: receives the new robot (release it with `mr_robot_free`).
+///
+/// Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also for a
+/// `struct_size` that is not `sizeof(mr_urdf_options)` or an `inertia` that is neither
+/// `MR_INERTIA_STRICT` nor `MR_INERTIA_AS_IS`. Nothing is written on failure.
+///
+/// # Safety
+///
+/// `urdf` must be a NUL-terminated string; `options` NULL or a readable `mr_urdf_options`
+/// (its `base`, `tip` NULL or NUL-terminated strings); `robot_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_from_urdf_opts(
+    urdf: *const c_char,
+    options: *const mr_urdf_options,
+    robot_out: *mut *mut mr_robot,
+) -> mr_status {
+    call(IMPORT, || {
+        let out = Scalar::new(robot_out, "robot_out")?;
+        // SAFETY: NUL-terminated strings, a readable options struct or NULL (caller's contract).
+        let (text, opts) = unsafe {
+            (
+                string(urdf, "urdf", false)?.unwrap_or_default(),
+                urdf_options(options)?,
+            )
+        };
+        let robot = Robot::from_urdf_with(text, &opts)?;
+        // SAFETY: `robot_out` is non-null and writable (caller's contract).
+        unsafe { out.write(Box::into_raw(boxed(robot))) };
+        Ok(())
+    })
+}
+
+/// As `mr_robot_from_urdf_opts`, reading the document from the file at `path` (a regular
+/// file of at most 64 MiB: a directory, a FIFO or a device is refused without blocking).
+///
+/// Returns what `mr_robot_from_urdf_opts` returns; `MR_STATUS_INVALID_ARGUMENT` also if the
+/// path is not a regular file, is larger than 64 MiB, or cannot be read.
+///
+/// # Safety
+///
+/// As `mr_robot_from_urdf_opts`, with `path` a NUL-terminated string.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_from_urdf_file_opts(
+    path: *const c_char,
+    options: *const mr_urdf_options,
+    robot_out: *mut *mut mr_robot,
+) -> mr_status {
+    call(IMPORT, || {
+        let out = Scalar::new(robot_out, "robot_out")?;
+        // SAFETY: NUL-terminated strings, a readable options struct or NULL (caller's contract).
+        let (path, opts) = unsafe {
+            (
+                string(path, "path", false)?.unwrap_or_default(),
+                urdf_options(options)?,
+            )
+        };
+        let robot = Robot::from_urdf_file_with(path, &opts)?;
+        // SAFETY: `robot_out` is non-null and writable (caller's contract).
+        unsafe { out.write(Box::into_raw(boxed(robot))) };
+        Ok(())
+    })
+}
 
 /// A NUL-terminated UTF-8 string argument; `None` for NULL when `optional`.
 ///
@@ -126,8 +287,9 @@ pub unsafe extern "C" fn mr_robot_from_urdf(
 
 /// As `mr_robot_from_urdf`, reading the document from the file at `path`.
 ///
-/// Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also if the file
-/// cannot be read.
+/// Returns what `mr_robot_from_urdf` returns; `MR_STATUS_INVALID_ARGUMENT` also if the path
+/// is not a regular file (a directory, a FIFO or a device is refused without blocking), is
+/// larger than 64 MiB, or cannot be read.
 ///
 /// # Safety
 ///

@@ -283,7 +283,142 @@ static void test_real_robots(void) {
     mr_robot_free(robot);
 }
 
+/* An arm with a link whose inertia is not physical (TIAGo's base_antenna_left_link:
+ * principal moments -3.53e-8, 3.50e-8, 9.09e-8) fixed to the chain body "arm", and the same
+ * inertia on a link fixed to the base, which carries no dynamics. */
+#define BAD_INERTIA                                                                      \
+    "<inertial><mass value=\"0.001\"/><inertia ixx=\"-3.53e-8\" ixy=\"0\" ixz=\"0\" "          \
+    "iyy=\"3.50e-8\" iyz=\"0\" izz=\"9.09e-8\"/></inertial>"
+#define ANTENNA_DOC(ARM_ANTENNA)                                                              \
+    "<robot name=\"r\">\n"                                                                     \
+    "  <link name=\"base\"/>\n"                                                                \
+    "  <link name=\"base_antenna\">" BAD_INERTIA "</link>\n"                                   \
+    "  <link name=\"arm\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" "        \
+    "ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n"                        \
+    "  <link name=\"arm_antenna\">" ARM_ANTENNA "</link>\n"                                    \
+    "  <joint name=\"fa\" type=\"fixed\"><parent link=\"base\"/><child "                       \
+    "link=\"base_antenna\"/></joint>\n"                                                        \
+    "  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>"        \
+    "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n" \
+    "  <joint name=\"fb\" type=\"fixed\"><parent link=\"arm\"/><child "                        \
+    "link=\"arm_antenna\"/></joint>\n"                                                         \
+    "</robot>\n"
+/* The antenna fixed to the base carries no dynamics; the one fixed to the arm does. */
+static const char BASE_ONLY[] = ANTENNA_DOC("");
+static const char ANTENNA[] = ANTENNA_DOC(BAD_INERTIA);
+
+static void test_options(void) {
+    mr_urdf_options o;
+    mr_robot *robot = NULL;
+    mr_robot *const sentinel = (mr_robot *)&o;
+    double gl[36];
+    size_t n = 0;
+    char path[512];
+    CHECK_STATUS(mr_urdf_options_default(NULL), MR_STATUS_NULL_POINTER);
+    memset(&o, 0x5a, sizeof o);
+    CHECK_OK(mr_urdf_options_default(&o));
+    CHECK(o.struct_size == sizeof(mr_urdf_options) && o.base == NULL && o.tip == NULL &&
+          o.inertia == MR_INERTIA_STRICT && MR_INERTIA_AS_IS == 1 && MR_INERTIA_STRICT == 0);
+
+    /* The base antenna carries no dynamics: it loads by default. */
+    o.tip = "arm_antenna";
+    CHECK_OK(mr_robot_from_urdf_opts(BASE_ONLY, &o, &robot));
+    mr_robot_free(robot);
+    robot = NULL;
+    CHECK_OK(mr_robot_from_urdf(BASE_ONLY, NULL, "arm_antenna", &robot));
+    mr_robot_free(robot);
+
+    /* On the chain body: strict is the error naming the link, as_is loads it as written. */
+    robot = sentinel;
+    CHECK_STATUS(mr_robot_from_urdf_opts(ANTENNA, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("<link name=\"arm_antenna\"> (line 5): inertia is not positive semi-definite");
+    CHECK(robot == sentinel);
+    CHECK_STATUS(mr_robot_from_urdf(ANTENNA, NULL, "arm_antenna", &robot),
+                 MR_STATUS_INVALID_ARGUMENT);
+    o.inertia = MR_INERTIA_AS_IS;
+    robot = NULL;
+    CHECK_OK(mr_robot_from_urdf_opts(ANTENNA, &o, &robot));
+    if (robot != NULL) {
+        CHECK_OK(mr_robot_dof(robot, &n));
+        CHECK(n == 1);
+        CHECK_OK(mr_robot_glist(robot, gl, 36));
+        CHECK(fabs(gl[0] - (0.1 - 3.53e-8)) < 1e-15 && fabs(gl[21] - 1.001) < 1e-15);
+        mr_robot_free(robot);
+    }
+    /* NULL options: the defaults (strict, root link, single leaf: here two). */
+    robot = sentinel;
+    CHECK_STATUS(mr_robot_from_urdf_opts(ANTENNA, NULL, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("give the tip link");
+    CHECK(robot == sentinel);
+
+    /* Values the options do not define: invalid_argument, nothing written. */
+    o.inertia = 2;
+    CHECK_STATUS(mr_robot_from_urdf_opts(ANTENNA, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("options.inertia = 2");
+    o.inertia = -1;
+    CHECK_STATUS(mr_robot_from_urdf_opts(ANTENNA, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    o.inertia = MR_INERTIA_AS_IS;
+    o.struct_size = sizeof(mr_urdf_options) - 1;
+    CHECK_STATUS(mr_robot_from_urdf_opts(ANTENNA, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("struct_size");
+    o.struct_size = 0;
+    CHECK_STATUS(mr_robot_from_urdf_file_opts("x.urdf", &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK(robot == sentinel);
+    o.struct_size = sizeof(mr_urdf_options);
+    o.base = "\xff";
+    CHECK_STATUS(mr_robot_from_urdf_opts(ANTENNA, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("not valid UTF-8");
+    o.base = NULL;
+    CHECK_STATUS(mr_robot_from_urdf_opts(NULL, &o, &robot), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_from_urdf_opts(ANTENNA, &o, NULL), MR_STATUS_NULL_POINTER);
+    CHECK(robot == sentinel);
+
+    /* The file form, and paths that are not regular files (never blocking). */
+    o.tip = NULL;
+    o.inertia = MR_INERTIA_STRICT;
+    snprintf(path, sizeof path, "%s/one_dof.urdf", urdf_dir());
+    robot = NULL;
+    CHECK_OK(mr_robot_from_urdf_file_opts(path, &o, &robot));
+    CHECK(robot != NULL);
+    mr_robot_free(robot);
+    robot = sentinel;
+    CHECK_STATUS(mr_robot_from_urdf_file_opts(urdf_dir(), &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("is not a regular file");
+    CHECK_STATUS(mr_robot_from_urdf_file("/dev/zero", NULL, NULL, &robot),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("RobotFromURDF: /dev/zero is not a regular file");
+    CHECK(robot == sentinel);
+}
+
+/* Documents that are not XML 1.0 with namespaces: invalid_argument, "not XML (line N): ". */
+static void test_not_xml(void) {
+    static const char *const BAD[] = {
+        "<robot name=\"r\"><link name=\"a\">&x;</link></robot>",
+        "<robot name=\"r\"><link name=\"a<\"/></robot>",
+        "<robot name=\"r\"><link name=\"a&\"/></robot>",
+        "<robot name=\"r\"><link name=\"a\"/></robot><robot/>",
+        "<robot name=\"r\"><link name=\"a\">&#1;</link></robot>",
+        "<robot name=\"r\"><link name=\"a\">\x01</link></robot>",
+        "<!doctype robot><robot name=\"r\"><link name=\"a\"/></robot>",
+        "<!DOCTYPE robot><robot name=\"r\"><link name=\"a\"/></robot>",
+        "<robot name=\"r\"><x:link name=\"a\"/></robot>",
+        "<robot name=\"r\"><link name=\"\xc3\x28\"/></robot>",
+    };
+    size_t k;
+    for (k = 0; k < sizeof BAD / sizeof BAD[0]; ++k) {
+        mr_robot *robot = NULL;
+        CHECK_STATUS(mr_robot_from_urdf(BAD[k], NULL, NULL, &robot), MR_STATUS_INVALID_ARGUMENT);
+        CHECK(robot == NULL);
+        if (k + 1 < sizeof BAD / sizeof BAD[0])
+            CHECK_MESSAGE_HAS("RobotFromURDF: not XML (line 1): ");
+        else
+            CHECK_MESSAGE_HAS("not valid UTF-8");
+    }
+}
+
 int main(void) {
+    test_options();
+    test_not_xml();
     test_malformed();
     test_one_dof_by_hand();
     test_getter_statuses();

@@ -219,16 +219,23 @@ class Robot:
 
     @staticmethod
     def from_urdf(text: str, base: Optional[str] = None, tip: Optional[str] = None,
-                  lock: Optional[Mapping[str, Real]] = None) -> "Robot":
+                  lock: Optional[Mapping[str, Real]] = None,
+                  inertia: Literal["strict", "as_is"] = "strict") -> "Robot":
         """The chain base -> tip (defaults: the root link, the single leaf below it) of a
-        URDF document; lock holds joints off the chain at the given values (default 0).
+        URDF document; lock holds joints off the chain at the given values (default 0;
+        finite, within the joint's limits). inertia="strict" rejects a non-physical inertia
+        on a link that carries dynamics, "as_is" loads it as written (SPEC §8 rule 5).
         Raises InvalidArgument (naming element and line) for a malformed document
-        (including elements nested more than 64 deep), TypeError if text is not a str."""
+        (including elements nested more than 64 deep) or another inertia value, TypeError
+        if text is not a str."""
     @staticmethod
     def from_urdf_file(path: str | os.PathLike[str], base: Optional[str] = None,
                        tip: Optional[str] = None,
-                       lock: Optional[Mapping[str, Real]] = None) -> "Robot":
-        """from_urdf of the file at path; OSError (FileNotFoundError, ...) if unreadable."""
+                       lock: Optional[Mapping[str, Real]] = None,
+                       inertia: Literal["strict", "as_is"] = "strict") -> "Robot":
+        """from_urdf of the file at path; OSError (FileNotFoundError, ...) if it cannot be
+        opened; InvalidArgument if it is not a regular file (a directory, a FIFO, a device:
+        never blocks), is larger than 64 MiB or is not UTF-8."""
     @staticmethod
     def from_json(text: str) -> "Robot":
         """The robot JSON of to_json() / mr-urdf (InvalidArgument, DimensionMismatch)."""

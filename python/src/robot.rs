@@ -10,7 +10,7 @@
 
 #![allow(non_snake_case)]
 
-use modern_robotics::{Robot, UrdfOptions};
+use modern_robotics::{read_urdf_file, InertiaCheck, Robot, UrdfOptions};
 use numpy::ndarray::Array3;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
 use pyo3::exceptions::{PyOSError, PyTypeError};
@@ -66,13 +66,26 @@ fn text_arg<'a>(obj: &'a Bound<'_, PyAny>, function: &str) -> PyResult<std::borr
     )))
 }
 
-/// Base, tip and locked joints as the crate's options.
+/// The `inertia=` keyword: `"strict"` (default, also for `None`) or `"as_is"`.
+fn inertia_check(obj: Option<&Bound<'_, PyAny>>) -> PyResult<InertiaCheck> {
+    match opt_str(obj, URDF, "inertia")?.as_deref() {
+        None | Some("strict") => Ok(InertiaCheck::Strict),
+        Some("as_is") => Ok(InertiaCheck::AsIs),
+        Some(other) => Err(invalid_argument(format!(
+            "{URDF}: inertia = {:?} is not \"strict\" or \"as_is\"",
+            other.chars().take(64).collect::<String>()
+        ))),
+    }
+}
+
+/// Base, tip, locked joints and the inertia check as the crate's options.
 fn urdf_options(
     base: Option<&Bound<'_, PyAny>>,
     tip: Option<&Bound<'_, PyAny>>,
     lock: Option<&Bound<'_, PyAny>>,
+    inertia: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<UrdfOptions> {
-    let mut opts = UrdfOptions::new();
+    let mut opts = UrdfOptions::new().inertia(inertia_check(inertia)?);
     if let Some(b) = opt_str(base, URDF, "base")? {
         opts = opts.base(b);
     }
@@ -142,43 +155,49 @@ pub(crate) fn frames<'py, const D: usize>(
 
 #[pymethods]
 impl PyRobot {
-    /// from_urdf(text, base=None, tip=None, lock=None) -> Robot
+    /// from_urdf(text, base=None, tip=None, lock=None, inertia="strict") -> Robot
     ///
     /// Imports the chain from link `base` (default: the root link) to link `tip` (default:
     /// the single leaf below the base) of the URDF document `text` (a str). `lock` maps
     /// joints off the chain (fingers, a second arm) to the values they are held at
-    /// (default 0). Raises InvalidArgument naming the element and its line for a
+    /// (default 0; finite and within the joint's limits). `inertia="strict"` makes a
+    /// non-physical inertia on a link that carries dynamics an error naming the link;
+    /// `inertia="as_is"` loads it as written (any other value: InvalidArgument). Raises
+    /// InvalidArgument naming the element and its line for a
     /// malformed document (not XML, an unknown link, a cycle, a floating joint on the
     /// chain, a revolute joint without <limit>, elements nested more than 64 deep, ...),
     /// TypeError if text is not a str.
     #[staticmethod]
-    #[pyo3(signature = (text, base=None, tip=None, lock=None))]
+    #[pyo3(signature = (text, base=None, tip=None, lock=None, inertia=None))]
     fn from_urdf(
         text: &Bound<'_, PyAny>,
         base: Option<&Bound<'_, PyAny>>,
         tip: Option<&Bound<'_, PyAny>>,
         lock: Option<&Bound<'_, PyAny>>,
+        inertia: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let text = text_arg(text, URDF)?;
-        let opts = urdf_options(base, tip, lock)?;
+        let opts = urdf_options(base, tip, lock, inertia)?;
         let robot = Robot::from_urdf_with(&text, &opts).map_err(to_py)?;
         Ok(PyRobot { robot })
     }
 
-    /// from_urdf_file(path, base=None, tip=None, lock=None) -> Robot
+    /// from_urdf_file(path, base=None, tip=None, lock=None, inertia="strict") -> Robot
     ///
     /// Reads the URDF file at `path` (a str or os.PathLike) and imports it as from_urdf
-    /// does. A file that cannot be read raises OSError as open() does
-    /// (FileNotFoundError, PermissionError, ...); a file that is not UTF-8 text raises
-    /// InvalidArgument.
+    /// does. A path that does not exist or cannot be opened raises OSError as open() does
+    /// (FileNotFoundError, PermissionError, ...); a path that is not a regular file (a
+    /// directory, a FIFO, a device: refused without blocking), a file larger than 64 MiB
+    /// and a file that is not UTF-8 text raise InvalidArgument.
     #[staticmethod]
-    #[pyo3(signature = (path, base=None, tip=None, lock=None))]
+    #[pyo3(signature = (path, base=None, tip=None, lock=None, inertia=None))]
     fn from_urdf_file(
         py: Python<'_>,
         path: &Bound<'_, PyAny>,
         base: Option<&Bound<'_, PyAny>>,
         tip: Option<&Bound<'_, PyAny>>,
         lock: Option<&Bound<'_, PyAny>>,
+        inertia: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let p: std::path::PathBuf = path.extract().map_err(|_| {
             PyTypeError::new_err(format!(
@@ -189,10 +208,15 @@ impl PyRobot {
                     .unwrap_or_default()
             ))
         })?;
-        let opts = urdf_options(base, tip, lock)?;
-        let bytes = std::fs::read(&p).map_err(|e| os_error(py, e, &p))?;
-        let text = String::from_utf8(bytes).map_err(|e| {
-            invalid_argument(format!("{URDF}: {} is not UTF-8 text ({e})", p.display()))
+        let opts = urdf_options(base, tip, lock, inertia)?;
+        // The crate's reader: the operating system's errors stay OSError; its own refusals
+        // (not a regular file, too large, not UTF-8) are InvalidArgument.
+        let text = read_urdf_file(&p).map_err(|e| {
+            if e.raw_os_error().is_some() {
+                os_error(py, e, &p)
+            } else {
+                invalid_argument(format!("{URDF}: {e}"))
+            }
         })?;
         let robot = Robot::from_urdf_with(&text, &opts).map_err(to_py)?;
         Ok(PyRobot { robot })

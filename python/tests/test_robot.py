@@ -236,7 +236,8 @@ def test_bad_inputs(tmp_path):
     with pytest.raises(FileNotFoundError) as e:
         mr.Robot.from_urdf_file(missing)
     assert e.value.filename == str(missing)
-    with pytest.raises(IsADirectoryError):
+    # A directory is not a regular file: refused before it is opened (SPEC §8 rule 11).
+    with pytest.raises(mr.InvalidArgument, match="is not a regular file"):
         mr.Robot.from_urdf_file(str(tmp_path))
     latin1 = tmp_path / "latin1.urdf"
     latin1.write_bytes("<robot name='r\xe9'><link name='a'/></robot>".encode("latin-1"))
@@ -302,3 +303,98 @@ def test_stub_signatures_of_the_ik_entry_points():
             if isinstance(n, ast.FunctionDef) and n.name == "__init__"][0]
     stub = [a.arg for a in init.args.args[1:] + init.args.kwonlyargs]
     assert stub == list(inspect.signature(mr.IkSolver).parameters)
+
+
+ANTENNA_INERTIAL = ('<inertial><mass value="0.001"/><inertia ixx="-3.53e-8" ixy="0" ixz="0" '
+                    'iyy="3.50e-8" iyz="0" izz="9.09e-8"/></inertial>')
+LIMIT = '<limit lower="-1" upper="1" effort="1" velocity="1"/>'
+
+
+def antenna_robot(on_base, on_arm):
+    """TIAGo's base_antenna_left_link inertia on a link fixed to the base or to the arm."""
+    return f"""<robot name="r">
+  <link name="base"/>
+  <link name="antenna">{on_base}</link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="arm_antenna">{on_arm}</link>
+  <joint name="fa" type="fixed"><parent link="base"/><child link="antenna"/></joint>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>{LIMIT}</joint>
+  <joint name="fb" type="fixed"><parent link="arm"/><child link="arm_antenna"/></joint>
+</robot>"""
+
+
+def test_inertia_option(tmp_path):
+    # Moving with the base: never weighed, loads by default.
+    assert mr.Robot.from_urdf(antenna_robot(ANTENNA_INERTIAL, ""), tip="arm").dof == 1
+    doc = antenna_robot("", ANTENNA_INERTIAL)
+    with pytest.raises(mr.InvalidArgument, match='<link name="arm_antenna"> .*positive semi-definite'):
+        mr.Robot.from_urdf(doc, tip="arm_antenna")
+    with pytest.raises(mr.InvalidArgument):
+        mr.Robot.from_urdf(doc, tip="arm_antenna", inertia="strict")
+    r = mr.Robot.from_urdf(doc, tip="arm_antenna", inertia="as_is")
+    np.testing.assert_allclose(np.diag(r.Glist[0])[:3], [0.1 - 3.53e-8, 0.1 + 3.50e-8, 0.1 + 9.09e-8],
+                               rtol=0, atol=1e-15)
+    path = tmp_path / "antenna.urdf"
+    path.write_text(doc, encoding="utf-8")
+    assert mr.Robot.from_urdf_file(path, tip="arm_antenna", inertia="as_is") == r
+    with pytest.raises(mr.InvalidArgument):
+        mr.Robot.from_urdf_file(path, tip="arm_antenna")
+    for bad in ("AS_IS", "asis", "", "strict "):
+        with pytest.raises(mr.InvalidArgument, match="inertia"):
+            mr.Robot.from_urdf(doc, tip="arm_antenna", inertia=bad)
+        with pytest.raises(ValueError):
+            mr.Robot.from_urdf_file(path, tip="arm_antenna", inertia=bad)
+    with pytest.raises(TypeError):
+        mr.Robot.from_urdf(doc, inertia=1)
+
+
+def test_locked_values_within_limits():
+    doc = f"""<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <link name="s"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/> <child link="b"/>
+    {LIMIT}
+  </joint>
+  <joint name="js" type="revolute">
+    <parent link="a"/> <child link="s"/>
+    {LIMIT}
+  </joint>
+</robot>"""
+    assert mr.Robot.from_urdf(doc, tip="b", lock={"js": 1.0}).dof == 1
+    with pytest.raises(mr.InvalidArgument) as e:
+        mr.Robot.from_urdf(doc, tip="b", lock={"js": 1e160})
+    assert str(e.value) == ('RobotFromURDF: <joint name="js"> (line 9): the locked value 1e+160 '
+                            'is outside its limits [-1, 1]')
+    with pytest.raises(mr.InvalidArgument, match="not finite"):
+        mr.Robot.from_urdf(doc, tip="b", lock={"js": float("nan")})
+
+
+def test_a_robot_that_overflows_is_invalid_argument():
+    doc = f"""<robot name="r">
+  <link name="a"/> <link name="b"/> <link name="c"/>
+  <joint name="f" type="fixed"><parent link="a"/><child link="b"/><origin xyz="0 0 1.7e308"/></joint>
+  <joint name="j" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0 0 1.7e308"/>{LIMIT}</joint>
+</robot>"""
+    with pytest.raises(mr.InvalidArgument) as e:
+        mr.Robot.from_urdf(doc)
+    assert str(e.value) == ("RobotFromURDF: the robot is not finite (an origin, a mass or an "
+                            "inertia too large to represent)")
+
+
+def test_files_that_are_not_regular_never_block(tmp_path):
+    fifo = tmp_path / "pipe.urdf"
+    os.mkfifo(fifo)
+    for path in (fifo, "/dev/zero", tmp_path):
+        with pytest.raises(mr.InvalidArgument, match="is not a regular file"):
+            mr.Robot.from_urdf_file(path)
+    big = tmp_path / "big.urdf"
+    with open(big, "wb") as f:
+        f.truncate(8 << 30)
+    with pytest.raises(mr.InvalidArgument) as e:
+        mr.Robot.from_urdf_file(big)
+    assert str(e.value) == (f"RobotFromURDF: {big} is 8589934592 bytes, more than the limit of "
+                            "67108864 (64 MiB)")
+    with pytest.raises(FileNotFoundError):
+        mr.Robot.from_urdf_file(tmp_path / "missing.urdf")

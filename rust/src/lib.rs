@@ -197,7 +197,10 @@ pub use control::textbook::*;
 pub use dynamics::textbook::*;
 pub use trajectory::textbook::*;
 
-pub use robot::{InertiaCheck, JointType, Robot, UrdfOptions, URDF_MAX_DEPTH, URDF_MAX_FILE_BYTES};
+pub use robot::{
+    read_urdf_file, InertiaCheck, JointType, Robot, UrdfOptions, URDF_MAX_DEPTH,
+    URDF_MAX_FILE_BYTES,
+};
 
 pub use control::{computed_torque, simulate_control};
 pub use dynamics::{

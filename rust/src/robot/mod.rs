@@ -47,7 +47,7 @@
 mod json;
 mod urdf;
 
-pub use urdf::{InertiaCheck, UrdfOptions, URDF_MAX_DEPTH, URDF_MAX_FILE_BYTES};
+pub use urdf::{read_urdf_file, InertiaCheck, UrdfOptions, URDF_MAX_DEPTH, URDF_MAX_FILE_BYTES};
 
 #[cfg(doc)]
 use crate::error::Error;

@@ -48,6 +48,15 @@ struct Robot {
   Model model() const { return Model(M, Slist, Mlist, Glist); }
 };
 
+/// How RobotFromURDF treats a non-physical inertia on a link that carries dynamics.
+enum class InertiaCheck { strict, as_is };
+/// The options of RobotFromURDF besides the document.
+struct UrdfOptions {
+  std::string base;                             ///< "" = the root link
+  std::string tip;                              ///< "" = the single leaf below the base
+  InertiaCheck inertia = InertiaCheck::strict;  ///< see docs/SPEC.md §8 rule 5
+};
+
 namespace detail {
 
 /// Owns an `mr_robot` for the duration of a conversion.
@@ -73,26 +82,13 @@ std::string robot_string(Getter get) {
 
 }  // namespace detail
 
-/// Imports the chain from `base` to `tip` of a URDF robot (docs/SPEC.md §8).
-/// \param[in] text_or_path the URDF document itself if it contains a '<', else the path
-///            of a URDF file
-/// \param[in] base the base link ("" = the root link)
-/// \param[in] tip the tip link ("" = the single leaf below the base)
-/// \throws mr::invalid_value (a std::invalid_argument) naming the element and its line for
-///         every malformed input of SPEC §8 (including elements nested more than 64
-///         deep, checked before any parser recurses), or if the file cannot be read.
-inline Robot RobotFromURDF(const std::string& text_or_path, const std::string& base = "",
-                           const std::string& tip = "") {
-  detail::RobotHandle h;
-  const char* b = base.empty() ? nullptr : base.c_str();
-  const char* t = tip.empty() ? nullptr : tip.c_str();
-  if (text_or_path.find('<') != std::string::npos)
-    detail::check(mr_robot_from_urdf(text_or_path.c_str(), b, t, &h.p));
-  else
-    detail::check(mr_robot_from_urdf_file(text_or_path.c_str(), b, t, &h.p));
+namespace detail {
+
+/// The parts of an imported robot, copied out of the handle.
+inline Robot robot_of(const RobotHandle& h) {
   Robot r;
   std::size_t n = 0;
-  detail::check(mr_robot_dof(h.p, &n));
+  check(mr_robot_dof(h.p, &n));
   r.name = detail::robot_string(
       [&](char* buf, std::size_t cap, std::size_t* len) { return mr_robot_name(h.p, buf, cap, len); });
   r.base = detail::robot_string(
@@ -129,6 +125,52 @@ inline Robot RobotFromURDF(const std::string& text_or_path, const std::string& b
   detail::check(mr_robot_limits(h.p, r.lower.memptr(), r.upper.memptr(), r.velocity.memptr(),
                                 r.effort.memptr(), n));
   return r;
+}
+
+}  // namespace detail
+
+/// Imports a chain of a URDF robot with the given options (docs/SPEC.md §8).
+/// \param[in] text_or_path the URDF document itself if it contains a '<', else the path
+///            of a URDF file (a regular file of at most 64 MiB)
+/// \param[in] options the base link, the tip link ("" = the defaults) and the inertia check
+///            (InertiaCheck::strict rejects a non-physical inertia on a link that carries
+///            dynamics, InertiaCheck::as_is loads it as written)
+/// \throws mr::invalid_value (a std::invalid_argument) naming the element and its line for
+///         every malformed input of SPEC §8 (including elements nested more than 64
+///         deep, checked before any parser recurses), for an inertia value that is neither
+///         strict nor as_is, or if the path is not a regular file, is larger than 64 MiB or
+///         cannot be read.
+inline Robot RobotFromURDF(const std::string& text_or_path, const UrdfOptions& options) {
+  mr_urdf_options o;
+  detail::check(mr_urdf_options_default(&o));
+  o.base = options.base.empty() ? nullptr : options.base.c_str();
+  o.tip = options.tip.empty() ? nullptr : options.tip.c_str();
+  o.inertia = options.inertia == InertiaCheck::strict  ? MR_INERTIA_STRICT
+              : options.inertia == InertiaCheck::as_is ? MR_INERTIA_AS_IS
+                                                       : -1;
+  detail::RobotHandle h;
+  if (text_or_path.find('<') != std::string::npos)
+    detail::check(mr_robot_from_urdf_opts(text_or_path.c_str(), &o, &h.p));
+  else
+    detail::check(mr_robot_from_urdf_file_opts(text_or_path.c_str(), &o, &h.p));
+  return detail::robot_of(h);
+}
+
+/// Imports the chain from `base` to `tip` of a URDF robot (docs/SPEC.md §8).
+/// \param[in] text_or_path the URDF document itself if it contains a '<', else the path
+///            of a URDF file (a regular file of at most 64 MiB)
+/// \param[in] base the base link ("" = the root link)
+/// \param[in] tip the tip link ("" = the single leaf below the base)
+/// \throws mr::invalid_value (a std::invalid_argument) naming the element and its line for
+///         every malformed input of SPEC §8 (including elements nested more than 64
+///         deep, checked before any parser recurses), or if the path is not a regular
+///         file, is larger than 64 MiB or cannot be read.
+inline Robot RobotFromURDF(const std::string& text_or_path, const std::string& base = "",
+                           const std::string& tip = "") {
+  UrdfOptions options;
+  options.base = base;
+  options.tip = tip;
+  return RobotFromURDF(text_or_path, options);
 }
 
 }  // namespace mr
