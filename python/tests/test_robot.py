@@ -190,7 +190,7 @@ def test_json_and_pickle_round_trips():
     assert r != mr.Robot.from_urdf_file(UR5, tip="tool0")
     # Shapes that disagree with n, and text that is not robot JSON.
     doc["Slist"] = doc["Slist"][:5]
-    with pytest.raises(mr.DimensionMismatch):
+    with pytest.raises(mr.InvalidArgument, match="RobotFromJSON"):
         mr.Robot.from_json(json.dumps(doc))
     with pytest.raises(mr.InvalidArgument):
         mr.Robot.from_json("{not json")

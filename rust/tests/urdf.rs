@@ -285,15 +285,15 @@ fn json_errors() {
     let e = bad(&|d| {
         d.as_object_mut().unwrap().remove("Glist");
     });
-    assert_eq!(e.to_string(), "Robot::from_json: key \"Glist\" missing");
+    assert_eq!(e.to_string(), "RobotFromJSON: key \"Glist\" missing");
     let e = bad(&|d| d["n"] = serde_json::json!(2));
-    assert_eq!(e.category(), "dimension_mismatch");
+    assert_eq!(e.category(), "invalid_argument");
     let e = bad(&|d| d["types"] = serde_json::json!(["hinge"]));
     assert!(e.to_string().contains("types[0] = \"hinge\""));
     let e = bad(&|d| d["M"][0][0] = serde_json::json!("x"));
     assert!(e.to_string().contains("\"M\"[0][0] is not a finite number"));
     let e = bad(&|d| d["Mlist"] = serde_json::json!([]));
-    assert_eq!(e.category(), "dimension_mismatch");
+    assert_eq!(e.category(), "invalid_argument");
 }
 
 #[test]

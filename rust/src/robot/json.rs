@@ -1,12 +1,15 @@
 //! The robot JSON of `mr-urdf` (`docs/SPEC.md`, "Robots from URDF"): writing and reading.
 
 use super::{JointType, Robot};
+use crate::checks::fmt_g;
 use crate::error::{Error, Result};
-use nalgebra::{DMatrix, Matrix4, Matrix6, Vector3};
+use crate::rigid_body::{adjoint, trans_inv};
+use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, Vector3};
 use serde_json::Value;
 use std::fmt::Write;
 
-const FUNCTION: &str = "Robot::from_json";
+/// The function name of every `from_json` error (docs/SPEC.md §8 rule 9).
+const FUNCTION: &str = "RobotFromJSON";
 
 /// A finite `f64` in the shortest form that reads back to the same value.
 fn num(out: &mut String, x: f64) {
@@ -127,6 +130,12 @@ fn bad(message: String) -> Error {
     Error::invalid(FUNCTION, message)
 }
 
+/// The keys of the robot JSON, in the order `write` prints them.
+const KEYS: [&str; 16] = [
+    "name", "base", "tip", "n", "joints", "types", "M", "Slist", "Blist", "Mlist", "Glist",
+    "lower", "upper", "velocity", "effort", "g",
+];
+
 fn get<'a>(doc: &'a serde_json::Map<String, Value>, key: &str) -> Result<&'a Value> {
     doc.get(key)
         .ok_or_else(|| bad(format!("key \"{key}\" missing")))
@@ -146,35 +155,24 @@ fn finite(v: &Value, what: &str) -> Result<f64> {
     }
 }
 
-/// A row-major nested list of `rows` × `cols` numbers (`cols` = None: any, the same in
-/// every row); returns the column-major matrix.
-fn read_matrix(v: &Value, what: &str, rows: usize, cols: Option<usize>) -> Result<DMatrix<f64>> {
+/// A row-major nested list of `rows` × `cols` numbers; returns the column-major matrix.
+fn read_matrix(v: &Value, what: &str, rows: usize, cols: usize) -> Result<DMatrix<f64>> {
     let list = v
         .as_array()
         .ok_or_else(|| bad(format!("{what} is not a list of rows")))?;
     if list.len() != rows {
-        return Err(Error::dimension(
-            FUNCTION,
-            format!("{what} has {} rows (need {rows})", list.len()),
-        ));
+        return Err(bad(format!("{what} has {} rows (need {rows})", list.len())));
     }
-    let ncols = match cols {
-        Some(c) => c,
-        None => list
-            .first()
-            .and_then(Value::as_array)
-            .map_or(0, |r| r.len()),
-    };
-    let mut m = DMatrix::zeros(rows, ncols);
+    let mut m = DMatrix::zeros(rows, cols);
     for (i, row) in list.iter().enumerate() {
         let row = row
             .as_array()
             .ok_or_else(|| bad(format!("{what} row {i} is not a list")))?;
-        if row.len() != ncols {
-            return Err(Error::dimension(
-                FUNCTION,
-                format!("{what} row {i} has {} entries (need {ncols})", row.len()),
-            ));
+        if row.len() != cols {
+            return Err(bad(format!(
+                "{what} row {i} has {} entries (need {cols})",
+                row.len()
+            )));
         }
         for (j, x) in row.iter().enumerate() {
             m[(i, j)] = finite(x, &format!("{what}[{i}][{j}]"))?;
@@ -192,15 +190,15 @@ fn frames<const N: usize>(
         .as_array()
         .ok_or_else(|| bad(format!("\"{key}\" is not a list of matrices")))?;
     if list.len() != count {
-        return Err(Error::dimension(
-            FUNCTION,
-            format!("\"{key}\" has {} matrices (need {count})", list.len()),
-        ));
+        return Err(bad(format!(
+            "\"{key}\" has {} matrices (need {count})",
+            list.len()
+        )));
     }
     list.iter()
         .enumerate()
         .map(|(k, v)| {
-            let m = read_matrix(v, &format!("{key}[{k}]"), N, Some(N))?;
+            let m = read_matrix(v, &format!("{key}[{k}]"), N, N)?;
             Ok(nalgebra::SMatrix::<f64, N, N>::from_iterator(
                 m.iter().copied(),
             ))
@@ -213,10 +211,10 @@ fn limits(doc: &serde_json::Map<String, Value>, key: &str, n: usize) -> Result<V
         .as_array()
         .ok_or_else(|| bad(format!("\"{key}\" is not a list")))?;
     if list.len() != n {
-        return Err(Error::dimension(
-            FUNCTION,
-            format!("\"{key}\" has {} entries (need n = {n})", list.len()),
-        ));
+        return Err(bad(format!(
+            "\"{key}\" has {} entries (need n = {n})",
+            list.len()
+        )));
     }
     list.iter()
         .enumerate()
@@ -227,11 +225,126 @@ fn limits(doc: &serde_json::Map<String, Value>, key: &str, n: usize) -> Result<V
         .collect()
 }
 
+/// The largest magnitude of the entries.
+fn largest<'a>(entries: impl IntoIterator<Item = &'a f64>) -> f64 {
+    entries.into_iter().fold(0.0_f64, |a, x| a.max(x.abs()))
+}
+
+/// `what` is a rigid transform: `‖RᵀR − I‖_F ≤ 1e-6`, `det R > 0`, bottom row `[0 0 0 1]`
+/// (the test of the robust IK solver, docs/SPEC.md §9).
+fn rigid(t: &Matrix4<f64>, what: &str) -> Result<()> {
+    let r = t.fixed_view::<3, 3>(0, 0).into_owned();
+    let orth = (r.transpose() * r - Matrix3::identity()).norm();
+    let bottom = [t[(3, 0)], t[(3, 1)], t[(3, 2)], t[(3, 3)]];
+    if !(orth <= 1e-6) || !(r.determinant() > 0.0) || bottom != [0.0, 0.0, 0.0, 1.0] {
+        return Err(bad(format!(
+            "{what} is not a rigid transform (‖RᵀR − I‖ = {}, det R = {}, bottom row {}, {}, {}, {})",
+            fmt_g(orth),
+            fmt_g(r.determinant()),
+            fmt_g(bottom[0]),
+            fmt_g(bottom[1]),
+            fmt_g(bottom[2]),
+            fmt_g(bottom[3])
+        )));
+    }
+    Ok(())
+}
+
+/// What `from_urdf` guarantees of a robot (docs/SPEC.md §8 rule 9), checked on one read
+/// from JSON: rigid frames, unit screws of the joints' types, `Blist = [Ad_{M⁻¹}] Slist`,
+/// symmetric spatial inertias with one non-negative mass, limits in order.
+fn check(r: &Robot) -> Result<()> {
+    const TOL: f64 = 1e-9;
+    for (k, (lo, hi)) in r.lower.iter().zip(&r.upper).enumerate() {
+        if let (Some(lo), Some(hi)) = (lo, hi) {
+            if lo > hi {
+                return Err(bad(format!(
+                    "lower[{k}] = {} is above upper[{k}] = {}",
+                    fmt_g(*lo),
+                    fmt_g(*hi)
+                )));
+            }
+        }
+    }
+    for (key, list) in [("velocity", &r.velocity), ("effort", &r.effort)] {
+        if let Some((k, v)) = list
+            .iter()
+            .enumerate()
+            .find_map(|(k, v)| v.filter(|v| *v < 0.0).map(|v| (k, v)))
+        {
+            return Err(bad(format!("{key}[{k}] = {} is negative", fmt_g(v))));
+        }
+    }
+    rigid(&r.m, "\"M\"")?;
+    for (k, f) in r.mlist.iter().enumerate() {
+        rigid(f, &format!("Mlist[{k}]"))?;
+    }
+    for (i, ty) in r.types.iter().enumerate() {
+        let s = r.slist.column(i);
+        let w = Vector3::new(s[0], s[1], s[2]).norm();
+        let v = Vector3::new(s[3], s[4], s[5]).norm();
+        let unit = match ty {
+            JointType::Revolute | JointType::Continuous => (w - 1.0).abs() <= TOL,
+            JointType::Prismatic => w <= TOL && (v - 1.0).abs() <= TOL,
+        };
+        if !unit {
+            return Err(bad(format!(
+                "Slist column {i} is not a unit screw of a {ty} joint (‖ω‖ = {}, ‖v‖ = {})",
+                fmt_g(w),
+                fmt_g(v)
+            )));
+        }
+    }
+    let want = adjoint(&trans_inv(&r.m)) * &r.slist;
+    let scale = largest(r.blist.iter()).max(1.0);
+    let diff = largest((&r.blist - &want).iter());
+    if !(diff <= TOL * scale) {
+        return Err(bad(format!(
+            "Blist is not [Ad_(M^-1)] Slist (they differ by {})",
+            fmt_g(diff)
+        )));
+    }
+    for (k, g) in r.glist.iter().enumerate() {
+        let scale = largest(g.iter());
+        if !(largest((g - g.transpose()).iter()) <= TOL * scale) {
+            return Err(bad(format!("Glist[{k}] is not symmetric")));
+        }
+        let m = [g[(3, 3)], g[(4, 4)], g[(5, 5)]];
+        if m.iter().any(|x| *x < 0.0) {
+            return Err(bad(format!(
+                "Glist[{k}] has a negative mass ({}, {}, {})",
+                fmt_g(m[0]),
+                fmt_g(m[1]),
+                fmt_g(m[2])
+            )));
+        }
+        let top = largest(m.iter());
+        if m.iter().any(|x| (x - m[0]).abs() > TOL * top) {
+            return Err(bad(format!(
+                "Glist[{k}] has unequal masses ({}, {}, {}) on its lower diagonal",
+                fmt_g(m[0]),
+                fmt_g(m[1]),
+                fmt_g(m[2])
+            )));
+        }
+    }
+    Ok(())
+}
+
 pub(super) fn read(input: &str) -> Result<Robot> {
     let value: Value = serde_json::from_str(input).map_err(|e| bad(format!("not JSON: {e}")))?;
     let doc = value
         .as_object()
         .ok_or_else(|| bad("the document is not a JSON object".into()))?;
+    if let Some(extra) = doc.keys().find(|k| !KEYS.contains(&k.as_str())) {
+        return Err(bad(format!(
+            "unknown key \"{}\"",
+            super::urdf::quote(extra)
+        )));
+    }
+    if let Some(missing) = KEYS.iter().find(|k| !doc.contains_key(**k)) {
+        return Err(bad(format!("key \"{missing}\" missing")));
+    }
     let n = get(doc, "n")?
         .as_u64()
         .ok_or_else(|| bad("\"n\" is not a non-negative integer".into()))?;
@@ -241,10 +354,10 @@ pub(super) fn read(input: &str) -> Result<Robot> {
             .as_array()
             .ok_or_else(|| bad(format!("\"{key}\" is not a list")))?;
         if list.len() != n {
-            return Err(Error::dimension(
-                FUNCTION,
-                format!("\"{key}\" has {} entries (need n = {n})", list.len()),
-            ));
+            return Err(bad(format!(
+                "\"{key}\" has {} entries (need n = {n})",
+                list.len()
+            )));
         }
         list.iter()
             .enumerate()
@@ -262,31 +375,29 @@ pub(super) fn read(input: &str) -> Result<Robot> {
         .map(|(k, t)| {
             JointType::from_name(t).ok_or_else(|| {
                 bad(format!(
-                    "types[{k}] = \"{t}\" is not revolute, continuous or prismatic"
+                    "types[{k}] = \"{}\" is not revolute, continuous or prismatic",
+                    super::urdf::quote(t)
                 ))
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    let m4 = read_matrix(get(doc, "M")?, "\"M\"", 4, Some(4))?;
-    let slist = read_matrix(get(doc, "Slist")?, "\"Slist\"", 6, Some(n))?;
-    let blist = read_matrix(get(doc, "Blist")?, "\"Blist\"", 6, Some(n))?;
+    let m4 = read_matrix(get(doc, "M")?, "\"M\"", 4, 4)?;
+    let slist = read_matrix(get(doc, "Slist")?, "\"Slist\"", 6, n)?;
+    let blist = read_matrix(get(doc, "Blist")?, "\"Blist\"", 6, n)?;
     let mlist = frames::<4>(doc, "Mlist", n + 1)?;
     let glist: Vec<Matrix6<f64>> = frames::<6>(doc, "Glist", n)?;
     let g = get(doc, "g")?
         .as_array()
         .ok_or_else(|| bad("\"g\" is not a list".into()))?;
     if g.len() != 3 {
-        return Err(Error::dimension(
-            FUNCTION,
-            format!("\"g\" has {} entries (need 3)", g.len()),
-        ));
+        return Err(bad(format!("\"g\" has {} entries (need 3)", g.len())));
     }
     let g = Vector3::new(
         finite(&g[0], "g[0]")?,
         finite(&g[1], "g[1]")?,
         finite(&g[2], "g[2]")?,
     );
-    Ok(Robot {
+    let robot = Robot {
         name: text(doc, "name")?,
         base: text(doc, "base")?,
         tip: text(doc, "tip")?,
@@ -302,5 +413,7 @@ pub(super) fn read(input: &str) -> Result<Robot> {
         upper: limits(doc, "upper", n)?,
         velocity: limits(doc, "velocity", n)?,
         effort: limits(doc, "effort", n)?,
-    })
+    };
+    check(&robot)?;
+    Ok(robot)
 }

@@ -299,14 +299,19 @@ impl Robot {
         json::write(self)
     }
 
-    /// Reads the JSON that [`Robot::to_json`] writes (other keys are ignored).
+    /// Reads the JSON that [`Robot::to_json`] writes, and checks what
+    /// [`Robot::from_urdf`] guarantees, so that the robot it returns is one the importer
+    /// could have built (`docs/SPEC.md` §8 rule 9).
     ///
     /// # Errors
     ///
-    /// [`Error::InvalidArgument`] if the text is not JSON, a key is missing or holds the wrong
-    /// kind of value, or a joint type is unknown; [`Error::DimensionMismatch`] if the shapes
-    /// disagree with `n` (Slist or Blist not 6×n, Mlist not n+1 4×4 frames, Glist not n 6×6,
-    /// a per-joint list not of length n, g not of length 3).
+    /// [`Error::InvalidArgument`] (function `RobotFromJSON`) if the text is not JSON, a key
+    /// is missing or is not one of the documented ones, a value has the wrong kind or shape
+    /// (`n` disagreeing with the lists and column counts), a number other than a limit is
+    /// not finite, a joint type is unknown, `lower > upper`, a velocity or effort limit is
+    /// negative, `M` or an `Mlist` frame is not rigid, an `Slist` column is not a unit
+    /// screw of its joint's type, `Blist` differs from `[Ad_{M⁻¹}] Slist`, or a `Glist`
+    /// matrix is not symmetric or has a negative or unequal mass on its lower diagonal.
     pub fn from_json(text: &str) -> Result<Robot> {
         json::read(text)
     }
