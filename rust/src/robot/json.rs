@@ -236,7 +236,8 @@ fn rigid(t: &Matrix4<f64>, what: &str) -> Result<()> {
     let r = t.fixed_view::<3, 3>(0, 0).into_owned();
     let orth = (r.transpose() * r - Matrix3::identity()).norm();
     let bottom = [t[(3, 0)], t[(3, 1)], t[(3, 2)], t[(3, 3)]];
-    if !(orth <= 1e-6) || !(r.determinant() > 0.0) || bottom != [0.0, 0.0, 0.0, 1.0] {
+    // Every entry is finite (checked on reading), so no comparison meets a NaN.
+    if orth > 1e-6 || r.determinant() <= 0.0 || bottom != [0.0, 0.0, 0.0, 1.0] {
         return Err(bad(format!(
             "{what} is not a rigid transform (‖RᵀR − I‖ = {}, det R = {}, bottom row {}, {}, {}, {})",
             fmt_g(orth),
@@ -298,7 +299,7 @@ fn check(r: &Robot) -> Result<()> {
     let want = adjoint(&trans_inv(&r.m)) * &r.slist;
     let scale = largest(r.blist.iter()).max(1.0);
     let diff = largest((&r.blist - &want).iter());
-    if !(diff <= TOL * scale) {
+    if diff > TOL * scale {
         return Err(bad(format!(
             "Blist is not [Ad_(M^-1)] Slist (they differ by {})",
             fmt_g(diff)
@@ -306,7 +307,7 @@ fn check(r: &Robot) -> Result<()> {
     }
     for (k, g) in r.glist.iter().enumerate() {
         let scale = largest(g.iter());
-        if !(largest((g - g.transpose()).iter()) <= TOL * scale) {
+        if largest((g - g.transpose()).iter()) > TOL * scale {
             return Err(bad(format!("Glist[{k}] is not symmetric")));
         }
         let m = [g[(3, 3)], g[(4, 4)], g[(5, 5)]];

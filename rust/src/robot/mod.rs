@@ -137,8 +137,12 @@ impl Robot {
     /// below the base, several leaves when no tip is given, a floating, planar or mimic
     /// joint on the chain, a revolute or prismatic joint without `<limit>`, `lower > upper`,
     /// an axis whose components are all exactly 0 (any other finite axis is normalised
-    /// scale-safely), a negative mass, an inertia that is not positive semi-definite or breaks
-    /// the triangle inequality, an attribute that is not a finite number.
+    /// scale-safely), a negative mass or an inertia that is not positive semi-definite or
+    /// breaks the triangle inequality on a link that carries dynamics (a chain body or a
+    /// link locked to one; see [`InertiaCheck`]), an attribute that is not a finite number
+    /// (only XML white space may pad it), and a robot with an entry too large to represent
+    /// (`the robot is not finite …`). A value of the document quoted in a message is cut
+    /// to its first 64 characters followed by `...`.
     pub fn from_urdf(text: &str, base: Option<&str>, tip: Option<&str>) -> Result<Robot> {
         let mut opts = UrdfOptions::new();
         if let Some(b) = base {
@@ -155,18 +159,20 @@ impl Robot {
     ///
     /// # Errors
     ///
-    /// As [`Robot::from_urdf`], and [`Error::InvalidArgument`] if a locked joint is unknown,
-    /// lies on the chain, or is not revolute, continuous or prismatic while its value is not 0.
+    /// As [`Robot::from_urdf`] (with the inertia check of [`UrdfOptions::inertia`]), and
+    /// [`Error::InvalidArgument`] if a locked joint is unknown, lies on the chain, is given
+    /// a value that is not finite, or outside its `[lower, upper]` (revolute, prismatic), or
+    /// is not revolute, continuous or prismatic while its value is not 0.
     pub fn from_urdf_with(text: &str, options: &UrdfOptions) -> Result<Robot> {
         urdf::import(text, options)
     }
 
-    /// Reads the URDF file at `path` and imports it as [`Robot::from_urdf`] does.
+    /// Reads the URDF file at `path` (as [`read_urdf_file`] does) and imports it as
+    /// [`Robot::from_urdf`] does.
     ///
     /// # Errors
     ///
-    /// [`Error::InvalidArgument`] if the file cannot be read, and every error of
-    /// [`Robot::from_urdf`].
+    /// As [`Robot::from_urdf_file_with`].
     pub fn from_urdf_file(
         path: impl AsRef<std::path::Path>,
         base: Option<&str>,
