@@ -367,7 +367,15 @@ fn one_xml_grammar() {
     }
     // A default namespace puts every element in it: there is then no URDF <robot>.
     let msg = rejected(&with("").replacen("<robot ", "<robot xmlns=\"urn:x\" ", 1));
-    assert!(msg.contains("not <robot>"), "{msg}");
+    assert!(
+        msg.contains("root element is <{urn:x}robot name=\"r\"> (line 1), not <robot>"),
+        "{msg}"
+    );
+    let msg = rejected("<g:robot xmlns:g=\"urn:x\"><link name=\"a\"/></g:robot>");
+    assert!(
+        msg.contains("root element is <g:robot> (line 1), not <robot>"),
+        "{msg}"
+    );
     // A namespaced element inside a joint is not its <limit>, <origin>, <parent>, ...
     let doc = format!(
         r#"<robot name="r" xmlns:g="urn:x">

@@ -237,7 +237,17 @@ fn err(message: String) -> Error {
 /// `<tag name="…"> (line L)`, the way every message names an element.
 fn describe(doc: &roxmltree::Document<'_>, node: roxmltree::Node<'_, '_>) -> String {
     let line = doc.text_pos_at(node.range().start).row;
-    let tag = quote(node.tag_name().name());
+    // An element in a namespace is named with its prefix (`<g:link>`), or for a default
+    // namespace with the URI (`<{urn:x}robot>`): it is not the URDF element of that name.
+    let name = node.tag_name().name();
+    let full = match node.tag_name().namespace() {
+        None => std::borrow::Cow::Borrowed(name),
+        Some(ns) => match node.lookup_prefix(ns) {
+            Some(p) => format!("{p}:{name}").into(),
+            None => format!("{{{ns}}}{name}").into(),
+        },
+    };
+    let tag = quote(&full);
     match node.attribute("name") {
         Some(n) => format!("<{tag} name=\"{}\"> (line {line})", quote(n)),
         None => format!("<{tag}> (line {line})"),
