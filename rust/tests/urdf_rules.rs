@@ -614,6 +614,19 @@ fn from_json_checks_what_the_importer_guarantees() {
     assert!(msg.contains("Mlist[3]"), "{msg}");
     let msg = json_error(&|d| d["Mlist"][3][3][0] = serde_json::json!(1.0));
     assert!(msg.contains("Mlist[3]"), "{msg}");
+    // Huge entries whose products overflow (∞ − ∞ is NaN) are not rigid either.
+    let msg = json_error(&|d| {
+        for (i, j, x) in [(0, 0, 1e200), (0, 1, 1e200), (1, 0, 1e200), (1, 1, -1e200)] {
+            d["Mlist"][2][i][j] = serde_json::json!(x);
+        }
+    });
+    assert!(msg.contains("Mlist[2]"), "{msg}");
+    let msg = json_error(&|d| {
+        for (i, j, x) in [(0, 0, 1e200), (0, 1, 1e200), (1, 0, 1e200), (1, 1, -1e200)] {
+            d["M"][i][j] = serde_json::json!(x);
+        }
+    });
+    assert!(msg.contains("\"M\""), "{msg}");
     let msg = json_error(&|d| d["Blist"][3][2] = serde_json::json!(7.0));
     assert!(msg.contains("Blist"), "{msg}");
     let msg = json_error(&|d| d["Slist"][2][0] = serde_json::json!(2.0));

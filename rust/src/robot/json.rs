@@ -236,8 +236,9 @@ fn rigid(t: &Matrix4<f64>, what: &str) -> Result<()> {
     let r = t.fixed_view::<3, 3>(0, 0).into_owned();
     let orth = (r.transpose() * r - Matrix3::identity()).norm();
     let bottom = [t[(3, 0)], t[(3, 1)], t[(3, 2)], t[(3, 3)]];
-    // Every entry is finite (checked on reading), so no comparison meets a NaN.
-    if orth > 1e-6 || r.determinant() <= 0.0 || bottom != [0.0, 0.0, 0.0, 1.0] {
+    // Written so that a NaN (huge finite entries can give ∞ − ∞) fails the test.
+    let is_rigid = orth <= 1e-6 && r.determinant() > 0.0 && bottom == [0.0, 0.0, 0.0, 1.0];
+    if !is_rigid {
         return Err(bad(format!(
             "{what} is not a rigid transform (‖RᵀR − I‖ = {}, det R = {}, bottom row {}, {}, {}, {})",
             fmt_g(orth),
@@ -298,8 +299,13 @@ fn check(r: &Robot) -> Result<()> {
     }
     let want = adjoint(&trans_inv(&r.m)) * &r.slist;
     let scale = largest(r.blist.iter()).max(1.0);
-    let diff = largest((&r.blist - &want).iter());
-    if diff > TOL * scale {
+    let diff =
+        (&r.blist - &want).iter().fold(
+            0.0_f64,
+            |a, x| if x.is_nan() { f64::NAN } else { a.max(x.abs()) },
+        );
+    let matches = diff <= TOL * scale;
+    if !matches {
         return Err(bad(format!(
             "Blist is not [Ad_(M^-1)] Slist (they differ by {})",
             fmt_g(diff)
@@ -307,7 +313,8 @@ fn check(r: &Robot) -> Result<()> {
     }
     for (k, g) in r.glist.iter().enumerate() {
         let scale = largest(g.iter());
-        if largest((g - g.transpose()).iter()) > TOL * scale {
+        let symmetric = largest((g - g.transpose()).iter()) <= TOL * scale;
+        if !symmetric {
             return Err(bad(format!("Glist[{k}] is not symmetric")));
         }
         let m = [g[(3, 3)], g[(4, 4)], g[(5, 5)]];
