@@ -654,3 +654,30 @@ fn from_json_checks_what_the_importer_guarantees() {
     let msg = json_error(&|d| d["joints"] = serde_json::json!(["a"]));
     assert!(msg.contains("joints"), "{msg}");
 }
+
+#[test]
+fn the_inertia_check_is_scale_safe() {
+    // Principal moments 0, 2e308 (not representable) and 1: the triangle inequality fails.
+    let doc = |ixy: &str| {
+        format!(
+            r#"<robot name="r">
+  <link name="a"/>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="1e308" ixy="{ixy}" ixz="0" iyy="1e308" iyz="0" izz="1"/></inertial></link>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/>{LIMIT}</joint>
+</robot>"#
+        )
+    };
+    let msg = rejected(&doc("1e308"));
+    assert!(
+        msg.contains("<link name=\"b\"> (line 3): inertia breaks the triangle inequality"),
+        "{msg}"
+    );
+    let msg = rejected(&doc("-1.5e308"));
+    assert!(
+        msg.contains("<link name=\"b\"> (line 3): inertia is not positive semi-definite"),
+        "{msg}"
+    );
+    // As written, it loads.
+    let opts = UrdfOptions::new().inertia(InertiaCheck::AsIs);
+    assert!(Robot::from_urdf_with(&doc("1e308"), &opts).is_ok());
+}

@@ -431,10 +431,17 @@ fn origin(doc: &roxmltree::Document<'_>, parent: roxmltree::Node<'_, '_>) -> Res
 /// rounding allowance relative to its size.
 fn check_inertia(what: impl Fn() -> String, i: &Matrix3<f64>) -> Result<()> {
     let scale = i.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-    let tol = 1e-9 * scale;
-    let mut ev = SymmetricEigen::new(*i).eigenvalues;
-    ev.as_mut_slice().sort_by(|a, b| a.total_cmp(b));
-    if ev[0] < -tol {
+    if scale == 0.0 {
+        return Ok(());
+    }
+    // The test runs on the inertia divided by its largest entry (scale-safe, docs/SPEC.md
+    // §6 rule 3: entries near the largest double neither overflow nor give NaN); the
+    // moments are reported at their own scale.
+    let mut unit = SymmetricEigen::new(i / scale).eigenvalues;
+    unit.as_mut_slice().sort_by(|a, b| a.total_cmp(b));
+    let tol = 1e-9;
+    let ev = unit * scale;
+    if unit[0] < -tol {
         return Err(err(format!(
             "{}: inertia is not positive semi-definite (principal moments {:e}, {:e}, {:e})",
             what(),
@@ -443,7 +450,7 @@ fn check_inertia(what: impl Fn() -> String, i: &Matrix3<f64>) -> Result<()> {
             ev[2]
         )));
     }
-    if ev[0] + ev[1] < ev[2] - tol {
+    if unit[0] + unit[1] < unit[2] - tol {
         return Err(err(format!(
             "{}: inertia breaks the triangle inequality (principal moments {:e} + {:e} < {:e})",
             what(),
@@ -1159,7 +1166,8 @@ pub(crate) fn import(text: &str, opts: &UrdfOptions) -> Result<Robot> {
     let glist: Vec<Matrix6<f64>> = (0..n)
         .map(|i| {
             let mut g = Matrix6::zeros();
-            let sym = 0.5 * (icom[i] + icom[i].transpose());
+            // Halved before the sum, so that entries near the largest double do not overflow.
+            let sym = 0.5 * icom[i] + 0.5 * icom[i].transpose();
             g.fixed_view_mut::<3, 3>(0, 0).copy_from(&sym);
             g.fixed_view_mut::<3, 3>(3, 3)
                 .copy_from(&(Matrix3::identity() * mass[i]));
