@@ -7,13 +7,18 @@
 #include "modern_robotics/robot.hpp"
 #include "modern_robotics/rigid_body.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <tinyxml2.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -230,15 +235,20 @@ bool read_inertial(const XMLElement* link, Inertial& out) {
   const XMLElement* m = child(node, "mass");
   if (m == nullptr) fail(describe(link) + ": <inertial> has no <mass>");
   out.mass = req_number(m, "value");
-  if (out.mass < 0) fail(describe(link) + ": negative mass " + num(out.mass));
   const XMLElement* in = child(node, "inertia");
   if (in == nullptr) fail(describe(link) + ": <inertial> has no <inertia>");
   const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
   double v[6];
   for (int k = 0; k < 6; ++k) v[k] = req_number(in, names[k]);
   out.inertia = {{v[0], v[1], v[2]}, {v[1], v[3], v[4]}, {v[2], v[4], v[5]}};
-  check_inertia(describe(link), out.inertia);
   return true;
+}
+
+/// The physics of a link that carries dynamics (docs/SPEC.md §8 rule 5): a mass ≥ 0 under
+/// every policy, a physical inertia under `strict`.
+void check_physics(const std::string& at, const Inertial& in, InertiaCheck policy) {
+  if (in.mass < 0) fail(at + ": negative mass " + num(in.mass));
+  if (policy == InertiaCheck::strict) check_inertia(at, in.inertia);
 }
 
 std::string quoted_list(const std::vector<Link>& links, const std::vector<int>& list) {
@@ -340,8 +350,9 @@ void check_depth(const std::string& text) {
   }
 }
 
-Robot import(const std::string& text, const std::string& base_name,
-             const std::string& tip_name) {
+Robot import(const std::string& text, const UrdfOptions& options) {
+  const std::string& base_name = options.base;
+  const std::string& tip_name = options.tip;
   check_depth(text);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
@@ -545,6 +556,11 @@ Robot import(const std::string& text, const std::string& base_name,
       }
     }
   }
+  // Only the links that carry dynamics (below the first chain joint, body > 0) are
+  // weighed, in document order.
+  for (std::size_t l = 0; l < links.size(); ++l)
+    if (body[l] > 0 && links[l].has_inertial)
+      check_physics(links[l].at, links[l].inertial, options.inertia);
   const std::size_t n = chain.size();
   robot.M = pose[tip];
   robot.Slist.zeros(6, n);
@@ -622,19 +638,98 @@ Robot import(const std::string& text, const std::string& base_name,
   robot.g = {0.0, 0.0, -9.81};
   robot.base = links[base].name;
   robot.tip = links[tip].name;
+  bool finite = robot.M.is_finite() && robot.Slist.is_finite() && robot.Blist.is_finite();
+  for (const arma::mat& m : robot.Mlist) finite = finite && m.is_finite();
+  for (const arma::mat& g : robot.Glist) finite = finite && g.is_finite();
+  if (!finite)
+    fail("the robot is not finite (an origin, a mass or an inertia too large to represent)");
   return robot;
+}
+
+/// The largest URDF file read (docs/SPEC.md §8 rule 11): 64 MiB.
+constexpr std::uint64_t kMaxFileBytes = std::uint64_t{64} << 20;
+
+/// `<what>: <strerror> (os error N)`, the way Rust's std::io::Error prints an OS error.
+std::string os_error(int code) {
+  return std::string(std::strerror(code)) + " (os error " + std::to_string(code) + ")";
+}
+
+[[noreturn]] void too_big(const std::string& path, std::uint64_t size) {
+  fail(path + " is " + std::to_string(size) + " bytes, more than the limit of " +
+       std::to_string(kMaxFileBytes) + " (64 MiB)");
+}
+
+/// Closes a file descriptor at the end of the scope.
+struct Fd {
+  int fd;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+/// The bytes of the regular file at `path` (docs/SPEC.md §8 rule 11): the path is looked
+/// at before it is opened, so a directory, a FIFO, a device or a socket is refused without
+/// blocking; a file larger than kMaxFileBytes is refused before it is read, and the read
+/// stops one byte past the limit if the file grows meanwhile.
+std::string read_file(const std::string& path) {
+  if (path.find('\0') != std::string::npos)
+    fail("cannot read " + path + ": file name contained an unexpected NUL byte");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) fail("cannot read " + path + ": " + os_error(errno));
+  if (!S_ISREG(st.st_mode)) fail(path + " is not a regular file");
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxFileBytes)
+    too_big(path, static_cast<std::uint64_t>(st.st_size));
+  // O_NONBLOCK: if the path was swapped for a FIFO since stat, open does not wait for a
+  // writer; fstat then sees what was opened.
+  const Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (f.fd < 0) fail("cannot read " + path + ": " + os_error(errno));
+  if (::fstat(f.fd, &st) != 0) fail("cannot read " + path + ": " + os_error(errno));
+  if (!S_ISREG(st.st_mode)) fail(path + " is not a regular file");
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxFileBytes)
+    too_big(path, static_cast<std::uint64_t>(st.st_size));
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  for (;;) {
+    if (got == text.size()) {
+      if (got > kMaxFileBytes) too_big(path, got);
+      // The file may have grown since fstat: room for more, up to one byte past the limit.
+      text.resize(std::min<std::size_t>(std::max<std::size_t>(2 * got, 4096),
+                                        static_cast<std::size_t>(kMaxFileBytes) + 1));
+    }
+    const ssize_t r = ::read(f.fd, &text[got], text.size() - got);
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot read " + path + ": " + os_error(errno));
+    }
+    if (r == 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  if (got > kMaxFileBytes) too_big(path, got);
+  text.resize(got);
+  return text;
+}
+
+/// The document itself when the string holds a '<', else the file it names.
+Robot load(const std::string& text_or_path, const UrdfOptions& options) {
+  if (text_or_path.find('<') != std::string::npos) return import(text_or_path, options);
+  return import(read_file(text_or_path), options);
 }
 
 }  // namespace
 
+Robot RobotFromURDF(const std::string& text_or_path, const UrdfOptions& options) {
+  try {
+    return load(text_or_path, options);
+  } catch (const std::bad_alloc&) {
+    fail("out of memory while importing the document");
+  } catch (const std::length_error&) {
+    fail("out of memory while importing the document");
+  }
+}
+
 Robot RobotFromURDF(const std::string& text_or_path, const std::string& base,
                     const std::string& tip) {
-  if (text_or_path.find('<') != std::string::npos) return import(text_or_path, base, tip);
-  std::ifstream in(text_or_path, std::ios::binary);
-  if (!in) fail("cannot read " + text_or_path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return import(s.str(), base, tip);
+  return RobotFromURDF(text_or_path, UrdfOptions{base, tip, InertiaCheck::strict});
 }
 
 }  // namespace mr

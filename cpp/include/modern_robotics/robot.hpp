@@ -46,6 +46,15 @@ struct Robot {
   Model model() const { return Model(M, Slist, Mlist, Glist); }
 };
 
+/// How RobotFromURDF treats a non-physical inertia on a link that carries dynamics.
+enum class InertiaCheck { strict, as_is };
+/// The options of RobotFromURDF besides the document.
+struct UrdfOptions {
+  std::string base;                             ///< "" = the root link
+  std::string tip;                              ///< "" = the single leaf below the base
+  InertiaCheck inertia = InertiaCheck::strict;  ///< see docs/SPEC.md §8 rule 5
+};
+
 /// Imports the chain from `base` to `tip` of a URDF robot (docs/SPEC.md §8).
 /// \param[in] text_or_path the URDF document itself if it contains a '<', else the path
 ///            of a URDF file
@@ -56,6 +65,18 @@ struct Robot {
 ///         deep, checked before tinyxml2 parses), or if the file cannot be read.
 Robot RobotFromURDF(const std::string& text_or_path, const std::string& base = "",
                     const std::string& tip = "");
+
+/// Imports the chain from `options.base` to `options.tip` of a URDF robot (docs/SPEC.md §8),
+/// checking inertias as `options.inertia` says (rule 5: `strict`, the default, refuses a
+/// non-physical inertia on a link that carries dynamics; `as_is` loads it as written).
+/// \param[in] text_or_path the URDF document itself if it contains a '<', else the path
+///            of a URDF file (a regular file of at most 64 MiB, rule 11)
+/// \param[in] options base and tip links ("" = the default) and the inertia check
+/// \throws mr::invalid_value (a std::invalid_argument) naming the element and its line for
+///         every malformed input of SPEC §8 (not XML, elements nested more than 64 deep,
+///         a robot that is not finite, ...), or if the path is not a regular file, is
+///         larger than 64 MiB or cannot be read; never std::bad_alloc.
+Robot RobotFromURDF(const std::string& text_or_path, const UrdfOptions& options);
 
 }  // namespace mr
 

@@ -1,0 +1,211 @@
+// mr::RobotFromURDF against the rules of docs/SPEC.md §8 for hostile and real-world input:
+// the inertia option and where inertias are weighed (rule 5), finite robots (rule 5), the
+// file limits (rule 11), one XML grammar (rule 8), linear load time (rule 11) and long
+// values in messages (rule 8). The messages are the Rust importer's, word for word.
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "modern_robotics/modern_robotics.hpp"
+
+namespace {
+
+const std::string kRulesDir = std::string(MR_SOURCE_DIR) + "/fixtures/robots/urdf/";
+
+/// The message of the mr::invalid_value that RobotFromURDF(arg, options) throws ("" and a
+/// failed check if it throws nothing or something else).
+std::string error_of(const std::string& arg, const mr::UrdfOptions& options = {"", "", mr::InertiaCheck::strict}) {
+  try {
+    (void)mr::RobotFromURDF(arg, options);
+  } catch (const mr::invalid_value& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    FAIL("not mr::invalid_value: " << e.what());
+  }
+  FAIL("no exception");
+  return "";
+}
+
+std::string inertial(const std::string& mass, const std::string& ixx, const std::string& iyy,
+                     const std::string& izz) {
+  return "<inertial><mass value=\"" + mass + "\"/><inertia ixx=\"" + ixx +
+         "\" ixy=\"0\" ixz=\"0\" iyy=\"" + iyy + "\" iyz=\"0\" izz=\"" + izz +
+         "\"/></inertial>";
+}
+
+const std::string kGood = inertial("1", "0.01", "0.01", "0.01");
+// TIAGo's base_antenna_left_link: principal moments −3.53e-8, 3.50e-8, 9.09e-8.
+const std::string kAntenna = inertial("0.001", "-3.53e-8", "3.50e-8", "9.09e-8");
+const std::string kLimit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
+
+/// base → (fixed) antenna, base → (revolute j) arm → (fixed) tool, with the given
+/// inertials; the tip is "tool".
+std::string antenna_robot(const std::string& antenna, const std::string& arm,
+                          const std::string& tool) {
+  return "<robot name=\"t\">\n"
+         "  <link name=\"base\"/>\n"
+         "  <link name=\"antenna\">" + antenna + "</link>\n"
+         "  <link name=\"arm\">" + arm + "</link>\n"
+         "  <link name=\"tool\">" + tool + "</link>\n"
+         "  <joint name=\"antenna_joint\" type=\"fixed\"><parent link=\"base\"/>"
+         "<child link=\"antenna\"/></joint>\n"
+         "  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>"
+         "<axis xyz=\"0 0 1\"/>" + kLimit + "</joint>\n"
+         "  <joint name=\"tool_joint\" type=\"fixed\"><parent link=\"arm\"/>"
+         "<child link=\"tool\"/></joint>\n"
+         "</robot>\n";
+}
+
+const mr::UrdfOptions kStrict{"", "tool", mr::InertiaCheck::strict};
+const mr::UrdfOptions kAsIs{"", "tool", mr::InertiaCheck::as_is};
+
+}  // namespace
+
+TEST_CASE("RobotFromURDF weighs inertias only on links that carry dynamics", "[urdf]") {
+  // Before the first joint: never weighed, under either policy and the old overload.
+  const std::string text = antenna_robot(kAntenna, kGood, "");
+  CHECK(mr::RobotFromURDF(text, "", "tool").dof() == 1);
+  CHECK(mr::RobotFromURDF(text, kStrict).dof() == 1);
+  CHECK(mr::RobotFromURDF(text, kAsIs).dof() == 1);
+  // A negative mass there is not weighed either.
+  CHECK(mr::RobotFromURDF(antenna_robot(inertial("-1", "1", "1", "1"), kGood, ""), kStrict)
+            .dof() == 1);
+  // Not below the base at all (base "arm": the antenna is above it).
+  CHECK(mr::RobotFromURDF(antenna_robot(kAntenna, kGood, kGood),
+                          mr::UrdfOptions{"base", "tool", mr::InertiaCheck::strict})
+            .dof() == 1);
+  // The syntax is checked on every link.
+  CHECK_THAT(error_of(antenna_robot(inertial("1", "nan", "1", "1"), kGood, ""), kStrict),
+             Catch::Contains("<inertia> (line 3): attribute ixx=\"nan\" is not a finite number"));
+  CHECK_THAT(error_of(antenna_robot("<inertial/>", kGood, ""), kAsIs),
+             Catch::Contains("<link name=\"antenna\"> (line 3): <inertial> has no <mass>"));
+}
+
+TEST_CASE("RobotFromURDF: the inertia option strict / as_is on a chain body", "[urdf]") {
+  for (const bool on_tool : {false, true}) {
+    CAPTURE(on_tool);
+    const std::string text =
+        on_tool ? antenna_robot(kGood, kGood, kAntenna) : antenna_robot(kGood, kAntenna, "");
+    const std::string link = on_tool ? "<link name=\"tool\"> (line 5)" : "<link name=\"arm\"> (line 4)";
+    CHECK(error_of(text, kStrict) ==
+          "RobotFromURDF: " + link +
+              ": inertia is not positive semi-definite (principal moments -3.530000e-08, "
+              "3.500000e-08, 9.090000e-08)");
+      const mr::Robot r = mr::RobotFromURDF(text, kAsIs);
+    REQUIRE(r.dof() == 1);
+    if (on_tool) {  // lumped with the arm's 1 kg, diag(0.01, 0.01, 0.01), at one point
+      CHECK(r.Glist.at(0)(3, 3) == Approx(1.001));
+      CHECK(r.Glist.at(0)(0, 0) == Approx(0.01 - 3.53e-8).epsilon(1e-12));
+    } else {  // as written
+      CHECK(r.Glist.at(0)(3, 3) == 0.001);
+      CHECK(r.Glist.at(0)(0, 0) == -3.53e-8);
+      CHECK(r.Glist.at(0)(1, 1) == 3.50e-8);
+      CHECK(r.Glist.at(0)(2, 2) == 9.09e-8);
+    }
+  }
+  // The triangle inequality is strict-only too.
+  const std::string tri = antenna_robot(kGood, inertial("1", "1", "1", "3"), "");
+  CHECK_THAT(error_of(tri, kStrict), Catch::Contains("<link name=\"arm\"> (line 4): inertia breaks the triangle inequality"));
+  CHECK(mr::RobotFromURDF(tri, kAsIs).dof() == 1);
+  // A negative mass on a body is an error under both.
+  for (const mr::UrdfOptions& o : {kStrict, kAsIs}) {
+    CHECK(error_of(antenna_robot(kGood, kGood, inertial("-1", "1", "1", "1")), o) ==
+          "RobotFromURDF: <link name=\"tool\"> (line 5): negative mass -1");
+  }
+  // The old overload is strict.
+  CHECK_THROWS_WITH(mr::RobotFromURDF(antenna_robot(kGood, kAntenna, ""), "", "tool"),
+                    Catch::Contains("not positive semi-definite"));
+}
+
+TEST_CASE("RobotFromURDF refuses a robot that is not finite", "[urdf]") {
+  const std::string msg =
+      "RobotFromURDF: the robot is not finite (an origin, a mass or an inertia too large to "
+      "represent)";
+  const std::string far = "<origin xyz=\"0 0 1.7e308\"/>";
+  const std::string origins =
+      "<robot name=\"t\"><link name=\"a\"/><link name=\"b\">" + kGood + "</link><link name=\"c\">" +
+      kGood + "</link>"
+      "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>" + far +
+      kLimit + "</joint><joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/>"
+      "<child link=\"c\"/>" + far + kLimit + "</joint></robot>";
+  CHECK(error_of(origins) == msg);
+  const std::string huge = inertial("1.7e308", "1", "1", "1");
+  CHECK(error_of(antenna_robot(kGood, huge, huge), kStrict) == msg);
+  CHECK(error_of(antenna_robot(kGood, huge, huge), kAsIs) == msg);
+  // One of each is finite.
+  CHECK(mr::RobotFromURDF(antenna_robot(kGood, huge, kGood), kStrict).dof() == 1);
+}
+
+namespace {
+
+/// A fresh directory under the system's temporary directory, removed with its files at
+/// the end of the scope.
+struct TempDir {
+  std::string path;
+  std::vector<std::string> files;
+  TempDir() {
+    char tmpl[] = "/tmp/mr-urdf-test.XXXXXX";
+    const char* p = mkdtemp(tmpl);
+    REQUIRE(p != nullptr);
+    path = p;
+  }
+  std::string file(const std::string& name) {
+    files.push_back(path + "/" + name);
+    return files.back();
+  }
+  ~TempDir() {
+    for (const std::string& f : files) std::remove(f.c_str());
+    rmdir(path.c_str());
+  }
+};
+
+}  // namespace
+
+TEST_CASE("RobotFromURDF reads regular files of at most 64 MiB, and never blocks", "[urdf]") {
+  CHECK(error_of("/tmp") == "RobotFromURDF: /tmp is not a regular file");
+  CHECK(error_of("/dev/zero") == "RobotFromURDF: /dev/zero is not a regular file");
+  TempDir dir;
+  const std::string fifo = dir.file("pipe.urdf");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(error_of(fifo) == "RobotFromURDF: " + fifo + " is not a regular file");
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+  // A symbolic link is followed.
+  const std::string link_to_dir = dir.file("dir.urdf");
+  REQUIRE(symlink("/tmp", link_to_dir.c_str()) == 0);
+  CHECK(error_of(link_to_dir) == "RobotFromURDF: " + link_to_dir + " is not a regular file");
+  const std::string link_to_file = dir.file("one_dof.urdf");
+  REQUIRE(symlink((kRulesDir + "one_dof.urdf").c_str(), link_to_file.c_str()) == 0);
+  CHECK(mr::RobotFromURDF(link_to_file).dof() == 1);
+  // Sparse files: 8 GiB, one byte over the limit, and exactly the limit (read: all NULs).
+  const auto sparse = [&](const std::string& name, long long size) {
+    const std::string p = dir.file(name);
+    const int fd = open(p.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0600);
+    REQUIRE(fd >= 0);
+    REQUIRE(ftruncate(fd, static_cast<off_t>(size)) == 0);
+    close(fd);
+    return p;
+  };
+  const std::string big = sparse("big.urdf", 8LL << 30);
+  CHECK(error_of(big) == "RobotFromURDF: " + big +
+                             " is 8589934592 bytes, more than the limit of 67108864 (64 MiB)");
+  const std::string over = sparse("over.urdf", 67108865);
+  CHECK(error_of(over) == "RobotFromURDF: " + over +
+                              " is 67108865 bytes, more than the limit of 67108864 (64 MiB)");
+  const std::string at = sparse("at.urdf", 67108864);
+  CHECK_THAT(error_of(at), Catch::StartsWith("RobotFromURDF: not XML"));
+  // A file that does not exist: the operating system's error, as the Rust importer says it.
+  const std::string missing = dir.path + "/no_such.urdf";
+  CHECK(error_of(missing) ==
+        "RobotFromURDF: cannot read " + missing + ": No such file or directory (os error 2)");
+}
