@@ -30,6 +30,9 @@ if(MR_SANITIZE)
 endif()
 
 find_library(MR_TINYXML2_LIBRARY tinyxml2 REQUIRED)
+# expat checks every URDF document before tinyxml2 builds its tree (src/urdf_xml.cpp):
+# a private dependency, found again by the package config for the static library.
+find_package(EXPAT REQUIRED)
 file(GLOB MR_CPP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB MR_CPP_PUBLIC_HEADERS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/include/modern_robotics/*.hpp)
@@ -41,6 +44,7 @@ target_include_directories(modern_robotics_cpp_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(modern_robotics_cpp_objects SYSTEM PUBLIC ${ARMADILLO_INCLUDE_DIRS})
+target_link_libraries(modern_robotics_cpp_objects PRIVATE EXPAT::EXPAT)
 target_compile_options(modern_robotics_cpp_objects PRIVATE ${MR_CPP_WARNINGS}
                        ${MR_CPP_SANITIZE_COMPILE})
 # The library checks every shape itself before indexing; in Release, Armadillo's own
@@ -71,7 +75,7 @@ foreach(_kind shared static)
   # an imported Armadillo target (CMake's FindArmadillo defines none).
   target_link_libraries(${_tgt} PUBLIC ${ARMADILLO_LIBRARIES})
   # tinyxml2 reads URDF (src/robot.cpp), also by absolute path.
-  target_link_libraries(${_tgt} PRIVATE ${MR_TINYXML2_LIBRARY})
+  target_link_libraries(${_tgt} PRIVATE ${MR_TINYXML2_LIBRARY} EXPAT::EXPAT)
   if(MR_SANITIZE)
     target_link_options(${_tgt} PUBLIC $<BUILD_INTERFACE:${MR_CPP_SANITIZE_LINK}>)
   endif()

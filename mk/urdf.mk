@@ -12,8 +12,9 @@
 # The oracle's Python environment (Pinocchio, example-robot-data, the reference) lives in
 # build/urdf-venv, pinned by conformance/urdf/requirements.txt.
 
-# The C++ importer reads XML with tinyxml2 (installed by `make deps` with the others).
-APT_PACKAGES += libtinyxml2-dev
+# The C++ importer reads XML with tinyxml2, after expat has checked it (installed by
+# `make deps` with the others).
+APT_PACKAGES += libtinyxml2-dev libexpat1-dev
 
 URDF_VENV    := $(BUILD)/urdf-venv
 URDF_PYTHON  := $(URDF_VENV)/bin/python

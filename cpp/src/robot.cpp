@@ -1,11 +1,13 @@
-// Robots from URDF (docs/SPEC.md §8): tinyxml2 → link tree → the chain from base to tip in
-// Modern Robotics form. Three passes, and nothing is returned until all succeed: read every
+// Robots from URDF (docs/SPEC.md §8): the depth check, expat's check (urdf_xml.cpp),
+// tinyxml2 → link tree → the chain from base to tip in Modern Robotics form. Three passes,
+// and nothing is returned until all succeed: read every
 // <link> and <joint> of <robot> checking each attribute; build the tree (one parent per
 // link, no cycle), pick base and tip, find the path; place every link below the base at
 // the home configuration, assign each link to the chain body it moves with, and sum the
 // inertias of each body about its centre of mass.
 #include "modern_robotics/robot.hpp"
 #include "modern_robotics/rigid_body.hpp"
+#include "urdf_xml.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -57,22 +60,32 @@ std::string num(double x) {
   return s;
 }
 
-/// A finite number: the whole word must parse (no hex, no NaN, no infinity).
+/// XML's white space (space, tab, CR, LF): the only padding a number may have.
+bool xml_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+/// A finite number in Rust's `f64` syntax (an optional sign, digits with an optional
+/// point and exponent; no hex, no NaN, no infinity): the whole word must parse, in every
+/// locale.
 bool parse_number(const std::string& word, double& out) {
-  if (word.empty() || word.find_first_of("xXpP") != std::string::npos) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(word.c_str(), &end);
-  if (end != word.c_str() + word.size() || !std::isfinite(v)) return false;
+  const char* b = word.data();
+  const char* e = b + word.size();
+  if (b != e && *b == '+') {
+    ++b;
+    if (b != e && *b == '-') return false;
+  }
+  if (b == e || word.find_first_of("xXpP") != std::string::npos) return false;
+  double v = 0;
+  const std::from_chars_result r = std::from_chars(b, e, v, std::chars_format::general);
+  if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) return false;
   out = v;
   return true;
 }
 
 std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
+  std::size_t b = 0, e = s.size();
+  while (b < e && xml_space(s[b])) ++b;
+  while (e > b && xml_space(s[e - 1])) --e;
+  return s.substr(b, e - b);
 }
 
 double number_attr(const XMLElement* e, const char* attr, const char* text) {
@@ -95,11 +108,35 @@ bool opt_number(const XMLElement* e, const char* attr, double& out) {
   return true;
 }
 
+/// Marks an element in a namespace (tinyxml2's user data): not a URDF element.
+char kInNamespace = 0;
+
+/// A URDF element (in no namespace) called `tag`.
+bool is_urdf(const XMLElement* e, const char* tag) {
+  return e->GetUserData() == nullptr && std::strcmp(e->Name(), tag) == 0;
+}
+
+/// The next URDF element `tag` from `e` on (itself included), or null.
+const XMLElement* urdf_from(const XMLElement* e, const char* tag) {
+  while (e != nullptr && !is_urdf(e, tag)) e = e->NextSiblingElement();
+  return e;
+}
+
+/// The first URDF child `tag` of `e`, or null.
+const XMLElement* first_child(const XMLElement* e, const char* tag) {
+  return urdf_from(e->FirstChildElement(), tag);
+}
+
+/// The next URDF sibling `tag` of `e`, or null.
+const XMLElement* next_sibling(const XMLElement* e, const char* tag) {
+  return urdf_from(e->NextSiblingElement(), tag);
+}
+
 /// The one child `tag` of `e` (an error if there are several), or null.
 const XMLElement* child(const XMLElement* e, const char* tag) {
-  const XMLElement* first = e->FirstChildElement(tag);
+  const XMLElement* first = first_child(e, tag);
   if (first != nullptr) {
-    const XMLElement* second = first->NextSiblingElement(tag);
+    const XMLElement* second = next_sibling(first, tag);
     if (second != nullptr)
       fail(describe(e) + ": more than one <" + tag + "> (" + describe(second) + ")");
   }
@@ -110,11 +147,19 @@ const XMLElement* child(const XMLElement* e, const char* tag) {
 arma::vec3 triple(const XMLElement* e, const char* attr, const arma::vec3& def) {
   const char* t = e->Attribute(attr);
   if (t == nullptr) return def;
-  std::istringstream in(t);
+  const std::string text = t;
   std::string word;
   arma::vec3 v(arma::fill::zeros);
   int count = 0;
-  while (in >> word) {
+  for (std::size_t i = 0; i < text.size();) {
+    if (xml_space(text[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !xml_space(text[j])) ++j;
+    word.assign(text, i, j - i);
+    i = j;
     double x = 0;
     if (count < 3) {
       if (!parse_number(word, x))
@@ -350,31 +395,70 @@ void check_depth(const std::string& text) {
   }
 }
 
+/// The tree of a document expat has checked (urdf_xml::check), built by tinyxml2 from the
+/// same text: processing instructions blanked (tinyxml2 refuses them after the prolog;
+/// every line break kept, so the line numbers stay), elements in a namespace marked, and
+/// the attribute values XML normalises (a literal tab or line break is a space) set as
+/// expat read them.
+void read_tree(const std::string& text, tinyxml2::XMLDocument& doc) {
+  const urdf_xml::Facts facts = urdf_xml::check(text);
+  tinyxml2::XMLError status;
+  if (facts.instructions.empty()) {
+    status = doc.Parse(text.data(), text.size());
+  } else {
+    std::string blanked = text;
+    for (const auto& pi : facts.instructions)
+      for (std::size_t k = pi.first; k < pi.first + pi.second; ++k)
+        if (blanked[k] != '\n') blanked[k] = ' ';
+    status = doc.Parse(blanked.data(), blanked.size());
+  }
+  if (status != tinyxml2::XML_SUCCESS) {
+    const char* err = doc.ErrorStr();
+    fail("not XML (line " + std::to_string(doc.ErrorLineNum()) +
+         "): tinyxml2 cannot read what expat accepts: " + (err != nullptr ? err : "parse error"));
+  }
+  // Every element in document order (pre-order), numbered as expat numbered them.
+  std::size_t element = 0, normalised = 0;
+  for (XMLElement* e = doc.RootElement(); e != nullptr;) {
+    if (element < facts.in_namespace.size() && facts.in_namespace[element] != 0)
+      e->SetUserData(&kInNamespace);
+    if (normalised < facts.normalised.size() && facts.normalised[normalised].element == element) {
+      for (const auto& a : facts.normalised[normalised].values)
+        e->SetAttribute(a.first.c_str(), a.second.c_str());
+      ++normalised;
+    }
+    ++element;
+    if (XMLElement* c = e->FirstChildElement()) {
+      e = c;
+      continue;
+    }
+    while (e != nullptr && e->NextSiblingElement() == nullptr) {
+      tinyxml2::XMLNode* up = e->Parent();
+      e = up != nullptr ? up->ToElement() : nullptr;
+    }
+    if (e != nullptr) e = e->NextSiblingElement();
+  }
+  if (element != facts.in_namespace.size())
+    fail("not XML (line 1): tinyxml2 reads " + std::to_string(element) + " elements, expat " +
+         std::to_string(facts.in_namespace.size()));
+}
+
 Robot import(const std::string& text, const UrdfOptions& options) {
   const std::string& base_name = options.base;
   const std::string& tip_name = options.tip;
   check_depth(text);
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    const char* err = doc.ErrorStr();
-    fail(std::string("not XML: ") + (err != nullptr ? err : "parse error"));
-  }
-  for (const tinyxml2::XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
-    const tinyxml2::XMLUnknown* u = n->ToUnknown();
-    if (u != nullptr && std::string(u->Value()).rfind("DOCTYPE", 0) == 0)
-      fail("not XML: a document type declaration (DTD) is refused");
-  }
+  read_tree(text, doc);
   const XMLElement* root = doc.RootElement();
-  if (root == nullptr) fail("not XML: the document has no root element");
-  if (std::string(root->Name()) != "robot")
+  if (!is_urdf(root, "robot"))
     fail("the document's root element is " + describe(root) + ", not <robot>");
   Robot robot;
   robot.name = root->Attribute("name") != nullptr ? root->Attribute("name") : "";
 
   std::vector<Link> links;
   std::map<std::string, int> index;
-  for (const XMLElement* e = root->FirstChildElement("link"); e != nullptr;
-       e = e->NextSiblingElement("link")) {
+  for (const XMLElement* e = first_child(root, "link"); e != nullptr;
+       e = next_sibling(e, "link")) {
     Link l;
     l.at = describe(e);
     const char* name = e->Attribute("name");
@@ -389,8 +473,8 @@ Robot import(const std::string& text, const UrdfOptions& options) {
 
   std::vector<Joint> joints;
   std::set<std::string> joint_names;
-  for (const XMLElement* e = root->FirstChildElement("joint"); e != nullptr;
-       e = e->NextSiblingElement("joint")) {
+  for (const XMLElement* e = first_child(root, "joint"); e != nullptr;
+       e = next_sibling(e, "joint")) {
     Joint j;
     j.at = describe(e);
     const char* name = e->Attribute("name");

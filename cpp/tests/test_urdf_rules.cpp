@@ -203,9 +203,144 @@ TEST_CASE("RobotFromURDF reads regular files of at most 64 MiB, and never blocks
   CHECK(error_of(over) == "RobotFromURDF: " + over +
                               " is 67108865 bytes, more than the limit of 67108864 (64 MiB)");
   const std::string at = sparse("at.urdf", 67108864);
-  CHECK_THAT(error_of(at), Catch::StartsWith("RobotFromURDF: not XML"));
+  CHECK_THAT(error_of(at), Catch::StartsWith("RobotFromURDF: not XML (line 1): "));
   // A file that does not exist: the operating system's error, as the Rust importer says it.
   const std::string missing = dir.path + "/no_such.urdf";
   CHECK(error_of(missing) ==
         "RobotFromURDF: cannot read " + missing + ": No such file or directory (os error 2)");
+}
+
+namespace {
+
+/// A valid two-link robot whose <robot> start tag and body can be spliced into.
+std::string small_robot(const std::string& robot_attrs, const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"r\"" + robot_attrs + ">\n" + body +
+         "<link name=\"a\"/>\n<link name=\"b\">" + kGood +
+         "</link>\n<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/>"
+         "<child link=\"b\"/>" + kLimit + "</joint>\n</robot>\n";
+}
+
+}  // namespace
+
+TEST_CASE("RobotFromURDF accepts exactly the well-formed XML of XML 1.0 + Namespaces",
+          "[urdf]") {
+  const std::string ok = small_robot("", "");
+  REQUIRE(mr::RobotFromURDF(ok).dof() == 1);
+  struct Bad {
+    const char* what;
+    std::string text;
+    int line;
+  };
+  const std::string nul(1, '\0');
+  const std::vector<Bad> bad = {
+      {"unknown entity", small_robot("", "<link name=\"&x;\"/>\n"), 3},
+      {"raw < in an attribute", small_robot(" extra=\"a<b\"", ""), 2},
+      {"raw & in an attribute", small_robot(" extra=\"a&b\"", ""), 2},
+      {"two roots", ok + "<robot name=\"s\"/>\n", 7},
+      {"NUL inside", small_robot(" extra=\"a" + nul + "b\"", ""), 2},
+      {"text after a NUL", ok + nul + "junk", 7},
+      {"&#1;", small_robot(" extra=\"&#1;\"", ""), 2},
+      {"control character U+0001", small_robot(" extra=\"\x01\"", ""), 2},
+      {"lone continuation byte", small_robot(" extra=\"\x80\"", ""), 2},
+      {"truncated 2-byte sequence", small_robot(" extra=\"\xC3\"", ""), 2},
+      {"overlong C0 80", small_robot(" extra=\"\xC0\x80\"", ""), 2},
+      {"surrogate ED A0 80", small_robot(" extra=\"\xED\xA0\x80\"", ""), 2},
+      {"<!doctype robot>", "<!doctype robot>\n" + ok, 1},
+      {"DOCTYPE", "<?xml version=\"1.0\"?>\n<!DOCTYPE robot>\n<robot name=\"r\"/>\n", 2},
+      {"DOCTYPE inside an element", small_robot("", "<!DOCTYPE robot>\n"), 3},
+      {"undeclared prefix", small_robot("", "<g:link name=\"x\"/>\n"), 3},
+      {"undeclared attribute prefix", small_robot("", "<link g:name=\"x\"/>\n"), 3},
+      {"]]> in text", small_robot("", "]]>\n"), 3},
+      {"-- in a comment", small_robot("", "<!-- a -- b -->\n"), 3},
+      {"duplicate attribute", small_robot(" name=\"s\"", ""), 2},
+      {"mismatched tag", small_robot("", "<link name=\"x\"></joint>\n"), 3},
+      {"XML declaration not first", "\n" + ok, 2},
+  };
+  for (const Bad& b : bad) {
+    CAPTURE(b.what);
+    const std::string msg = error_of(b.text);
+    CHECK_THAT(msg, Catch::StartsWith("RobotFromURDF: not XML (line " + std::to_string(b.line) +
+                                      "): "));
+    CHECK(msg.find('\n') == std::string::npos);
+  }
+  CHECK(error_of("<!DOCTYPE robot>\n<robot name=\"r\"/>") ==
+        "RobotFromURDF: not XML (line 1): a document type declaration (DTD) is refused");
+  CHECK(error_of(small_robot("", "<link name=\"&x;\"/>\n")) ==
+        "RobotFromURDF: not XML (line 3): undefined entity");
+  // The billion laughs never expand (refused at the DTD).
+  CHECK_THAT(error_of(kRulesDir + "malformed/entity_expansion.urdf"),
+             Catch::Equals("RobotFromURDF: not XML (line 2): a document type declaration (DTD) "
+                           "is refused"));
+  // Accepted: processing instructions anywhere, comments, CDATA, character references,
+  // elements in a namespace (not URDF elements: ignored).
+  const mr::Robot want = mr::RobotFromURDF(ok);
+  const std::vector<std::string> good = {
+      small_robot("", "<?pi <x> ?>\n"),
+      "<?xml version=\"1.0\"?>\n<!-- c -->\n<?pi one?>\n<robot name=\"r\"><?pi two?>" +
+          ok.substr(ok.find("<link")) + "<?pi three?>\n<!-- d -->\n",
+      small_robot("", "<!-- <link name=\"x\"/> -->\n<x><![CDATA[<link name=\"y\"/> & ]]></x>\n"),
+      small_robot(" xmlns:g=\"urn:x\"", "<g:link name=\"a\"/>\n<g:joint name=\"j\"/>\n"),
+      small_robot("", "<link xmlns=\"urn:x\" name=\"a\"/>\n<q:robot xmlns:q=\"urn:q\"/>\n"),
+      small_robot("", "<x xmlns:g=\"urn:x\"><g:link name=\"a\"/></x>\n"),
+      small_robot(" xmlns=\"\"", ""),
+      small_robot(" extra=\"&lt;&amp;&#x41;&#66;&#x1F600;\"", ""),
+      "\xEF\xBB\xBF" + ok,  // a UTF-8 byte order mark
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>" + ok.substr(ok.find('\n')),
+  };
+  for (const std::string& g : good) {
+    CAPTURE(g);
+    const mr::Robot r = mr::RobotFromURDF(g);
+    CHECK(r.name == "r");
+    CHECK(r.joints == want.joints);
+    CHECK(arma::abs(r.Glist.at(0) - want.Glist.at(0)).max() == 0);
+  }
+  // A namespaced element is not the root <robot>.
+  CHECK_THAT(error_of("<r:robot xmlns:r=\"urn:r\"><link name=\"a\"/></r:robot>"),
+             Catch::Contains("not <robot>"));
+  CHECK_THAT(error_of("<robot xmlns=\"urn:r\"><link name=\"a\"/></robot>"),
+             Catch::Contains("not <robot>"));
+  // A namespaced <link> is no link: the joint names an unknown one.
+  CHECK_THAT(error_of(small_robot(" xmlns:g=\"urn:x\"", "<g:link name=\"c\"/>\n<joint name=\"k\" "
+                                  "type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n")),
+             Catch::Contains("unknown link \"c\" in <child>"));
+}
+
+TEST_CASE("RobotFromURDF: the attribute values are XML's (normalised), numbers padded only "
+          "with XML white space", "[urdf]") {
+  const std::string base = small_robot("", "");
+  const auto mass = [&](const std::string& v) {
+    std::string t = base;
+    const std::size_t at = t.find("<mass value=\"1\"/>");
+    REQUIRE(at != std::string::npos);
+    return t.replace(at, 17, "<mass value=\"" + v + "\"/>");
+  };
+  for (const char* v : {" 2", "2\t", "\n2\r\n", "&#9;2&#10;", "&#13;2 ", "2.", "+2", "2e0"}) {
+    CAPTURE(v);
+    CHECK(mr::RobotFromURDF(mass(v)).Glist.at(0)(3, 3) == 2);
+  }
+  for (const char* v : {"\xC2\xA0" "2", "2\xC2\xA0", "\xE2\x80\x87" "2", "2\xE2\x80\x87",
+                        "0x2", "inf", "nan", "2 2", "", "two"}) {
+    CAPTURE(v);
+    CHECK(error_of(mass(v)) == "RobotFromURDF: <mass> (line 4): attribute value=\"" +
+                                   std::string(v) + "\" is not a finite number");
+  }
+  // A literal tab or line break in a value is a space (attribute-value normalisation).
+  const auto named = [&](const std::string& name) {
+    std::string t = base;
+    return t.replace(t.find("name=\"r\""), 8, "name=\"" + name + "\"");
+  };
+  const mr::Robot r = mr::RobotFromURDF(named("a\tb\r\nc"));
+  CHECK(r.name == "a b c");
+  const mr::Robot r2 = mr::RobotFromURDF(named("a&#9;b"));
+  CHECK(r2.name == "a\tb");
+  CHECK(error_of(mass("1\n2")) ==
+        "RobotFromURDF: <mass> (line 4): attribute value=\"1 2\" is not a finite number");
+  std::string xyz = base;
+  xyz.replace(xyz.find("<child link=\"b\"/>"), 17,
+              "<child link=\"b\"/><origin xyz=\"1\t2\n3\" rpy=\"0&#9;0&#10;0\"/>");
+  CHECK(arma::abs(mr::RobotFromURDF(xyz).M.col(3) - arma::vec{1, 2, 3, 1}).max() == 0);
+  // An encoding declaration other than UTF-8: the bytes are read as UTF-8 all the same.
+  const std::string latin = "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>" +
+                            base.substr(base.find('\n'));
+  CHECK(mr::RobotFromURDF(latin).dof() == 1);
 }

@@ -1,5 +1,5 @@
-// Robots from URDF: mr::Robot and mr::RobotFromURDF (docs/SPEC.md §8), the URDF read with
-// tinyxml2. The same types and function as the header-only layer over the C ABI
+// Robots from URDF: mr::Robot and mr::RobotFromURDF (docs/SPEC.md §8), the URDF checked by
+// expat and read with tinyxml2. The same types and function as the header-only layer over the C ABI
 // (capi/cpp/include/modern_robotics/robot.hpp), so a program builds against either backend.
 #ifndef MODERN_ROBOTICS_ROBOT_HPP
 #define MODERN_ROBOTICS_ROBOT_HPP
@@ -62,7 +62,9 @@ struct UrdfOptions {
 /// \param[in] tip the tip link ("" = the single leaf below the base)
 /// \throws mr::invalid_value (a std::invalid_argument) naming the element and its line for
 ///         every malformed input of SPEC §8 (including elements nested more than 64
-///         deep, checked before tinyxml2 parses), or if the file cannot be read.
+///         deep, checked before any XML parser reads the document), or if the path is
+///         not a regular file, is larger than 64 MiB or cannot be read. Inertias are
+///         checked `strict`ly.
 Robot RobotFromURDF(const std::string& text_or_path, const std::string& base = "",
                     const std::string& tip = "");
 
