@@ -23,9 +23,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <map>
-#include <set>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace mr {
 namespace {
@@ -228,7 +228,7 @@ struct Inertial {
 
 struct Link {
   std::string name;
-  std::string at;
+  const XMLElement* node = nullptr;  // described only when a message needs it
   bool has_inertial = false;
   Inertial inertial;
   int parent = -1;  // the joint whose child this link is
@@ -243,7 +243,7 @@ struct Limit {
 
 struct Joint {
   std::string name;
-  std::string at;
+  const XMLElement* node = nullptr;
   Kind kind = Kind::Fixed;
   int parent = -1, child = -1;
   arma::mat44 origin;
@@ -456,34 +456,34 @@ Robot import(const std::string& text, const UrdfOptions& options) {
   robot.name = root->Attribute("name") != nullptr ? root->Attribute("name") : "";
 
   std::vector<Link> links;
-  std::map<std::string, int> index;
+  std::unordered_map<std::string, int> index;
   for (const XMLElement* e = first_child(root, "link"); e != nullptr;
        e = next_sibling(e, "link")) {
     Link l;
-    l.at = describe(e);
+    l.node = e;
     const char* name = e->Attribute("name");
-    if (name == nullptr) fail(l.at + ": attribute name missing");
+    if (name == nullptr) fail(describe(l.node) + ": attribute name missing");
     l.name = name;
     if (!index.emplace(l.name, static_cast<int>(links.size())).second)
-      fail(l.at + ": a second link named \"" + l.name + "\"");
+      fail(describe(l.node) + ": a second link named \"" + l.name + "\"");
     l.has_inertial = read_inertial(e, l.inertial);
     links.push_back(std::move(l));
   }
   if (links.empty()) fail(describe(root) + ": no <link>");
 
   std::vector<Joint> joints;
-  std::set<std::string> joint_names;
+  std::unordered_set<std::string> joint_names;
   for (const XMLElement* e = first_child(root, "joint"); e != nullptr;
        e = next_sibling(e, "joint")) {
     Joint j;
-    j.at = describe(e);
+    j.node = e;
     const char* name = e->Attribute("name");
-    if (name == nullptr) fail(j.at + ": attribute name missing");
+    if (name == nullptr) fail(describe(j.node) + ": attribute name missing");
     j.name = name;
     if (!joint_names.insert(j.name).second)
-      fail(j.at + ": a second joint named \"" + j.name + "\"");
+      fail(describe(j.node) + ": a second joint named \"" + j.name + "\"");
     const char* type = e->Attribute("type");
-    if (type == nullptr) fail(j.at + ": attribute type missing");
+    if (type == nullptr) fail(describe(j.node) + ": attribute type missing");
     const std::string t = type;
     if (t == "revolute") j.kind = Kind::Revolute;
     else if (t == "continuous") j.kind = Kind::Continuous;
@@ -491,15 +491,15 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     else if (t == "fixed") j.kind = Kind::Fixed;
     else if (t == "floating") j.kind = Kind::Floating;
     else if (t == "planar") j.kind = Kind::Planar;
-    else fail(j.at + ": unknown joint type \"" + t + "\"");
+    else fail(describe(j.node) + ": unknown joint type \"" + t + "\"");
     auto end = [&](const char* tag) {
       const XMLElement* n = child(e, tag);
-      if (n == nullptr) fail(j.at + ": no <" + tag + ">");
+      if (n == nullptr) fail(describe(j.node) + ": no <" + tag + ">");
       const char* l = n->Attribute("link");
       if (l == nullptr) fail(describe(n) + ": attribute link missing");
       auto it = index.find(l);
       if (it == index.end())
-        fail(describe(n) + ": unknown link \"" + l + "\" in <" + tag + "> of " + j.at);
+        fail(describe(n) + ": unknown link \"" + l + "\" in <" + tag + "> of " + describe(j.node));
       return it->second;
     };
     j.parent = end("parent");
@@ -512,7 +512,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
       // Scale-safe (SPEC §6 rule 3, mr::Normalize): `1e200 0 0` and `5e-324 0 0` are
       // `1 0 0`; only an axis whose every component is exactly 0 has no direction (each
       // number is checked finite).
-      if (!arma::any(j.axis != 0.0)) fail(j.at + ": the joint axis is zero");
+      if (!arma::any(j.axis != 0.0)) fail(describe(j.node) + ": the joint axis is zero");
       j.axis = Normalize(arma::vec(j.axis));
     }
     const XMLElement* l = child(e, "limit");
@@ -524,18 +524,18 @@ Robot import(const std::string& text, const UrdfOptions& options) {
       j.limit.has_effort = opt_number(l, "effort", j.limit.effort);
       j.limit.has_velocity = opt_number(l, "velocity", j.limit.velocity);
       if (j.limit.has_effort && j.limit.effort < 0)
-        fail(j.at + ": <limit> effort=" + num(j.limit.effort) + " is negative");
+        fail(describe(j.node) + ": <limit> effort=" + num(j.limit.effort) + " is negative");
       if (j.limit.has_velocity && j.limit.velocity < 0)
-        fail(j.at + ": <limit> velocity=" + num(j.limit.velocity) + " is negative");
+        fail(describe(j.node) + ": <limit> velocity=" + num(j.limit.velocity) + " is negative");
       if (needs) {
-        if (!j.limit.has_effort) fail(j.at + ": <limit> has no effort");
-        if (!j.limit.has_velocity) fail(j.at + ": <limit> has no velocity");
+        if (!j.limit.has_effort) fail(describe(j.node) + ": <limit> has no effort");
+        if (!j.limit.has_velocity) fail(describe(j.node) + ": <limit> has no velocity");
         if (j.limit.lower > j.limit.upper)
-          fail(j.at + ": <limit> lower=" + num(j.limit.lower) + " is above upper=" +
+          fail(describe(j.node) + ": <limit> lower=" + num(j.limit.lower) + " is above upper=" +
                num(j.limit.upper));
       }
     } else if (needs) {
-      fail(j.at + ": a " + t + " joint needs <limit>");
+      fail(describe(j.node) + ": a " + t + " joint needs <limit>");
     }
     j.mimic = child(e, "mimic") != nullptr;
     joints.push_back(std::move(j));
@@ -545,18 +545,36 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     Link& c = links[joints[k].child];
     if (c.parent >= 0)
       fail("link \"" + c.name + "\" has two parents: joints \"" + joints[c.parent].name +
-           "\" and \"" + joints[k].name + "\" (" + joints[k].at + ")");
+           "\" and \"" + joints[k].name + "\" (" + describe(joints[k].node) + ")");
     c.parent = static_cast<int>(k);
     links[joints[k].parent].children.push_back(static_cast<int>(k));
   }
-  for (std::size_t start = 0; start < links.size(); ++start) {
-    int l = static_cast<int>(start);
-    std::size_t steps = 0;
-    while (links[l].parent >= 0) {
-      l = joints[links[l].parent].parent;
-      if (++steps > links.size())
-        fail("the joints form a cycle through link \"" + links[l].name + "\" (" +
-             links[l].at + ")");
+  // Every link has at most one parent, so a walk up from any link ends at a root unless
+  // the link sits on (or below) a cycle. One walk per link, each link visited once: a walk
+  // stops at a link already known to reach a root. The link named is the one a walk of
+  // links.size() + 1 steps up from the first link below a cycle ends at (the Rust
+  // importer's choice).
+  {
+    const int nl = static_cast<int>(links.size());
+    const auto up = [&](int l) { return links[l].parent < 0 ? -1 : joints[links[l].parent].parent; };
+    constexpr int kReachesRoot = -1;
+    std::vector<int> walk(links.size(), -2);  // -2 unseen, -1 reaches a root, else its walk
+    std::vector<std::size_t> step(links.size(), 0);
+    for (int start = 0; start < nl; ++start) {
+      int l = start;
+      for (std::size_t k = 0; l >= 0 && walk[l] != kReachesRoot; ++k) {
+        if (walk[l] == start) {
+          const std::size_t period = k - step[l];
+          std::size_t rest = (links.size() + 1 - step[l]) % period;
+          for (; rest > 0; --rest) l = up(l);
+          fail("the joints form a cycle through link \"" + links[l].name + "\" (" +
+               describe(links[l].node) + ")");
+        }
+        walk[l] = start;
+        step[l] = k;
+        l = up(l);
+      }
+      for (l = start; l >= 0 && walk[l] == start; l = up(l)) walk[l] = kReachesRoot;
     }
   }
 
@@ -616,10 +634,10 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     if (!on_path[k]) continue;
     const Joint& j = joints[k];
     if (j.kind == Kind::Floating || j.kind == Kind::Planar)
-      fail(j.at + ": a " + (j.kind == Kind::Floating ? "floating" : "planar") +
+      fail(describe(j.node) + ": a " + (j.kind == Kind::Floating ? "floating" : "planar") +
            " joint on the chain from \"" + links[base].name + "\" to \"" + links[tip].name +
            "\" is not supported");
-    if (movable(j.kind) && j.mimic) fail(j.at + ": a mimic joint on the chain is not supported");
+    if (movable(j.kind) && j.mimic) fail(describe(j.node) + ": a mimic joint on the chain is not supported");
   }
 
   // Home poses, chain bodies (0 = base body), the chain joints in path order.
@@ -644,7 +662,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
   // weighed, in document order.
   for (std::size_t l = 0; l < links.size(); ++l)
     if (body[l] > 0 && links[l].has_inertial)
-      check_physics(links[l].at, links[l].inertial, options.inertia);
+      check_physics(describe(links[l].node), links[l].inertial, options.inertia);
   const std::size_t n = chain.size();
   robot.M = pose[tip];
   robot.Slist.zeros(6, n);

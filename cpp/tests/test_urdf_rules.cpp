@@ -344,3 +344,60 @@ TEST_CASE("RobotFromURDF: the attribute values are XML's (normalised), numbers p
                             base.substr(base.find('\n'));
   CHECK(mr::RobotFromURDF(latin).dof() == 1);
 }
+
+namespace {
+
+/// A serial chain of n revolute joints l0 → l1 → … → ln, 0.1 m apart, each link 1 kg.
+std::string serial_chain(std::size_t n) {
+  std::string s = "<robot name=\"chain\">\n<link name=\"l0\"/>\n";
+  s.reserve(350 * n);
+  for (std::size_t i = 1; i <= n; ++i)
+    s += "<link name=\"l" + std::to_string(i) + "\">" + kGood + "</link>\n";
+  for (std::size_t i = 1; i <= n; ++i)
+    s += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"l" +
+         std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+         "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 0 1\"/>" + kLimit + "</joint>\n";
+  return s + "</robot>\n";
+}
+
+}  // namespace
+
+TEST_CASE("RobotFromURDF loads a 40 000-joint chain (linear in the document)", "[urdf]") {
+  const std::size_t n = 40000;
+  const mr::Robot r = mr::RobotFromURDF(serial_chain(n));
+  REQUIRE(r.dof() == n);
+  CHECK(r.joints.front() == "j1");
+  CHECK(r.joints.back() == "j40000");
+  CHECK(r.tip == "l40000");
+  CHECK(r.M(2, 3) == Approx(0.1 * n));
+  CHECK(r.Mlist.size() == n + 1);
+  CHECK(r.Glist.at(n - 1)(3, 3) == 1);
+  // The cycle check visits each link once: a cycle through all 40 000 links below l0 (l1's
+  // parent is l40000) is found, and named as before.
+  std::string cycle = serial_chain(n);
+  const std::string from = "<parent link=\"l0\"/><child link=\"l1\"/>";
+  cycle.replace(cycle.find(from), from.size(), "<parent link=\"l40000\"/><child link=\"l1\"/>");
+  // The walk up from l1 (the first link on the cycle) ends after 40 002 steps (the 40 001
+  // links + 1), two links round the cycle of 40 000 past l1: at l39999.
+  CHECK(error_of(cycle) == "RobotFromURDF: the joints form a cycle through link \"l39999\" "
+                           "(<link name=\"l39999\"> (line 40001))");
+}
+
+TEST_CASE("RobotFromURDF names the same link of a cycle as before", "[urdf]") {
+  CHECK(error_of(kRulesDir + "malformed/cycle.urdf") ==
+        "RobotFromURDF: the joints form a cycle through link \"c\" (<link name=\"c\"> (line 5))");
+  // t0 and t1 hang below the cycle c1 → c2 → c3 → c4 → c1; the walk up from t1 takes
+  // 8 steps (7 links + 1) and ends at c2.
+  std::string text = "<robot name=\"x\">\n";
+  for (const char* l : {"a", "t1", "t0", "c1", "c2", "c3", "c4"})
+    text += "<link name=\"" + std::string(l) + "\"/>\n";
+  const char* pairs[][2] = {{"c1", "t1"}, {"t1", "t0"}, {"c1", "c2"},
+                            {"c2", "c3"}, {"c3", "c4"}, {"c4", "c1"}};
+  int k = 0;
+  for (const auto& p : pairs)
+    text += "<joint name=\"k" + std::to_string(k++) + "\" type=\"fixed\"><parent link=\"" +
+            p[0] + "\"/><child link=\"" + p[1] + "\"/></joint>\n";
+  text += "</robot>\n";
+  CHECK(error_of(text) ==
+        "RobotFromURDF: the joints form a cycle through link \"c2\" (<link name=\"c2\"> (line 6))");
+}
