@@ -36,12 +36,43 @@ using tinyxml2::XMLElement;
   throw invalid_value("RobotFromURDF: " + what);
 }
 
-/// `<tag name="…"> (line L)`, the way every message names an element.
+/// The longest value of the document a message quotes whole (docs/SPEC.md §8 rule 8).
+constexpr std::size_t kQuoteMaxChars = 64;
+
+/// A value of the document (a name, an attribute value, an element name) as a message
+/// quotes it: whole up to kQuoteMaxChars characters, else its first 64 characters
+/// followed by `...`, so that a 50 MB attribute still gives a one-line message.
+/// Characters are UTF-8 ones: a multibyte character is never cut. Every message that
+/// quotes the document goes through here; it reads at most the first 65 characters.
+std::string quote(const char* s, std::size_t size) {
+  std::size_t chars = 0;
+  for (std::size_t k = 0; k < size; ++k) {
+    // A character starts at every byte that is not a continuation byte (10xxxxxx).
+    if ((static_cast<unsigned char>(s[k]) & 0xC0) != 0x80 && chars++ == kQuoteMaxChars)
+      return std::string(s, k) + "...";
+  }
+  return std::string(s, size);
+}
+
+std::string quote(const std::string& s) { return quote(s.data(), s.size()); }
+std::string quote(const char* s) { return quote(s, std::strlen(s)); }
+
+/// `<tag name="…"> (line L)`, the way every message names an element (by its local name,
+/// as the Rust importer does: `<g:link>` is `<link>`).
 std::string describe(const XMLElement* e) {
+  const char* tag = e->Name();
+  if (const char* colon = std::strrchr(tag, ':')) tag = colon + 1;
   const char* name = e->Attribute("name");
-  std::string s = "<" + std::string(e->Name());
-  if (name != nullptr) s += " name=\"" + std::string(name) + "\"";
+  std::string s = "<" + quote(tag);
+  if (name != nullptr) s += " name=\"" + quote(name) + "\"";
   return s + "> (line " + std::to_string(e->GetLineNum()) + ")";
+}
+
+/// C's `%g`, as the Rust importer's messages print a mass (docs/SPEC.md §6 rule 8).
+std::string fmt_g(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
 }
 
 /// `%g`-free formatting of a double close to Rust's `{}` for the messages.
@@ -91,7 +122,7 @@ std::string trim(const std::string& s) {
 double number_attr(const XMLElement* e, const char* attr, const char* text) {
   double v = 0;
   if (!parse_number(trim(text), v))
-    fail(describe(e) + ": attribute " + attr + "=\"" + text + "\" is not a finite number");
+    fail(describe(e) + ": attribute " + attr + "=\"" + quote(text) + "\" is not a finite number");
   return v;
 }
 
@@ -163,14 +194,14 @@ arma::vec3 triple(const XMLElement* e, const char* attr, const arma::vec3& def) 
     double x = 0;
     if (count < 3) {
       if (!parse_number(word, x))
-        fail(describe(e) + ": attribute " + attr + "=\"" + t + "\": \"" + word +
+        fail(describe(e) + ": attribute " + attr + "=\"" + quote(t) + "\": \"" + quote(word) +
              "\" is not a finite number");
       v(count) = x;
     }
     ++count;
   }
   if (count != 3)
-    fail(describe(e) + ": attribute " + attr + "=\"" + t + "\" must hold 3 numbers (has " +
+    fail(describe(e) + ": attribute " + attr + "=\"" + quote(t) + "\" must hold 3 numbers (has " +
          std::to_string(count) + ")");
   return v;
 }
@@ -292,7 +323,7 @@ bool read_inertial(const XMLElement* link, Inertial& out) {
 /// The physics of a link that carries dynamics (docs/SPEC.md §8 rule 5): a mass ≥ 0 under
 /// every policy, a physical inertia under `strict`.
 void check_physics(const std::string& at, const Inertial& in, InertiaCheck policy) {
-  if (in.mass < 0) fail(at + ": negative mass " + num(in.mass));
+  if (in.mass < 0) fail(at + ": negative mass " + fmt_g(in.mass));
   if (policy == InertiaCheck::strict) check_inertia(at, in.inertia);
 }
 
@@ -300,7 +331,7 @@ std::string quoted_list(const std::vector<Link>& links, const std::vector<int>& 
   std::string s;
   for (std::size_t k = 0; k < list.size(); ++k) {
     if (k > 0) s += ", ";
-    s += "\"" + links[list[k]].name + "\"";
+    s += "\"" + quote(links[list[k]].name) + "\"";
   }
   return s;
 }
@@ -332,10 +363,11 @@ arma::mat66 adjoint(const arma::mat44& t) {
 constexpr std::size_t kMaxDepth = 64;
 
 /// Rejects a document nested deeper than kMaxDepth in one pass over the bytes, before
-/// tinyxml2 (which recurses once per level) parses it: start tags (`<a …>` +1, `<a …/>` 0,
-/// quoted attribute values skipped), end tags (−1); comments, CDATA sections, processing
-/// instructions and declarations (`<!…>`) hold no elements. Anything else a malformed
-/// document holds is left to tinyxml2. The same scan as the Rust importer's check_depth.
+/// expat or tinyxml2 (which recurses once per level) reads it: start tags (`<a …>` +1,
+/// `<a …/>` 0, quoted attribute values skipped), end tags (−1); comments, CDATA sections
+/// and processing instructions hold no elements. It also refuses a document type
+/// declaration (`<!` anywhere else, in any spelling). Anything else a malformed document
+/// holds is left to expat. The same scan as the Rust importer's check_depth.
 void check_depth(const std::string& text) {
   const std::size_t n = text.size();
   const auto starts = [&](std::size_t at, const char* pat) {
@@ -345,6 +377,11 @@ void check_depth(const std::string& text) {
   const auto past = [&](std::size_t from, const char* pat) {
     const std::size_t e = from <= n ? text.find(pat, from) : std::string::npos;
     return e == std::string::npos ? e : e + std::char_traits<char>::length(pat);
+  };
+  // The line of the byte at `at`, counted only when a message needs it.
+  const auto line_at = [&](std::size_t at) {
+    return 1 + static_cast<std::size_t>(std::count(
+                   text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   };
   std::size_t i = 0, depth = 0;
   for (;;) {
@@ -357,19 +394,25 @@ void check_depth(const std::string& text) {
       end = past(start + 9, "]]>");
     } else if (starts(start, "<?")) {
       end = past(start + 2, "?>");
-    } else if (starts(start, "<!") || starts(start, "</")) {
-      if (text[start + 1] == '/' && depth > 0) --depth;
+    } else if (starts(start, "<!")) {
+      // Outside comments, CDATA, processing instructions and attribute values (all skipped
+      // whole), `<!` opens a document type declaration (or a declaration only a DTD may
+      // hold): refused, never expanded, as the Rust importer refuses it here.
+      fail("not XML (line " + std::to_string(line_at(start)) +
+           "): a document type declaration (DTD) is not allowed");
+    } else if (starts(start, "</")) {
+      if (depth > 0) --depth;
       end = past(start + 2, ">");
     } else {
       // A start tag: up to the first '>' outside a quoted attribute value.
-      char quote = 0;
+      char open_quote = 0;
       end = std::string::npos;
       for (std::size_t j = start + 1; j < n; ++j) {
         const char c = text[j];
-        if (quote != 0) {
-          if (c == quote) quote = 0;
+        if (open_quote != 0) {
+          if (c == open_quote) open_quote = 0;
         } else if (c == '"' || c == '\'') {
-          quote = c;
+          open_quote = c;
         } else if (c == '>') {
           end = j + 1;
           break;
@@ -377,15 +420,10 @@ void check_depth(const std::string& text) {
       }
       const bool empty = end != std::string::npos && end >= 2 && text[end - 2] == '/';
       if (!empty && ++depth > kMaxDepth) {
-        const std::size_t line =
-            1 + static_cast<std::size_t>(std::count(
-                    text.begin(), text.begin() + static_cast<std::ptrdiff_t>(start), '\n'));
         std::size_t k = start + 1;
-        while (k < n && k - start <= 64 &&
-               std::isspace(static_cast<unsigned char>(text[k])) == 0 && text[k] != '/' &&
-               text[k] != '>')
-          ++k;
-        fail("<" + text.substr(start + 1, k - start - 1) + "> (line " + std::to_string(line) +
+        while (k < n && !xml_space(text[k]) && text[k] != '/' && text[k] != '>') ++k;
+        fail("<" + quote(text.data() + start + 1, k - start - 1) + "> (line " +
+             std::to_string(line_at(start)) +
              "): the elements nest " + std::to_string(depth) + " deep, more than the limit of " +
              std::to_string(kMaxDepth));
       }
@@ -465,7 +503,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     if (name == nullptr) fail(describe(l.node) + ": attribute name missing");
     l.name = name;
     if (!index.emplace(l.name, static_cast<int>(links.size())).second)
-      fail(describe(l.node) + ": a second link named \"" + l.name + "\"");
+      fail(describe(l.node) + ": a second link named \"" + quote(l.name) + "\"");
     l.has_inertial = read_inertial(e, l.inertial);
     links.push_back(std::move(l));
   }
@@ -481,7 +519,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     if (name == nullptr) fail(describe(j.node) + ": attribute name missing");
     j.name = name;
     if (!joint_names.insert(j.name).second)
-      fail(describe(j.node) + ": a second joint named \"" + j.name + "\"");
+      fail(describe(j.node) + ": a second joint named \"" + quote(j.name) + "\"");
     const char* type = e->Attribute("type");
     if (type == nullptr) fail(describe(j.node) + ": attribute type missing");
     const std::string t = type;
@@ -491,7 +529,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     else if (t == "fixed") j.kind = Kind::Fixed;
     else if (t == "floating") j.kind = Kind::Floating;
     else if (t == "planar") j.kind = Kind::Planar;
-    else fail(describe(j.node) + ": unknown joint type \"" + t + "\"");
+    else fail(describe(j.node) + ": unknown joint type \"" + quote(t) + "\"");
     auto end = [&](const char* tag) {
       const XMLElement* n = child(e, tag);
       if (n == nullptr) fail(describe(j.node) + ": no <" + tag + ">");
@@ -499,7 +537,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
       if (l == nullptr) fail(describe(n) + ": attribute link missing");
       auto it = index.find(l);
       if (it == index.end())
-        fail(describe(n) + ": unknown link \"" + l + "\" in <" + tag + "> of " + describe(j.node));
+        fail(describe(n) + ": unknown link \"" + quote(l) + "\" in <" + tag + "> of " + describe(j.node));
       return it->second;
     };
     j.parent = end("parent");
@@ -544,43 +582,35 @@ Robot import(const std::string& text, const UrdfOptions& options) {
   for (std::size_t k = 0; k < joints.size(); ++k) {
     Link& c = links[joints[k].child];
     if (c.parent >= 0)
-      fail("link \"" + c.name + "\" has two parents: joints \"" + joints[c.parent].name +
-           "\" and \"" + joints[k].name + "\" (" + describe(joints[k].node) + ")");
+      fail("link \"" + quote(c.name) + "\" has two parents: joints \"" +
+           quote(joints[c.parent].name) + "\" and \"" + quote(joints[k].name) + "\" (" + describe(joints[k].node) + ")");
     c.parent = static_cast<int>(k);
     links[joints[k].parent].children.push_back(static_cast<int>(k));
   }
-  // Every link has at most one parent, so a walk up from any link ends at a root unless
-  // the link sits on (or below) a cycle. One walk per link, each link visited once: a walk
-  // stops at a link already known to reach a root. The link named is the one a walk of
-  // links.size() + 1 steps up from the first link below a cycle ends at (the Rust
-  // importer's choice).
+  // Every link has at most one parent, so the walk up from a link either ends at a root or
+  // runs into a cycle. Each walk stops at the first link already settled, marking the
+  // links it passes with its own number: meeting that number again is a cycle, named by
+  // the link met twice (as the Rust importer names it). Every link is passed once over
+  // all walks (linear in the document).
   {
-    const int nl = static_cast<int>(links.size());
-    const auto up = [&](int l) { return links[l].parent < 0 ? -1 : joints[links[l].parent].parent; };
-    constexpr int kReachesRoot = -1;
-    std::vector<int> walk(links.size(), -2);  // -2 unseen, -1 reaches a root, else its walk
-    std::vector<std::size_t> step(links.size(), 0);
-    for (int start = 0; start < nl; ++start) {
-      int l = start;
-      for (std::size_t k = 0; l >= 0 && walk[l] != kReachesRoot; ++k) {
-        if (walk[l] == start) {
-          const std::size_t period = k - step[l];
-          std::size_t rest = (links.size() + 1 - step[l]) % period;
-          for (; rest > 0; --rest) l = up(l);
-          fail("the joints form a cycle through link \"" + links[l].name + "\" (" +
-               describe(links[l].node) + ")");
-        }
-        walk[l] = start;
-        step[l] = k;
-        l = up(l);
+    constexpr std::size_t kUnseen = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> walk_of(links.size(), kUnseen);
+    for (std::size_t start = 0; start < links.size(); ++start) {
+      std::size_t l = start;
+      while (walk_of[l] == kUnseen) {
+        walk_of[l] = start;
+        if (links[l].parent < 0) break;
+        l = static_cast<std::size_t>(joints[links[l].parent].parent);
       }
-      for (l = start; l >= 0 && walk[l] == start; l = up(l)) walk[l] = kReachesRoot;
+      if (walk_of[l] == start && links[l].parent >= 0)
+        fail("the joints form a cycle through link \"" + quote(links[l].name) + "\" (" +
+             describe(links[l].node) + ")");
     }
   }
 
   auto find = [&](const std::string& name, const char* role) {
     auto it = index.find(name);
-    if (it == index.end()) fail(std::string(role) + " link \"" + name + "\" not found");
+    if (it == index.end()) fail(std::string(role) + " link \"" + quote(name) + "\" not found");
     return it->second;
   };
   int base = -1;
@@ -613,20 +643,20 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     for (int l : order)
       if (links[l].children.empty()) leaves.push_back(l);
     if (leaves.size() != 1)
-      fail("the tree below base \"" + links[base].name + "\" has " +
+      fail("the tree below base \"" + quote(links[base].name) + "\" has " +
            std::to_string(leaves.size()) + " leaves (" + quoted_list(links, leaves) +
            "): give the tip link");
     tip = leaves[0];
   }
   if (tip == base)
-    fail("tip link \"" + links[tip].name +
+    fail("tip link \"" + quote(links[tip].name) +
          "\" is the base link: the chain needs a tip below the base");
   std::vector<bool> on_path(joints.size(), false);
   for (int l = tip; l != base;) {
     const int j = links[l].parent;
     if (j < 0)
-      fail("tip link \"" + links[tip].name + "\" is not below base link \"" +
-           links[base].name + "\"");
+      fail("tip link \"" + quote(links[tip].name) + "\" is not below base link \"" +
+           quote(links[base].name) + "\"");
     on_path[j] = true;
     l = joints[j].parent;
   }
@@ -635,7 +665,8 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     const Joint& j = joints[k];
     if (j.kind == Kind::Floating || j.kind == Kind::Planar)
       fail(describe(j.node) + ": a " + (j.kind == Kind::Floating ? "floating" : "planar") +
-           " joint on the chain from \"" + links[base].name + "\" to \"" + links[tip].name +
+           " joint on the chain from \"" + quote(links[base].name) + "\" to \"" +
+           quote(links[tip].name) +
            "\" is not supported");
     if (movable(j.kind) && j.mimic) fail(describe(j.node) + ": a mimic joint on the chain is not supported");
   }
@@ -756,9 +787,57 @@ std::string os_error(int code) {
   return std::string(std::strerror(code)) + " (os error " + std::to_string(code) + ")";
 }
 
-[[noreturn]] void too_big(const std::string& path, std::uint64_t size) {
-  fail(path + " is " + std::to_string(size) + " bytes, more than the limit of " +
+/// `<path> is <size> bytes, more than the limit of 67108864 (64 MiB)`.
+[[noreturn]] void too_big(const std::string& path, const std::string& size) {
+  fail(path + " is " + size + " bytes, more than the limit of " +
        std::to_string(kMaxFileBytes) + " (64 MiB)");
+}
+
+/// The first invalid UTF-8 in `text` as Rust's `Utf8Error` describes it (`invalid utf-8
+/// sequence of N bytes from index I`, `incomplete utf-8 byte sequence from index I`), or ""
+/// for valid UTF-8: a file is text in UTF-8, checked before it is parsed, as the Rust
+/// importer reads it.
+std::string utf8_error(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  const auto bad = [](std::size_t at, int len) {
+    return "invalid utf-8 sequence of " + std::to_string(len) + " bytes from index " +
+           std::to_string(at);
+  };
+  const auto incomplete = [](std::size_t at) {
+    return "incomplete utf-8 byte sequence from index " + std::to_string(at);
+  };
+  const auto cont = [](unsigned char c) { return (c & 0xC0) == 0x80; };
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    const int width = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3
+                                              : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (width == 0) return bad(i, 1);
+    if (i + 1 >= n) return incomplete(i);
+    const unsigned char d = b[i + 1];
+    // The second byte's range excludes overlong forms, surrogates and code points past
+    // U+10FFFF.
+    const bool second = c == 0xE0   ? d >= 0xA0 && d <= 0xBF
+                        : c == 0xED ? d >= 0x80 && d <= 0x9F
+                        : c == 0xF0 ? d >= 0x90 && d <= 0xBF
+                        : c == 0xF4 ? d >= 0x80 && d <= 0x8F
+                                    : cont(d);
+    if (!second) return bad(i, 1);
+    if (width >= 3) {
+      if (i + 2 >= n) return incomplete(i);
+      if (!cont(b[i + 2])) return bad(i, 2);
+    }
+    if (width == 4) {
+      if (i + 3 >= n) return incomplete(i);
+      if (!cont(b[i + 3])) return bad(i, 3);
+    }
+    i += static_cast<std::size_t>(width);
+  }
+  return "";
 }
 
 /// Closes a file descriptor at the end of the scope.
@@ -774,13 +853,13 @@ struct Fd {
 /// blocking; a file larger than kMaxFileBytes is refused before it is read, and the read
 /// stops one byte past the limit if the file grows meanwhile.
 std::string read_file(const std::string& path) {
-  if (path.find('\0') != std::string::npos)
-    fail("cannot read " + path + ": file name contained an unexpected NUL byte");
+  // (Rust's own words for such a path; the C ABI cannot pass one.)
+  if (path.find('\0') != std::string::npos) fail("file name contained an unexpected NUL byte");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) fail("cannot read " + path + ": " + os_error(errno));
   if (!S_ISREG(st.st_mode)) fail(path + " is not a regular file");
   if (static_cast<std::uint64_t>(st.st_size) > kMaxFileBytes)
-    too_big(path, static_cast<std::uint64_t>(st.st_size));
+    too_big(path, std::to_string(st.st_size));
   // O_NONBLOCK: if the path was swapped for a FIFO since stat, open does not wait for a
   // writer; fstat then sees what was opened.
   const Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
@@ -788,26 +867,31 @@ std::string read_file(const std::string& path) {
   if (::fstat(f.fd, &st) != 0) fail("cannot read " + path + ": " + os_error(errno));
   if (!S_ISREG(st.st_mode)) fail(path + " is not a regular file");
   if (static_cast<std::uint64_t>(st.st_size) > kMaxFileBytes)
-    too_big(path, static_cast<std::uint64_t>(st.st_size));
+    too_big(path, std::to_string(st.st_size));
   std::string text(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t got = 0;
+  const std::size_t cap = static_cast<std::size_t>(kMaxFileBytes) + 1;
+  char more[4096];
   for (;;) {
-    if (got == text.size()) {
-      if (got > kMaxFileBytes) too_big(path, got);
-      // The file may have grown since fstat: room for more, up to one byte past the limit.
-      text.resize(std::min<std::size_t>(std::max<std::size_t>(2 * got, 4096),
-                                        static_cast<std::size_t>(kMaxFileBytes) + 1));
-    }
-    const ssize_t r = ::read(f.fd, &text[got], text.size() - got);
+    // Into the text while it has room, then into `more`: the file may have grown since
+    // fstat, and the read stops one byte past the limit.
+    const bool room = got < text.size();
+    char* into = room ? &text[got] : more;
+    const std::size_t want = room ? text.size() - got : std::min(sizeof more, cap - got);
+    const ssize_t r = ::read(f.fd, into, want);
     if (r < 0) {
       if (errno == EINTR) continue;
       fail("cannot read " + path + ": " + os_error(errno));
     }
     if (r == 0) break;
+    if (!room) text.append(more, static_cast<std::size_t>(r));
     got += static_cast<std::size_t>(r);
+    if (got >= cap) break;
   }
-  if (got > kMaxFileBytes) too_big(path, got);
+  if (got > kMaxFileBytes) too_big(path, "at least " + std::to_string(got));
   text.resize(got);
+  const std::string utf8 = utf8_error(text);
+  if (!utf8.empty()) fail(path + " is not UTF-8 text (" + utf8 + ")");
   return text;
 }
 

@@ -105,7 +105,7 @@ Facts check(const std::string& text) {
     if (XML_Parse(s.parser, text.data() + at, static_cast<int>(len), last ? 1 : 0) !=
         XML_STATUS_OK) {
       if (s.out_of_memory) throw std::bad_alloc();
-      if (s.dtd) not_xml(s.dtd_line, "a document type declaration (DTD) is refused");
+      if (s.dtd) not_xml(s.dtd_line, "a document type declaration (DTD) is not allowed");
       const XML_Error code = XML_GetErrorCode(s.parser);
       if (code == XML_ERROR_NO_MEMORY) throw std::bad_alloc();
       not_xml(static_cast<unsigned long>(XML_GetCurrentLineNumber(s.parser)),

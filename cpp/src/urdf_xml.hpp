@@ -35,7 +35,7 @@ struct Facts {
 /// Checks that `text` is a well-formed XML 1.0 document with namespaces, in UTF-8, without
 /// a document type declaration, and returns what tinyxml2 needs to read it as expat does.
 /// \throws mr::invalid_value `RobotFromURDF: not XML (line N): <expat's description>`
-///         (a DTD: `… a document type declaration (DTD) is refused`)
+///         (a DTD: `… a document type declaration (DTD) is not allowed`)
 /// \throws std::bad_alloc if expat runs out of memory
 Facts check(const std::string& text);
 

@@ -46,6 +46,13 @@ std::string inertial(const std::string& mass, const std::string& ixx, const std:
 const std::string kGood = inertial("1", "0.01", "0.01", "0.01");
 // TIAGo's base_antenna_left_link: principal moments −3.53e-8, 3.50e-8, 9.09e-8.
 const std::string kAntenna = inertial("0.001", "-3.53e-8", "3.50e-8", "9.09e-8");
+std::string repeat_string(const std::string& s, std::size_t n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
 const std::string kLimit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
 
 /// base → (fixed) antenna, base → (revolute j) arm → (fixed) tool, with the given
@@ -204,6 +211,27 @@ TEST_CASE("RobotFromURDF reads regular files of at most 64 MiB, and never blocks
                               " is 67108865 bytes, more than the limit of 67108864 (64 MiB)");
   const std::string at = sparse("at.urdf", 67108864);
   CHECK_THAT(error_of(at), Catch::StartsWith("RobotFromURDF: not XML (line 1): "));
+  // A file is UTF-8 text, checked before it is parsed (Rust's description of the error).
+  const auto write = [&](const std::string& name, const std::string& bytes) {
+    const std::string p = dir.file(name);
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  };
+  const std::string latin = write("latin.urdf", "<robot name=\"\xC3(\"/>");
+  CHECK(error_of(latin) == "RobotFromURDF: " + latin +
+                               " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from index 13)");
+  const std::string cut3 = write("cut3.urdf", "<robot name=\"\xE2\x82(\"/>");
+  CHECK(error_of(cut3) == "RobotFromURDF: " + cut3 +
+                              " is not UTF-8 text (invalid utf-8 sequence of 2 bytes from index 13)");
+  const std::string end = write("end.urdf", "<robot name=\"\xF0\x9F\x98");
+  CHECK(error_of(end) == "RobotFromURDF: " + end +
+                             " is not UTF-8 text (incomplete utf-8 byte sequence from index 13)");
+  const std::string sur = write("surrogate.urdf", "<robot name=\"\xED\xA0\x80\"/>");
+  CHECK(error_of(sur) == "RobotFromURDF: " + sur +
+                             " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from index 13)");
+  // A path with a NUL byte in it (Rust's words).
+  CHECK(error_of(std::string("one_dof") + '\0' + ".urdf") ==
+        "RobotFromURDF: file name contained an unexpected NUL byte");
   // A file that does not exist: the operating system's error, as the Rust importer says it.
   const std::string missing = dir.path + "/no_such.urdf";
   CHECK(error_of(missing) ==
@@ -264,13 +292,13 @@ TEST_CASE("RobotFromURDF accepts exactly the well-formed XML of XML 1.0 + Namesp
     CHECK(msg.find('\n') == std::string::npos);
   }
   CHECK(error_of("<!DOCTYPE robot>\n<robot name=\"r\"/>") ==
-        "RobotFromURDF: not XML (line 1): a document type declaration (DTD) is refused");
+        "RobotFromURDF: not XML (line 1): a document type declaration (DTD) is not allowed");
   CHECK(error_of(small_robot("", "<link name=\"&x;\"/>\n")) ==
         "RobotFromURDF: not XML (line 3): undefined entity");
   // The billion laughs never expand (refused at the DTD).
   CHECK_THAT(error_of(kRulesDir + "malformed/entity_expansion.urdf"),
              Catch::Equals("RobotFromURDF: not XML (line 2): a document type declaration (DTD) "
-                           "is refused"));
+                           "is not allowed"));
   // Accepted: processing instructions anywhere, comments, CDATA, character references,
   // elements in a namespace (not URDF elements: ignored).
   const mr::Robot want = mr::RobotFromURDF(ok);
@@ -377,17 +405,17 @@ TEST_CASE("RobotFromURDF loads a 40 000-joint chain (linear in the document)", "
   std::string cycle = serial_chain(n);
   const std::string from = "<parent link=\"l0\"/><child link=\"l1\"/>";
   cycle.replace(cycle.find(from), from.size(), "<parent link=\"l40000\"/><child link=\"l1\"/>");
-  // The walk up from l1 (the first link on the cycle) ends after 40 002 steps (the 40 001
-  // links + 1), two links round the cycle of 40 000 past l1: at l39999.
-  CHECK(error_of(cycle) == "RobotFromURDF: the joints form a cycle through link \"l39999\" "
-                           "(<link name=\"l39999\"> (line 40001))");
+  // The walk up from l1 (the first link on the cycle) meets l1 again after 40 000 links.
+  CHECK(error_of(cycle) == "RobotFromURDF: the joints form a cycle through link \"l1\" "
+                           "(<link name=\"l1\"> (line 3))");
 }
 
-TEST_CASE("RobotFromURDF names the same link of a cycle as before", "[urdf]") {
+TEST_CASE("RobotFromURDF names the link of a cycle the Rust importer names", "[urdf]") {
+  // The first walk up (links in document order) that meets a link twice names that link.
   CHECK(error_of(kRulesDir + "malformed/cycle.urdf") ==
-        "RobotFromURDF: the joints form a cycle through link \"c\" (<link name=\"c\"> (line 5))");
-  // t0 and t1 hang below the cycle c1 → c2 → c3 → c4 → c1; the walk up from t1 takes
-  // 8 steps (7 links + 1) and ends at c2.
+        "RobotFromURDF: the joints form a cycle through link \"b\" (<link name=\"b\"> (line 4))");
+  // t0 and t1 hang below the cycle c1 → c2 → c3 → c4 → c1; the walk up from t1 enters it
+  // at c1 and meets c1 again.
   std::string text = "<robot name=\"x\">\n";
   for (const char* l : {"a", "t1", "t0", "c1", "c2", "c3", "c4"})
     text += "<link name=\"" + std::string(l) + "\"/>\n";
@@ -399,5 +427,65 @@ TEST_CASE("RobotFromURDF names the same link of a cycle as before", "[urdf]") {
             p[0] + "\"/><child link=\"" + p[1] + "\"/></joint>\n";
   text += "</robot>\n";
   CHECK(error_of(text) ==
-        "RobotFromURDF: the joints form a cycle through link \"c2\" (<link name=\"c2\"> (line 6))");
+        "RobotFromURDF: the joints form a cycle through link \"c1\" (<link name=\"c1\"> (line 5))");
+}
+
+TEST_CASE("RobotFromURDF quotes a long value of the document as its first 64 characters",
+          "[urdf]") {
+  const std::string ok = small_robot("", "");
+  const auto edit = [&](const std::string& from, const std::string& to) {
+    std::string t = ok;
+    const std::size_t at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    return t.replace(at, from.size(), to);
+  };
+  // A 50 MB value: a one-line message of a few hundred bytes.
+  {
+    const std::string huge(50u << 20, 'n');
+    const std::string want = "\"" + huge.substr(0, 64) + "...\"";
+    for (const std::string& doc :
+         {edit("<child link=\"b\"/>", "<child link=\"" + huge + "\"/>"),
+          edit("<link name=\"a\"/>", "<link name=\"" + huge + "\"/><link name=\"" + huge + "\"/>"),
+          small_robot("", "<gazebo " + huge + "=\"1\" " + huge + "=\"2\"/>\n")}) {
+      const std::string msg = error_of(doc);
+      // (Checked without printing the message: a failure would print 50 MB.)
+      CHECK(msg.size() < 400);
+      CHECK(msg.find('\n') == std::string::npos);
+      CHECK((msg.find("not XML") != std::string::npos || msg.find(want) != std::string::npos));
+    }
+  }
+  const std::string longer(1u << 20, 'n');
+  const std::string cut = longer.substr(0, 64) + "...";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {edit("upper=\"1\"", "upper=\"" + longer + "\""),
+       "<limit> (line 5): attribute upper=\"" + cut + "\" is not a finite number"},
+      {edit("type=\"revolute\"", "type=\"" + longer + "\""),
+       "<joint name=\"j\"> (line 5): unknown joint type \"" + cut + "\""},
+      {"<" + longer + "/>", "the document's root element is <" + cut + "> (line 1), not <robot>"},
+      {edit("<link name=\"a\"/>", "<link name=\"" + longer + "\"/><link name=\"" + longer + "\"/>"),
+       "<link name=\"" + cut + "\"> (line 3): a second link named \"" + cut + "\""},
+      {edit("<child link=\"b\"/>", "<origin xyz=\"1 2 " + longer + "\"/><child link=\"b\"/>"),
+       "<origin> (line 5): attribute xyz=\"1 2 " + longer.substr(0, 60) + "...\": \"" + cut +
+           "\" is not a finite number"},
+      {"<robot name=\"r\">\n" + repeat_string("<x>", 63) + "<" + longer + ">",
+       "<" + cut + "> (line 2): the elements nest 65 deep, more than the limit of 64"},
+  };
+  for (const auto& c : cases) {
+    const std::string msg = error_of(c.first);
+    CHECK(msg == "RobotFromURDF: " + c.second);
+  }
+  // The caller's names too.
+  CHECK(error_of(ok, mr::UrdfOptions{longer, "", mr::InertiaCheck::strict}) ==
+        "RobotFromURDF: base link \"" + cut + "\" not found");
+  // 64 characters are quoted whole; characters, not bytes: a 2-byte é is never cut.
+  const std::string m64(64, 'm');
+  CHECK(error_of(edit("<child link=\"b\"/>", "<child link=\"" + m64 + "\"/>")) ==
+        "RobotFromURDF: <child> (line 5): unknown link \"" + m64 +
+            "\" in <child> of <joint name=\"j\"> (line 5)");
+  std::string e70, e64;
+  for (int k = 0; k < 70; ++k) e70 += "\xC3\xA9";
+  for (int k = 0; k < 64; ++k) e64 += "\xC3\xA9";
+  CHECK(error_of(edit("<child link=\"b\"/>", "<child link=\"" + e70 + "\"/>")) ==
+        "RobotFromURDF: <child> (line 5): unknown link \"" + e64 +
+            "...\" in <child> of <joint name=\"j\"> (line 5)");
 }
