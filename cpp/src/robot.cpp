@@ -1,23 +1,31 @@
-// Robots from URDF (docs/SPEC.md §8): tinyxml2 → link tree → the chain from base to tip in
-// Modern Robotics form. Three passes, and nothing is returned until all succeed: read every
+// Robots from URDF (docs/SPEC.md §8): the depth check, expat's check (urdf_xml.cpp),
+// tinyxml2 → link tree → the chain from base to tip in Modern Robotics form. Three passes,
+// and nothing is returned until all succeed: read every
 // <link> and <joint> of <robot> checking each attribute; build the tree (one parent per
 // link, no cycle), pick base and tip, find the path; place every link below the base at
 // the home configuration, assign each link to the chain body it moves with, and sum the
 // inertias of each body about its centre of mass.
 #include "modern_robotics/robot.hpp"
 #include "modern_robotics/rigid_body.hpp"
+#include "urdf_xml.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <tinyxml2.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
-#include <map>
-#include <set>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace mr {
 namespace {
@@ -28,12 +36,43 @@ using tinyxml2::XMLElement;
   throw invalid_value("RobotFromURDF: " + what);
 }
 
-/// `<tag name="…"> (line L)`, the way every message names an element.
+/// The longest value of the document a message quotes whole (docs/SPEC.md §8 rule 8).
+constexpr std::size_t kQuoteMaxChars = 64;
+
+/// A value of the document (a name, an attribute value, an element name) as a message
+/// quotes it: whole up to kQuoteMaxChars characters, else its first 64 characters
+/// followed by `...`, so that a 50 MB attribute still gives a one-line message.
+/// Characters are UTF-8 ones: a multibyte character is never cut. Every message that
+/// quotes the document goes through here; it reads at most the first 65 characters.
+std::string quote(const char* s, std::size_t size) {
+  std::size_t chars = 0;
+  for (std::size_t k = 0; k < size; ++k) {
+    // A character starts at every byte that is not a continuation byte (10xxxxxx).
+    if ((static_cast<unsigned char>(s[k]) & 0xC0) != 0x80 && chars++ == kQuoteMaxChars)
+      return std::string(s, k) + "...";
+  }
+  return std::string(s, size);
+}
+
+std::string quote(const std::string& s) { return quote(s.data(), s.size()); }
+std::string quote(const char* s) { return quote(s, std::strlen(s)); }
+
+/// `<tag name="…"> (line L)`, the way every message names an element (by its local name,
+/// as the Rust importer does: `<g:link>` is `<link>`).
 std::string describe(const XMLElement* e) {
+  const char* tag = e->Name();
+  if (const char* colon = std::strrchr(tag, ':')) tag = colon + 1;
   const char* name = e->Attribute("name");
-  std::string s = "<" + std::string(e->Name());
-  if (name != nullptr) s += " name=\"" + std::string(name) + "\"";
+  std::string s = "<" + quote(tag);
+  if (name != nullptr) s += " name=\"" + quote(name) + "\"";
   return s + "> (line " + std::to_string(e->GetLineNum()) + ")";
+}
+
+/// C's `%g`, as the Rust importer's messages print a mass (docs/SPEC.md §6 rule 8).
+std::string fmt_g(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
 }
 
 /// `%g`-free formatting of a double close to Rust's `{}` for the messages.
@@ -52,28 +91,38 @@ std::string num(double x) {
   return s;
 }
 
-/// A finite number: the whole word must parse (no hex, no NaN, no infinity).
+/// XML's white space (space, tab, CR, LF): the only padding a number may have.
+bool xml_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+/// A finite number in Rust's `f64` syntax (an optional sign, digits with an optional
+/// point and exponent; no hex, no NaN, no infinity): the whole word must parse, in every
+/// locale.
 bool parse_number(const std::string& word, double& out) {
-  if (word.empty() || word.find_first_of("xXpP") != std::string::npos) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(word.c_str(), &end);
-  if (end != word.c_str() + word.size() || !std::isfinite(v)) return false;
+  const char* b = word.data();
+  const char* e = b + word.size();
+  if (b != e && *b == '+') {
+    ++b;
+    if (b != e && *b == '-') return false;
+  }
+  if (b == e || word.find_first_of("xXpP") != std::string::npos) return false;
+  double v = 0;
+  const std::from_chars_result r = std::from_chars(b, e, v, std::chars_format::general);
+  if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) return false;
   out = v;
   return true;
 }
 
 std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
+  std::size_t b = 0, e = s.size();
+  while (b < e && xml_space(s[b])) ++b;
+  while (e > b && xml_space(s[e - 1])) --e;
+  return s.substr(b, e - b);
 }
 
 double number_attr(const XMLElement* e, const char* attr, const char* text) {
   double v = 0;
   if (!parse_number(trim(text), v))
-    fail(describe(e) + ": attribute " + attr + "=\"" + text + "\" is not a finite number");
+    fail(describe(e) + ": attribute " + attr + "=\"" + quote(text) + "\" is not a finite number");
   return v;
 }
 
@@ -90,11 +139,35 @@ bool opt_number(const XMLElement* e, const char* attr, double& out) {
   return true;
 }
 
+/// Marks an element in a namespace (tinyxml2's user data): not a URDF element.
+char kInNamespace = 0;
+
+/// A URDF element (in no namespace) called `tag`.
+bool is_urdf(const XMLElement* e, const char* tag) {
+  return e->GetUserData() == nullptr && std::strcmp(e->Name(), tag) == 0;
+}
+
+/// The next URDF element `tag` from `e` on (itself included), or null.
+const XMLElement* urdf_from(const XMLElement* e, const char* tag) {
+  while (e != nullptr && !is_urdf(e, tag)) e = e->NextSiblingElement();
+  return e;
+}
+
+/// The first URDF child `tag` of `e`, or null.
+const XMLElement* first_child(const XMLElement* e, const char* tag) {
+  return urdf_from(e->FirstChildElement(), tag);
+}
+
+/// The next URDF sibling `tag` of `e`, or null.
+const XMLElement* next_sibling(const XMLElement* e, const char* tag) {
+  return urdf_from(e->NextSiblingElement(), tag);
+}
+
 /// The one child `tag` of `e` (an error if there are several), or null.
 const XMLElement* child(const XMLElement* e, const char* tag) {
-  const XMLElement* first = e->FirstChildElement(tag);
+  const XMLElement* first = first_child(e, tag);
   if (first != nullptr) {
-    const XMLElement* second = first->NextSiblingElement(tag);
+    const XMLElement* second = next_sibling(first, tag);
     if (second != nullptr)
       fail(describe(e) + ": more than one <" + tag + "> (" + describe(second) + ")");
   }
@@ -105,22 +178,30 @@ const XMLElement* child(const XMLElement* e, const char* tag) {
 arma::vec3 triple(const XMLElement* e, const char* attr, const arma::vec3& def) {
   const char* t = e->Attribute(attr);
   if (t == nullptr) return def;
-  std::istringstream in(t);
+  const std::string text = t;
   std::string word;
   arma::vec3 v(arma::fill::zeros);
   int count = 0;
-  while (in >> word) {
+  for (std::size_t i = 0; i < text.size();) {
+    if (xml_space(text[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !xml_space(text[j])) ++j;
+    word.assign(text, i, j - i);
+    i = j;
     double x = 0;
     if (count < 3) {
       if (!parse_number(word, x))
-        fail(describe(e) + ": attribute " + attr + "=\"" + t + "\": \"" + word +
+        fail(describe(e) + ": attribute " + attr + "=\"" + quote(t) + "\": \"" + quote(word) +
              "\" is not a finite number");
       v(count) = x;
     }
     ++count;
   }
   if (count != 3)
-    fail(describe(e) + ": attribute " + attr + "=\"" + t + "\" must hold 3 numbers (has " +
+    fail(describe(e) + ": attribute " + attr + "=\"" + quote(t) + "\" must hold 3 numbers (has " +
          std::to_string(count) + ")");
   return v;
 }
@@ -178,7 +259,7 @@ struct Inertial {
 
 struct Link {
   std::string name;
-  std::string at;
+  const XMLElement* node = nullptr;  // described only when a message needs it
   bool has_inertial = false;
   Inertial inertial;
   int parent = -1;  // the joint whose child this link is
@@ -193,7 +274,7 @@ struct Limit {
 
 struct Joint {
   std::string name;
-  std::string at;
+  const XMLElement* node = nullptr;
   Kind kind = Kind::Fixed;
   int parent = -1, child = -1;
   arma::mat44 origin;
@@ -230,22 +311,27 @@ bool read_inertial(const XMLElement* link, Inertial& out) {
   const XMLElement* m = child(node, "mass");
   if (m == nullptr) fail(describe(link) + ": <inertial> has no <mass>");
   out.mass = req_number(m, "value");
-  if (out.mass < 0) fail(describe(link) + ": negative mass " + num(out.mass));
   const XMLElement* in = child(node, "inertia");
   if (in == nullptr) fail(describe(link) + ": <inertial> has no <inertia>");
   const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
   double v[6];
   for (int k = 0; k < 6; ++k) v[k] = req_number(in, names[k]);
   out.inertia = {{v[0], v[1], v[2]}, {v[1], v[3], v[4]}, {v[2], v[4], v[5]}};
-  check_inertia(describe(link), out.inertia);
   return true;
+}
+
+/// The physics of a link that carries dynamics (docs/SPEC.md §8 rule 5): a mass ≥ 0 under
+/// every policy, a physical inertia under `strict`.
+void check_physics(const std::string& at, const Inertial& in, InertiaCheck policy) {
+  if (in.mass < 0) fail(at + ": negative mass " + fmt_g(in.mass));
+  if (policy == InertiaCheck::strict) check_inertia(at, in.inertia);
 }
 
 std::string quoted_list(const std::vector<Link>& links, const std::vector<int>& list) {
   std::string s;
   for (std::size_t k = 0; k < list.size(); ++k) {
     if (k > 0) s += ", ";
-    s += "\"" + links[list[k]].name + "\"";
+    s += "\"" + quote(links[list[k]].name) + "\"";
   }
   return s;
 }
@@ -277,10 +363,11 @@ arma::mat66 adjoint(const arma::mat44& t) {
 constexpr std::size_t kMaxDepth = 64;
 
 /// Rejects a document nested deeper than kMaxDepth in one pass over the bytes, before
-/// tinyxml2 (which recurses once per level) parses it: start tags (`<a …>` +1, `<a …/>` 0,
-/// quoted attribute values skipped), end tags (−1); comments, CDATA sections, processing
-/// instructions and declarations (`<!…>`) hold no elements. Anything else a malformed
-/// document holds is left to tinyxml2. The same scan as the Rust importer's check_depth.
+/// expat or tinyxml2 (which recurses once per level) reads it: start tags (`<a …>` +1,
+/// `<a …/>` 0, quoted attribute values skipped), end tags (−1); comments, CDATA sections
+/// and processing instructions hold no elements. It also refuses a document type
+/// declaration (`<!` anywhere else, in any spelling). Anything else a malformed document
+/// holds is left to expat. The same scan as the Rust importer's check_depth.
 void check_depth(const std::string& text) {
   const std::size_t n = text.size();
   const auto starts = [&](std::size_t at, const char* pat) {
@@ -290,6 +377,11 @@ void check_depth(const std::string& text) {
   const auto past = [&](std::size_t from, const char* pat) {
     const std::size_t e = from <= n ? text.find(pat, from) : std::string::npos;
     return e == std::string::npos ? e : e + std::char_traits<char>::length(pat);
+  };
+  // The line of the byte at `at`, counted only when a message needs it.
+  const auto line_at = [&](std::size_t at) {
+    return 1 + static_cast<std::size_t>(std::count(
+                   text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   };
   std::size_t i = 0, depth = 0;
   for (;;) {
@@ -302,19 +394,25 @@ void check_depth(const std::string& text) {
       end = past(start + 9, "]]>");
     } else if (starts(start, "<?")) {
       end = past(start + 2, "?>");
-    } else if (starts(start, "<!") || starts(start, "</")) {
-      if (text[start + 1] == '/' && depth > 0) --depth;
+    } else if (starts(start, "<!")) {
+      // Outside comments, CDATA, processing instructions and attribute values (all skipped
+      // whole), `<!` opens a document type declaration (or a declaration only a DTD may
+      // hold): refused, never expanded, as the Rust importer refuses it here.
+      fail("not XML (line " + std::to_string(line_at(start)) +
+           "): a document type declaration (DTD) is not allowed");
+    } else if (starts(start, "</")) {
+      if (depth > 0) --depth;
       end = past(start + 2, ">");
     } else {
       // A start tag: up to the first '>' outside a quoted attribute value.
-      char quote = 0;
+      char open_quote = 0;
       end = std::string::npos;
       for (std::size_t j = start + 1; j < n; ++j) {
         const char c = text[j];
-        if (quote != 0) {
-          if (c == quote) quote = 0;
+        if (open_quote != 0) {
+          if (c == open_quote) open_quote = 0;
         } else if (c == '"' || c == '\'') {
-          quote = c;
+          open_quote = c;
         } else if (c == '>') {
           end = j + 1;
           break;
@@ -322,15 +420,10 @@ void check_depth(const std::string& text) {
       }
       const bool empty = end != std::string::npos && end >= 2 && text[end - 2] == '/';
       if (!empty && ++depth > kMaxDepth) {
-        const std::size_t line =
-            1 + static_cast<std::size_t>(std::count(
-                    text.begin(), text.begin() + static_cast<std::ptrdiff_t>(start), '\n'));
         std::size_t k = start + 1;
-        while (k < n && k - start <= 64 &&
-               std::isspace(static_cast<unsigned char>(text[k])) == 0 && text[k] != '/' &&
-               text[k] != '>')
-          ++k;
-        fail("<" + text.substr(start + 1, k - start - 1) + "> (line " + std::to_string(line) +
+        while (k < n && !xml_space(text[k]) && text[k] != '/' && text[k] != '>') ++k;
+        fail("<" + quote(text.data() + start + 1, k - start - 1) + "> (line " +
+             std::to_string(line_at(start)) +
              "): the elements nest " + std::to_string(depth) + " deep, more than the limit of " +
              std::to_string(kMaxDepth));
       }
@@ -340,55 +433,95 @@ void check_depth(const std::string& text) {
   }
 }
 
-Robot import(const std::string& text, const std::string& base_name,
-             const std::string& tip_name) {
+/// The tree of a document expat has checked (urdf_xml::check), built by tinyxml2 from the
+/// same text: processing instructions blanked (tinyxml2 refuses them after the prolog;
+/// every line break kept, so the line numbers stay), elements in a namespace marked, and
+/// the attribute values XML normalises (a literal tab or line break is a space) set as
+/// expat read them.
+void read_tree(const std::string& text, tinyxml2::XMLDocument& doc) {
+  const urdf_xml::Facts facts = urdf_xml::check(text);
+  tinyxml2::XMLError status;
+  if (facts.instructions.empty()) {
+    status = doc.Parse(text.data(), text.size());
+  } else {
+    std::string blanked = text;
+    for (const auto& pi : facts.instructions)
+      for (std::size_t k = pi.first; k < pi.first + pi.second; ++k)
+        if (blanked[k] != '\n') blanked[k] = ' ';
+    status = doc.Parse(blanked.data(), blanked.size());
+  }
+  if (status != tinyxml2::XML_SUCCESS) {
+    const char* err = doc.ErrorStr();
+    fail("not XML (line " + std::to_string(doc.ErrorLineNum()) +
+         "): tinyxml2 cannot read what expat accepts: " + (err != nullptr ? err : "parse error"));
+  }
+  // Every element in document order (pre-order), numbered as expat numbered them.
+  std::size_t element = 0, normalised = 0;
+  for (XMLElement* e = doc.RootElement(); e != nullptr;) {
+    if (element < facts.in_namespace.size() && facts.in_namespace[element] != 0)
+      e->SetUserData(&kInNamespace);
+    if (normalised < facts.normalised.size() && facts.normalised[normalised].element == element) {
+      for (const auto& a : facts.normalised[normalised].values)
+        e->SetAttribute(a.first.c_str(), a.second.c_str());
+      ++normalised;
+    }
+    ++element;
+    if (XMLElement* c = e->FirstChildElement()) {
+      e = c;
+      continue;
+    }
+    while (e != nullptr && e->NextSiblingElement() == nullptr) {
+      tinyxml2::XMLNode* up = e->Parent();
+      e = up != nullptr ? up->ToElement() : nullptr;
+    }
+    if (e != nullptr) e = e->NextSiblingElement();
+  }
+  if (element != facts.in_namespace.size())
+    fail("not XML (line 1): tinyxml2 reads " + std::to_string(element) + " elements, expat " +
+         std::to_string(facts.in_namespace.size()));
+}
+
+Robot import(const std::string& text, const UrdfOptions& options) {
+  const std::string& base_name = options.base;
+  const std::string& tip_name = options.tip;
   check_depth(text);
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    const char* err = doc.ErrorStr();
-    fail(std::string("not XML: ") + (err != nullptr ? err : "parse error"));
-  }
-  for (const tinyxml2::XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
-    const tinyxml2::XMLUnknown* u = n->ToUnknown();
-    if (u != nullptr && std::string(u->Value()).rfind("DOCTYPE", 0) == 0)
-      fail("not XML: a document type declaration (DTD) is refused");
-  }
+  read_tree(text, doc);
   const XMLElement* root = doc.RootElement();
-  if (root == nullptr) fail("not XML: the document has no root element");
-  if (std::string(root->Name()) != "robot")
+  if (!is_urdf(root, "robot"))
     fail("the document's root element is " + describe(root) + ", not <robot>");
   Robot robot;
   robot.name = root->Attribute("name") != nullptr ? root->Attribute("name") : "";
 
   std::vector<Link> links;
-  std::map<std::string, int> index;
-  for (const XMLElement* e = root->FirstChildElement("link"); e != nullptr;
-       e = e->NextSiblingElement("link")) {
+  std::unordered_map<std::string, int> index;
+  for (const XMLElement* e = first_child(root, "link"); e != nullptr;
+       e = next_sibling(e, "link")) {
     Link l;
-    l.at = describe(e);
+    l.node = e;
     const char* name = e->Attribute("name");
-    if (name == nullptr) fail(l.at + ": attribute name missing");
+    if (name == nullptr) fail(describe(l.node) + ": attribute name missing");
     l.name = name;
     if (!index.emplace(l.name, static_cast<int>(links.size())).second)
-      fail(l.at + ": a second link named \"" + l.name + "\"");
+      fail(describe(l.node) + ": a second link named \"" + quote(l.name) + "\"");
     l.has_inertial = read_inertial(e, l.inertial);
     links.push_back(std::move(l));
   }
   if (links.empty()) fail(describe(root) + ": no <link>");
 
   std::vector<Joint> joints;
-  std::set<std::string> joint_names;
-  for (const XMLElement* e = root->FirstChildElement("joint"); e != nullptr;
-       e = e->NextSiblingElement("joint")) {
+  std::unordered_set<std::string> joint_names;
+  for (const XMLElement* e = first_child(root, "joint"); e != nullptr;
+       e = next_sibling(e, "joint")) {
     Joint j;
-    j.at = describe(e);
+    j.node = e;
     const char* name = e->Attribute("name");
-    if (name == nullptr) fail(j.at + ": attribute name missing");
+    if (name == nullptr) fail(describe(j.node) + ": attribute name missing");
     j.name = name;
     if (!joint_names.insert(j.name).second)
-      fail(j.at + ": a second joint named \"" + j.name + "\"");
+      fail(describe(j.node) + ": a second joint named \"" + quote(j.name) + "\"");
     const char* type = e->Attribute("type");
-    if (type == nullptr) fail(j.at + ": attribute type missing");
+    if (type == nullptr) fail(describe(j.node) + ": attribute type missing");
     const std::string t = type;
     if (t == "revolute") j.kind = Kind::Revolute;
     else if (t == "continuous") j.kind = Kind::Continuous;
@@ -396,15 +529,15 @@ Robot import(const std::string& text, const std::string& base_name,
     else if (t == "fixed") j.kind = Kind::Fixed;
     else if (t == "floating") j.kind = Kind::Floating;
     else if (t == "planar") j.kind = Kind::Planar;
-    else fail(j.at + ": unknown joint type \"" + t + "\"");
+    else fail(describe(j.node) + ": unknown joint type \"" + quote(t) + "\"");
     auto end = [&](const char* tag) {
       const XMLElement* n = child(e, tag);
-      if (n == nullptr) fail(j.at + ": no <" + tag + ">");
+      if (n == nullptr) fail(describe(j.node) + ": no <" + tag + ">");
       const char* l = n->Attribute("link");
       if (l == nullptr) fail(describe(n) + ": attribute link missing");
       auto it = index.find(l);
       if (it == index.end())
-        fail(describe(n) + ": unknown link \"" + l + "\" in <" + tag + "> of " + j.at);
+        fail(describe(n) + ": unknown link \"" + quote(l) + "\" in <" + tag + "> of " + describe(j.node));
       return it->second;
     };
     j.parent = end("parent");
@@ -417,7 +550,7 @@ Robot import(const std::string& text, const std::string& base_name,
       // Scale-safe (SPEC §6 rule 3, mr::Normalize): `1e200 0 0` and `5e-324 0 0` are
       // `1 0 0`; only an axis whose every component is exactly 0 has no direction (each
       // number is checked finite).
-      if (!arma::any(j.axis != 0.0)) fail(j.at + ": the joint axis is zero");
+      if (!arma::any(j.axis != 0.0)) fail(describe(j.node) + ": the joint axis is zero");
       j.axis = Normalize(arma::vec(j.axis));
     }
     const XMLElement* l = child(e, "limit");
@@ -429,18 +562,18 @@ Robot import(const std::string& text, const std::string& base_name,
       j.limit.has_effort = opt_number(l, "effort", j.limit.effort);
       j.limit.has_velocity = opt_number(l, "velocity", j.limit.velocity);
       if (j.limit.has_effort && j.limit.effort < 0)
-        fail(j.at + ": <limit> effort=" + num(j.limit.effort) + " is negative");
+        fail(describe(j.node) + ": <limit> effort=" + num(j.limit.effort) + " is negative");
       if (j.limit.has_velocity && j.limit.velocity < 0)
-        fail(j.at + ": <limit> velocity=" + num(j.limit.velocity) + " is negative");
+        fail(describe(j.node) + ": <limit> velocity=" + num(j.limit.velocity) + " is negative");
       if (needs) {
-        if (!j.limit.has_effort) fail(j.at + ": <limit> has no effort");
-        if (!j.limit.has_velocity) fail(j.at + ": <limit> has no velocity");
+        if (!j.limit.has_effort) fail(describe(j.node) + ": <limit> has no effort");
+        if (!j.limit.has_velocity) fail(describe(j.node) + ": <limit> has no velocity");
         if (j.limit.lower > j.limit.upper)
-          fail(j.at + ": <limit> lower=" + num(j.limit.lower) + " is above upper=" +
+          fail(describe(j.node) + ": <limit> lower=" + num(j.limit.lower) + " is above upper=" +
                num(j.limit.upper));
       }
     } else if (needs) {
-      fail(j.at + ": a " + t + " joint needs <limit>");
+      fail(describe(j.node) + ": a " + t + " joint needs <limit>");
     }
     j.mimic = child(e, "mimic") != nullptr;
     joints.push_back(std::move(j));
@@ -449,25 +582,35 @@ Robot import(const std::string& text, const std::string& base_name,
   for (std::size_t k = 0; k < joints.size(); ++k) {
     Link& c = links[joints[k].child];
     if (c.parent >= 0)
-      fail("link \"" + c.name + "\" has two parents: joints \"" + joints[c.parent].name +
-           "\" and \"" + joints[k].name + "\" (" + joints[k].at + ")");
+      fail("link \"" + quote(c.name) + "\" has two parents: joints \"" +
+           quote(joints[c.parent].name) + "\" and \"" + quote(joints[k].name) + "\" (" + describe(joints[k].node) + ")");
     c.parent = static_cast<int>(k);
     links[joints[k].parent].children.push_back(static_cast<int>(k));
   }
-  for (std::size_t start = 0; start < links.size(); ++start) {
-    int l = static_cast<int>(start);
-    std::size_t steps = 0;
-    while (links[l].parent >= 0) {
-      l = joints[links[l].parent].parent;
-      if (++steps > links.size())
-        fail("the joints form a cycle through link \"" + links[l].name + "\" (" +
-             links[l].at + ")");
+  // Every link has at most one parent, so the walk up from a link either ends at a root or
+  // runs into a cycle. Each walk stops at the first link already settled, marking the
+  // links it passes with its own number: meeting that number again is a cycle, named by
+  // the link met twice (as the Rust importer names it). Every link is passed once over
+  // all walks (linear in the document).
+  {
+    constexpr std::size_t kUnseen = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> walk_of(links.size(), kUnseen);
+    for (std::size_t start = 0; start < links.size(); ++start) {
+      std::size_t l = start;
+      while (walk_of[l] == kUnseen) {
+        walk_of[l] = start;
+        if (links[l].parent < 0) break;
+        l = static_cast<std::size_t>(joints[links[l].parent].parent);
+      }
+      if (walk_of[l] == start && links[l].parent >= 0)
+        fail("the joints form a cycle through link \"" + quote(links[l].name) + "\" (" +
+             describe(links[l].node) + ")");
     }
   }
 
   auto find = [&](const std::string& name, const char* role) {
     auto it = index.find(name);
-    if (it == index.end()) fail(std::string(role) + " link \"" + name + "\" not found");
+    if (it == index.end()) fail(std::string(role) + " link \"" + quote(name) + "\" not found");
     return it->second;
   };
   int base = -1;
@@ -500,20 +643,20 @@ Robot import(const std::string& text, const std::string& base_name,
     for (int l : order)
       if (links[l].children.empty()) leaves.push_back(l);
     if (leaves.size() != 1)
-      fail("the tree below base \"" + links[base].name + "\" has " +
+      fail("the tree below base \"" + quote(links[base].name) + "\" has " +
            std::to_string(leaves.size()) + " leaves (" + quoted_list(links, leaves) +
            "): give the tip link");
     tip = leaves[0];
   }
   if (tip == base)
-    fail("tip link \"" + links[tip].name +
+    fail("tip link \"" + quote(links[tip].name) +
          "\" is the base link: the chain needs a tip below the base");
   std::vector<bool> on_path(joints.size(), false);
   for (int l = tip; l != base;) {
     const int j = links[l].parent;
     if (j < 0)
-      fail("tip link \"" + links[tip].name + "\" is not below base link \"" +
-           links[base].name + "\"");
+      fail("tip link \"" + quote(links[tip].name) + "\" is not below base link \"" +
+           quote(links[base].name) + "\"");
     on_path[j] = true;
     l = joints[j].parent;
   }
@@ -521,10 +664,11 @@ Robot import(const std::string& text, const std::string& base_name,
     if (!on_path[k]) continue;
     const Joint& j = joints[k];
     if (j.kind == Kind::Floating || j.kind == Kind::Planar)
-      fail(j.at + ": a " + (j.kind == Kind::Floating ? "floating" : "planar") +
-           " joint on the chain from \"" + links[base].name + "\" to \"" + links[tip].name +
+      fail(describe(j.node) + ": a " + (j.kind == Kind::Floating ? "floating" : "planar") +
+           " joint on the chain from \"" + quote(links[base].name) + "\" to \"" +
+           quote(links[tip].name) +
            "\" is not supported");
-    if (movable(j.kind) && j.mimic) fail(j.at + ": a mimic joint on the chain is not supported");
+    if (movable(j.kind) && j.mimic) fail(describe(j.node) + ": a mimic joint on the chain is not supported");
   }
 
   // Home poses, chain bodies (0 = base body), the chain joints in path order.
@@ -545,6 +689,11 @@ Robot import(const std::string& text, const std::string& base_name,
       }
     }
   }
+  // Only the links that carry dynamics (below the first chain joint, body > 0) are
+  // weighed, in document order.
+  for (std::size_t l = 0; l < links.size(); ++l)
+    if (body[l] > 0 && links[l].has_inertial)
+      check_physics(describe(links[l].node), links[l].inertial, options.inertia);
   const std::size_t n = chain.size();
   robot.M = pose[tip];
   robot.Slist.zeros(6, n);
@@ -622,19 +771,151 @@ Robot import(const std::string& text, const std::string& base_name,
   robot.g = {0.0, 0.0, -9.81};
   robot.base = links[base].name;
   robot.tip = links[tip].name;
+  bool finite = robot.M.is_finite() && robot.Slist.is_finite() && robot.Blist.is_finite();
+  for (const arma::mat& m : robot.Mlist) finite = finite && m.is_finite();
+  for (const arma::mat& g : robot.Glist) finite = finite && g.is_finite();
+  if (!finite)
+    fail("the robot is not finite (an origin, a mass or an inertia too large to represent)");
   return robot;
+}
+
+/// The largest URDF file read (docs/SPEC.md §8 rule 11): 64 MiB.
+constexpr std::uint64_t kMaxFileBytes = std::uint64_t{64} << 20;
+
+/// `<what>: <strerror> (os error N)`, the way Rust's std::io::Error prints an OS error.
+std::string os_error(int code) {
+  return std::string(std::strerror(code)) + " (os error " + std::to_string(code) + ")";
+}
+
+/// `<path> is <size> bytes, more than the limit of 67108864 (64 MiB)`.
+[[noreturn]] void too_big(const std::string& path, const std::string& size) {
+  fail(path + " is " + size + " bytes, more than the limit of " +
+       std::to_string(kMaxFileBytes) + " (64 MiB)");
+}
+
+/// The first invalid UTF-8 in `text` as Rust's `Utf8Error` describes it (`invalid utf-8
+/// sequence of N bytes from index I`, `incomplete utf-8 byte sequence from index I`), or ""
+/// for valid UTF-8: a file is text in UTF-8, checked before it is parsed, as the Rust
+/// importer reads it.
+std::string utf8_error(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  const auto bad = [](std::size_t at, int len) {
+    return "invalid utf-8 sequence of " + std::to_string(len) + " bytes from index " +
+           std::to_string(at);
+  };
+  const auto incomplete = [](std::size_t at) {
+    return "incomplete utf-8 byte sequence from index " + std::to_string(at);
+  };
+  const auto cont = [](unsigned char c) { return (c & 0xC0) == 0x80; };
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    const int width = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3
+                                              : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (width == 0) return bad(i, 1);
+    if (i + 1 >= n) return incomplete(i);
+    const unsigned char d = b[i + 1];
+    // The second byte's range excludes overlong forms, surrogates and code points past
+    // U+10FFFF.
+    const bool second = c == 0xE0   ? d >= 0xA0 && d <= 0xBF
+                        : c == 0xED ? d >= 0x80 && d <= 0x9F
+                        : c == 0xF0 ? d >= 0x90 && d <= 0xBF
+                        : c == 0xF4 ? d >= 0x80 && d <= 0x8F
+                                    : cont(d);
+    if (!second) return bad(i, 1);
+    if (width >= 3) {
+      if (i + 2 >= n) return incomplete(i);
+      if (!cont(b[i + 2])) return bad(i, 2);
+    }
+    if (width == 4) {
+      if (i + 3 >= n) return incomplete(i);
+      if (!cont(b[i + 3])) return bad(i, 3);
+    }
+    i += static_cast<std::size_t>(width);
+  }
+  return "";
+}
+
+/// Closes a file descriptor at the end of the scope.
+struct Fd {
+  int fd;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+/// The bytes of the regular file at `path` (docs/SPEC.md §8 rule 11): the path is looked
+/// at before it is opened, so a directory, a FIFO, a device or a socket is refused without
+/// blocking; a file larger than kMaxFileBytes is refused before it is read, and the read
+/// stops one byte past the limit if the file grows meanwhile.
+std::string read_file(const std::string& path) {
+  // (Rust's own words for such a path; the C ABI cannot pass one.)
+  if (path.find('\0') != std::string::npos) fail("file name contained an unexpected NUL byte");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) fail("cannot read " + path + ": " + os_error(errno));
+  if (!S_ISREG(st.st_mode)) fail(path + " is not a regular file");
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxFileBytes)
+    too_big(path, std::to_string(st.st_size));
+  // O_NONBLOCK: if the path was swapped for a FIFO since stat, open does not wait for a
+  // writer; fstat then sees what was opened.
+  const Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (f.fd < 0) fail("cannot read " + path + ": " + os_error(errno));
+  if (::fstat(f.fd, &st) != 0) fail("cannot read " + path + ": " + os_error(errno));
+  if (!S_ISREG(st.st_mode)) fail(path + " is not a regular file");
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxFileBytes)
+    too_big(path, std::to_string(st.st_size));
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  const std::size_t cap = static_cast<std::size_t>(kMaxFileBytes) + 1;
+  char more[4096];
+  for (;;) {
+    // Into the text while it has room, then into `more`: the file may have grown since
+    // fstat, and the read stops one byte past the limit.
+    const bool room = got < text.size();
+    char* into = room ? &text[got] : more;
+    const std::size_t want = room ? text.size() - got : std::min(sizeof more, cap - got);
+    const ssize_t r = ::read(f.fd, into, want);
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot read " + path + ": " + os_error(errno));
+    }
+    if (r == 0) break;
+    if (!room) text.append(more, static_cast<std::size_t>(r));
+    got += static_cast<std::size_t>(r);
+    if (got >= cap) break;
+  }
+  if (got > kMaxFileBytes) too_big(path, "at least " + std::to_string(got));
+  text.resize(got);
+  const std::string utf8 = utf8_error(text);
+  if (!utf8.empty()) fail(path + " is not UTF-8 text (" + utf8 + ")");
+  return text;
+}
+
+/// The document itself when the string holds a '<', else the file it names.
+Robot load(const std::string& text_or_path, const UrdfOptions& options) {
+  if (text_or_path.find('<') != std::string::npos) return import(text_or_path, options);
+  return import(read_file(text_or_path), options);
 }
 
 }  // namespace
 
+Robot RobotFromURDF(const std::string& text_or_path, const UrdfOptions& options) {
+  try {
+    return load(text_or_path, options);
+  } catch (const std::bad_alloc&) {
+    fail("out of memory while importing the document");
+  } catch (const std::length_error&) {
+    fail("out of memory while importing the document");
+  }
+}
+
 Robot RobotFromURDF(const std::string& text_or_path, const std::string& base,
                     const std::string& tip) {
-  if (text_or_path.find('<') != std::string::npos) return import(text_or_path, base, tip);
-  std::ifstream in(text_or_path, std::ios::binary);
-  if (!in) fail("cannot read " + text_or_path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return import(s.str(), base, tip);
+  return RobotFromURDF(text_or_path, UrdfOptions{base, tip, InertiaCheck::strict});
 }
 
 }  // namespace mr
