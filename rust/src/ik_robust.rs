@@ -63,6 +63,14 @@ const POLISH_STEPS: usize = 3;
 /// How far a target's rotation may be from orthonormal (`‖RᵀR − I‖_F`), and its bottom row
 /// from `[0 0 0 1]`, before the target is rejected.
 pub const IK_RIGID_TOL: f64 = 1e-6;
+/// How often [`IkSolver::solve_interruptible`] calls its `stop` (every this many steps,
+/// and at every restart); a power of two.
+pub const IK_STOP_POLL_STEPS: usize = 16;
+const _: () = assert!(IK_STOP_POLL_STEPS.is_power_of_two());
+/// The longest time budget, one day: [`IkOptions::max_time`] is `None` or in
+/// `(0, IK_MAX_TIME]`. The bound keeps every deadline representable on every clock (C++'s
+/// nanosecond clock overflows past about 9.2e9 s), so no budget ends a solve at once.
+pub const IK_MAX_TIME: Duration = Duration::from_secs(86_400);
 
 /// Whether the screw axes are given in the space frame (`Slist`, Eq. 4.14) or the
 /// end-effector frame (`Blist`, Eq. 4.16).
@@ -96,11 +104,13 @@ pub enum IkTolerance {
 pub struct IkOptions {
     /// When a pose is solved (default `Components(1e-5)`).
     pub tolerance: IkTolerance,
-    /// Wall-clock budget of one call (default 5 ms). `None`: no time limit (then
-    /// `max_iterations` must be set).
+    /// Wall-clock budget of one call (default 5 ms): `None` (no time limit; then
+    /// `max_iterations` must be set) or more than zero and at most one day
+    /// ([`IK_MAX_TIME`]); `Some(Duration::ZERO)` and more than a day are invalid_argument.
     pub max_time: Option<Duration>,
-    /// Cap on the number of steps over all attempts of one call (default `None`). With a
-    /// cap and no time limit the answer is fully deterministic.
+    /// Cap on the number of steps over all attempts of one call (default `None`: no cap;
+    /// `Some(0)` is invalid_argument). With a cap and no time limit the answer is fully
+    /// deterministic.
     pub max_iterations: Option<usize>,
     /// Seed of the restart generator (SplitMix64), re-seeded at every call.
     pub seed: u64,
@@ -317,7 +327,8 @@ impl IkSolver {
     /// Errors: `screws` not 6 rows, or `lower`/`upper` not n entries → dimension_mismatch;
     /// a non-finite entry in `M` or the screws, a NaN limit, `lower > upper`, a lower
     /// bound of `+∞` or upper of `-∞`, or bad options (a tolerance that is not a positive
-    /// finite number, neither a time budget nor an iteration cap) → invalid_argument.
+    /// finite number, a time budget of zero or of more than a day, an iteration cap of 0,
+    /// neither a time budget nor an iteration cap) → invalid_argument.
     pub fn new(
         form: IkForm,
         m: &Matrix4<f64>,
@@ -442,11 +453,50 @@ impl IkSolver {
         guess: &[f64],
         theta: &mut [f64],
     ) -> Result<IkReport> {
-        const F: &str = "IkSolver::solve";
+        self.check_solve("IkSolver::solve", target, guess, theta)?;
+        let report = self.run(target, guess, &|| false);
+        let report = report.expect("never stopped");
+        theta.copy_from_slice(&self.best);
+        Ok(report)
+    }
+
+    /// [`IkSolver::solve`] that can be stopped from outside: `stop` is called every
+    /// [`IK_STOP_POLL_STEPS`] steps and at every restart (never during the checks of the
+    /// arguments), and when it returns `true` the solve ends at once with `Ok(None)`,
+    /// writing nothing to `theta`. While `stop` returns `false` the answer is exactly
+    /// [`IkSolver::solve`]'s (the same steps, the same θ and report). Allocates nothing.
+    /// This is how a caller ends a long search early (the Python package polls for Ctrl-C
+    /// through it); `stop` should be cheap, as it runs inside the search loop.
+    ///
+    /// Errors: as [`IkSolver::solve`] (checked before the search starts, so an invalid call
+    /// is an error even when `stop` would return `true`).
+    pub fn solve_interruptible(
+        &mut self,
+        target: &Matrix4<f64>,
+        guess: &[f64],
+        theta: &mut [f64],
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Option<IkReport>> {
+        self.check_solve("IkSolver::solve_interruptible", target, guess, theta)?;
+        let report = self.run(target, guess, stop);
+        if report.is_some() {
+            theta.copy_from_slice(&self.best);
+        }
+        Ok(report)
+    }
+
+    /// The shape and domain checks of a solve (see [`IkSolver::solve`]).
+    fn check_solve(
+        &self,
+        function: &'static str,
+        target: &Matrix4<f64>,
+        guess: &[f64],
+        theta: &[f64],
+    ) -> Result<()> {
         let n = self.dof();
         if guess.len() != n {
             return Err(Error::dimension(
-                F,
+                function,
                 format!(
                     "guess has {} entries but the chain has {n} joints",
                     guess.len()
@@ -455,16 +505,16 @@ impl IkSolver {
         }
         if theta.len() != n {
             return Err(Error::dimension(
-                F,
+                function,
                 format!(
                     "theta has {} entries but the chain has {n} joints",
                     theta.len()
                 ),
             ));
         }
-        check_finite(F, "T", target.as_slice())?;
-        check_finite(F, "guess", guess)?;
-        check_rigid(F, target)?;
+        check_finite(function, "T", target.as_slice())?;
+        check_finite(function, "guess", guess)?;
+        check_rigid(function, target)?;
         for (i, (&g, (&lo, &hi))) in guess
             .iter()
             .zip(self.lower.iter().zip(&self.upper))
@@ -472,14 +522,12 @@ impl IkSolver {
         {
             if !(g >= lo && g <= hi) {
                 return Err(Error::invalid(
-                    F,
+                    function,
                     format!("guess[{i}] = {g} is outside the limits [{lo}, {hi}]"),
                 ));
             }
         }
-        let report = self.run(target, guess);
-        theta.copy_from_slice(&self.best);
-        Ok(report)
+        Ok(())
     }
 
     /// [`IkSolver::solve`] returning θ as a new vector (one allocation).
@@ -622,11 +670,20 @@ impl IkSolver {
         }
     }
 
-    fn run(&mut self, target: &Matrix4<f64>, guess: &[f64]) -> IkReport {
+    /// The search; `None` when `stop` ended it.
+    fn run(
+        &mut self,
+        target: &Matrix4<f64>,
+        guess: &[f64],
+        stop: &dyn Fn() -> bool,
+    ) -> Option<IkReport> {
         let start = Instant::now();
         let tol = self.options.tolerance;
         let max_iter = self.options.max_iterations.unwrap_or(usize::MAX);
-        let deadline = self.options.max_time.map(|d| start + d);
+        // A budget is at most a day (checked with the options), so the deadline is
+        // representable; were it not, the search would run without a deadline rather than
+        // panic.
+        let deadline = self.options.max_time.and_then(|d| start.checked_add(d));
         let rd = target.fixed_view::<3, 3>(0, 0).into_owned();
         let pd = target.fixed_view::<3, 1>(0, 3).into_owned();
         let mut rng = SplitMix64(self.options.seed);
@@ -653,15 +710,18 @@ impl IkSolver {
                     self.polish(&rd, &pd, &mut cur, &mut iterations, max_iter);
                     let err = local_error(&rd, &pd, &cur.r, &cur.p);
                     self.best.copy_from_slice(&self.theta);
-                    return IkReport {
+                    return Some(IkReport {
                         success: within(&tol, &err),
                         iterations,
                         restarts,
                         error: err,
-                    };
+                    });
                 }
                 if iterations >= max_iter || deadline.is_some_and(|d| Instant::now() >= d) {
                     break 'attempts;
+                }
+                if iterations & (IK_STOP_POLL_STEPS - 1) == 0 && stop() {
+                    return None;
                 }
                 if stall >= STALL_STEPS || steps >= ATTEMPT_STEPS || !cur.cost.is_finite() {
                     break;
@@ -691,14 +751,17 @@ impl IkSolver {
                 }
             }
             restarts += 1;
+            if stop() {
+                return None;
+            }
             self.random_start(&mut rng);
         }
-        IkReport {
+        Some(IkReport {
             success: false,
             iterations,
             restarts,
             error: best_err,
-        }
+        })
     }
 
     /// Gauss–Newton steps (vanishing damping) while they reduce the error.
@@ -765,6 +828,23 @@ fn check_options(function: &'static str, o: &IkOptions) -> Result<()> {
         }
         _ => {}
     }
+    if let Some(d) = o.max_time {
+        if d.is_zero() || d > IK_MAX_TIME {
+            return Err(Error::invalid(
+                function,
+                format!(
+                    "max_time = {} s must be a number of seconds in (0, 86400] (use None for no limit)",
+                    fmt_secs(d)
+                ),
+            ));
+        }
+    }
+    if o.max_iterations == Some(0) {
+        return Err(Error::invalid(
+            function,
+            "max_iterations = 0 (use None for no cap)",
+        ));
+    }
     if o.max_time.is_none() && o.max_iterations.is_none() {
         return Err(Error::invalid(
             function,
@@ -772,6 +852,11 @@ fn check_options(function: &'static str, o: &IkOptions) -> Result<()> {
         ));
     }
     Ok(())
+}
+
+/// A duration in seconds as C's `%g` prints it (six significant digits), for messages.
+fn fmt_secs(d: Duration) -> String {
+    crate::checks::fmt_g(d.as_secs_f64())
 }
 
 fn check_rigid(function: &'static str, t: &Matrix4<f64>) -> Result<()> {

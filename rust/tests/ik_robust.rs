@@ -370,3 +370,109 @@ fn an_axis_whose_v_over_omega_overflows_is_solved_like_a_prismatic_one() {
     let back = fkin_space(&m, &s, &DVector::from_column_slice(&theta)).unwrap();
     assert!((back - t).abs().max() < 1e-5, "{theta:?}");
 }
+
+#[test]
+fn a_time_budget_is_none_or_seconds_in_zero_to_one_day() {
+    let (m, s, lo, hi) = ur5();
+    let with = |max_time: Option<Duration>, max_iterations: Option<usize>| IkOptions {
+        max_time,
+        max_iterations,
+        ..IkOptions::default()
+    };
+    let day = Duration::from_secs(86_400);
+    for bad in [
+        with(Some(Duration::ZERO), Some(10)),
+        with(Some(day + Duration::from_nanos(1)), Some(10)),
+        with(Some(Duration::from_secs(u64::MAX)), None),
+        with(Some(Duration::MAX), Some(10)),
+        with(None, Some(0)),
+        with(Some(Duration::from_millis(5)), Some(0)),
+    ] {
+        let e = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, bad).unwrap_err();
+        assert_eq!(e.category(), "invalid_argument", "{bad:?}: {e}");
+        let mut ok = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, capped(10)).unwrap();
+        let e = ok.set_options(bad).unwrap_err();
+        assert_eq!(e.category(), "invalid_argument", "{bad:?}: {e}");
+        assert_eq!(
+            ok.options(),
+            &capped(10),
+            "a refused set_options changed the options"
+        );
+    }
+    let e = IkSolver::new(
+        IkForm::Space,
+        &m,
+        &s,
+        &lo,
+        &hi,
+        with(Some(Duration::ZERO), None),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("use None for no limit"), "{e}");
+    let e = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, with(None, Some(0))).unwrap_err();
+    assert!(e.to_string().contains("use None for no cap"), "{e}");
+    // One day exactly is a budget; with an iteration cap it iterates and solves an easy
+    // target (a deadline computed without overflow, not one already past).
+    let mut solver = IkSolver::new(
+        IkForm::Space,
+        &m,
+        &s,
+        &lo,
+        &hi,
+        with(Some(day), Some(20_000)),
+    )
+    .unwrap();
+    let q = DVector::from_vec(vec![0.3, -0.5, 0.7, 0.2, -0.4, 0.1]);
+    let t = fkin_space(&m, &s, &q).unwrap();
+    let mut theta = vec![0.0; 6];
+    let r = solver.solve(&t, &[0.0; 6], &mut theta).unwrap();
+    assert!(r.success && r.iterations > 0, "{r:?}");
+}
+
+#[test]
+fn a_solve_can_be_stopped_from_outside_and_is_unchanged_when_not_stopped() {
+    let (m, s, lo, hi) = panda();
+    let mut solver = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, capped(3000)).unwrap();
+    let guess: Vec<f64> = lo.iter().zip(&hi).map(|(a, b)| 0.5 * (a + b)).collect();
+    let q = DVector::from_vec(vec![0.3, -0.5, 0.7, -1.2, -0.4, 1.1, 0.2]);
+    let t = fkin_space(&m, &s, &q).unwrap();
+    let mut far = Matrix4::identity();
+    far[(0, 3)] = 5.0;
+    for target in [t, far] {
+        let mut a = vec![0.0; 7];
+        let mut b = vec![0.0; 7];
+        let plain = solver.solve(&target, &guess, &mut a).unwrap();
+        let polls = std::cell::Cell::new(0usize);
+        let never = || {
+            polls.set(polls.get() + 1);
+            false
+        };
+        let with = solver
+            .solve_interruptible(&target, &guess, &mut b, &never)
+            .unwrap()
+            .expect("not stopped");
+        assert_eq!(plain, with);
+        assert_eq!(a, b);
+        if !plain.success {
+            assert!(polls.get() > 10, "polled {} times", polls.get());
+        }
+    }
+    // Stopped: nothing is written and the call ends early.
+    let mut theta = vec![7.0; 7];
+    let calls = std::cell::Cell::new(0usize);
+    let soon = || {
+        calls.set(calls.get() + 1);
+        calls.get() > 3
+    };
+    let r = solver
+        .solve_interruptible(&far, &guess, &mut theta, &soon)
+        .unwrap();
+    assert!(r.is_none());
+    assert_eq!(theta, vec![7.0; 7]);
+    assert_eq!(calls.get(), 4);
+    // The checks come first: an invalid call is an error even when stopped.
+    let e = solver
+        .solve_interruptible(&far, &guess[..3], &mut theta, &|| true)
+        .unwrap_err();
+    assert_eq!(e.category(), "dimension_mismatch");
+}
