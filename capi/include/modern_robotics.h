@@ -159,12 +159,16 @@ typedef struct mr_ik_options {
      */
     double ev;
     /**
-     * Wall-clock budget of one solve in seconds (default 0.005); 0: no time limit.
+     * Wall-clock budget of one solve in seconds (default 0.005): 0 means no time limit
+     * (the C spelling of a null budget: the struct has no null for a number), otherwise a
+     * number of seconds in (0, 86400] (one day). NaN, ±INFINITY, a negative value or more
+     * than a day is `MR_STATUS_INVALID_ARGUMENT` from `mr_ik_solver_new`.
      */
     double max_time_s;
     /**
-     * Cap on the steps of one solve (default 0: no cap). With a cap and no time limit the
-     * answer is deterministic.
+     * Cap on the steps of one solve (default 0: no cap, the C spelling of a null cap). With
+     * a cap and no time limit the answer is deterministic. `max_time_s` and
+     * `max_iterations` both 0 (no limit at all) is `MR_STATUS_INVALID_ARGUMENT`.
      */
     unsigned long long max_iterations;
     /**
@@ -740,8 +744,9 @@ enum mr_status mr_ik_options_default(struct mr_ik_options *options_out);
  *
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (screws
  * not 6 rows, limits not n entries); `MR_STATUS_INVALID_ARGUMENT` (form not 0/1, a
- * non-finite M or screw, a NaN limit, lower > upper, bad options, neither a time budget
- * nor an iteration cap).
+ * non-finite M or screw, a NaN limit, lower > upper, bad options: `struct_size` not
+ * `sizeof(mr_ik_options)`, a tolerance that is not a positive finite number, `max_time_s`
+ * NaN, infinite, negative or more than 86400, neither a time budget nor an iteration cap).
  *
  * # Safety
  *

@@ -9,6 +9,7 @@
 //! `MR_STATUS_OK`; a target that is not reached within the budget is not an error (the
 //! result's `success` is false and θ is the best joint vector found, within the limits).
 
+use modern_robotics::ik_robust::IK_MAX_TIME;
 use modern_robotics::{Error, IkForm, IkOptions, IkReport, IkSolver, IkTolerance};
 use std::os::raw::{c_uint, c_ulonglong};
 use std::time::Duration;
@@ -42,10 +43,14 @@ pub struct mr_ik_options {
     pub eomg: f64,
     /// Bound on ‖v‖ for `MR_IK_TOLERANCE_NORMS` (default 1e-5 m).
     pub ev: f64,
-    /// Wall-clock budget of one solve in seconds (default 0.005); 0: no time limit.
+    /// Wall-clock budget of one solve in seconds (default 0.005): 0 means no time limit
+    /// (the C spelling of a null budget: the struct has no null for a number), otherwise a
+    /// number of seconds in (0, 86400] (one day). NaN, ±INFINITY, a negative value or more
+    /// than a day is `MR_STATUS_INVALID_ARGUMENT` from `mr_ik_solver_new`.
     pub max_time_s: f64,
-    /// Cap on the steps of one solve (default 0: no cap). With a cap and no time limit the
-    /// answer is deterministic.
+    /// Cap on the steps of one solve (default 0: no cap, the C spelling of a null cap). With
+    /// a cap and no time limit the answer is deterministic. `max_time_s` and
+    /// `max_iterations` both 0 (no limit at all) is `MR_STATUS_INVALID_ARGUMENT`.
     pub max_iterations: c_ulonglong,
     /// Seed of the restart generator (SplitMix64, re-seeded at every solve; default 0x5EED).
     pub seed: c_ulonglong,
@@ -107,19 +112,66 @@ fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail>
         },
         k => return Err(bad(format!("options.tolerance_kind = {k} is not 0 or 1"))),
     };
-    if !(o.max_time_s >= 0.0 && o.max_time_s.is_finite()) {
+    // 0 is "no limit" (the C spelling of a null budget); otherwise seconds in (0, 1 day].
+    // The bound is checked on the double, before any conversion, so nothing here panics.
+    let max_time = if o.max_time_s == 0.0 {
+        None
+    } else if o.max_time_s > 0.0 && o.max_time_s <= IK_MAX_TIME.as_secs_f64() {
+        Duration::try_from_secs_f64(o.max_time_s).ok()
+    } else {
+        None
+    };
+    if o.max_time_s != 0.0 && max_time.is_none() {
         return Err(bad(format!(
-            "options.max_time_s = {} must be a finite number >= 0",
-            o.max_time_s
+            "options.max_time_s = {} must be a number of seconds in (0, 86400], or 0 for no limit",
+            fmt_g(o.max_time_s)
         )));
     }
     Ok(IkOptions {
         tolerance,
-        max_time: (o.max_time_s > 0.0).then(|| Duration::from_secs_f64(o.max_time_s)),
+        max_time,
         max_iterations: (o.max_iterations > 0)
             .then(|| usize::try_from(o.max_iterations).unwrap_or(usize::MAX)),
         seed: o.seed,
     })
+}
+
+/// A number as C's `%g` prints it (six significant digits), for messages.
+fn fmt_g(x: f64) -> String {
+    if !x.is_finite() {
+        return if x.is_nan() {
+            "nan".into()
+        } else if x > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
+    }
+    if x == 0.0 {
+        return if x.is_sign_negative() { "-0" } else { "0" }.into();
+    }
+    let trim = |s: String| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            s
+        }
+    };
+    // Round to six significant digits first: the exponent may move (9.999999 → 10).
+    let sci = format!("{x:.5e}");
+    let (mant, e) = sci.split_once('e').expect("exponent");
+    let e: i32 = e.parse().expect("integer exponent");
+    if (-4..6).contains(&e) {
+        let decimals = (5 - e).max(0) as usize;
+        trim(format!("{x:.decimals$}"))
+    } else {
+        format!(
+            "{}e{}{:02}",
+            trim(mant.to_owned()),
+            if e < 0 { '-' } else { '+' },
+            e.abs()
+        )
+    }
 }
 
 /// Fills `options_out` with the defaults: components within 1e-5, a 5 ms budget, no
@@ -132,7 +184,7 @@ fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail>
 /// `options_out` must be null or writable.
 #[no_mangle]
 pub unsafe extern "C" fn mr_ik_options_default(options_out: *mut mr_ik_options) -> mr_status {
-    call("IKSolver", || {
+    call("IkSolver", || {
         let out = Scalar::new(options_out, "options_out")?;
         // SAFETY: non-null and writable (caller's contract).
         unsafe { out.write(defaults()) };
@@ -151,8 +203,9 @@ pub unsafe extern "C" fn mr_ik_options_default(options_out: *mut mr_ik_options) 
 ///
 /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (screws
 /// not 6 rows, limits not n entries); `MR_STATUS_INVALID_ARGUMENT` (form not 0/1, a
-/// non-finite M or screw, a NaN limit, lower > upper, bad options, neither a time budget
-/// nor an iteration cap).
+/// non-finite M or screw, a NaN limit, lower > upper, bad options: `struct_size` not
+/// `sizeof(mr_ik_options)`, a tolerance that is not a positive finite number, `max_time_s`
+/// NaN, infinite, negative or more than 86400, neither a time budget nor an iteration cap).
 ///
 /// # Safety
 ///
@@ -173,7 +226,7 @@ pub unsafe extern "C" fn mr_ik_solver_new(
     options: *const mr_ik_options,
     solver_out: *mut *mut mr_ik_solver,
 ) -> mr_status {
-    const F: &str = "IKSolver";
+    const F: &str = "IkSolver";
     call(F, || {
         let out = Scalar::new(solver_out, "solver_out")?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
@@ -238,7 +291,7 @@ pub unsafe extern "C" fn mr_ik_solver_dof(
     solver: *const mr_ik_solver,
     n_out: *mut usize,
 ) -> mr_status {
-    call("IKSolver", || {
+    call("IkSolver", || {
         let out = Scalar::new(n_out, "n_out")?;
         // SAFETY: null or a live handle (caller's contract).
         let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
@@ -278,7 +331,7 @@ pub unsafe extern "C" fn mr_ik_solve(
     theta_cap: usize,
     result_out: *mut mr_ik_result,
 ) -> mr_status {
-    call("IKSolver", || {
+    call("IkSolver", || {
         // SAFETY: null or a live handle (caller's contract).
         let h = unsafe { solver.as_mut() }.ok_or(Fail::Null {
             arg: "solver",
@@ -289,7 +342,7 @@ pub unsafe extern "C" fn mr_ik_solve(
         let target = unsafe { mat4(t, "T") }?;
         if guess_len != n {
             return Err(Fail::Core(Error::dimension(
-                "IKSolver",
+                "IkSolver",
                 format!("guess has {guess_len} entries but the chain has {n} joints"),
             )));
         }
@@ -314,7 +367,7 @@ pub unsafe extern "C" fn mr_ik_solve(
         );
         if n > 0 && a0 < b1 && b0 < a1 {
             return Err(Fail::Core(Error::invalid(
-                "IKSolver",
+                "IkSolver",
                 "theta_out and result_out overlap",
             )));
         }

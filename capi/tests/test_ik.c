@@ -123,6 +123,38 @@ int main(void) {
         CHECK(none == NULL);
     }
 
+    /* A time budget is 0 (the C spelling of "none") or seconds in (0, 86400]: anything
+     * else is refused by mr_ik_solver_new, never a panic and never a solve that ends at
+     * once. */
+    {
+        const double bad_times[] = {NAN, INFINITY, -INFINITY, -1.0, -0.0 - 1e-300,
+                                    86400.000001, 1e10, 1e19, 1e300};
+        mr_ik_solver *none = NULL;
+        mr_ik_options bad = o;
+        size_t k;
+        for (k = 0; k < sizeof bad_times / sizeof bad_times[0]; ++k) {
+            bad.max_time_s = bad_times[k];
+            bad.max_iterations = 100;
+            CHECK_STATUS(mr_ik_solver_new(MR_IK_FORM_SPACE, m, s, 6, 6, lo, 6, hi, 6, &bad, &none),
+                         MR_STATUS_INVALID_ARGUMENT);
+            CHECK_MESSAGE_HAS("IkSolver: options.max_time_s = ");
+            CHECK_MESSAGE_HAS("0 for no limit");
+            CHECK(none == NULL);
+        }
+        /* One day exactly, with an iteration cap: the search runs (and succeeds). */
+        bad.max_time_s = 86400.0;
+        bad.max_iterations = 20000;
+        CHECK_OK(mr_ik_solver_new(MR_IK_FORM_SPACE, m, s, 6, 6, lo, 6, hi, 6, &bad, &none));
+        CHECK_OK(mr_ik_solve(none, t, zero, 6, theta, 6, &r));
+        CHECK(r.success && r.iterations > 0);
+        mr_ik_solver_free(none);
+        /* The other messages name the solver as the Rust crate does. */
+        none = NULL;
+        CHECK_STATUS(mr_ik_solver_new(7, m, s, 6, 6, lo, 6, hi, 6, &o, &none),
+                     MR_STATUS_INVALID_ARGUMENT);
+        CHECK_MESSAGE_HAS("IkSolver: form = 7");
+    }
+
     /* The body form: the same chain as Blist. */
     {
         double minv[16], ad[36], b[36], tb[16];
