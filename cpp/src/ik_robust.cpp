@@ -24,6 +24,7 @@ constexpr std::size_t kStallSteps = 8;
 constexpr std::size_t kAttemptSteps = 100;
 constexpr std::size_t kPolishSteps = 3;
 constexpr double kRigidTol = 1e-6;
+constexpr double kMaxTimeS = 86400.0;  // the longest time budget, one day
 
 std::string num(double x) {
   std::ostringstream s;
@@ -165,9 +166,14 @@ void check_options(const char* f, const IkOptions& o) {
     throw invalid_value(std::string(f) + ": eomg = " + num(o.tolerance.eomg) +
                         ", ev = " + num(o.tolerance.ev) + " must be positive finite numbers");
   }
-  if (o.max_time_s && !(*o.max_time_s >= 0.0 && std::isfinite(*o.max_time_s)))
+  // A budget is nullopt or seconds in (0, one day]: the bound keeps the deadline
+  // representable on the nanosecond clock (it overflows past about 9.2e9 s).
+  if (o.max_time_s && !(*o.max_time_s > 0.0 && *o.max_time_s <= kMaxTimeS))
     throw invalid_value(std::string(f) + ": max_time_s = " + num(*o.max_time_s) +
-                        " must be a finite number >= 0");
+                        " must be a number of seconds in (0, 86400] (use std::nullopt for no "
+                        "limit)");
+  if (o.max_iterations && *o.max_iterations == 0)
+    throw invalid_value(std::string(f) + ": max_iterations = 0 (leave it empty for no cap)");
   if (!o.max_time_s && !o.max_iterations)
     throw invalid_value(std::string(f) +
                         ": neither a time budget nor an iteration cap: the search would not end");
@@ -407,9 +413,11 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
   const std::size_t max_iter =
       options_.max_iterations ? *options_.max_iterations : std::numeric_limits<std::size_t>::max();
   const bool timed = options_.max_time_s.has_value();
-  const auto deadline =
-      start + std::chrono::duration_cast<clock::duration>(
-                  std::chrono::duration<double>(timed ? *options_.max_time_s : 0.0));
+  // The budget is at most one day (checked with the options), so the cast to the clock's
+  // nanoseconds cannot overflow; the arithmetic is done in double seconds before it.
+  const std::chrono::duration<double> budget(timed ? std::min(*options_.max_time_s, kMaxTimeS)
+                                                   : 0.0);
+  const auto deadline = start + std::chrono::duration_cast<clock::duration>(budget);
   std::uint64_t rng = options_.seed;
   double best_cost = std::numeric_limits<double>::infinity();
   IkReport report;

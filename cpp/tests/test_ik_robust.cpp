@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "modern_robotics/ik_robust.hpp"
 #include "modern_robotics/modern_robotics.hpp"
@@ -28,4 +30,71 @@ TEST_CASE("IkSolver: a screw whose v/|omega| overflows is solved like a prismati
   REQUIRE(report.success);
   const arma::mat back = mr::FKinSpace(M, S, theta);
   CHECK(arma::abs(back - T).max() < 1e-5);
+}
+
+namespace {
+
+// A planar 3R arm: an easy target for the budget tests.
+struct Planar3R {
+  arma::mat M{{1, 0, 0, 3}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  arma::mat S{{0, 0, 0}, {0, 0, 0}, {1, 1, 1}, {0, 0, 0}, {0, -1, -2}, {0, 0, 0}};
+  arma::vec lower{-3, -3, -3}, upper{3, 3, 3};
+};
+
+std::string what_of(const mr::IkOptions& o) {
+  const Planar3R c;
+  try {
+    mr::IkSolver s(mr::IkForm::Space, c.M, c.S, c.lower, c.upper, o);
+  } catch (const mr::invalid_value& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("IkSolver: a time budget is nullopt or seconds in (0, 86400]", "[ik][options]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double t : {0.0, -0.0, std::nan(""), inf, -inf, -1.0, -1e-300, 86400.000001, 9.3e9,
+                   1e10, 1e19, 1e300}) {
+    mr::IkOptions o;
+    o.max_time_s = t;
+    o.max_iterations = 100;
+    const std::string what = what_of(o);
+    INFO("max_time_s = " << t << ": " << what);
+    CHECK(what.rfind("IkSolver: max_time_s = ", 0) == 0);
+    CHECK(what.find("must be a number of seconds in (0, 86400] (use std::nullopt for no limit)") !=
+          std::string::npos);
+  }
+  mr::IkOptions zero_cap;
+  zero_cap.max_iterations = 0;
+  CHECK(what_of(zero_cap) == "IkSolver: max_iterations = 0 (leave it empty for no cap)");
+  mr::IkOptions none;
+  none.max_time_s = std::nullopt;
+  CHECK(what_of(none) ==
+        "IkSolver: neither a time budget nor an iteration cap: the search would not end");
+  // A shape error comes before a bad option.
+  {
+    const Planar3R c;
+    mr::IkOptions o;
+    o.max_time_s = -1.0;
+    CHECK_THROWS_AS(mr::IkSolver(mr::IkForm::Space, c.M, c.S, arma::vec{0, 0}, c.upper, o),
+                    mr::dimension_mismatch);
+  }
+}
+
+TEST_CASE("IkSolver: a budget of one day with an iteration cap iterates", "[ik][options]") {
+  const Planar3R c;
+  for (double t : {86400.0, 1e4}) {
+    mr::IkOptions o;
+    o.max_time_s = t;
+    o.max_iterations = 20000;
+    mr::IkSolver solver(mr::IkForm::Space, c.M, c.S, c.lower, c.upper, o);
+    const arma::mat T = mr::FKinSpace(c.M, c.S, arma::vec{0.3, -0.6, 0.9});
+    const auto [theta, report] = solver.solve(T, arma::vec(3, arma::fill::zeros));
+    INFO("max_time_s = " << t << ", iterations = " << report.iterations);
+    CHECK(report.success);
+    CHECK(report.iterations > 0);
+    CHECK(arma::abs(mr::FKinSpace(c.M, c.S, theta) - T).max() < 1e-5);
+  }
 }

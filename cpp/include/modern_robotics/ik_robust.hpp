@@ -50,8 +50,13 @@ struct IkTolerance {
 /// \brief Options of mr::IkSolver; the defaults are the Rust crate's.
 struct IkOptions {
   IkTolerance tolerance;                      ///< default: components within 1e-5
-  std::optional<double> max_time_s = 0.005;   ///< wall-clock budget per call (default 5 ms)
-  std::optional<std::size_t> max_iterations;  ///< step cap per call (default none)
+  /// \brief Wall-clock budget per call in seconds (default 5 ms): std::nullopt for no time
+  /// limit, otherwise in (0, 86400] (one day); 0, NaN, ±∞, negative or more than a day is
+  /// mr::invalid_value.
+  std::optional<double> max_time_s = 0.005;
+  /// \brief Step cap per call (default std::nullopt: no cap); 0 is mr::invalid_value.
+  /// With a cap and no time limit the answer is deterministic.
+  std::optional<std::size_t> max_iterations;
   std::uint64_t seed = 0x5EED;                ///< seed of the restart generator
 };
 
@@ -79,6 +84,8 @@ class IkSolver {
   /// \param[in] options solver options
   /// \throws mr::dimension_mismatch screws not 6 rows, M not 4×4, limits not n entries
   /// \throws mr::invalid_value non-finite M or screws, NaN limit, lower > upper, bad options
+  /// (a tolerance that is not a positive finite number, max_time_s outside (0, 86400],
+  /// max_iterations = 0, neither a time budget nor an iteration cap)
   IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws, const arma::vec& lower,
            const arma::vec& upper, const IkOptions& options = IkOptions());
 

@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <sstream>
+#include <string>
 #include <utility>
 
 #include "modern_robotics/detail/capi_bridge.hpp"
@@ -39,8 +41,13 @@ struct IkTolerance {
 /// \brief Options of mr::IkSolver (the Rust crate's defaults).
 struct IkOptions {
   IkTolerance tolerance;                      ///< default: components within 1e-5
-  std::optional<double> max_time_s = 0.005;   ///< wall-clock budget per call (default 5 ms)
-  std::optional<std::size_t> max_iterations;  ///< step cap per call (default none)
+  /// \brief Wall-clock budget per call in seconds (default 5 ms): std::nullopt for no time
+  /// limit, otherwise in (0, 86400] (one day); 0, NaN, ±∞, negative or more than a day is
+  /// mr::invalid_value.
+  std::optional<double> max_time_s = 0.005;
+  /// \brief Step cap per call (default std::nullopt: no cap); 0 is mr::invalid_value.
+  /// With a cap and no time limit the answer is deterministic.
+  std::optional<std::size_t> max_iterations;
   std::uint64_t seed = 0x5EED;                ///< seed of the restart generator
 };
 
@@ -69,9 +76,14 @@ class IkSolver {
   /// \param[in] lower n lower limits
   /// \param[in] upper n upper limits
   /// \param[in] options solver options
+  /// \throws mr::dimension_mismatch screws not 6 rows, M not 4×4, limits not n entries
+  /// \throws mr::invalid_value non-finite M or screws, NaN limit, lower > upper, bad options
+  /// (a tolerance that is not a positive finite number, max_time_s outside (0, 86400],
+  /// max_iterations = 0, neither a time budget nor an iteration cap), with the C++
+  /// library's messages
   IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws, const arma::vec& lower,
            const arma::vec& upper, const IkOptions& options = IkOptions()) {
-    detail::expect_shape("IKSolver", "M", M, 4, 4);
+    detail::expect_shape("IkSolver", "M", M, 4, 4);
     mr_ik_options o;
     detail::check(mr_ik_options_default(&o));
     o.tolerance_kind = options.tolerance.kind == IkTolerance::Kind::Components
@@ -80,18 +92,24 @@ class IkSolver {
     o.tolerance = options.tolerance.components;
     o.eomg = options.tolerance.eomg;
     o.ev = options.tolerance.ev;
-    if (options.max_time_s && !(*options.max_time_s > 0.0))
-      throw invalid_value("IKSolver: max_time_s = " + std::to_string(*options.max_time_s) +
-                          " must be > 0 (leave it empty for no time limit)");
-    o.max_time_s = options.max_time_s ? *options.max_time_s : 0.0;
-    if (options.max_iterations && *options.max_iterations == 0)
-      throw invalid_value("IKSolver: max_iterations = 0 (leave it empty for no cap)");
-    o.max_iterations = options.max_iterations ? *options.max_iterations : 0;
+    // The C struct spells "none" as 0, so a budget or cap the C++ API refuses (0 among
+    // them) is refused here, with the C++ library's message. The chain is checked first
+    // (with the default budget), so its errors come before those of the options, in the
+    // C++ library's order.
+    const std::string bad = option_error(options);
+    if (bad.empty()) {
+      o.max_time_s = options.max_time_s ? *options.max_time_s : 0.0;
+      o.max_iterations = options.max_iterations ? *options.max_iterations : 0;
+    }
     o.seed = options.seed;
     detail::check(mr_ik_solver_new(form == IkForm::Space ? MR_IK_FORM_SPACE : MR_IK_FORM_BODY,
                                    M.memptr(), screws.memptr(), screws.n_rows, screws.n_cols,
                                    lower.memptr(), lower.n_elem, upper.memptr(), upper.n_elem, &o,
                                    &handle_));
+    if (!bad.empty()) {
+      mr_ik_solver_free(std::exchange(handle_, nullptr));
+      throw invalid_value(bad);
+    }
     n_ = screws.n_cols;
     options_ = options;
   }
@@ -118,7 +136,7 @@ class IkSolver {
   /// \param[out] theta the answer
   /// \return the report
   IkReport solve(const arma::mat& T, const arma::vec& guess, arma::vec& theta) {
-    detail::expect_shape("IKSolver", "T", T, 4, 4);
+    detail::expect_shape("IkSolver", "T", T, 4, 4);
     arma::vec out(n_);
     mr_ik_result r;
     detail::check(mr_ik_solve(handle_, T.memptr(), guess.memptr(), guess.n_elem, out.memptr(),
@@ -148,6 +166,21 @@ class IkSolver {
   const IkOptions& options() const { return options_; }
 
  private:
+  /// \brief The message of a budget or cap the C++ API refuses ("" when they are fine).
+  static std::string option_error(const IkOptions& options) {
+    if (options.max_time_s && !(*options.max_time_s > 0.0 && *options.max_time_s <= 86400.0)) {
+      std::ostringstream m;
+      m << "IkSolver: max_time_s = " << *options.max_time_s
+        << " must be a number of seconds in (0, 86400] (use std::nullopt for no limit)";
+      return m.str();
+    }
+    if (options.max_iterations && *options.max_iterations == 0)
+      return "IkSolver: max_iterations = 0 (leave it empty for no cap)";
+    if (!options.max_time_s && !options.max_iterations)
+      return "IkSolver: neither a time budget nor an iteration cap: the search would not end";
+    return "";
+  }
+
   mr_ik_solver* handle_ = nullptr;
   std::size_t n_ = 0;
   IkOptions options_;
