@@ -318,8 +318,10 @@ class IkSolver:
     IkSolver(screws, M, lower=None, upper=None, form="space", **options): screws Slist
     (form="space") or Blist (form="body"), 6xn; M 4x4; lower/upper (n,) (None or -inf/+inf:
     unbounded). Options: tolerance=1e-5 (every error component) or eomg and ev (norms);
-    max_time=0.005 s (None: no limit); max_iterations=None; seed=0x5EED. One thread at a
-    time per solver; solve_batch spreads targets across cores.
+    max_time=0.005 s (None: no limit; otherwise seconds in (0, 86400]);
+    max_iterations=None (no cap; 0 is refused); seed=0x5EED. One thread at a time per
+    solver; solve_batch spreads targets across cores (threads=None or 1..256). solve and
+    solve_batch release the GIL and raise KeyboardInterrupt within ~100 ms of Ctrl-C.
     """
 
     def __init__(self, screws: ArrayLike, M: ArrayLike, lower: Optional[ArrayLike] = None,

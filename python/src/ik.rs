@@ -11,11 +11,14 @@
 //!
 //! Options are keywords with the crate's `IkOptions` names: `tolerance` (every component
 //! of the target-frame error twist within it, default 1e-5) or `eomg` and `ev` together
-//! (the reference's norm test), `max_time` (seconds, default 0.005; `None`: no time limit),
-//! `max_iterations` (default `None`: no cap), `seed` (default 0x5EED).
+//! (the reference's norm test), `max_time` (seconds in (0, 86400], default 0.005; `None`:
+//! no time limit; 0, NaN, infinities, negative values and more than a day are
+//! `InvalidArgument`), `max_iterations` (default `None`: no cap; 0 is `InvalidArgument`),
+//! `seed` (default 0x5EED).
 
 #![allow(non_snake_case)]
 
+use modern_robotics::ik_robust::IK_MAX_TIME;
 use modern_robotics::{IkForm, IkOptions, IkReport, IkSolver, IkTolerance, Robot};
 use nalgebra::{DMatrix, Matrix4};
 use numpy::ndarray::{Array2, Ix2};
@@ -140,8 +143,10 @@ fn parse_options(
         o.max_time = if v.is_none() {
             None
         } else {
-            let s = scalar(&v, function, "max_time")?;
-            let d = if s.is_finite() && s >= 0.0 {
+            let s = max_time_arg(&v, function)?;
+            // Checked on the double before any conversion: in (0, one day], so the
+            // Duration and the solver's deadline are representable (nothing panics).
+            let d = if s > 0.0 && s <= IK_MAX_TIME.as_secs_f64() {
                 Duration::try_from_secs_f64(s).ok()
             } else {
                 None
@@ -150,8 +155,8 @@ fn parse_options(
                 Some(d) => Some(d),
                 None => {
                     return Err(invalid_argument(format!(
-                        "{function}: max_time = {} must be a finite number of seconds >= 0, \
-                         or None for no time limit",
+                        "{function}: max_time = {} must be a number of seconds in (0, 86400] \
+                         (use None for no limit)",
                         fmt_g(s)
                     )))
                 }
@@ -162,7 +167,13 @@ fn parse_options(
         o.max_iterations = if v.is_none() {
             None
         } else {
-            Some(usize::try_from(count(&v, function, "max_iterations")?).unwrap_or(usize::MAX))
+            let k = count(&v, function, "max_iterations")?;
+            if k == 0 {
+                return Err(invalid_argument(format!(
+                    "{function}: max_iterations = 0 (use None for no cap)"
+                )));
+            }
+            Some(usize::try_from(k).unwrap_or(usize::MAX))
         };
     }
     if let Some(v) = item(kw, "seed")? {
@@ -173,6 +184,23 @@ fn parse_options(
         };
     }
     Ok(o)
+}
+
+/// `max_time=` as a double: a real number, or an integer too large for a double (then
+/// +inf, so that it is reported as out of range rather than as not fitting).
+fn max_time_arg(v: &Any<'_>, function: &str) -> PyResult<f64> {
+    if v.is_instance_of::<pyo3::types::PyInt>() && !v.is_instance_of::<pyo3::types::PyBool>() {
+        if let Ok(x) = v.extract::<f64>() {
+            return Ok(x);
+        }
+        let negative = v.lt(0)?;
+        return Ok(if negative {
+            f64::NEG_INFINITY
+        } else {
+            f64::INFINITY
+        });
+    }
+    scalar(v, function, "max_time")
 }
 
 /// Lower or upper limits: `None` for every joint unbounded (`bound`), else an n-vector.
@@ -281,8 +309,9 @@ impl PyIkReport {
 /// configuration; lower/upper the n joint limits (-inf/+inf or None for an unbounded
 /// side). Options (keywords): tolerance=1e-5 (every component of the target-frame error
 /// twist, metres and radians), or eomg and ev (the reference's norm test); max_time=0.005
-/// seconds (None: no time limit); max_iterations=None (a cap on the steps of one solve);
-/// seed=0x5EED (the restart generator, re-seeded at every solve).
+/// seconds (None: no time limit; otherwise in (0, 86400]); max_iterations=None (a cap on
+/// the steps of one solve, at least 1); seed=0x5EED (the restart generator, re-seeded at
+/// every solve).
 ///
 /// solve uses the solver's own workspace, so one solver serves one thread at a time (a
 /// second thread's call meanwhile raises RuntimeError; build one solver per thread);

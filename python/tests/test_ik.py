@@ -311,3 +311,34 @@ def test_solvers_in_threads_match_serial_solves():
         t.join()
     for k in range(3):
         np.testing.assert_array_equal(results[k], serial)
+
+
+BAD_TIMES = [np.nan, np.inf, -np.inf, -1.0, -1e-300, 0, 0.0, -0.0, 86400.000001, 9.3e9, 1e10,
+             1e19, 1e300, 2**70, np.float32(1e30)]
+
+
+def test_a_time_budget_is_none_or_seconds_in_zero_to_one_day():
+    r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
+    S, M, lo, hi = r.Slist, r.M, r.lower, r.upper
+    T = ref.FKinSpace(M, S, np.array([0.3, -1.1, 1.4, -0.6, 1.2, 0.4]))
+    ik = mr.IkSolver(S, M, lo, hi, **CAP)
+    for t in BAD_TIMES:
+        for call in (lambda: mr.IkSolver(S, M, lo, hi, max_time=t, max_iterations=100),
+                     lambda: ik.set_options(max_time=t),
+                     lambda: r.ik_solver(max_time=t),
+                     lambda: mr.IKinSpaceLimited(S, M, T, np.zeros(6), lo, hi, max_time=t)):
+            with pytest.raises(mr.InvalidArgument, match=r"max_time = .* must be a number of seconds "
+                               r"in \(0, 86400\] \(use None for no limit\)"):
+                call()
+    assert ik.options["max_time"] is None and ik.options["max_iterations"] == 20000
+    with pytest.raises(mr.InvalidArgument, match=r"max_iterations = 0 \(use None for no cap\)"):
+        mr.IkSolver(S, M, lo, hi, max_iterations=0)
+    with pytest.raises(mr.InvalidArgument, match=r"max_iterations = 0 \(use None for no cap\)"):
+        ik.set_options(max_iterations=0)
+    # One day exactly is a budget: with an iteration cap the solve iterates and succeeds.
+    day = mr.IkSolver(S, M, lo, hi, max_time=86400, max_iterations=20000)
+    assert day.options["max_time"] == 86400.0
+    theta, success, report = day.solve(T, report=True)
+    assert success and report.iterations > 0
+    theta, success = day.solve_batch(np.array([T, T]), threads=1)
+    assert success.all()
