@@ -167,8 +167,10 @@ class Model:
 
     Per-state methods (what FKinSpace, JacobianSpace, InverseDynamics, MassMatrix and
     ForwardDynamics compute) and *_batch forms over N states (rows), which release the
-    GIL, run on every core (threads=k for k threads) and are bit-identical to the
-    per-state methods; out= takes a C-contiguous float64 array of the result's shape.
+    GIL, run on every core (threads=k for k threads, 1 <= k <= 256) and are bit-identical
+    to the per-state methods; out= takes a C-contiguous float64 array of the result's
+    shape. Ctrl-C raises KeyboardInterrupt within ~100 ms. Inputs are shape-checked before
+    they are copied; a result or copy too large to allocate is InvalidArgument.
     """
 
     def __init__(self, M: ArrayLike, Slist: ArrayLike, Mlist: ArrayLike,
@@ -369,8 +371,9 @@ class IkSolver:
                     seed: Optional[int] = None, out: Optional[F64] = None,
                     threads: Optional[int] = None, report: bool = False) -> tuple:
         """(thetamat Nxn, success (N,) bool[, {"iterations", "restarts", "error" Nx6}]) for
-        Ts Nx4x4 on every core; row k bit-identical to solve(Ts[k], ...) under an iteration
-        cap without a time budget."""
+        Ts Nx4x4 on every core (threads=None or 1..256); row k bit-identical to
+        solve(Ts[k], ...) under an iteration cap without a time budget. Ctrl-C raises
+        KeyboardInterrupt within ~100 ms and leaves out= untouched."""
 
 @overload
 def IKinSpaceLimited(Slist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: ArrayLike,

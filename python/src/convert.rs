@@ -16,12 +16,19 @@
 //! floats and a nested list of rows of floats (a matrix) are read the same way. Everything else, and every input that is wrong, takes the
 //! general path above, so the accepted inputs, the values and the error messages are the
 //! same on both paths.
+//!
+//! Sizes before copies (docs/SPEC.md §6 rule 7, §9): the fast path takes arrays of at most
+//! 65 536 elements; larger ones take the general path, where every copy is reserved
+//! fallibly (`try_buffer`; an astype cast that NumPy cannot allocate likewise) and one that
+//! cannot be is InvalidArgument "too large to allocate". [`check_chain`] runs the crate's
+//! chain shape checks from the arrays' shapes before any of them is copied, and
+//! [`new_array`] allocates outputs fallibly.
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector6};
 use numpy::ndarray::{ArrayViewD, Ix2};
 use numpy::npyffi::{self, PyArrayObject, PyArray_Descr};
 use numpy::{PyArray1, PyArray2, PyArrayDescr, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
-use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyMemoryError, PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::GILOnceCell;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -90,12 +97,170 @@ pub fn float_array<'py>(
     let a = if kind == 'f' && a.downcast::<PyArrayDyn<f64>>().is_ok() {
         a
     } else {
-        a.call_method1("astype", ("float64",))?
+        // The cast is a copy: one that cannot be allocated is InvalidArgument, not an
+        // abort or a MemoryError.
+        match a.call_method1("astype", ("float64",)) {
+            Ok(c) => c,
+            Err(e) if e.is_instance_of::<PyMemoryError>(py) => {
+                let shape: Vec<usize> = a.getattr("shape")?.extract()?;
+                return Err(too_large(function, name, &shape));
+            }
+            Err(e) => return Err(e),
+        }
     };
     Ok(a.downcast_into::<PyArrayDyn<f64>>()?)
 }
 
+// ------------------------------------------------------------------ sizes and copies
+
+/// `function: name (shape …) is too large to allocate` (InvalidArgument), for a copy or an
+/// output that cannot be reserved.
+pub fn too_large(function: &str, name: &str, shape: &[usize]) -> PyErr {
+    invalid_argument(format!(
+        "{function}: {name} ({}) is too large to allocate",
+        shape_str(shape)
+    ))
+}
+
+/// An empty vector with room for `len` elements, reserved fallibly (`too_large` when the
+/// allocation fails or its size overflows).
+pub fn try_buffer<T>(len: usize, function: &str, name: &str, shape: &[usize]) -> PyResult<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len)
+        .map_err(|_| too_large(function, name, shape))?;
+    Ok(v)
+}
+
+/// The number of elements of `shape`, or `too_large` when it overflows.
+pub fn elements(function: &str, name: &str, shape: &[usize]) -> PyResult<usize> {
+    shape
+        .iter()
+        .try_fold(1usize, |a, &d| a.checked_mul(d))
+        .ok_or_else(|| too_large(function, name, shape))
+}
+
+/// The shape of an argument that already is a NumPy array of at most three dimensions,
+/// read from the array object (no copy, no conversion): `(ndim, shape)`; None for anything
+/// else (a list is converted as it is: its size is bounded by the memory it occupies).
+#[inline(always)]
+pub fn peek(obj: &Bound<'_, PyAny>) -> Option<(usize, [usize; 3])> {
+    let py = obj.py();
+    // SAFETY: `obj` is checked to be an ndarray before its fields are read.
+    unsafe {
+        if npyffi::PyArray_Check(py, obj.as_ptr()) == 0 {
+            return None;
+        }
+        let a = obj.as_ptr().cast::<PyArrayObject>();
+        let ndim = usize::try_from((*a).nd).ok()?;
+        if ndim > 3 {
+            return None;
+        }
+        let mut shape = [0usize; 3];
+        for (d, s) in shape.iter_mut().enumerate().take(ndim) {
+            *s = *(*a).dimensions.add(d) as usize;
+        }
+        Some((ndim, shape))
+    }
+}
+
+/// The length of a vector argument from its array shape (1-D, or a 2-D row or column);
+/// None when it is not an array or not a vector (the conversion then reports it).
+#[inline(always)]
+fn peek_len(obj: &Bound<'_, PyAny>) -> Option<usize> {
+    match peek(obj)? {
+        (1, [n, ..]) => Some(n),
+        (2, [1, n, _]) | (2, [n, 1, _]) => Some(n),
+        _ => None,
+    }
+}
+
+/// The chain's shape checks (those of the crate, with its messages and in its order) from
+/// the arguments' array shapes, before anything is copied: the screw list has 6 rows, each
+/// joint vector n entries, `Mlist` n+1 frames and `Glist` n inertias. Arguments that are
+/// not arrays are left to the conversion and the crate (their size is already in memory).
+/// So a broadcast view of billions of columns or frames is a `DimensionMismatch`, not a copy.
+pub fn check_chain(
+    function: &str,
+    list: (&Bound<'_, PyAny>, &str),
+    vectors: &[(&Bound<'_, PyAny>, &str)],
+    lists: Option<(&Bound<'_, PyAny>, &Bound<'_, PyAny>)>,
+) -> PyResult<()> {
+    let (obj, lname) = list;
+    let n = match peek(obj) {
+        Some((2, [6, n, _])) => n,
+        Some((2, [r, c, _])) => {
+            return Err(dimension_mismatch(format!(
+                "{function}: {lname} has {r} rows but must have 6 (one screw axis per column), \
+                 it is {r}x{c}"
+            )))
+        }
+        _ => return Ok(()),
+    };
+    for (v, name) in vectors {
+        if let Some(len) = peek_len(v) {
+            if len != n {
+                return Err(dimension_mismatch(format!(
+                    "{function}: {name} has {len} entries but {lname} has {n} {}",
+                    "columns"
+                )));
+            }
+        }
+    }
+    if let Some((ml, gl)) = lists {
+        if let Some((3, [k, 4, 4])) = peek(ml) {
+            if k != n + 1 {
+                return Err(dimension_mismatch(format!(
+                    "{function}: Mlist has {k} frames but Slist has {n} columns (expected {} frames)",
+                    n + 1
+                )));
+            }
+        }
+        if let Some((3, [k, 6, 6])) = peek(gl) {
+            if k != n {
+                return Err(dimension_mismatch(format!(
+                    "{function}: Glist has {k} inertia matrices but Slist has {n} columns \
+                     (expected {n})"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `numpy.empty`, looked up once.
+static EMPTY: GILOnceCell<Py<PyAny>> = GILOnceCell::new();
+
+/// A new C-ordered float64 array of `shape` (uninitialised), allocated fallibly: an output
+/// too large to allocate is `too_large`, never an abort or a panic.
+pub fn new_array<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    function: &str,
+    name: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let count = elements(function, name, shape)?;
+    if count.checked_mul(8).is_none_or(|b| b > isize::MAX as usize) {
+        return Err(too_large(function, name, shape));
+    }
+    let empty = EMPTY
+        .get_or_try_init(py, || -> PyResult<Py<PyAny>> {
+            Ok(py.import("numpy")?.getattr("empty")?.unbind())
+        })?
+        .bind(py);
+    match empty.call1((PyTuple::new(py, shape)?,)) {
+        Ok(a) => Ok(a.downcast_into::<PyArrayDyn<f64>>()?),
+        Err(e) if e.is_instance_of::<PyMemoryError>(py) || e.is_instance_of::<PyValueError>(py) => {
+            Err(too_large(function, name, shape))
+        }
+        Err(e) => Err(e),
+    }
+}
+
 // ------------------------------------------------------------------ the fast path
+
+/// Up to this many elements an array argument takes the fast path (whose copies are not
+/// reserved fallibly); larger ones take the general path, which reserves every copy.
+const FAST_ELEMENTS: usize = 1 << 16;
 
 /// NumPy's native float64 descriptor (`numpy.dtype(float)`), looked up once. The arrays a
 /// user makes with `dtype=float` (or from Python floats) carry this very object.
@@ -192,9 +357,14 @@ fn strided<'a>(obj: &'a Bound<'_, PyAny>) -> Option<Strided<'a>> {
         }
         let mut shape = [0usize; 3];
         let mut strides = [0isize; 3];
+        let mut count = 1usize;
         for d in 0..ndim {
             shape[d] = *(*a).dimensions.add(d) as usize;
             strides[d] = *(*a).strides.add(d);
+            count = count.saturating_mul(shape[d]);
+        }
+        if count > FAST_ELEMENTS {
+            return None;
         }
         Some(Strided {
             data: (*a).data.cast_const().cast(),
@@ -444,7 +614,9 @@ pub fn dvec(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DVec
     // SAFETY: see `view`.
     let v = unsafe { view(&a) };
     if v.ndim() == 1 || (v.ndim() == 2 && (v.shape()[0] == 1 || v.shape()[1] == 1)) {
-        return Ok(DVector::from_iterator(v.len(), v.iter().copied()));
+        let mut data = try_buffer(v.len(), function, name, v.shape())?;
+        data.extend(v.iter().copied());
+        return Ok(DVector::from_vec(data));
     }
     Err(dimension_mismatch(format!(
         "{function}: {name} must be a vector (got {})",
@@ -499,7 +671,21 @@ pub fn dmat(obj: &Bound<'_, PyAny>, function: &str, name: &str) -> PyResult<DMat
         )));
     }
     let v = v.into_dimensionality::<Ix2>().expect("checked 2-D");
-    Ok(DMatrix::from_fn(v.nrows(), v.ncols(), |i, j| v[[i, j]]))
+    copy_dmat(v, function, name)
+}
+
+/// A 2-D view as a new matrix, its storage reserved fallibly.
+fn copy_dmat(
+    v: numpy::ndarray::ArrayView2<'_, f64>,
+    function: &str,
+    name: &str,
+) -> PyResult<DMatrix<f64>> {
+    let (r, c) = v.dim();
+    let count = elements(function, name, &[r, c])?;
+    let mut data = try_buffer(count, function, name, &[r, c])?;
+    // Column-major, as nalgebra stores it.
+    data.extend(v.t().iter().copied());
+    Ok(DMatrix::from_vec(r, c, data))
 }
 
 /// An N×`cols` matrix argument (`thetamat`, `Ftipmat`, …): 2-D, or an empty sequence for
@@ -526,7 +712,7 @@ pub fn rows_mat(
         )));
     }
     let v = v.into_dimensionality::<Ix2>().expect("checked 2-D");
-    Ok(DMatrix::from_fn(v.nrows(), v.ncols(), |i, j| v[[i, j]]))
+    copy_dmat(v, function, name)
 }
 
 /// A list of D×D matrices (`Mlist` 4×4, `Glist` 6×6): a k×D×D array, a sequence of D×D
@@ -551,9 +737,9 @@ pub fn mat_list<const D: usize>(
             shape_str(v.shape())
         )));
     }
-    Ok((0..v.shape()[0])
-        .map(|k| SMatrix::<f64, D, D>::from_fn(|i, j| v[[k, i, j]]))
-        .collect())
+    let mut frames = try_buffer(v.shape()[0], function, name, v.shape())?;
+    frames.extend((0..v.shape()[0]).map(|k| SMatrix::<f64, D, D>::from_fn(|i, j| v[[k, i, j]])));
+    Ok(frames)
 }
 
 /// `Mlist`: a list of 4×4 frames.

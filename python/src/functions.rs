@@ -12,7 +12,8 @@ use numpy::{
 use pyo3::prelude::*;
 
 use crate::convert::{
-    count, dmat, dvec, glist, mat3, mat4, mlist, out_mat, out_vec, rows_mat, scalar, vec3, vec6,
+    check_chain, count, dmat, dvec, glist, mat3, mat4, mlist, out_mat, out_vec, rows_mat, scalar,
+    vec3, vec6,
 };
 use crate::errors::{invalid_argument, to_py};
 
@@ -325,6 +326,7 @@ pub fn FKinBody<'py>(
     thetalist: &Any<'py>,
 ) -> PyResult<Mat<'py>> {
     const F: &str = "FKinBody";
+    check_chain(F, (Blist, "Blist"), &[(thetalist, "thetalist")], None)?;
     let m = mat4(M, F, "M")?;
     let b = dmat(Blist, F, "Blist")?;
     let th = dvec(thetalist, F, "thetalist")?;
@@ -344,6 +346,7 @@ pub fn FKinSpace<'py>(
     thetalist: &Any<'py>,
 ) -> PyResult<Mat<'py>> {
     const F: &str = "FKinSpace";
+    check_chain(F, (Slist, "Slist"), &[(thetalist, "thetalist")], None)?;
     let m = mat4(M, F, "M")?;
     let s = dmat(Slist, F, "Slist")?;
     let th = dvec(thetalist, F, "thetalist")?;
@@ -361,6 +364,7 @@ pub fn JacobianBody<'py>(
     thetalist: &Any<'py>,
 ) -> PyResult<Mat<'py>> {
     const F: &str = "JacobianBody";
+    check_chain(F, (Blist, "Blist"), &[(thetalist, "thetalist")], None)?;
     let b = dmat(Blist, F, "Blist")?;
     let th = dvec(thetalist, F, "thetalist")?;
     Ok(out_mat(py, &mr::jacobian_body(&b, &th).map_err(to_py)?))
@@ -377,6 +381,7 @@ pub fn JacobianSpace<'py>(
     thetalist: &Any<'py>,
 ) -> PyResult<Mat<'py>> {
     const F: &str = "JacobianSpace";
+    check_chain(F, (Slist, "Slist"), &[(thetalist, "thetalist")], None)?;
     let s = dmat(Slist, F, "Slist")?;
     let th = dvec(thetalist, F, "thetalist")?;
     Ok(out_mat(py, &mr::jacobian_space(&s, &th).map_err(to_py)?))
@@ -399,6 +404,7 @@ pub fn IKinBody<'py>(
     ev: &Any<'py>,
 ) -> PyResult<(Vec1<'py>, bool)> {
     const F: &str = "IKinBody";
+    check_chain(F, (Blist, "Blist"), &[(thetalist0, "thetalist0")], None)?;
     let b = dmat(Blist, F, "Blist")?;
     let m = mat4(M, F, "M")?;
     let t = mat4(T, F, "T")?;
@@ -425,6 +431,7 @@ pub fn IKinSpace<'py>(
     ev: &Any<'py>,
 ) -> PyResult<(Vec1<'py>, bool)> {
     const F: &str = "IKinSpace";
+    check_chain(F, (Slist, "Slist"), &[(thetalist0, "thetalist0")], None)?;
     let s = dmat(Slist, F, "Slist")?;
     let m = mat4(M, F, "M")?;
     let t = mat4(T, F, "T")?;
@@ -468,6 +475,16 @@ pub fn InverseDynamics<'py>(
     Slist: &Any<'py>,
 ) -> PyResult<Vec1<'py>> {
     const F: &str = "InverseDynamics";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[
+            (thetalist, "thetalist"),
+            (dthetalist, "dthetalist"),
+            (ddthetalist, "ddthetalist"),
+        ],
+        Some((Mlist, Glist)),
+    )?;
     let th = dvec(thetalist, F, "thetalist")?;
     let dth = dvec(dthetalist, F, "dthetalist")?;
     let ddth = dvec(ddthetalist, F, "ddthetalist")?;
@@ -493,6 +510,12 @@ pub fn MassMatrix<'py>(
     Slist: &Any<'py>,
 ) -> PyResult<Mat<'py>> {
     const F: &str = "MassMatrix";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[(thetalist, "thetalist")],
+        Some((Mlist, Glist)),
+    )?;
     let th = dvec(thetalist, F, "thetalist")?;
     let ml = mlist(Mlist, F, "Mlist")?;
     let gl = glist(Glist, F, "Glist")?;
@@ -517,6 +540,12 @@ pub fn VelQuadraticForces<'py>(
     Slist: &Any<'py>,
 ) -> PyResult<Vec1<'py>> {
     const F: &str = "VelQuadraticForces";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[(thetalist, "thetalist"), (dthetalist, "dthetalist")],
+        Some((Mlist, Glist)),
+    )?;
     let th = dvec(thetalist, F, "thetalist")?;
     let dth = dvec(dthetalist, F, "dthetalist")?;
     let ml = mlist(Mlist, F, "Mlist")?;
@@ -542,6 +571,12 @@ pub fn GravityForces<'py>(
     Slist: &Any<'py>,
 ) -> PyResult<Vec1<'py>> {
     const F: &str = "GravityForces";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[(thetalist, "thetalist")],
+        Some((Mlist, Glist)),
+    )?;
     let th = dvec(thetalist, F, "thetalist")?;
     let g = vec3(g, F, "g")?;
     let ml = mlist(Mlist, F, "Mlist")?;
@@ -567,6 +602,12 @@ pub fn EndEffectorForces<'py>(
     Slist: &Any<'py>,
 ) -> PyResult<Vec1<'py>> {
     const F: &str = "EndEffectorForces";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[(thetalist, "thetalist")],
+        Some((Mlist, Glist)),
+    )?;
     let th = dvec(thetalist, F, "thetalist")?;
     let ftip = vec6(Ftip, F, "Ftip")?;
     let ml = mlist(Mlist, F, "Mlist")?;
@@ -598,6 +639,16 @@ pub fn ForwardDynamics<'py>(
     Slist: &Any<'py>,
 ) -> PyResult<Vec1<'py>> {
     const F: &str = "ForwardDynamics";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[
+            (thetalist, "thetalist"),
+            (dthetalist, "dthetalist"),
+            (taulist, "taulist"),
+        ],
+        Some((Mlist, Glist)),
+    )?;
     let th = dvec(thetalist, F, "thetalist")?;
     let dth = dvec(dthetalist, F, "dthetalist")?;
     let tau = dvec(taulist, F, "taulist")?;
@@ -829,6 +880,26 @@ pub fn ComputedTorque<'py>(
     Kd: &Any<'py>,
 ) -> PyResult<Vec1<'py>> {
     const F: &str = "ComputedTorque";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[
+            (thetalist, "thetalist"),
+            (dthetalist, "dthetalist"),
+            (eint, "eint"),
+        ],
+        Some((Mlist, Glist)),
+    )?;
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[
+            (thetalistd, "thetalistd"),
+            (dthetalistd, "dthetalistd"),
+            (ddthetalistd, "ddthetalistd"),
+        ],
+        None,
+    )?;
     let th = dvec(thetalist, F, "thetalist")?;
     let dth = dvec(dthetalist, F, "dthetalist")?;
     let e = dvec(eint, F, "eint")?;

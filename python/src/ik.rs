@@ -21,16 +21,19 @@
 use modern_robotics::ik_robust::IK_MAX_TIME;
 use modern_robotics::{IkForm, IkOptions, IkReport, IkSolver, IkTolerance, Robot};
 use nalgebra::{DMatrix, Matrix4};
-use numpy::ndarray::{Array2, Ix2};
+use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
 use rayon::prelude::*;
-use std::time::Duration;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
 
-use crate::convert::{array, count, dmat, mat4, scalar};
+use crate::convert::{array, count, dmat, mat4, new_array, peek, scalar, try_buffer};
 use crate::errors::{dimension_mismatch, fmt_g, invalid_argument, to_py};
+use crate::model::{pending_signal, pool, run_polled, threads_arg, SIGNAL_POLL};
 
 type Any<'py> = Bound<'py, PyAny>;
 
@@ -383,11 +386,39 @@ impl PyIkSolver {
                 .map_err(to_py)?;
         }
         let (solver, guess) = (&mut self.solver, &self.guess);
-        let r = py.allow_threads(|| solver.solve(target, guess, theta));
+        // Without the GIL, looking for a pending signal (Ctrl-C) at most every SIGNAL_POLL:
+        // the solver asks every few steps, the clock decides whether to look.
+        let started = Instant::now();
+        let next = AtomicU64::new(0);
+        let signal: Mutex<Option<PyErr>> = Mutex::new(None);
+        let stop = || {
+            let now = u64::try_from(started.elapsed().as_nanos()).unwrap_or(u64::MAX);
+            if now < next.load(Ordering::Relaxed) {
+                return false;
+            }
+            next.store(
+                now.saturating_add(SIGNAL_POLL.as_nanos() as u64),
+                Ordering::Relaxed,
+            );
+            match pending_signal() {
+                None => false,
+                Some(e) => {
+                    *signal.lock().unwrap_or_else(|e| e.into_inner()) = Some(e);
+                    true
+                }
+            }
+        };
+        let r = py.allow_threads(|| solver.solve_interruptible(target, guess, theta, &stop));
         if seed.is_some() {
             self.solver.set_options(saved).map_err(to_py)?;
         }
-        r.map_err(to_py)
+        match r.map_err(to_py)? {
+            Some(report) => Ok(report),
+            None => Err(signal
+                .into_inner()
+                .unwrap_or_else(|e| e.into_inner())
+                .unwrap_or_else(|| PyRuntimeError::new_err("the solve was stopped"))),
+        }
     }
 
     fn options_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
@@ -535,7 +566,8 @@ impl PyIkSolver {
     /// reference's IKinSpace/IKinBody but within the limits, with restarts and a budget.
     /// thetalist (n,) always lies within the limits; when success is False it is the best
     /// joint vector found. seed overrides the solver's seed for this call. The GIL is
-    /// released while solving.
+    /// released while solving; a pending signal is looked for every 50 ms, so Ctrl-C raises
+    /// KeyboardInterrupt within ~100 ms.
     ///
     /// Raises DimensionMismatch (T not 4x4, thetalist0 not n entries), InvalidArgument (a
     /// NaN or infinity in T or thetalist0, T not a rigid transform, thetalist0 outside the
@@ -575,7 +607,9 @@ impl PyIkSolver {
     /// report=True also a dict of arrays: iterations (N,), restarts (N,), error (N, 6).
     /// Row k is bit-identical to solve(Ts[k], thetalist0s[k], seed=seed) when the search
     /// is ended by max_iterations rather than max_time (the clock differs between calls).
-    /// An error names the first failing target; out is then partly written.
+    /// threads is None or 1..256. An error names the first failing target; out is then
+    /// untouched (θ is copied into it once every target is done). Ctrl-C stops the workers
+    /// at their next check (every few steps) and raises KeyboardInterrupt within ~100 ms.
     #[pyo3(signature = (Ts, thetalist0s=None, *, seed=None, out=None, threads=None, report=false))]
     #[allow(clippy::too_many_arguments)]
     fn solve_batch<'py>(
@@ -585,66 +619,51 @@ impl PyIkSolver {
         thetalist0s: Option<&Any<'py>>,
         seed: Option<&Any<'py>>,
         out: Option<Bound<'py, PyAny>>,
-        threads: Option<usize>,
+        threads: Option<&Any<'py>>,
         report: bool,
     ) -> PyResult<Bound<'py, PyTuple>> {
         const F: &str = "IkSolver.solve_batch";
-        if threads == Some(0) {
-            return Err(invalid_argument(format!(
-                "{F}: threads = 0 (must be at least 1, or None for every core)"
-            )));
-        }
         let n = self.solver.dof();
+        // Shapes first, from the arrays' shapes, before anything is copied.
+        let ts_shape = |shape: &[usize]| -> PyResult<usize> {
+            if shape.len() != 3 || shape[1] != 4 || shape[2] != 4 {
+                return Err(dimension_mismatch(format!(
+                    "{F}: Ts must be an N x 4 x 4 array (got shape {shape:?})"
+                )));
+            }
+            Ok(shape[0])
+        };
+        let guess_shape = |shape: &[usize], count_n: usize| -> PyResult<bool> {
+            if shape == [count_n, n] {
+                Ok(true)
+            } else if shape == [n] {
+                Ok(false)
+            } else {
+                Err(dimension_mismatch(format!(
+                    "{F}: thetalist0s must be N x n = {count_n} x {n}, or one guess of {n} \
+                     entries (got shape {shape:?})"
+                )))
+            }
+        };
+        let given = thetalist0s.filter(|g| !g.is_none());
+        if let Some((ndim, shape)) = peek(Ts) {
+            let count_n = ts_shape(&shape[..ndim])?;
+            if let Some((gd, gs)) = given.and_then(peek) {
+                guess_shape(&gs[..gd], count_n)?;
+            }
+        }
+        let threads = threads_arg(threads, F)?;
+        let seed = seed_arg(seed, F)?;
         let ts_arr = array(Ts, F, "Ts")?;
         let ts_view = ts_arr.as_array();
-        if ts_view.ndim() != 3 || ts_view.shape()[1] != 4 || ts_view.shape()[2] != 4 {
-            return Err(dimension_mismatch(format!(
-                "{F}: Ts must be an N x 4 x 4 array (got shape {:?})",
-                ts_view.shape()
-            )));
-        }
-        let count_n = ts_view.shape()[0];
-        let targets: Vec<Matrix4<f64>> = (0..count_n)
-            .map(|k| Matrix4::from_fn(|i, j| ts_view[[k, i, j]]))
-            .collect();
-        // Guesses: one row per target (row-major N x n, per_row), or one for all.
-        let (guesses, per_row): (Vec<f64>, bool) = match thetalist0s {
-            Some(g) if !g.is_none() => {
-                let a = array(g, F, "thetalist0s")?;
-                let v = a.as_array();
-                if v.ndim() == 2 && v.shape() == [count_n, n] {
-                    let rows = v.into_dimensionality::<Ix2>().expect("2-D");
-                    (rows.iter().copied().collect(), true)
-                } else if v.ndim() == 1 && v.len() == n {
-                    (v.iter().copied().collect(), false)
-                } else {
-                    return Err(dimension_mismatch(format!(
-                        "{F}: thetalist0s must be N x n = {count_n} x {n}, or one guess of {n} \
-                         entries (got shape {:?})",
-                        v.shape()
-                    )));
-                }
-            }
-            _ => {
-                let mut one = vec![0.0; n];
-                default_guess(self.solver.lower(), self.solver.upper(), &mut one);
-                (one, false)
-            }
-        };
-        let seed = seed_arg(seed, F)?;
-        let pool = match threads {
-            None => None,
-            Some(t) => Some(
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(t)
-                    .build()
-                    .map_err(|e| {
-                        invalid_argument(format!("{F}: threads = {t}: no thread pool ({e})"))
-                    })?,
-            ),
+        let count_n = ts_shape(ts_view.shape())?;
+        let guess_arr = given.map(|g| array(g, F, "thetalist0s")).transpose()?;
+        let per_row = match &guess_arr {
+            Some(a) => guess_shape(a.as_array().shape(), count_n)?,
+            None => false,
         };
         let res = match out {
-            None => unsafe { PyArrayDyn::<f64>::new(py, &[count_n, n][..], false) },
+            None => new_array(py, &[count_n, n], F, "the result")?,
             Some(o) => {
                 let a = o.downcast_into::<PyArrayDyn<f64>>().map_err(|_| {
                     PyTypeError::new_err(format!("{F}: out must be a float64 numpy array"))
@@ -661,78 +680,92 @@ impl PyIkSolver {
                 a
             }
         };
-        let mut reports = vec![
-            IkReport {
-                success: false,
-                iterations: 0,
-                restarts: 0,
-                error: [f64::NAN; 6],
-            };
-            count_n
-        ];
-        {
-            let mut w = res
-                .try_readwrite()
-                .map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
-            let o = w.as_slice_mut().expect("C-contiguous");
-            let mut proto = self.solver.clone();
-            if let Some(s) = seed {
-                let opts = *proto.options();
-                proto
-                    .set_options(IkOptions { seed: s, ..opts })
-                    .map_err(to_py)?;
+        // The copies, each reserved fallibly: a broadcast view of 10^12 targets is an
+        // InvalidArgument, not an abort.
+        let mut targets: Vec<Matrix4<f64>> = try_buffer(count_n, F, "Ts", ts_view.shape())?;
+        targets.extend((0..count_n).map(|k| Matrix4::from_fn(|i, j| ts_view[[k, i, j]])));
+        // Guesses: one row per target (row-major N x n, per_row), or one for all.
+        let guesses: Vec<f64> = match &guess_arr {
+            Some(a) => {
+                let v = a.as_array();
+                let mut g = try_buffer(v.len(), F, "thetalist0s", v.shape())?;
+                g.extend(v.iter().copied());
+                g
             }
+            None => {
+                let mut one = vec![0.0; n];
+                default_guess(self.solver.lower(), self.solver.upper(), &mut one);
+                one
+            }
+        };
+        let none = IkReport {
+            success: false,
+            iterations: 0,
+            restarts: 0,
+            error: [f64::NAN; 6],
+        };
+        let mut reports = try_buffer(count_n, F, "the reports", &[count_n])?;
+        reports.resize(count_n, none);
+        let pool = pool(threads, F)?;
+        // θ goes to a buffer of its own and is copied into the result only when every
+        // target is done: an interrupted or failing call writes nothing into out=.
+        let mut thetas: Vec<f64> = try_buffer(count_n * n, F, "the result", &[count_n, n])?;
+        thetas.resize(count_n * n, 0.0);
+        let mut proto = self.solver.clone();
+        if let Some(s) = seed {
+            let opts = *proto.options();
+            proto
+                .set_options(IkOptions { seed: s, ..opts })
+                .map_err(to_py)?;
+        }
+        {
             let proto = &proto;
             let (targets, guesses) = (&targets[..], &guesses[..]);
             let reports = &mut reports[..];
-            let first = py.allow_threads(|| {
-                let mut work = move || {
-                    if n == 0 {
-                        // No θ to write: every row is the same empty solve.
-                        return reports
-                            .par_iter_mut()
-                            .enumerate()
-                            .map_init(
-                                || proto.clone(),
-                                |s, (k, rep)| match s.solve(&targets[k], &[], &mut []) {
-                                    Ok(r) => {
-                                        *rep = r;
-                                        None
-                                    }
-                                    Err(e) => Some((k, e)),
-                                },
-                            )
-                            .flatten()
-                            .min_by_key(|(k, _)| *k);
-                    }
-                    o.par_chunks_mut(n)
-                        .zip(reports.par_iter_mut())
-                        .enumerate()
-                        .map_init(
-                            || proto.clone(),
-                            |s, (k, (chunk, rep))| {
-                                let g = if per_row {
-                                    &guesses[k * n..(k + 1) * n]
-                                } else {
-                                    guesses
-                                };
-                                match s.solve(&targets[k], g, chunk) {
-                                    Ok(r) => {
-                                        *rep = r;
-                                        None
-                                    }
-                                    Err(e) => Some((k, e)),
-                                }
-                            },
-                        )
-                        .flatten()
-                        .min_by_key(|(k, _)| *k)
-                };
-                match &pool {
-                    None => work(),
-                    Some(p) => p.install(work),
+            let o = &mut thetas[..];
+            let stop = AtomicBool::new(false);
+            let stop_ref = &stop;
+            let halt = move || stop_ref.load(Ordering::Relaxed);
+            // One target: its report, or its error; None when stopped.
+            let one = move |s: &mut IkSolver, k: usize, chunk: &mut [f64], rep: &mut IkReport| {
+                if halt() {
+                    return None;
                 }
-            });
+                let g = if per_row {
+                    &guesses[k * n..(k + 1) * n]
+                } else {
+                    guesses
+                };
+                match s.solve_interruptible(&targets[k], g, chunk, &halt) {
+                    Ok(Some(r)) => {
+                        *rep = r;
+                        None
+                    }
+                    Ok(None) => None,
+                    Err(e) => Some((k, e)),
+                }
+            };
+            let work = move || {
+                if n == 0 {
+                    // No θ to write: every row is an empty solve.
+                    return reports
+                        .par_iter_mut()
+                        .enumerate()
+                        .map_init(|| proto.clone(), |s, (k, rep)| one(s, k, &mut [], rep))
+                        .flatten()
+                        .min_by_key(|(k, _)| *k);
+                }
+                o.par_chunks_mut(n)
+                    .zip(reports.par_iter_mut())
+                    .enumerate()
+                    .map_init(
+                        || proto.clone(),
+                        |s, (k, (chunk, rep))| one(s, k, chunk, rep),
+                    )
+                    .flatten()
+                    .min_by_key(|(k, _)| *k)
+            };
+            let first = py.allow_threads(|| run_polled(pool.as_deref(), &stop, work))?;
             if let Some((k, e)) = first {
                 let err = to_py(e);
                 let msg = err.value(py).to_string();
@@ -741,6 +774,14 @@ impl PyIkSolver {
                     format!("{F}: target {k}: {msg}"),
                 ));
             }
+        }
+        {
+            let mut w = res
+                .try_readwrite()
+                .map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
+            w.as_slice_mut()
+                .expect("C-contiguous")
+                .copy_from_slice(&thetas);
         }
         let success = PyArray1::from_iter(py, reports.iter().map(|r| r.success));
         let theta = res.into_any();

@@ -12,6 +12,14 @@
 //! consecutive rows, about four per thread (at least 32 rows each): each block clones the
 //! model once and runs its rows in a plain loop, so the cost of scheduling is a few tasks
 //! per call, not one per row.
+//!
+//! `threads` is None or an integer in 1..=256 (InvalidArgument otherwise, before any
+//! thread starts). Every input is shape-checked from its array shape before it is copied,
+//! and every copy and new output is reserved fallibly (InvalidArgument "too large to
+//! allocate"), so a broadcast view of 10^12 states is an error, not an abort. While the
+//! workers run, the calling thread looks for a pending signal every 50 ms: Ctrl-C stops the
+//! workers at their next row and raises KeyboardInterrupt (an `out=` array is then partly
+//! written, as on any other error).
 
 #![allow(non_snake_case)]
 
@@ -20,14 +28,22 @@ use modern_robotics::Error;
 use nalgebra::{DMatrix, Vector3, Vector6};
 use numpy::ndarray::Ix2;
 use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::PyRuntimeError;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyInt};
 use rayon::prelude::*;
 use rayon::ThreadPool;
 use std::borrow::Cow;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError};
 use std::sync::{Arc, Mutex};
+use std::time::Duration;
 
-use crate::convert::{array, dmat, dvec, glist, mat4, mlist, out_mat, out_vec, vec3};
+use crate::convert::{
+    array, count, dmat, dvec, glist, mat4, mlist, new_array, out_mat, out_vec, peek, try_buffer,
+    vec3,
+};
 use crate::errors::{dimension_mismatch, invalid_argument, to_py};
 
 type Any<'py> = Bound<'py, PyAny>;
@@ -49,7 +65,26 @@ pub struct PyModel {
 /// already C-contiguous float64, copied otherwise).
 struct Rows<'a> {
     data: Cow<'a, [f64]>,
-    n: usize,
+}
+
+/// The number of rows N of a batched input that must be N x `cols`, from its shape (no
+/// copy); DimensionMismatch for another shape.
+fn batch_rows(shape: &[usize], function: &str, name: &str, cols: usize) -> PyResult<usize> {
+    if shape.len() != 2 || shape[1] != cols {
+        return Err(dimension_mismatch(format!(
+            "{function}: {name} must be an N x {cols} array (got shape {shape:?})"
+        )));
+    }
+    Ok(shape[0])
+}
+
+/// [`batch_rows`] of an argument, from its array shape when it is an array (before it is
+/// converted or copied); None when it is not an array yet (a list: converted first).
+fn peek_rows(obj: &Any<'_>, function: &str, name: &str, cols: usize) -> PyResult<Option<usize>> {
+    match peek(obj) {
+        Some((ndim, shape)) => batch_rows(&shape[..ndim], function, name, cols).map(Some),
+        None => Ok(None),
+    }
 }
 
 fn rows_of<'a>(
@@ -59,25 +94,18 @@ fn rows_of<'a>(
     cols: usize,
 ) -> PyResult<Rows<'a>> {
     let v = a.as_array();
-    if v.ndim() != 2 || v.shape()[1] != cols {
-        return Err(dimension_mismatch(format!(
-            "{function}: {name} must be an N x {cols} array (got shape {:?})",
-            v.shape()
-        )));
-    }
-    let n = v.shape()[0];
+    let n = batch_rows(v.shape(), function, name, cols)?;
     // Borrowed only when C-ordered (as_slice also accepts Fortran order, in the wrong order).
     let data = match a.as_slice() {
         Ok(s) if a.is_c_contiguous() => Cow::Borrowed(s),
-        _ => Cow::Owned(
-            v.into_dimensionality::<Ix2>()
-                .expect("2-D")
-                .iter()
-                .copied()
-                .collect(),
-        ),
+        _ => {
+            // A copy (a broadcast view of 10^12 rows, say), reserved fallibly.
+            let mut d = try_buffer(n.saturating_mul(cols), function, name, v.shape())?;
+            d.extend(v.into_dimensionality::<Ix2>().expect("2-D").iter().copied());
+            Cow::Owned(d)
+        }
     };
-    Ok(Rows { data, n })
+    Ok(Rows { data })
 }
 
 /// `Ftip` of a batched dynamics call: one 6-vector for every state, or N x 6.
@@ -112,7 +140,7 @@ fn output<'py>(
     function: &str,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     match out {
-        None => Ok(unsafe { PyArrayDyn::<f64>::new(py, shape, false) }),
+        None => new_array(py, shape, function, "the result"),
         Some(o) => {
             let a = o.downcast_into::<PyArrayDyn<f64>>().map_err(|_| {
                 PyTypeError::new_err(format!("{function}: out must be a float64 numpy array"))
@@ -147,15 +175,43 @@ const BLOCKS_PER_THREAD: usize = 4;
 static POOLS: Mutex<Vec<(usize, Arc<ThreadPool>)>> = Mutex::new(Vec::new());
 const POOL_CACHE: usize = 16;
 
-/// The pool for `threads`: None for rayon's global pool; `threads = 0` is rejected.
-fn pool(threads: Option<usize>, function: &str) -> PyResult<Option<Arc<ThreadPool>>> {
+/// The most threads a batch may ask for.
+pub(crate) const MAX_THREADS: u64 = 256;
+
+/// `threads=` of a batch: None (rayon's global pool, one thread per CPU) or an integer in
+/// 1..=256; anything else is InvalidArgument (TypeError for a non-integer), checked before
+/// any thread starts.
+pub(crate) fn threads_arg(obj: Option<&Any<'_>>, function: &str) -> PyResult<Option<usize>> {
+    let Some(o) = obj.filter(|o| !o.is_none()) else {
+        return Ok(None);
+    };
+    let outside = |shown: String| {
+        invalid_argument(format!(
+            "{function}: threads = {shown} must be an integer in 1..{MAX_THREADS}, or None for \
+             one thread per CPU"
+        ))
+    };
+    // Python integers of any size (2**70, -1) are reported as they are; other numbers go
+    // through `count` (integral floats, NumPy integers).
+    let t = if o.is_instance_of::<PyInt>() && !o.is_instance_of::<PyBool>() {
+        match o.extract::<i128>() {
+            Ok(t) if (1..=MAX_THREADS as i128).contains(&t) => t as u64,
+            _ => return Err(outside(o.str()?.to_string())),
+        }
+    } else {
+        count(o, function, "threads")?
+    };
+    if t == 0 || t > MAX_THREADS {
+        return Err(outside(t.to_string()));
+    }
+    Ok(Some(t as usize))
+}
+
+/// The pool of `threads` (from [`threads_arg`]): None for rayon's global pool; a pool of
+/// that many threads otherwise, built on first use and kept for the next calls.
+pub(crate) fn pool(threads: Option<usize>, function: &str) -> PyResult<Option<Arc<ThreadPool>>> {
     let t = match threads {
         None => return Ok(None),
-        Some(0) => {
-            return Err(invalid_argument(format!(
-                "{function}: threads = 0 (must be at least 1, or None for every core)"
-            )))
-        }
         Some(t) => t,
     };
     let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
@@ -178,9 +234,72 @@ fn pool(threads: Option<usize>, function: &str) -> PyResult<Option<Arc<ThreadPoo
     Ok(Some(p))
 }
 
+/// How often a long call (a batch, an IK solve) looks for a pending signal such as Ctrl-C:
+/// well within the 100 ms docs/SPEC.md §9 allows.
+pub(crate) const SIGNAL_POLL: Duration = Duration::from_millis(50);
+
+/// The exception of a pending signal (KeyboardInterrupt for Ctrl-C, or whatever its Python
+/// handler raises), from a thread that released the GIL; None when there is none. Python
+/// runs signal handlers in the main thread only: elsewhere this is always None.
+pub(crate) fn pending_signal() -> Option<PyErr> {
+    Python::with_gil(|py| py.check_signals().err())
+}
+
+/// Runs `work` on `pool` (rayon's global pool if None) while this thread, which has released
+/// the GIL, looks for a pending signal every [`SIGNAL_POLL`]. On a signal it sets `stop`
+/// (which the workers read between rows or targets, and then end early) and, once `work`
+/// has returned, returns the signal's exception instead of the result.
+pub(crate) fn run_polled<'a, R: Send + 'a>(
+    pool: Option<&ThreadPool>,
+    stop: &AtomicBool,
+    work: impl FnOnce() -> R + Send + 'a,
+) -> PyResult<R> {
+    let (tx, rx) = mpsc::sync_channel(1);
+    let wait = |s: &rayon::Scope<'a>| {
+        s.spawn(move |_| {
+            // The receiver waits for this one message.
+            let _ = tx.send(work());
+        });
+        let mut signal: Option<PyErr> = None;
+        loop {
+            match rx.recv_timeout(SIGNAL_POLL) {
+                Ok(r) => return signal.map_or(Ok(r), Err),
+                Err(RecvTimeoutError::Timeout) => {
+                    if signal.is_none() {
+                        signal = pending_signal();
+                        if signal.is_some() {
+                            stop.store(true, Ordering::Relaxed);
+                        }
+                    }
+                }
+                // The work panicked: the scope re-raises its panic when it ends.
+                Err(RecvTimeoutError::Disconnected) => {
+                    return Err(signal.unwrap_or_else(|| {
+                        PyRuntimeError::new_err("a worker thread of the batch failed")
+                    }))
+                }
+            }
+        }
+    };
+    match pool {
+        None => rayon::in_place_scope(wait),
+        Some(p) => p.in_place_scope(wait),
+    }
+}
+
+/// Why a batch ended early: the lowest failing row and its error, or a signal.
+pub(crate) enum BatchError {
+    /// Row k failed with this error.
+    Row(usize, Error),
+    /// A signal arrived (its exception).
+    Signal(PyErr),
+}
+
 /// Runs `body(model, scratch, k, chunk)` for every row k with its output chunk of `stride`
-/// entries, on `pool` (rayon's global pool if None), in blocks of consecutive rows. Returns
-/// the error of the lowest failing row, if any (a block stops at its first failing row).
+/// entries, on `pool` (rayon's global pool if None), in blocks of consecutive rows, looking
+/// for a signal meanwhile ([`run_polled`]; the workers stop at the next row). Returns the
+/// error of the lowest failing row, if any (a block stops at its first failing row), or the
+/// signal's.
 fn run_rows<S, F>(
     model: &Model,
     pool: Option<&ThreadPool>,
@@ -188,7 +307,7 @@ fn run_rows<S, F>(
     stride: usize,
     scratch: impl Fn() -> S + Sync + Send,
     body: F,
-) -> Result<(), (usize, Error)>
+) -> Result<(), BatchError>
 where
     F: Fn(&mut Model, &mut S, usize, &mut [f64]) -> modern_robotics::Result<()> + Sync + Send,
 {
@@ -200,13 +319,18 @@ where
     let block = rows
         .div_ceil(BLOCKS_PER_THREAD * threads.max(1))
         .max(MIN_BLOCK_ROWS);
-    let mut work = move || {
+    let stop = AtomicBool::new(false);
+    let stop_ref = &stop;
+    let work = move || {
         out.par_chunks_mut(stride * block)
             .enumerate()
             .filter_map(|(b, rows_out)| {
                 let mut m = model.clone();
                 let mut s = scratch();
                 for (r, chunk) in rows_out.chunks_mut(stride).enumerate() {
+                    if stop_ref.load(Ordering::Relaxed) {
+                        return None;
+                    }
                     let k = b * block + r;
                     if let Err(e) = body(&mut m, &mut s, k, chunk) {
                         return Some((k, e));
@@ -216,17 +340,18 @@ where
             })
             .min_by_key(|(k, _)| *k)
     };
-    let first = match pool {
-        None => work(),
-        Some(p) => p.install(work),
-    };
-    match first {
-        None => Ok(()),
-        Some(e) => Err(e),
+    match run_polled(pool, &stop, work) {
+        Err(signal) => Err(BatchError::Signal(signal)),
+        Ok(Some((k, e))) => Err(BatchError::Row(k, e)),
+        Ok(None) => Ok(()),
     }
 }
 
-fn batch_error(function: &str, (k, e): (usize, Error)) -> PyErr {
+fn batch_error(function: &str, e: BatchError) -> PyErr {
+    let (k, e) = match e {
+        BatchError::Signal(signal) => return signal,
+        BatchError::Row(k, e) => (k, e),
+    };
     let py_err = to_py(e);
     Python::with_gil(|py| {
         let msg = py_err.value(py).to_string();
@@ -396,14 +521,17 @@ impl PyModel {
         py: Python<'py>,
         thetamat: &Any<'py>,
         out: Option<Bound<'py, PyAny>>,
-        threads: Option<usize>,
+        threads: Option<&Any<'py>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.fkin_space_batch";
-        let pool = pool(threads, F)?;
         let n = self.model.dof();
+        peek_rows(thetamat, F, "thetamat", n)?;
+        let threads = threads_arg(threads, F)?;
         let a = array(thetamat, F, "thetamat")?;
+        let rows = batch_rows(a.as_array().shape(), F, "thetamat", n)?;
+        let res = output(py, out, &[rows, 4, 4], F)?;
         let th = rows_of(&a, F, "thetamat", n)?;
-        let res = output(py, out, &[th.n, 4, 4], F)?;
+        let pool = pool(threads, F)?;
         {
             let mut w = res
                 .try_readwrite()
@@ -443,14 +571,17 @@ impl PyModel {
         py: Python<'py>,
         thetamat: &Any<'py>,
         out: Option<Bound<'py, PyAny>>,
-        threads: Option<usize>,
+        threads: Option<&Any<'py>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.jacobian_space_batch";
-        let pool = pool(threads, F)?;
         let n = self.model.dof();
+        peek_rows(thetamat, F, "thetamat", n)?;
+        let threads = threads_arg(threads, F)?;
         let a = array(thetamat, F, "thetamat")?;
+        let rows = batch_rows(a.as_array().shape(), F, "thetamat", n)?;
+        let res = output(py, out, &[rows, 6, n], F)?;
         let th = rows_of(&a, F, "thetamat", n)?;
-        let res = output(py, out, &[th.n, 6, n], F)?;
+        let pool = pool(threads, F)?;
         {
             let mut w = res
                 .try_readwrite()
@@ -486,14 +617,17 @@ impl PyModel {
         py: Python<'py>,
         thetamat: &Any<'py>,
         out: Option<Bound<'py, PyAny>>,
-        threads: Option<usize>,
+        threads: Option<&Any<'py>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.mass_matrix_batch";
-        let pool = pool(threads, F)?;
         let n = self.model.dof();
+        peek_rows(thetamat, F, "thetamat", n)?;
+        let threads = threads_arg(threads, F)?;
         let a = array(thetamat, F, "thetamat")?;
+        let rows = batch_rows(a.as_array().shape(), F, "thetamat", n)?;
+        let res = output(py, out, &[rows, n, n], F)?;
         let th = rows_of(&a, F, "thetamat", n)?;
-        let res = output(py, out, &[th.n, n, n], F)?;
+        let pool = pool(threads, F)?;
         {
             let mut w = res
                 .try_readwrite()
@@ -536,7 +670,7 @@ impl PyModel {
         g: &Any<'py>,
         Ftip: &Any<'py>,
         out: Option<Bound<'py, PyAny>>,
-        threads: Option<usize>,
+        threads: Option<&Any<'py>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.inverse_dynamics_batch";
         self.dynamics_batch(
@@ -572,7 +706,7 @@ impl PyModel {
         g: &Any<'py>,
         Ftip: &Any<'py>,
         out: Option<Bound<'py, PyAny>>,
-        threads: Option<usize>,
+        threads: Option<&Any<'py>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         const F: &str = "Model.forward_dynamics_batch";
         self.dynamics_batch(
@@ -608,30 +742,61 @@ impl PyModel {
         g: &Any<'py>,
         ftip: &Any<'py>,
         out: Option<Bound<'py, PyAny>>,
-        threads: Option<usize>,
+        threads: Option<&Any<'py>>,
         forward: bool,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let f = function;
-        let pool = pool(threads, f)?;
         let n = self.model.dof();
+        // The shapes of the arrays first, from their shapes: nothing is copied before they
+        // agree.
+        let rows = peek_rows(thetamat, f, "thetamat", n)?;
+        for (obj, name) in [(dthetamat, dname), (xmat, xname)] {
+            if let (Some(want), Some(got)) = (rows, peek_rows(obj, f, name, n)?) {
+                check_rows(f, name, got, want)?;
+            }
+        }
+        if let (Some(want), Some((2, shape))) = (rows, peek(ftip)) {
+            check_rows(f, "Ftip", batch_rows(&shape[..2], f, "Ftip", 6)?, want)?;
+        }
+        let threads = threads_arg(threads, f)?;
         let a0 = array(thetamat, f, "thetamat")?;
-        let th = rows_of(&a0, f, "thetamat", n)?;
+        let rows = batch_rows(a0.as_array().shape(), f, "thetamat", n)?;
         let a1 = array(dthetamat, f, dname)?;
-        let dth = rows_of(&a1, f, dname, n)?;
-        check_rows(f, dname, dth.n, th.n)?;
+        check_rows(
+            f,
+            dname,
+            batch_rows(a1.as_array().shape(), f, dname, n)?,
+            rows,
+        )?;
         let a2 = array(xmat, f, xname)?;
-        let x = rows_of(&a2, f, xname, n)?;
-        check_rows(f, xname, x.n, th.n)?;
+        check_rows(
+            f,
+            xname,
+            batch_rows(a2.as_array().shape(), f, xname, n)?,
+            rows,
+        )?;
         let g: Vector3<f64> = vec3(g, f, "g")?;
         let a3 = array(ftip, f, "Ftip")?;
-        let wrenches = if a3.as_array().ndim() == 1 {
+        let one_wrench = a3.as_array().ndim() == 1;
+        if !one_wrench {
+            check_rows(
+                f,
+                "Ftip",
+                batch_rows(a3.as_array().shape(), f, "Ftip", 6)?,
+                rows,
+            )?;
+        }
+        let res = output(py, out, &[rows, n], f)?;
+        // The copies (of inputs that are not C-ordered float64), after every shape agrees.
+        let th = rows_of(&a0, f, "thetamat", n)?;
+        let dth = rows_of(&a1, f, dname, n)?;
+        let x = rows_of(&a2, f, xname, n)?;
+        let wrenches = if one_wrench {
             Wrenches::One(crate::convert::vec6(ftip, f, "Ftip")?)
         } else {
-            let r = rows_of(&a3, f, "Ftip", 6)?;
-            check_rows(f, "Ftip", r.n, th.n)?;
-            Wrenches::Each(r)
+            Wrenches::Each(rows_of(&a3, f, "Ftip", 6)?)
         };
-        let res = output(py, out, &[th.n, n], f)?;
+        let pool = pool(threads, f)?;
         {
             let mut w = res
                 .try_readwrite()

@@ -141,8 +141,11 @@ def test_batched_errors(arm):
         m.forward_dynamics_batch(th, dth, x, [0, 0], np.zeros(6))
     with pytest.raises(mr.InvalidArgument, match="threads"):
         m.fkin_space_batch(th, threads=0)
-    with pytest.raises((TypeError, OverflowError)):
-        m.fkin_space_batch(th, threads=-1)
+    for t in (-1, 257, 2**40):
+        with pytest.raises(mr.InvalidArgument, match="threads"):
+            m.fkin_space_batch(th, threads=t)
+    with pytest.raises(TypeError):
+        m.fkin_space_batch(th, threads="2")
     with pytest.raises(TypeError):
         m.fkin_space_batch(None)
 
