@@ -31,10 +31,13 @@ FUZZ_CAPI_LIB     := $(FUZZ_CARGO_DIR)/$(FUZZ_TRIPLE)/release/libmodern_robotics
 FUZZ_CPP_DIR      := $(FUZZ_DIR)/cpp
 FUZZ_CPP_LIB      := $(FUZZ_CPP_DIR)/cpp/libmodern_robotics_cpp.a
 FUZZ_SEEDS        := $(FUZZ_DIR)/seeds
+FUZZ_ROBOT_SEEDS  := $(FUZZ_DIR)/robot-seeds
 FUZZ_SAN          := -fsanitize=address,undefined -fno-sanitize-recover=undefined
 FUZZ_CXXFLAGS     := -std=c++17 -O1 -g -Wall -Wextra -Werror -I$(ROOT)/capi/include \
                      -I$(ROOT)/cpp/include
 FUZZ_LIBS         := -larmadillo -lpthread -ldl -lm
+# The C++ importer's XML libraries (tinyxml2 builds the tree; expat checks the document).
+FUZZ_URDF_LIBS    := -ltinyxml2 -lexpat
 # The Rust side: sanitizer coverage (inline 8-bit counters, PC table, compare tracing) so
 # libFuzzer is guided by Rust's branches, plus overflow checks and debug assertions so a
 # wrapped size or a broken internal invariant becomes a panic (which the target reports).
@@ -82,12 +85,20 @@ fuzz-build: $(FUZZ_CAPI_LIB) $(FUZZ_CPP_LIB)
 	  $(FUZZ_SRC)/mr_fuzz.cpp $(FUZZ_CAPI_LIB) $(FUZZ_LIBS) -o $(FUZZ_DIR)/fuzz_capi
 	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) $(FUZZ_SAN) -fsanitize=fuzzer -DMR_FUZZ_DIFF=1 \
 	  $(FUZZ_SRC)/mr_fuzz.cpp $(FUZZ_CPP_LIB) $(FUZZ_CAPI_LIB) $(FUZZ_LIBS) -o $(FUZZ_DIR)/fuzz_diff
+	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) $(FUZZ_SAN) -fsanitize=fuzzer -DMR_FUZZ_DIFF=0 \
+	  $(FUZZ_SRC)/robot_fuzz.cpp $(FUZZ_CAPI_LIB) $(FUZZ_LIBS) -o $(FUZZ_DIR)/fuzz_robot
+	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) $(FUZZ_SAN) -fsanitize=fuzzer -DMR_FUZZ_DIFF=1 \
+	  $(FUZZ_SRC)/robot_fuzz.cpp $(FUZZ_CPP_LIB) $(FUZZ_CAPI_LIB) $(FUZZ_LIBS) $(FUZZ_URDF_LIBS) \
+	  -o $(FUZZ_DIR)/fuzz_robot_diff
 
 fuzz-seeds:
 	@rm -rf $(FUZZ_SEEDS)
 	python3 $(FUZZ_SRC)/make_seeds.py $(ROOT)/$(FIXTURES) $(FUZZ_SEEDS)
+	@rm -rf $(FUZZ_ROBOT_SEEDS)
+	python3 $(FUZZ_SRC)/make_robot_seeds.py $(ROOT)/$(FIXTURES) $(FUZZ_ROBOT_SEEDS)
 
-# One target: replay its regression inputs, then fuzz ($(1) = target, $(2) = extra flags).
+# One target: replay its regression inputs, then fuzz ($(1) = target, $(2) = extra flags,
+# $(3) = its seed directory).
 define fuzz_run
 	@set -e; t=$(1); reg=$(FUZZ_SRC)/regressions/$${t#fuzz_}; \
 	mkdir -p $(FUZZ_DIR)/corpus/$$t $(FUZZ_DIR)/artifacts; \
@@ -99,21 +110,25 @@ define fuzz_run
 	echo "$$t: fuzzing ($(2))"; \
 	$(FUZZ_ENV) MR_FUZZ_DIFF_EXCLUDE="$(FUZZ_DIFF_EXCLUDE)" $(FUZZ_DIR)/$$t $(2) -max_len=$(FUZZ_MAX_LEN) \
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/$$t- -print_final_stats=1 \
-	  $(FUZZ_DIR)/corpus/$$t $(FUZZ_SEEDS) > $(FUZZ_DIR)/$$t.log 2>&1 \
+	  $(FUZZ_DIR)/corpus/$$t $(3) > $(FUZZ_DIR)/$$t.log 2>&1 \
 	  || { tail -n 60 $(FUZZ_DIR)/$$t.log; echo "$$t: FAILED (log: $(FUZZ_DIR)/$$t.log)"; exit 1; }; \
 	grep -E '^#[0-9]+.*(DONE|pulse|INITED)' $(FUZZ_DIR)/$$t.log | tail -n 1; \
 	grep -E 'stat::number_of_executed_units' $(FUZZ_DIR)/$$t.log
 endef
 
 fuzz: fuzz-build fuzz-seeds
-	$(call fuzz_run,fuzz_capi,-max_total_time=$(FUZZ_SECONDS) -timeout=25)
-	$(call fuzz_run,fuzz_diff,-max_total_time=$(FUZZ_SECONDS) -timeout=25)
+	$(call fuzz_run,fuzz_capi,-max_total_time=$(FUZZ_SECONDS) -timeout=25,$(FUZZ_SEEDS))
+	$(call fuzz_run,fuzz_diff,-max_total_time=$(FUZZ_SECONDS) -timeout=25,$(FUZZ_SEEDS))
+	$(call fuzz_run,fuzz_robot,-max_total_time=$(FUZZ_SECONDS) -timeout=25,$(FUZZ_ROBOT_SEEDS))
+	$(call fuzz_run,fuzz_robot_diff,-max_total_time=$(FUZZ_SECONDS) -timeout=25,$(FUZZ_ROBOT_SEEDS))
 	@echo "fuzz: every target ran $(FUZZ_SECONDS) s without a finding"
 
 test-fuzz-smoke: fuzz-build fuzz-seeds
 	@rm -rf $(FUZZ_DIR)/corpus
-	$(call fuzz_run,fuzz_capi,-seed=1 -runs=$(FUZZ_SMOKE_RUNS) -timeout=25)
-	$(call fuzz_run,fuzz_diff,-seed=1 -runs=$(FUZZ_SMOKE_RUNS) -timeout=25)
+	$(call fuzz_run,fuzz_capi,-seed=1 -runs=$(FUZZ_SMOKE_RUNS) -timeout=25,$(FUZZ_SEEDS))
+	$(call fuzz_run,fuzz_diff,-seed=1 -runs=$(FUZZ_SMOKE_RUNS) -timeout=25,$(FUZZ_SEEDS))
+	$(call fuzz_run,fuzz_robot,-seed=1 -runs=$(FUZZ_SMOKE_RUNS) -timeout=25,$(FUZZ_ROBOT_SEEDS))
+	$(call fuzz_run,fuzz_robot_diff,-seed=1 -runs=$(FUZZ_SMOKE_RUNS) -timeout=25,$(FUZZ_ROBOT_SEEDS))
 	@echo "test-fuzz-smoke: regressions replayed and $(FUZZ_SMOKE_RUNS) runs per target (seed 1) without a finding"
 
 fuzz-diff-report: fuzz-build fuzz-seeds
