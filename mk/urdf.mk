@@ -6,6 +6,8 @@
 #     urdf-conformance    every runner (rust, and cpp/capi when built) on fixtures/urdf/
 #     urdf-tool-check     mr-urdf on each shipped URDF, through the Python reference,
 #                         against Pinocchio at random states (1e-9); malformed files rejected
+#     urdf-walk           every chain of every example-robot-data robot (conformance/urdf/
+#                         walk.py, Pinocchio the oracle) through every runner
 #   make urdf-fixtures    regenerate fixtures/urdf/ with Pinocchio (commit the result)
 #   make urdf-bench       criterion: loading the Panda and UR5 URDFs
 #
@@ -22,7 +24,8 @@ URDF_TOOL    := $(ROOT)/target/release/mr-urdf
 URDF_RUNNER  := $(ROOT)/target/release/mr_conformance
 URDF_CPP_DIR := $(BUILD)/cmake/conformance/cpp
 
-.PHONY: deps-urdf test-urdf urdf-rust urdf-conformance urdf-tool-check urdf-fixtures urdf-bench
+.PHONY: deps-urdf test-urdf urdf-rust urdf-conformance urdf-tool-check urdf-walk urdf-fixtures \
+        urdf-bench
 TEST_TARGETS += test-urdf
 
 deps-urdf: $(URDF_VENV)/.installed
@@ -32,8 +35,8 @@ $(URDF_VENV)/.installed: $(URDF_REQS)
 	$(URDF_PYTHON) -m pip install -q --disable-pip-version-check -r $(URDF_REQS)
 	@touch $@
 
-test-urdf: urdf-rust urdf-conformance urdf-tool-check
-	@echo "test-urdf: importer, mr-urdf and the URDF fixtures pass"
+test-urdf: urdf-rust urdf-conformance urdf-tool-check urdf-walk
+	@echo "test-urdf: importer, mr-urdf, the URDF fixtures and example-robot-data pass"
 
 urdf-rust: deps-rust
 	cargo fmt -p modern_robotics -p mr-urdf -- --check
@@ -52,6 +55,14 @@ urdf-conformance: deps-rust
 urdf-tool-check: deps-rust deps-urdf
 	cargo build --release --locked -j $(JOBS) -p mr-urdf
 	MR_URDF=$(URDF_TOOL) $(URDF_PYTHON) -m pytest -q -p no:cacheprovider conformance/urdf
+
+# The walk's fixtures are written under build/ (they hold the package's documents) and run
+# like `make conformance` runs fixtures/, every backend, with the report.
+URDF_WALK := $(BUILD)/urdf-walk
+
+urdf-walk: conformance-build deps-urdf
+	$(URDF_PYTHON) conformance/urdf/walk.py --out $(URDF_WALK)
+	@$(call mr_conformance_run,$(URDF_WALK),$(BUILD)/conformance-urdf-walk)
 
 urdf-fixtures: deps-urdf
 	$(URDF_PYTHON) conformance/urdf/generate.py --out fixtures/urdf

@@ -46,7 +46,8 @@ URDF_DIR = ROOT / "fixtures" / "robots" / "urdf"
 STATES = 20
 TOL = {"abs": 1e-9, "rel": 1e-9}
 
-# (file, base, tip, comment): base/tip None = the importer's default.
+# (file, base, tip, comment[, options]): base/tip None = the importer's default; options are
+# extra inputs of the case (the inertia option).
 ROBOTS = [
     ("ur5_robot.urdf", None, "tool0", "UR5 (example-robot-data), world -> tool0"),
     ("ur5_robot.urdf", "base_link", "ee_link", "UR5 (example-robot-data), base_link -> ee_link"),
@@ -62,6 +63,13 @@ ROBOTS = [
      "branched tree: left arm, camera (floating), mimic finger locked and lumped"),
     ("branched.urdf", None, "left_lower", "branched tree, the other arm"),
     ("one_dof.urdf", None, None, "one degree of freedom"),
+    ("xml_features.urdf", None, None,
+     "XML declaration, processing instruction, comments, CDATA, a character reference, "
+     "namespaced elements and attributes (ignored)"),
+    ("base_fixed_bad_inertia.urdf", None, "tool",
+     "a non-physical inertia on a link fixed to the base: never weighed, loads strict"),
+    ("cad_inertia.urdf", None, None,
+     "chain inertias breaking the triangle inequality, loaded as_is", {"inertia": "as_is"}),
 ]
 
 
@@ -96,8 +104,12 @@ def limits_from_xml(text, joint_names):
 
 
 def reduced(text, base, tip):
-    """Pinocchio's model of the chain to `tip`, side branches locked at neutral."""
-    model = pin.buildModelFromXML(text)
+    """Pinocchio's model of the chain to `tip`, side branches locked at neutral.
+
+    Processing instructions (other than the XML declaration) are taken out of the copy
+    Pinocchio reads: its tinyxml2 refuses them, though they are well-formed XML and carry
+    no meaning for a URDF."""
+    model = pin.buildModelFromXML(re.sub(r"<\?(?!xml[\s?])[^?]*\?>", "", text))
     fid = model.getFrameId(tip)
     if fid >= len(model.frames):
         raise SystemExit(f"Pinocchio has no frame {tip}")
@@ -157,8 +169,18 @@ def adjoint(t):
     return a
 
 
-def robot_cases(fname, base, tip, comment):
-    text = (URDF_DIR / fname).read_text()
+def robot_cases(fname, base, tip, comment, options=None):
+    return chain_cases((URDF_DIR / fname).read_text(), fname, base, tip, comment, options)
+
+
+def chain_cases(text, fname, base, tip, comment, options=None, span=None):
+    """The import case and the states case of the chain base → tip of the document `text`
+    (`fname` labels the comments and seeds the states; `options`: extra inputs, such as
+    the inertia option; `span`: draw each θ within ±span as well as the limits). The
+    states case is None when the chain's mass matrix is
+    numerically singular at a state (massless bodies): ForwardDynamics is then the
+    importer's `singular` error, and Pinocchio's aba no answer to compare; and for a chain
+    without joints."""
     if tip is None:
         # The single leaf (the synthetic robots are written so that it exists).
         root = ET.fromstring(text)
@@ -179,20 +201,27 @@ def robot_cases(fname, base, tip, comment):
     data = rm.createData()
 
     q0 = pin.neutral(rm)
-    pin.computeJointJacobians(rm, data, q0)
     pin.framesForwardKinematics(rm, data, q0)
     m_home = t_base_inv @ data.oMf[fid].homogeneous
-    s_list = ad_base_inv @ swap(pin.getFrameJacobian(rm, data, fid, pin.WORLD))
-    b_list = swap(pin.getFrameJacobian(rm, data, fid, pin.LOCAL))
+    if n == 0:  # a tip fixed to the base: no screws (Pinocchio has no Jacobian to give)
+        s_list = b_list = np.zeros((6, 0))
+    else:
+        pin.computeJointJacobians(rm, data, q0)
+        s_list = ad_base_inv @ swap(pin.getFrameJacobian(rm, data, fid, pin.WORLD))
+        b_list = swap(pin.getFrameJacobian(rm, data, fid, pin.LOCAL))
     lim = limits_from_xml(text, names)
-    inp = {"urdf": text, "base": base, "tip": tip}
+    inp = {"urdf": text, "base": base, "tip": tip, **(options or {})}
     import_case = {"comment": f"{fname}: {comment}", "flags": ["robot"], "input": inp,
                    "expected": {"n": n, "M": tolist(m_home), "Slist": tolist(s_list),
                                 "Blist": tolist(b_list), **lim}}
+    if n == 0:
+        return import_case, None
 
     rng = np.random.default_rng(seed(fname + str(base) + str(tip)))
     lo = np.array([-np.pi if isinstance(x, str) else x for x in lim["lower"]])
     hi = np.array([np.pi if isinstance(x, str) else x for x in lim["upper"]])
+    if span is not None:
+        lo, hi = np.maximum(lo, -span), np.minimum(hi, span)
     rows = {k: [] for k in ("thetamat", "dthetamat", "ddthetamat", "taumat")}
     outs = {k: [] for k in ("FKinSpace", "JacobianSpace", "InverseDynamics", "MassMatrix",
                             "ForwardDynamics")}
@@ -210,6 +239,8 @@ def robot_cases(fname, base, tip, comment):
         outs["InverseDynamics"].append(tolist(pin.rnea(rm, data, q, dtheta, ddtheta)))
         mass = np.array(pin.crba(rm, data, q))
         mass = np.triu(mass) + np.triu(mass, 1).T
+        if np.linalg.cond(mass) > 1e8:
+            return import_case, None
         outs["MassMatrix"].append(tolist(mass))
         outs["ForwardDynamics"].append(tolist(pin.aba(rm, data, q, dtheta, tau)))
         for k, v in zip(rows, (theta, dtheta, ddtheta, tau)):

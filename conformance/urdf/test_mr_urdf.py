@@ -31,12 +31,14 @@ KEYS = {"name", "base", "tip", "n", "joints", "types", "M", "Slist", "Blist", "M
 TOL = 1e-9
 
 
-def run(path, base=None, tip=None):
+def run(path, base=None, tip=None, options=None):
     cmd = [TOOL, str(path)]
     if base is not None:
         cmd += ["--base", base]
     if tip is not None:
         cmd += ["--tip", tip]
+    for key, value in (options or {}).items():
+        cmd += [f"--{key}", value]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=60)
 
 
@@ -49,8 +51,8 @@ def close(a, e, what):
 
 @pytest.mark.parametrize("spec", generate.ROBOTS, ids=lambda s: f"{s[0]}:{s[2]}")
 def test_tool_matches_pinocchio(spec):
-    fname, base, tip, _ = spec
-    res = run(generate.URDF_DIR / fname, base, tip)
+    fname, base, tip = spec[:3]
+    res = run(generate.URDF_DIR / fname, base, tip, spec[4] if len(spec) > 4 else None)
     assert res.returncode == 0, res.stderr
     doc = json.loads(res.stdout)
     assert set(doc) == KEYS
