@@ -36,7 +36,15 @@ mr::Robot load(const Inputs& in) {
   // document itself, so an empty or '<'-free document is passed as an XML-free text that
   // the importer rejects the same way.
   if (t.find('<') == std::string::npos) return mr::RobotFromURDF("<" + t, "", "");
-  return mr::RobotFromURDF(t, opt_string(in, "base"), opt_string(in, "tip"));
+  mr::UrdfOptions options;
+  options.base = opt_string(in, "base");
+  options.tip = opt_string(in, "tip");
+  const std::string inertia = opt_string(in, "inertia");
+  if (inertia == "as_is")
+    options.inertia = mr::InertiaCheck::as_is;
+  else if (!inertia.empty() && inertia != "strict")
+    throw FixtureError{"input inertia is neither strict nor as_is"};
+  return mr::RobotFromURDF(t, options);
 }
 
 UrdfOutputs import_case(const Inputs& in) {

@@ -164,9 +164,10 @@ def _opt_str(raw: dict, name: str):
 
 
 def convert_urdf_inputs(function: str, raw: dict) -> dict:
-    """urdf (the document), base and tip (str or null); the state matrices as they are."""
+    """urdf (the document), base, tip and inertia (str or null); the state matrices as
+    they are."""
     kwargs = {"urdf": _opt_str(raw, "urdf"), "base": _opt_str(raw, "base"),
-              "tip": _opt_str(raw, "tip")}
+              "tip": _opt_str(raw, "tip"), "inertia": _opt_str(raw, "inertia") or "strict"}
     if kwargs["urdf"] is None:
         raise Fixture("input 'urdf' is missing")
     if function == "RobotFromURDFStates":
@@ -177,16 +178,16 @@ def convert_urdf_inputs(function: str, raw: dict) -> dict:
     return kwargs
 
 
-def robot_from_urdf(urdf, base, tip):
+def robot_from_urdf(urdf, base, tip, inertia):
     """The importer's outputs, as the fixtures name them (limits ±inf where unbounded)."""
-    r = mr.Robot.from_urdf(urdf, base=base, tip=tip)
+    r = mr.Robot.from_urdf(urdf, base=base, tip=tip, inertia=inertia)
     return {"n": r.dof, "M": r.M, "Slist": r.Slist, "Blist": r.Blist, "lower": r.lower,
             "upper": r.upper, "velocity": r.velocity, "effort": r.effort}
 
 
-def robot_from_urdf_states(urdf, base, tip, thetamat, dthetamat, ddthetamat, taumat):
+def robot_from_urdf_states(urdf, base, tip, inertia, thetamat, dthetamat, ddthetamat, taumat):
     """The package's functions on the imported robot at every row of the state matrices."""
-    r = mr.Robot.from_urdf(urdf, base=base, tip=tip)
+    r = mr.Robot.from_urdf(urdf, base=base, tip=tip, inertia=inertia)
     n = r.dof
     mats = []
     for name, v in (("thetamat", thetamat), ("dthetamat", dthetamat),

@@ -25,11 +25,23 @@ fn opt_str<'a>(input: &Inputs<'a>, name: &str) -> Result<Option<&'a str>, CallEr
 fn load(input: &Inputs<'_>) -> Result<mr::Robot, CallErr> {
     let text = opt_str(input, "urdf")?
         .ok_or_else(|| CallErr::Fixture("input 'urdf' is missing".into()))?;
-    Ok(mr::Robot::from_urdf(
-        text,
-        opt_str(input, "base")?,
-        opt_str(input, "tip")?,
-    )?)
+    let mut options = mr::UrdfOptions::new();
+    if let Some(base) = opt_str(input, "base")? {
+        options = options.base(base);
+    }
+    if let Some(tip) = opt_str(input, "tip")? {
+        options = options.tip(tip);
+    }
+    match opt_str(input, "inertia")? {
+        None | Some("strict") => {}
+        Some("as_is") => options = options.inertia(mr::InertiaCheck::AsIs),
+        Some(other) => {
+            return Err(CallErr::Fixture(format!(
+                "input inertia {other:?} is neither strict nor as_is"
+            )))
+        }
+    }
+    Ok(mr::Robot::from_urdf_with(text, &options)?)
 }
 
 /// A limit list with `None` (unbounded) as `bound` (±∞, as the fixtures spell it).
