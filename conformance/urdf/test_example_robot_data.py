@@ -4,8 +4,8 @@
         conformance/urdf/test_example_robot_data.py
 
 The chains are `walk.chains()`: for each URDF of the package that Pinocchio parses, the
-root → every leaf. A takeable chain (revolute, continuous, prismatic and fixed joints, no
-mimic on the path) must load with the default `--inertia strict`, unless that is refused
+root → every leaf. A takeable chain (fixed joints, and revolute, continuous and prismatic
+joints without a mimic, on the path) must load with the default `--inertia strict`, unless that is refused
 for a non-physical inertia of a link that carries dynamics (SPEC §8 rule 5): then it must
 load with `--inertia as_is`, and the refusal must name a link below the first joint. The
 printed robot must be finite. A chain with a floating, planar or mimic joint on its path is
@@ -38,8 +38,8 @@ def run(path, tip, inertia):
 
 def test_the_package_is_walked():
     """The walk covers the package (a broken glob would make every case vanish)."""
-    assert len({c[0] for c in CHAINS}) >= 60, "fewer URDF files than example-robot-data 6.0.0 has"
-    assert sum(1 for c in CHAINS if c[3]) >= 600, "fewer takeable chains than the package has"
+    assert len({c[0] for c in CHAINS}) == 67, "not the 67 URDF files of example-robot-data 6.0.0"
+    assert sum(1 for c in CHAINS if c[3]) == 670, "not the 670 takeable chains of 6.0.0"
 
 
 @pytest.mark.parametrize("case", CHAINS, ids=lambda c: f"{c[1]}:{c[2]}")

@@ -6,8 +6,8 @@
 The package (pinned in conformance/urdf/requirements.txt) ships the URDFs people load:
 arms, humanoids, quadrupeds, mobile manipulators, hands, many exported from CAD. For each
 of its URDF files that Pinocchio parses (with one root), and each leaf link of the tree,
-the chain root → leaf is **takeable** when every joint on it is revolute, continuous,
-prismatic or fixed without a mimic (SPEC §8 rule 2); the others must be refused, naming the
+the chain root → leaf is **takeable** when every joint on it is fixed, or revolute,
+continuous or prismatic without a mimic (SPEC §8 rule 2); the others must be refused, naming the
 joint (conformance/urdf/test_example_robot_data.py checks both through mr-urdf).
 
 For every takeable chain this writes the cases `generate.chain_cases` writes for the shipped
@@ -84,7 +84,9 @@ def chains():
         for leaf in leaves:
             if leaf == roots[0]:  # a robot of one link: no chain below its root
                 continue
-            takeable = all(j.get("type") in CHAIN_JOINTS and j.find("mimic") is None
+            # A mimic on a fixed joint means nothing (the joint does not move).
+            takeable = all(j.get("type") == "fixed"
+                           or (j.get("type") in CHAIN_JOINTS and j.find("mimic") is None)
                            for j in path_joints(up, leaf))
             cases.append((path, label, leaf, takeable))
     return cases
