@@ -388,8 +388,9 @@ impl PyIkSolver {
         let (solver, guess) = (&mut self.solver, &self.guess);
         // Without the GIL, looking for a pending signal (Ctrl-C) at most every SIGNAL_POLL:
         // the solver asks every few steps, the clock decides whether to look.
+        // The first look after SIGNAL_POLL: a short solve never takes the GIL back.
         let started = Instant::now();
-        let next = AtomicU64::new(0);
+        let next = AtomicU64::new(SIGNAL_POLL.as_nanos() as u64);
         let signal: Mutex<Option<PyErr>> = Mutex::new(None);
         let stop = || {
             let now = u64::try_from(started.elapsed().as_nanos()).unwrap_or(u64::MAX);
