@@ -166,7 +166,7 @@ pub fn peek(obj: &Bound<'_, PyAny>) -> Option<(usize, [usize; 3])> {
 /// The length of a vector argument from its array shape (1-D, or a 2-D row or column);
 /// None when it is not an array or not a vector (the conversion then reports it).
 #[inline(always)]
-fn peek_len(obj: &Bound<'_, PyAny>) -> Option<usize> {
+pub fn peek_len(obj: &Bound<'_, PyAny>) -> Option<usize> {
     match peek(obj)? {
         (1, [n, ..]) => Some(n),
         (2, [1, n, _]) | (2, [n, 1, _]) => Some(n),

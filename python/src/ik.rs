@@ -31,7 +31,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-use crate::convert::{array, count, dmat, mat4, new_array, peek, scalar, try_buffer};
+use crate::convert::{array, count, dmat, mat4, new_array, peek, peek_len, scalar, try_buffer};
 use crate::errors::{dimension_mismatch, fmt_g, invalid_argument, to_py};
 use crate::model::{pending_signal, pool, run_polled, threads_arg, SIGNAL_POLL};
 
@@ -206,6 +206,36 @@ fn max_time_arg(v: &Any<'_>, function: &str) -> PyResult<f64> {
     scalar(v, function, "max_time")
 }
 
+/// The crate's shape checks of a chain and its limits (`IkSolver::new`, with its messages),
+/// from the arrays' shapes before the screws are copied: a broadcast view of billions of
+/// columns is a DimensionMismatch, not a copy. Arguments that are not arrays are left to
+/// the conversion and the crate.
+fn check_chain_shapes(
+    screws: &Any<'_>,
+    list: &str,
+    lower: Option<&Any<'_>>,
+    upper: Option<&Any<'_>>,
+) -> PyResult<()> {
+    let Some((2, [r, c, _])) = peek(screws) else {
+        return Ok(());
+    };
+    if r != 6 {
+        return Err(dimension_mismatch(format!(
+            "IkSolver::new: {list} must have 6 rows (got {r}x{c})"
+        )));
+    }
+    for (name, l) in [("lower", lower), ("upper", upper)] {
+        if let Some(len) = l.filter(|o| !o.is_none()).and_then(|o| peek_len(o)) {
+            if len != c {
+                return Err(dimension_mismatch(format!(
+                    "IkSolver::new: {name} has {len} entries but {list} has {c} columns"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Lower or upper limits: `None` for every joint unbounded (`bound`), else an n-vector.
 fn limit_arg(
     obj: Option<&Any<'_>>,
@@ -214,10 +244,13 @@ fn limit_arg(
     n: usize,
     bound: f64,
 ) -> PyResult<Vec<f64>> {
-    match obj {
-        None => Ok(vec![bound; n]),
-        Some(o) if o.is_none() => Ok(vec![bound; n]),
-        Some(o) => Ok(crate::convert::dvec(o, function, name)?.as_slice().to_vec()),
+    match obj.filter(|o| !o.is_none()) {
+        None => {
+            let mut v = try_buffer(n, function, name, &[n])?;
+            v.resize(n, bound);
+            Ok(v)
+        }
+        Some(o) => Ok(crate::convert::dvec(o, function, name)?.data.into()),
     }
 }
 
@@ -489,6 +522,7 @@ impl PyIkSolver {
             IkForm::Space => "Slist",
             IkForm::Body => "Blist",
         };
+        check_chain_shapes(screws, list, lower, upper)?;
         let s = dmat(screws, F, list)?;
         let m = mat4(M, F, "M")?;
         let n = s.ncols();
@@ -832,6 +866,7 @@ fn limited<'py>(
         IkForm::Space => "Slist",
         IkForm::Body => "Blist",
     };
+    check_chain_shapes(screws, list, lower, upper)?;
     let s = dmat(screws, function, list)?;
     let m = mat4(M, function, "M")?;
     let t = mat4(T, function, "T")?;

@@ -94,6 +94,13 @@ SIZE_CASES = {
                             "np.broadcast_to(0.0, (6 * 10**9,)))"),
     "JacobianBody": ("DimensionMismatch",
                      "mr.JacobianBody(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), np.zeros(6))"),
+    "IkSolver": ("DimensionMismatch",
+                 "mr.IkSolver(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), M, np.zeros(6), np.zeros(6))"),
+    "IKinSpaceLimited": ("DimensionMismatch",
+                         "mr.IKinSpaceLimited(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), M, M, "
+                         "np.zeros(6), np.zeros(6))"),
+    "IkSolver both huge": ("InvalidArgument",
+                           "mr.IkSolver(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), M)"),
     "MassMatrix": ("DimensionMismatch",
                    "mr.MassMatrix(np.zeros(n), np.broadcast_to(Mlist[0], (10**9, 4, 4)), Glist, S)"),
     "InverseDynamics Glist": ("DimensionMismatch",
