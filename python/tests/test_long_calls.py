@@ -199,13 +199,14 @@ def test_ctrl_c_interrupts_a_long_solve_batch_and_writes_nothing():
 
 
 def test_ctrl_c_interrupts_a_long_model_batch():
-    # A 1000-joint chain, one thread, a million states: tens of seconds uninterrupted.
+    # A 1000-joint chain, one thread, 400 000 states: about ten seconds uninterrupted (30 µs
+    # a state here).
     code = """
         k = 1000
         Sk = np.tile(S[:, :1], (1, k))
         big = mr.Model(M, Sk, np.broadcast_to(np.eye(4), (k + 1, 4, 4)),
                        np.broadcast_to(np.eye(6), (k, 6, 6)))
-        th = np.zeros((10**6, k))  # untouched zero pages: no memory of their own
+        th = np.zeros((400_000, k))  # untouched zero pages: no memory of their own
         print("ready", flush=True)
         t0 = time.monotonic()
         try:
