@@ -94,6 +94,13 @@ SIZE_CASES = {
                             "np.broadcast_to(0.0, (6 * 10**9,)))"),
     "JacobianBody": ("DimensionMismatch",
                      "mr.JacobianBody(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), np.zeros(6))"),
+    "IkSolver": ("DimensionMismatch",
+                 "mr.IkSolver(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), M, np.zeros(6), np.zeros(6))"),
+    "IKinSpaceLimited": ("DimensionMismatch",
+                         "mr.IKinSpaceLimited(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), M, M, "
+                         "np.zeros(6), np.zeros(6))"),
+    "IkSolver both huge": ("InvalidArgument",
+                           "mr.IkSolver(np.broadcast_to(S[:, :1], (6, 6 * 10**9)), M)"),
     "MassMatrix": ("DimensionMismatch",
                    "mr.MassMatrix(np.zeros(n), np.broadcast_to(Mlist[0], (10**9, 4, 4)), Glist, S)"),
     "InverseDynamics Glist": ("DimensionMismatch",
@@ -192,13 +199,14 @@ def test_ctrl_c_interrupts_a_long_solve_batch_and_writes_nothing():
 
 
 def test_ctrl_c_interrupts_a_long_model_batch():
-    # A 1000-joint chain, one thread, a million states: tens of seconds uninterrupted.
+    # A 1000-joint chain, one thread, 400 000 states: about ten seconds uninterrupted (30 µs
+    # a state here).
     code = """
         k = 1000
         Sk = np.tile(S[:, :1], (1, k))
         big = mr.Model(M, Sk, np.broadcast_to(np.eye(4), (k + 1, 4, 4)),
                        np.broadcast_to(np.eye(6), (k, 6, 6)))
-        th = np.zeros((10**6, k))  # untouched zero pages: no memory of their own
+        th = np.zeros((400_000, k))  # untouched zero pages: no memory of their own
         print("ready", flush=True)
         t0 = time.monotonic()
         try:
