@@ -66,7 +66,9 @@ def test_import_matches_pinocchio(file_name, tip):
 def test_every_fixture_robot_from_text():
     for c in urdf_cases():
         i = c["input"]
-        check_against_case(mr.Robot.from_urdf(i["urdf"], base=i["base"], tip=i["tip"]), c)
+        robot = mr.Robot.from_urdf(i["urdf"], base=i["base"], tip=i["tip"],
+                                   inertia=i.get("inertia", "strict"))
+        check_against_case(robot, c)
 
 
 def test_panda_matches_the_committed_json():
@@ -206,7 +208,8 @@ def test_every_malformed_fixture_is_invalid_argument():
     for c in cases:
         i = c["input"]
         with pytest.raises(mr.InvalidArgument, match="RobotFromURDF"):
-            mr.Robot.from_urdf(i["urdf"], base=i["base"], tip=i["tip"])
+            mr.Robot.from_urdf(i["urdf"], base=i["base"], tip=i["tip"],
+                               inertia=i.get("inertia", "strict"))
 
 
 def test_bad_inputs(tmp_path):
