@@ -10,6 +10,7 @@
 #include "urdf_xml.hpp"
 
 #include <fcntl.h>
+#include <locale.h>
 #include <sys/stat.h>
 #include <tinyxml2.h>
 #include <unistd.h>
@@ -17,7 +18,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
+#include <clocale>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -94,20 +95,25 @@ std::string num(double x) {
 /// XML's white space (space, tab, CR, LF): the only padding a number may have.
 bool xml_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
+/// The "C" locale, for reading numbers whatever the program's locale is.
+locale_t c_locale() {
+  static const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(nullptr));
+  return c;
+}
+
 /// A finite number in Rust's `f64` syntax (an optional sign, digits with an optional
-/// point and exponent; no hex, no NaN, no infinity): the whole word must parse, in every
-/// locale.
+/// point and exponent; no hex, no NaN, no infinity; a value below the smallest subnormal
+/// is ±0, as Rust reads it): the whole word must parse, in every locale.
 bool parse_number(const std::string& word, double& out) {
-  const char* b = word.data();
-  const char* e = b + word.size();
-  if (b != e && *b == '+') {
-    ++b;
-    if (b != e && *b == '-') return false;
-  }
-  if (b == e || word.find_first_of("xXpP") != std::string::npos) return false;
-  double v = 0;
-  const std::from_chars_result r = std::from_chars(b, e, v, std::chars_format::general);
-  if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) return false;
+  if (word.empty() || word.find_first_of("xXpP") != std::string::npos ||
+      !(std::isdigit(static_cast<unsigned char>(word[0])) != 0 || word[0] == '+' ||
+        word[0] == '-' || word[0] == '.'))
+    return false;
+  const locale_t c = c_locale();
+  if (c == static_cast<locale_t>(nullptr)) throw std::bad_alloc();
+  char* end = nullptr;
+  const double v = strtod_l(word.c_str(), &end, c);
+  if (end != word.c_str() + word.size() || !std::isfinite(v)) return false;
   out = v;
   return true;
 }

@@ -342,12 +342,18 @@ TEST_CASE("RobotFromURDF: the attribute values are XML's (normalised), numbers p
     REQUIRE(at != std::string::npos);
     return t.replace(at, 17, "<mass value=\"" + v + "\"/>");
   };
-  for (const char* v : {" 2", "2\t", "\n2\r\n", "&#9;2&#10;", "&#13;2 ", "2.", "+2", "2e0"}) {
+  for (const char* v : {" 2", "2\t", "\n2\r\n", "&#9;2&#10;", "&#13;2 ", "2.", "+2", "2e0",
+                        "2.e0", "+.2e1", "20000e-4"}) {
     CAPTURE(v);
     CHECK(mr::RobotFromURDF(mass(v)).Glist.at(0)(3, 3) == 2);
   }
+  // Below the smallest subnormal is 0 (as Rust reads it); beyond the largest double is not
+  // a finite number.
+  CHECK(mr::RobotFromURDF(mass("1e-400")).Glist.at(0)(3, 3) == 0);
+  CHECK(mr::RobotFromURDF(mass("5e-324")).Glist.at(0)(3, 3) == 5e-324);
   for (const char* v : {"\xC2\xA0" "2", "2\xC2\xA0", "\xE2\x80\x87" "2", "2\xE2\x80\x87",
-                        "0x2", "inf", "nan", "2 2", "", "two"}) {
+                        "0x2", "inf", "nan", "2 2", "", "two", "1e400", "-infinity", "+-2",
+                        ".", "2e", "0x1p3", "nan(1)", "1,5"}) {
     CAPTURE(v);
     CHECK(error_of(mass(v)) == "RobotFromURDF: <mass> (line 4): attribute value=\"" +
                                    std::string(v) + "\" is not a finite number");
