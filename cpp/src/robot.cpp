@@ -37,6 +37,12 @@ using tinyxml2::XMLElement;
   throw invalid_value("RobotFromURDF: " + what);
 }
 
+/// The "C" locale, for reading and printing numbers whatever the program's locale is.
+locale_t c_locale() {
+  static const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(nullptr));
+  return c;
+}
+
 /// The longest value of the document a message quotes whole (docs/SPEC.md §8 rule 8).
 constexpr std::size_t kQuoteMaxChars = 64;
 
@@ -58,23 +64,56 @@ std::string quote(const char* s, std::size_t size) {
 std::string quote(const std::string& s) { return quote(s.data(), s.size()); }
 std::string quote(const char* s) { return quote(s, std::strlen(s)); }
 
-/// `<tag name="…"> (line L)`, the way every message names an element (by its local name,
-/// as the Rust importer does: `<g:link>` is `<link>`).
+/// Marks an element with a namespace prefix (tinyxml2's user data): not a URDF element.
+/// An element in a default namespace points at its namespace's URI instead.
+char kInNamespace = 0;
+
+/// `<tag name="…"> (line L)`, the way every message names an element. An element in a
+/// namespace is named with its prefix (`<g:link>`), or for a default namespace with the
+/// URI (`<{urn:x}robot>`), as the Rust importer names it: it is not the URDF element of
+/// that name.
 std::string describe(const XMLElement* e) {
-  const char* tag = e->Name();
-  if (const char* colon = std::strrchr(tag, ':')) tag = colon + 1;
+  const void* ns = e->GetUserData();
+  std::string tag = e->Name();
+  if (ns != nullptr && ns != &kInNamespace)
+    tag = "{" + *static_cast<const std::string*>(ns) + "}" + tag;
   const char* name = e->Attribute("name");
   std::string s = "<" + quote(tag);
   if (name != nullptr) s += " name=\"" + quote(name) + "\"";
   return s + "> (line " + std::to_string(e->GetLineNum()) + ")";
 }
 
-/// C's `%g`, as the Rust importer's messages print a mass (docs/SPEC.md §6 rule 8).
-std::string fmt_g(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
+/// `x` printed by an ostream in the classic locale with `flags` and `precision`.
+std::string classic(double x, std::ios_base::fmtflags flags, int precision) {
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o.flags(flags);
+  o.precision(precision);
+  o << x;
+  return o.str();
 }
+
+/// A finite double as Rust's `{:e}` prints it: the shortest digits that read back the
+/// same, in scientific notation with a bare exponent (`-3.53e-8`, `1e0`, `0e0`).
+std::string fmt_e(double x) {
+  std::string s;
+  for (int digits = 0; digits <= 17; ++digits) {
+    s = classic(x, std::ios_base::scientific, digits);
+    if (strtod_l(s.c_str(), nullptr, c_locale()) == x) break;
+  }
+  const std::size_t e = s.find('e');
+  if (e == std::string::npos) return s;  // inf, nan
+  std::string mant = s.substr(0, e);
+  if (mant.find('.') != std::string::npos) {
+    while (mant.back() == '0') mant.pop_back();
+    if (mant.back() == '.') mant.pop_back();
+  }
+  return mant + "e" + std::to_string(std::atoi(s.c_str() + e + 1));
+}
+
+/// C's `%g` (in the C locale), as the Rust importer's messages print a mass (docs/SPEC.md
+/// §6 rule 8).
+std::string fmt_g(double x) { return classic(x, std::ios_base::fmtflags{}, 6); }
 
 /// `%g`-free formatting of a double close to Rust's `{}` for the messages.
 std::string num(double x) {
@@ -94,12 +133,6 @@ std::string num(double x) {
 
 /// XML's white space (space, tab, CR, LF): the only padding a number may have.
 bool xml_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-
-/// The "C" locale, for reading numbers whatever the program's locale is.
-locale_t c_locale() {
-  static const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(nullptr));
-  return c;
-}
 
 /// A finite number in Rust's `f64` syntax (an optional sign, digits with an optional
 /// point and exponent; no hex, no NaN, no infinity; a value below the smallest subnormal
@@ -144,9 +177,6 @@ bool opt_number(const XMLElement* e, const char* attr, double& out) {
   out = number_attr(e, attr, t);
   return true;
 }
-
-/// Marks an element in a namespace (tinyxml2's user data): not a URDF element.
-char kInNamespace = 0;
 
 /// A URDF element (in no namespace) called `tag`.
 bool is_urdf(const XMLElement* e, const char* tag) {
@@ -293,21 +323,22 @@ struct Joint {
 /// Principal moments ≥ 0 and λ₁ + λ₂ ≥ λ₃, up to 1e-9 of the largest entry.
 void check_inertia(const std::string& what, const arma::mat33& i) {
   const double scale = arma::abs(i).max();
-  const double tol = 1e-9 * scale;
-  arma::vec ev;
-  if (!arma::eig_sym(ev, arma::mat(i))) fail(what + ": inertia has no eigen-decomposition");
-  ev = arma::sort(ev);
-  auto e = [](double x) {
-    std::ostringstream o;
-    o << std::scientific << x;
-    return o.str();
-  };
-  if (ev(0) < -tol)
-    fail(what + ": inertia is not positive semi-definite (principal moments " + e(ev(0)) +
-         ", " + e(ev(1)) + ", " + e(ev(2)) + ")");
-  if (ev(0) + ev(1) < ev(2) - tol)
-    fail(what + ": inertia breaks the triangle inequality (principal moments " + e(ev(0)) +
-         " + " + e(ev(1)) + " < " + e(ev(2)) + ")");
+  if (scale == 0) return;
+  // The test runs on the inertia divided by its largest entry (scale-safe, docs/SPEC.md §6
+  // rule 3: entries near the largest double neither overflow nor give NaN); the moments
+  // are reported at their own scale. The same steps as the Rust importer.
+  arma::vec unit;
+  if (!arma::eig_sym(unit, arma::mat(i / scale)))
+    fail(what + ": inertia has no eigen-decomposition");
+  unit = arma::sort(unit);
+  const double tol = 1e-9;
+  const arma::vec ev = unit * scale;
+  if (unit(0) < -tol)
+    fail(what + ": inertia is not positive semi-definite (principal moments " + fmt_e(ev(0)) +
+         ", " + fmt_e(ev(1)) + ", " + fmt_e(ev(2)) + ")");
+  if (unit(0) + unit(1) < unit(2) - tol)
+    fail(what + ": inertia breaks the triangle inequality (principal moments " +
+         fmt_e(ev(0)) + " + " + fmt_e(ev(1)) + " < " + fmt_e(ev(2)) + ")");
 }
 
 bool read_inertial(const XMLElement* link, Inertial& out) {
@@ -444,8 +475,8 @@ void check_depth(const std::string& text) {
 /// every line break kept, so the line numbers stay), elements in a namespace marked, and
 /// the attribute values XML normalises (a literal tab or line break is a space) set as
 /// expat read them.
-void read_tree(const std::string& text, tinyxml2::XMLDocument& doc) {
-  const urdf_xml::Facts facts = urdf_xml::check(text);
+void read_tree(const std::string& text, tinyxml2::XMLDocument& doc, urdf_xml::Facts& facts) {
+  facts = urdf_xml::check(text);
   tinyxml2::XMLError status;
   if (facts.instructions.empty()) {
     status = doc.Parse(text.data(), text.size());
@@ -462,10 +493,12 @@ void read_tree(const std::string& text, tinyxml2::XMLDocument& doc) {
          "): tinyxml2 cannot read what expat accepts: " + (err != nullptr ? err : "parse error"));
   }
   // Every element in document order (pre-order), numbered as expat numbered them.
-  std::size_t element = 0, normalised = 0;
+  std::size_t element = 0, normalised = 0, uri = 0;
   for (XMLElement* e = doc.RootElement(); e != nullptr;) {
     if (element < facts.in_namespace.size() && facts.in_namespace[element] != 0)
       e->SetUserData(&kInNamespace);
+    if (uri < facts.default_namespace.size() && facts.default_namespace[uri].first == element)
+      e->SetUserData(&facts.default_namespace[uri++].second);
     if (normalised < facts.normalised.size() && facts.normalised[normalised].element == element) {
       for (const auto& a : facts.normalised[normalised].values)
         e->SetAttribute(a.first.c_str(), a.second.c_str());
@@ -492,7 +525,8 @@ Robot import(const std::string& text, const UrdfOptions& options) {
   const std::string& tip_name = options.tip;
   check_depth(text);
   tinyxml2::XMLDocument doc;
-  read_tree(text, doc);
+  urdf_xml::Facts facts;  // holds what the tree's user data points at
+  read_tree(text, doc, facts);
   const XMLElement* root = doc.RootElement();
   if (!is_urdf(root, "robot"))
     fail("the document's root element is " + describe(root) + ", not <robot>");
@@ -769,7 +803,8 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     robot.Mlist.push_back(inverse(prev) * h);
     prev = h;
     arma::mat g(6, 6, arma::fill::zeros);
-    g.submat(0, 0, 2, 2) = 0.5 * (icom[i] + icom[i].t());
+    // Halved before the sum, so that entries near the largest double do not overflow.
+    g.submat(0, 0, 2, 2) = 0.5 * icom[i] + 0.5 * icom[i].t();
     g.submat(3, 3, 5, 5) = mass[i] * arma::mat33(arma::fill::eye);
     robot.Glist.push_back(g);
   }

@@ -45,8 +45,13 @@ void guarded(State& s, F&& f) {
 void XMLCALL on_start(void* user, const XML_Char* name, const XML_Char** atts) {
   State& s = *static_cast<State*>(user);
   guarded(s, [&] {
+    // With triplets on, a name is `local`, `uri SEP local` (a default namespace) or
+    // `uri SEP local SEP prefix`.
     const std::size_t element = s.facts.in_namespace.size();
-    s.facts.in_namespace.push_back(std::strchr(name, kSeparator) != nullptr ? 1 : 0);
+    const char* sep = std::strchr(name, kSeparator);
+    s.facts.in_namespace.push_back(sep != nullptr ? 1 : 0);
+    if (sep != nullptr && std::strchr(sep + 1, kSeparator) == nullptr)
+      s.facts.default_namespace.emplace_back(element, std::string(name, sep));
     const XML_Index at = XML_GetCurrentByteIndex(s.parser);
     const int count = XML_GetCurrentByteCount(s.parser);
     if (at < 0 || count <= 0) return;
@@ -94,6 +99,7 @@ Facts check(const std::string& text) {
   Facts facts;
   State s{parser.get(), text, facts};
   XML_SetUserData(s.parser, &s);
+  XML_SetReturnNSTriplet(s.parser, 1);
   XML_SetStartElementHandler(s.parser, on_start);
   XML_SetProcessingInstructionHandler(s.parser, on_instruction);
   XML_SetStartDoctypeDeclHandler(s.parser, on_doctype);

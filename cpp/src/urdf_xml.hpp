@@ -18,6 +18,8 @@ struct Facts {
   /// Per element: 1 if it is in a namespace (a prefix, or a default namespace declared
   /// with `xmlns="…"`), so not a URDF element.
   std::vector<unsigned char> in_namespace;
+  /// The elements in a default namespace (no prefix), with its URI, in order.
+  std::vector<std::pair<std::size_t, std::string>> default_namespace;
   /// The byte ranges [first, first + count) of the processing instructions (tinyxml2
   /// takes them only before the root element).
   std::vector<std::pair<std::size_t, std::size_t>> instructions;

@@ -106,8 +106,8 @@ TEST_CASE("RobotFromURDF: the inertia option strict / as_is on a chain body", "[
     const std::string link = on_tool ? "<link name=\"tool\"> (line 5)" : "<link name=\"arm\"> (line 4)";
     CHECK(error_of(text, kStrict) ==
           "RobotFromURDF: " + link +
-              ": inertia is not positive semi-definite (principal moments -3.530000e-08, "
-              "3.500000e-08, 9.090000e-08)");
+              ": inertia is not positive semi-definite (principal moments -3.53e-8, 3.5e-8, "
+              "9.09e-8)");
       const mr::Robot r = mr::RobotFromURDF(text, kAsIs);
     REQUIRE(r.dof() == 1);
     if (on_tool) {  // lumped with the arm's 1 kg, diag(0.01, 0.01, 0.01), at one point
@@ -120,6 +120,15 @@ TEST_CASE("RobotFromURDF: the inertia option strict / as_is on a chain body", "[
       CHECK(r.Glist.at(0)(2, 2) == 9.09e-8);
     }
   }
+  // Scale-safe: an inertia near the largest double is judged (and kept) as it is.
+  const std::string big = inertial("1", "1.7e308", "1.7e308", "1.7e308");
+  const mr::Robot heavy = mr::RobotFromURDF(antenna_robot(kGood, big, ""), kStrict);
+  CHECK(heavy.Glist.at(0)(0, 0) == 1.7e308);
+  CHECK(heavy.Glist.at(0)(2, 2) == 1.7e308);
+  CHECK(error_of(antenna_robot(kGood, inertial("1", "1.7e308", "1.7e308", "-1.7e308"), ""),
+                 kStrict) ==
+        "RobotFromURDF: <link name=\"arm\"> (line 4): inertia is not positive semi-definite "
+        "(principal moments -1.7e308, 1.7e308, 1.7e308)");
   // The triangle inequality is strict-only too.
   const std::string tri = antenna_robot(kGood, inertial("1", "1", "1", "3"), "");
   CHECK_THAT(error_of(tri, kStrict), Catch::Contains("<link name=\"arm\"> (line 4): inertia breaks the triangle inequality"));
@@ -322,11 +331,17 @@ TEST_CASE("RobotFromURDF accepts exactly the well-formed XML of XML 1.0 + Namesp
     CHECK(r.joints == want.joints);
     CHECK(arma::abs(r.Glist.at(0) - want.Glist.at(0)).max() == 0);
   }
-  // A namespaced element is not the root <robot>.
-  CHECK_THAT(error_of("<r:robot xmlns:r=\"urn:r\"><link name=\"a\"/></r:robot>"),
-             Catch::Contains("not <robot>"));
-  CHECK_THAT(error_of("<robot xmlns=\"urn:r\"><link name=\"a\"/></robot>"),
-             Catch::Contains("not <robot>"));
+  // A namespaced element is not the root <robot>; it is named with its prefix, or for a
+  // default namespace with the URI.
+  CHECK(error_of("<r:robot xmlns:r=\"urn:r\"><link name=\"a\"/></r:robot>") ==
+        "RobotFromURDF: the document's root element is <r:robot> (line 1), not <robot>");
+  CHECK(error_of("<robot xmlns=\"urn:r\" name=\"x\"><link name=\"a\"/></robot>") ==
+        "RobotFromURDF: the document's root element is <{urn:r}robot name=\"x\"> (line 1), "
+        "not <robot>");
+  CHECK(error_of(small_robot(" xmlns:g=\"urn:x\"",
+                             "<joint name=\"k\" type=\"fixed\"><parent link=\"b\"/><child "
+                             "link=\"a\"/><g:origin/><origin/><origin/></joint>\n")) ==
+        "RobotFromURDF: <joint name=\"k\"> (line 3): more than one <origin> (<origin> (line 3))");
   // A namespaced <link> is no link: the joint names an unknown one.
   CHECK_THAT(error_of(small_robot(" xmlns:g=\"urn:x\"", "<g:link name=\"c\"/>\n<joint name=\"k\" "
                                   "type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n")),
