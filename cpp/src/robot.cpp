@@ -577,7 +577,8 @@ Robot import(const std::string& text, const UrdfOptions& options) {
       if (l == nullptr) fail(describe(n) + ": attribute link missing");
       auto it = index.find(l);
       if (it == index.end())
-        fail(describe(n) + ": unknown link \"" + quote(l) + "\" in <" + tag + "> of " + describe(j.node));
+        fail(describe(n) + ": unknown link \"" + quote(l) + "\" in <" + tag + "> of " +
+             describe(j.node));
       return it->second;
     };
     j.parent = end("parent");
@@ -623,7 +624,8 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     Link& c = links[joints[k].child];
     if (c.parent >= 0)
       fail("link \"" + quote(c.name) + "\" has two parents: joints \"" +
-           quote(joints[c.parent].name) + "\" and \"" + quote(joints[k].name) + "\" (" + describe(joints[k].node) + ")");
+           quote(joints[c.parent].name) + "\" and \"" + quote(joints[k].name) + "\" (" +
+           describe(joints[k].node) + ")");
     c.parent = static_cast<int>(k);
     links[joints[k].parent].children.push_back(static_cast<int>(k));
   }
@@ -708,7 +710,8 @@ Robot import(const std::string& text, const UrdfOptions& options) {
            " joint on the chain from \"" + quote(links[base].name) + "\" to \"" +
            quote(links[tip].name) +
            "\" is not supported");
-    if (movable(j.kind) && j.mimic) fail(describe(j.node) + ": a mimic joint on the chain is not supported");
+    if (movable(j.kind) && j.mimic)
+      fail(describe(j.node) + ": a mimic joint on the chain is not supported");
   }
 
   // Home poses, chain bodies (0 = base body), the chain joints in path order.

@@ -198,7 +198,8 @@ TEST_CASE("RobotFromURDF: the element nesting limit is 64, as in the Rust import
   const std::string noise = repeat("<e/><e></e>", 1000) + "<!-- " + repeat("<x>", 1000) +
                             " --><y a=\"x>\" b='/>'><![CDATA[" + repeat("<x>", 1000) +
                             "]]></y>";
-  // (tinyxml2 takes a processing instruction only among the leading declarations.)
+  // (A processing instruction after the XML declaration; test_urdf_rules.cpp has them
+  // inside elements too.)
   CHECK(mr::RobotFromURDF(replace(replace(nested(63), "</robot>", noise + "</robot>"),
                                   "?>", "?><?pi <x> ?>"))
             .dof() == 1);

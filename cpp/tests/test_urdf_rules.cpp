@@ -24,7 +24,8 @@ const std::string kRulesDir = std::string(MR_SOURCE_DIR) + "/fixtures/robots/urd
 
 /// The message of the mr::invalid_value that RobotFromURDF(arg, options) throws ("" and a
 /// failed check if it throws nothing or something else).
-std::string error_of(const std::string& arg, const mr::UrdfOptions& options = {"", "", mr::InertiaCheck::strict}) {
+std::string error_of(const std::string& arg,
+                     const mr::UrdfOptions& options = {"", "", mr::InertiaCheck::strict}) {
   try {
     (void)mr::RobotFromURDF(arg, options);
   } catch (const mr::invalid_value& e) {
@@ -103,7 +104,8 @@ TEST_CASE("RobotFromURDF: the inertia option strict / as_is on a chain body", "[
     CAPTURE(on_tool);
     const std::string text =
         on_tool ? antenna_robot(kGood, kGood, kAntenna) : antenna_robot(kGood, kAntenna, "");
-    const std::string link = on_tool ? "<link name=\"tool\"> (line 5)" : "<link name=\"arm\"> (line 4)";
+    const std::string link =
+        on_tool ? "<link name=\"tool\"> (line 5)" : "<link name=\"arm\"> (line 4)";
     CHECK(error_of(text, kStrict) ==
           "RobotFromURDF: " + link +
               ": inertia is not positive semi-definite (principal moments -3.53e-8, 3.5e-8, "
@@ -131,7 +133,8 @@ TEST_CASE("RobotFromURDF: the inertia option strict / as_is on a chain body", "[
         "(principal moments -1.7e308, 1.7e308, 1.7e308)");
   // The triangle inequality is strict-only too.
   const std::string tri = antenna_robot(kGood, inertial("1", "1", "1", "3"), "");
-  CHECK_THAT(error_of(tri, kStrict), Catch::Contains("<link name=\"arm\"> (line 4): inertia breaks the triangle inequality"));
+  CHECK_THAT(error_of(tri, kStrict),
+             Catch::Contains("<link name=\"arm\"> (line 4): inertia breaks the triangle inequality"));
   CHECK(mr::RobotFromURDF(tri, kAsIs).dof() == 1);
   // A negative mass on a body is an error under both.
   for (const mr::UrdfOptions& o : {kStrict, kAsIs}) {
@@ -228,16 +231,19 @@ TEST_CASE("RobotFromURDF reads regular files of at most 64 MiB, and never blocks
   };
   const std::string latin = write("latin.urdf", "<robot name=\"\xC3(\"/>");
   CHECK(error_of(latin) == "RobotFromURDF: " + latin +
-                               " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from index 13)");
+                               " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from "
+                               "index 13)");
   const std::string cut3 = write("cut3.urdf", "<robot name=\"\xE2\x82(\"/>");
   CHECK(error_of(cut3) == "RobotFromURDF: " + cut3 +
-                              " is not UTF-8 text (invalid utf-8 sequence of 2 bytes from index 13)");
+                              " is not UTF-8 text (invalid utf-8 sequence of 2 bytes from "
+                              "index 13)");
   const std::string end = write("end.urdf", "<robot name=\"\xF0\x9F\x98");
   CHECK(error_of(end) == "RobotFromURDF: " + end +
                              " is not UTF-8 text (incomplete utf-8 byte sequence from index 13)");
   const std::string sur = write("surrogate.urdf", "<robot name=\"\xED\xA0\x80\"/>");
   CHECK(error_of(sur) == "RobotFromURDF: " + sur +
-                             " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from index 13)");
+                             " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from "
+                               "index 13)");
   // A path with a NUL byte in it (Rust's words).
   CHECK(error_of(std::string("one_dof") + '\0' + ".urdf") ==
         "RobotFromURDF: file name contained an unexpected NUL byte");

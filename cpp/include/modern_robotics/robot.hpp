@@ -1,6 +1,7 @@
 // Robots from URDF: mr::Robot and mr::RobotFromURDF (docs/SPEC.md §8), the URDF checked by
-// expat and read with tinyxml2. The same types and function as the header-only layer over the C ABI
-// (capi/cpp/include/modern_robotics/robot.hpp), so a program builds against either backend.
+// expat and read with tinyxml2. The same types and functions as the header-only layer over
+// the C ABI (capi/cpp/include/modern_robotics/robot.hpp), so a program builds against
+// either backend.
 #ifndef MODERN_ROBOTICS_ROBOT_HPP
 #define MODERN_ROBOTICS_ROBOT_HPP
 
