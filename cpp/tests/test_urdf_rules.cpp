@@ -282,6 +282,9 @@ TEST_CASE("RobotFromURDF accepts exactly the well-formed XML of XML 1.0 + Namesp
       {"two roots", ok + "<robot name=\"s\"/>\n", 7},
       {"NUL inside", small_robot(" extra=\"a" + nul + "b\"", ""), 2},
       {"text after a NUL", ok + nul + "junk", 7},
+      // A NUL before the first '<' does not hide it: the string is a document, not a path.
+      {"NUL first", nul + ok, 1},
+      {"U+FFFE", small_robot(" extra=\"\xEF\xBF\xBE\"", ""), 2},
       {"&#1;", small_robot(" extra=\"&#1;\"", ""), 2},
       {"control character U+0001", small_robot(" extra=\"\x01\"", ""), 2},
       {"lone continuation byte", small_robot(" extra=\"\x80\"", ""), 2},
