@@ -533,8 +533,16 @@ Robot import(const std::string& text, const UrdfOptions& options) {
   Robot robot;
   robot.name = root->Attribute("name") != nullptr ? root->Attribute("name") : "";
 
+  // Sized once (a count of the <link> and <joint> children): no rehash, no regrowth.
+  std::size_t n_links = 0, n_joints = 0;
+  for (const XMLElement* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    n_links += is_urdf(e, "link") ? 1 : 0;
+    n_joints += is_urdf(e, "joint") ? 1 : 0;
+  }
   std::vector<Link> links;
+  links.reserve(n_links);
   std::unordered_map<std::string, int> index;
+  index.reserve(n_links);
   for (const XMLElement* e = first_child(root, "link"); e != nullptr;
        e = next_sibling(e, "link")) {
     Link l;
@@ -550,7 +558,9 @@ Robot import(const std::string& text, const UrdfOptions& options) {
   if (links.empty()) fail(describe(root) + ": no <link>");
 
   std::vector<Joint> joints;
+  joints.reserve(n_joints);
   std::unordered_set<std::string> joint_names;
+  joint_names.reserve(n_joints);
   for (const XMLElement* e = first_child(root, "joint"); e != nullptr;
        e = next_sibling(e, "joint")) {
     Joint j;
