@@ -31,12 +31,13 @@ struct State {
   bool out_of_memory = false;
 };
 
-/// Stops the parse when a handler cannot allocate (no exception may cross expat's C frames).
+/// Stops the parse when a handler cannot allocate (std::bad_alloc, or std::length_error
+/// from a string past its maximum size): no exception may cross expat's C frames.
 template <class F>
 void guarded(State& s, F&& f) {
   try {
     f();
-  } catch (const std::bad_alloc&) {
+  } catch (...) {
     s.out_of_memory = true;
     XML_StopParser(s.parser, XML_FALSE);
   }
