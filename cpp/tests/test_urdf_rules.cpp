@@ -24,7 +24,8 @@ const std::string kRulesDir = std::string(MR_SOURCE_DIR) + "/fixtures/robots/urd
 
 /// The message of the mr::invalid_value that RobotFromURDF(arg, options) throws ("" and a
 /// failed check if it throws nothing or something else).
-std::string error_of(const std::string& arg, const mr::UrdfOptions& options = {"", "", mr::InertiaCheck::strict}) {
+std::string error_of(const std::string& arg,
+                     const mr::UrdfOptions& options = {"", "", mr::InertiaCheck::strict}) {
   try {
     (void)mr::RobotFromURDF(arg, options);
   } catch (const mr::invalid_value& e) {
@@ -103,11 +104,12 @@ TEST_CASE("RobotFromURDF: the inertia option strict / as_is on a chain body", "[
     CAPTURE(on_tool);
     const std::string text =
         on_tool ? antenna_robot(kGood, kGood, kAntenna) : antenna_robot(kGood, kAntenna, "");
-    const std::string link = on_tool ? "<link name=\"tool\"> (line 5)" : "<link name=\"arm\"> (line 4)";
+    const std::string link =
+        on_tool ? "<link name=\"tool\"> (line 5)" : "<link name=\"arm\"> (line 4)";
     CHECK(error_of(text, kStrict) ==
           "RobotFromURDF: " + link +
-              ": inertia is not positive semi-definite (principal moments -3.530000e-08, "
-              "3.500000e-08, 9.090000e-08)");
+              ": inertia is not positive semi-definite (principal moments -3.53e-8, 3.5e-8, "
+              "9.09e-8)");
       const mr::Robot r = mr::RobotFromURDF(text, kAsIs);
     REQUIRE(r.dof() == 1);
     if (on_tool) {  // lumped with the arm's 1 kg, diag(0.01, 0.01, 0.01), at one point
@@ -120,9 +122,19 @@ TEST_CASE("RobotFromURDF: the inertia option strict / as_is on a chain body", "[
       CHECK(r.Glist.at(0)(2, 2) == 9.09e-8);
     }
   }
+  // Scale-safe: an inertia near the largest double is judged (and kept) as it is.
+  const std::string big = inertial("1", "1.7e308", "1.7e308", "1.7e308");
+  const mr::Robot heavy = mr::RobotFromURDF(antenna_robot(kGood, big, ""), kStrict);
+  CHECK(heavy.Glist.at(0)(0, 0) == 1.7e308);
+  CHECK(heavy.Glist.at(0)(2, 2) == 1.7e308);
+  CHECK(error_of(antenna_robot(kGood, inertial("1", "1.7e308", "1.7e308", "-1.7e308"), ""),
+                 kStrict) ==
+        "RobotFromURDF: <link name=\"arm\"> (line 4): inertia is not positive semi-definite "
+        "(principal moments -1.7e308, 1.7e308, 1.7e308)");
   // The triangle inequality is strict-only too.
   const std::string tri = antenna_robot(kGood, inertial("1", "1", "1", "3"), "");
-  CHECK_THAT(error_of(tri, kStrict), Catch::Contains("<link name=\"arm\"> (line 4): inertia breaks the triangle inequality"));
+  CHECK_THAT(error_of(tri, kStrict),
+             Catch::Contains("<link name=\"arm\"> (line 4): inertia breaks the triangle inequality"));
   CHECK(mr::RobotFromURDF(tri, kAsIs).dof() == 1);
   // A negative mass on a body is an error under both.
   for (const mr::UrdfOptions& o : {kStrict, kAsIs}) {
@@ -219,16 +231,19 @@ TEST_CASE("RobotFromURDF reads regular files of at most 64 MiB, and never blocks
   };
   const std::string latin = write("latin.urdf", "<robot name=\"\xC3(\"/>");
   CHECK(error_of(latin) == "RobotFromURDF: " + latin +
-                               " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from index 13)");
+                               " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from "
+                               "index 13)");
   const std::string cut3 = write("cut3.urdf", "<robot name=\"\xE2\x82(\"/>");
   CHECK(error_of(cut3) == "RobotFromURDF: " + cut3 +
-                              " is not UTF-8 text (invalid utf-8 sequence of 2 bytes from index 13)");
+                              " is not UTF-8 text (invalid utf-8 sequence of 2 bytes from "
+                              "index 13)");
   const std::string end = write("end.urdf", "<robot name=\"\xF0\x9F\x98");
   CHECK(error_of(end) == "RobotFromURDF: " + end +
                              " is not UTF-8 text (incomplete utf-8 byte sequence from index 13)");
   const std::string sur = write("surrogate.urdf", "<robot name=\"\xED\xA0\x80\"/>");
   CHECK(error_of(sur) == "RobotFromURDF: " + sur +
-                             " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from index 13)");
+                             " is not UTF-8 text (invalid utf-8 sequence of 1 bytes from "
+                               "index 13)");
   // A path with a NUL byte in it (Rust's words).
   CHECK(error_of(std::string("one_dof") + '\0' + ".urdf") ==
         "RobotFromURDF: file name contained an unexpected NUL byte");
@@ -267,6 +282,9 @@ TEST_CASE("RobotFromURDF accepts exactly the well-formed XML of XML 1.0 + Namesp
       {"two roots", ok + "<robot name=\"s\"/>\n", 7},
       {"NUL inside", small_robot(" extra=\"a" + nul + "b\"", ""), 2},
       {"text after a NUL", ok + nul + "junk", 7},
+      // A NUL before the first '<' does not hide it: the string is a document, not a path.
+      {"NUL first", nul + ok, 1},
+      {"U+FFFE", small_robot(" extra=\"\xEF\xBF\xBE\"", ""), 2},
       {"&#1;", small_robot(" extra=\"&#1;\"", ""), 2},
       {"control character U+0001", small_robot(" extra=\"\x01\"", ""), 2},
       {"lone continuation byte", small_robot(" extra=\"\x80\"", ""), 2},
@@ -322,11 +340,17 @@ TEST_CASE("RobotFromURDF accepts exactly the well-formed XML of XML 1.0 + Namesp
     CHECK(r.joints == want.joints);
     CHECK(arma::abs(r.Glist.at(0) - want.Glist.at(0)).max() == 0);
   }
-  // A namespaced element is not the root <robot>.
-  CHECK_THAT(error_of("<r:robot xmlns:r=\"urn:r\"><link name=\"a\"/></r:robot>"),
-             Catch::Contains("not <robot>"));
-  CHECK_THAT(error_of("<robot xmlns=\"urn:r\"><link name=\"a\"/></robot>"),
-             Catch::Contains("not <robot>"));
+  // A namespaced element is not the root <robot>; it is named with its prefix, or for a
+  // default namespace with the URI.
+  CHECK(error_of("<r:robot xmlns:r=\"urn:r\"><link name=\"a\"/></r:robot>") ==
+        "RobotFromURDF: the document's root element is <r:robot> (line 1), not <robot>");
+  CHECK(error_of("<robot xmlns=\"urn:r\" name=\"x\"><link name=\"a\"/></robot>") ==
+        "RobotFromURDF: the document's root element is <{urn:r}robot name=\"x\"> (line 1), "
+        "not <robot>");
+  CHECK(error_of(small_robot(" xmlns:g=\"urn:x\"",
+                             "<joint name=\"k\" type=\"fixed\"><parent link=\"b\"/><child "
+                             "link=\"a\"/><g:origin/><origin/><origin/></joint>\n")) ==
+        "RobotFromURDF: <joint name=\"k\"> (line 3): more than one <origin> (<origin> (line 3))");
   // A namespaced <link> is no link: the joint names an unknown one.
   CHECK_THAT(error_of(small_robot(" xmlns:g=\"urn:x\"", "<g:link name=\"c\"/>\n<joint name=\"k\" "
                                   "type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n")),
@@ -342,12 +366,18 @@ TEST_CASE("RobotFromURDF: the attribute values are XML's (normalised), numbers p
     REQUIRE(at != std::string::npos);
     return t.replace(at, 17, "<mass value=\"" + v + "\"/>");
   };
-  for (const char* v : {" 2", "2\t", "\n2\r\n", "&#9;2&#10;", "&#13;2 ", "2.", "+2", "2e0"}) {
+  for (const char* v : {" 2", "2\t", "\n2\r\n", "&#9;2&#10;", "&#13;2 ", "2.", "+2", "2e0",
+                        "2.e0", "+.2e1", "20000e-4"}) {
     CAPTURE(v);
     CHECK(mr::RobotFromURDF(mass(v)).Glist.at(0)(3, 3) == 2);
   }
+  // Below the smallest subnormal is 0 (as Rust reads it); beyond the largest double is not
+  // a finite number.
+  CHECK(mr::RobotFromURDF(mass("1e-400")).Glist.at(0)(3, 3) == 0);
+  CHECK(mr::RobotFromURDF(mass("5e-324")).Glist.at(0)(3, 3) == 5e-324);
   for (const char* v : {"\xC2\xA0" "2", "2\xC2\xA0", "\xE2\x80\x87" "2", "2\xE2\x80\x87",
-                        "0x2", "inf", "nan", "2 2", "", "two"}) {
+                        "0x2", "inf", "nan", "2 2", "", "two", "1e400", "-infinity", "+-2",
+                        ".", "2e", "0x1p3", "nan(1)", "1,5"}) {
     CAPTURE(v);
     CHECK(error_of(mass(v)) == "RobotFromURDF: <mass> (line 4): attribute value=\"" +
                                    std::string(v) + "\" is not a finite number");
