@@ -45,6 +45,9 @@ class Inputs {
     return *it;
   }
 
+  /// Whether the case has an input called `name` (for optional inputs).
+  bool has(const std::string& name) const { return map_.find(name) != map_.end(); }
+
   /// One number (NaN/Infinity strings allowed); a list in its place is a dimension mismatch.
   static double leaf(const std::string& name, const json& v) {
     if (v.is_array()) dim("input " + name + ": a list where a number belongs");

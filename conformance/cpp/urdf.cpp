@@ -39,7 +39,7 @@ mr::Robot load(const Inputs& in) {
   mr::UrdfOptions options;
   options.base = opt_string(in, "base");
   options.tip = opt_string(in, "tip");
-  const std::string inertia = opt_string(in, "inertia");
+  const std::string inertia = in.has("inertia") ? opt_string(in, "inertia") : "";
   if (inertia == "as_is")
     options.inertia = mr::InertiaCheck::as_is;
   else if (!inertia.empty() && inertia != "strict")
