@@ -374,7 +374,10 @@ void ik_mode(Src& in) {
   int s = mr_ik_solver_new(form, m.data(), screws.data(), 6, n, lower.data(), n, upper.data(), n,
                            &o, &solver);
   check_status(s, "mr_ik_solver_new");
-  if (tracing()) std::fprintf(stderr, "ik new: %s %s\n", mr_status_str(s), s ? mr_last_error() : "");
+  if (tracing())
+    std::fprintf(stderr, "ik new: %s %s (n %zu, max_time_s %g, max_iterations %llu, tolerance %g)\n",
+                 mr_status_str(s), s ? mr_last_error() : "", n, o.max_time_s,
+                 (unsigned long long)o.max_iterations, o.tolerance);
   if (s == MR_STATUS_OK) {
     size_t dof = 99;
     check_status(mr_ik_solver_dof(solver, &dof), "mr_ik_solver_dof");
@@ -435,7 +438,10 @@ void ik_mode(Src& in) {
                  s ? mr_last_error() : "", int(res.success), (unsigned long long)res.iterations);
   if (s == MR_STATUS_OK) {
     for (size_t j = 0; j < n; ++j)
-      if (!(theta[j] >= lower[j] && theta[j] <= upper[j])) fail("IK answer outside the limits");
+      if (!(theta[j] >= lower[j] && theta[j] <= upper[j]))
+        fail("IK answer outside the limits",
+             "joint " + std::to_string(j) + ": " + std::to_string(theta[j]) + " not in [" +
+                 std::to_string(lower[j]) + ", " + std::to_string(upper[j]) + "]");
     if (theta[n] != kSentinel) fail("mr_ik_solve wrote past n");
     if (res.iterations > o.max_iterations) fail("more iterations than the cap");
   } else {

@@ -419,7 +419,10 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
                                                    : 0.0);
   const auto deadline = start + std::chrono::duration_cast<clock::duration>(budget);
   std::uint64_t rng = options_.seed;
+  // The first pose evaluated (the guess) is the best so far whatever its cost: a chain whose
+  // every pose overflows (cost +∞) still returns a θ within the limits, never a stale one.
   double best_cost = std::numeric_limits<double>::infinity();
+  bool have_best = false;
   IkReport report;
   report.error.fill(std::numeric_limits<double>::quiet_NaN());
   std::size_t iterations = 0, restarts = 0;
@@ -432,7 +435,8 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
     while (true) {
       double err[6];
       local_error(rd, pd, cur.r, cur.p, err);
-      if (cur.cost < best_cost || std::isnan(best_cost)) {
+      if (!have_best || cur.cost < best_cost || std::isnan(best_cost)) {
+        have_best = true;
         best_cost = cur.cost;
         std::copy(err, err + 6, report.error.begin());
         best_ = theta_;
@@ -451,7 +455,13 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
         out_of_budget = true;
         break;
       }
-      if (stall >= kStallSteps || steps >= kAttemptSteps || !std::isfinite(cur.cost)) break;
+      if (!std::isfinite(cur.cost)) {
+        // No step can start from a pose whose error overflows: the evaluation counts as a
+        // step, so the iteration cap bounds even a chain whose every pose overflows.
+        ++iterations;
+        break;
+      }
+      if (stall >= kStallSteps || steps >= kAttemptSteps) break;
       ++iterations;
       ++steps;
       const double lambda = mu * (cur.cost + kDampingBias);

@@ -98,3 +98,23 @@ TEST_CASE("IkSolver: a budget of one day with an iteration cap iterates", "[ik][
     CHECK(arma::abs(mr::FKinSpace(c.M, c.S, theta) - T).max() < 1e-5);
   }
 }
+
+TEST_CASE("IkSolver: a target whose error overflows returns the guess within the limits",
+          "[ik]") {
+  // Found by fuzz_robot: M and the target 2e308 apart (both finite), so every pose's error
+  // overflows and its cost is +inf. The first pose must still be the answer, and the
+  // iteration cap must end the search (restarts from such poses used to go on for ever).
+  arma::mat M(4, 4, arma::fill::eye), T(4, 4, arma::fill::eye);
+  M(0, 3) = 1e308;
+  T(0, 3) = -1e308;
+  const arma::mat S = {{0}, {0}, {1}, {0}, {0}, {0}};
+  mr::IkOptions o;
+  o.max_time_s.reset();
+  o.max_iterations = 50;
+  mr::IkSolver solver(mr::IkForm::Space, M, S, arma::vec{0.9375}, arma::vec{0.9375}, o);
+  arma::vec theta = {5.0};
+  const mr::IkReport r = solver.solve(T, arma::vec{0.9375}, theta);
+  CHECK_FALSE(r.success);
+  CHECK(r.iterations <= 50);
+  CHECK(theta(0) == 0.9375);
+}

@@ -689,7 +689,11 @@ impl IkSolver {
         let mut rng = SplitMix64(self.options.seed);
 
         self.theta.copy_from_slice(guess);
+        // The first pose evaluated (the guess) is the best so far whatever its cost: a chain
+        // whose every pose overflows (cost +∞) still returns a θ within the limits, never
+        // the previous call's.
         let mut best_cost = f64::INFINITY;
+        let mut have_best = false;
         let mut best_err = [f64::NAN; 6];
         let mut iterations = 0usize;
         let mut restarts = 0usize;
@@ -701,7 +705,8 @@ impl IkSolver {
             let mut steps = 0usize;
             loop {
                 let err = local_error(&rd, &pd, &cur.r, &cur.p);
-                if cur.cost < best_cost || best_cost.is_nan() {
+                if !have_best || cur.cost < best_cost || best_cost.is_nan() {
+                    have_best = true;
                     best_cost = cur.cost;
                     best_err = err;
                     self.best.copy_from_slice(&self.theta);
@@ -723,7 +728,14 @@ impl IkSolver {
                 if iterations & (IK_STOP_POLL_STEPS - 1) == 0 && stop() {
                     return None;
                 }
-                if stall >= STALL_STEPS || steps >= ATTEMPT_STEPS || !cur.cost.is_finite() {
+                if !cur.cost.is_finite() {
+                    // No step can start from a pose whose error overflows: the evaluation
+                    // counts as a step, so the iteration cap bounds even a chain whose every
+                    // pose overflows (without it, restarts would go on for ever).
+                    iterations += 1;
+                    break;
+                }
+                if stall >= STALL_STEPS || steps >= ATTEMPT_STEPS {
                     break;
                 }
                 iterations += 1;

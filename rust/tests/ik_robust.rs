@@ -343,6 +343,24 @@ fn bad_input_is_an_error_and_writes_nothing() {
 }
 
 #[test]
+fn a_target_whose_error_overflows_returns_the_guess_within_the_limits() {
+    // Found by fuzz_robot: M and the target 2e308 apart (both finite), so every pose's error
+    // overflows and its cost is +∞. No pose beats the first, which must still be the answer:
+    // θ stays within the limits (here pinned at 0.9375) instead of the solver's stale buffer.
+    let mut m = Matrix4::identity();
+    m[(0, 3)] = 1e308;
+    let mut t = Matrix4::identity();
+    t[(0, 3)] = -1e308;
+    let s = DMatrix::from_column_slice(6, 1, &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    let mut solver =
+        IkSolver::new(IkForm::Space, &m, &s, &[0.9375], &[0.9375], capped(50)).unwrap();
+    let mut theta = vec![5.0];
+    let r = solver.solve(&t, &[0.9375], &mut theta).unwrap();
+    assert!(!r.success);
+    assert_eq!(theta, vec![0.9375], "{r:?}");
+}
+
+#[test]
 fn an_axis_whose_v_over_omega_overflows_is_solved_like_a_prismatic_one() {
     // Joint 2 is (0, 0, 1e-310, 1, 0, 0): ‖ω‖ is subnormal, so v/‖ω‖ overflows, and its
     // exponential is (far below the tolerance) a slide along x. The target comes from the
