@@ -107,7 +107,8 @@ TEST_CASE("IkSolver: a target whose error overflows returns the guess within the
   arma::mat M(4, 4, arma::fill::eye), T(4, 4, arma::fill::eye);
   M(0, 3) = 1e308;
   T(0, 3) = -1e308;
-  const arma::mat S = {{0}, {0}, {1}, {0}, {0}, {0}};
+  arma::mat S(6, 1, arma::fill::zeros);
+  S(2, 0) = 1.0;
   mr::IkOptions o;
   o.max_time_s.reset();
   o.max_iterations = 50;
