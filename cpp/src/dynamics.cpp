@@ -207,8 +207,13 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
   arma::vec theta = thetalist;
   arma::vec dtheta = dthetalist;
   arma::vec ddtheta(n);
-  thetamat.row(0) = theta.t();
-  dthetamat.row(0) = dtheta.t();
+  // Rows are copied element by element: for n = 0 Armadillo's row view of an empty matrix
+  // would bind a reference to its null storage (undefined behaviour, found by fuzz_diff).
+  const auto store = [n](arma::mat& out, uword row, const arma::vec& v) {
+    for (uword i = 0; i < n; ++i) out(row, i) = v[i];
+  };
+  store(thetamat, 0, theta);
+  store(dthetamat, 0, dtheta);
   const double h = 1.0 * dt / intRes;
   for (uword k = 0; k + 1 < N; ++k) {
     for (int j = 0; j < intRes; ++j) {
@@ -220,8 +225,8 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
         dtheta[i] += h * ddtheta[i];
       }
     }
-    thetamat.row(k + 1) = theta.t();
-    dthetamat.row(k + 1) = dtheta.t();
+    store(thetamat, k + 1, theta);
+    store(dthetamat, k + 1, dtheta);
   }
   return {thetamat, dthetamat};
 }
