@@ -9,10 +9,9 @@
 //! `MR_STATUS_OK`; a target that is not reached within the budget is not an error (the
 //! result's `success` is false and θ is the best joint vector found, within the limits).
 
-use modern_robotics::ik_robust::IK_MAX_TIME;
+use modern_robotics::ik_robust::ik_max_time_from_secs;
 use modern_robotics::{Error, IkForm, IkOptions, IkReport, IkSolver, IkTolerance};
 use std::os::raw::{c_uint, c_ulonglong};
-use std::time::Duration;
 
 use crate::boundary::{call, mr_status, Fail};
 use crate::buffers::{dmat, dvec, mat4, Out, Scalar};
@@ -116,10 +115,8 @@ fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail>
     // The bound is checked on the double, before any conversion, so nothing here panics.
     let max_time = if o.max_time_s == 0.0 {
         None
-    } else if o.max_time_s > 0.0 && o.max_time_s <= IK_MAX_TIME.as_secs_f64() {
-        Duration::try_from_secs_f64(o.max_time_s).ok()
     } else {
-        None
+        ik_max_time_from_secs(o.max_time_s)
     };
     if o.max_time_s != 0.0 && max_time.is_none() {
         return Err(bad(format!(

@@ -18,7 +18,7 @@
 
 #![allow(non_snake_case)]
 
-use modern_robotics::ik_robust::IK_MAX_TIME;
+use modern_robotics::ik_robust::ik_max_time_from_secs;
 use modern_robotics::{IkForm, IkOptions, IkReport, IkSolver, IkTolerance, Robot};
 use nalgebra::{DMatrix, Matrix4};
 use numpy::ndarray::Array2;
@@ -29,7 +29,7 @@ use pyo3::types::{PyDict, PyString, PyTuple};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Mutex;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use crate::convert::{array, count, dmat, mat4, new_array, peek, peek_len, scalar, try_buffer};
 use crate::errors::{dimension_mismatch, fmt_g, invalid_argument, to_py};
@@ -149,12 +149,7 @@ fn parse_options(
             let s = max_time_arg(&v, function)?;
             // Checked on the double before any conversion: in (0, one day], so the
             // Duration and the solver's deadline are representable (nothing panics).
-            let d = if s > 0.0 && s <= IK_MAX_TIME.as_secs_f64() {
-                Duration::try_from_secs_f64(s).ok()
-            } else {
-                None
-            };
-            match d {
+            match ik_max_time_from_secs(s) {
                 Some(d) => Some(d),
                 None => {
                     return Err(invalid_argument(format!(

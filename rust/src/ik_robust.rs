@@ -72,6 +72,19 @@ const _: () = assert!(IK_STOP_POLL_STEPS.is_power_of_two());
 /// nanosecond clock overflows past about 9.2e9 s), so no budget ends a solve at once.
 pub const IK_MAX_TIME: Duration = Duration::from_secs(86_400);
 
+/// A time budget given in seconds as a double (the C ABI's `max_time_s`, Python's
+/// `max_time`) as the solver's `Duration`: `Some` for a number in `(0, 86 400]`, `None` for
+/// anything else (NaN, ±∞, ≤ 0, more than [`IK_MAX_TIME`]). A positive budget below one
+/// nanosecond, which a `Duration` rounds to zero, is one nanosecond: every positive budget
+/// stays a (tiny) budget, as it is in the C++ backend, never an error in one surface only.
+pub fn ik_max_time_from_secs(seconds: f64) -> Option<Duration> {
+    if seconds > 0.0 && seconds <= IK_MAX_TIME.as_secs_f64() {
+        Some(Duration::from_secs_f64(seconds).max(Duration::from_nanos(1)))
+    } else {
+        None
+    }
+}
+
 /// Whether the screw axes are given in the space frame (`Slist`, Eq. 4.14) or the
 /// end-effector frame (`Blist`, Eq. 4.16).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -343,6 +343,20 @@ fn bad_input_is_an_error_and_writes_nothing() {
 }
 
 #[test]
+fn a_budget_in_seconds_is_a_duration_of_at_least_a_nanosecond() {
+    use modern_robotics::ik_robust::ik_max_time_from_secs as budget;
+    // Found by fuzz_robot_diff: 5e-324 s was "0 s" (an error) through the C ABI and a
+    // budget in the C++ backend.
+    assert_eq!(budget(5e-324), Some(Duration::from_nanos(1)));
+    assert_eq!(budget(1e-10), Some(Duration::from_nanos(1)));
+    assert_eq!(budget(0.005), Some(Duration::from_millis(5)));
+    assert_eq!(budget(86_400.0), Some(Duration::from_secs(86_400)));
+    for bad in [0.0, -0.0, -1.0, 86_400.000_001, f64::NAN, f64::INFINITY, 1e19, 1e300] {
+        assert_eq!(budget(bad), None, "{bad}");
+    }
+}
+
+#[test]
 fn a_target_whose_error_overflows_returns_the_guess_within_the_limits() {
     // Found by fuzz_robot: M and the target 2e308 apart (both finite), so every pose's error
     // overflows and its cost is +∞. No pose beats the first, which must still be the answer:
