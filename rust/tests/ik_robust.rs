@@ -351,7 +351,16 @@ fn a_budget_in_seconds_is_a_duration_of_at_least_a_nanosecond() {
     assert_eq!(budget(1e-10), Some(Duration::from_nanos(1)));
     assert_eq!(budget(0.005), Some(Duration::from_millis(5)));
     assert_eq!(budget(86_400.0), Some(Duration::from_secs(86_400)));
-    for bad in [0.0, -0.0, -1.0, 86_400.000_001, f64::NAN, f64::INFINITY, 1e19, 1e300] {
+    for bad in [
+        0.0,
+        -0.0,
+        -1.0,
+        86_400.000_001,
+        f64::NAN,
+        f64::INFINITY,
+        1e19,
+        1e300,
+    ] {
         assert_eq!(budget(bad), None, "{bad}");
     }
 }

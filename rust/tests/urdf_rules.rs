@@ -330,6 +330,12 @@ fn one_xml_grammar() {
         ("DOCTYPE inside an element", with("<!DOCTYPE robot>")),
         ("undeclared prefix", with("<x:link name=\"c\"/>")),
         ("undeclared attribute prefix", with("<gazebo x:a=\"1\"/>")),
+        // Found by fuzz_robot_diff: roxmltree takes `xml<j` as a target.
+        (
+            "a processing instruction's target that is not a name",
+            format!("<?xml<j version=\"1.0\"?>{}", with("")),
+        ),
+        ("a processing instruction without a target", with("<?   ?>")),
     ];
     for (what, doc) in bad {
         let msg = rejected(doc);
@@ -527,7 +533,9 @@ fn fixture_robots() -> Vec<Robot> {
             continue;
         }
         let text = std::fs::read_to_string(&path).unwrap();
-        match Robot::from_urdf(&text, None, None) {
+        // As is: the fixtures hold a robot whose CAD inertias only that option loads.
+        let as_is = UrdfOptions::new().inertia(InertiaCheck::AsIs);
+        match Robot::from_urdf_with(&text, &as_is) {
             Ok(r) => out.push(r),
             Err(e) => {
                 // Several leaves: one robot per leaf named in the message.

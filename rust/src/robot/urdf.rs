@@ -721,6 +721,22 @@ fn motion(kind: Kind, axis: &Vector3<f64>, q: f64) -> Matrix4<f64> {
     }
 }
 
+/// Whether `name` (UTF-8 bytes) is an XML name: a letter, `_` or `:` first, then letters,
+/// digits, `.`, `-`, `_`, `:`; every non-ASCII character is taken as a letter (XML 1.0's
+/// name ranges cover nearly all of them).
+fn is_xml_name(name: &[u8]) -> bool {
+    let start = |c: u8| c.is_ascii_alphabetic() || c == b'_' || c == b':' || c >= 0x80;
+    match name.split_first() {
+        Some((&first, rest)) => {
+            start(first)
+                && rest
+                    .iter()
+                    .all(|&c| start(c) || c.is_ascii_digit() || c == b'.' || c == b'-')
+        }
+        None => false,
+    }
+}
+
 /// Rejects a document nested deeper than [`URDF_MAX_DEPTH`], in one pass over the bytes
 /// without recursion, before roxmltree (which recurses once per level) parses it.
 ///
@@ -748,6 +764,18 @@ fn check_depth(text: &str) -> Result<()> {
         } else if rest.starts_with(b"<![CDATA[") {
             find(start + 9, b"]]>").map(|e| e + 3)
         } else if rest.starts_with(b"<?") {
+            // roxmltree takes any target up to white space (`<?xml<j …?>`); XML wants a
+            // name there, as expat (the C++ importer's checker) does.
+            let target = rest[2..]
+                .iter()
+                .position(|&c| matches!(c, b' ' | b'\t' | b'\r' | b'\n') || c == b'?')
+                .map_or(&rest[2..], |t| &rest[2..2 + t]);
+            if !is_xml_name(target) {
+                let line = 1 + b[..start].iter().filter(|&&c| c == b'\n').count();
+                return Err(err(format!(
+                    "not XML (line {line}): a processing instruction's target must be a name"
+                )));
+            }
             find(start + 2, b"?>").map(|e| e + 2)
         } else if rest.starts_with(b"<!") {
             // Outside comments, CDATA, processing instructions and attribute values (all
