@@ -9,6 +9,7 @@
 //! `MR_STATUS_OK`; a target that is not reached within the budget is not an error (the
 //! result's `success` is false and θ is the best joint vector found, within the limits).
 
+use modern_robotics::fmt_g;
 use modern_robotics::ik_robust::ik_max_time_from_secs;
 use modern_robotics::{Error, IkForm, IkOptions, IkReport, IkSolver, IkTolerance};
 use std::os::raw::{c_uint, c_ulonglong};
@@ -131,44 +132,6 @@ fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail>
             .then(|| usize::try_from(o.max_iterations).unwrap_or(usize::MAX)),
         seed: o.seed,
     })
-}
-
-/// A number as C's `%g` prints it (six significant digits), for messages.
-fn fmt_g(x: f64) -> String {
-    if !x.is_finite() {
-        return if x.is_nan() {
-            "nan".into()
-        } else if x > 0.0 {
-            "inf".into()
-        } else {
-            "-inf".into()
-        };
-    }
-    if x == 0.0 {
-        return if x.is_sign_negative() { "-0" } else { "0" }.into();
-    }
-    let trim = |s: String| -> String {
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_owned()
-        } else {
-            s
-        }
-    };
-    // Round to six significant digits first: the exponent may move (9.999999 → 10).
-    let sci = format!("{x:.5e}");
-    let (mant, e) = sci.split_once('e').expect("exponent");
-    let e: i32 = e.parse().expect("integer exponent");
-    if (-4..6).contains(&e) {
-        let decimals = (5 - e).max(0) as usize;
-        trim(format!("{x:.decimals$}"))
-    } else {
-        format!(
-            "{}e{}{:02}",
-            trim(mant.to_owned()),
-            if e < 0 { '-' } else { '+' },
-            e.abs()
-        )
-    }
 }
 
 /// Fills `options_out` with the defaults: components within 1e-5, a 5 ms budget, no

@@ -59,43 +59,8 @@ pub fn to_py(e: modern_robotics::Error) -> PyErr {
     }
 }
 
-/// A number as C's `%g` prints it (six significant digits), for messages.
-pub fn fmt_g(x: f64) -> String {
-    if !x.is_finite() {
-        return if x.is_nan() {
-            "nan".into()
-        } else if x > 0.0 {
-            "inf".into()
-        } else {
-            "-inf".into()
-        };
-    }
-    if x == 0.0 {
-        return if x.is_sign_negative() { "-0" } else { "0" }.into();
-    }
-    let trim = |s: String| -> String {
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_owned()
-        } else {
-            s
-        }
-    };
-    // Round to six significant digits first: the exponent may move (9.999999 → 10).
-    let sci = format!("{x:.5e}");
-    let (mant, e) = sci.split_once('e').expect("exponent");
-    let e: i32 = e.parse().expect("integer exponent");
-    if (-4..6).contains(&e) {
-        let decimals = (5 - e).max(0) as usize;
-        trim(format!("{x:.decimals$}"))
-    } else {
-        format!(
-            "{}e{}{:02}",
-            trim(mant.to_owned()),
-            if e < 0 { '-' } else { '+' },
-            e.abs()
-        )
-    }
-}
+/// A number as C's `%g` prints it (six significant digits), for messages: the crate's.
+pub use modern_robotics::fmt_g;
 
 #[cfg(test)]
 mod tests {

@@ -13,7 +13,7 @@ pub(crate) const MAX_INT_RES: usize = 1_000_000;
 /// `x` as C's `printf("%g", x)` prints it: 6 significant digits, trailing zeros dropped,
 /// the exponent form `1e-300` / `1e+06` when the decimal exponent is below −4 or at least 6;
 /// `nan`, `inf`, `-inf`.
-pub(crate) fn fmt_g(x: f64) -> String {
+pub fn fmt_g(x: f64) -> String {
     if x.is_nan() {
         return "nan".into();
     }

@@ -197,6 +197,9 @@ pub use control::textbook::*;
 pub use dynamics::textbook::*;
 pub use trajectory::textbook::*;
 
+/// Numbers in messages, as C's `%g` prints them (docs/SPEC.md §6 rule 8): one formatter
+/// for the crate, the C ABI and the Python package.
+pub use checks::fmt_g;
 pub use robot::{
     read_urdf_file, InertiaCheck, JointType, Robot, UrdfOptions, URDF_MAX_DEPTH,
     URDF_MAX_FILE_BYTES,
