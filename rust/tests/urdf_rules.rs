@@ -336,6 +336,13 @@ fn one_xml_grammar() {
             format!("<?xml<j version=\"1.0\"?>{}", with("")),
         ),
         ("a processing instruction without a target", with("<?   ?>")),
+        // Found by fuzz_robot_diff: roxmltree reads names that are not qualified names.
+        (
+            "an attribute name with a colon first",
+            with("<gazebo :rpy=\"0 0 0\"/>"),
+        ),
+        ("an element name with a colon last", with("<gazebo:/>")),
+        ("a name with two colons", with("<a:b:c xmlns:a=\"urn:a\"/>")),
     ];
     for (what, doc) in bad {
         let msg = rejected(doc);

@@ -737,14 +737,28 @@ fn is_xml_name(name: &[u8]) -> bool {
     }
 }
 
+/// Whether `name` is a qualified name of Namespaces in XML 1.0: an XML name with at most one
+/// colon, neither first nor last.
+fn is_qname(name: &[u8]) -> bool {
+    let mut parts = name.split(|&c| c == b':');
+    let ok = |p: &[u8]| is_xml_name(p) && !p.contains(&b':');
+    match (parts.next(), parts.next(), parts.next()) {
+        (Some(a), None, _) => ok(a),
+        (Some(a), Some(b), None) => ok(a) && ok(b),
+        _ => false,
+    }
+}
+
 /// Rejects a document nested deeper than [`URDF_MAX_DEPTH`], in one pass over the bytes
 /// without recursion, before roxmltree (which recurses once per level) parses it.
 ///
 /// It tracks only what can change the depth: start tags (`<a …>` +1, `<a …/>` 0, quoted
 /// attribute values skipped), end tags (−1), and comments, CDATA sections and processing
 /// instructions, which hold no elements. It also refuses a document type declaration
-/// (`<!DOCTYPE`, in any spelling), which no URDF document may have. It never rejects a
-/// document for anything else: whatever it misreads in a malformed document is then
+/// (`<!DOCTYPE`, in any spelling), which no URDF document may have, and the names roxmltree
+/// lets through but Namespaces in XML 1.0 does not (a processing instruction's target that
+/// is not a name, an element or attribute name with a colon first, last or twice). It never
+/// rejects a document for anything else: whatever it misreads in a malformed document is then
 /// roxmltree's error, and it never counts fewer levels than an XML parser nests.
 fn check_depth(text: &str) -> Result<()> {
     let b = text.as_bytes();
@@ -790,10 +804,25 @@ fn check_depth(text: &str) -> Result<()> {
             depth = depth.saturating_sub(1);
             find(start + 2, b">").map(|e| e + 1)
         } else {
-            // A start tag: up to the first '>' outside a quoted attribute value.
+            // A start tag: up to the first '>' outside a quoted attribute value. Every word
+            // outside the quotes (the element's name, each attribute's) must be a qualified
+            // name of Namespaces in XML 1.0 (`prefix:local` or `local`, neither empty nor
+            // holding another colon): roxmltree reads `:rpy="…"`, expat refuses it.
             let mut quote = None;
             let mut e = None;
+            let mut word: Option<usize> = Some(1);
+            let mut bad_name = false;
             for (j, &c) in rest.iter().enumerate().skip(1) {
+                let ends_word = quote.is_none()
+                    && matches!(
+                        c,
+                        b' ' | b'\t' | b'\r' | b'\n' | b'=' | b'/' | b'>' | b'"' | b'\''
+                    );
+                if ends_word {
+                    if let Some(w) = word.take() {
+                        bad_name |= j > w && !is_qname(&rest[w..j]);
+                    }
+                }
                 match (quote, c) {
                     (Some(q), _) if c == q => quote = None,
                     (Some(_), _) => {}
@@ -802,8 +831,17 @@ fn check_depth(text: &str) -> Result<()> {
                         e = Some(start + j + 1);
                         break;
                     }
+                    (None, b' ' | b'\t' | b'\r' | b'\n') => word = Some(j + 1),
+                    (None, _) if word.is_none() && !matches!(c, b'=' | b'/') => word = Some(j),
                     _ => {}
                 }
+            }
+            if bad_name {
+                let line = 1 + b[..start].iter().filter(|&&c| c == b'\n').count();
+                return Err(err(format!(
+                    "not XML (line {line}): a name that is not a qualified name (a colon first, \
+                     last or twice)"
+                )));
             }
             let empty = e.is_some_and(|e| e >= 2 && b[e - 2] == b'/');
             if !empty {
