@@ -43,5 +43,7 @@ help:
 	@echo "make bench                       run the benchmarks side by side"
 
 test: deps
-	@for t in $(TEST_TARGETS); do echo "=== $$t ==="; $(MAKE) --no-print-directory $$t; done
-	@echo "make test: all passed ($(TEST_TARGETS))"
+	@t0=$$(date +%s); for t in $(TEST_TARGETS); do echo "=== $$t ==="; s=$$(date +%s); \
+	  $(MAKE) --no-print-directory $$t || exit 1; \
+	  echo "=== $$t: $$(( $$(date +%s) - s )) s ==="; done; \
+	  echo "make test: all passed in $$(( $$(date +%s) - t0 )) s ($(TEST_TARGETS))"
