@@ -8,16 +8,13 @@
 //! function first compares the stated sizes with each other, in the crate's order and with
 //! the crate's messages, then checks the output capacities against the result's size, then
 //! bounds the work (`intRes`), then checks that no two outputs overlap; only then does it
-//! read its inputs.
+//! read its inputs. The size checks are the crate's own (`modern_robotics::checks`, which
+//! takes sizes for this purpose), so every message is written once; this module only
+//! carries them into the boundary's [`Fail`] and adds the overlap check of the outputs.
 
-use modern_robotics::Error;
+use modern_robotics::checks;
 
 use crate::boundary::Fail;
-
-/// The largest `intRes` (Euler steps per trajectory row) of ForwardDynamicsTrajectory and
-/// SimulateControl: a larger value would run for hours and is `MR_STATUS_INVALID_ARGUMENT`,
-/// as in every surface (docs/SPEC.md §6 rule 7).
-pub(crate) const MAX_INT_RES: usize = 1_000_000;
 
 /// A screw list (`Slist`, `Blist`) of `rows × cols` must have 6 rows; returns n = `cols`.
 pub(crate) fn screw_list(
@@ -26,16 +23,7 @@ pub(crate) fn screw_list(
     rows: usize,
     cols: usize,
 ) -> Result<usize, Fail> {
-    if rows != 6 {
-        return Err(Fail::Core(Error::dimension(
-            function,
-            format!(
-                "{name} has {rows} rows but must have 6 (one screw axis per column), it is \
-                 {rows}x{cols}"
-            ),
-        )));
-    }
-    Ok(cols)
+    checks::screw_list(function, name, rows, cols).map_err(Fail::Core)
 }
 
 /// A vector `name` of `len` entries must have `n`, the number of `unit` of `other`.
@@ -47,13 +35,7 @@ pub(crate) fn len(
     other: &str,
     unit: &str,
 ) -> Result<(), Fail> {
-    if len != n {
-        return Err(Fail::Core(Error::dimension(
-            function,
-            format!("{name} has {len} entries but {other} has {n} {unit}"),
-        )));
-    }
-    Ok(())
+    checks::entries(function, name, len, n, other, unit).map_err(Fail::Core)
 }
 
 /// A joint vector must have one entry per column of Slist.
@@ -70,24 +52,7 @@ pub(crate) fn lists(
     glen: usize,
     n: usize,
 ) -> Result<(), Fail> {
-    // n + 1 cannot overflow in practice (n is the column count of a buffer of 6n doubles),
-    // but a caller may state any size: compare without adding.
-    if mlen == 0 || mlen - 1 != n {
-        return Err(Fail::Core(Error::dimension(
-            function,
-            format!(
-                "{mname} has {mlen} frames but Slist has {n} columns (expected {} frames)",
-                n as u128 + 1
-            ),
-        )));
-    }
-    if glen != n {
-        return Err(Fail::Core(Error::dimension(
-            function,
-            format!("{gname} has {glen} inertia matrices but Slist has {n} columns (expected {n})"),
-        )));
-    }
-    Ok(())
+    checks::frame_lists(function, mname, mlen, gname, glen, n).map_err(Fail::Core)
 }
 
 /// A trajectory matrix `name` of `r × c` must be `rows × cols`; `why` says where the
@@ -95,18 +60,12 @@ pub(crate) fn lists(
 pub(crate) fn mat(
     function: &'static str,
     name: &str,
-    (r, c): (usize, usize),
+    shape: (usize, usize),
     rows: usize,
     cols: usize,
     why: &str,
 ) -> Result<(), Fail> {
-    if r != rows || c != cols {
-        return Err(Fail::Core(Error::dimension(
-            function,
-            format!("{name} is {r}×{c} but {why} (expected {rows}×{cols})"),
-        )));
-    }
-    Ok(())
+    checks::matrix(function, name, shape, rows, cols, why).map_err(Fail::Core)
 }
 
 /// An N×n trajectory matrix whose column count must be n (the first one of a trajectory
@@ -114,33 +73,15 @@ pub(crate) fn mat(
 pub(crate) fn first_mat(
     function: &'static str,
     name: &str,
-    (r, c): (usize, usize),
+    shape: (usize, usize),
     n: usize,
 ) -> Result<usize, Fail> {
-    if c != n {
-        return Err(Fail::Core(Error::dimension(
-            function,
-            format!("{name} is {r}×{c} but Slist has {n} columns (expected N×{n})"),
-        )));
-    }
-    Ok(r)
+    checks::trajectory_columns(function, name, shape, n).map_err(Fail::Core)
 }
 
 /// `1 ≤ intRes ≤ MAX_INT_RES`.
 pub(crate) fn int_res(function: &'static str, int_res: usize) -> Result<(), Fail> {
-    if int_res < 1 {
-        return Err(Fail::Core(Error::invalid(
-            function,
-            format!("intRes must be ≥ 1 (got {int_res})"),
-        )));
-    }
-    if int_res > MAX_INT_RES {
-        return Err(Fail::Core(Error::invalid(
-            function,
-            format!("intRes must be ≤ {MAX_INT_RES} (got {int_res})"),
-        )));
-    }
-    Ok(())
+    checks::int_res(function, int_res).map_err(Fail::Core)
 }
 
 /// The bytes an output will be written to: its address and its length in bytes (only
@@ -180,6 +121,7 @@ pub(crate) fn disjoint(a: Region, b: Region) -> Result<(), Fail> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use modern_robotics::checks::MAX_INT_RES;
 
     fn region(arg: &'static str, start: usize, bytes: usize) -> Region {
         Region { arg, start, bytes }

@@ -34,7 +34,7 @@ use pyo3::sync::GILOnceCell;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyList, PyString, PyTuple};
 use std::marker::PhantomData;
 
-use crate::errors::{dimension_mismatch, invalid_argument};
+use crate::errors::{dimension_mismatch, invalid_argument, to_py};
 
 /// `numpy.asarray`, looked up once.
 static ASARRAY: GILOnceCell<Py<PyAny>> = GILOnceCell::new();
@@ -180,48 +180,38 @@ pub fn peek_len(obj: &Bound<'_, PyAny>) -> Option<usize> {
 /// not arrays are left to the conversion and the crate (their size is already in memory).
 /// So a broadcast view of billions of columns or frames is a `DimensionMismatch`, not a copy.
 pub fn check_chain(
-    function: &str,
+    function: &'static str,
     list: (&Bound<'_, PyAny>, &str),
     vectors: &[(&Bound<'_, PyAny>, &str)],
     lists: Option<(&Bound<'_, PyAny>, &Bound<'_, PyAny>)>,
 ) -> PyResult<()> {
+    use modern_robotics::checks;
     let (obj, lname) = list;
     let n = match peek(obj) {
-        Some((2, [6, n, _])) => n,
-        Some((2, [r, c, _])) => {
-            return Err(dimension_mismatch(format!(
-                "{function}: {lname} has {r} rows but must have 6 (one screw axis per column), \
-                 it is {r}x{c}"
-            )))
-        }
+        Some((2, [r, c, _])) => checks::screw_list(function, lname, r, c).map_err(to_py)?,
         _ => return Ok(()),
     };
     for (v, name) in vectors {
         if let Some(len) = peek_len(v) {
-            if len != n {
-                return Err(dimension_mismatch(format!(
-                    "{function}: {name} has {len} entries but {lname} has {n} {}",
-                    "columns"
-                )));
-            }
+            checks::entries(function, name, len, n, lname, "columns").map_err(to_py)?;
         }
     }
     if let Some((ml, gl)) = lists {
-        if let Some((3, [k, 4, 4])) = peek(ml) {
-            if k != n + 1 {
-                return Err(dimension_mismatch(format!(
-                    "{function}: Mlist has {k} frames but Slist has {n} columns (expected {} frames)",
-                    n + 1
-                )));
-            }
+        // Only a list of the right element shape is counted here; any other is left to
+        // the conversion, which names what is wrong with its elements.
+        let mlen = match peek(ml) {
+            Some((3, [k, 4, 4])) => Some(k),
+            _ => None,
+        };
+        let glen = match peek(gl) {
+            Some((3, [k, 6, 6])) => Some(k),
+            _ => None,
+        };
+        if let Some(k) = mlen {
+            checks::frame_lists(function, "Mlist", k, "Glist", n, n).map_err(to_py)?;
         }
-        if let Some((3, [k, 6, 6])) = peek(gl) {
-            if k != n {
-                return Err(dimension_mismatch(format!(
-                    "{function}: Glist has {k} inertia matrices but Slist has {n} columns \
-                     (expected {n})"
-                )));
-            }
+        if let Some(k) = glen {
+            checks::frame_lists(function, "Mlist", n + 1, "Glist", k, n).map_err(to_py)?;
         }
     }
     Ok(())

@@ -22,18 +22,21 @@ use modern_robotics::ik_robust::ik_max_time_from_secs;
 use modern_robotics::{IkForm, IkOptions, IkReport, IkSolver, IkTolerance, Robot};
 use nalgebra::{DMatrix, Matrix4};
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
-use rayon::prelude::*;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use crate::convert::{array, count, dmat, mat4, new_array, peek, peek_len, scalar, try_buffer};
+use crate::convert::{array, count, dmat, mat4, peek, peek_len, scalar, try_buffer};
 use crate::errors::{dimension_mismatch, fmt_g, invalid_argument, to_py};
-use crate::model::{pending_signal, pool, run_polled, threads_arg, SIGNAL_POLL};
+use crate::model::{batch_error, pending_signal, pool, run_rows, threads_arg, SIGNAL_POLL};
+
+/// The report fields of a batch row after θ: success, iterations, restarts and the six
+/// error components.
+const REPORT_FIELDS: usize = 9;
 
 type Any<'py> = Bound<'py, PyAny>;
 
@@ -214,18 +217,12 @@ fn check_chain_shapes(
     let Some((2, [r, c, _])) = peek(screws) else {
         return Ok(());
     };
-    if r != 6 {
-        return Err(dimension_mismatch(format!(
-            "IkSolver::new: {list} must have 6 rows (got {r}x{c})"
-        )));
-    }
+    use modern_robotics::checks;
+    const F: &str = "IkSolver::new";
+    checks::screw_list(F, list, r, c).map_err(to_py)?;
     for (name, l) in [("lower", lower), ("upper", upper)] {
         if let Some(len) = l.filter(|o| !o.is_none()).and_then(|o| peek_len(o)) {
-            if len != c {
-                return Err(dimension_mismatch(format!(
-                    "IkSolver::new: {name} has {len} entries but {list} has {c} columns"
-                )));
-            }
+            checks::entries(F, name, len, c, list, "columns").map_err(to_py)?;
         }
     }
     Ok(())
@@ -692,24 +689,7 @@ impl PyIkSolver {
             Some(a) => guess_shape(a.as_array().shape(), count_n)?,
             None => false,
         };
-        let res = match out {
-            None => new_array(py, &[count_n, n], F, "the result")?,
-            Some(o) => {
-                let a = o.downcast_into::<PyArrayDyn<f64>>().map_err(|_| {
-                    PyTypeError::new_err(format!("{F}: out must be a float64 numpy array"))
-                })?;
-                if a.shape() != [count_n, n] {
-                    return Err(dimension_mismatch(format!(
-                        "{F}: out has shape {:?} but the result has shape [{count_n}, {n}]",
-                        a.shape()
-                    )));
-                }
-                if !a.is_c_contiguous() {
-                    return Err(invalid_argument(format!("{F}: out must be C-contiguous")));
-                }
-                a
-            }
-        };
+        let res = crate::model::output(py, out, &[count_n, n], F)?;
         // The copies, each reserved fallibly: a broadcast view of 10^12 targets is an
         // InvalidArgument, not an abort.
         let mut targets: Vec<Matrix4<f64>> = try_buffer(count_n, F, "Ts", ts_view.shape())?;
@@ -728,19 +708,17 @@ impl PyIkSolver {
                 one
             }
         };
-        let none = IkReport {
-            success: false,
-            iterations: 0,
-            restarts: 0,
-            error: [f64::NAN; 6],
-        };
-        let mut reports = try_buffer(count_n, F, "the reports", &[count_n])?;
-        reports.resize(count_n, none);
         let pool = pool(threads, F)?;
-        // θ goes to a buffer of its own and is copied into the result only when every
-        // target is done: an interrupted or failing call writes nothing into out=.
-        let mut thetas: Vec<f64> = try_buffer(count_n * n, F, "the result", &[count_n, n])?;
-        thetas.resize(count_n * n, 0.0);
+        // Each target's row of the batch: θ (n entries), then the report (success,
+        // iterations, restarts, the six error components). θ goes to a buffer of its own and
+        // is copied into the result only when every target is done: an interrupted or
+        // failing call writes nothing into out=.
+        let stride = n + REPORT_FIELDS;
+        let len = count_n
+            .checked_mul(stride)
+            .ok_or_else(|| invalid_argument(format!("{F}: {count_n} targets: too many")))?;
+        let mut rows: Vec<f64> = try_buffer(len, F, "the result", &[count_n, n])?;
+        rows.resize(len, 0.0);
         let mut proto = self.solver.clone();
         if let Some(s) = seed {
             let opts = *proto.options();
@@ -749,83 +727,60 @@ impl PyIkSolver {
                 .map_err(to_py)?;
         }
         {
-            let proto = &proto;
             let (targets, guesses) = (&targets[..], &guesses[..]);
-            let reports = &mut reports[..];
-            let o = &mut thetas[..];
-            let stop = AtomicBool::new(false);
-            let stop_ref = &stop;
-            let halt = move || stop_ref.load(Ordering::Relaxed);
-            // One target: its report, or its error; None when stopped.
-            let one = move |s: &mut IkSolver, k: usize, chunk: &mut [f64], rep: &mut IkReport| {
-                if halt() {
-                    return None;
-                }
-                let g = if per_row {
-                    &guesses[k * n..(k + 1) * n]
-                } else {
-                    guesses
-                };
-                match s.solve_interruptible(&targets[k], g, chunk, &halt) {
-                    Ok(Some(r)) => {
-                        *rep = r;
-                        None
-                    }
-                    Ok(None) => None,
-                    Err(e) => Some((k, e)),
-                }
-            };
-            let work = move || {
-                if n == 0 {
-                    // No θ to write: every row is an empty solve.
-                    return reports
-                        .par_iter_mut()
-                        .enumerate()
-                        .map_init(|| proto.clone(), |s, (k, rep)| one(s, k, &mut [], rep))
-                        .flatten()
-                        .min_by_key(|(k, _)| *k);
-                }
-                o.par_chunks_mut(n)
-                    .zip(reports.par_iter_mut())
-                    .enumerate()
-                    .map_init(
-                        || proto.clone(),
-                        |s, (k, (chunk, rep))| one(s, k, chunk, rep),
-                    )
-                    .flatten()
-                    .min_by_key(|(k, _)| *k)
-            };
-            let first = py.allow_threads(|| run_polled(pool.as_deref(), &stop, work))?;
-            if let Some((k, e)) = first {
-                let err = to_py(e);
-                let msg = err.value(py).to_string();
-                return Err(PyErr::from_type(
-                    err.get_type(py),
-                    format!("{F}: target {k}: {msg}"),
-                ));
-            }
+            let o = &mut rows[..];
+            py.allow_threads(|| {
+                run_rows(
+                    &proto,
+                    pool.as_deref(),
+                    o,
+                    stride,
+                    || (),
+                    |s, _, k, row, stopped| {
+                        let g = if per_row {
+                            &guesses[k * n..(k + 1) * n]
+                        } else {
+                            guesses
+                        };
+                        let (theta, rep) = row.split_at_mut(n);
+                        if let Some(r) = s.solve_interruptible(&targets[k], g, theta, stopped)? {
+                            rep[0] = f64::from(u8::from(r.success));
+                            rep[1] = r.iterations as f64;
+                            rep[2] = r.restarts as f64;
+                            rep[3..].copy_from_slice(&r.error);
+                        }
+                        Ok(())
+                    },
+                )
+            })
+            .map_err(|e| batch_error(F, "target", e))?;
         }
         {
             let mut w = res
                 .try_readwrite()
                 .map_err(|e| invalid_argument(format!("{F}: out: {e}")))?;
-            w.as_slice_mut()
-                .expect("C-contiguous")
-                .copy_from_slice(&thetas);
+            let dst = w.as_slice_mut().expect("C-contiguous");
+            for (d, r) in dst
+                .chunks_exact_mut(n.max(1))
+                .zip(rows.chunks_exact(stride))
+            {
+                d.copy_from_slice(&r[..n]);
+            }
         }
-        let success = PyArray1::from_iter(py, reports.iter().map(|r| r.success));
+        let report_of = |k: usize| &rows[k * stride + n..(k + 1) * stride];
+        let success = PyArray1::from_iter(py, (0..count_n).map(|k| report_of(k)[0] != 0.0));
         let theta = res.into_any();
         if report {
             let d = PyDict::new(py);
             d.set_item(
                 "iterations",
-                PyArray1::from_iter(py, reports.iter().map(|r| r.iterations as i64)),
+                PyArray1::from_iter(py, (0..count_n).map(|k| report_of(k)[1] as i64)),
             )?;
             d.set_item(
                 "restarts",
-                PyArray1::from_iter(py, reports.iter().map(|r| r.restarts as i64)),
+                PyArray1::from_iter(py, (0..count_n).map(|k| report_of(k)[2] as i64)),
             )?;
-            let err = Array2::from_shape_fn((count_n, 6), |(k, i)| reports[k].error[i]);
+            let err = Array2::from_shape_fn((count_n, 6), |(k, i)| report_of(k)[3 + i]);
             d.set_item("error", err.into_pyarray(py))?;
             PyTuple::new(py, [theta, success.into_any(), d.into_any()])
         } else {

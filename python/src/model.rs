@@ -132,8 +132,9 @@ fn check_rows(function: &str, name: &str, got: usize, want: usize) -> PyResult<(
     Ok(())
 }
 
-/// The output array: `out` checked, or a new C-ordered array of `shape`.
-fn output<'py>(
+/// The output array of a batch (`Model`'s and `IkSolver.solve_batch`): `out` checked, or a
+/// new C-ordered array of `shape`.
+pub(crate) fn output<'py>(
     py: Python<'py>,
     out: Option<Bound<'py, PyAny>>,
     shape: &[usize],
@@ -295,13 +296,15 @@ pub(crate) enum BatchError {
     Signal(PyErr),
 }
 
-/// Runs `body(model, scratch, k, chunk)` for every row k with its output chunk of `stride`
-/// entries, on `pool` (rayon's global pool if None), in blocks of consecutive rows, looking
-/// for a signal meanwhile ([`run_polled`]; the workers stop at the next row). Returns the
-/// error of the lowest failing row, if any (a block stops at its first failing row), or the
-/// signal's.
-fn run_rows<S, F>(
-    model: &Model,
+/// The one batch runner of the package (every `Model.*_batch` and `IkSolver.solve_batch`):
+/// runs `body(state, scratch, k, chunk, stopped)` for every row k with its output chunk of
+/// `stride` entries, on `pool` (rayon's global pool if None), in blocks of consecutive rows,
+/// each block with its own copy of `proto` (a `Model`, an `IkSolver`) and of `scratch()`,
+/// looking for a signal meanwhile ([`run_polled`]; the workers stop at the next row, and a
+/// body that runs long, an IK solve, polls `stopped`). Returns the error of the lowest
+/// failing row, if any (a block stops at its first failing row), or the signal's.
+pub(crate) fn run_rows<T, S, F>(
+    proto: &T,
     pool: Option<&ThreadPool>,
     out: &mut [f64],
     stride: usize,
@@ -309,7 +312,10 @@ fn run_rows<S, F>(
     body: F,
 ) -> Result<(), BatchError>
 where
-    F: Fn(&mut Model, &mut S, usize, &mut [f64]) -> modern_robotics::Result<()> + Sync + Send,
+    T: Clone + Sync,
+    F: Fn(&mut T, &mut S, usize, &mut [f64], &dyn Fn() -> bool) -> modern_robotics::Result<()>
+        + Sync
+        + Send,
 {
     if stride == 0 || out.is_empty() {
         return Ok(());
@@ -321,18 +327,19 @@ where
         .max(MIN_BLOCK_ROWS);
     let stop = AtomicBool::new(false);
     let stop_ref = &stop;
+    let stopped = move || stop_ref.load(Ordering::Relaxed);
     let work = move || {
         out.par_chunks_mut(stride * block)
             .enumerate()
             .filter_map(|(b, rows_out)| {
-                let mut m = model.clone();
+                let mut m = proto.clone();
                 let mut s = scratch();
                 for (r, chunk) in rows_out.chunks_mut(stride).enumerate() {
-                    if stop_ref.load(Ordering::Relaxed) {
+                    if stopped() {
                         return None;
                     }
                     let k = b * block + r;
-                    if let Err(e) = body(&mut m, &mut s, k, chunk) {
+                    if let Err(e) = body(&mut m, &mut s, k, chunk, &stopped) {
                         return Some((k, e));
                     }
                 }
@@ -347,7 +354,10 @@ where
     }
 }
 
-fn batch_error(function: &str, e: BatchError) -> PyErr {
+/// A batch's error as an exception of the row's category, naming the row
+/// (`"{function}: {row} {k}: ..."`, `row` being "state" or "target"); a signal's exception as
+/// it is.
+pub(crate) fn batch_error(function: &str, row: &str, e: BatchError) -> PyErr {
     let (k, e) = match e {
         BatchError::Signal(signal) => return signal,
         BatchError::Row(k, e) => (k, e),
@@ -356,7 +366,7 @@ fn batch_error(function: &str, e: BatchError) -> PyErr {
     Python::with_gil(|py| {
         let msg = py_err.value(py).to_string();
         let cls = py_err.get_type(py);
-        PyErr::from_type(cls, format!("{function}: state {k}: {msg}"))
+        PyErr::from_type(cls, format!("{function}: {row} {k}: {msg}"))
     })
 }
 
@@ -546,7 +556,7 @@ impl PyModel {
                     o,
                     16,
                     || (),
-                    |m, _, k, chunk| {
+                    |m, _, k, chunk, _| {
                         let t = m.fkin_space(&data[k * n..(k + 1) * n])?;
                         for i in 0..4 {
                             for j in 0..4 {
@@ -557,7 +567,7 @@ impl PyModel {
                     },
                 )
             })
-            .map_err(|e| batch_error(F, e))?;
+            .map_err(|e| batch_error(F, "state", e))?;
         }
         Ok(res)
     }
@@ -596,14 +606,14 @@ impl PyModel {
                     o,
                     6 * n,
                     || DMatrix::zeros(6, n),
-                    |m, js, k, chunk| {
+                    |m, js, k, chunk, _| {
                         m.jacobian_space_into(&data[k * n..(k + 1) * n], js)?;
                         copy_row_major(js, chunk);
                         Ok(())
                     },
                 )
             })
-            .map_err(|e| batch_error(F, e))?;
+            .map_err(|e| batch_error(F, "state", e))?;
         }
         Ok(res)
     }
@@ -642,14 +652,14 @@ impl PyModel {
                     o,
                     n * n,
                     || DMatrix::zeros(n, n),
-                    |m, mm, k, chunk| {
+                    |m, mm, k, chunk, _| {
                         m.mass_matrix_into(&data[k * n..(k + 1) * n], mm)?;
                         copy_row_major(mm, chunk);
                         Ok(())
                     },
                 )
             })
-            .map_err(|e| batch_error(F, e))?;
+            .map_err(|e| batch_error(F, "state", e))?;
         }
         Ok(res)
     }
@@ -811,7 +821,7 @@ impl PyModel {
                     o,
                     n,
                     || (),
-                    |m, _, k, chunk| {
+                    |m, _, k, chunk, _| {
                         let r = k * n..(k + 1) * n;
                         let ft = wrenches.at(k);
                         if forward {
@@ -836,7 +846,7 @@ impl PyModel {
                     },
                 )
             })
-            .map_err(|e| batch_error(f, e))?;
+            .map_err(|e| batch_error(f, "state", e))?;
         }
         Ok(res)
     }

@@ -1,14 +1,29 @@
-//! The shape and domain checks of `docs/SPEC.md` §2 and §6 (crate-private), with the one
-//! wording every Rust path uses (`"FKinSpace: thetalist has 2 entries but Slist has 3
-//! columns"`), numbers printed as C's `%g` prints them ([`fmt_g`]), and fallible
-//! allocation of outputs sized by the caller ([`alloc_matrix`]).
+//! The shape and domain checks of `docs/SPEC.md` §2 and §6, with the one wording every
+//! surface prints (`"FKinSpace: thetalist has 2 entries but Slist has 3 columns"`), numbers
+//! printed as C's `%g` prints them ([`fmt_g`]), and fallible allocation of outputs sized by
+//! the caller.
+//!
+//! The public functions take sizes, not matrices: the C ABI and the Python package call
+//! them with the sizes their callers state (or their arrays' shapes) before anything is
+//! read or copied, so each message is written once, here. The crate's own functions call
+//! the same checks on their nalgebra arguments.
+//!
+//! ```
+//! use modern_robotics::checks;
+//! let e = checks::screw_list("FKinSpace", "Slist", 5, 3).unwrap_err();
+//! assert_eq!(
+//!     e.to_string(),
+//!     "FKinSpace: Slist has 5 rows but must have 6 (one screw axis per column), it is 5x3"
+//! );
+//! assert_eq!(checks::screw_list("FKinSpace", "Slist", 6, 3), Ok(3));
+//! ```
 
 use crate::error::{Error, Result};
 use nalgebra::{DMatrix, DVector, Matrix4, Matrix6};
 
 /// The largest `intRes` accepted (ForwardDynamicsTrajectory, SimulateControl): bounded
 /// work per trajectory row (`docs/SPEC.md` §6 rule 7).
-pub(crate) const MAX_INT_RES: usize = 1_000_000;
+pub const MAX_INT_RES: usize = 1_000_000;
 
 /// `x` as C's `printf("%g", x)` prints it: 6 significant digits, trailing zeros dropped,
 /// the exponent form `1e-300` / `1e+06` when the decimal exponent is below −4 or at least 6;
@@ -43,31 +58,35 @@ pub fn fmt_g(x: f64) -> String {
     }
 }
 
-/// Checks that a screw list (`Slist`, `Blist`) has 6 rows; returns its number of columns,
-/// the number of joints n (n = 0 is allowed).
+/// A screw list (`Slist`, `Blist`) of `rows × cols` must have 6 rows; returns n = `cols`,
+/// the number of joints (n = 0 is allowed). [`Error::DimensionMismatch`] otherwise.
+pub fn screw_list(function: &'static str, name: &str, rows: usize, cols: usize) -> Result<usize> {
+    if rows != 6 {
+        return Err(Error::dimension(
+            function,
+            format!(
+                "{name} has {rows} rows but must have 6 (one screw axis per column), it is \
+                 {rows}x{cols}"
+            ),
+        ));
+    }
+    Ok(cols)
+}
+
+/// [`screw_list`] of a matrix.
 pub(crate) fn check_screw_list(
     function: &'static str,
     name: &str,
     list: &DMatrix<f64>,
 ) -> Result<usize> {
-    if list.nrows() != 6 {
-        return Err(Error::dimension(
-            function,
-            format!(
-                "{name} has {} rows but must have 6 (one screw axis per column), it is {}x{}",
-                list.nrows(),
-                list.nrows(),
-                list.ncols()
-            ),
-        ));
-    }
-    Ok(list.ncols())
+    screw_list(function, name, list.nrows(), list.ncols())
 }
 
-/// Checks that a vector argument `name` of length `len` has `n` entries, `n` being the
-/// number of `unit` of `other` (e.g. `"thetalist"`, 3, `"Slist"`, `"columns"` →
-/// `"thetalist has 2 entries but Slist has 3 columns"`).
-pub(crate) fn check_count(
+/// A vector argument `name` of length `len` must have `n` entries, `n` being the number of
+/// `unit` of `other` (e.g. `"thetalist"`, 2, 3, `"Slist"`, `"columns"` →
+/// `"thetalist has 2 entries but Slist has 3 columns"`); [`Error::DimensionMismatch`]
+/// otherwise.
+pub fn entries(
     function: &'static str,
     name: &str,
     len: usize,
@@ -84,7 +103,7 @@ pub(crate) fn check_count(
     Ok(())
 }
 
-/// [`check_count`] for a `DVector`.
+/// [`entries`] for a `DVector`.
 pub(crate) fn check_len(
     function: &'static str,
     name: &str,
@@ -93,7 +112,7 @@ pub(crate) fn check_len(
     other: &str,
     unit: &str,
 ) -> Result<()> {
-    check_count(function, name, v.len(), n, other, unit)
+    entries(function, name, v.len(), n, other, unit)
 }
 
 /// What a joint vector's length is compared with: `"Slist has n columns"`.
@@ -110,7 +129,36 @@ pub(crate) fn check_vec(
     check_len(function, name, v, n, against.0, against.1)
 }
 
-/// `Mlist` must have n+1 frames and `Glist` n inertias.
+/// A frame list (`Mlist`) of `mlen` frames must hold n+1 and an inertia list (`Glist`) of
+/// `glen` matrices n, for a chain of n joints; [`Error::DimensionMismatch`] otherwise. Any
+/// sizes may be stated (they are compared without overflow).
+pub fn frame_lists(
+    function: &'static str,
+    mname: &str,
+    mlen: usize,
+    gname: &str,
+    glen: usize,
+    n: usize,
+) -> Result<()> {
+    if mlen == 0 || mlen - 1 != n {
+        return Err(Error::dimension(
+            function,
+            format!(
+                "{mname} has {mlen} frames but Slist has {n} columns (expected {} frames)",
+                n as u128 + 1
+            ),
+        ));
+    }
+    if glen != n {
+        return Err(Error::dimension(
+            function,
+            format!("{gname} has {glen} inertia matrices but Slist has {n} columns (expected {n})"),
+        ));
+    }
+    Ok(())
+}
+
+/// [`frame_lists`] of the lists themselves.
 pub(crate) fn check_lists(
     function: &'static str,
     mname: &str,
@@ -119,23 +167,41 @@ pub(crate) fn check_lists(
     glist: &[Matrix6<f64>],
     n: usize,
 ) -> Result<()> {
-    if mlist.len() != n + 1 {
+    frame_lists(function, mname, mlist.len(), gname, glist.len(), n)
+}
+
+/// The first N×n matrix of a trajectory function (`thetamat`, `taumat`, `thetamatd`), of
+/// `r × c`, must have n columns; returns N = `r`, which fixes the rows of the others.
+/// [`Error::DimensionMismatch`] otherwise.
+pub fn trajectory_columns(
+    function: &'static str,
+    name: &str,
+    (r, c): (usize, usize),
+    n: usize,
+) -> Result<usize> {
+    if c != n {
         return Err(Error::dimension(
             function,
-            format!(
-                "{mname} has {} frames but Slist has {n} columns (expected {} frames)",
-                mlist.len(),
-                n + 1
-            ),
+            format!("{name} is {r}×{c} but Slist has {n} columns (expected N×{n})"),
         ));
     }
-    if glist.len() != n {
+    Ok(r)
+}
+
+/// A trajectory matrix `name` of `r × c` must be `rows × cols`; `why` says where the
+/// expected shape comes from (`"thetamat is 5×3"`). [`Error::DimensionMismatch`] otherwise.
+pub fn matrix(
+    function: &'static str,
+    name: &str,
+    (r, c): (usize, usize),
+    rows: usize,
+    cols: usize,
+    why: &str,
+) -> Result<()> {
+    if r != rows || c != cols {
         return Err(Error::dimension(
             function,
-            format!(
-                "{gname} has {} inertia matrices but Slist has {n} columns (expected {n})",
-                glist.len()
-            ),
+            format!("{name} is {r}×{c} but {why} (expected {rows}×{cols})"),
         ));
     }
     Ok(())
@@ -150,17 +216,7 @@ pub(crate) fn check_mat(
     cols: usize,
     why: &str,
 ) -> Result<()> {
-    if m.nrows() != rows || m.ncols() != cols {
-        return Err(Error::dimension(
-            function,
-            format!(
-                "{name} is {}×{} but {why} (expected {rows}×{cols})",
-                m.nrows(),
-                m.ncols()
-            ),
-        ));
-    }
-    Ok(())
+    matrix(function, name, m.shape(), rows, cols, why)
 }
 
 /// An output matrix's shape, written into by a `Model` method.
@@ -213,8 +269,9 @@ pub(crate) fn check_dt(function: &'static str, dt: f64) -> Result<()> {
     check_positive(function, "dt", dt)
 }
 
-/// `1 ≤ intRes ≤ 1 000 000` ([`MAX_INT_RES`]).
-pub(crate) fn check_int_res(function: &'static str, int_res: usize) -> Result<()> {
+/// `1 ≤ intRes ≤ 1 000 000` ([`MAX_INT_RES`]): bounded work per trajectory row;
+/// [`Error::InvalidArgument`] otherwise.
+pub fn int_res(function: &'static str, int_res: usize) -> Result<()> {
     if !(1..=MAX_INT_RES).contains(&int_res) {
         return Err(Error::invalid(
             function,
@@ -301,11 +358,11 @@ mod tests {
         );
         assert!(check_positive("EulerStep", "dt", 0.0).is_err());
         assert!(check_positive("EulerStep", "dt", 1e-3).is_ok());
-        assert!(check_int_res("F", 1).is_ok());
-        assert!(check_int_res("F", MAX_INT_RES).is_ok());
+        assert!(int_res("F", 1).is_ok());
+        assert!(int_res("F", MAX_INT_RES).is_ok());
         for bad in [0, MAX_INT_RES + 1, usize::MAX] {
             assert_eq!(
-                check_int_res("F", bad).unwrap_err().category(),
+                int_res("F", bad).unwrap_err().category(),
                 "invalid_argument"
             );
         }

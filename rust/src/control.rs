@@ -9,8 +9,7 @@ use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::{Chain, Work};
 use crate::checks::{
-    alloc_matrix, check_dt, check_int_res, check_lists, check_mat, check_screw_list, check_vec,
-    SLIST_COLUMNS,
+    alloc_matrix, check_dt, check_lists, check_mat, check_screw_list, check_vec, SLIST_COLUMNS,
 };
 use crate::dynamics::{at_row, copy_row, row6};
 use crate::{Error, Result};
@@ -217,17 +216,7 @@ pub fn simulate_control(
     let n = check_screw_list(F, "Slist", slist)?;
     check_vec(F, "thetalist", thetalist, n, SLIST_COLUMNS)?;
     check_vec(F, "dthetalist", dthetalist, n, SLIST_COLUMNS)?;
-    if thetamatd.ncols() != n {
-        return Err(Error::dimension(
-            F,
-            format!(
-                "thetamatd is {}×{} but Slist has {n} columns (expected N×{n})",
-                thetamatd.nrows(),
-                thetamatd.ncols()
-            ),
-        ));
-    }
-    let rows = thetamatd.nrows();
+    let rows = crate::checks::trajectory_columns(F, "thetamatd", thetamatd.shape(), n)?;
     let why = format!("thetamatd is {rows}×{n}");
     check_mat(F, "Ftipmat", ftipmat, rows, 6, &why)?;
     check_lists(F, "Mlist", mlist, "Glist", glist, n)?;
@@ -241,7 +230,7 @@ pub fn simulate_control(
         ));
     }
     check_dt(F, dt)?;
-    check_int_res(F, int_res)?;
+    crate::checks::int_res(F, int_res)?;
 
     let mut taumat = alloc_matrix(F, "taumat", rows, n)?;
     let mut thetamat = alloc_matrix(F, "thetamat", rows, n)?;

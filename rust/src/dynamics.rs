@@ -40,8 +40,7 @@ use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::{with_chain, Chain, Work};
 use crate::checks::{
-    alloc_matrix, check_dt, check_int_res, check_lists, check_mat, check_screw_list, check_vec,
-    SLIST_COLUMNS,
+    alloc_matrix, check_dt, check_lists, check_mat, check_screw_list, check_vec, SLIST_COLUMNS,
 };
 use crate::{Error, Result};
 
@@ -598,17 +597,7 @@ pub fn inverse_dynamics_trajectory(
 ) -> Result<DMatrix<f64>> {
     const F: &str = "InverseDynamicsTrajectory";
     let n = check_screw_list(F, "Slist", slist)?;
-    if thetamat.ncols() != n {
-        return Err(Error::dimension(
-            F,
-            format!(
-                "thetamat is {}×{} but Slist has {n} columns (expected N×{n})",
-                thetamat.nrows(),
-                thetamat.ncols()
-            ),
-        ));
-    }
-    let rows = thetamat.nrows();
+    let rows = crate::checks::trajectory_columns(F, "thetamat", thetamat.shape(), n)?;
     let why = format!("thetamat is {rows}×{n}");
     check_mat(F, "dthetamat", dthetamat, rows, n, &why)?;
     check_mat(F, "ddthetamat", ddthetamat, rows, n, &why)?;
@@ -689,17 +678,7 @@ pub fn forward_dynamics_trajectory(
     let n = check_screw_list(F, "Slist", slist)?;
     check_vec(F, "thetalist", thetalist, n, SLIST_COLUMNS)?;
     check_vec(F, "dthetalist", dthetalist, n, SLIST_COLUMNS)?;
-    if taumat.ncols() != n {
-        return Err(Error::dimension(
-            F,
-            format!(
-                "taumat is {}×{} but Slist has {n} columns (expected N×{n})",
-                taumat.nrows(),
-                taumat.ncols()
-            ),
-        ));
-    }
-    let rows = taumat.nrows();
+    let rows = crate::checks::trajectory_columns(F, "taumat", taumat.shape(), n)?;
     check_mat(
         F,
         "Ftipmat",
@@ -713,7 +692,7 @@ pub fn forward_dynamics_trajectory(
         return Err(Error::invalid(F, "taumat must have at least 1 row (got 0)"));
     }
     check_dt(F, dt)?;
-    check_int_res(F, int_res)?;
+    crate::checks::int_res(F, int_res)?;
 
     let mut thetamat = alloc_matrix(F, "thetamat", rows, n)?;
     let mut dthetamat = alloc_matrix(F, "dthetamat", rows, n)?;

@@ -45,8 +45,9 @@
 //!
 //! The solver owns its workspace: [`IkSolver::new`] allocates, [`IkSolver::solve`] does not.
 
+use crate::chain::{self, Axis};
 use crate::error::{Error, Result};
-use crate::spatial::{bot, norm, skew, top, Screw};
+use crate::spatial::{bot, log3_parts, norm, top, Rp};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 use std::f64::consts::PI;
 use std::time::{Duration, Instant};
@@ -161,86 +162,32 @@ impl IkReport {
     }
 }
 
-/// One joint's screw: as given (for the Jacobian's columns) and prepared for the crate's one
-/// exponential ([`Screw`], `rust/src/spatial.rs`), with what the limit handling needs.
+/// What the limit handling needs of one joint's screw `S = (ω, v)`.
 #[derive(Debug, Clone, Copy)]
-struct Axis {
-    /// `S = (ω, v)` as given.
-    s: Vector6<f64>,
-    /// `S` prepared for `e^{[S]θ}` (Eq. 3.51 and 3.88; scale-safe, SPEC §6 rules 3 and 4).
-    screw: Screw,
+struct Turn {
     /// `ω ≠ 0`.
     revolute: bool,
     /// A pure rotation by a turn (`2π/‖ω‖`) is the identity: θ may be wrapped by it.
     period: Option<f64>,
 }
 
-impl Axis {
-    fn new(s: &Vector6<f64>) -> Axis {
-        let w = Vector3::new(s[0], s[1], s[2]);
-        let v = Vector3::new(s[3], s[4], s[5]);
+impl Turn {
+    fn of(s: &Vector6<f64>) -> Turn {
+        let w = top(s);
+        let v = bot(s);
         let nw = norm(w.as_slice());
         let revolute = nw > 0.0;
         let pitch_free = revolute && w.dot(&v).abs() <= 1e-12 * nw * (nw + v.norm());
-        Axis {
-            s: *s,
-            screw: Screw::of(s.as_slice()),
+        Turn {
             revolute,
             period: pitch_free.then_some(TWO_PI / nw),
         }
     }
-
-    /// `e^{[S]θ}` as (R, p).
-    #[inline]
-    fn exp(&self, theta: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let t = self.screw.exp(theta);
-        (t.r, t.p)
-    }
-}
-
-/// The rotation vector of `R` (Eq. 3.58–3.61), robust near 0 and π; non-finite in,
-/// non-finite out.
-fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
-    let w = Vector3::new(
-        r[(2, 1)] - r[(1, 2)],
-        r[(0, 2)] - r[(2, 0)],
-        r[(1, 0)] - r[(0, 1)],
-    ) * 0.5;
-    let s = w.norm();
-    let c = (r.trace() - 1.0) * 0.5;
-    if !(s.is_finite() && c.is_finite()) {
-        return Vector3::repeat(f64::NAN);
-    }
-    let theta = s.atan2(c);
-    if c >= 0.0 {
-        // θ ≤ π/2: θ/sin θ is well conditioned (→ 1 at 0).
-        if s <= 1e-300 {
-            return w;
-        }
-        return w * (theta / s);
-    }
-    // θ > π/2: the axis from the symmetric part B = (R+Rᵀ)/2 − c I = (1 − c) ω̂ω̂ᵀ.
-    let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
-    let mut k = 0;
-    for i in 1..3 {
-        if b[(i, i)] > b[(k, k)] {
-            k = i;
-        }
-    }
-    let denom = (b[(k, k)] * (1.0 - c)).max(0.0).sqrt();
-    if denom <= 0.0 {
-        return Vector3::repeat(f64::NAN);
-    }
-    let mut axis = Vector3::new(b[(0, k)], b[(1, k)], b[(2, k)]) / denom;
-    axis /= axis.norm();
-    if axis.dot(&w) < 0.0 {
-        axis = -axis;
-    }
-    axis * theta
 }
 
 /// The error of pose (R, p) against the target (R_d, p_d) in the target frame, as KDL's
-/// `diffRelative(target, current)`: `[rotvec(R_dᵀ R); R_dᵀ (p − p_d)]`.
+/// `diffRelative(target, current)`: `[rotvec(R_dᵀ R); R_dᵀ (p − p_d)]`, the rotation
+/// vector being the crate's one SO(3) logarithm (that of [`crate::matrix_log3`], Eq. 3.58–3.61).
 pub fn ik_error_twist(target: &Matrix4<f64>, current: &Matrix4<f64>) -> [f64; 6] {
     let rd = target.fixed_view::<3, 3>(0, 0).into_owned();
     let pd = target.fixed_view::<3, 1>(0, 3).into_owned();
@@ -255,7 +202,7 @@ fn local_error(
     r: &Matrix3<f64>,
     p: &Vector3<f64>,
 ) -> [f64; 6] {
-    let w = rotation_vector(&(rd.transpose() * r));
+    let w = log3_parts(&(rd.transpose() * r)).wt;
     let v = rd.transpose() * (p - pd);
     [w[0], w[1], w[2], v[0], v[1], v[2]]
 }
@@ -296,16 +243,20 @@ impl SplitMix64 {
 #[derive(Debug, Clone)]
 #[doc(alias = "IKSolver")]
 pub struct IkSolver {
+    /// The space-frame screws (a body-form chain's as `[Ad_M] Bᵢ`), prepared for the
+    /// chain kernel.
     axes: Vec<Axis>,
-    m_r: Matrix3<f64>,
-    m_p: Vector3<f64>,
+    turns: Vec<Turn>,
+    /// The home configuration `M`.
+    m: Rp,
     lower: Vec<f64>,
     upper: Vec<f64>,
     options: IkOptions,
     // Workspace, one entry per joint.
-    jac: Vec<Vector6<f64>>,
+    /// The tip Jacobian at `theta`, 6×n column-major.
+    jac: Vec<f64>,
     /// The Jacobian at `trial` (swapped with `jac` when a step is accepted).
-    jac_trial: Vec<Vector6<f64>>,
+    jac_trial: Vec<f64>,
     theta: Vec<f64>,
     trial: Vec<f64>,
     best: Vec<f64>,
@@ -356,24 +307,9 @@ impl IkSolver {
         } else {
             "Blist"
         };
-        if screws.nrows() != 6 {
-            return Err(Error::dimension(
-                F,
-                format!(
-                    "{list} must have 6 rows (got {}x{})",
-                    screws.nrows(),
-                    screws.ncols()
-                ),
-            ));
-        }
-        let n = screws.ncols();
+        let n = crate::checks::check_screw_list(F, list, screws)?;
         for (name, l) in [("lower", lower), ("upper", upper)] {
-            if l.len() != n {
-                return Err(Error::dimension(
-                    F,
-                    format!("{name} has {} entries but {list} has {n} columns", l.len()),
-                ));
-            }
+            crate::checks::entries(F, name, l.len(), n, list, "columns")?;
         }
         check_finite(F, "M", m.as_slice())?;
         check_finite(F, list, screws.as_slice())?;
@@ -396,26 +332,22 @@ impl IkSolver {
             }
         }
         check_options(F, &options)?;
-        let ad_m = if form == IkForm::Body {
-            Some(adjoint(m))
-        } else {
-            None
-        };
-        let axes = (0..n)
+        let home = Rp::of(m);
+        let axes: Vec<Axis> = (0..n)
             .map(|i| {
                 let b = screws.fixed_view::<6, 1>(0, i).into_owned();
-                Axis::new(&ad_m.map_or(b, |a| a * b))
+                Axis::of(if form == IkForm::Body { home.ad(&b) } else { b })
             })
             .collect();
         Ok(IkSolver {
+            turns: axes.iter().map(|a| Turn::of(&a.s)).collect(),
             axes,
-            m_r: m.fixed_view::<3, 3>(0, 0).into_owned(),
-            m_p: m.fixed_view::<3, 1>(0, 3).into_owned(),
+            m: home,
             lower: lower.to_vec(),
             upper: upper.to_vec(),
             options,
-            jac: vec![Vector6::zeros(); n],
-            jac_trial: vec![Vector6::zeros(); n],
+            jac: vec![0.0; 6 * n],
+            jac_trial: vec![0.0; 6 * n],
             theta: vec![0.0; n],
             trial: vec![0.0; n],
             best: vec![0.0; n],
@@ -555,42 +487,31 @@ impl IkSolver {
     }
 
     /// FK and the tip Jacobian at `theta` (into `self.jac`) or at `trial` (into
-    /// `self.jac_trial`), and the error against the target.
-    fn eval(&mut self, which: Which, rd: &Matrix3<f64>, pd: &Vector3<f64>, jac: bool) -> Eval {
+    /// `self.jac_trial`), and the error against the target. The chain kernel gives the
+    /// pose and the space Jacobian (Eq. 5.11) in one pass; each column's linear part is
+    /// then taken at the tip point (`v + ω × p`), the velocity of the point the position
+    /// error is measured at.
+    fn eval(&mut self, which: Which, rd: &Matrix3<f64>, pd: &Vector3<f64>) -> Eval {
         let (theta, jacobian) = match which {
             Which::Theta => (&self.theta, &mut self.jac),
             Which::Trial => (&self.trial, &mut self.jac_trial),
         };
-        let mut r = Matrix3::identity();
-        let mut p = Vector3::zeros();
-        for (i, ax) in self.axes.iter().enumerate() {
-            if jac {
-                // Column i of the space Jacobian (Eq. 5.11): [Ad_{T_{i-1}}] Sᵢ.
-                let w = r * top(&ax.s);
-                let v = p.cross(&w) + r * bot(&ax.s);
-                jacobian[i] = Vector6::new(w[0], w[1], w[2], v[0], v[1], v[2]);
-            }
-            let (ri, pi) = ax.exp(theta[i]);
-            p += r * pi;
-            r *= ri;
+        let tip = chain::jacobian_space(&self.axes[..], theta, jacobian, true).mul(&self.m);
+        for c in jacobian.chunks_exact_mut(6) {
+            let w = Vector3::new(c[0], c[1], c[2]);
+            let v = Vector3::new(c[3], c[4], c[5]) + w.cross(&tip.p);
+            c[3..6].copy_from_slice(v.as_slice());
         }
-        p += r * self.m_p;
-        r *= self.m_r;
-        if jac {
-            // Linear part at the tip point: v + ω × p.
-            for c in jacobian.iter_mut() {
-                let w = Vector3::new(c[0], c[1], c[2]);
-                let v = Vector3::new(c[3], c[4], c[5]) + w.cross(&p);
-                c[3] = v[0];
-                c[4] = v[1];
-                c[5] = v[2];
-            }
-        }
-        let w = rotation_vector(&(rd * r.transpose()));
-        let dp = pd - p;
+        let w = log3_parts(&(rd * tip.r.transpose())).wt;
+        let dp = pd - tip.p;
         let e = Vector6::new(w[0], w[1], w[2], dp[0], dp[1], dp[2]);
         let cost = 0.5 * e.norm_squared();
-        Eval { r, p, e, cost }
+        Eval {
+            r: tip.r,
+            p: tip.p,
+            e,
+            cost,
+        }
     }
 
     /// One damped step from `self.theta` into `self.trial` (projected into the limits). A
@@ -603,8 +524,9 @@ impl IkSolver {
         let mut y = Vector6::zeros();
         for _round in 0..3 {
             let mut a = Matrix6::identity() * lambda;
-            for (c, &h) in self.jac.iter().zip(&self.held) {
+            for (c, &h) in self.jac.chunks_exact(6).zip(&self.held) {
                 if !h {
+                    let c = Vector6::from_column_slice(c);
                     a += c * c.transpose();
                 }
             }
@@ -617,7 +539,7 @@ impl IkSolver {
                 if self.held[i] {
                     continue;
                 }
-                let d = self.jac[i].dot(&y);
+                let d = self.column(i).dot(&y);
                 let t = self.theta[i];
                 if (t >= self.upper[i] && d > 0.0) || (t <= self.lower[i] && d < 0.0) {
                     self.held[i] = true;
@@ -632,11 +554,17 @@ impl IkSolver {
             let d = if self.held[i] {
                 0.0
             } else {
-                self.jac[i].dot(&y)
+                self.column(i).dot(&y)
             };
             self.trial[i] = self.project(i, self.theta[i] + d);
         }
         true
+    }
+
+    /// Column `i` of the tip Jacobian at `theta`.
+    #[inline]
+    fn column(&self, i: usize) -> Vector6<f64> {
+        Vector6::from_column_slice(&self.jac[6 * i..6 * i + 6])
     }
 
     /// Brings θᵢ into the limits: wrap by turns where that lands inside, then clamp.
@@ -647,7 +575,7 @@ impl IkSolver {
             return t;
         }
         let mut t = t;
-        if let Some(turn) = self.axes[i].period {
+        if let Some(turn) = self.turns[i].period {
             if t > hi && lo.is_finite() {
                 let k = ((t - lo) / turn).floor();
                 let w = t - k * turn;
@@ -668,8 +596,8 @@ impl IkSolver {
     fn random_start(&mut self, rng: &mut SplitMix64) {
         for i in 0..self.axes.len() {
             let (lo, hi) = (self.lower[i], self.upper[i]);
-            let span = if self.axes[i].revolute {
-                self.axes[i].period.unwrap_or(TWO_PI)
+            let span = if self.turns[i].revolute {
+                self.turns[i].period.unwrap_or(TWO_PI)
             } else {
                 2.0
             };
@@ -712,7 +640,7 @@ impl IkSolver {
         let mut restarts = 0usize;
 
         'attempts: loop {
-            let mut cur = self.eval(Which::Theta, &rd, &pd, true);
+            let mut cur = self.eval(Which::Theta, &rd, &pd);
             let mut mu = 1.0f64;
             let mut stall = 0usize;
             let mut steps = 0usize;
@@ -759,7 +687,7 @@ impl IkSolver {
                 }
                 // The trial's Jacobian is computed with its pose (one pass over the
                 // joints); an accepted step then needs no second pass.
-                let next = self.eval(Which::Trial, &rd, &pd, true);
+                let next = self.eval(Which::Trial, &rd, &pd);
                 if next.cost < cur.cost {
                     stall = if next.cost < cur.cost * 0.999 {
                         0
@@ -805,11 +733,11 @@ impl IkSolver {
             *iterations += 1;
             // A damping far below the Jacobian's scale but large enough for the Cholesky
             // factorisation of J Jᵀ + λI when J has fewer than six columns.
-            let scale = self.jac.iter().map(|c| c.norm_squared()).sum::<f64>();
+            let scale = self.jac.iter().map(|x| x * x).sum::<f64>();
             if !self.step(&cur.e, 1e-12 * (scale + 1.0)) {
                 return;
             }
-            let next = self.eval(Which::Trial, rd, pd, true);
+            let next = self.eval(Which::Trial, rd, pd);
             if next.cost >= cur.cost || next.cost.is_nan() {
                 return;
             }
@@ -824,16 +752,6 @@ impl IkSolver {
 enum Which {
     Theta,
     Trial,
-}
-
-fn adjoint(t: &Matrix4<f64>) -> Matrix6<f64> {
-    let r = t.fixed_view::<3, 3>(0, 0).into_owned();
-    let p = t.fixed_view::<3, 1>(0, 3).into_owned();
-    let mut a = Matrix6::zeros();
-    a.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-    a.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
-    a.fixed_view_mut::<3, 3>(3, 0).copy_from(&(skew(&p) * r));
-    a
 }
 
 fn check_options(function: &'static str, o: &IkOptions) -> Result<()> {
@@ -943,8 +861,10 @@ pub mod textbook {
 mod tests {
     use super::*;
 
+    /// The error twist of a pose against the identity is the pose's exponential
+    /// coordinates, near 0, near π and in between.
     #[test]
-    fn rotation_vector_round_trip() {
+    fn error_twist_round_trip() {
         for &(x, y, z) in &[
             (0.3, -0.2, 0.1),
             (0.0, 0.0, 3.1),
@@ -952,10 +872,13 @@ mod tests {
             (1e-9, 0.0, 0.0),
         ] {
             let w = Vector3::new(x, y, z);
-            let ax = Axis::new(&Vector6::new(x, y, z, 0.0, 0.0, 0.0));
-            let (r, _) = ax.exp(1.0);
-            let back = rotation_vector(&r);
+            let t = crate::spatial::Screw::of(&[x, y, z, 0.0, 0.0, 0.0])
+                .exp(1.0)
+                .matrix();
+            let e = ik_error_twist(&Matrix4::identity(), &t);
+            let back = Vector3::new(e[0], e[1], e[2]);
             assert!((back - w).norm() < 1e-12, "{w:?} -> {back:?}");
+            assert_eq!(&e[3..], &[0.0; 3]);
         }
     }
 

@@ -21,7 +21,7 @@ use crate::chain::{jacobian_body, jacobian_space, matrix_mul_rp, rp_mul_matrix, 
 use crate::checks::{check_len, check_nonnegative, check_screw_list};
 use crate::error::Result;
 use crate::linalg::{pinv, pinv_solve_qr};
-use crate::rigid_body::log6_parts;
+use crate::spatial::log6_parts;
 use crate::spatial::Rp;
 use nalgebra::{DMatrix, DVector, Matrix4, Vector6};
 

@@ -155,7 +155,7 @@ pub mod error;
 pub use error::{Error, Result};
 
 pub(crate) mod chain;
-pub(crate) mod checks;
+pub mod checks;
 pub(crate) mod linalg;
 pub(crate) mod spatial;
 

@@ -35,7 +35,7 @@
 use nalgebra::{DMatrix, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::{self, rp_mul_matrix, Chain, Joint, LocalAxes, Work};
-use crate::checks::{check_count, check_lists, check_out_shape, check_screw_list};
+use crate::checks::{check_lists, check_out_shape, check_screw_list, entries};
 use crate::spatial::Rp;
 use crate::Result;
 
@@ -92,7 +92,7 @@ impl Workspace {
 
 /// A joint vector `arg` of length `len` must have one entry per joint.
 fn check(function: &'static str, arg: &str, len: usize, n: usize) -> Result<()> {
-    check_count(function, arg, len, n, "the model", "joints")
+    entries(function, arg, len, n, "the model", "joints")
 }
 
 impl SharedModel {
@@ -178,7 +178,7 @@ impl SharedModel {
         const F: &str = "Model::jacobian_space_into";
         let n = self.dof();
         check(F, "thetalist", thetalist.len(), n)?;
-        check_count(F, "js", js.len(), 6 * n, "a 6×n Jacobian", "numbers")?;
+        entries(F, "js", js.len(), 6 * n, "a 6×n Jacobian", "numbers")?;
         chain::jacobian_space(&self.s, thetalist, js, false);
         Ok(())
     }
@@ -252,7 +252,7 @@ impl SharedModel {
         const F: &str = "Model::mass_matrix_into";
         let n = self.dof();
         check(F, "thetalist", thetalist.len(), n)?;
-        check_count(F, "m", m.len(), n * n, "an n×n mass matrix", "numbers")?;
+        entries(F, "m", m.len(), n * n, "an n×n mass matrix", "numbers")?;
         self.chain.crba(ws.entries(n), thetalist, m);
         Ok(())
     }

@@ -11,14 +11,7 @@ use nalgebra::{
     Vector6,
 };
 
-use crate::spatial::{exp_twist, norm, norm_sq_is_safe, unit};
-
-/// Are all of `x` finite? Branch-free: `Σ 0·xᵢ` is 0 for finite entries and NaN as soon as
-/// one is NaN or infinite.
-#[inline(always)]
-fn all_finite(x: &[f64]) -> bool {
-    x.iter().fold(0.0, |a, &e| a + 0.0 * e) == 0.0
-}
+use crate::spatial::{all_finite, exp_twist, log3_parts, log6_parts, norm, unit};
 
 /// The threshold of [`near_zero`]: `|z| < 1e-6` counts as zero (the reference's value).
 pub const NEAR_ZERO_TOL: f64 = 1e-6;
@@ -26,9 +19,6 @@ pub const NEAR_ZERO_TOL: f64 = 1e-6;
 /// The threshold of [`test_if_so3`] and [`test_if_se3`]: a distance below `1e-3` counts as
 /// "on the manifold" (the reference's value).
 pub const MANIFOLD_TOL: f64 = 1e-3;
-
-/// Below this `‖ω‖θ`, the logarithm treats `sin θ` as zero (exactly π or exactly 0).
-const LOG_SIN_TOL: f64 = 1e-12;
 
 /// Is `z` small enough to be treated as zero? `|z| < 1e-6` ([`NEAR_ZERO_TOL`]).
 ///
@@ -208,181 +198,6 @@ pub fn matrix_log3(r: &Matrix3<f64>) -> Matrix3<f64> {
         return Matrix3::from_element(f64::NAN);
     }
     vec_to_so3(&log3_parts(r).wt)
-}
-
-/// The rotation vector `ω̂θ` of [`matrix_log3`] together with the quantities
-/// [`matrix_log6`] needs: `θ` (the angle of the branch taken) and `cot(θ/2)`.
-pub(crate) struct Log3 {
-    /// `ω̂θ`, the vector of `matrix_log3(R)`.
-    pub(crate) wt: Vector3<f64>,
-    /// `θ ∈ [0, π]`.
-    pub(crate) theta: f64,
-    /// `cot(θ/2)`, from the half-angle identities `cot(θ/2) = (1 + cos θ)/sin θ =
-    /// sin θ/(1 − cos θ)`, whichever does not cancel (no `tan`); only meaningful for
-    /// `θ ≥ 1e-3`, where [`matrix_log6`] uses it.
-    pub(crate) cot_half: f64,
-}
-
-/// `atan2(y, x)` for `y > 0`, by fdlibm's `atan` kernel (Sun Microsystems' freely
-/// distributable `s_atan.c`: a reduction to `|t| < 0.4375` around `atan(½), atan(1),
-/// atan(3/2), atan(∞)` with a single division, and an odd polynomial of degree 23), within
-/// about 1 ulp of the correctly rounded angle and cheaper than the C library's `atan2`.
-/// Non-finite arguments go to [`f64::atan2`].
-#[inline(always)]
-// fdlibm's constants are kept digit for digit as published (atan(1) and atan(∞) included).
-#[allow(clippy::excessive_precision, clippy::approx_constant)]
-fn atan2_upper(y: f64, x: f64) -> f64 {
-    const ATANHI: [f64; 4] = [
-        4.636_476_090_008_060_935_15e-1,
-        7.853_981_633_974_482_789_99e-1,
-        9.827_937_232_473_290_540_82e-1,
-        1.570_796_326_794_896_558_00,
-    ];
-    const ATANLO: [f64; 4] = [
-        2.269_877_745_296_168_709_24e-17,
-        3.061_616_997_868_383_017_93e-17,
-        1.390_331_103_123_099_845_16e-17,
-        6.123_233_995_736_766_035_87e-17,
-    ];
-    const AT: [f64; 11] = [
-        3.333_333_333_333_293_180_27e-1,
-        -1.999_999_999_987_648_324_76e-1,
-        1.428_571_427_250_346_637_11e-1,
-        -1.111_111_040_546_235_578_80e-1,
-        9.090_887_133_436_506_561_96e-2,
-        -7.691_876_205_044_829_994_95e-2,
-        6.661_073_137_387_531_206_69e-2,
-        -5.833_570_133_790_573_486_45e-2,
-        4.976_877_994_615_932_360_17e-2,
-        -3.653_157_274_421_691_552_70e-2,
-        1.628_582_011_536_578_236_23e-2,
-    ];
-    const PI_LO: f64 = 1.224_646_799_147_353_177_2e-16;
-    if !(y.is_finite() && x.is_finite()) {
-        return y.atan2(x);
-    }
-    // a = atan(q), q = |y/x| ∈ (0, ∞]: the interval of q is found by comparing y with
-    // multiples of |x|, and the reduced argument t is one division of exact-ish linear
-    // combinations (fdlibm's (2q − 1)/(2 + q), (q − 1)/(q + 1), (q − 1.5)/(1 + 1.5q), −1/q
-    // with the numerator and denominator multiplied by |x|).
-    let ax = x.abs();
-    let a = if y >= 1.8e19 * ax {
-        ATANHI[3] + ATANLO[3]
-    } else {
-        let (id, t) = if y < 0.4375 * ax {
-            (usize::MAX, y / ax)
-        } else if y < 0.6875 * ax {
-            (0, (2.0 * y - ax) / (2.0 * ax + y))
-        } else if y < 1.1875 * ax {
-            (1, (y - ax) / (y + ax))
-        } else if y < 2.4375 * ax {
-            (2, (y - 1.5 * ax) / (ax + 1.5 * y))
-        } else {
-            (3, -ax / y)
-        };
-        let z = t * t;
-        let w = z * z;
-        let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
-        let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
-        if id == usize::MAX {
-            t - t * (s1 + s2)
-        } else {
-            ATANHI[id] - ((t * (s1 + s2) - ATANLO[id]) - t)
-        }
-    };
-    if x < 0.0 {
-        core::f64::consts::PI - (a - PI_LO)
-    } else {
-        a
-    }
-}
-
-/// [`matrix_log3`]'s branches (see its documentation), returning the rotation vector, θ and
-/// `cot(θ/2)` with one `atan2` and one `sqrt` (two just below π) and no 3×3 products.
-#[inline(always)]
-pub(crate) fn log3_parts(r: &Matrix3<f64>) -> Log3 {
-    if !all_finite(r.as_slice()) {
-        // No branch below may turn a non-finite input into a finite answer (the clamp
-        // would): NaN in, NaN out.
-        return Log3 {
-            wt: Vector3::from_element(f64::NAN),
-            theta: f64::NAN,
-            cot_half: f64::NAN,
-        };
-    }
-    let c = ((r.trace() - 1.0) / 2.0).clamp(-1.0, 1.0);
-    let w = Vector3::new(
-        (r[(2, 1)] - r[(1, 2)]) / 2.0,
-        (r[(0, 2)] - r[(2, 0)]) / 2.0,
-        (r[(1, 0)] - r[(0, 1)]) / 2.0,
-    );
-    let s2 = w.norm_squared();
-    let s = if norm_sq_is_safe(s2) {
-        s2.sqrt()
-    } else {
-        norm(w.as_slice())
-    };
-    if s <= LOG_SIN_TOL && c < 0.0 {
-        // Exactly π: R + I = 2ω̂ω̂ᵀ, the reference's branch order picks the column. The
-        // column is scaled by its own norm, which equals the reference's √(2(1 + rₖₖ)) for
-        // an exact π rotation but does not amplify the rounding error of 1 + rₖₖ when that
-        // is small (an axis close to a coordinate plane).
-        let col = if !near_zero(1.0 + r[(2, 2)]) {
-            Vector3::new(r[(0, 2)], r[(1, 2)], 1.0 + r[(2, 2)])
-        } else if !near_zero(1.0 + r[(1, 1)]) {
-            Vector3::new(r[(0, 1)], 1.0 + r[(1, 1)], r[(2, 1)])
-        } else {
-            Vector3::new(1.0 + r[(0, 0)], r[(1, 0)], r[(2, 0)])
-        };
-        let omg = col / norm(col.as_slice());
-        Log3 {
-            wt: omg * core::f64::consts::PI,
-            theta: core::f64::consts::PI,
-            cot_half: 0.0,
-        }
-    } else if s <= LOG_SIN_TOL {
-        // θ/sin θ → 1: the rotation vector is w itself.
-        Log3 {
-            wt: w,
-            theta: s,
-            cot_half: 0.0,
-        }
-    } else {
-        let theta = atan2_upper(s, c);
-        if c < 0.0 {
-            // B = (R + Rᵀ)/2 − cI = (1 − c) ω̂ω̂ᵀ: only the diagonal and one column.
-            let d = [r[(0, 0)] - c, r[(1, 1)] - c, r[(2, 2)] - c];
-            let mut k = 0;
-            if d[1] > d[k] {
-                k = 1;
-            }
-            if d[2] > d[k] {
-                k = 2;
-            }
-            let sym = |i: usize, j: usize| (r[(i, j)] + r[(j, i)]) / 2.0;
-            let col = match k {
-                0 => Vector3::new(d[0], sym(1, 0), sym(2, 0)),
-                1 => Vector3::new(sym(0, 1), d[1], sym(2, 1)),
-                _ => Vector3::new(sym(0, 2), sym(1, 2), d[2]),
-            };
-            let mut omg = col / (d[k] * (1.0 - c)).sqrt();
-            if omg.dot(&w) < 0.0 {
-                omg = -omg;
-            }
-            Log3 {
-                wt: omg * theta,
-                theta,
-                cot_half: s / (1.0 - c),
-            }
-        } else {
-            let inv_s = 1.0 / s;
-            Log3 {
-                wt: w * (theta * inv_s),
-                theta,
-                cot_half: (1.0 + c) * inv_s,
-            }
-        }
-    }
 }
 
 /// The homogeneous transform `T = [R p; 0 1]` of a rotation and a position (Eq. 3.62).
@@ -673,27 +488,6 @@ pub fn matrix_log6(t: &Matrix4<f64>) -> Matrix4<f64> {
     )
 }
 
-/// The exponential coordinates `(ω̂θ, vθ)` of `[R p; 0 1]`, [`matrix_log6`] without the
-/// 4×4 packing: `vθ = p − (ω̂θ × p)/2 + k (ω̂θ × (ω̂θ × p))` with
-/// `k = 1/θ² − cot(θ/2)/(2θ)` (Eq. 3.92 scaled by θ; series below θ = 1e-3).
-#[inline(always)]
-pub(crate) fn log6_parts(r: &Matrix3<f64>, p: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    let l = log3_parts(r);
-    let (w, theta) = (l.wt, l.theta);
-    if theta == 0.0 {
-        return (w, *p);
-    }
-    let coeff = if theta < 1e-3 {
-        let t2 = theta * theta;
-        1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0
-    } else {
-        (1.0 - 0.5 * theta * l.cot_half) / (theta * theta)
-    };
-    let wp = w.cross(p);
-    let v = p - wp * 0.5 + w.cross(&wp) * coeff;
-    (w, v)
-}
-
 /// The nearest rotation matrix (in the Frobenius norm) to `mat`, from its SVD `U Σ Vᵀ`.
 ///
 /// `R = U Vᵀ` when `det(U Vᵀ) > 0` (the reference's answer). When `det(U Vᵀ) < 0` the
@@ -920,50 +714,4 @@ pub mod textbook {
     pub use super::trans_to_rp as TransToRp;
     pub use super::vec_to_se3 as VecTose3;
     pub use super::vec_to_so3 as VecToso3;
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The fdlibm kernel agrees with the C library's `atan2` to a few ulp over the upper
-    /// half-plane, from angles near 0 to angles near π, and at the reduction boundaries.
-    #[test]
-    fn atan2_upper_matches_atan2() {
-        let mut worst = 0.0f64;
-        let mut check = |y: f64, x: f64| {
-            let (got, want) = (atan2_upper(y, x), y.atan2(x));
-            let ulps = (got - want).abs() / (want * f64::EPSILON);
-            worst = worst.max(ulps);
-            assert!(
-                ulps <= 3.0,
-                "atan2({y}, {x}) = {want}, got {got} ({ulps} ulp)"
-            );
-        };
-        for i in 1..200_000 {
-            let theta = core::f64::consts::PI * f64::from(i) / 200_000.0;
-            let (s, c) = theta.sin_cos();
-            check(s, c);
-            check(s * 3.7, c * 3.7);
-        }
-        for k in 1..=15 {
-            let d = 10f64.powi(-k);
-            check(d, 1.0);
-            check(d, -1.0);
-            check(1.0, d);
-            check(1.0, -d);
-        }
-        for q in [0.4375, 0.6875, 1.1875, 2.4375, 1.8e19, 1e300] {
-            for v in [q, q * (1.0 + f64::EPSILON), q * (1.0 - f64::EPSILON)] {
-                check(v, 1.0);
-                check(v, -1.0);
-            }
-        }
-        check(1.0, 0.0);
-        check(1.0, -0.0);
-        assert!(worst <= 3.0);
-        assert!(atan2_upper(f64::NAN, 1.0).is_nan());
-        assert!(atan2_upper(1.0, f64::NAN).is_nan());
-        assert_eq!(atan2_upper(f64::INFINITY, -1.0), f64::INFINITY.atan2(-1.0));
-    }
 }

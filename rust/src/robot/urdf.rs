@@ -12,7 +12,7 @@ use super::{JointType, Robot, URDF_GRAVITY};
 use crate::checks::fmt_g;
 use crate::error::{Error, Result};
 use crate::rigid_body::{adjoint, rp_to_trans, trans_inv};
-use crate::spatial::unit;
+use crate::spatial::{unit, Screw};
 use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, SymmetricEigen, Vector3, Vector6};
 use std::collections::HashMap;
 
@@ -709,16 +709,17 @@ fn names(tree: &Tree<'_>, list: &[usize]) -> String {
         .join(", ")
 }
 
-/// The motion of a joint at value `q`, in its joint frame.
+/// The motion of a joint at value `q`, in its joint frame: `e^{[S]q}` of the joint's screw
+/// (`S = (a, 0)` for a revolute joint about the unit axis `a`, `(0, a)` for a prismatic one),
+/// by the crate's one exponential (Eq. 3.88).
 fn motion(kind: Kind, axis: &Vector3<f64>, q: f64) -> Matrix4<f64> {
-    match kind {
-        Kind::Revolute | Kind::Continuous => {
-            let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(*axis), q);
-            rp_to_trans(r.matrix(), &Vector3::zeros())
-        }
-        Kind::Prismatic => rp_to_trans(&Matrix3::identity(), &(axis * q)),
-        _ => Matrix4::identity(),
-    }
+    let (a, z) = ([axis[0], axis[1], axis[2]], [0.0; 3]);
+    let s = match kind {
+        Kind::Revolute | Kind::Continuous => [a, z],
+        Kind::Prismatic => [z, a],
+        _ => return Matrix4::identity(),
+    };
+    Screw::of(s.as_flattened()).exp(q).matrix()
 }
 
 /// Whether `name` (UTF-8 bytes) is an XML name: a letter, `_` or `:` first, then letters,
