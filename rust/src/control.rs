@@ -34,31 +34,19 @@ use crate::{Error, Result};
 /// ```
 /// use approx::assert_relative_eq;
 /// use modern_robotics::control::computed_torque;
-/// use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
+/// use nalgebra::{DVector, Vector3};
 ///
-/// let m01 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.089159, 0.0, 0.0, 0.0, 1.0);
-/// let m12 = Matrix4::new(0.0, 0.0, 1.0, 0.28, 0.0, 1.0, 0.0, 0.13585, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let m23 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.1197, 0.0, 0.0, 1.0, 0.395, 0.0, 0.0, 0.0, 1.0);
-/// let m34 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.14225, 0.0, 0.0, 0.0, 1.0);
-/// let g1 = Matrix6::from_diagonal(&Vector6::new(0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7));
-/// let g2 = Matrix6::from_diagonal(&Vector6::new(0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393));
-/// let g3 = Matrix6::from_diagonal(&Vector6::new(0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275));
-/// let slist = DMatrix::from_row_slice(6, 3, &[
-///     1.0, 0.0, 0.0,
-///     0.0, 1.0, 1.0,
-///     1.0, 0.0, 0.0,
-///     0.0, -0.089, -0.089,
-///     1.0, 0.0, 0.0,
-///     0.0, 0.0, 0.425,
-/// ]);
+/// // mlist, glist, slist: the reference's three-link arm (its docstrings' M01…M34,
+/// // G1…G3 and Slist).
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
 /// let v = |x: &[f64]| DVector::from_column_slice(x);
 /// let tau = computed_torque(
 ///     &v(&[0.1, 0.1, 0.1]),
 ///     &v(&[0.1, 0.2, 0.3]),
 ///     &v(&[0.2, 0.2, 0.2]),
 ///     &Vector3::new(0.0, 0.0, -9.8),
-///     &[m01, m12, m23, m34],
-///     &[g1, g2, g3],
+///     &mlist,
+///     &glist,
 ///     &slist,
 ///     &v(&[1.0, 1.0, 1.0]),
 ///     &v(&[2.0, 1.2, 2.0]),

@@ -67,31 +67,19 @@ use crate::{Error, Result};
 /// ```
 /// use approx::assert_relative_eq;
 /// use modern_robotics::dynamics::inverse_dynamics;
-/// use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
+/// use nalgebra::{DVector, Vector3, Vector6};
 ///
-/// let m01 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.089159, 0.0, 0.0, 0.0, 1.0);
-/// let m12 = Matrix4::new(0.0, 0.0, 1.0, 0.28, 0.0, 1.0, 0.0, 0.13585, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let m23 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.1197, 0.0, 0.0, 1.0, 0.395, 0.0, 0.0, 0.0, 1.0);
-/// let m34 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.14225, 0.0, 0.0, 0.0, 1.0);
-/// let g1 = Matrix6::from_diagonal(&Vector6::new(0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7));
-/// let g2 = Matrix6::from_diagonal(&Vector6::new(0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393));
-/// let g3 = Matrix6::from_diagonal(&Vector6::new(0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275));
-/// let slist = DMatrix::from_row_slice(6, 3, &[
-///     1.0, 0.0, 0.0,
-///     0.0, 1.0, 1.0,
-///     1.0, 0.0, 0.0,
-///     0.0, -0.089, -0.089,
-///     1.0, 0.0, 0.0,
-///     0.0, 0.0, 0.425,
-/// ]);
+/// // mlist, glist, slist: the reference's three-link arm (its docstrings' M01…M34,
+/// // G1…G3 and Slist).
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
 /// let tau = inverse_dynamics(
 ///     &DVector::from_vec(vec![0.1, 0.1, 0.1]),
 ///     &DVector::from_vec(vec![0.1, 0.2, 0.3]),
 ///     &DVector::from_vec(vec![2.0, 1.5, 1.0]),
 ///     &Vector3::new(0.0, 0.0, -9.8),
 ///     &Vector6::new(1.0, 1.0, 1.0, 1.0, 1.0, 1.0),
-///     &[m01, m12, m23, m34],
-///     &[g1, g2, g3],
+///     &mlist,
+///     &glist,
 ///     &slist,
 /// )
 /// .unwrap();
@@ -148,24 +136,12 @@ pub fn inverse_dynamics(
 /// ```
 /// use approx::assert_relative_eq;
 /// use modern_robotics::dynamics::mass_matrix;
-/// use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector6};
+/// use nalgebra::{DMatrix, DVector};
 ///
-/// let m01 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.089159, 0.0, 0.0, 0.0, 1.0);
-/// let m12 = Matrix4::new(0.0, 0.0, 1.0, 0.28, 0.0, 1.0, 0.0, 0.13585, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let m23 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.1197, 0.0, 0.0, 1.0, 0.395, 0.0, 0.0, 0.0, 1.0);
-/// let m34 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.14225, 0.0, 0.0, 0.0, 1.0);
-/// let g1 = Matrix6::from_diagonal(&Vector6::new(0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7));
-/// let g2 = Matrix6::from_diagonal(&Vector6::new(0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393));
-/// let g3 = Matrix6::from_diagonal(&Vector6::new(0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275));
-/// let slist = DMatrix::from_row_slice(6, 3, &[
-///     1.0, 0.0, 0.0,
-///     0.0, 1.0, 1.0,
-///     1.0, 0.0, 0.0,
-///     0.0, -0.089, -0.089,
-///     1.0, 0.0, 0.0,
-///     0.0, 0.0, 0.425,
-/// ]);
-/// let m = mass_matrix(&DVector::from_vec(vec![0.1, 0.1, 0.1]), &[m01, m12, m23, m34], &[g1, g2, g3], &slist)
+/// // mlist, glist, slist: the reference's three-link arm (its docstrings' M01…M34,
+/// // G1…G3 and Slist).
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
+/// let m = mass_matrix(&DVector::from_vec(vec![0.1, 0.1, 0.1]), &mlist, &glist, &slist)
 ///     .unwrap();
 /// let expected = DMatrix::from_row_slice(3, 3, &[
 ///     2.25433380e+01, -3.07146754e-01, -7.18426391e-03,
@@ -204,28 +180,16 @@ pub fn mass_matrix(
 /// ```
 /// use approx::assert_relative_eq;
 /// use modern_robotics::dynamics::vel_quadratic_forces;
-/// use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector6};
+/// use nalgebra::DVector;
 ///
-/// let m01 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.089159, 0.0, 0.0, 0.0, 1.0);
-/// let m12 = Matrix4::new(0.0, 0.0, 1.0, 0.28, 0.0, 1.0, 0.0, 0.13585, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let m23 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.1197, 0.0, 0.0, 1.0, 0.395, 0.0, 0.0, 0.0, 1.0);
-/// let m34 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.14225, 0.0, 0.0, 0.0, 1.0);
-/// let g1 = Matrix6::from_diagonal(&Vector6::new(0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7));
-/// let g2 = Matrix6::from_diagonal(&Vector6::new(0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393));
-/// let g3 = Matrix6::from_diagonal(&Vector6::new(0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275));
-/// let slist = DMatrix::from_row_slice(6, 3, &[
-///     1.0, 0.0, 0.0,
-///     0.0, 1.0, 1.0,
-///     1.0, 0.0, 0.0,
-///     0.0, -0.089, -0.089,
-///     1.0, 0.0, 0.0,
-///     0.0, 0.0, 0.425,
-/// ]);
+/// // mlist, glist, slist: the reference's three-link arm (its docstrings' M01…M34,
+/// // G1…G3 and Slist).
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
 /// let c = vel_quadratic_forces(
 ///     &DVector::from_vec(vec![0.1, 0.1, 0.1]),
 ///     &DVector::from_vec(vec![0.1, 0.2, 0.3]),
-///     &[m01, m12, m23, m34],
-///     &[g1, g2, g3],
+///     &mlist,
+///     &glist,
 ///     &slist,
 /// )
 /// .unwrap();
@@ -271,28 +235,16 @@ pub fn vel_quadratic_forces(
 /// ```
 /// use approx::assert_relative_eq;
 /// use modern_robotics::dynamics::gravity_forces;
-/// use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
+/// use nalgebra::{DVector, Vector3};
 ///
-/// let m01 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.089159, 0.0, 0.0, 0.0, 1.0);
-/// let m12 = Matrix4::new(0.0, 0.0, 1.0, 0.28, 0.0, 1.0, 0.0, 0.13585, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let m23 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.1197, 0.0, 0.0, 1.0, 0.395, 0.0, 0.0, 0.0, 1.0);
-/// let m34 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.14225, 0.0, 0.0, 0.0, 1.0);
-/// let g1 = Matrix6::from_diagonal(&Vector6::new(0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7));
-/// let g2 = Matrix6::from_diagonal(&Vector6::new(0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393));
-/// let g3 = Matrix6::from_diagonal(&Vector6::new(0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275));
-/// let slist = DMatrix::from_row_slice(6, 3, &[
-///     1.0, 0.0, 0.0,
-///     0.0, 1.0, 1.0,
-///     1.0, 0.0, 0.0,
-///     0.0, -0.089, -0.089,
-///     1.0, 0.0, 0.0,
-///     0.0, 0.0, 0.425,
-/// ]);
+/// // mlist, glist, slist: the reference's three-link arm (its docstrings' M01…M34,
+/// // G1…G3 and Slist).
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
 /// let grav = gravity_forces(
 ///     &DVector::from_vec(vec![0.1, 0.1, 0.1]),
 ///     &Vector3::new(0.0, 0.0, -9.8),
-///     &[m01, m12, m23, m34],
-///     &[g1, g2, g3],
+///     &mlist,
+///     &glist,
 ///     &slist,
 /// )
 /// .unwrap();
@@ -338,28 +290,16 @@ pub fn gravity_forces(
 /// ```
 /// use approx::assert_relative_eq;
 /// use modern_robotics::dynamics::end_effector_forces;
-/// use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector6};
+/// use nalgebra::{DVector, Vector6};
 ///
-/// let m01 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.089159, 0.0, 0.0, 0.0, 1.0);
-/// let m12 = Matrix4::new(0.0, 0.0, 1.0, 0.28, 0.0, 1.0, 0.0, 0.13585, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let m23 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.1197, 0.0, 0.0, 1.0, 0.395, 0.0, 0.0, 0.0, 1.0);
-/// let m34 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.14225, 0.0, 0.0, 0.0, 1.0);
-/// let g1 = Matrix6::from_diagonal(&Vector6::new(0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7));
-/// let g2 = Matrix6::from_diagonal(&Vector6::new(0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393));
-/// let g3 = Matrix6::from_diagonal(&Vector6::new(0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275));
-/// let slist = DMatrix::from_row_slice(6, 3, &[
-///     1.0, 0.0, 0.0,
-///     0.0, 1.0, 1.0,
-///     1.0, 0.0, 0.0,
-///     0.0, -0.089, -0.089,
-///     1.0, 0.0, 0.0,
-///     0.0, 0.0, 0.425,
-/// ]);
+/// // mlist, glist, slist: the reference's three-link arm (its docstrings' M01…M34,
+/// // G1…G3 and Slist).
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
 /// let jtf = end_effector_forces(
 ///     &DVector::from_vec(vec![0.1, 0.1, 0.1]),
 ///     &Vector6::new(1.0, 1.0, 1.0, 1.0, 1.0, 1.0),
-///     &[m01, m12, m23, m34],
-///     &[g1, g2, g3],
+///     &mlist,
+///     &glist,
 ///     &slist,
 /// )
 /// .unwrap();
@@ -420,31 +360,19 @@ pub fn end_effector_forces(
 /// ```
 /// use approx::assert_relative_eq;
 /// use modern_robotics::dynamics::forward_dynamics;
-/// use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
+/// use nalgebra::{DVector, Vector3, Vector6};
 ///
-/// let m01 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.089159, 0.0, 0.0, 0.0, 1.0);
-/// let m12 = Matrix4::new(0.0, 0.0, 1.0, 0.28, 0.0, 1.0, 0.0, 0.13585, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let m23 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.1197, 0.0, 0.0, 1.0, 0.395, 0.0, 0.0, 0.0, 1.0);
-/// let m34 = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.14225, 0.0, 0.0, 0.0, 1.0);
-/// let g1 = Matrix6::from_diagonal(&Vector6::new(0.010267, 0.010267, 0.00666, 3.7, 3.7, 3.7));
-/// let g2 = Matrix6::from_diagonal(&Vector6::new(0.22689, 0.22689, 0.0151074, 8.393, 8.393, 8.393));
-/// let g3 = Matrix6::from_diagonal(&Vector6::new(0.0494433, 0.0494433, 0.004095, 2.275, 2.275, 2.275));
-/// let slist = DMatrix::from_row_slice(6, 3, &[
-///     1.0, 0.0, 0.0,
-///     0.0, 1.0, 1.0,
-///     1.0, 0.0, 0.0,
-///     0.0, -0.089, -0.089,
-///     1.0, 0.0, 0.0,
-///     0.0, 0.0, 0.425,
-/// ]);
+/// // mlist, glist, slist: the reference's three-link arm (its docstrings' M01…M34,
+/// // G1…G3 and Slist).
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
 /// let ddtheta = forward_dynamics(
 ///     &DVector::from_vec(vec![0.1, 0.1, 0.1]),
 ///     &DVector::from_vec(vec![0.1, 0.2, 0.3]),
 ///     &DVector::from_vec(vec![0.5, 0.6, 0.7]),
 ///     &Vector3::new(0.0, 0.0, -9.8),
 ///     &Vector6::new(1.0, 1.0, 1.0, 1.0, 1.0, 1.0),
-///     &[m01, m12, m23, m34],
-///     &[g1, g2, g3],
+///     &mlist,
+///     &glist,
 ///     &slist,
 /// )
 /// .unwrap();

@@ -169,6 +169,8 @@ pub mod model;
 pub mod robot;
 
 pub mod control;
+#[doc(hidden)]
+pub mod doc_robot;
 pub mod dynamics;
 pub mod trajectory;
 
