@@ -37,6 +37,7 @@
 #include <utility>
 #include <vector>
 
+#include "input.hpp"
 #include "modern_robotics.h"
 
 #if MR_FUZZ_DIFF
@@ -84,7 +85,6 @@ const double kSpecial[] = {0.0,
                            1.4e-14,
                            6.283185307179586,
                            1e-170};
-constexpr size_t kNSpecial = sizeof kSpecial / sizeof kSpecial[0];
 
 // Counts no buffer can have (their byte size exceeds any address space, or overflows):
 // a call stating one of these for an input must fail without reading it.
@@ -97,41 +97,14 @@ const uint64_t kCounts[] = {0,       1,          2,          3,         5,
                             4,       1000,       1000001,    2147483647, uint64_t(1) << 32,
                             uint64_t(1) << 40,   UINT64_MAX, 100000000,  1000000000,
                             7,       uint64_t(1) << 31};
-constexpr size_t kNCounts = sizeof kCounts / sizeof kCounts[0];
 
 bool in_diff_mode() { return MR_FUZZ_DIFF != 0; }
 
-// The byte stream: reads past the end give zeros (exact shapes, the value 0).
-struct Src {
-  const uint8_t* p;
-  size_t n;
-  size_t i = 0;
-  uint8_t u8() { return i < n ? p[i++] : 0; }
-  uint64_t raw64() {
-    uint64_t v = 0;
-    for (int k = 0; k < 8; ++k) v |= uint64_t(u8()) << (8 * k);
-    return v;
-  }
-  // A double: 0x00-0x1f a special value, 0x20-0xef (t - 0x88) / 16, 0xf0-0xff the next 8
-  // bytes as an IEEE bit pattern (little-endian).
-  double value() {
-    uint8_t t = u8();
-    if (t >= 0xF0) {
-      uint64_t b = raw64();
-      double d;
-      std::memcpy(&d, &b, sizeof d);
-      return d;
-    }
-    if (t < 0x20) return kSpecial[t % kNSpecial];
-    return (int(t) - 0x88) / 16.0;
-  }
-  // A count: 0x00-0xdf t % 8, 0xe0-0xef a listed count, 0xf0-0xff the next 8 bytes.
-  uint64_t count() {
-    uint8_t t = u8();
-    if (t >= 0xF0) return raw64();
-    if (t >= 0xE0) return kCounts[(t - 0xE0) % kNCounts];
-    return t % 8;
-  }
+// The byte stream (fuzz/input.hpp), decoding special values from kSpecial and listed
+// counts from kCounts.
+struct Src : mr_fuzz::Input {
+  Src(const uint8_t* p, size_t n) : mr_fuzz::Input(p, n, kSpecial) {}
+  uint64_t count() { return mr_fuzz::Input::count(kCounts); }
 };
 
 // One decoded input buffer: its data (exactly `data.size()` doubles on the heap), the

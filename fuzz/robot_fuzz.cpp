@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "input.hpp"
 #include "modern_robotics.h"
 
 #if MR_FUZZ_DIFF
@@ -58,7 +59,6 @@ const double kSpecial[] = {0.0,    -0.0,    1.0,    -1.0,  std::numeric_limits<d
                            6.283185307179586, 0.005, 0.5, 2.0, 1e-300,
                            std::numeric_limits<double>::max(), 1e160, 0.1, -1e-6,
                            1e6,    -2.5,    1.5707963267948966, 9.2e9};
-constexpr size_t kNSpecial = sizeof kSpecial / sizeof kSpecial[0];
 
 [[noreturn]] void fail(const char* what, const std::string& detail = "") {
   std::fprintf(stderr, "FINDING: %s%s%s\n", what, detail.empty() ? "" : ": ", detail.c_str());
@@ -78,45 +78,9 @@ void check_status(int s, const char* fn) {
   if (s == MR_STATUS_PANIC) fail("panic across the C ABI", std::string(fn) + ": " + mr_last_error());
 }
 
-// The byte stream: reads past the end give zeros.
-struct Src {
-  const uint8_t* p;
-  size_t n;
-  size_t i = 0;
-  uint8_t u8() { return i < n ? p[i++] : 0; }
-  uint64_t raw64() {
-    uint64_t v = 0;
-    for (int k = 0; k < 8; ++k) v |= uint64_t(u8()) << (8 * k);
-    return v;
-  }
-  // 0x00-0x1f a special value, 0x20-0xef (t - 0x88) / 16, 0xf0-0xff an IEEE bit pattern.
-  double value() {
-    uint8_t t = u8();
-    if (t >= 0xF0) {
-      uint64_t b = raw64();
-      double d;
-      std::memcpy(&d, &b, sizeof d);
-      return d;
-    }
-    if (t < 0x20) return kSpecial[t % kNSpecial];
-    return (int(t) - 0x88) / 16.0;
-  }
-  std::string name() {
-    size_t len = u8() % 24;
-    std::string s;
-    for (size_t k = 0; k < len; ++k) {
-      char c = char(u8());
-      s.push_back(c == 0 ? 'a' : c);
-    }
-    return s;
-  }
-  std::string rest() {
-    std::string s(reinterpret_cast<const char*>(p + i), n - i);
-    i = n;
-    auto nul = s.find('\0');
-    if (nul != std::string::npos) s.resize(nul);  // what a NUL-terminated C string holds
-    return s;
-  }
+// The byte stream (fuzz/input.hpp), decoding special values from kSpecial.
+struct Src : mr_fuzz::Input {
+  Src(const uint8_t* p, size_t n) : mr_fuzz::Input(p, n, kSpecial) {}
 };
 
 bool finite_all(const std::vector<double>& v) {
