@@ -18,7 +18,7 @@ arma::vec ComputedTorque(const arma::vec& thetalist, const arma::vec& dthetalist
                          const arma::vec& thetalistd, const arma::vec& dthetalistd,
                          const arma::vec& ddthetalistd, double Kp, double Ki, double Kd) {
   const char* fn = "ComputedTorque";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
   dd::check_joint_vec(fn, "eint", eint, n);
@@ -53,23 +53,21 @@ std::pair<arma::mat, arma::mat> SimulateControl(
     const std::vector<arma::mat>& Mtildelist, const std::vector<arma::mat>& Gtildelist,
     double Kp, double Ki, double Kd, double dt, int intRes) {
   const char* fn = "SimulateControl";
-  const uword n = dd::check_slist(fn, Slist);
-  const uword N = thetamatd.n_rows;
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
+  const uword N = dd::check_first_traj(fn, "thetamatd", thetamatd, n);
   dd::check_len(fn, "g", g, 3);
-  dd::check_traj(fn, "Ftipmat", Ftipmat, N, 6, "6", "N = thetamatd");
+  dd::check_traj(fn, "Ftipmat", Ftipmat, N, 6, "thetamatd", n);
   dd::check_mlist(fn, Mlist, n);
   dd::check_glist(fn, Glist, n);
-  dd::check_traj(fn, "thetamatd", thetamatd, N, n, "n = Slist columns", "N = thetamatd");
-  dd::check_traj(fn, "dthetamatd", dthetamatd, N, n, "n = Slist columns", "N = thetamatd");
-  dd::check_traj(fn, "ddthetamatd", ddthetamatd, N, n, "n = Slist columns",
-                 "N = thetamatd");
+  dd::check_traj(fn, "dthetamatd", dthetamatd, N, n, "thetamatd", n);
+  dd::check_traj(fn, "ddthetamatd", ddthetamatd, N, n, "thetamatd", n);
   dd::check_len(fn, "gtilde", gtilde, 3);
   dd::check_mlist(fn, Mtildelist, n, "Mtildelist");
   dd::check_glist(fn, Gtildelist, n, "Gtildelist");
   if (N < 1) {
-    dd::fail_value(fn, "thetamatd has 0 rows but must have at least 1");
+    dd::fail_value(fn, "thetamatd must have at least 1 row (got 0)");
   }
   dd::check_dt(fn, dt);
   dd::check_intres(fn, intRes);
@@ -79,10 +77,8 @@ std::pair<arma::mat, arma::mat> SimulateControl(
   dd::Chain& model = dd::scratch_chain(1);
   dd::build_chain(model, Mtildelist, Gtildelist, Slist);
   dd::LinkState* work = dd::workspace(n).data();
-  arma::mat taumat =
-      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
-  arma::mat thetamat =
-      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
+  arma::mat taumat = dd::allocate_matrix(fn, "taumat", N, n);
+  arma::mat thetamat = dd::allocate_matrix(fn, "thetamat", N, n);
   arma::vec theta = thetalist;
   arma::vec dtheta = dthetalist;
   arma::vec eint(n, arma::fill::zeros);

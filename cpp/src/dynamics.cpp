@@ -17,7 +17,7 @@ namespace {
 /// Shapes common to every chain function: Slist 6×n, Mlist n+1 4×4, Glist n 6×6.
 uword check_chain(const char* fn, const std::vector<arma::mat>& Mlist,
                   const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_mlist(fn, Mlist, n);
   dd::check_glist(fn, Glist, n);
   return n;
@@ -30,7 +30,7 @@ arma::vec InverseDynamics(const arma::vec& thetalist, const arma::vec& dthetalis
                           const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
                           const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
   const char* fn = "InverseDynamics";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
   dd::check_joint_vec(fn, "ddthetalist", ddthetalist, n);
@@ -50,7 +50,7 @@ arma::vec InverseDynamics(const arma::vec& thetalist, const arma::vec& dthetalis
 arma::mat MassMatrix(const arma::vec& thetalist, const std::vector<arma::mat>& Mlist,
                      const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
   const char* fn = "MassMatrix";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   check_chain(fn, Mlist, Glist, Slist);
   dd::Chain& chain = dd::scratch_chain();
@@ -65,7 +65,7 @@ arma::vec VelQuadraticForces(const arma::vec& thetalist, const arma::vec& dtheta
                              const std::vector<arma::mat>& Mlist,
                              const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
   const char* fn = "VelQuadraticForces";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
   check_chain(fn, Mlist, Glist, Slist);
@@ -82,7 +82,7 @@ arma::vec GravityForces(const arma::vec& thetalist, const arma::vec& g,
                         const std::vector<arma::mat>& Mlist,
                         const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
   const char* fn = "GravityForces";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_len(fn, "g", g, 3);
   check_chain(fn, Mlist, Glist, Slist);
@@ -99,7 +99,7 @@ arma::vec EndEffectorForces(const arma::vec& thetalist, const arma::vec& Ftip,
                             const std::vector<arma::mat>& Mlist,
                             const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
   const char* fn = "EndEffectorForces";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_len(fn, "Ftip", Ftip, 6);
   check_chain(fn, Mlist, Glist, Slist);
@@ -117,7 +117,7 @@ arma::vec ForwardDynamics(const arma::vec& thetalist, const arma::vec& dthetalis
                           const std::vector<arma::mat>& Mlist,
                           const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
   const char* fn = "ForwardDynamics";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
   dd::check_joint_vec(fn, "taulist", taulist, n);
@@ -138,14 +138,8 @@ std::pair<arma::vec, arma::vec> EulerStep(const arma::vec& thetalist,
                                           const arma::vec& ddthetalist, double dt) {
   const char* fn = "EulerStep";
   const uword n = thetalist.n_elem;
-  if (dthetalist.n_elem != n) {
-    dd::fail_dim(fn, "dthetalist has " + std::to_string(dthetalist.n_elem) +
-                         " entries but thetalist has " + std::to_string(n));
-  }
-  if (ddthetalist.n_elem != n) {
-    dd::fail_dim(fn, "ddthetalist has " + std::to_string(ddthetalist.n_elem) +
-                         " entries but thetalist has " + std::to_string(n));
-  }
+  dd::check_count(fn, "dthetalist", dthetalist.n_elem, n, "thetalist", "entries");
+  dd::check_count(fn, "ddthetalist", ddthetalist.n_elem, n, "thetalist", "entries");
   dd::check_dt(fn, dt);
   return {thetalist + dt * dthetalist, dthetalist + dt * ddthetalist};
 }
@@ -157,13 +151,12 @@ arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma::mat& 
                                     const std::vector<arma::mat>& Glist,
                                     const arma::mat& Slist) {
   const char* fn = "InverseDynamicsTrajectory";
-  const uword n = dd::check_slist(fn, Slist);
-  const uword N = thetamat.n_rows;
-  dd::check_traj(fn, "thetamat", thetamat, N, n, "n = Slist columns", "N = thetamat");
-  dd::check_traj(fn, "dthetamat", dthetamat, N, n, "n = Slist columns", "N = thetamat");
-  dd::check_traj(fn, "ddthetamat", ddthetamat, N, n, "n = Slist columns", "N = thetamat");
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
+  const uword N = dd::check_first_traj(fn, "thetamat", thetamat, n);
+  dd::check_traj(fn, "dthetamat", dthetamat, N, n, "thetamat", n);
+  dd::check_traj(fn, "ddthetamat", ddthetamat, N, n, "thetamat", n);
   dd::check_len(fn, "g", g, 3);
-  dd::check_traj(fn, "Ftipmat", Ftipmat, N, 6, "6", "N = thetamat");
+  dd::check_traj(fn, "Ftipmat", Ftipmat, N, 6, "thetamat", n);
   check_chain(fn, Mlist, Glist, Slist);
   dd::Chain& chain = dd::scratch_chain();
   dd::build_chain(chain, Mlist, Glist, Slist);
@@ -183,16 +176,15 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
     const arma::vec& g, const arma::mat& Ftipmat, const std::vector<arma::mat>& Mlist,
     const std::vector<arma::mat>& Glist, const arma::mat& Slist, double dt, int intRes) {
   const char* fn = "ForwardDynamicsTrajectory";
-  const uword n = dd::check_slist(fn, Slist);
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
   dd::check_joint_vec(fn, "thetalist", thetalist, n);
   dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
-  const uword N = taumat.n_rows;
-  dd::check_traj(fn, "taumat", taumat, N, n, "n = Slist columns", "N = taumat");
+  const uword N = dd::check_first_traj(fn, "taumat", taumat, n);
   dd::check_len(fn, "g", g, 3);
-  dd::check_traj(fn, "Ftipmat", Ftipmat, N, 6, "6", "N = taumat");
+  dd::check_traj(fn, "Ftipmat", Ftipmat, N, 6, "taumat", n);
   check_chain(fn, Mlist, Glist, Slist);
   if (N < 1) {
-    dd::fail_value(fn, "taumat has 0 rows but must have at least 1");
+    dd::fail_value(fn, "taumat must have at least 1 row (got 0)");
   }
   dd::check_dt(fn, dt);
   dd::check_intres(fn, intRes);
@@ -200,10 +192,8 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
   dd::Chain& chain = dd::scratch_chain();
   dd::build_chain(chain, Mlist, Glist, Slist);
   dd::LinkState* work = dd::workspace(n).data();
-  arma::mat thetamat =
-      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
-  arma::mat dthetamat =
-      dd::allocate_output(fn, "the N x n output", 8.0 * N * n, [&] { return arma::mat(N, n); });
+  arma::mat thetamat = dd::allocate_matrix(fn, "thetamat", N, n);
+  arma::mat dthetamat = dd::allocate_matrix(fn, "dthetamat", N, n);
   arma::vec theta = thetalist;
   arma::vec dtheta = dthetalist;
   arma::vec ddtheta(n);

@@ -13,9 +13,9 @@ namespace {
 
 void check_fk(const char* fn, const arma::mat& M, const char* list_name,
               const arma::mat& list, const arma::vec& thetalist) {
-  detail::require_shape(fn, "M", M, 4, 4);
-  detail::require_screw_list(fn, list_name, list);
-  detail::require_joint_vector(fn, "thetalist", thetalist, list_name, list.n_cols);
+  detail::check_shape(fn, "M", M, 4, 4);
+  detail::check_screw_list(fn, list_name, list);
+  detail::check_joint_vec(fn, "thetalist", thetalist, list.n_cols, list_name);
 }
 
 arma::mat to_mat(const detail::Rp& T) {

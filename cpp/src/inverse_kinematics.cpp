@@ -17,12 +17,12 @@ constexpr int kMaxIterations = 20;  // the reference's maxiterations
 void check_ik(const char* fn, const char* list_name, const arma::mat& list,
               const arma::mat& M, const arma::mat& T, const arma::vec& thetalist0,
               double eomg, double ev) {
-  detail::require_screw_list(fn, list_name, list);
-  detail::require_shape(fn, "M", M, 4, 4);
-  detail::require_shape(fn, "T", T, 4, 4);
-  detail::require_joint_vector(fn, "thetalist0", thetalist0, list_name, list.n_cols);
-  detail::require_nonnegative(fn, "eomg", eomg);
-  detail::require_nonnegative(fn, "ev", ev);
+  detail::check_screw_list(fn, list_name, list);
+  detail::check_shape(fn, "M", M, 4, 4);
+  detail::check_shape(fn, "T", T, 4, 4);
+  detail::check_joint_vec(fn, "thetalist0", thetalist0, list.n_cols, list_name);
+  detail::check_nonnegative(fn, "eomg", eomg);
+  detail::check_nonnegative(fn, "ev", ev);
 }
 
 // Reciprocal condition number below which the Gram matrix JᵀJ (or JJᵀ) is deemed too

@@ -42,8 +42,8 @@ Model::Model(const arma::mat& M, const arma::mat& Slist, const std::vector<arma:
              const std::vector<arma::mat>& Glist)
     : impl_(std::make_unique<Impl>()) {
   const char* fn = "Model";
-  detail::require_shape(fn, "M", M, 4, 4);
-  const arma::uword n = detail::check_slist(fn, Slist);
+  detail::check_shape(fn, "M", M, 4, 4);
+  const arma::uword n = detail::check_screw_list(fn, "Slist", Slist);
   detail::check_mlist(fn, Mlist, n);
   detail::check_glist(fn, Glist, n);
   Impl& d = *impl_;

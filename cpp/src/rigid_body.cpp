@@ -10,8 +10,8 @@
 
 namespace mr {
 
-using detail::require_shape;
-using detail::require_size;
+using detail::check_shape;
+using detail::check_len;
 
 bool NearZero(double z) noexcept { return std::fabs(z) < kNearZeroTol; }
 
@@ -43,22 +43,22 @@ arma::vec unit_vector(const arma::vec& V) {
 arma::vec Normalize(const arma::vec& V) { return unit_vector(V); }
 
 arma::mat RotInv(const arma::mat& R) {
-  require_shape("RotInv", "R", R, 3, 3);
+  check_shape("RotInv", "R", R, 3, 3);
   return R.t();
 }
 
 arma::mat VecToso3(const arma::vec& omg) {
-  require_size("VecToso3", "omg", omg, 3);
+  check_len("VecToso3", "omg", omg, 3);
   return detail::skew(omg[0], omg[1], omg[2]);
 }
 
 arma::vec so3ToVec(const arma::mat& so3mat) {
-  require_shape("so3ToVec", "so3mat", so3mat, 3, 3);
+  check_shape("so3ToVec", "so3mat", so3mat, 3, 3);
   return arma::vec{so3mat(2, 1), so3mat(0, 2), so3mat(1, 0)};
 }
 
 std::pair<arma::vec, double> AxisAng3(const arma::vec& expc3) {
-  require_size("AxisAng3", "expc3", expc3, 3);
+  check_len("AxisAng3", "expc3", expc3, 3);
   const double theta = detail::norm2(expc3);
   if (theta == 0.0) return {arma::vec(3, arma::fill::zeros), 0.0};
   return {unit_vector(expc3), theta};
@@ -78,7 +78,7 @@ arma::mat so3_of(const detail::V3& w) { return detail::skew(w.x, w.y, w.z); }
 }  // namespace
 
 arma::mat MatrixExp3(const arma::mat& so3mat) {
-  require_shape("MatrixExp3", "so3mat", so3mat, 3, 3);
+  check_shape("MatrixExp3", "so3mat", so3mat, 3, 3);
   const detail::V3 w{so3mat(2, 1), so3mat(0, 2), so3mat(1, 0)};
   const detail::Rp E = detail::screw_exp(detail::screw_of(detail::V6{w, {}}), 1.0);
   arma::mat R(3, 3, arma::fill::none);
@@ -88,15 +88,15 @@ arma::mat MatrixExp3(const arma::mat& so3mat) {
 }
 
 arma::mat MatrixLog3(const arma::mat& R) {
-  require_shape("MatrixLog3", "R", R, 3, 3);
+  check_shape("MatrixLog3", "R", R, 3, 3);
   // SPEC §6 rule 6: a non-finite entry anywhere gives an all-NaN result (the diagonal too).
   if (!R.is_finite()) return arma::mat(3, 3, arma::fill::value(arma::datum::nan));
   return so3_of(detail::log3(m3_of(R)).wt);
 }
 
 arma::mat RpToTrans(const arma::mat& R, const arma::vec& p) {
-  require_shape("RpToTrans", "R", R, 3, 3);
-  require_size("RpToTrans", "p", p, 3);
+  check_shape("RpToTrans", "R", R, 3, 3);
+  check_len("RpToTrans", "p", p, 3);
   arma::mat T(4, 4);
   for (arma::uword c = 0; c < 3; ++c) {
     for (arma::uword r = 0; r < 3; ++r) T(r, c) = R(r, c);
@@ -108,19 +108,19 @@ arma::mat RpToTrans(const arma::mat& R, const arma::vec& p) {
 }
 
 std::pair<arma::mat, arma::vec> TransToRp(const arma::mat& T) {
-  require_shape("TransToRp", "T", T, 4, 4);
+  check_shape("TransToRp", "T", T, 4, 4);
   return {arma::mat(T.submat(0, 0, 2, 2)), arma::vec(T.submat(0, 3, 2, 3))};
 }
 
 arma::mat TransInv(const arma::mat& T) {
-  require_shape("TransInv", "T", T, 4, 4);
+  check_shape("TransInv", "T", T, 4, 4);
   arma::mat out(4, 4, arma::fill::none);
   detail::store44(detail::rp_of44(T.memptr()).inv(), out.memptr());
   return out;
 }
 
 arma::mat VecTose3(const arma::vec& V) {
-  require_size("VecTose3", "V", V, 6);
+  check_len("VecTose3", "V", V, 6);
   arma::mat m(4, 4, arma::fill::zeros);
   m.submat(0, 0, 2, 2) = detail::skew(V[0], V[1], V[2]);
   m(0, 3) = V[3];
@@ -130,26 +130,26 @@ arma::mat VecTose3(const arma::vec& V) {
 }
 
 arma::vec se3ToVec(const arma::mat& se3mat) {
-  require_shape("se3ToVec", "se3mat", se3mat, 4, 4);
+  check_shape("se3ToVec", "se3mat", se3mat, 4, 4);
   return arma::vec{se3mat(2, 1), se3mat(0, 2), se3mat(1, 0),
                    se3mat(0, 3), se3mat(1, 3), se3mat(2, 3)};
 }
 
 arma::mat Adjoint(const arma::mat& T) {
-  require_shape("Adjoint", "T", T, 4, 4);
+  check_shape("Adjoint", "T", T, 4, 4);
   return detail::adjoint(detail::mat44(T));
 }
 
 arma::vec ScrewToAxis(const arma::vec& q, const arma::vec& s, double h) {
-  require_size("ScrewToAxis", "q", q, 3);
-  require_size("ScrewToAxis", "s", s, 3);
+  check_len("ScrewToAxis", "q", q, 3);
+  check_len("ScrewToAxis", "s", s, 3);
   const detail::V3 sv{s[0], s[1], s[2]};
   const detail::V3 v = detail::cross(detail::V3{q[0], q[1], q[2]}, sv) + sv * h;
   return arma::vec{s[0], s[1], s[2], v.x, v.y, v.z};
 }
 
 std::pair<arma::vec, double> AxisAng6(const arma::vec& expc6) {
-  require_size("AxisAng6", "expc6", expc6, 6);
+  check_len("AxisAng6", "expc6", expc6, 6);
   double theta = detail::norm3(expc6[0], expc6[1], expc6[2]);
   if (NearZero(theta)) theta = detail::norm3(expc6[3], expc6[4], expc6[5]);
   if (theta == 0.0) return {arma::vec(6, arma::fill::zeros), 0.0};
@@ -157,7 +157,7 @@ std::pair<arma::vec, double> AxisAng6(const arma::vec& expc6) {
 }
 
 arma::mat MatrixExp6(const arma::mat& se3mat) {
-  require_shape("MatrixExp6", "se3mat", se3mat, 4, 4);
+  check_shape("MatrixExp6", "se3mat", se3mat, 4, 4);
   const double* m = se3mat.memptr();
   const detail::V6 S{{m[6], m[8], m[1]}, {m[12], m[13], m[14]}};  // (ω, v) of [S]
   arma::mat out(4, 4, arma::fill::none);
@@ -166,7 +166,7 @@ arma::mat MatrixExp6(const arma::mat& se3mat) {
 }
 
 arma::mat MatrixLog6(const arma::mat& T) {
-  require_shape("MatrixLog6", "T", T, 4, 4);
+  check_shape("MatrixLog6", "T", T, 4, 4);
   // SPEC §6 rule 6: a non-finite entry in the top three rows gives NaN in all of them
   // (bottom row zero); the bottom row of T is not read.
   if (!T.rows(0, 2).is_finite()) {
@@ -209,12 +209,12 @@ detail::mat33 project_so3(const detail::mat33& m) {
 }  // namespace
 
 arma::mat ProjectToSO3(const arma::mat& mat) {
-  require_shape("ProjectToSO3", "mat", mat, 3, 3);
+  check_shape("ProjectToSO3", "mat", mat, 3, 3);
   return project_so3(detail::to33(mat));
 }
 
 arma::mat ProjectToSE3(const arma::mat& mat) {
-  require_shape("ProjectToSE3", "mat", mat, 4, 4);
+  check_shape("ProjectToSE3", "mat", mat, 4, 4);
   const detail::mat33 R = project_so3(detail::mat33(mat.submat(0, 0, 2, 2)));
   arma::mat T(4, 4);
   for (arma::uword c = 0; c < 3; ++c) {
@@ -227,7 +227,7 @@ arma::mat ProjectToSE3(const arma::mat& mat) {
 }
 
 double DistanceToSO3(const arma::mat& mat) {
-  require_shape("DistanceToSO3", "mat", mat, 3, 3);
+  check_shape("DistanceToSO3", "mat", mat, 3, 3);
   if (!mat.is_finite()) return arma::datum::nan;  // SPEC §6 rule 6
   const detail::mat33 m = detail::to33(mat);
   if (detail::det3(m) > 0.0) {
@@ -239,7 +239,7 @@ double DistanceToSO3(const arma::mat& mat) {
 }
 
 double DistanceToSE3(const arma::mat& mat) {
-  require_shape("DistanceToSE3", "mat", mat, 4, 4);
+  check_shape("DistanceToSE3", "mat", mat, 4, 4);
   if (!mat.is_finite()) return arma::datum::nan;  // SPEC §6 rule 6
   const detail::mat33 R = mat.submat(0, 0, 2, 2);
   if (detail::det3(R) > 0.0) {
@@ -257,17 +257,17 @@ double DistanceToSE3(const arma::mat& mat) {
 }
 
 bool TestIfSO3(const arma::mat& mat) {
-  require_shape("TestIfSO3", "mat", mat, 3, 3);
+  check_shape("TestIfSO3", "mat", mat, 3, 3);
   return std::fabs(DistanceToSO3(mat)) < 1e-3;
 }
 
 bool TestIfSE3(const arma::mat& mat) {
-  require_shape("TestIfSE3", "mat", mat, 4, 4);
+  check_shape("TestIfSE3", "mat", mat, 4, 4);
   return std::fabs(DistanceToSE3(mat)) < 1e-3;
 }
 
 arma::mat ad(const arma::vec& V) {
-  require_size("ad", "V", V, 6);
+  check_len("ad", "V", V, 6);
   const detail::mat33 W = detail::skew(V[0], V[1], V[2]);
   const detail::mat33 Vm = detail::skew(V[3], V[4], V[5]);
   arma::mat A(6, 6, arma::fill::zeros);

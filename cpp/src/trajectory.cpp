@@ -16,15 +16,14 @@ using arma::uword;
 
 namespace {
 
-void check_tf(const char* fn, double Tf) {
-  if (!(Tf > 0.0)) dd::fail_value(fn, "Tf must be > 0 (got " + dd::num(Tf) + ")");
-}
+void check_tf(const char* fn, double Tf) { dd::check_positive(fn, "Tf", Tf); }
 
 /// The domains shared by the three trajectories: Tf > 0, N ≥ 2, method ∈ {3, 5}.
 void check_traj_domain(const char* fn, double Tf, int N, int method) {
   check_tf(fn, Tf);
   if (N < 2) {
-    dd::fail_value(fn, "N must be >= 2 (got " + std::to_string(N) + ")");
+    dd::fail_value(fn, "N must be ≥ 2 (got " + std::to_string(N) +
+                           "): the samples are Tf/(N − 1) apart");
   }
   if (method != 3 && method != 5) {
     dd::fail_value(fn, "method must be 3 (cubic) or 5 (quintic) (got " +
@@ -33,9 +32,7 @@ void check_traj_domain(const char* fn, double Tf, int N, int method) {
 }
 
 void check_frame(const char* fn, const char* name, const arma::mat& X) {
-  if (X.n_rows != 4 || X.n_cols != 4) {
-    dd::fail_dim(fn, std::string(name) + " is " + dd::shape(X) + " but must be 4x4");
-  }
+  dd::check_shape(fn, name, X, 4, 4);
 }
 
 // The powers are taken with std::pow, as the reference's `(t / Tf) ** k` does: the
@@ -62,7 +59,7 @@ double scaling(double Tf, int N, int method, int i) {
 /// mr::invalid_value.
 template <class Fill>
 std::vector<arma::mat> frames(const char* fn, int N, const Fill& fill) {
-  return dd::allocate_output(fn, "the list of N frames", 1.0 * N * sizeof(arma::mat), [&] {
+  return dd::allocate_trajectory(fn, N, 1.0 * N * sizeof(arma::mat), [&] {
     std::vector<arma::mat> traj(static_cast<std::size_t>(N), arma::mat(4, 4, arma::fill::none));
     for (int i = 0; i < N; ++i) fill(i, traj[static_cast<std::size_t>(i)].memptr());
     return traj;
@@ -90,8 +87,8 @@ arma::mat JointTrajectory(const arma::vec& thetastart, const arma::vec& thetaend
   }
   check_traj_domain(fn, Tf, N, method);
   const uword n = thetastart.n_elem;
-  arma::mat traj = dd::allocate_output(fn, "the N x n output", 8.0 * N * n,
-                                       [&] { return arma::mat(static_cast<uword>(N), n); });
+  arma::mat traj = dd::allocate_trajectory(fn, N, 8.0 * N * n,
+                                           [&] { return arma::mat(static_cast<uword>(N), n); });
   for (int i = 0; n > 0 && i < N; ++i) {  // n = 0: nothing to compute
     const double s = scaling(Tf, N, method, i);
     for (uword j = 0; j < n; ++j) {

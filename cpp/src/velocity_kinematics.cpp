@@ -10,8 +10,8 @@ namespace {
 
 void check_jacobian(const char* fn, const char* list_name, const arma::mat& list,
                     const arma::vec& thetalist) {
-  detail::require_screw_list(fn, list_name, list);
-  detail::require_joint_vector(fn, "thetalist", thetalist, list_name, list.n_cols);
+  detail::check_screw_list(fn, list_name, list);
+  detail::check_joint_vec(fn, "thetalist", thetalist, list.n_cols, list_name);
 }
 
 }  // namespace

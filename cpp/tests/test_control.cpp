@@ -249,10 +249,10 @@ TEST_CASE("SimulateControl rejects bad shapes and values, and singular robots",
       {fn, "g "});
   require_throws<DM>(
       [&] { mr::SimulateControl(v3, v3, g, F5, Ml, Gl, S, T, T, T, g, Ml, Gl, 1, 1, 1, 0.1, 2); },
-      {fn, "Ftipmat", "4x5"});
+      {fn, "Ftipmat", "4×5"});
   require_throws<DM>(
       [&] { mr::SimulateControl(v3, v3, g, F3, Ml, Gl, S, T, T, T, g, Ml, Gl, 1, 1, 1, 0.1, 2); },
-      {fn, "Ftipmat", "3x6"});
+      {fn, "Ftipmat", "3×6"});
   require_throws<DM>(
       [&] { mr::SimulateControl(v3, v3, g, F, M3, Gl, S, T, T, T, g, Ml, Gl, 1, 1, 1, 0.1, 2); },
       {fn, "Mlist"});
@@ -270,10 +270,10 @@ TEST_CASE("SimulateControl rejects bad shapes and values, and singular robots",
       {fn, "Slist"});
   require_throws<DM>(
       [&] { mr::SimulateControl(v3, v3, g, F, Ml, Gl, S, T2, T, T, g, Ml, Gl, 1, 1, 1, 0.1, 2); },
-      {fn, "thetamatd", "4x2"});
+      {fn, "thetamatd", "4×2"});
   require_throws<DM>(
       [&] { mr::SimulateControl(v3, v3, g, F, Ml, Gl, S, T, T5, T, g, Ml, Gl, 1, 1, 1, 0.1, 2); },
-      {fn, "dthetamatd", "5x3"});
+      {fn, "dthetamatd", "5×3"});
   require_throws<DM>(
       [&] { mr::SimulateControl(v3, v3, g, F, Ml, Gl, S, T, T, T2, g, Ml, Gl, 1, 1, 1, 0.1, 2); },
       {fn, "ddthetamatd"});
@@ -308,7 +308,7 @@ TEST_CASE("SimulateControl rejects bad shapes and values, and singular robots",
   const arma::mat E(0, 3), E6(0, 6);
   require_throws<IV>(
       [&] { mr::SimulateControl(v3, v3, g, E6, Ml, Gl, S, E, E, E, g, Ml, Gl, 1, 1, 1, 0.1, 2); },
-      {fn, "0 rows"});
+      {fn, "must have at least 1 row (got 0)"});
   // Shapes before domains.
   CHECK_THROWS_AS(
       mr::SimulateControl(v3, v3, g, F, Ml, Gl, S, T2, T, T, g, Ml, Gl, 1, 1, 1, -1.0, 0), DM);

@@ -556,12 +556,12 @@ TEST_CASE("Chapter 8 functions reject bad shapes with mr::dimension_mismatch",
     require_throws<DM>([&] { mr::InverseDynamics(th, kDtheta, kDdtheta, g, f5, Ml, Gl, S); },
                        {fn, "Ftip"});
     require_throws<DM>([&] { mr::InverseDynamics(th, kDtheta, kDdtheta, g, kFtip, M3, Gl, S); },
-                       {fn, "Mlist", "3 matrices"});
+                       {fn, "Mlist has 3 frames but Slist has 3 columns (expected 4 frames)"});
     require_throws<DM>(
         [&] { mr::InverseDynamics(th, kDtheta, kDdtheta, g, kFtip, Mbad, Gl, S); },
         {fn, "Mlist[2]", "3x4"});
     require_throws<DM>([&] { mr::InverseDynamics(th, kDtheta, kDdtheta, g, kFtip, Ml, G2, S); },
-                       {fn, "Glist has 2 matrices but Slist has 3 columns"});
+                       {fn, "Glist has 2 inertia matrices but Slist has 3 columns (expected 3)"});
     require_throws<DM>(
         [&] { mr::InverseDynamics(th, kDtheta, kDdtheta, g, kFtip, Ml, Gbad, S); },
         {fn, "Glist[1]", "6x5"});
@@ -648,17 +648,17 @@ TEST_CASE("Chapter 8 functions reject bad shapes with mr::dimension_mismatch",
         F4(4, 6, arma::fill::zeros);
     CHECK_NOTHROW(mr::InverseDynamicsTrajectory(T, T, T, g, F, Ml, Gl, S));
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T2, T, T, g, F, Ml, Gl, S); },
-                       {fn, "thetamat", "5x2"});
+                       {fn, "thetamat", "5×2"});
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T, T4, T, g, F, Ml, Gl, S); },
-                       {fn, "dthetamat", "4x3"});
+                       {fn, "dthetamat", "4×3"});
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T, T, T2, g, F, Ml, Gl, S); },
                        {fn, "ddthetamat"});
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T, T, T, g2, F, Ml, Gl, S); },
                        {fn, "g "});
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T, T, T, g, F5, Ml, Gl, S); },
-                       {fn, "Ftipmat", "5x5"});
+                       {fn, "Ftipmat", "5×5"});
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T, T, T, g, F4, Ml, Gl, S); },
-                       {fn, "Ftipmat", "4x6"});
+                       {fn, "Ftipmat", "4×6"});
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T, T, T, g, F, M3, Gl, S); },
                        {fn, "Mlist"});
     require_throws<DM>([&] { mr::InverseDynamicsTrajectory(T, T, T, g, F, Mbad, Gl, S); },
@@ -682,16 +682,16 @@ TEST_CASE("Chapter 8 functions reject bad shapes with mr::dimension_mismatch",
                        {fn, "dthetalist"});
     require_throws<DM>(
         [&] { mr::ForwardDynamicsTrajectory(th, kDtheta, T2, g, F, Ml, Gl, S, 0.1, 2); },
-        {fn, "taumat", "5x2"});
+        {fn, "taumat", "5×2"});
     require_throws<DM>(
         [&] { mr::ForwardDynamicsTrajectory(th, kDtheta, T, g2, F, Ml, Gl, S, 0.1, 2); },
         {fn, "g "});
     require_throws<DM>(
         [&] { mr::ForwardDynamicsTrajectory(th, kDtheta, T, g, F5, Ml, Gl, S, 0.1, 2); },
-        {fn, "Ftipmat", "5x5"});
+        {fn, "Ftipmat", "5×5"});
     require_throws<DM>(
         [&] { mr::ForwardDynamicsTrajectory(th, kDtheta, T, g, F4, Ml, Gl, S, 0.1, 2); },
-        {fn, "Ftipmat", "4x6"});
+        {fn, "Ftipmat", "4×6"});
     require_throws<DM>(
         [&] { mr::ForwardDynamicsTrajectory(th, kDtheta, T, g, F, M3, Gl, S, 0.1, 2); },
         {fn, "Mlist"});
@@ -750,7 +750,7 @@ TEST_CASE("Chapter 8 functions reject values outside their domains with mr::inva
           mr::ForwardDynamicsTrajectory(kTheta, kDtheta, arma::mat(0, 3), r.g, arma::mat(0, 6),
                                         r.Mlist, r.Glist, r.Slist, 0.1, 8);
         },
-        {fn, "taumat", "0 rows"});
+        {fn, "taumat", "must have at least 1 row (got 0)"});
   }
 }
 

@@ -267,6 +267,38 @@ TEST_CASE("edges: messages report the value the caller passed", "[edges][message
   CHECK(what.find("-1e-300") != std::string::npos);
 }
 
+// --- one wording: the crate's (rust/src/checks.rs), in both backends ------------------------
+
+TEST_CASE("edges: shape and domain messages are worded as the crate words them",
+          "[edges][messages]") {
+  const OneJoint r(1.0);
+  const arma::vec th{0.0}, th2(2, arma::fill::zeros);
+  const arma::mat S5(5, 1, arma::fill::zeros);
+  const arma::mat M = arma::eye(4, 4);
+  CHECK(message_of([&] { mr::FKinSpace(M, r.S, th2); }) ==
+        "FKinSpace: thetalist has 2 entries but Slist has 1 columns");
+  CHECK(message_of([&] { mr::JacobianBody(S5, th); }) ==
+        "JacobianBody: Blist has 5 rows but must have 6 (one screw axis per column), it is 5x1");
+  CHECK(message_of([&] { mr::IKinBody(r.S, M, M, th, -1.0, 0.1); }) ==
+        "IKinBody: eomg must be >= 0, got eomg = -1");
+  CHECK(message_of([&] { mr::EulerStep(th, th, th, 0.0); }) ==
+        "EulerStep: dt must be > 0, got dt = 0");
+  CHECK(message_of([&] { mr::CubicTimeScaling(-2.5, 0.5); }) ==
+        "CubicTimeScaling: Tf must be > 0, got Tf = -2.5");
+  const std::vector<arma::mat> M3{M, M, M};
+  CHECK(message_of([&] { mr::MassMatrix(th, M3, r.Glist, r.S); }) ==
+        "MassMatrix: Mlist has 3 frames but Slist has 1 columns (expected 2 frames)");
+  const std::vector<arma::mat> G0;
+  CHECK(message_of([&] { mr::MassMatrix(th, r.Mlist, G0, r.S); }) ==
+        "MassMatrix: Glist has 0 inertia matrices but Slist has 1 columns (expected 1)");
+  const arma::mat T2(3, 2, arma::fill::zeros), T1(3, 1, arma::fill::zeros);
+  const arma::mat F4(4, 6, arma::fill::zeros), F3(3, 6, arma::fill::zeros);
+  CHECK(message_of([&] { mr::InverseDynamicsTrajectory(T2, T2, T2, r.g, F3, r.Mlist, r.Glist, r.S); }) ==
+        "InverseDynamicsTrajectory: thetamat is 3×2 but Slist has 1 columns (expected N×1)");
+  CHECK(message_of([&] { mr::InverseDynamicsTrajectory(T1, T1, T1, r.g, F4, r.Mlist, r.Glist, r.S); }) ==
+        "InverseDynamicsTrajectory: Ftipmat is 4×6 but thetamat is 3×1 (expected 3×6)");
+}
+
 // --- a shared const Model used by several threads ------------------------------------------
 
 TEST_CASE("edges: threads sharing one const Model get the single-thread answers",

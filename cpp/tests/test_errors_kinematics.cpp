@@ -75,10 +75,10 @@ TEST_CASE("Chapter 3: wrong shapes throw dimension_mismatch", "[errors][rigid_bo
 }
 
 TEST_CASE("Chapter 3: messages name the function, argument and shape", "[errors][rigid_body]") {
-  REQUIRE_THROWS_WITH(mr::RotInv(m22), "RotInv: R must be 3x3 but is 2x2");
-  REQUIRE_THROWS_WITH(mr::VecToso3(v2), "VecToso3: omg must have 3 entries but has 2");
-  REQUIRE_THROWS_WITH(mr::MatrixLog6(m34), "MatrixLog6: T must be 4x4 but is 3x4");
-  REQUIRE_THROWS_WITH(mr::AxisAng6(v5), "AxisAng6: expc6 must have 6 entries but has 5");
+  REQUIRE_THROWS_WITH(mr::RotInv(m22), "RotInv: R is 2x2 but must be 3x3");
+  REQUIRE_THROWS_WITH(mr::VecToso3(v2), "VecToso3: omg has 2 entries but must have 3");
+  REQUIRE_THROWS_WITH(mr::MatrixLog6(m34), "MatrixLog6: T is 3x4 but must be 4x4");
+  REQUIRE_THROWS_WITH(mr::AxisAng6(v5), "AxisAng6: expc6 has 5 entries but must have 6");
 }
 
 TEST_CASE("Chapters 4-5: wrong shapes throw dimension_mismatch", "[errors][kinematics]") {
@@ -86,14 +86,18 @@ TEST_CASE("Chapters 4-5: wrong shapes throw dimension_mismatch", "[errors][kinem
                       "FKinSpace: thetalist has 2 entries but Slist has 3 columns");
   REQUIRE_THROWS_WITH(mr::FKinBody(m44, S63, v4),
                       "FKinBody: thetalist has 4 entries but Blist has 3 columns");
-  REQUIRE_THROWS_WITH(mr::FKinSpace(m44, S53, v3), "FKinSpace: Slist must have 6 rows but is 5x3");
-  REQUIRE_THROWS_WITH(mr::FKinSpace(m33, S63, v3), "FKinSpace: M must be 4x4 but is 3x3");
+  REQUIRE_THROWS_WITH(
+      mr::FKinSpace(m44, S53, v3),
+      "FKinSpace: Slist has 5 rows but must have 6 (one screw axis per column), it is 5x3");
+  REQUIRE_THROWS_WITH(mr::FKinSpace(m33, S63, v3), "FKinSpace: M is 3x3 but must be 4x4");
   MR_REQUIRE_DIM(mr::FKinBody(m33, S63, v3));
   MR_REQUIRE_DIM(mr::FKinBody(m44, S53, v3));
   MR_REQUIRE_DIM(mr::FKinSpace(m44, m00, v0));  // 0x0 is not 6x0
   REQUIRE_THROWS_WITH(mr::JacobianSpace(S63, v2),
                       "JacobianSpace: thetalist has 2 entries but Slist has 3 columns");
-  REQUIRE_THROWS_WITH(mr::JacobianBody(S53, v3), "JacobianBody: Blist must have 6 rows but is 5x3");
+  REQUIRE_THROWS_WITH(
+      mr::JacobianBody(S53, v3),
+      "JacobianBody: Blist has 5 rows but must have 6 (one screw axis per column), it is 5x3");
   MR_REQUIRE_DIM(mr::JacobianBody(S63, v4));
   MR_REQUIRE_DIM(mr::JacobianSpace(S53, v3));
   MR_REQUIRE_DIM(mr::JacobianSpace(arma::mat(6, 0), v3));
@@ -116,7 +120,7 @@ TEST_CASE("Chapter 6: shapes first, then eomg/ev domains", "[errors][kinematics]
   REQUIRE_THROWS_WITH(mr::IKinSpace(S63, m44, m44, v2, 0.01, 0.001),
                       "IKinSpace: thetalist0 has 2 entries but Slist has 3 columns");
   REQUIRE_THROWS_WITH(mr::IKinBody(S63, m44, m44, v3, -1.0, 0.001),
-                      "IKinBody: eomg must be >= 0 but is -1");
+                      "IKinBody: eomg must be >= 0, got eomg = -1");
 }
 
 TEST_CASE("NaN and infinity propagate without crashing", "[errors][rigid_body][kinematics]") {

@@ -23,61 +23,15 @@ template <typename M>
 std::string shape_of(const M& m) {
   return std::to_string(m.n_rows) + "x" + std::to_string(m.n_cols);
 }
+inline std::string shape(const arma::mat& m) { return shape_of(m); }
 
-/// Throws unless `m` is rows×cols: "RotInv: R must be 3x3 but is 2x2".
-inline void require_shape(const char* fn, const char* arg, const arma::mat& m,
-                          arma::uword rows, arma::uword cols) {
-  if (m.n_rows != rows || m.n_cols != cols) {
-    throw dimension_mismatch(std::string(fn) + ": " + arg + " must be " +
-                             std::to_string(rows) + "x" + std::to_string(cols) +
-                             " but is " + shape_of(m));
-  }
-}
-
-/// Throws unless `v` has n entries: "VecToso3: omg must have 3 entries but has 2".
-inline void require_size(const char* fn, const char* arg, const arma::vec& v,
-                         arma::uword n) {
-  if (v.n_elem != n) {
-    throw dimension_mismatch(std::string(fn) + ": " + arg + " must have " +
-                             std::to_string(n) + " entries but has " +
-                             std::to_string(v.n_elem));
-  }
-}
-
-/// Throws unless the screw list has 6 rows: "FKinSpace: Slist must have 6 rows but is 5x3".
-inline void require_screw_list(const char* fn, const char* arg, const arma::mat& S) {
-  if (S.n_rows != 6) {
-    throw dimension_mismatch(std::string(fn) + ": " + arg + " must have 6 rows but is " +
-                             shape_of(S));
-  }
-}
-
-/// Throws unless a joint vector has one entry per joint:
-/// "FKinSpace: thetalist has 2 entries but Slist has 3 columns".
-inline void require_joint_vector(const char* fn, const char* arg, const arma::vec& v,
-                                 const char* list_name, arma::uword n) {
-  if (v.n_elem != n) {
-    throw dimension_mismatch(std::string(fn) + ": " + arg + " has " +
-                             std::to_string(v.n_elem) + " entries but " + list_name +
-                             " has " + std::to_string(n) + " columns");
-  }
-}
-
-/// A scalar as C's %g prints it ("-1", "0.5", "-1e-300", "nan"; SPEC §6 rule 8).
+/// A scalar as C's %g prints it ("-1", "0.5", "-1e-300", "nan"; SPEC §6 rule 8), as the
+/// crate's fmt_g does.
 inline std::string num(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
   return buf;
 }
-
-/// Throws mr::invalid_value unless x ≥ 0 (NaN fails): "IKinBody: eomg must be >= 0 but is -1".
-inline void require_nonnegative(const char* fn, const char* arg, double x) {
-  if (!(x >= 0.0)) {
-    throw invalid_value(std::string(fn) + ": " + arg + " must be >= 0 but is " + num(x));
-  }
-}
-
-inline std::string shape(const arma::mat& m) { return shape_of(m); }
 
 [[noreturn]] inline void fail_dim(const char* fn, const std::string& what) {
   throw dimension_mismatch(std::string(fn) + ": " + what);
@@ -87,87 +41,137 @@ inline std::string shape(const arma::mat& m) { return shape_of(m); }
   throw invalid_value(std::string(fn) + ": " + what);
 }
 
-/// Slist must be 6×n; returns n.
-inline arma::uword check_slist(const char* fn, const arma::mat& Slist, const char* name = "Slist") {
-  if (Slist.n_rows != 6) {
-    fail_dim(fn, std::string(name) + " is " + shape(Slist) + " but must have 6 rows");
-  }
-  return Slist.n_cols;
-}
+// The checks below are the C++ side of the crate's rust/src/checks.rs and word their
+// messages exactly as it does: what the argument is, then what it must be
+// ("<Function>: <argument> has/is <what it is> but <what it must be>").
 
-/// A joint vector must have n entries.
-inline void check_joint_vec(const char* fn, const char* name, const arma::vec& v, arma::uword n) {
-  if (v.n_elem != n) {
-    fail_dim(fn, std::string(name) + " has " + std::to_string(v.n_elem) +
-                     " entries but Slist has " + std::to_string(n) + " columns");
+/// `m` must be rows×cols: "RotInv: R is 2x2 but must be 3x3".
+inline void check_shape(const char* fn, const char* arg, const arma::mat& m, arma::uword rows,
+                        arma::uword cols) {
+  if (m.n_rows != rows || m.n_cols != cols) {
+    fail_dim(fn, std::string(arg) + " is " + shape_of(m) + " but must be " +
+                     std::to_string(rows) + "x" + std::to_string(cols));
   }
 }
 
-/// A fixed-length vector (g: 3, Ftip: 6).
-inline void check_len(const char* fn, const char* name, const arma::vec& v, arma::uword len) {
+/// A fixed-length vector (omg: 3, Ftip: 6) must have `len` entries:
+/// "VecToso3: omg has 2 entries but must have 3".
+inline void check_len(const char* fn, const char* arg, const arma::vec& v, arma::uword len) {
   if (v.n_elem != len) {
-    fail_dim(fn, std::string(name) + " has " + std::to_string(v.n_elem) +
+    fail_dim(fn, std::string(arg) + " has " + std::to_string(v.n_elem) +
                      " entries but must have " + std::to_string(len));
   }
 }
 
-/// Mlist: n+1 frames, each 4×4.
+/// A screw list must have 6 rows; returns n = its columns (n = 0 is allowed):
+/// "FKinSpace: Slist has 5 rows but must have 6 (one screw axis per column), it is 5x3".
+inline arma::uword check_screw_list(const char* fn, const char* name, const arma::mat& S) {
+  if (S.n_rows != 6) {
+    fail_dim(fn, std::string(name) + " has " + std::to_string(S.n_rows) +
+                     " rows but must have 6 (one screw axis per column), it is " + shape_of(S));
+  }
+  return S.n_cols;
+}
+
+/// A count `len` of `name` must be n, the number of `unit` of `other`:
+/// "FKinSpace: thetalist has 2 entries but Slist has 3 columns".
+inline void check_count(const char* fn, const char* name, arma::uword len, arma::uword n,
+                        const char* other, const char* unit) {
+  if (len != n) {
+    fail_dim(fn, std::string(name) + " has " + std::to_string(len) + " entries but " + other +
+                     " has " + std::to_string(n) + " " + unit);
+  }
+}
+
+/// A joint vector must have one entry per column of the screw list `list`.
+inline void check_joint_vec(const char* fn, const char* name, const arma::vec& v, arma::uword n,
+                            const char* list = "Slist") {
+  check_count(fn, name, v.n_elem, n, list, "columns");
+}
+
+/// Mlist: n+1 frames, each 4×4:
+/// "MassMatrix: Mlist has 3 frames but Slist has 3 columns (expected 4 frames)".
 inline void check_mlist(const char* fn, const std::vector<arma::mat>& Mlist, arma::uword n,
                         const char* name = "Mlist") {
   if (Mlist.size() != n + 1) {
     fail_dim(fn, std::string(name) + " has " + std::to_string(Mlist.size()) +
-                     " matrices but Slist has " + std::to_string(n) + " columns (expected " +
-                     std::to_string(n + 1) + ")");
+                     " frames but Slist has " + std::to_string(n) + " columns (expected " +
+                     std::to_string(n + 1) + " frames)");
   }
   for (std::size_t i = 0; i < Mlist.size(); ++i) {
-    if (Mlist[i].n_rows != 4 || Mlist[i].n_cols != 4) {
-      fail_dim(fn, std::string(name) + "[" + std::to_string(i) + "] is " + shape(Mlist[i]) +
-                       " but must be 4x4");
-    }
+    const std::string arg = std::string(name) + "[" + std::to_string(i) + "]";
+    check_shape(fn, arg.c_str(), Mlist[i], 4, 4);
   }
 }
 
-/// Glist: n matrices, each 6×6.
+/// Glist: n matrices, each 6×6:
+/// "MassMatrix: Glist has 2 inertia matrices but Slist has 3 columns (expected 3)".
 inline void check_glist(const char* fn, const std::vector<arma::mat>& Glist, arma::uword n,
                         const char* name = "Glist") {
   if (Glist.size() != n) {
     fail_dim(fn, std::string(name) + " has " + std::to_string(Glist.size()) +
-                     " matrices but Slist has " + std::to_string(n) + " columns");
+                     " inertia matrices but Slist has " + std::to_string(n) +
+                     " columns (expected " + std::to_string(n) + ")");
   }
   for (std::size_t i = 0; i < Glist.size(); ++i) {
-    if (Glist[i].n_rows != 6 || Glist[i].n_cols != 6) {
-      fail_dim(fn, std::string(name) + "[" + std::to_string(i) + "] is " + shape(Glist[i]) +
-                       " but must be 6x6");
-    }
+    const std::string arg = std::string(name) + "[" + std::to_string(i) + "]";
+    check_shape(fn, arg.c_str(), Glist[i], 6, 6);
   }
 }
 
-/// An N×cols trajectory matrix (all of them share N = rows).
+/// The first N×n trajectory matrix of a call, whose rows fix N; returns N:
+/// "InverseDynamicsTrajectory: thetamat is 4×2 but Slist has 3 columns (expected N×3)".
+inline arma::uword check_first_traj(const char* fn, const char* name, const arma::mat& m,
+                                    arma::uword n) {
+  if (m.n_cols != n) {
+    fail_dim(fn, std::string(name) + " is " + std::to_string(m.n_rows) + "×" +
+                     std::to_string(m.n_cols) + " but Slist has " + std::to_string(n) +
+                     " columns (expected N×" + std::to_string(n) + ")");
+  }
+  return m.n_rows;
+}
+
+/// Another trajectory matrix, which must be rows×cols, rows = N from the first one `first`
+/// (with n columns):
+/// "InverseDynamicsTrajectory: Ftipmat is 3×6 but thetamat is 4×3 (expected 4×6)".
 inline void check_traj(const char* fn, const char* name, const arma::mat& m, arma::uword rows,
-                       arma::uword cols, const char* what_cols, const char* rows_from) {
+                       arma::uword cols, const char* first, arma::uword n) {
   if (m.n_rows != rows || m.n_cols != cols) {
-    fail_dim(fn, std::string(name) + " is " + shape(m) + " but must be " +
-                     std::to_string(rows) + "x" + std::to_string(cols) + " (" + rows_from +
-                     " rows, " + what_cols + ")");
+    fail_dim(fn, std::string(name) + " is " + std::to_string(m.n_rows) + "×" +
+                     std::to_string(m.n_cols) + " but " + first + " is " +
+                     std::to_string(rows) + "×" + std::to_string(n) + " (expected " +
+                     std::to_string(rows) + "×" + std::to_string(cols) + ")");
+  }
+}
+
+/// x ≥ 0 (NaN fails): "IKinBody: eomg must be >= 0, got eomg = -1".
+inline void check_nonnegative(const char* fn, const char* arg, double x) {
+  if (!(x >= 0.0)) {
+    fail_value(fn, std::string(arg) + " must be >= 0, got " + arg + " = " + num(x));
+  }
+}
+
+/// x > 0 (NaN fails): "EulerStep: dt must be > 0, got dt = 0".
+inline void check_positive(const char* fn, const char* arg, double x) {
+  if (!(x > 0.0)) {
+    fail_value(fn, std::string(arg) + " must be > 0, got " + arg + " = " + num(x));
   }
 }
 
 /// dt > 0 (NaN rejected).
-inline void check_dt(const char* fn, double dt) {
-  if (!(dt > 0.0)) fail_value(fn, "dt must be > 0 (got " + num(dt) + ")");
-}
+inline void check_dt(const char* fn, double dt) { check_positive(fn, "dt", dt); }
 
 /// The largest intRes accepted (SPEC §6 rule 7: the work of one call is bounded).
 constexpr int kMaxIntRes = 1000000;
 
-/// 1 <= intRes <= kMaxIntRes, reported as passed.
+/// 1 <= intRes <= kMaxIntRes, reported as passed:
+/// "SimulateControl: intRes must be in [1, 1000000], got intRes = -5".
 inline void check_intres(const char* fn, int intRes) {
   if (intRes < 1 || intRes > kMaxIntRes) {
-    fail_value(fn, "intRes must be >= 1 and <= " + std::to_string(kMaxIntRes) + " (got " +
-                       std::to_string(intRes) + ")");
+    fail_value(fn, "intRes must be in [1, " + std::to_string(kMaxIntRes) + "], got intRes = " +
+                       std::to_string(intRes));
   }
 }
-
 
 /// The largest output one call allocates, in bytes (64 GiB): a larger one is
 /// mr::invalid_value before any allocation is tried, so the answer does not depend on the
@@ -175,22 +179,44 @@ inline void check_intres(const char* fn, int intRes) {
 constexpr double kMaxOutputBytes = 68719476736.0;
 
 /// Runs `make` (which allocates an output of about `bytes` bytes) and turns an output too
-/// large to allocate into mr::invalid_value (SPEC §6 rule 7: never std::bad_alloc).
-[[noreturn]] inline void fail_too_large(const char* fn, const char* what, double bytes) {
-  throw invalid_value(std::string(fn) + ": " + what + " (" + num(bytes) +
-                      " bytes) is too large to allocate");
-}
-template <class Make>
-auto allocate_output(const char* fn, const char* what, double bytes, Make make)
+/// large to allocate into mr::invalid_value with `fn` and `message()` (SPEC §6 rule 7: never
+/// std::bad_alloc). The message is built only on failure.
+template <class Message, class Make>
+auto allocate_output(const char* fn, double bytes, const Message& message, Make make)
     -> decltype(make()) {
-  if (!(bytes <= kMaxOutputBytes)) fail_too_large(fn, what, bytes);
+  if (!(bytes <= kMaxOutputBytes)) fail_value(fn, message());
   try {
     return make();
   } catch (const std::bad_alloc&) {
-    fail_too_large(fn, what, bytes);
+    fail_value(fn, message());
   } catch (const std::length_error&) {
-    fail_too_large(fn, what, bytes);
+    fail_value(fn, message());
   }
+}
+
+/// An N×n output matrix `what`: "ForwardDynamicsTrajectory: thetamat is 1000000000000×3: too
+/// large to allocate" (the crate's alloc_matrix).
+inline arma::mat allocate_matrix(const char* fn, const char* what, arma::uword rows,
+                                 arma::uword cols) {
+  return allocate_output(
+      fn, 8.0 * static_cast<double>(rows) * static_cast<double>(cols),
+      [&] {
+        return std::string(what) + " is " + std::to_string(rows) + "×" + std::to_string(cols) +
+               ": too large to allocate";
+      },
+      [&] { return arma::mat(rows, cols); });
+}
+
+/// A trajectory of N samples of about `bytes` bytes:
+/// "ScrewTrajectory: N = 2000000000 is too large: the trajectory does not fit in memory".
+template <class Make>
+auto allocate_trajectory(const char* fn, int N, double bytes, Make make) -> decltype(make()) {
+  return allocate_output(
+      fn, bytes,
+      [&] {
+        return "N = " + std::to_string(N) + " is too large: the trajectory does not fit in memory";
+      },
+      make);
 }
 
 }  // namespace mr::detail
