@@ -11,6 +11,7 @@
 #include <string>
 
 #include "detail/spatial.hpp"
+#include "detail/spd.hpp"
 #include "modern_robotics/errors.hpp"
 
 namespace mr {
@@ -126,34 +127,6 @@ std::uint64_t splitmix_next(std::uint64_t& s) {
 }
 double splitmix_uniform(std::uint64_t& s) {
   return static_cast<double>(splitmix_next(s) >> 11) * (1.0 / 9007199254740992.0);
-}
-
-// Cholesky of the symmetric 6×6 `a` (row-major) and solve a·y = e; false if not PD.
-bool chol_solve6(double a[36], const double e[6], double y[6]) {
-  for (int j = 0; j < 6; ++j) {
-    double d = a[6 * j + j];
-    for (int k = 0; k < j; ++k) d -= a[6 * j + k] * a[6 * j + k];
-    if (!(d > 0.0)) return false;
-    d = std::sqrt(d);
-    a[6 * j + j] = d;
-    for (int i = j + 1; i < 6; ++i) {
-      double s = a[6 * i + j];
-      for (int k = 0; k < j; ++k) s -= a[6 * i + k] * a[6 * j + k];
-      a[6 * i + j] = s / d;
-    }
-  }
-  double z[6];
-  for (int i = 0; i < 6; ++i) {
-    double s = e[i];
-    for (int k = 0; k < i; ++k) s -= a[6 * i + k] * z[k];
-    z[i] = s / a[6 * i + i];
-  }
-  for (int i = 5; i >= 0; --i) {
-    double s = z[i];
-    for (int k = i + 1; k < 6; ++k) s -= a[6 * k + i] * y[k];
-    y[i] = s / a[6 * i + i];
-  }
-  return true;
 }
 
 void check_options(const char* f, const IkOptions& o) {
@@ -333,15 +306,19 @@ bool IkSolver::step(const double e[6], double lambda) {
   std::fill(held_.begin(), held_.end(), 0);
   double y[6] = {0, 0, 0, 0, 0, 0};
   for (int round = 0; round < 3; ++round) {
+    // J Jᵀ + λI over the joints not held, lower triangle (all detail::Cholesky reads).
     double a[36] = {};
     for (int k = 0; k < 6; ++k) a[7 * k] = lambda;
     for (std::size_t i = 0; i < n_; ++i) {
       if (held_[i]) continue;
       const auto& c = jac_[i];
-      for (int r = 0; r < 6; ++r)
-        for (int s = 0; s < 6; ++s) a[6 * r + s] += c[r] * c[s];
+      for (int col = 0; col < 6; ++col)
+        for (int row = col; row < 6; ++row) a[row + 6 * col] += c[row] * c[col];
     }
-    if (!chol_solve6(a, e, y)) return false;
+    detail::Cholesky<6> chol;
+    if (!chol.factor(a)) return false;
+    std::copy(e, e + 6, y);
+    chol.solve(y);
     bool changed = false;
     for (std::size_t i = 0; i < n_; ++i) {
       if (held_[i]) continue;

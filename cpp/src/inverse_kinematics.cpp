@@ -2,11 +2,13 @@
 #include "modern_robotics/inverse_kinematics.hpp"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "detail/chain.hpp"
 #include "detail/checks.hpp"
 #include "detail/pinv.hpp"
+#include "detail/spd.hpp"
 
 namespace mr {
 
@@ -29,55 +31,18 @@ void check_ik(const char* fn, const char* list_name, const arma::mat& list,
 // ill-conditioned for the normal equations: 1e-6 on the Gram matrix is 1e-3 on J.
 constexpr double kMinGramRcond = 1e-6;
 
-// Cholesky solve and condition check of spd_solve for a compile-time size m.
+// Cholesky solve (detail/spd.hpp) and condition check of spd_solve for a compile-time
+// size m. The condition check is on an upper bound of κ₂(G) = ‖G‖₂‖G⁻¹‖₂: ‖G‖₂ ≤ ‖G‖_F and
+// ‖G⁻¹‖₂ = ‖L⁻¹‖₂² ≤ ‖L⁻¹‖_F².
 template <int m>
 bool spd_solve_fixed(const double* G, double* b) {
-  double L[m * m];
-  double inv_diag[m];
-  for (int j = 0; j < m; ++j) {
-    double d = G[j + m * j];
-    for (int k = 0; k < j; ++k) d -= L[j + m * k] * L[j + m * k];
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    const double ljj = std::sqrt(d);
-    const double inv = 1.0 / ljj;
-    L[j + m * j] = ljj;
-    inv_diag[j] = inv;
-    for (int i = j + 1; i < m; ++i) {
-      double a = G[i + m * j];
-      for (int k = 0; k < j; ++k) a -= L[i + m * k] * L[j + m * k];
-      L[i + m * j] = a * inv;
-    }
-  }
-  auto solve = [&](double* x) {
-    for (int i = 0; i < m; ++i) {  // L y = x
-      double a = x[i];
-      for (int k = 0; k < i; ++k) a -= L[i + m * k] * x[k];
-      x[i] = a * inv_diag[i];
-    }
-    for (int i = m; i-- > 0;) {  // Lᵀ x = y
-      double a = x[i];
-      for (int k = i + 1; k < m; ++k) a -= L[k + m * i] * x[k];
-      x[i] = a * inv_diag[i];
-    }
-  };
-  // Condition check on an upper bound of κ₂(G) = ‖G‖₂‖G⁻¹‖₂: ‖G‖₂ ≤ ‖G‖_F and
-  // ‖G⁻¹‖₂ = ‖L⁻¹‖₂² ≤ ‖L⁻¹‖_F², with L⁻¹ by forward substitution on I (its columns are
-  // independent, so this has little latency).
-  double X[m * m];  // L⁻¹, row-major lower triangle: X[i·m + j], j ≤ i
-  double xnorm = 0.0;
-  for (int i = 0; i < m; ++i) {
-    for (int j = 0; j <= i; ++j) {
-      double a = (i == j) ? 1.0 : 0.0;
-      for (int k = j; k < i; ++k) a -= L[i + m * k] * X[k * m + j];
-      X[i * m + j] = a * inv_diag[i];
-      xnorm += X[i * m + j] * X[i * m + j];
-    }
-  }
+  detail::Cholesky<m> ch;
+  if (!ch.factor(G)) return false;
   double gnorm = 0.0;
   for (int i = 0; i < m * m; ++i) gnorm += G[i] * G[i];
-  const double kappa_bound = std::sqrt(gnorm) * xnorm;
+  const double kappa_bound = std::sqrt(gnorm) * ch.inv_frobenius2();
   if (!(kappa_bound * kMinGramRcond <= 1.0)) return false;  // also false for NaN
-  solve(b);
+  ch.solve(b);
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(b[i])) return false;
   }
@@ -163,24 +128,27 @@ bool error_too_large(const detail::V6& V, double eomg, double ev) {
 
 // The reference's Newton–Raphson iteration: `evaluate(θ, J, V)` writes the Jacobian J
 // (6×n) and the error twist V at θ, in the frame of the Jacobian; the error is checked
-// before the first step, and at most kMaxIterations steps θ ← θ + J⁺V are taken.
+// before the first step, and at most kMaxIterations steps θ ← θ + J⁺V are taken. One
+// workspace (J and Δθ) is allocated per solve, none per step (the pseudo-inverse fallback
+// of a rank-deficient step excepted: the SVD allocates).
 template <class Evaluate>
 std::pair<arma::vec, bool> newton(arma::vec thetalist, double eomg, double ev,
                                   const Evaluate& evaluate) {
   const arma::uword n = thetalist.n_elem;
-  std::vector<double> J(6 * n);
-  std::vector<double> dtheta(n);
-  detail::V6 V = evaluate(thetalist, J.data());
+  std::vector<double> work(7 * n);
+  double* J = work.data();
+  double* dtheta = J + 6 * n;
+  detail::V6 V = evaluate(thetalist, J);
   bool err = error_too_large(V, eomg, ev);
   for (int it = 0; err && it < kMaxIterations; ++it) {
     double v[6];
     detail::store6(V, v);
-    newton_step(J.data(), n, v, dtheta.data());
+    newton_step(J, n, v, dtheta);
     for (arma::uword i = 0; i < n; ++i) thetalist[i] += dtheta[i];
-    V = evaluate(thetalist, J.data());
+    V = evaluate(thetalist, J);
     err = error_too_large(V, eomg, ev);
   }
-  return {thetalist, !err};
+  return {std::move(thetalist), !err};
 }
 
 }  // namespace
