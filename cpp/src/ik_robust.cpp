@@ -1,15 +1,19 @@
-// The robust inverse-kinematics solver (see ik_robust.hpp and docs/SPEC.md). The inner
-// loop works on plain fixed-size arrays (3×3 row-major rotations, 6-vectors, a 6×6
-// Cholesky factorisation) so that a solve allocates nothing.
+// The robust inverse-kinematics solver (see ik_robust.hpp and docs/SPEC.md §9). It owns no
+// algebra: the pose, the tip-point Jacobian, the error twists and the rotation vector come
+// from the library's one rigid-body layer (detail/spatial.hpp) and chain kernel
+// (detail/chain.hpp), the damped step from the one fixed-size Cholesky (detail/spd.hpp). A
+// solve allocates nothing: the workspace (one Jacobian column and joint value per joint) is
+// the solver's, sized once by the constructor.
 #include "modern_robotics/ik_robust.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 
+#include "detail/chain.hpp"
+#include "detail/checks.hpp"
 #include "detail/spatial.hpp"
 #include "detail/spd.hpp"
 #include "modern_robotics/errors.hpp"
@@ -27,84 +31,29 @@ constexpr std::size_t kPolishSteps = 3;
 constexpr double kRigidTol = 1e-6;
 constexpr double kMaxTimeS = 86400.0;  // the longest time budget, one day
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
+using detail::num;
 
-// c = a·b for row-major 3×3.
-void mul33(const double a[9], const double b[9], double c[9]) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
-}
-// c = a·bᵀ.
-void mul33t(const double a[9], const double b[9], double c[9]) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      c[3 * i + j] = a[3 * i] * b[3 * j] + a[3 * i + 1] * b[3 * j + 1] + a[3 * i + 2] * b[3 * j + 2];
-}
-// c = aᵀ·b.
-void mult33(const double a[9], const double b[9], double c[9]) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      c[3 * i + j] = a[i] * b[j] + a[3 + i] * b[3 + j] + a[6 + i] * b[6 + j];
-}
-void mulv(const double a[9], const double v[3], double out[3]) {
-  for (int i = 0; i < 3; ++i) out[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
-}
-void multv(const double a[9], const double v[3], double out[3]) {
-  for (int i = 0; i < 3; ++i) out[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
-}
-void cross(const double a[3], const double b[3], double c[3]) {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-double norm3(const double a[3]) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+// The solver's joints as the chain kernel reads them: joint i's prepared screw (the fields
+// detail::screw_of made of it, stored by the constructor).
+template <class Axes>
+struct PreparedAxis {
+  const Axes& axes;
+  detail::Screw operator()(std::size_t i) const {
+    const auto& ax = axes[i];
+    detail::Screw sc;
+    sc.s = detail::v6_of(ax.s);
+    sc.w_hat = {ax.w_hat[0], ax.w_hat[1], ax.w_hat[2]};
+    sc.v_hat = {ax.v_hat[0], ax.v_hat[1], ax.v_hat[2]};
+    sc.w = ax.w;
+    sc.near_prismatic = ax.near_prismatic;
+    return sc;
+  }
+};
 
-// The rotation vector of R (Eq. 3.58–3.61), robust near 0 and π.
-void rotation_vector(const double r[9], double out[3]) {
-  double w[3] = {0.5 * (r[7] - r[5]), 0.5 * (r[2] - r[6]), 0.5 * (r[3] - r[1])};
-  const double s = norm3(w);
-  const double c = 0.5 * (r[0] + r[4] + r[8] - 1.0);
-  if (!(std::isfinite(s) && std::isfinite(c))) {
-    out[0] = out[1] = out[2] = std::numeric_limits<double>::quiet_NaN();
-    return;
-  }
-  const double theta = std::atan2(s, c);
-  if (c >= 0.0) {
-    const double f = s <= 1e-300 ? 1.0 : theta / s;
-    for (int i = 0; i < 3; ++i) out[i] = w[i] * f;
-    return;
-  }
-  // θ > π/2: the axis from B = (R+Rᵀ)/2 − c I = (1 − c) ω̂ω̂ᵀ.
-  double b[9];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) b[3 * i + j] = 0.5 * (r[3 * i + j] + r[3 * j + i]) - (i == j ? c : 0.0);
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (b[4 * i] > b[4 * k]) k = i;
-  const double denom = std::sqrt(std::max(b[4 * k] * (1.0 - c), 0.0));
-  if (denom <= 0.0) {
-    out[0] = out[1] = out[2] = std::numeric_limits<double>::quiet_NaN();
-    return;
-  }
-  double axis[3] = {b[k] / denom, b[3 + k] / denom, b[6 + k] / denom};
-  const double na = norm3(axis);
-  double sign = (axis[0] * w[0] + axis[1] * w[1] + axis[2] * w[2]) < 0.0 ? -1.0 : 1.0;
-  for (int i = 0; i < 3; ++i) out[i] = sign * axis[i] / na * theta;
-}
-
-// [rotvec(R_dᵀR); R_dᵀ(p − p_d)].
+// The target-frame error (KDL's diffRelative) of the pose in `cur` against (rd, pd).
 void local_error(const double rd[9], const double pd[3], const double r[9], const double p[3],
                  double out[6]) {
-  double rel[9];
-  mult33(rd, r, rel);
-  rotation_vector(rel, out);
-  const double dp[3] = {p[0] - pd[0], p[1] - pd[1], p[2] - pd[2]};
-  multv(rd, dp, out + 3);
+  detail::store6(detail::error_in_target(detail::rp_of(rd, pd), detail::rp_of(r, p)), out);
 }
 
 bool within(const IkTolerance& tol, const double e[6]) {
@@ -172,17 +121,10 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
     : n_(screws.n_cols), options_(options) {
   const char* F = "IkSolver";
   const char* list = form == IkForm::Space ? "Slist" : "Blist";
-  if (M.n_rows != 4 || M.n_cols != 4)
-    throw dimension_mismatch(std::string(F) + ": M must be 4x4 (got " +
-                             std::to_string(M.n_rows) + "x" + std::to_string(M.n_cols) + ")");
-  if (screws.n_rows != 6)
-    throw dimension_mismatch(std::string(F) + ": " + list + " must have 6 rows (got " +
-                             std::to_string(screws.n_rows) + "x" +
-                             std::to_string(screws.n_cols) + ")");
-  if (lower.n_elem != n_ || upper.n_elem != n_)
-    throw dimension_mismatch(std::string(F) + ": lower has " + std::to_string(lower.n_elem) +
-                             " and upper " + std::to_string(upper.n_elem) + " entries but " +
-                             list + " has " + std::to_string(n_) + " columns");
+  detail::check_shape(F, "M", M, 4, 4);
+  detail::check_screw_list(F, list, screws);
+  detail::check_count(F, "lower", lower.n_elem, n_, list, "columns");
+  detail::check_count(F, "upper", upper.n_elem, n_, list, "columns");
   check_finite(F, "M", M.memptr(), 16);
   check_finite(F, list, screws.memptr(), screws.n_elem);
   for (std::size_t i = 0; i < n_; ++i) {
@@ -199,37 +141,23 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
   }
   check_options(F, options);
 
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) mr_[3 * i + j] = M(i, j);
-    mp_[i] = M(i, 3);
-  }
+  const detail::Rp home = detail::rp_of44(M.memptr());
+  detail::store(home, mr_, mp_);
   axes_.resize(n_);
   for (std::size_t c = 0; c < n_; ++c) {
-    double s[6];
-    for (int i = 0; i < 6; ++i) s[i] = screws(i, c);
-    if (form == IkForm::Body) {
-      // S = [Ad_M] B: ω_s = R ω_b, v_s = p × (R ω_b) + R v_b.
-      double rw[3], rv[3], pc[3];
-      mulv(mr_, s, rw);
-      mulv(mr_, s + 3, rv);
-      cross(mp_, rw, pc);
-      for (int i = 0; i < 3; ++i) {
-        s[i] = rw[i];
-        s[3 + i] = pc[i] + rv[i];
-      }
-    }
+    // A body chain is solved as the space chain S = [Ad_M] B.
+    const detail::V6 b = detail::v6_of(screws.colptr(c));
+    const detail::Screw sc = detail::screw_of(form == IkForm::Body ? home.ad(b) : b);
     Axis& a = axes_[c];
-    const detail::Screw sc = detail::screw_of(detail::V6{{s[0], s[1], s[2]}, {s[3], s[4], s[5]}});
-    std::copy(s, s + 6, a.s);
+    detail::store6(sc.s, a.s);
     a.w_hat[0] = sc.w_hat.x, a.w_hat[1] = sc.w_hat.y, a.w_hat[2] = sc.w_hat.z;
     a.v_hat[0] = sc.v_hat.x, a.v_hat[1] = sc.v_hat.y, a.v_hat[2] = sc.v_hat.z;
     a.w = sc.w;
     a.near_prismatic = sc.near_prismatic;
     const double nw = detail::norm3(sc.s.w);
     a.revolute = nw > 0.0;
-    const double dot = s[0] * s[3] + s[1] * s[4] + s[2] * s[5];
-    const bool pitch_free =
-        a.revolute && std::abs(dot) <= 1e-12 * nw * (nw + detail::norm3(sc.s.v));
+    const bool pitch_free = a.revolute && std::abs(detail::dot(sc.s.w, sc.s.v)) <=
+                                              1e-12 * nw * (nw + detail::norm3(sc.s.v));
     a.period = pitch_free ? kTwoPi / nw : 0.0;
   }
   lower_.assign(lower.begin(), lower.end());
@@ -244,62 +172,19 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
 
 void IkSolver::eval(const std::vector<double>& theta, const double rd[9], const double pd[3],
                     std::vector<std::array<double, 6>>* jac, Eval& out) {
-  double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  double p[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < n_; ++i) {
-    const Axis& ax = axes_[i];
-    if (jac) {
-      const double* w0 = ax.s;
-      const double* v0 = ax.s + 3;
-      double w[3], rv[3], pw[3];
-      mulv(r, w0, w);
-      mulv(r, v0, rv);
-      cross(p, w, pw);
-      auto& c = (*jac)[i];
-      for (int k = 0; k < 3; ++k) {
-        c[k] = w[k];
-        c[3 + k] = pw[k] + rv[k];
-      }
-    }
-    // e^{[S]θ}: the library's one exponential (Eq. 3.51, 3.88; detail/spatial.hpp).
-    detail::Screw sc;
-    sc.s = {{ax.s[0], ax.s[1], ax.s[2]}, {ax.s[3], ax.s[4], ax.s[5]}};
-    sc.w_hat = {ax.w_hat[0], ax.w_hat[1], ax.w_hat[2]};
-    sc.v_hat = {ax.v_hat[0], ax.v_hat[1], ax.v_hat[2]};
-    sc.w = ax.w;
-    sc.near_prismatic = ax.near_prismatic;
-    const detail::Rp e = detail::screw_exp(sc, theta[i]);
-    double ri[9];
-    for (int k = 0; k < 9; ++k) ri[k] = e.r.a[k / 3][k % 3];
-    const double pi[3] = {e.p.x, e.p.y, e.p.z};
-    double rp[3];
-    mulv(r, pi, rp);
-    for (int k = 0; k < 3; ++k) p[k] += rp[k];
-    double rn[9];
-    mul33(r, ri, rn);
-    std::copy(rn, rn + 9, r);
-  }
-  double rm[3];
-  mulv(r, mp_, rm);
-  for (int k = 0; k < 3; ++k) p[k] += rm[k];
-  double rn[9];
-  mul33(r, mr_, rn);
-  std::copy(rn, rn + 9, out.r);
-  std::copy(p, p + 3, out.p);
-  if (jac) {
-    for (auto& c : *jac) {
-      double wp[3];
-      cross(c.data(), p, wp);
-      for (int k = 0; k < 3; ++k) c[3 + k] += wp[k];
-    }
-  }
-  double rel[9];
-  mul33t(rd, out.r, rel);
-  rotation_vector(rel, out.e);
-  double cost = 0.0;
-  for (int k = 0; k < 3; ++k) out.e[3 + k] = pd[k] - p[k];
-  for (int k = 0; k < 6; ++k) cost += out.e[k] * out.e[k];
-  out.cost = 0.5 * cost;
+  const PreparedAxis<std::vector<Axis>> axis{axes_};
+  const detail::VecView q{theta.data(), 1};
+  const detail::Rp home = detail::rp_of(mr_, mp_);
+  // T = e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M (Eq. 4.14) and, when asked for, the space Jacobian with
+  // its linear rows at the tip point (the Jacobian of the space-frame error below).
+  const detail::Rp t =
+      jac ? detail::jacobian_space_at_tip(home, n_, axis, q,
+                                          [jac](std::size_t i) { return (*jac)[i].data(); })
+          : detail::poe_space(n_, axis, q) * home;
+  detail::store(t, out.r, out.p);
+  const detail::V6 e = detail::error_in_space(t, detail::rp_of(rd, pd));
+  detail::store6(e, out.e);
+  out.cost = 0.5 * detail::dot(e, e);
 }
 
 bool IkSolver::step(const double e[6], double lambda) {
@@ -486,32 +371,18 @@ void IkSolver::polish(const double rd[9], const double pd[3], Eval& cur, std::si
 
 IkReport IkSolver::solve(const arma::mat& T, const arma::vec& guess, arma::vec& theta) {
   const char* F = "IkSolver::solve";
-  if (T.n_rows != 4 || T.n_cols != 4)
-    throw dimension_mismatch(std::string(F) + ": T must be 4x4 (got " + std::to_string(T.n_rows) +
-                             "x" + std::to_string(T.n_cols) + ")");
-  if (guess.n_elem != n_)
-    throw dimension_mismatch(std::string(F) + ": guess has " + std::to_string(guess.n_elem) +
-                             " entries but the chain has " + std::to_string(n_) + " joints");
+  detail::check_shape(F, "T", T, 4, 4);
+  detail::check_count(F, "guess", guess.n_elem, n_, "the chain", "joints");
   check_finite(F, "T", T.memptr(), 16);
   check_finite(F, "guess", guess.memptr(), n_);
+  const detail::Rp target = detail::rp_of44(T.memptr());
   double rd[9], pd[3];
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) rd[3 * i + j] = T(i, j);
-    pd[i] = T(i, 3);
-  }
-  double rtr[9];
-  mult33(rd, rd, rtr);
-  double off = 0.0;
-  for (int k = 0; k < 9; ++k) {
-    const double d = rtr[k] - ((k % 4 == 0) ? 1.0 : 0.0);
-    off += d * d;
-  }
-  off = std::sqrt(off);
+  detail::store(target, rd, pd);
+  const detail::M3& R = target.r;
+  const double off = detail::orthonormality_error(R);
   const double bottom =
       std::abs(T(3, 0)) + std::abs(T(3, 1)) + std::abs(T(3, 2)) + std::abs(T(3, 3) - 1.0);
-  const double det = rd[0] * (rd[4] * rd[8] - rd[5] * rd[7]) -
-                     rd[1] * (rd[3] * rd[8] - rd[5] * rd[6]) +
-                     rd[2] * (rd[3] * rd[7] - rd[4] * rd[6]);
+  const double det = detail::det(R);
   if (!(off <= kRigidTol && bottom <= kRigidTol && det > 0.0))
     throw invalid_value(std::string(F) + ": T is not a rigid transform (|RtR - I| = " + num(off) +
                         ", det R = " + num(det) + ", bottom row off by " + num(bottom) + ")");

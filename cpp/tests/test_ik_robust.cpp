@@ -119,3 +119,31 @@ TEST_CASE("IkSolver: a target whose error overflows returns the guess within the
   CHECK(r.iterations <= 50);
   CHECK(theta(0) == 0.9375);
 }
+
+TEST_CASE("IkSolver: a target a half-turn away and one a tiny rotation away", "[ik][edge]") {
+  // A spherical wrist (z, y, x through the origin) behind an offset: the rotation error of
+  // the first target is exactly pi (the logarithm's half-turn branch), that of the second
+  // 1e-9 rad (its small-angle branch), and both must be solved, the second to the exact
+  // nearby solution.
+  const double pi = 3.14159265358979323846;
+  const arma::mat M{{1, 0, 0, 0.5}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  const arma::mat S{{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  const arma::vec lower{-pi, -pi, -pi}, upper{pi, pi, pi};
+  mr::IkOptions opt;
+  opt.max_time_s = std::nullopt;
+  opt.max_iterations = 5000;
+  mr::IkSolver solver(mr::IkForm::Space, M, S, lower, upper, opt);
+  const arma::vec zero(3, arma::fill::zeros);
+  const arma::mat half = mr::FKinSpace(M, S, arma::vec{0, 0, pi});
+  const auto [th1, r1] = solver.solve(half, zero);
+  INFO("half turn: theta = " << th1.t() << "iterations " << r1.iterations);
+  CHECK(r1.success);
+  CHECK(arma::abs(mr::FKinSpace(M, S, th1) - half).max() < 1e-5);
+  const arma::mat tiny = mr::FKinSpace(M, S, arma::vec{1e-9, 0, 0});
+  const auto [th2, r2] = solver.solve(tiny, zero);
+  INFO("tiny: theta = " << th2.t());
+  CHECK(r2.success);
+  CHECK(std::abs(th2(0) - 1e-9) < 1e-15);
+  CHECK(std::abs(th2(1)) < 1e-15);
+  CHECK(std::abs(th2(2)) < 1e-15);
+}

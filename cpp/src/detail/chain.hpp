@@ -65,16 +65,39 @@ Rp fk_body(const Rp& M, std::size_t n, const Axis& axis, VecView theta) {
   return t;
 }
 
+/// The space Jacobian (Eq. 5.11), column by column: `column(i, J_i)` receives
+/// J_i = [Ad_{e^{[S₁]θ₁}⋯e^{[S_{i−1}]θ_{i−1}}}] S_i. Returns the whole product
+/// e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} (so T_sb = that · M).
+template <class Axis, class Column>
+Rp jacobian_space_columns(std::size_t n, const Axis& axis, VecView theta, Column&& column) {
+  Rp t;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Screw a = axis(i);
+    column(i, i == 0 ? a.s : t.ad(a.s));
+    t = t * screw_exp(a, theta[i]);
+  }
+  return t;
+}
+
 /// The space Jacobian (Eq. 5.11) into J (6×n column-major): J_i = [Ad_{e^{[S₁]θ₁}⋯e^{[S_{i−1}]θ_{i−1}}}] S_i.
 /// Returns the whole product e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} (so T_sb = that · M).
 template <class Axis>
 Rp jacobian_space(std::size_t n, const Axis& axis, VecView theta, double* J) {
-  Rp t;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Screw a = axis(i);
-    store6(i == 0 ? a.s : t.ad(a.s), J + 6 * i);
-    t = t * screw_exp(a, theta[i]);
-  }
+  return jacobian_space_columns(n, axis, theta,
+                                [J](std::size_t i, const V6& c) { store6(c, J + 6 * i); });
+}
+
+/// T = e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M (Eq. 4.14) and the space Jacobian with its linear rows
+/// taken at the tip point p of T instead of the space origin: column i, written to the 6
+/// doubles at `col(i)`, is (ω_i, v_i + ω_i × p) (at_point), so J θ̇ = (ω, ṗ) — the Jacobian
+/// of the robust IK's space-frame error (docs/SPEC.md §9). Returns T.
+template <class Axis, class Col>
+Rp jacobian_space_at_tip(const Rp& M, std::size_t n, const Axis& axis, VecView theta,
+                         const Col& col) {
+  const Rp t = jacobian_space_columns(n, axis, theta, [&col](std::size_t i, const V6& c) {
+                 store6(c, col(i));
+               }) * M;
+  for (std::size_t i = 0; i < n; ++i) store6(at_point(v6_of(col(i)), t.p), col(i));
   return t;
 }
 

@@ -91,6 +91,23 @@ inline M3 identity3() {
   r.a[0][0] = r.a[1][1] = r.a[2][2] = 1.0;
   return r;
 }
+/// det m by cofactors along the first row (NaN propagates).
+inline double det(const M3& m) {
+  return m.a[0][0] * (m.a[1][1] * m.a[2][2] - m.a[1][2] * m.a[2][1]) -
+         m.a[0][1] * (m.a[1][0] * m.a[2][2] - m.a[1][2] * m.a[2][0]) +
+         m.a[0][2] * (m.a[1][0] * m.a[2][1] - m.a[1][1] * m.a[2][0]);
+}
+/// ‖mᵀm − I‖_F, how far m is from orthonormal (0 for a rotation, up to rounding).
+inline double orthonormality_error(const M3& m) {
+  const M3 g = mul(transpose(m), m);
+  double acc = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double d = g.a[i][j] - (i == j ? 1.0 : 0.0);
+      acc += d * d;
+    }
+  return std::sqrt(acc);
+}
 
 /// m x for a 6×6 m.
 inline V6 mul(const M6& m, const V6& x) {
@@ -202,6 +219,20 @@ inline void store44(const Rp& t, double* m) {
   m[13] = t.p.y;
   m[14] = t.p.z;
   m[15] = 1.0;
+}
+/// (R, p) of a row-major 3×3 buffer r and a 3-vector p.
+inline Rp rp_of(const double* r, const double* p) {
+  Rp t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.r.a[i][j] = r[3 * i + j];
+  t.p = {p[0], p[1], p[2]};
+  return t;
+}
+/// Writes T's rotation as a row-major 3×3 buffer r and its translation into p.
+inline void store(const Rp& t, double* r, double* p) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r[3 * i + j] = t.r.a[i][j];
+  p[0] = t.p.x, p[1] = t.p.y, p[2] = t.p.z;
 }
 /// A V6 from 6 consecutive doubles (ω first).
 inline V6 v6_of(const double* s) { return {{s[0], s[1], s[2]}, {s[3], s[4], s[5]}}; }
@@ -408,6 +439,34 @@ inline Log3 log3(const M3& R) {
   }
   out.wt = w * (theta / s);
   return out;
+}
+
+/// The rotation vector ω̂θ of R, θ ∈ [0, π]: log3's, for callers that need only the vector.
+/// Its branches cover every angle: θ/sin θ → 1 for sin θ ≤ kLogSinTol with cos θ ≥ 0 (so a
+/// tiny rotation keeps its vector, and R = I gives exactly 0), the symmetric part's axis
+/// oriented by the skew part for θ > π/2, and within kLogSinTol of a half-turn the
+/// reference's column of R + I with θ = π: there ±πω̂ are both logarithms, and the column
+/// (of norm ≥ about 1.4e-3 by the branch order) carries R's distance from an exact half-turn,
+/// so the vector is within about 1e-9 of R's own logarithm (the robust IK's error is then
+/// ≈ π, far from any tolerance: it only orients the step).
+inline V3 rotvec(const M3& R) { return log3(R).wt; }
+
+/// The twist V = (ω, v) with its linear part taken at the point q instead of at the
+/// frame's origin: (ω, v + ω × q), the velocity of the body point at q ([Ad] of the pure
+/// translation by −q).
+inline V6 at_point(const V6& V, const V3& q) { return {V.w, V.v + cross(V.w, q)}; }
+
+/// The error of the pose T against the target Td in the target frame, as KDL's
+/// diffRelative(Td, T): (rotvec(R_dᵀR), R_dᵀ(p − p_d)), radians and metres (the robust IK's
+/// tolerance is measured on it, docs/SPEC.md §9).
+inline V6 error_in_target(const Rp& Td, const Rp& T) {
+  return {rotvec(mul(transpose(Td.r), T.r)), tmul(Td.r, T.p - Td.p)};
+}
+
+/// The error of the pose T against the target Td in the space frame, as KDL's diff(T, Td):
+/// (rotvec(R_d Rᵀ), p_d − p) (the robust IK's step error, docs/SPEC.md §9).
+inline V6 error_in_space(const Rp& T, const Rp& Td) {
+  return {rotvec(mul(Td.r, transpose(T.r))), Td.p - T.p};
 }
 
 /// Sθ = (ω̂θ, vθ) of T (SPEC §3.5; textbook Eqs. 3.91–3.92):
