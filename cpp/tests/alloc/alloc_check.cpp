@@ -2,7 +2,9 @@
 // of the dynamics (InverseDynamics, MassMatrix, ForwardDynamics) allocate nothing: the
 // number of heap allocations of one call must not depend on the number of joints, and is
 // at most one (the output); mr::Model's methods allocate nothing once their outputs have
-// their sizes. Counts Armadillo's allocations (posix_memalign, interposed here and
+// their sizes; IKinSpace/IKinBody allocate their output and one workspace per solve,
+// whatever the number of joints and of Newton steps, and mr::IkSolver::solve allocates
+// nothing. Counts Armadillo's allocations (posix_memalign, interposed here and
 // forwarded to the C library) and global operator new. Built only without sanitizers
 // (they interpose the allocator themselves). Exit status 0 = pass.
 #include <dlfcn.h>
@@ -15,6 +17,8 @@
 
 #include "modern_robotics/dynamics.hpp"
 #include "modern_robotics/forward_kinematics.hpp"
+#include "modern_robotics/ik_robust.hpp"
+#include "modern_robotics/inverse_kinematics.hpp"
 #include "modern_robotics/model.hpp"
 #include "modern_robotics/velocity_kinematics.hpp"
 
@@ -121,6 +125,48 @@ int main() {
       model.ForwardDynamics(in->theta, in->theta, in->theta, in->g, in->Ftip, dd);
     });
     std::printf("Model (%llu joints) allocations: %lu  %s\n",
+                static_cast<unsigned long long>(in->S.n_cols), a, a == 0 ? "ok" : "FAIL");
+    failures += a == 0 ? 0 : 1;
+  }
+  // The reference's Newton-Raphson: the output and one workspace per solve, not one per
+  // joint or per step (targets near the guess, so every step is the fast normal-equations
+  // step; a rank-deficient step falls back to the SVD pseudo-inverse, which allocates).
+  for (const char* name : {"IKinSpace", "IKinBody"}) {
+    const bool space = name[4] == 'S';
+    auto target = [&](const Inputs& in) {
+      const arma::vec q = in.theta + 0.05;
+      return space ? mr::FKinSpace(in.M, in.S, q) : mr::FKinBody(in.M, in.S, q);
+    };
+    const arma::mat Tsmall = target(small), Tlarge = target(large);
+    auto ik = [&](const Inputs& in, const arma::mat& T) {
+      const auto r = space ? mr::IKinSpace(in.S, in.M, T, in.theta, 1e-12, 1e-12)
+                           : mr::IKinBody(in.S, in.M, T, in.theta, 1e-12, 1e-12);
+      sink = sink + r.first[0];
+    };
+    const unsigned long a = count([&] { ik(small, Tsmall); });
+    const unsigned long b = count([&] { ik(large, Tlarge); });
+    const bool ok = a == b && a <= 2;
+    std::printf("%-14s allocations: %lu with 20 joints, %lu with 40 joints (at most 2)  %s\n",
+                name, a, b, ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+  }
+  // The robust solver: nothing at all per solve (its workspace is the solver's).
+  const arma::mat Tfar = [] {
+    arma::mat T(4, 4, arma::fill::eye);
+    T(0, 3) = 100.0;
+    return T;
+  }();
+  for (const Inputs* in : {&small, &large}) {
+    mr::IkOptions o;
+    o.max_time_s.reset();
+    o.max_iterations = 300;
+    arma::vec lo(in->theta.n_elem), hi(in->theta.n_elem);
+    lo.fill(-3.0);
+    hi.fill(3.0);
+    mr::IkSolver solver(mr::IkForm::Space, in->M, in->S, lo, hi, o);
+    arma::vec theta(in->theta.n_elem);
+    const unsigned long a = count([&] { sink = sink + solver.solve(Tfar, in->theta, theta).iterations; });
+    std::printf("IkSolver::solve (%llu joints) allocations: %lu  %s\n",
                 static_cast<unsigned long long>(in->S.n_cols), a, a == 0 ? "ok" : "FAIL");
     failures += a == 0 ? 0 : 1;
   }
