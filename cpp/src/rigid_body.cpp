@@ -229,12 +229,8 @@ arma::mat ProjectToSE3(const arma::mat& mat) {
 double DistanceToSO3(const arma::mat& mat) {
   check_shape("DistanceToSO3", "mat", mat, 3, 3);
   if (!mat.is_finite()) return arma::datum::nan;  // SPEC §6 rule 6
-  const detail::mat33 m = detail::to33(mat);
-  if (detail::det3(m) > 0.0) {
-    detail::mat33 d = m.t() * m;
-    d.diag() -= 1.0;
-    return detail::fro_norm(d);
-  }
+  const detail::M3 m = m3_of(mat);
+  if (detail::det(m) > 0.0) return detail::orthonormality_error(m);  // ‖RᵀR − I‖_F
   return 1e9;
 }
 

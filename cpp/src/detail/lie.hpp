@@ -8,6 +8,8 @@
 #include <armadillo>
 #include <cmath>
 
+#include "detail/spatial.hpp"
+
 namespace mr::detail {
 
 using arma::mat33;
@@ -61,12 +63,17 @@ inline mat66 adjoint(const mat44& T) {
   return A;
 }
 
-/// det of a 3×3 by cofactors (NaN propagates; arma::det does not always propagate it).
-inline double det3(const mat33& m) {
-  return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) -
-         m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
-         m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+/// The fixed-size 3×3 of spatial.hpp holding m.
+inline M3 m3_of(const mat33& m) {
+  M3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.a[i][j] = m(i, j);
+  return r;
 }
+
+/// det of a 3×3 by cofactors, spatial.hpp's det (NaN propagates; arma::det does not always
+/// propagate it).
+inline double det3(const mat33& m) { return det(m3_of(m)); }
 
 /// Frobenius norm √(Σ m_ij²) of a small fixed-size matrix (NaN propagates; Armadillo's
 /// norm(·, "fro") returns 0 for some matrices containing NaN).
