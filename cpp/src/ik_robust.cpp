@@ -62,9 +62,8 @@ bool within(const IkTolerance& tol, const double e[6]) {
       if (!(std::abs(e[i]) <= tol.components)) return false;
     return true;
   }
-  const double w = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-  const double v = std::sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]);
-  return w <= tol.eomg && v <= tol.ev;
+  return detail::norm3(e[0], e[1], e[2]) <= tol.eomg &&
+         detail::norm3(e[3], e[4], e[5]) <= tol.ev;
 }
 
 std::uint64_t splitmix_next(std::uint64_t& s) {

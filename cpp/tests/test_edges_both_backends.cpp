@@ -293,9 +293,13 @@ TEST_CASE("edges: shape and domain messages are worded as the crate words them",
         "MassMatrix: Glist has 0 inertia matrices but Slist has 1 columns (expected 1)");
   const arma::mat T2(3, 2, arma::fill::zeros), T1(3, 1, arma::fill::zeros);
   const arma::mat F4(4, 6, arma::fill::zeros), F3(3, 6, arma::fill::zeros);
-  CHECK(message_of([&] { mr::InverseDynamicsTrajectory(T2, T2, T2, r.g, F3, r.Mlist, r.Glist, r.S); }) ==
+  CHECK(message_of([&] {
+          mr::InverseDynamicsTrajectory(T2, T2, T2, r.g, F3, r.Mlist, r.Glist, r.S);
+        }) ==
         "InverseDynamicsTrajectory: thetamat is 3×2 but Slist has 1 columns (expected N×1)");
-  CHECK(message_of([&] { mr::InverseDynamicsTrajectory(T1, T1, T1, r.g, F4, r.Mlist, r.Glist, r.S); }) ==
+  CHECK(message_of([&] {
+          mr::InverseDynamicsTrajectory(T1, T1, T1, r.g, F4, r.Mlist, r.Glist, r.S);
+        }) ==
         "InverseDynamicsTrajectory: Ftipmat is 4×6 but thetamat is 3×1 (expected 3×6)");
 }
 
