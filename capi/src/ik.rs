@@ -73,8 +73,10 @@ pub struct mr_ik_result {
 }
 
 /// An opaque prepared chain with its limits and workspace. Created by
-/// [`mr_ik_solver_new`], released by [`mr_ik_solver_free`].
+/// [`mr_ik_solver_new`] (or copied by [`mr_ik_solver_clone`]), released by
+/// [`mr_ik_solver_free`].
 #[allow(non_camel_case_types)]
+#[derive(Clone)]
 pub struct mr_ik_solver {
     solver: IkSolver,
     guess: Vec<f64>,
@@ -226,7 +228,39 @@ pub unsafe extern "C" fn mr_ik_solver_new(
     })
 }
 
-/// Releases a handle from `mr_ik_solver_new` (NULL is accepted and ignored).
+/// A new handle for the same chain, limits and options as `solver`, with a workspace of its
+/// own, into `clone_out`: it answers every `mr_ik_solve` exactly as `solver` would (the
+/// restart generator is re-seeded at every solve, so no state carries over), and may be
+/// used by another thread while `solver` is in use. Release it with `mr_ik_solver_free`.
+///
+/// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER` (`solver` or `clone_out` NULL);
+/// `clone_out` is written only on success.
+///
+/// # Safety
+///
+/// `solver` must be null or a live handle not being used by `mr_ik_solve` on another
+/// thread at the same time; `clone_out` must be null or writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_ik_solver_clone(
+    solver: *const mr_ik_solver,
+    clone_out: *mut *mut mr_ik_solver,
+) -> mr_status {
+    call("IkSolver", || {
+        let out = Scalar::new(clone_out, "clone_out")?;
+        // SAFETY: null or a live handle (caller's contract).
+        let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
+            arg: "solver",
+            len: 1,
+        })?;
+        let copy = Box::new(h.clone());
+        // SAFETY: non-null and writable (caller's contract).
+        unsafe { out.write(Box::into_raw(copy)) };
+        Ok(())
+    })
+}
+
+/// Releases a handle from `mr_ik_solver_new` or `mr_ik_solver_clone` (NULL is accepted and
+/// ignored).
 ///
 /// # Safety
 ///

@@ -66,6 +66,24 @@ int main(void) {
     CHECK_OK(mr_ik_solve(solver, t, zero, 6, theta2, 6, &r2));
     CHECK(memcmp(theta, theta2, sizeof theta) == 0 && r.iterations == r2.iterations);
 
+    /* A clone answers exactly as the original, and outlives it. */
+    {
+        mr_ik_solver *copy = NULL, *const sentinel = (mr_ik_solver *)(void *)&o;
+        mr_ik_solver *none = sentinel;
+        size_t n2 = 0;
+        CHECK_OK(mr_ik_solver_clone(solver, &copy));
+        CHECK(copy != NULL && copy != solver);
+        CHECK_OK(mr_ik_solver_dof(copy, &n2));
+        CHECK(n2 == 6);
+        CHECK_OK(mr_ik_solve(copy, t, zero, 6, theta2, 6, &r2));
+        CHECK(memcmp(theta, theta2, sizeof theta) == 0 && r.iterations == r2.iterations &&
+              r.restarts == r2.restarts);
+        CHECK_STATUS(mr_ik_solver_clone(NULL, &none), MR_STATUS_NULL_POINTER);
+        CHECK(none == sentinel);
+        CHECK_STATUS(mr_ik_solver_clone(copy, NULL), MR_STATUS_NULL_POINTER);
+        mr_ik_solver_free(copy);
+    }
+
     /* Unreachable: not an error; success false, θ within the limits. */
     {
         double far[16];
