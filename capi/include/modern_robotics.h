@@ -130,7 +130,8 @@ typedef enum mr_joint_type {
 
 /**
  * An opaque prepared chain with its limits and workspace. Created by
- * [`mr_ik_solver_new`], released by [`mr_ik_solver_free`].
+ * [`mr_ik_solver_new`] (or copied by [`mr_ik_solver_clone`]), released by
+ * [`mr_ik_solver_free`].
  */
 typedef struct mr_ik_solver mr_ik_solver;
 
@@ -236,6 +237,23 @@ typedef struct mr_urdf_options {
      * `MR_STATUS_INVALID_ARGUMENT`.
      */
     int inertia;
+    /**
+     * The number of side-branch joints held at a value other than 0 (default 0): the
+     * entries of `lock_names` and `lock_values` (docs/SPEC.md §8 rule 4).
+     */
+    size_t lock_len;
+    /**
+     * `lock_len` joint names, NUL-terminated UTF-8 (NULL when `lock_len` is 0).
+     */
+    const char *const *lock_names;
+    /**
+     * `lock_len` values (rad or m), `lock_values[k]` for joint `lock_names[k]` (NULL when
+     * `lock_len` is 0). A name that is no joint, a joint on the chain, a non-finite value,
+     * a value outside a revolute or prismatic joint's limits, or a value other than 0 for
+     * a fixed joint is `MR_STATUS_INVALID_ARGUMENT` from the import; a name given twice
+     * takes its last value.
+     */
+    const double *lock_values;
 } mr_urdf_options;
 
 #ifdef __cplusplus
@@ -804,7 +822,25 @@ enum mr_status mr_ik_solver_new(unsigned int form,
                                 struct mr_ik_solver **solver_out);
 
 /**
- * Releases a handle from `mr_ik_solver_new` (NULL is accepted and ignored).
+ * A new handle for the same chain, limits and options as `solver`, with a workspace of its
+ * own, into `clone_out`: it answers every `mr_ik_solve` exactly as `solver` would (the
+ * restart generator is re-seeded at every solve, so no state carries over), and may be
+ * used by another thread while `solver` is in use. Release it with `mr_ik_solver_free`.
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER` (`solver` or `clone_out` NULL);
+ * `clone_out` is written only on success.
+ *
+ * # Safety
+ *
+ * `solver` must be null or a live handle not being used by `mr_ik_solve` on another
+ * thread at the same time; `clone_out` must be null or writable.
+ */
+enum mr_status mr_ik_solver_clone(const struct mr_ik_solver *solver,
+                                  struct mr_ik_solver **clone_out);
+
+/**
+ * Releases a handle from `mr_ik_solver_new` or `mr_ik_solver_clone` (NULL is accepted and
+ * ignored).
  *
  * # Safety
  *
@@ -1450,7 +1486,8 @@ enum mr_status mr_ad(const double *v, double *out);
 
 /**
  * Fills `options_out` with the defaults: base and tip NULL (the root link, the single leaf
- * below it), `MR_INERTIA_STRICT`.
+ * below it), `MR_INERTIA_STRICT`, no locked joints (`lock_len` 0, `lock_names` and
+ * `lock_values` NULL: every side-branch joint held at 0).
  *
  * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
  *
@@ -1536,11 +1573,52 @@ enum mr_status mr_robot_from_urdf_file(const char *path,
                                        struct mr_robot **robot_out);
 
 /**
+ * Reads the robot JSON that `mr_robot_to_json` (and the `mr-urdf` tool) writes, checking
+ * what the importer guarantees (docs/SPEC.md §8 rule 9), into a new robot.
+ *
+ * - `json`: the document, NUL-terminated UTF-8 text.
+ * - `robot_out`: receives the new robot (release it with `mr_robot_free`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `json` or `robot_out` is NULL;
+ * `MR_STATUS_INVALID_ARGUMENT` (function `RobotFromJSON`) for a text that is not JSON, a
+ * missing or unknown key, a value of the wrong kind or shape, a non-finite number other
+ * than a limit (`null`), an unknown joint type, `lower > upper`, a negative velocity or
+ * effort limit, a frame that is not rigid, an `Slist` column that is not a unit screw of
+ * its joint's type, a `Blist` other than `[Ad_{M^-1}] Slist`, or a `Glist` matrix that is
+ * not symmetric or has a negative or unequal mass. Nothing is written on failure.
+ *
+ * # Safety
+ *
+ * `json` must be NULL or a NUL-terminated string; `robot_out` NULL or writable.
+ */
+enum mr_status mr_robot_from_json(const char *json, struct mr_robot **robot_out);
+
+/**
+ * The robot as JSON (docs/SPEC.md §8 rule 9: what `mr-urdf` prints and
+ * `mr_robot_from_json` reads; numbers in shortest round-trip form), NUL-terminated, into
+ * `buf`.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+ * written). With `buf == NULL` and `cap == 0`, only the length (without the NUL) is stored
+ * in `len_out`: call once for the size, then with a buffer of that size + 1.
+ *
+ * # Safety
+ *
+ * `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+ * `len_out` writable.
+ */
+enum mr_status mr_robot_to_json(const struct mr_robot *robot,
+                                char *buf,
+                                size_t cap,
+                                size_t *len_out);
+
+/**
  * Releases a robot (NULL is accepted and ignored).
  *
  * # Safety
  *
- * `robot` must be NULL or a live robot from `mr_robot_from_urdf*`, not used afterwards.
+ * `robot` must be NULL or a live robot from `mr_robot_from_urdf*` or `mr_robot_from_json`,
+ * not used afterwards.
  */
 void mr_robot_free(struct mr_robot *robot);
 

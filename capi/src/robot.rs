@@ -11,6 +11,7 @@
 //! shared by threads.
 
 use std::ffi::{c_char, c_int, CStr};
+use std::sync::OnceLock;
 
 use modern_robotics::{Error, InertiaCheck, JointType, Robot, UrdfOptions};
 
@@ -25,6 +26,8 @@ pub struct mr_robot {
     /// Mlist and Glist, each matrix column-major, one after the other.
     mlist: Vec<f64>,
     glist: Vec<f64>,
+    /// `Robot::to_json`, made on the first `mr_robot_to_json`.
+    json: OnceLock<String>,
 }
 
 /// The type of a joint of an `mr_robot` (the numbers are stable).
@@ -66,7 +69,22 @@ pub struct mr_urdf_options {
     /// `MR_INERTIA_STRICT` (default) or `MR_INERTIA_AS_IS`; any other value is
     /// `MR_STATUS_INVALID_ARGUMENT`.
     pub inertia: c_int,
+    /// The number of side-branch joints held at a value other than 0 (default 0): the
+    /// entries of `lock_names` and `lock_values` (docs/SPEC.md §8 rule 4).
+    pub lock_len: usize,
+    /// `lock_len` joint names, NUL-terminated UTF-8 (NULL when `lock_len` is 0).
+    pub lock_names: *const *const c_char,
+    /// `lock_len` values (rad or m), `lock_values[k]` for joint `lock_names[k]` (NULL when
+    /// `lock_len` is 0). A name that is no joint, a joint on the chain, a non-finite value,
+    /// a value outside a revolute or prismatic joint's limits, or a value other than 0 for
+    /// a fixed joint is `MR_STATUS_INVALID_ARGUMENT` from the import; a name given twice
+    /// takes its last value.
+    pub lock_values: *const f64,
 }
+
+/// `sizeof(mr_urdf_options)` before the lock fields were added: a caller built against
+/// that header (`struct_size` = this) is still accepted, with no locked joints.
+const URDF_OPTIONS_V1_SIZE: usize = std::mem::offset_of!(mr_urdf_options, lock_len);
 
 /// The crate's options from a caller's `mr_urdf_options` (NULL: the defaults).
 ///
@@ -83,14 +101,30 @@ unsafe fn urdf_options(options: *const mr_urdf_options) -> Result<UrdfOptions, F
     // The size first, alone: a caller's older, smaller struct is never read past its end.
     // SAFETY: non-null and readable for at least its first field (caller's contract).
     let size = unsafe { std::ptr::addr_of!((*options).struct_size).read_unaligned() };
-    if size != std::mem::size_of::<mr_urdf_options>() {
+    if size != std::mem::size_of::<mr_urdf_options>() && size != URDF_OPTIONS_V1_SIZE {
         return Err(bad(format!(
             "options.struct_size = {size} but sizeof(mr_urdf_options) = {} (fill it with mr_urdf_options_default)",
             std::mem::size_of::<mr_urdf_options>()
         )));
     }
-    // SAFETY: a whole mr_urdf_options (its size checked above; caller's contract).
-    let o = unsafe { options.read_unaligned() };
+    let o = if size == URDF_OPTIONS_V1_SIZE {
+        // SAFETY: the caller's struct holds the fields before `lock_len` (its size says
+        // so); the lock fields keep their defaults.
+        unsafe {
+            mr_urdf_options {
+                struct_size: size,
+                base: std::ptr::addr_of!((*options).base).read_unaligned(),
+                tip: std::ptr::addr_of!((*options).tip).read_unaligned(),
+                inertia: std::ptr::addr_of!((*options).inertia).read_unaligned(),
+                lock_len: 0,
+                lock_names: std::ptr::null(),
+                lock_values: std::ptr::null(),
+            }
+        }
+    } else {
+        // SAFETY: a whole mr_urdf_options (its size checked above; caller's contract).
+        unsafe { options.read_unaligned() }
+    };
     opts = opts.inertia(match o.inertia {
         MR_INERTIA_STRICT => InertiaCheck::Strict,
         MR_INERTIA_AS_IS => InertiaCheck::AsIs,
@@ -108,11 +142,33 @@ unsafe fn urdf_options(options: *const mr_urdf_options) -> Result<UrdfOptions, F
     if let Some(t) = tip {
         opts = opts.tip(t);
     }
+    if o.lock_len > 0 {
+        if o.lock_names.is_null() {
+            return Err(Fail::Null {
+                arg: "options.lock_names",
+                len: o.lock_len,
+            });
+        }
+        if o.lock_values.is_null() {
+            return Err(Fail::Null {
+                arg: "options.lock_values",
+                len: o.lock_len,
+            });
+        }
+        for k in 0..o.lock_len {
+            // SAFETY: `lock_len` readable names and values (caller's contract).
+            let (name, value) = unsafe { (*o.lock_names.add(k), *o.lock_values.add(k)) };
+            // SAFETY: NULL or a NUL-terminated string (caller's contract).
+            let name = unsafe { string(name, "options.lock_names[k]", false)? }.unwrap_or_default();
+            opts = opts.lock(name, value);
+        }
+    }
     Ok(opts)
 }
 
 /// Fills `options_out` with the defaults: base and tip NULL (the root link, the single leaf
-/// below it), `MR_INERTIA_STRICT`.
+/// below it), `MR_INERTIA_STRICT`, no locked joints (`lock_len` 0, `lock_names` and
+/// `lock_values` NULL: every side-branch joint held at 0).
 ///
 /// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
 ///
@@ -130,6 +186,9 @@ pub unsafe extern "C" fn mr_urdf_options_default(options_out: *mut mr_urdf_optio
                 base: std::ptr::null(),
                 tip: std::ptr::null(),
                 inertia: MR_INERTIA_STRICT,
+                lock_len: 0,
+                lock_names: std::ptr::null(),
+                lock_values: std::ptr::null(),
             })
         };
         Ok(())
@@ -242,6 +301,7 @@ fn boxed(robot: Robot) -> Box<mr_robot> {
         robot,
         mlist,
         glist,
+        json: OnceLock::new(),
     })
 }
 
@@ -319,11 +379,82 @@ pub unsafe extern "C" fn mr_robot_from_urdf_file(
     })
 }
 
+/// Reads the robot JSON that `mr_robot_to_json` (and the `mr-urdf` tool) writes, checking
+/// what the importer guarantees (docs/SPEC.md §8 rule 9), into a new robot.
+///
+/// - `json`: the document, NUL-terminated UTF-8 text.
+/// - `robot_out`: receives the new robot (release it with `mr_robot_free`).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER` if `json` or `robot_out` is NULL;
+/// `MR_STATUS_INVALID_ARGUMENT` (function `RobotFromJSON`) for a text that is not JSON, a
+/// missing or unknown key, a value of the wrong kind or shape, a non-finite number other
+/// than a limit (`null`), an unknown joint type, `lower > upper`, a negative velocity or
+/// effort limit, a frame that is not rigid, an `Slist` column that is not a unit screw of
+/// its joint's type, a `Blist` other than `[Ad_{M^-1}] Slist`, or a `Glist` matrix that is
+/// not symmetric or has a negative or unequal mass. Nothing is written on failure.
+///
+/// # Safety
+///
+/// `json` must be NULL or a NUL-terminated string; `robot_out` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_from_json(
+    json: *const c_char,
+    robot_out: *mut *mut mr_robot,
+) -> mr_status {
+    const F: &str = "RobotFromJSON";
+    call(F, || {
+        let out = Scalar::new(robot_out, "robot_out")?;
+        if json.is_null() {
+            return Err(Fail::Null {
+                arg: "json",
+                len: 1,
+            });
+        }
+        // SAFETY: non-null and NUL-terminated (caller's contract).
+        let text = unsafe { CStr::from_ptr(json) }
+            .to_str()
+            .map_err(|_| Fail::Core(Error::invalid(F, "json is not valid UTF-8")))?;
+        let robot = Robot::from_json(text)?;
+        // SAFETY: `robot_out` is non-null and writable (caller's contract).
+        unsafe { out.write(Box::into_raw(boxed(robot))) };
+        Ok(())
+    })
+}
+
+/// The robot as JSON (docs/SPEC.md §8 rule 9: what `mr-urdf` prints and
+/// `mr_robot_from_json` reads; numbers in shortest round-trip form), NUL-terminated, into
+/// `buf`.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_BUFFER_TOO_SMALL` (nothing
+/// written). With `buf == NULL` and `cap == 0`, only the length (without the NUL) is stored
+/// in `len_out`: call once for the size, then with a buffer of that size + 1.
+///
+/// # Safety
+///
+/// `robot` NULL or a live robot; `buf` NULL with `cap == 0`, or writable for `cap` bytes;
+/// `len_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn mr_robot_to_json(
+    robot: *const mr_robot,
+    buf: *mut c_char,
+    cap: usize,
+    len_out: *mut usize,
+) -> mr_status {
+    call("RobotToJSON", || {
+        // SAFETY: caller's contract.
+        let r = unsafe { get(robot) }?;
+        let json = r.json.get_or_init(|| r.robot.to_json());
+        // SAFETY: caller's contract.
+        unsafe { put_str(json, buf, cap, len_out) }
+    })
+}
+
 /// Releases a robot (NULL is accepted and ignored).
 ///
 /// # Safety
 ///
-/// `robot` must be NULL or a live robot from `mr_robot_from_urdf*`, not used afterwards.
+/// `robot` must be NULL or a live robot from `mr_robot_from_urdf*` or `mr_robot_from_json`,
+/// not used afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn mr_robot_free(robot: *mut mr_robot) {
     if !robot.is_null() {

@@ -433,8 +433,133 @@ static void test_not_xml(void) {
     }
 }
 
+/* One revolute joint about z with a side branch "js" (revolute about x, limits [-1, 1]) and
+ * a fixed side link "cam"; the tip "tip" is fixed 1 m along x. */
+static const char BRANCH[] =
+    "<robot name=\"branch\">\n"
+    "  <link name=\"base\"/>\n"
+    "  <link name=\"arm\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n"
+    "  <link name=\"side\"><inertial><origin xyz=\"0 0.5 0\"/><mass value=\"2\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>\n"
+    "  <link name=\"cam\"/>\n"
+    "  <joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 0 1\"/><limit lower=\"-2\" upper=\"2\" effort=\"5\" velocity=\"1\"/></joint>\n"
+    "  <joint name=\"js\" type=\"revolute\"><parent link=\"arm\"/><child link=\"side\"/><origin xyz=\"0 0 1\"/><axis xyz=\"1 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/></joint>\n"
+    "  <joint name=\"jc\" type=\"fixed\"><parent link=\"arm\"/><child link=\"cam\"/></joint>\n"
+    "  <link name=\"tip\"/>\n"
+    "  <joint name=\"jt\" type=\"fixed\"><parent link=\"arm\"/><child link=\"tip\"/><origin xyz=\"1 0 0\"/></joint>\n"
+    "</robot>";
+
+/* The layout of mr_urdf_options before the lock fields (a caller built against it). */
+typedef struct {
+    size_t struct_size;
+    const char *base;
+    const char *tip;
+    int inertia;
+} urdf_options_v1;
+
+/* Side branches locked at given values: their inertia moves; every bad lock is refused
+ * naming the joint, nothing written. */
+static void test_lock(void) {
+    mr_urdf_options o;
+    urdf_options_v1 v1;
+    mr_robot *robot = NULL;
+    mr_robot *const sentinel = (mr_robot *)&o;
+    const char *names[2] = {"js", "jc"};
+    double values[2] = {1.0, 0.0};
+    double mlist[32];
+    CHECK_OK(mr_urdf_options_default(&o));
+    CHECK(o.lock_len == 0 && o.lock_names == NULL && o.lock_values == NULL);
+    o.tip = "tip";
+    o.lock_len = 2;
+    o.lock_names = names;
+    o.lock_values = values;
+    CHECK_OK(mr_robot_from_urdf_opts(BRANCH, &o, &robot));
+    if (robot != NULL) {
+        /* The body's centre of mass: (0, cos(1)/3, (2 + sin 1)/3). */
+        CHECK_OK(mr_robot_mlist(robot, mlist, 32));
+        CHECK(fabs(mlist[13] - cos(1.0) / 3.0) < 1e-12 && fabs(mlist[14] - (2.0 + sin(1.0)) / 3.0) < 1e-12);
+        mr_robot_free(robot);
+    }
+    robot = sentinel;
+    values[0] = 1.5;
+    CHECK_STATUS(mr_robot_from_urdf_opts(BRANCH, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("RobotFromURDF: <joint name=\"js\"> (line 7): the locked value 1.5 is outside its limits [-1, 1]");
+    values[0] = 0.0;
+    values[1] = 0.5;
+    CHECK_STATUS(mr_robot_from_urdf_opts(BRANCH, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("only revolute, continuous and prismatic joints can be locked");
+    names[1] = "j1";
+    CHECK_STATUS(mr_robot_from_urdf_opts(BRANCH, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("joint \"j1\" is on the chain and cannot be locked");
+    names[1] = "nope";
+    CHECK_STATUS(mr_robot_from_urdf_opts(BRANCH, &o, &robot), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("RobotFromURDF: locked joint \"nope\" not found");
+    o.lock_names = NULL;
+    CHECK_STATUS(mr_robot_from_urdf_opts(BRANCH, &o, &robot), MR_STATUS_NULL_POINTER);
+    o.lock_names = names;
+    o.lock_values = NULL;
+    CHECK_STATUS(mr_robot_from_urdf_opts(BRANCH, &o, &robot), MR_STATUS_NULL_POINTER);
+    CHECK(robot == sentinel);
+    /* A caller of the older, smaller struct: accepted, nothing locked. */
+    v1.struct_size = sizeof v1;
+    v1.base = NULL;
+    v1.tip = "tip";
+    v1.inertia = MR_INERTIA_STRICT;
+    CHECK(sizeof v1 < sizeof o);
+    robot = NULL;
+    CHECK_OK(mr_robot_from_urdf_opts(BRANCH, (const mr_urdf_options *)(const void *)&v1, &robot));
+    if (robot != NULL) {
+        CHECK_OK(mr_robot_mlist(robot, mlist, 32));
+        CHECK(fabs(mlist[13] - 1.0 / 3.0) < 1e-12 && fabs(mlist[14] - 2.0 / 3.0) < 1e-12);
+        mr_robot_free(robot);
+    }
+}
+
+/* The robot JSON: the two-step getter, the round trip, the checks of mr_robot_from_json. */
+static void test_json(void) {
+    mr_robot *robot = NULL, *back = NULL;
+    mr_robot *const sentinel = (mr_robot *)&robot;
+    size_t len = 0, len2 = 0;
+    char small[8] = "xxxxxxx";
+    char *json = NULL, *json2 = NULL;
+    CHECK_OK(mr_robot_from_urdf(BRANCH, NULL, "tip", &robot));
+    if (robot == NULL) return;
+    CHECK_OK(mr_robot_to_json(robot, NULL, 0, &len));
+    CHECK(len > 100);
+    CHECK_STATUS(mr_robot_to_json(robot, small, sizeof small, &len2), MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK(strcmp(small, "xxxxxxx") == 0 && len2 == 0);
+    CHECK_STATUS(mr_robot_to_json(NULL, NULL, 0, &len2), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_to_json(robot, NULL, 0, NULL), MR_STATUS_NULL_POINTER);
+    json = (char *)malloc(len + 1);
+    CHECK_OK(mr_robot_to_json(robot, json, len + 1, &len2));
+    CHECK(len2 == len && strlen(json) == len);
+    CHECK(strncmp(json, "{\n  \"name\": \"branch\",\n  \"base\": \"base\",\n  \"tip\": \"tip\",\n  \"n\": 1,", 60) == 0);
+    CHECK_OK(mr_robot_from_json(json, &back));
+    if (back != NULL) {
+        CHECK_OK(mr_robot_to_json(back, NULL, 0, &len2));
+        json2 = (char *)malloc(len2 + 1);
+        CHECK_OK(mr_robot_to_json(back, json2, len2 + 1, &len2));
+        CHECK(strcmp(json, json2) == 0);
+        free(json2);
+        mr_robot_free(back);
+    }
+    back = sentinel;
+    CHECK_STATUS(mr_robot_from_json("{\"n\": 1}", &back), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("RobotFromJSON: key \"name\" missing");
+    CHECK_STATUS(mr_robot_from_json("{", &back), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("RobotFromJSON: not JSON: ");
+    CHECK_STATUS(mr_robot_from_json("\xff", &back), MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("not valid UTF-8");
+    CHECK_STATUS(mr_robot_from_json(NULL, &back), MR_STATUS_NULL_POINTER);
+    CHECK_STATUS(mr_robot_from_json(json, NULL), MR_STATUS_NULL_POINTER);
+    CHECK(back == sentinel);
+    free(json);
+    mr_robot_free(robot);
+}
+
 int main(void) {
     test_options();
+    test_lock();
+    test_json();
     test_not_xml();
     test_malformed();
     test_one_dof_by_hand();
