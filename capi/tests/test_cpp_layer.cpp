@@ -253,6 +253,35 @@ void model() {
   CHECK_THROWS(mr::singular_error, massless.ForwardDynamics(th, dth, tau, g, Ftip, out), "");
 }
 
+// mr::IkSolver over the mr_ik_solver handle: a copy clones the handle (an independent
+// solver answering as the original), self-assignment and assignment to a moved-from solver
+// keep working handles, a moved-from solver refuses to solve.
+void ik_solver() {
+  const Robot r = robot3();
+  const arma::mat M = {{-1, 0, 0, 0}, {0, 1, 0, 6}, {0, 0, -1, 2}, {0, 0, 0, 1}};
+  const arma::vec lo(3, arma::fill::value(-3.0)), hi(3, arma::fill::value(3.0));
+  mr::IkOptions o;
+  o.max_time_s = std::nullopt;
+  o.max_iterations = 3000;
+  mr::IkSolver a(mr::IkForm::Space, M, r.Slist, lo, hi, o);
+  const arma::mat T = mr::FKinSpace(M, r.Slist, arma::vec{0.3, 0.2, -0.4});
+  const arma::vec guess(3, arma::fill::zeros);
+  const auto ra = a.solve(T, guess);
+  mr::IkSolver b(a);
+  const auto rb = b.solve(T, guess);
+  CHECK(ra.second.iterations == rb.second.iterations);
+  CHECK_NEAR(ra.first, rb.first, 0.0);
+  mr::IkSolver& self = b;
+  b = self;
+  CHECK(b.solve(T, guess).second.iterations == ra.second.iterations);
+  mr::IkSolver c(std::move(b));
+  CHECK(c.solve(T, guess).second.iterations == ra.second.iterations);
+  CHECK_THROWS(std::logic_error, b.solve(T, guess), "moved from");
+  b = c;
+  CHECK(b.solve(T, guess).second.iterations == ra.second.iterations);
+  CHECK(b.options().max_iterations == 3000u && b.dof() == 3);
+}
+
 }  // namespace
 
 int main() {
@@ -261,6 +290,7 @@ int main() {
   dynamics();
   trajectory_control();
   model();
+  ik_solver();
   if (failures) {
     std::fprintf(stderr, "test_cpp_layer: %d of %d checks FAILED\n", failures, checks);
     return 1;

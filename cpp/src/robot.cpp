@@ -17,6 +17,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <limits>
+#include <map>
 #include <cerrno>
 #include <clocale>
 #include <cmath>
@@ -723,6 +727,30 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     if (movable(j.kind) && j.mimic)
       fail(describe(j.node) + ": a mimic joint on the chain is not supported");
   }
+  // Values of the locked side-branch joints (rule 4), checked in the map's order.
+  std::vector<double> q_locked(joints.size(), 0.0);
+  if (!options.lock.empty()) {
+    std::unordered_map<std::string, std::size_t> joint_index;
+    joint_index.reserve(joints.size());
+    for (std::size_t k = 0; k < joints.size(); ++k) joint_index.emplace(joints[k].name, k);
+    for (const auto& [name, value] : options.lock) {
+      auto it = joint_index.find(name);
+      if (it == joint_index.end()) fail("locked joint \"" + quote(name) + "\" not found");
+      const Joint& j = joints[it->second];
+      const std::string at = describe(j.node);
+      if (on_path[it->second])
+        fail(at + ": joint \"" + quote(name) + "\" is on the chain and cannot be locked");
+      if (!std::isfinite(value)) fail(at + ": the locked value " + fmt_g(value) + " is not finite");
+      if (!movable(j.kind) && value != 0.0)
+        fail(at + ": only revolute, continuous and prismatic joints can be locked at a value "
+                  "other than 0");
+      if ((j.kind == Kind::Revolute || j.kind == Kind::Prismatic) &&
+          !(value >= j.limit.lower && value <= j.limit.upper))
+        fail(at + ": the locked value " + fmt_g(value) + " is outside its limits [" +
+             fmt_g(j.limit.lower) + ", " + fmt_g(j.limit.upper) + "]");
+      q_locked[it->second] = value;
+    }
+  }
 
   // Home poses, chain bodies (0 = base body), the chain joints in path order.
   std::vector<arma::mat44> pose(links.size(), arma::mat44(arma::fill::eye));
@@ -733,7 +761,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     for (int k : links[l].children) {
       const Joint& j = joints[k];
       const arma::mat44 frame = pose[l] * j.origin;
-      pose[j.child] = frame * motion(j.kind, j.axis, 0.0);
+      pose[j.child] = frame * motion(j.kind, j.axis, on_path[k] ? 0.0 : q_locked[k]);
       const bool in_chain = on_path[k] && movable(j.kind);
       body[j.child] = body[l] + (in_chain ? 1 : 0);
       if (in_chain) {
@@ -955,6 +983,650 @@ Robot load(const std::string& text_or_path, const UrdfOptions& options) {
   return import(read_file(text_or_path), options);
 }
 
+
+// --- the robot JSON (docs/SPEC.md §8 rule 9), as the Rust crate's robot/json.rs -----------
+namespace json {
+
+[[noreturn]] void bad(const std::string& what) { throw invalid_value("RobotFromJSON: " + what); }
+
+/// A finite double as Rust's `{:?}` prints it: the shortest digits that read back the same,
+/// in decimal notation with at least one fractional digit (`2.0`, `0.1`, `-0.0`) when
+/// 1e-4 ≤ |x| < 1e16, else in scientific notation with a bare exponent (`1e-7`, `1.5e16`).
+void put_num(std::string& out, double x) {
+  if (x == 0.0) {
+    out += std::signbit(x) ? "-0.0" : "0.0";
+    return;
+  }
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+  std::string s(buf, res.ptr);
+  const std::size_t e = s.find('e');
+  std::string mant = s.substr(0, e);
+  const int exp = std::atoi(s.c_str() + e + 1);
+  const bool neg = mant[0] == '-';
+  if (neg) mant.erase(0, 1);
+  std::string digits;
+  for (char c : mant)
+    if (c != '.') digits += c;
+  if (neg) out += '-';
+  const double a = std::fabs(x);
+  if (a < 1e-4 || a >= 1e16) {
+    out += digits[0];
+    if (digits.size() > 1) {
+      out += '.';
+      out.append(digits, 1, std::string::npos);
+    }
+    out += 'e' + std::to_string(exp);
+    return;
+  }
+  if (exp < 0) {
+    out += "0.";
+    out.append(static_cast<std::size_t>(-exp - 1), '0');
+    out += digits;
+  } else if (static_cast<std::size_t>(exp) + 1 >= digits.size()) {
+    out += digits;
+    out.append(static_cast<std::size_t>(exp) + 1 - digits.size(), '0');
+    out += ".0";
+  } else {
+    out.append(digits, 0, static_cast<std::size_t>(exp) + 1);
+    out += '.';
+    out.append(digits, static_cast<std::size_t>(exp) + 1, std::string::npos);
+  }
+}
+
+/// A string as serde_json writes it: `"` and `\` escaped, \b \f \n \r \t, other control
+/// characters as \u00xx; everything else (DEL, non-ASCII) as it is.
+void put_str(std::string& out, const std::string& s) {
+  out += '"';
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  out += '"';
+}
+
+void put_matrix(std::string& out, const arma::mat& m, const char* indent) {
+  out += '[';
+  for (arma::uword i = 0; i < m.n_rows; ++i) {
+    if (i > 0) out += ',';
+    out += '\n';
+    out += indent;
+    out += "  [";
+    for (arma::uword j = 0; j < m.n_cols; ++j) {
+      if (j > 0) out += ", ";
+      put_num(out, m(i, j));
+    }
+    out += ']';
+  }
+  out += '\n';
+  out += indent;
+  out += ']';
+}
+
+void put_matrices(std::string& out, const std::vector<arma::mat>& list) {
+  out += '[';
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    out += k > 0 ? ",\n    " : "\n    ";
+    put_matrix(out, list[k], "    ");
+  }
+  out += list.empty() ? "]" : "\n  ]";
+}
+
+const char* type_name(JointType t) {
+  return t == JointType::Revolute ? "revolute" : t == JointType::Continuous ? "continuous" : "prismatic";
+}
+
+/// The checks RobotToJSON makes before writing: shapes, then the numbers JSON cannot hold
+/// (the same as the Rust backend's, capi/cpp/include/modern_robotics/rust/robot.hxx).
+void check_writable(const Robot& r) {
+  const char* F = "RobotToJSON";
+  const std::size_t n = r.joints.size();
+  auto dim = [&](const std::string& what) { throw dimension_mismatch(std::string(F) + ": " + what); };
+  auto shape = [](const arma::mat& m) {
+    return std::to_string(m.n_rows) + "x" + std::to_string(m.n_cols);
+  };
+  const std::string ns = std::to_string(n);
+  if (r.types.size() != n)
+    dim("types has " + std::to_string(r.types.size()) + " entries but joints has " + ns);
+  if (r.M.n_rows != 4 || r.M.n_cols != 4) dim("M is " + shape(r.M) + " but must be 4x4");
+  if (r.Slist.n_rows != 6 || r.Slist.n_cols != n)
+    dim("Slist is " + shape(r.Slist) + " but must be 6x" + ns);
+  if (r.Blist.n_rows != 6 || r.Blist.n_cols != n)
+    dim("Blist is " + shape(r.Blist) + " but must be 6x" + ns);
+  if (r.Mlist.size() != n + 1)
+    dim("Mlist has " + std::to_string(r.Mlist.size()) + " frames but must have " +
+        std::to_string(n + 1));
+  for (std::size_t k = 0; k < r.Mlist.size(); ++k)
+    if (r.Mlist[k].n_rows != 4 || r.Mlist[k].n_cols != 4)
+      dim("Mlist[" + std::to_string(k) + "] is " + shape(r.Mlist[k]) + " but must be 4x4");
+  if (r.Glist.size() != n)
+    dim("Glist has " + std::to_string(r.Glist.size()) + " matrices but must have " + ns);
+  for (std::size_t k = 0; k < r.Glist.size(); ++k)
+    if (r.Glist[k].n_rows != 6 || r.Glist[k].n_cols != 6)
+      dim("Glist[" + std::to_string(k) + "] is " + shape(r.Glist[k]) + " but must be 6x6");
+  if (r.g.n_elem != 3) dim("g has " + std::to_string(r.g.n_elem) + " entries but must have 3");
+  const std::pair<const char*, const arma::vec*> limits[] = {
+      {"lower", &r.lower}, {"upper", &r.upper}, {"velocity", &r.velocity}, {"effort", &r.effort}};
+  for (const auto& [key, v] : limits)
+    if (v->n_elem != n)
+      dim(std::string(key) + " has " + std::to_string(v->n_elem) + " entries but joints has " +
+          ns);
+  auto finite = [&](const arma::mat& m, const std::string& what) {
+    for (arma::uword i = 0; i < m.n_rows; ++i)
+      for (arma::uword j = 0; j < m.n_cols; ++j)
+        if (!std::isfinite(m(i, j)))
+          throw invalid_value(std::string(F) + ": " + what + "[" + std::to_string(i) + "][" +
+                              std::to_string(j) + "] is not finite");
+  };
+  finite(r.M, "M");
+  finite(r.Slist, "Slist");
+  finite(r.Blist, "Blist");
+  for (std::size_t k = 0; k < r.Mlist.size(); ++k)
+    finite(r.Mlist[k], "Mlist[" + std::to_string(k) + "]");
+  for (std::size_t k = 0; k < r.Glist.size(); ++k)
+    finite(r.Glist[k], "Glist[" + std::to_string(k) + "]");
+  for (arma::uword k = 0; k < 3; ++k)
+    if (!std::isfinite(r.g(k)))
+      throw invalid_value(std::string(F) + ": g[" + std::to_string(k) + "] is not finite");
+  for (const auto& [key, v] : limits) {
+    const double none = std::string(key) == "lower" ? -arma::datum::inf : arma::datum::inf;
+    for (arma::uword k = 0; k < n; ++k)
+      if (!std::isfinite((*v)(k)) && (*v)(k) != none)
+        throw invalid_value(std::string(F) + ": " + key + "[" + std::to_string(k) +
+                            "] is neither finite nor " + (none < 0 ? "-inf" : "inf") +
+                            " (no limit)");
+  }
+}
+
+std::string write(const Robot& r) {
+  std::string o;
+  o.reserve(4096 + 2048 * r.dof());
+  o += "{\n  \"name\": ";
+  put_str(o, r.name);
+  o += ",\n  \"base\": ";
+  put_str(o, r.base);
+  o += ",\n  \"tip\": ";
+  put_str(o, r.tip);
+  o += ",\n  \"n\": " + std::to_string(r.dof());
+  o += ",\n  \"joints\": [";
+  for (std::size_t k = 0; k < r.joints.size(); ++k) {
+    if (k > 0) o += ", ";
+    put_str(o, r.joints[k]);
+  }
+  o += "],\n  \"types\": [";
+  for (std::size_t k = 0; k < r.types.size(); ++k) {
+    if (k > 0) o += ", ";
+    put_str(o, type_name(r.types[k]));
+  }
+  o += "],\n  \"M\": ";
+  put_matrix(o, r.M, "  ");
+  o += ",\n  \"Slist\": ";
+  put_matrix(o, r.Slist, "  ");
+  o += ",\n  \"Blist\": ";
+  put_matrix(o, r.Blist, "  ");
+  o += ",\n  \"Mlist\": ";
+  put_matrices(o, r.Mlist);
+  o += ",\n  \"Glist\": ";
+  put_matrices(o, r.Glist);
+  const std::pair<const char*, const arma::vec*> limits[] = {
+      {"lower", &r.lower}, {"upper", &r.upper}, {"velocity", &r.velocity}, {"effort", &r.effort}};
+  for (const auto& [key, v] : limits) {
+    o += ",\n  \"";
+    o += key;
+    o += "\": [";
+    for (arma::uword k = 0; k < v->n_elem; ++k) {
+      if (k > 0) o += ", ";
+      if (std::isfinite((*v)(k))) put_num(o, (*v)(k));
+      else o += "null";
+    }
+    o += ']';
+  }
+  o += ",\n  \"g\": [";
+  for (arma::uword k = 0; k < 3; ++k) {
+    if (k > 0) o += ", ";
+    put_num(o, r.g(k));
+  }
+  o += "]\n}\n";
+  return o;
+}
+
+/// A parsed JSON value (objects keep their keys sorted, as serde_json's default map does;
+/// a key given twice keeps its last value, as serde_json does).
+struct Value {
+  enum Kind { Null, Bool, Number, String, Array, Object } kind = Null;
+  bool b = false;
+  double num = 0.0;
+  bool is_uint = false;  ///< an integer literal without sign, fraction or exponent
+  unsigned long long uint = 0;
+  bool uint_overflow = false;
+  std::string str;
+  std::vector<Value> items;
+  std::map<std::string, Value> fields;
+};
+
+/// A strict JSON parser (RFC 8259), nesting at most 128 levels as serde_json.
+class Parser {
+ public:
+  explicit Parser(const std::string& t) : t_(t) {}
+  Value document() {
+    ws();
+    Value v = value(0);
+    ws();
+    if (i_ != t_.size()) error("trailing characters");
+    return v;
+  }
+
+ private:
+  [[noreturn]] void error(const std::string& what) const {
+    std::size_t line = 1, col = 1;
+    for (std::size_t k = 0; k < i_ && k < t_.size(); ++k) {
+      if (t_[k] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    bad("not JSON: " + what + " at line " + std::to_string(line) + " column " +
+        std::to_string(col));
+  }
+  void ws() {
+    while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r'))
+      ++i_;
+  }
+  bool eat(const char* word) {
+    const std::size_t n = std::strlen(word);
+    if (t_.compare(i_, n, word) != 0) return false;
+    i_ += n;
+    return true;
+  }
+  Value value(int depth) {
+    if (i_ >= t_.size()) error("EOF while parsing a value");
+    Value v;
+    const char c = t_[i_];
+    if (c == '{' || c == '[') {
+      if (depth >= 128) error("recursion limit exceeded");
+      ++i_;
+      ws();
+      const char close = c == '{' ? '}' : ']';
+      v.kind = c == '{' ? Value::Object : Value::Array;
+      if (i_ < t_.size() && t_[i_] == close) {
+        ++i_;
+        return v;
+      }
+      for (;;) {
+        ws();
+        if (v.kind == Value::Object) {
+          if (i_ >= t_.size() || t_[i_] != '"') error("key must be a string");
+          std::string key = string();
+          ws();
+          if (i_ >= t_.size() || t_[i_] != ':') error("expected `:`");
+          ++i_;
+          ws();
+          v.fields[key] = value(depth + 1);
+        } else {
+          v.items.push_back(value(depth + 1));
+        }
+        ws();
+        if (i_ < t_.size() && t_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        if (i_ < t_.size() && t_[i_] == close) {
+          ++i_;
+          return v;
+        }
+        error(v.kind == Value::Object ? "expected `,` or `}`" : "expected `,` or `]`");
+      }
+    }
+    if (c == '"') {
+      v.kind = Value::String;
+      v.str = string();
+      return v;
+    }
+    if (eat("null")) return v;
+    if (eat("true")) {
+      v.kind = Value::Bool;
+      v.b = true;
+      return v;
+    }
+    if (eat("false")) {
+      v.kind = Value::Bool;
+      return v;
+    }
+    if (c == '-' || (c >= '0' && c <= '9')) return number();
+    error("expected value");
+  }
+  Value number() {
+    const std::size_t start = i_;
+    auto digit = [&] { return i_ < t_.size() && t_[i_] >= '0' && t_[i_] <= '9'; };
+    bool integer = true;
+    if (t_[i_] == '-') ++i_;
+    if (!digit()) error("invalid number");
+    if (t_[i_] == '0') {
+      ++i_;
+    } else {
+      while (digit()) ++i_;
+    }
+    if (i_ < t_.size() && t_[i_] == '.') {
+      integer = false;
+      ++i_;
+      if (!digit()) error("invalid number");
+      while (digit()) ++i_;
+    }
+    if (i_ < t_.size() && (t_[i_] == 'e' || t_[i_] == 'E')) {
+      integer = false;
+      ++i_;
+      if (i_ < t_.size() && (t_[i_] == '+' || t_[i_] == '-')) ++i_;
+      if (!digit()) error("invalid number");
+      while (digit()) ++i_;
+    }
+    const std::string text = t_.substr(start, i_ - start);
+    Value v;
+    v.kind = Value::Number;
+    v.num = strtod_l(text.c_str(), nullptr, c_locale());
+    if (integer && text[0] != '-') {
+      v.is_uint = true;
+      errno = 0;
+      v.uint = std::strtoull(text.c_str(), nullptr, 10);
+      v.uint_overflow = errno == ERANGE;
+    }
+    if (!std::isfinite(v.num)) error("number out of range");
+    return v;
+  }
+  unsigned hex4() {
+    if (i_ + 4 > t_.size()) error("EOF while parsing a string");
+    unsigned u = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char h = t_[i_++];
+      u <<= 4;
+      if (h >= '0' && h <= '9') u |= static_cast<unsigned>(h - '0');
+      else if (h >= 'a' && h <= 'f') u |= static_cast<unsigned>(h - 'a' + 10);
+      else if (h >= 'A' && h <= 'F') u |= static_cast<unsigned>(h - 'A' + 10);
+      else error("invalid escape");
+    }
+    return u;
+  }
+  static void utf8(std::string& out, unsigned cp) {
+    if (cp < 0x80) {
+      out += static_cast<char>(cp);
+    } else if (cp < 0x800) {
+      out += static_cast<char>(0xC0 | (cp >> 6));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    } else if (cp < 0x10000) {
+      out += static_cast<char>(0xE0 | (cp >> 12));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (cp >> 18));
+      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    }
+  }
+  std::string string() {
+    ++i_;  // the opening quote
+    std::string out;
+    for (;;) {
+      if (i_ >= t_.size()) error("EOF while parsing a string");
+      const unsigned char c = static_cast<unsigned char>(t_[i_]);
+      if (c == '"') {
+        ++i_;
+        return out;
+      }
+      if (c < 0x20) error("control character (\\u0000-\\u001F) found while parsing a string");
+      if (c != '\\') {
+        out += static_cast<char>(c);
+        ++i_;
+        continue;
+      }
+      ++i_;
+      if (i_ >= t_.size()) error("EOF while parsing a string");
+      const char e = t_[i_++];
+      switch (e) {
+        case '"': out += '"'; break;
+        case '\\': out += '\\'; break;
+        case '/': out += '/'; break;
+        case 'b': out += '\b'; break;
+        case 'f': out += '\f'; break;
+        case 'n': out += '\n'; break;
+        case 'r': out += '\r'; break;
+        case 't': out += '\t'; break;
+        case 'u': {
+          unsigned cp = hex4();
+          if (cp >= 0xDC00 && cp <= 0xDFFF) error("lone leading surrogate in hex escape");
+          if (cp >= 0xD800 && cp <= 0xDBFF) {
+            if (!(eat("\\u"))) error("unexpected end of hex escape");
+            const unsigned lo = hex4();
+            if (lo < 0xDC00 || lo > 0xDFFF) error("lone leading surrogate in hex escape");
+            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
+          }
+          utf8(out, cp);
+          break;
+        }
+        default:
+          error("invalid escape");
+      }
+    }
+  }
+
+  const std::string& t_;
+  std::size_t i_ = 0;
+};
+
+using Map = std::map<std::string, Value>;
+
+const char* const kKeys[16] = {"name",  "base",  "tip",   "n",     "joints",   "types",
+                               "M",     "Slist", "Blist", "Mlist", "Glist",    "lower",
+                               "upper", "velocity", "effort", "g"};
+
+const Value& get(const Map& doc, const std::string& key) {
+  auto it = doc.find(key);
+  if (it == doc.end()) bad("key \"" + key + "\" missing");
+  return it->second;
+}
+
+std::string text(const Map& doc, const std::string& key) {
+  const Value& v = get(doc, key);
+  if (v.kind != Value::String) bad("\"" + key + "\" is not a string");
+  return v.str;
+}
+
+double finite(const Value& v, const std::string& what) {
+  if (v.kind != Value::Number || !std::isfinite(v.num)) bad(what + " is not a finite number");
+  return v.num;
+}
+
+arma::mat read_matrix(const Value& v, const std::string& what, std::size_t rows, std::size_t cols) {
+  if (v.kind != Value::Array) bad(what + " is not a list of rows");
+  if (v.items.size() != rows)
+    bad(what + " has " + std::to_string(v.items.size()) + " rows (need " + std::to_string(rows) + ")");
+  arma::mat m(rows, cols);
+  for (std::size_t i = 0; i < rows; ++i) {
+    const Value& row = v.items[i];
+    if (row.kind != Value::Array) bad(what + " row " + std::to_string(i) + " is not a list");
+    if (row.items.size() != cols)
+      bad(what + " row " + std::to_string(i) + " has " + std::to_string(row.items.size()) +
+          " entries (need " + std::to_string(cols) + ")");
+    for (std::size_t j = 0; j < cols; ++j)
+      m(i, j) = finite(row.items[j], what + "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+  }
+  return m;
+}
+
+std::vector<arma::mat> frames(const Map& doc, const std::string& key, std::size_t count,
+                              std::size_t size) {
+  const Value& v = get(doc, key);
+  if (v.kind != Value::Array) bad("\"" + key + "\" is not a list of matrices");
+  if (v.items.size() != count)
+    bad("\"" + key + "\" has " + std::to_string(v.items.size()) + " matrices (need " +
+        std::to_string(count) + ")");
+  std::vector<arma::mat> out;
+  out.reserve(count);
+  for (std::size_t k = 0; k < count; ++k)
+    out.push_back(read_matrix(v.items[k], key + "[" + std::to_string(k) + "]", size, size));
+  return out;
+}
+
+arma::vec limits(const Map& doc, const std::string& key, std::size_t n, double none) {
+  const Value& v = get(doc, key);
+  if (v.kind != Value::Array) bad("\"" + key + "\" is not a list");
+  if (v.items.size() != n)
+    bad("\"" + key + "\" has " + std::to_string(v.items.size()) + " entries (need n = " +
+        std::to_string(n) + ")");
+  arma::vec out(n);
+  for (std::size_t k = 0; k < n; ++k)
+    out(k) = v.items[k].kind == Value::Null ? none
+                                            : finite(v.items[k], key + "[" + std::to_string(k) + "]");
+  return out;
+}
+
+double largest(const arma::mat& m) {
+  double a = 0.0;
+  for (double x : m) a = std::max(a, std::fabs(x));
+  return a;
+}
+
+void rigid(const arma::mat& t, const std::string& what) {
+  const arma::mat33 r = t.submat(0, 0, 2, 2);
+  const double orth = arma::norm(arma::mat33(r.t() * r - arma::mat33(arma::fill::eye)), "fro");
+  const double det = arma::det(r);
+  const bool is_rigid = orth <= 1e-6 && det > 0.0 && t(3, 0) == 0.0 && t(3, 1) == 0.0 &&
+                        t(3, 2) == 0.0 && t(3, 3) == 1.0;
+  if (!is_rigid)
+    bad(what + " is not a rigid transform (‖RᵀR − I‖ = " + fmt_g(orth) + ", det R = " + fmt_g(det) +
+        ", bottom row " + fmt_g(t(3, 0)) + ", " + fmt_g(t(3, 1)) + ", " + fmt_g(t(3, 2)) + ", " +
+        fmt_g(t(3, 3)) + ")");
+}
+
+/// What RobotFromURDF guarantees of a robot (rule 9), as the Rust crate checks it.
+void check(const Robot& r) {
+  constexpr double kTol = 1e-9;
+  const std::size_t n = r.dof();
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::isfinite(r.lower(k)) && std::isfinite(r.upper(k)) && r.lower(k) > r.upper(k))
+      bad("lower[" + std::to_string(k) + "] = " + fmt_g(r.lower(k)) + " is above upper[" +
+          std::to_string(k) + "] = " + fmt_g(r.upper(k)));
+  const std::pair<const char*, const arma::vec*> rates[] = {{"velocity", &r.velocity},
+                                                            {"effort", &r.effort}};
+  for (const auto& [key, v] : rates)
+    for (std::size_t k = 0; k < n; ++k)
+      if ((*v)(k) < 0.0)
+        bad(std::string(key) + "[" + std::to_string(k) + "] = " + fmt_g((*v)(k)) + " is negative");
+  rigid(r.M, "\"M\"");
+  for (std::size_t k = 0; k < r.Mlist.size(); ++k) rigid(r.Mlist[k], "Mlist[" + std::to_string(k) + "]");
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = arma::norm(arma::vec(r.Slist.submat(0, i, 2, i)));
+    const double v = arma::norm(arma::vec(r.Slist.submat(3, i, 5, i)));
+    const bool unit = r.types[i] == JointType::Prismatic ? w <= kTol && std::fabs(v - 1.0) <= kTol
+                                                         : std::fabs(w - 1.0) <= kTol;
+    if (!unit)
+      bad("Slist column " + std::to_string(i) + " is not a unit screw of a " +
+          type_name(r.types[i]) + " joint (‖ω‖ = " + fmt_g(w) + ", ‖v‖ = " + fmt_g(v) + ")");
+  }
+  const arma::mat want = arma::mat(adjoint(inverse(arma::mat44(r.M)))) * r.Slist;
+  const double scale = std::max(largest(r.Blist), 1.0);
+  double diff = 0.0;
+  for (arma::uword k = 0; k < want.n_elem; ++k) {
+    const double d = r.Blist(k) - want(k);
+    diff = std::isnan(d) || std::isnan(diff) ? arma::datum::nan : std::max(diff, std::fabs(d));
+  }
+  if (!(diff <= kTol * scale)) bad("Blist is not [Ad_(M^-1)] Slist (they differ by " + fmt_g(diff) + ")");
+  for (std::size_t k = 0; k < r.Glist.size(); ++k) {
+    const arma::mat& g = r.Glist[k];
+    const double sc = largest(g);
+    if (!(largest(arma::mat(g - g.t())) <= kTol * sc))
+      bad("Glist[" + std::to_string(k) + "] is not symmetric");
+    const double m[3] = {g(3, 3), g(4, 4), g(5, 5)};
+    if (m[0] < 0.0 || m[1] < 0.0 || m[2] < 0.0)
+      bad("Glist[" + std::to_string(k) + "] has a negative mass (" + fmt_g(m[0]) + ", " +
+          fmt_g(m[1]) + ", " + fmt_g(m[2]) + ")");
+    const double top = std::max({std::fabs(m[0]), std::fabs(m[1]), std::fabs(m[2])});
+    for (double x : m)
+      if (std::fabs(x - m[0]) > kTol * top)
+        bad("Glist[" + std::to_string(k) + "] has unequal masses (" + fmt_g(m[0]) + ", " +
+            fmt_g(m[1]) + ", " + fmt_g(m[2]) + ") on its lower diagonal");
+  }
+}
+
+Robot read(const std::string& input) {
+  const Value value = Parser(input).document();
+  if (value.kind != Value::Object) bad("the document is not a JSON object");
+  const Map& doc = value.fields;
+  for (const auto& kv : doc)
+    if (std::find_if(std::begin(kKeys), std::end(kKeys),
+                     [&](const char* k) { return kv.first == k; }) == std::end(kKeys))
+      bad("unknown key \"" + quote(kv.first) + "\"");
+  for (const char* k : kKeys)
+    if (doc.find(k) == doc.end()) bad(std::string("key \"") + k + "\" missing");
+  const Value& nv = get(doc, "n");
+  if (nv.kind != Value::Number || !nv.is_uint || nv.uint_overflow)
+    bad("\"n\" is not a non-negative integer");
+  if (nv.uint > static_cast<unsigned long long>(std::numeric_limits<std::size_t>::max()))
+    bad("\"n\" = " + std::to_string(nv.uint) + " is too large");
+  const std::size_t n = static_cast<std::size_t>(nv.uint);
+  auto names = [&](const std::string& key) {
+    const Value& v = get(doc, key);
+    if (v.kind != Value::Array) bad("\"" + key + "\" is not a list");
+    if (v.items.size() != n)
+      bad("\"" + key + "\" has " + std::to_string(v.items.size()) + " entries (need n = " +
+          std::to_string(n) + ")");
+    std::vector<std::string> out;
+    out.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (v.items[k].kind != Value::String) bad(key + "[" + std::to_string(k) + "] is not a string");
+      out.push_back(v.items[k].str);
+    }
+    return out;
+  };
+  Robot r;
+  r.joints = names("joints");
+  const std::vector<std::string> types = names("types");
+  for (std::size_t k = 0; k < n; ++k) {
+    if (types[k] == "revolute") r.types.push_back(JointType::Revolute);
+    else if (types[k] == "continuous") r.types.push_back(JointType::Continuous);
+    else if (types[k] == "prismatic") r.types.push_back(JointType::Prismatic);
+    else
+      bad("types[" + std::to_string(k) + "] = \"" + quote(types[k]) +
+          "\" is not revolute, continuous or prismatic");
+  }
+  r.M = read_matrix(get(doc, "M"), "\"M\"", 4, 4);
+  r.Slist = read_matrix(get(doc, "Slist"), "\"Slist\"", 6, n);
+  r.Blist = read_matrix(get(doc, "Blist"), "\"Blist\"", 6, n);
+  r.Mlist = frames(doc, "Mlist", n + 1, 4);
+  r.Glist = frames(doc, "Glist", n, 6);
+  const Value& g = get(doc, "g");
+  if (g.kind != Value::Array) bad("\"g\" is not a list");
+  if (g.items.size() != 3) bad("\"g\" has " + std::to_string(g.items.size()) + " entries (need 3)");
+  r.g = {finite(g.items[0], "g[0]"), finite(g.items[1], "g[1]"), finite(g.items[2], "g[2]")};
+  r.name = text(doc, "name");
+  r.base = text(doc, "base");
+  r.tip = text(doc, "tip");
+  r.lower = limits(doc, "lower", n, -arma::datum::inf);
+  r.upper = limits(doc, "upper", n, arma::datum::inf);
+  r.velocity = limits(doc, "velocity", n, arma::datum::inf);
+  r.effort = limits(doc, "effort", n, arma::datum::inf);
+  check(r);
+  return r;
+}
+
+}  // namespace json
+
 }  // namespace
 
 Robot RobotFromURDF(const std::string& text_or_path, const UrdfOptions& options) {
@@ -969,7 +1641,26 @@ Robot RobotFromURDF(const std::string& text_or_path, const UrdfOptions& options)
 
 Robot RobotFromURDF(const std::string& text_or_path, const std::string& base,
                     const std::string& tip) {
-  return RobotFromURDF(text_or_path, UrdfOptions{base, tip, InertiaCheck::strict});
+  UrdfOptions options;
+  options.base = base;
+  options.tip = tip;
+  return RobotFromURDF(text_or_path, options);
+}
+
+std::string RobotToJSON(const Robot& robot) {
+  json::check_writable(robot);
+  // Only a robot that RobotFromJSON reads back is written (the Rust backend writes through
+  // the crate's Robot, which holds only such robots): the same checks, the same messages.
+  json::check(robot);
+  return json::write(robot);
+}
+
+Robot RobotFromJSON(const std::string& text) {
+  try {
+    return json::read(text);
+  } catch (const std::bad_alloc&) {
+    json::bad("out of memory while reading the document");
+  }
 }
 
 }  // namespace mr

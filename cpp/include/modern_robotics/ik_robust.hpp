@@ -28,6 +28,15 @@
 #include <utility>
 #include <vector>
 
+#include <modern_robotics/backend.hpp>
+
+#include "modern_robotics/errors.hpp"
+
+#if MR_BACKEND_RUST
+/// The C ABI's opaque solver (`<modern_robotics.h>`), held by the Rust backend's IkSolver.
+struct mr_ik_solver;
+#endif
+
 namespace mr {
 
 /// \brief Whether the screw axes are Slist (space frame, Eq. 4.14) or Blist (end-effector
@@ -47,17 +56,23 @@ struct IkTolerance {
   double ev = 1e-5;              ///< bound on ‖v‖ (metres) for Kind::Norms
 };
 
-/// \brief Options of mr::IkSolver; the defaults are the Rust crate's.
+/// \brief Options of mr::IkSolver; the defaults are the Rust crate's (docs/SPEC.md §9).
+///
+/// The time budget and the iteration cap spell "no limit" with `std::nullopt`, as Rust
+/// spells it `None`; a value is always a limit, so 0 is never "no limit" here (only the
+/// C ABI's `mr_ik_options`, which has no null for a number, uses 0 for it). At least one
+/// of the two must be set, so every search ends.
 struct IkOptions {
-  IkTolerance tolerance;                      ///< default: components within 1e-5
+  IkTolerance tolerance;  ///< default: components within 1e-5
   /// \brief Wall-clock budget per call in seconds (default 5 ms): std::nullopt for no time
-  /// limit, otherwise in (0, 86400] (one day); 0, NaN, ±∞, negative or more than a day is
-  /// mr::invalid_value.
+  /// limit, otherwise a number of seconds in (0, 86400] (one day; a positive budget below
+  /// 1 ns is 1 ns). 0, NaN, ±∞, a negative value or more than a day is mr::invalid_value
+  /// from the IkSolver constructor, on both backends.
   std::optional<double> max_time_s = 0.005;
   /// \brief Step cap per call (default std::nullopt: no cap); 0 is mr::invalid_value.
   /// With a cap and no time limit the answer is deterministic.
   std::optional<std::size_t> max_iterations;
-  std::uint64_t seed = 0x5EED;                ///< seed of the restart generator
+  std::uint64_t seed = 0x5EED;  ///< seed of the restart generator (re-seeded every call)
 };
 
 /// \brief What one call found (θ goes to the caller's vector).
@@ -70,9 +85,46 @@ struct IkReport {
   double max_error() const;
 };
 
+#if MR_BACKEND_RUST
+namespace detail {
+/// \brief The Rust backend's owner of an `mr_ik_solver` handle: copying clones the
+/// handle (`mr_ik_solver_clone`), moving transfers it. Bodies in rust/ik_robust.hxx.
+class IkHandle {
+ public:
+  /// \brief No handle.
+  IkHandle() noexcept = default;
+  /// \brief Takes ownership of `p`.
+  explicit IkHandle(mr_ik_solver* p) noexcept : p_(p) {}
+  /// \brief A new handle for the same chain, limits and options (a workspace of its own).
+  IkHandle(const IkHandle& other);
+  /// \brief Replaces the handle by a clone of `other`'s (strong guarantee).
+  IkHandle& operator=(const IkHandle& other);
+  /// \brief Takes `other`'s handle (`other` is left without one).
+  IkHandle(IkHandle&& other) noexcept : p_(other.p_) { other.p_ = nullptr; }
+  /// \brief Releases this handle and takes `other`'s.
+  IkHandle& operator=(IkHandle&& other) noexcept;
+  /// \brief Releases the handle.
+  ~IkHandle();
+  /// \brief The handle (null when moved from).
+  mr_ik_solver* get() const noexcept { return p_; }
+
+ private:
+  mr_ik_solver* p_ = nullptr;
+};
+}  // namespace detail
+#endif
+
 /// \brief An inverse-kinematics solver for one chain with joint limits. Build once, call
 /// solve() many times: a call allocates nothing (when `theta` already has n entries).
-/// Not thread-safe: one solver per thread.
+///
+/// A value type on both backends: copyable (the copy has the same chain, limits and
+/// options and a workspace of its own, so it answers every call exactly as the original)
+/// and nothrow-movable (a moved-from solver may only be destroyed or assigned to).
+/// Not thread-safe: one solver per thread (copy it for each thread).
+///
+/// The C++ library solves with its own implementation of the algorithm; the Rust backend
+/// (modern_robotics::rust) with the Rust crate's, through the C ABI. Both check the same
+/// things in the same order and throw the same exceptions with the same messages.
 class IkSolver {
  public:
   /// \brief Prepares the chain.
@@ -82,10 +134,12 @@ class IkSolver {
   /// \param[in] lower n lower limits (-∞ allowed)
   /// \param[in] upper n upper limits (+∞ allowed)
   /// \param[in] options solver options
-  /// \throws mr::dimension_mismatch screws not 6 rows, M not 4×4, limits not n entries
-  /// \throws mr::invalid_value non-finite M or screws, NaN limit, lower > upper, bad options
-  /// (a tolerance that is not a positive finite number, max_time_s outside (0, 86400],
-  /// max_iterations = 0, neither a time budget nor an iteration cap)
+  /// \throws mr::dimension_mismatch (checked first, in this order) M not 4×4, screws not 6
+  ///         rows, lower or upper not n entries
+  /// \throws mr::invalid_value a non-finite entry of M or the screws, a NaN limit,
+  ///         lower > upper, lower = +∞ or upper = −∞, then bad options (a tolerance that is
+  ///         not a positive finite number, max_time_s outside (0, 86400], max_iterations = 0,
+  ///         neither a time budget nor an iteration cap)
   IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws, const arma::vec& lower,
            const arma::vec& upper, const IkOptions& options = IkOptions());
 
@@ -97,13 +151,16 @@ class IkSolver {
   /// \param[out] theta the answer (written only when no exception is thrown)
   /// \return the report
   /// \throws mr::dimension_mismatch T not 4×4 or guess not n entries
-  /// \throws mr::invalid_value non-finite T or guess, T not rigid, guess outside the limits
+  /// \throws mr::invalid_value non-finite T or guess, T not rigid (‖RᵀR − I‖_F > 1e-6,
+  ///         det R ≤ 0 or a bottom row off [0 0 0 1] by more than 1e-6), guess outside the
+  ///         limits
   IkReport solve(const arma::mat& T, const arma::vec& guess, arma::vec& theta);
 
   /// \brief solve() returning θ in a new vector.
   /// \param[in] T target
   /// \param[in] guess initial guess
   /// \return θ and the report
+  /// \throws mr::dimension_mismatch, mr::invalid_value as the other overload
   std::pair<arma::vec, IkReport> solve(const arma::mat& T, const arma::vec& guess);
 
   /// \brief The number of joints.
@@ -112,6 +169,13 @@ class IkSolver {
   const IkOptions& options() const { return options_; }
 
  private:
+#if MR_BACKEND_RUST
+  // The Rust backend: the C ABI handle, and what the layer checks before calling it.
+  detail::IkHandle handle_;
+  std::size_t n_ = 0;
+  std::vector<double> lower_, upper_;
+  IkOptions options_;
+#else
   // One joint's screw: as given (for the Jacobian) and prepared, once, for the library's one
   // exponential (the fields of the screw that detail::screw_of makes of it).
   struct Axis {
@@ -147,6 +211,7 @@ class IkSolver {
   std::vector<std::array<double, 6>> jac_, jac_trial_;
   std::vector<double> theta_, trial_, best_;
   std::vector<char> held_;
+#endif
 };
 
 /// \brief One-shot solve in the space form (builds an IkSolver, so it allocates).
@@ -158,6 +223,7 @@ class IkSolver {
 /// \param[in] upper upper limits
 /// \param[in] options solver options
 /// \return θ and the report
+/// \throws mr::dimension_mismatch, mr::invalid_value as IkSolver's constructor and solve()
 std::pair<arma::vec, IkReport> IKinSpaceLimited(const arma::mat& Slist, const arma::mat& M,
                                                 const arma::mat& T, const arma::vec& thetalist0,
                                                 const arma::vec& lower, const arma::vec& upper,
@@ -172,11 +238,16 @@ std::pair<arma::vec, IkReport> IKinSpaceLimited(const arma::mat& Slist, const ar
 /// \param[in] upper upper limits
 /// \param[in] options solver options
 /// \return θ and the report
+/// \throws mr::dimension_mismatch, mr::invalid_value as IkSolver's constructor and solve()
 std::pair<arma::vec, IkReport> IKinBodyLimited(const arma::mat& Blist, const arma::mat& M,
                                                const arma::mat& T, const arma::vec& thetalist0,
                                                const arma::vec& lower, const arma::vec& upper,
                                                const IkOptions& options = IkOptions());
 
 }  // namespace mr
+
+#if MR_BACKEND_RUST
+#include "modern_robotics/rust/ik_robust.hxx"
+#endif
 
 #endif  // MODERN_ROBOTICS_IK_ROBUST_HPP

@@ -1,0 +1,249 @@
+// The Rust backend's bodies of <modern_robotics/ik_robust.hpp> (the declarations and their
+// documentation are there): mr::IkSolver over an `mr_ik_solver` handle of the C ABI, so
+// the Rust crate's solver answers. Included by that header when MR_BACKEND_RUST is 1; not
+// to be included directly.
+//
+// The layer checks the arguments itself, in the C++ library's order and with its messages
+// (the C++ API spells "no limit" std::nullopt, which the C struct cannot, so the option
+// checks must be done here anyway), then calls the C ABI, which checks them again: both
+// backends throw the same exception with the same message for every bad input.
+#ifndef MODERN_ROBOTICS_RUST_IK_ROBUST_HXX
+#define MODERN_ROBOTICS_RUST_IK_ROBUST_HXX
+
+#include <armadillo>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "modern_robotics/detail/capi_bridge.hpp"
+#include "modern_robotics/errors.hpp"
+
+namespace mr {
+namespace detail {
+
+inline IkHandle::IkHandle(const IkHandle& other) {
+  if (other.p_ != nullptr) check(mr_ik_solver_clone(other.p_, &p_));
+}
+
+inline IkHandle& IkHandle::operator=(const IkHandle& other) {
+  if (this != &other) {
+    IkHandle copy(other);
+    std::swap(p_, copy.p_);
+  }
+  return *this;
+}
+
+inline IkHandle& IkHandle::operator=(IkHandle&& other) noexcept {
+  if (this != &other) {
+    mr_ik_solver_free(p_);
+    p_ = other.p_;
+    other.p_ = nullptr;
+  }
+  return *this;
+}
+
+inline IkHandle::~IkHandle() { mr_ik_solver_free(p_); }
+
+/// The checks of the robust IK solver with the C++ library's messages (cpp/src/ik_robust.cpp).
+namespace ik {
+
+/// A number as the C++ library's messages print it (an ostream's default format).
+inline std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+inline constexpr double kRigidTol = 1e-6;
+inline constexpr double kMaxTimeS = 86400.0;
+
+inline void check_finite(const char* f, const char* what, const double* x, std::size_t len) {
+  for (std::size_t i = 0; i < len; ++i)
+    if (!std::isfinite(x[i]))
+      throw invalid_value(std::string(f) + ": " + what + "[" + std::to_string(i) + "] = " +
+                          num(x[i]) + " is not finite");
+}
+
+inline void check_options(const char* f, const IkOptions& o) {
+  auto ok = [](double x) { return std::isfinite(x) && x > 0.0; };
+  if (o.tolerance.kind == IkTolerance::Kind::Components) {
+    if (!ok(o.tolerance.components))
+      throw invalid_value(std::string(f) + ": tolerance = " + num(o.tolerance.components) +
+                          " must be a positive finite number");
+  } else if (!(ok(o.tolerance.eomg) && ok(o.tolerance.ev))) {
+    throw invalid_value(std::string(f) + ": eomg = " + num(o.tolerance.eomg) +
+                        ", ev = " + num(o.tolerance.ev) + " must be positive finite numbers");
+  }
+  if (o.max_time_s && !(*o.max_time_s > 0.0 && *o.max_time_s <= kMaxTimeS))
+    throw invalid_value(std::string(f) + ": max_time_s = " + num(*o.max_time_s) +
+                        " must be a number of seconds in (0, 86400] (use std::nullopt for no "
+                        "limit)");
+  if (o.max_iterations && *o.max_iterations == 0)
+    throw invalid_value(std::string(f) + ": max_iterations = 0 (leave it empty for no cap)");
+  if (!o.max_time_s && !o.max_iterations)
+    throw invalid_value(std::string(f) +
+                        ": neither a time budget nor an iteration cap: the search would not end");
+}
+
+}  // namespace ik
+}  // namespace detail
+
+inline double IkReport::max_error() const {
+  double m = 0.0;
+  for (double e : error) m = std::max(m, std::abs(e));
+  return m;
+}
+
+inline IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
+                          const arma::vec& lower, const arma::vec& upper,
+                          const IkOptions& options)
+    : n_(screws.n_cols), options_(options) {
+  namespace ik = detail::ik;
+  const char* F = "IkSolver";
+  const char* list = form == IkForm::Space ? "Slist" : "Blist";
+  if (M.n_rows != 4 || M.n_cols != 4)
+    throw dimension_mismatch(std::string(F) + ": M must be 4x4 (got " +
+                             std::to_string(M.n_rows) + "x" + std::to_string(M.n_cols) + ")");
+  if (screws.n_rows != 6)
+    throw dimension_mismatch(std::string(F) + ": " + list + " must have 6 rows (got " +
+                             std::to_string(screws.n_rows) + "x" +
+                             std::to_string(screws.n_cols) + ")");
+  if (lower.n_elem != n_ || upper.n_elem != n_)
+    throw dimension_mismatch(std::string(F) + ": lower has " + std::to_string(lower.n_elem) +
+                             " and upper " + std::to_string(upper.n_elem) + " entries but " +
+                             list + " has " + std::to_string(n_) + " columns");
+  ik::check_finite(F, "M", M.memptr(), 16);
+  ik::check_finite(F, list, screws.memptr(), screws.n_elem);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const double lo = lower(i), hi = upper(i);
+    if (std::isnan(lo) || std::isnan(hi))
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": a limit is NaN");
+    if (lo > hi)
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": lower = " +
+                          ik::num(lo) + " > upper = " + ik::num(hi));
+    if (lo == std::numeric_limits<double>::infinity() ||
+        hi == -std::numeric_limits<double>::infinity())
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": limits [" +
+                          ik::num(lo) + ", " + ik::num(hi) + "] admit no value");
+  }
+  ik::check_options(F, options);
+
+  mr_ik_options o;
+  detail::check(mr_ik_options_default(&o));
+  o.tolerance_kind = options.tolerance.kind == IkTolerance::Kind::Components
+                         ? MR_IK_TOLERANCE_COMPONENTS
+                         : MR_IK_TOLERANCE_NORMS;
+  o.tolerance = options.tolerance.components;
+  o.eomg = options.tolerance.eomg;
+  o.ev = options.tolerance.ev;
+  // The C struct spells "none" as 0; every value that reaches here is a checked limit.
+  o.max_time_s = options.max_time_s ? *options.max_time_s : 0.0;
+  o.max_iterations = options.max_iterations ? *options.max_iterations : 0;
+  o.seed = options.seed;
+  mr_ik_solver* h = nullptr;
+  detail::check(mr_ik_solver_new(form == IkForm::Space ? MR_IK_FORM_SPACE : MR_IK_FORM_BODY,
+                                 M.memptr(), screws.memptr(), screws.n_rows, screws.n_cols,
+                                 lower.memptr(), lower.n_elem, upper.memptr(), upper.n_elem, &o,
+                                 &h));
+  handle_ = detail::IkHandle(h);
+  lower_.assign(lower.begin(), lower.end());
+  upper_.assign(upper.begin(), upper.end());
+}
+
+inline IkReport IkSolver::solve(const arma::mat& T, const arma::vec& guess, arma::vec& theta) {
+  namespace ik = detail::ik;
+  const char* F = "IkSolver::solve";
+  // A moved-from solver has no handle (and no limits): it may only be destroyed or
+  // assigned to.
+  if (handle_.get() == nullptr)
+    throw std::logic_error("IkSolver::solve: the solver was moved from");
+  if (T.n_rows != 4 || T.n_cols != 4)
+    throw dimension_mismatch(std::string(F) + ": T must be 4x4 (got " + std::to_string(T.n_rows) +
+                             "x" + std::to_string(T.n_cols) + ")");
+  if (guess.n_elem != n_)
+    throw dimension_mismatch(std::string(F) + ": guess has " + std::to_string(guess.n_elem) +
+                             " entries but the chain has " + std::to_string(n_) + " joints");
+  ik::check_finite(F, "T", T.memptr(), 16);
+  ik::check_finite(F, "guess", guess.memptr(), n_);
+  // The C++ library's rigidity test, with its arithmetic (row-major R, RᵀR).
+  double rd[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rd[3 * i + j] = T(i, j);
+  double off = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double rtr = rd[i] * rd[j] + rd[3 + i] * rd[3 + j] + rd[6 + i] * rd[6 + j];
+      const double d = rtr - (i == j ? 1.0 : 0.0);
+      off += d * d;
+    }
+  off = std::sqrt(off);
+  const double bottom =
+      std::abs(T(3, 0)) + std::abs(T(3, 1)) + std::abs(T(3, 2)) + std::abs(T(3, 3) - 1.0);
+  const double det = rd[0] * (rd[4] * rd[8] - rd[5] * rd[7]) -
+                     rd[1] * (rd[3] * rd[8] - rd[5] * rd[6]) +
+                     rd[2] * (rd[3] * rd[7] - rd[4] * rd[6]);
+  if (!(off <= ik::kRigidTol && bottom <= ik::kRigidTol && det > 0.0))
+    throw invalid_value(std::string(F) + ": T is not a rigid transform (|RtR - I| = " +
+                        ik::num(off) + ", det R = " + ik::num(det) + ", bottom row off by " +
+                        ik::num(bottom) + ")");
+  for (std::size_t i = 0; i < n_; ++i)
+    if (!(guess(i) >= lower_[i] && guess(i) <= upper_[i]))
+      throw invalid_value(std::string(F) + ": guess[" + std::to_string(i) + "] = " +
+                          ik::num(guess(i)) + " is outside the limits [" + ik::num(lower_[i]) +
+                          ", " + ik::num(upper_[i]) + "]");
+  mr_ik_result r;
+  // The C ABI writes θ only on success: straight into the caller's vector when it has n
+  // entries (no allocation), else into a new one that then replaces it.
+  if (theta.n_elem == n_) {
+    detail::check(mr_ik_solve(handle_.get(), T.memptr(), guess.memptr(), guess.n_elem,
+                              theta.memptr(), theta.n_elem, &r));
+  } else {
+    arma::vec out(n_);
+    detail::check(mr_ik_solve(handle_.get(), T.memptr(), guess.memptr(), guess.n_elem,
+                              out.memptr(), out.n_elem, &r));
+    theta = std::move(out);
+  }
+  IkReport rep;
+  rep.success = r.success;
+  rep.iterations = static_cast<std::size_t>(r.iterations);
+  rep.restarts = static_cast<std::size_t>(r.restarts);
+  std::copy(r.error, r.error + 6, rep.error.begin());
+  return rep;
+}
+
+inline std::pair<arma::vec, IkReport> IkSolver::solve(const arma::mat& T,
+                                                      const arma::vec& guess) {
+  arma::vec theta(n_);
+  IkReport r = solve(T, guess, theta);
+  return {theta, r};
+}
+
+inline std::pair<arma::vec, IkReport> IKinSpaceLimited(const arma::mat& Slist, const arma::mat& M,
+                                                       const arma::mat& T,
+                                                       const arma::vec& thetalist0,
+                                                       const arma::vec& lower,
+                                                       const arma::vec& upper,
+                                                       const IkOptions& options) {
+  IkSolver s(IkForm::Space, M, Slist, lower, upper, options);
+  return s.solve(T, thetalist0);
+}
+
+inline std::pair<arma::vec, IkReport> IKinBodyLimited(const arma::mat& Blist, const arma::mat& M,
+                                                      const arma::mat& T,
+                                                      const arma::vec& thetalist0,
+                                                      const arma::vec& lower,
+                                                      const arma::vec& upper,
+                                                      const IkOptions& options) {
+  IkSolver s(IkForm::Body, M, Blist, lower, upper, options);
+  return s.solve(T, thetalist0);
+}
+
+}  // namespace mr
+
+#endif  // MODERN_ROBOTICS_RUST_IK_ROBUST_HXX
