@@ -9,9 +9,19 @@
 #       if that backend defines everything the one set of headers declares. It prints how
 #       many functions it checked and fails unless every declared one is defined and they
 #       include at least the reference's 47 (the rest: RobotFromURDF, the robust IK).
+#       Compiled with it, cmake/mr_api_check_semantics.cpp: static_asserts that Model,
+#       Robot, IkSolver (and the option types) are copyable and nothrow-movable value types
+#       on that backend, then constructs, copies and moves them, and catches each
+#       documented exception type with the exact message both backends must give.
 #   mr_cpp_layer_tests
-#       the C++ tests written against the public API only (cpp/tests/test_edges_both_backends.cpp,
-#       also part of mr_cpp_tests), compiled against modern_robotics::rust.
+#       the C++ tests written against the public API only (cpp/tests/test_edges_both_backends.cpp
+#       and cpp/tests/test_urdf_both_backends.cpp, also part of mr_cpp_tests), compiled
+#       against modern_robotics::rust.
+#   mr_robot_json_both
+#       links the C++ library and the C ABI into one program: the C++ backend's RobotToJSON
+#       must equal the Rust crate's Robot::to_json (mr_robot_to_json) byte for byte for every
+#       robot of fixtures/robots/urdf, and RobotFromJSON must refuse the same documents with
+#       the same messages.
 # All are ctest tests with label "cpp".
 
 set(_mr_api_src ${CMAKE_BINARY_DIR}/mr_api_check.cpp)
@@ -44,6 +54,8 @@ void take(const char* name, F f) {
 }
 }  // namespace
 
+int mr_api_semantics();
+
 int main() {
 ${_mr_api_body}  take(\"Model::dof\", &mr::Model::dof);
   take(\"Model::FKinSpace\", &mr::Model::FKinSpace);
@@ -54,7 +66,8 @@ ${_mr_api_body}  take(\"Model::dof\", &mr::Model::dof);
   const int functions = count - 6;
   std::printf(\"%s backend: %d declared functions and 6 mr::Model members defined\\n\",
               MR_BACKEND_RUST ? \"rust\" : \"cpp\", functions);
-  return functions == ${_mr_api_count} && ${_mr_api_count} >= 47 ? 0 : 1;
+  const int semantics = mr_api_semantics();
+  return functions == ${_mr_api_count} && ${_mr_api_count} >= 47 && semantics == 0 ? 0 : 1;
 }
 ")
 file(CONFIGURE OUTPUT ${_mr_api_src} CONTENT "${_mr_api_text}")
@@ -62,7 +75,8 @@ file(CONFIGURE OUTPUT ${_mr_api_src} CONTENT "${_mr_api_text}")
 find_package(Threads REQUIRED)
 foreach(_b cpp rust)
   if(TARGET modern_robotics::${_b})
-    add_executable(mr_api_check_${_b} ${_mr_api_src})
+    add_executable(mr_api_check_${_b} ${_mr_api_src}
+                   ${PROJECT_SOURCE_DIR}/cmake/mr_api_check_semantics.cpp)
     target_link_libraries(mr_api_check_${_b} PRIVATE modern_robotics::${_b})
     target_compile_options(mr_api_check_${_b} PRIVATE -Wall -Wextra -Werror)
     if(MR_BUILD_TESTS)
@@ -76,12 +90,25 @@ if(MR_BUILD_TESTS AND TARGET modern_robotics::rust)
   find_package(Catch2 REQUIRED)
   include(Catch)
   add_executable(mr_cpp_layer_tests ${PROJECT_SOURCE_DIR}/cpp/tests/test_edges_both_backends.cpp
+                                    ${PROJECT_SOURCE_DIR}/cpp/tests/test_urdf_both_backends.cpp
                                     ${PROJECT_SOURCE_DIR}/cpp/tests/test_main.cpp)
+  target_compile_definitions(mr_cpp_layer_tests PRIVATE MR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(mr_cpp_layer_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/tests)
   target_link_libraries(mr_cpp_layer_tests PRIVATE modern_robotics::rust Catch2::Catch2
                         Threads::Threads)
   target_compile_options(mr_cpp_layer_tests PRIVATE -Wall -Wextra -Werror)
   catch_discover_tests(mr_cpp_layer_tests TEST_PREFIX "cpp-layer (rust backend): "
+                       PROPERTIES LABELS cpp)
+endif()
+if(MR_BUILD_TESTS AND TARGET modern_robotics::cpp AND TARGET modern_robotics_capi)
+  add_executable(mr_robot_json_both ${PROJECT_SOURCE_DIR}/capi/tests/robot_json_both.cpp)
+  target_link_libraries(mr_robot_json_both PRIVATE modern_robotics::cpp modern_robotics_capi
+                        Threads::Threads ${CMAKE_DL_LIBS})
+  target_compile_options(mr_robot_json_both PRIVATE -Wall -Wextra -Werror)
+  target_compile_definitions(mr_robot_json_both PRIVATE MR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME "cpp: RobotToJSON / RobotFromJSON equal the Rust crate's (both backends)"
+           COMMAND mr_robot_json_both)
+  set_tests_properties("cpp: RobotToJSON / RobotFromJSON equal the Rust crate's (both backends)"
                        PROPERTIES LABELS cpp)
 endif()
 unset(_b)

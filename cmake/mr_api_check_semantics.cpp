@@ -1,0 +1,178 @@
+// The semantic half of the API check (cmake/mr_backend_checks.cmake): compiled, with the
+// generated address-taking translation unit, into mr_api_check_cpp and mr_api_check_rust,
+// so one program runs against both backends. It fails to compile when a backend's
+// Model, Robot or IkSolver differs in copy or move semantics from the documented value
+// types, and fails at run time when a backend constructs, copies, moves or refuses
+// differently: every expected value and message below is written out once, here.
+#include <modern_robotics/modern_robotics.hpp>
+
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace {
+
+// Value types on both backends (docs/SPEC.md §1 "One API, two backends").
+template <class T>
+constexpr bool kValueType = std::is_copy_constructible_v<T> && std::is_copy_assignable_v<T> &&
+                            std::is_nothrow_move_constructible_v<T> &&
+                            std::is_nothrow_move_assignable_v<T> && std::is_destructible_v<T>;
+static_assert(kValueType<mr::Model>, "mr::Model must be copyable and nothrow-movable");
+static_assert(kValueType<mr::IkSolver>, "mr::IkSolver must be copyable and nothrow-movable");
+// mr::Robot holds Armadillo matrices, whose moves are not noexcept (Armadillo 11): copyable
+// and movable, the same on both backends.
+static_assert(std::is_copy_constructible_v<mr::Robot> && std::is_copy_assignable_v<mr::Robot> &&
+                  std::is_move_constructible_v<mr::Robot> && std::is_move_assignable_v<mr::Robot>,
+              "mr::Robot must be copyable and movable");
+static_assert(std::is_nothrow_move_constructible_v<mr::Robot> ==
+                  std::is_nothrow_move_constructible_v<arma::mat>,
+              "mr::Robot moves as its matrices do");
+static_assert(kValueType<mr::UrdfOptions>, "mr::UrdfOptions must be a value type");
+static_assert(kValueType<mr::IkOptions>, "mr::IkOptions must be a value type");
+static_assert(kValueType<mr::IkReport>, "mr::IkReport must be a value type");
+static_assert(!std::is_default_constructible_v<mr::IkSolver>,
+              "mr::IkSolver has no empty state to construct");
+static_assert(std::is_base_of_v<std::invalid_argument, mr::dimension_mismatch> &&
+                  std::is_base_of_v<std::invalid_argument, mr::invalid_value> &&
+                  std::is_base_of_v<std::runtime_error, mr::singular_error>,
+              "the exception hierarchy of errors.hpp");
+
+int checks = 0;
+int failures = 0;
+
+void expect(bool ok, int line, const std::string& what) {
+  ++checks;
+  if (!ok) {
+    ++failures;
+    std::printf("mr_api_check_semantics.cpp:%d: FAIL: %s\n", line, what.c_str());
+  }
+}
+#define EXPECT(cond) expect((cond), __LINE__, #cond)
+
+// The call throws E with exactly `message` ("": any message, where the backends' own
+// parsers or numerics word it).
+template <class E, class F>
+void expect_throw(int line, F&& f, const std::string& message) {
+  ++checks;
+  try {
+    f();
+  } catch (const E& e) {
+    if (!message.empty() && e.what() != message) {
+      ++failures;
+      std::printf("mr_api_check_semantics.cpp:%d: FAIL: message \"%s\", expected \"%s\"\n",
+                  line, e.what(), message.c_str());
+    }
+    return;
+  } catch (const std::exception& e) {
+    ++failures;
+    std::printf("mr_api_check_semantics.cpp:%d: FAIL: wrong exception type: %s\n", line,
+                e.what());
+    return;
+  }
+  ++failures;
+  std::printf("mr_api_check_semantics.cpp:%d: FAIL: no exception\n", line);
+}
+#define EXPECT_THROW(E, call, msg) expect_throw<E>(__LINE__, [&] { (void)(call); }, msg)
+
+// Two revolute joints about z, a side branch ("js", revolute, limits [-1, 1]) on link a.
+const char* const kUrdf = R"(<robot name="two">
+  <link name="base"/>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="b"><inertial><origin xyz="0.5 0 0"/><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.2"/></inertial></link>
+  <link name="side"><inertial><origin xyz="0 0.3 0"/><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="5" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="5" velocity="1"/></joint>
+  <joint name="js" type="revolute"><parent link="a"/><child link="side"/><origin xyz="0 0 0.2"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="5" velocity="1"/></joint>
+</robot>)";
+
+}  // namespace
+
+int mr_api_semantics() {
+  // Robot: construct, copy, move, JSON round trip, locking.
+  mr::UrdfOptions opts;
+  opts.tip = "b";
+  mr::Robot robot = mr::RobotFromURDF(kUrdf, opts);
+  EXPECT(robot.dof() == 2);
+  mr::Robot copy = robot;
+  EXPECT(copy.joints == robot.joints && arma::approx_equal(copy.Slist, robot.Slist, "absdiff", 0.0));
+  mr::Robot moved = std::move(copy);
+  EXPECT(moved.name == "two");
+  const std::string json = mr::RobotToJSON(moved);
+  const mr::Robot back = mr::RobotFromJSON(json);
+  EXPECT(mr::RobotToJSON(back) == json);
+  EXPECT(json.rfind("{\n  \"name\": \"two\",\n  \"base\": \"base\",\n  \"tip\": \"b\",\n  \"n\": 2,", 0) == 0);
+  mr::UrdfOptions locked = opts;
+  locked.lock["js"] = 0.5;
+  const mr::Robot bent = mr::RobotFromURDF(kUrdf, locked);
+  EXPECT(!arma::approx_equal(bent.Glist[0], robot.Glist[0], "absdiff", 1e-12));
+  EXPECT(arma::approx_equal(bent.Slist, robot.Slist, "absdiff", 0.0));
+
+  // Model from the robot: copy and move.
+  mr::Model model = robot.model();
+  mr::Model model2 = model;
+  mr::Model model3 = std::move(model2);
+  arma::mat T;
+  model3.FKinSpace(arma::vec{0.0, 0.0}, T);
+  EXPECT(arma::approx_equal(T, robot.M, "absdiff", 1e-12));
+
+  // IkSolver: construct, copy, move; a copy answers exactly as the original.
+  mr::IkOptions ik;
+  ik.max_time_s = std::nullopt;
+  ik.max_iterations = 500;
+  mr::IkSolver solver(mr::IkForm::Space, robot.M, robot.Slist, robot.lower, robot.upper, ik);
+  mr::IkSolver solver2 = solver;
+  arma::mat target;
+  model3.FKinSpace(arma::vec{0.3, -0.4}, target);
+  const auto [theta1, rep1] = solver.solve(target, arma::vec{0.0, 0.0});
+  const auto [theta2, rep2] = solver2.solve(target, arma::vec{0.0, 0.0});
+  EXPECT(rep1.success && rep2.success && rep1.iterations == rep2.iterations);
+  EXPECT(arma::approx_equal(theta1, theta2, "absdiff", 0.0));
+  mr::IkSolver solver3 = std::move(solver2);
+  solver2 = solver3;  // assigning to a moved-from solver makes it usable again
+  EXPECT(solver2.dof() == 2 && solver3.options().max_iterations == 500u);
+  EXPECT(solver2.solve(target, arma::vec{0.0, 0.0}).second.iterations == rep1.iterations);
+
+  // Every documented exception type, and one message, for a bad input.
+  const arma::vec lo = robot.lower, hi = robot.upper;
+  EXPECT_THROW(mr::dimension_mismatch,
+               mr::IkSolver(mr::IkForm::Space, arma::eye(3, 3), robot.Slist, lo, hi),
+               "IkSolver: M must be 4x4 (got 3x3)");
+  mr::IkOptions zero;
+  zero.max_time_s = 0.0;
+  EXPECT_THROW(mr::invalid_value,
+               mr::IkSolver(mr::IkForm::Space, robot.M, robot.Slist, lo, hi, zero),
+               "IkSolver: max_time_s = 0 must be a number of seconds in (0, 86400] (use "
+               "std::nullopt for no limit)");
+  mr::IkOptions none;
+  none.max_time_s = std::nullopt;
+  EXPECT_THROW(mr::invalid_value,
+               mr::IkSolver(mr::IkForm::Space, robot.M, robot.Slist, lo, hi, none),
+               "IkSolver: neither a time budget nor an iteration cap: the search would not end");
+  EXPECT_THROW(mr::dimension_mismatch, solver.solve(target, arma::vec{0.0}),
+               "IkSolver::solve: guess has 1 entries but the chain has 2 joints");
+  EXPECT_THROW(mr::invalid_value, solver.solve(target, arma::vec{3.0, 0.0}),
+               "IkSolver::solve: guess[0] = 3 is outside the limits [-2, 2]");
+  mr::UrdfOptions bad_lock = opts;
+  bad_lock.lock["js"] = 2.0;
+  EXPECT_THROW(mr::invalid_value, mr::RobotFromURDF(kUrdf, bad_lock),
+               "RobotFromURDF: <joint name=\"js\"> (line 8): the locked value 2 is outside its "
+               "limits [-1, 1]");
+  EXPECT_THROW(mr::invalid_value, mr::RobotFromJSON("{\"name\": 1, \"x\": 2}"),
+               "RobotFromJSON: unknown key \"x\"");
+  EXPECT_THROW(mr::invalid_value, mr::RobotFromJSON("{\"name\": 1}"),
+               "RobotFromJSON: key \"base\" missing");
+  EXPECT_THROW(std::invalid_argument, mr::RobotFromJSON("[1, 2"), "");
+  std::vector<arma::mat> no_mass(2, arma::zeros(6, 6));
+  const mr::Model massless(robot.M, robot.Slist, robot.Mlist, no_mass);
+  arma::vec dd;
+  EXPECT_THROW(mr::singular_error,
+               massless.ForwardDynamics(arma::vec{0, 0}, arma::vec{0, 0}, arma::vec{0, 0},
+                                        arma::vec{0, 0, -9.81}, arma::zeros(6), dd),
+               "");
+  std::printf("%s backend: %d semantic checks, %d failed\n", MR_BACKEND_RUST ? "rust" : "cpp",
+              checks, failures);
+  return failures == 0 ? 0 : 1;
+}
