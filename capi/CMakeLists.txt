@@ -9,7 +9,8 @@
 #   modern_robotics_capi_cargo   the custom target running `cargo build --release`
 #
 # Installed: lib/libmodern_robotics_capi.{a,so}, include/modern_robotics.h, the C++ layer
-# as include/modern_robotics_rust/modern_robotics/*.hpp, the export file
+# as include/modern_robotics_rust/modern_robotics/ (the shared *.hpp declarations, this
+# backend's backend.hpp, rust/*.hxx and detail/), the export file
 # <libdir>/cmake/modern_robotics/modern_robotics-capi-targets.cmake (modern_robotics::capi,
 # ::capi_shared, ::rust; included by the top-level package config) and
 # <libdir>/pkgconfig/modern_robotics_capi.pc.
@@ -85,8 +86,13 @@ install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/modern_robotics.h
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/cpp/include/modern_robotics
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/modern_robotics_rust
         FILES_MATCHING PATTERN "*.hpp" PATTERN "backend.hpp" EXCLUDE)
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modern_robotics
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/modern_robotics_rust
+# The Rust backend adds only its selector and its bodies (rust/*.hxx, detail/): every
+# declaration header above is the shared one, never replaced by a file of this directory.
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modern_robotics/backend.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/modern_robotics_rust/modern_robotics)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modern_robotics/rust
+                  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modern_robotics/detail
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/modern_robotics_rust/modern_robotics
         FILES_MATCHING PATTERN "*.hpp" PATTERN "*.hxx")
 install(EXPORT modern_robotics-capi-targets
         FILE modern_robotics-capi-targets.cmake
