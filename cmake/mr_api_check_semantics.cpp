@@ -96,6 +96,7 @@ int mr_api_semantics() {
   opts.tip = "b";
   mr::Robot robot = mr::RobotFromURDF(kUrdf, opts);
   EXPECT(robot.dof() == 2);
+  EXPECT(mr::RobotFromURDF(kUrdf, "", "b").joints == robot.joints);
   mr::Robot copy = robot;
   EXPECT(copy.joints == robot.joints && arma::approx_equal(copy.Slist, robot.Slist, "absdiff", 0.0));
   mr::Robot moved = std::move(copy);

@@ -207,6 +207,7 @@ int main() {
       edit("\"Blist\": [\n    [", "\"Blist\": [\n    [0.5, "),
       edit("\"Slist\": [\n    [", "\"Slist\": [\n    [3, "),
       edit("\"tip\": ", "\"tip\": 7, \"q\": "),
+      edit("\"name\": \"", "\"name\": \"\xe2\x82"),
   };
   for (std::size_t k = 0; k < bad.size(); ++k) {
     const std::string r = rust_reads(bad[k]), c = cpp_reads(bad[k]);
@@ -214,7 +215,9 @@ int main() {
                                      "\" cpp \"" + c + "\"");
   }
   // Not JSON: the parsers' descriptions may differ, the prefix does not.
-  for (const char* text : {"", "{", "{\"a\" 1}", "[1, 2", "nul", "{\"a\": 1e999}"}) {
+  for (const char* text : {"", "{", "{\"a\" 1}", "[1, 2", "nul", "{\"a\": 1e999}",
+                           "{\"a\": \"\\ud800\"}", "{\"a\": \"\\udc00\"}", "{\"a\": 01}",
+                           "{\"a\": 1,}", "{\"a\": \"\t\"}"}) {
     const std::string r = rust_reads(text), c = cpp_reads(text);
     expect(r.rfind("RobotFromJSON: not JSON: ", 0) == 0 && c.rfind("RobotFromJSON: not JSON: ", 0) == 0,
            std::string("not JSON \"") + text + "\": rust \"" + r + "\" cpp \"" + c + "\"");

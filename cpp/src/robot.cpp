@@ -1151,6 +1151,13 @@ void check_writable(const Robot& r) {
                             "] is neither finite nor " + (none < 0 ? "-inf" : "inf") +
                             " (no limit)");
   }
+  auto utf8 = [&](const std::string& s, const std::string& what) {
+    if (!utf8_error(s).empty()) throw invalid_value(std::string(F) + ": " + what + " is not valid UTF-8");
+  };
+  utf8(r.name, "name");
+  utf8(r.base, "base");
+  utf8(r.tip, "tip");
+  for (std::size_t k = 0; k < n; ++k) utf8(r.joints[k], "joints[" + std::to_string(k) + "]");
 }
 
 std::string write(const Robot& r) {
@@ -1565,6 +1572,9 @@ void check(const Robot& r) {
 }
 
 Robot read(const std::string& input) {
+  // As the C ABI takes the text (a C string of UTF-8): a NUL ends nothing here, it is not JSON.
+  if (input.find('\0') != std::string::npos) bad("not JSON: a NUL character in the text");
+  if (!utf8_error(input).empty()) bad("json is not valid UTF-8");
   const Value value = Parser(input).document();
   if (value.kind != Value::Object) bad("the document is not a JSON object");
   const Map& doc = value.fields;

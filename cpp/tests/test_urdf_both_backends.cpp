@@ -228,6 +228,10 @@ TEST_CASE("both backends: RobotToJSON reads back; RobotFromJSON checks rule 9", 
         "RobotFromJSON: the document is not a JSON object");
   CHECK(message_of([] { mr::RobotFromJSON("{"); }).rfind("RobotFromJSON: not JSON: ", 0) == 0);
   CHECK_THROWS_AS(mr::RobotFromJSON("{"), mr::invalid_value);
+  CHECK(message_of([] { mr::RobotFromJSON("{\"name\": \"\xff\"}"); }) ==
+        "RobotFromJSON: json is not valid UTF-8");
+  CHECK(message_of([] { mr::RobotFromJSON(std::string("{\0}", 3)); }) ==
+        "RobotFromJSON: not JSON: a NUL character in the text");
   // Writing checks shapes, then the numbers JSON cannot hold, then rule 9.
   mr::Robot bad = r;
   bad.Mlist.pop_back();
@@ -238,6 +242,9 @@ TEST_CASE("both backends: RobotToJSON reads back; RobotFromJSON checks rule 9", 
   bad.lower(0) = arma::datum::inf;
   CHECK(message_of([&] { mr::RobotToJSON(bad); }) ==
         "RobotToJSON: lower[0] is neither finite nor -inf (no limit)");
+  bad = r;
+  bad.joints[0] = "j\xc3";
+  CHECK(message_of([&] { mr::RobotToJSON(bad); }) == "RobotToJSON: joints[0] is not valid UTF-8");
   bad = r;
   bad.M(0, 0) = 2;
   CHECK(message_of([&] { mr::RobotToJSON(bad); })

@@ -5,9 +5,10 @@
 /// Declared once for both backends: the C++ library (modern_robotics::cpp) checks the URDF
 /// with expat and reads it with tinyxml2; the Rust backend (modern_robotics::rust) calls
 /// the Rust crate's importer through the C ABI (`mr_robot`). Both return the same robot
-/// (to rounding), refuse the same documents with the same messages (the XML parser's own
-/// description of a document that is not XML aside, SPEC §8 rule 8), and write the same
-/// JSON, byte for byte.
+/// (to rounding: the importers' doubles may differ in the last digits), refuse the same
+/// documents with the same messages (the XML parser's own description of a document that
+/// is not XML aside, SPEC §8 rule 8), and write the same JSON for the same robot, byte for
+/// byte.
 #ifndef MODERN_ROBOTICS_ROBOT_HPP
 #define MODERN_ROBOTICS_ROBOT_HPP
 
@@ -118,7 +119,7 @@ Robot RobotFromURDF(const std::string& text_or_path, const UrdfOptions& options)
 ///         or limits not n entries, g not 3)
 /// \throws mr::invalid_value `RobotToJSON: …` if a number that is not a limit is not
 ///         finite, or a limit is NaN, a lower limit +∞ or an upper, velocity or effort limit
-///         −∞ (JSON has no such number); then, with RobotFromJSON's message
+///         −∞ (JSON has no such number), or a name is not valid UTF-8; then, with RobotFromJSON's message
 ///         (`RobotFromJSON: …`), if RobotFromJSON would refuse the robot written (a frame
 ///         that is not rigid, `Blist` not `[Ad_{M⁻¹}] Slist`, …): only a robot that reads
 ///         back is written.
@@ -135,8 +136,10 @@ std::string RobotToJSON(const Robot& robot);
 /// \param[in] text the JSON document
 /// \return the robot
 /// \throws mr::invalid_value (a std::invalid_argument), `RobotFromJSON: …`, with the Rust
-///         crate's message, for every document it refuses (a text that is not JSON: the
-///         parser's own description, which may differ between the backends).
+///         crate's message, for every document it refuses: a text that is not valid UTF-8
+///         (`RobotFromJSON: json is not valid UTF-8`), or not JSON (`RobotFromJSON: not
+///         JSON: …`, the parser's own description, which may differ between the backends; a
+///         NUL character is not JSON), and every rule above.
 Robot RobotFromJSON(const std::string& text);
 
 }  // namespace mr
