@@ -58,7 +58,7 @@ mr::Robot branch(std::map<std::string, double> lock = {}) {
 
 }  // namespace
 
-TEST_CASE("both backends: IkSolver and Model are copyable, nothrow-movable values; Robot copyable",
+TEST_CASE("both backends: IkSolver and Model are copyable, nothrow-movable values, Robot copyable",
           "[urdf][ik][both]") {
   STATIC_REQUIRE(std::is_copy_constructible_v<mr::IkSolver>);
   STATIC_REQUIRE(std::is_copy_assignable_v<mr::IkSolver>);
@@ -201,7 +201,7 @@ TEST_CASE("both backends: locked side branches move their inertia, and are check
   CHECK_THROWS_AS(branch({{"nope", 0.0}}), mr::invalid_value);
 }
 
-TEST_CASE("both backends: RobotToJSON reads back; RobotFromJSON checks rule 9", "[urdf][both]") {
+TEST_CASE("both backends: RobotToJSON reads back, RobotFromJSON checks rule 9", "[urdf][both]") {
   const std::pair<const char*, const char*> files[] = {{"panda.urdf", "panda_hand_tcp"},
                                                        {"ur5_robot.urdf", "tool0"},
                                                        {"prismatic.urdf", ""},
