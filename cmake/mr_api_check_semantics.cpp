@@ -140,7 +140,7 @@ int mr_api_semantics() {
   const arma::vec lo = robot.lower, hi = robot.upper;
   EXPECT_THROW(mr::dimension_mismatch,
                mr::IkSolver(mr::IkForm::Space, arma::eye(3, 3), robot.Slist, lo, hi),
-               "IkSolver: M must be 4x4 (got 3x3)");
+               "IkSolver: M is 3x3 but must be 4x4");
   mr::IkOptions zero;
   zero.max_time_s = 0.0;
   EXPECT_THROW(mr::invalid_value,

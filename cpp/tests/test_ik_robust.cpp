@@ -53,7 +53,7 @@ std::string what_of(const mr::IkOptions& o) {
 
 }  // namespace
 
-TEST_CASE("IkSolver: a time budget is nullopt or seconds in (0, 86400]", "[ik][options]") {
+TEST_CASE("IkSolver: a time budget is nullopt or more than 0 and at most 86400 seconds", "[ik][options]") {
   const double inf = std::numeric_limits<double>::infinity();
   for (double t : {0.0, -0.0, std::nan(""), inf, -inf, -1.0, -1e-300, 86400.000001, 9.3e9,
                    1e10, 1e19, 1e300}) {

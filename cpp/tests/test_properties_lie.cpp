@@ -174,7 +174,7 @@ TEST_CASE("MatrixExp3/MatrixExp6: small-angle series agree with the closed form"
   }
 }
 
-TEST_CASE("Adjoint(T1 T2) = Adjoint(T1) Adjoint(T2); Adjoint(T^-1) = Adjoint(T)^-1",
+TEST_CASE("Adjoint(T1 T2) = Adjoint(T1) Adjoint(T2), and Adjoint(T^-1) = Adjoint(T)^-1",
           "[properties][Adjoint][TransInv]") {
   Rng rng;
   for (int i = 0; i < 200; ++i) {
@@ -198,7 +198,7 @@ TEST_CASE("Adjoint(T1 T2) = Adjoint(T1) Adjoint(T2); Adjoint(T^-1) = Adjoint(T)^
   }
 }
 
-TEST_CASE("ProjectToSO3/SE3 of perturbed rotations; projections are fixed points",
+TEST_CASE("ProjectToSO3/SE3 of perturbed rotations, and projections are fixed points",
           "[properties][ProjectToSO3][ProjectToSE3][DistanceToSO3]") {
   Rng rng;
   std::uniform_real_distribution<double> small(-1e-3, 1e-3);

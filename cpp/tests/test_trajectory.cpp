@@ -57,7 +57,7 @@ TEST_CASE("QuinticTimeScaling: docstring example", "[trajectory][QuinticTimeScal
   CHECK(mr::QuinticTimeScaling(2, 1) == Approx(0.5).margin(1e-15));
 }
 
-TEST_CASE("Time scalings: t outside [0, Tf] is evaluated, not rejected",
+TEST_CASE("Time scalings: t outside 0..Tf is evaluated, not rejected",
           "[trajectory][CubicTimeScaling][QuinticTimeScaling]") {
   // s(2T) = 3·4 − 2·8 = −4 (cubic); 10·8 − 15·16 + 6·32 = 32 (quintic).
   CHECK(mr::CubicTimeScaling(1, 2) == Approx(-4.0).margin(1e-12));

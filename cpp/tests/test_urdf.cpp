@@ -144,7 +144,7 @@ TEST_CASE("RobotFromURDF on a one-joint robot gives the values computed by hand"
   CHECK(arma::abs(T - mr::FKinSpace(r.M, r.Slist, arma::vec{0.7})).max() < 1e-14);
 }
 
-TEST_CASE("RobotFromURDF: continuous joints are unbounded; default and explicit links",
+TEST_CASE("RobotFromURDF: continuous joints are unbounded, with default and explicit links",
           "[urdf]") {
   const mr::Robot r = mr::RobotFromURDF(kDir + "continuous.urdf");
   REQUIRE(r.dof() == 4);

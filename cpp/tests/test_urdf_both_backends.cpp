@@ -146,10 +146,10 @@ TEST_CASE("both backends: the IkSolver options are checked the same way, with on
         "IkSolver: joint 1: a limit is NaN");
   CHECK(message_of([&] {
           mr::IkSolver s(mr::IkForm::Body, r.M, r.Blist.rows(0, 4), r.lower, r.upper);
-        }) == "IkSolver: Blist must have 6 rows (got 5x6)");
+        }) == "IkSolver: Blist has 5 rows but must have 6 (one screw axis per column), it is 5x6");
   CHECK(message_of([&] {
           mr::IkSolver s(mr::IkForm::Space, r.M, r.Slist, r.lower.head(5), r.upper);
-        }) == "IkSolver: lower has 5 and upper 6 entries but Slist has 6 columns");
+        }) == "IkSolver: lower has 5 entries but Slist has 6 columns");
   arma::mat M = r.M;
   M(0, 1) = arma::datum::inf;
   CHECK(message_of([&] { mr::IkSolver s(mr::IkForm::Space, M, r.Slist, r.lower, r.upper); }) ==
@@ -160,7 +160,7 @@ TEST_CASE("both backends: the IkSolver options are checked the same way, with on
   CHECK(message_of([&] { s.solve(T, arma::vec(6, arma::fill::zeros)); })
             .rfind("IkSolver::solve: T is not a rigid transform (|RtR - I| = ", 0) == 0);
   CHECK(message_of([&] { s.solve(arma::eye(3, 3), arma::vec(6, arma::fill::zeros)); }) ==
-        "IkSolver::solve: T must be 4x4 (got 3x3)");
+        "IkSolver::solve: T is 3x3 but must be 4x4");
   arma::vec theta{7.0};
   CHECK_THROWS_AS(s.solve(T, arma::vec(6, arma::fill::zeros), theta), mr::invalid_value);
   CHECK(theta.n_elem == 1);  // nothing written on an error

@@ -107,17 +107,24 @@ inline IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& scre
   namespace ik = detail::ik;
   const char* F = "IkSolver";
   const char* list = form == IkForm::Space ? "Slist" : "Blist";
+  // The shape messages of every surface (the crate's checks): actual shape first, then what
+  // it must be.
+  const auto shape = [](const arma::mat& m) {
+    return std::to_string(m.n_rows) + "x" + std::to_string(m.n_cols);
+  };
   if (M.n_rows != 4 || M.n_cols != 4)
-    throw dimension_mismatch(std::string(F) + ": M must be 4x4 (got " +
-                             std::to_string(M.n_rows) + "x" + std::to_string(M.n_cols) + ")");
+    throw dimension_mismatch(std::string(F) + ": M is " + shape(M) + " but must be 4x4");
   if (screws.n_rows != 6)
-    throw dimension_mismatch(std::string(F) + ": " + list + " must have 6 rows (got " +
-                             std::to_string(screws.n_rows) + "x" +
-                             std::to_string(screws.n_cols) + ")");
-  if (lower.n_elem != n_ || upper.n_elem != n_)
-    throw dimension_mismatch(std::string(F) + ": lower has " + std::to_string(lower.n_elem) +
-                             " and upper " + std::to_string(upper.n_elem) + " entries but " +
-                             list + " has " + std::to_string(n_) + " columns");
+    throw dimension_mismatch(std::string(F) + ": " + list + " has " +
+                             std::to_string(screws.n_rows) +
+                             " rows but must have 6 (one screw axis per column), it is " +
+                             shape(screws));
+  for (const auto& [name, v] : {std::pair<const char*, const arma::vec*>{"lower", &lower},
+                                {"upper", &upper}})
+    if (v->n_elem != n_)
+      throw dimension_mismatch(std::string(F) + ": " + name + " has " +
+                               std::to_string(v->n_elem) + " entries but " + list + " has " +
+                               std::to_string(n_) + " columns");
   ik::check_finite(F, "M", M.memptr(), 16);
   ik::check_finite(F, list, screws.memptr(), screws.n_elem);
   for (std::size_t i = 0; i < n_; ++i) {
@@ -164,8 +171,8 @@ inline IkReport IkSolver::solve(const arma::mat& T, const arma::vec& guess, arma
   if (handle_.get() == nullptr)
     throw std::logic_error("IkSolver::solve: the solver was moved from");
   if (T.n_rows != 4 || T.n_cols != 4)
-    throw dimension_mismatch(std::string(F) + ": T must be 4x4 (got " + std::to_string(T.n_rows) +
-                             "x" + std::to_string(T.n_cols) + ")");
+    throw dimension_mismatch(std::string(F) + ": T is " + std::to_string(T.n_rows) + "x" +
+                             std::to_string(T.n_cols) + " but must be 4x4");
   if (guess.n_elem != n_)
     throw dimension_mismatch(std::string(F) + ": guess has " + std::to_string(guess.n_elem) +
                              " entries but the chain has " + std::to_string(n_) + " joints");
