@@ -7,6 +7,8 @@
 // inertias of each body about its centre of mass.
 #include "modern_robotics/robot.hpp"
 #include "modern_robotics/rigid_body.hpp"
+#include "detail/format.hpp"
+#include "detail/spatial.hpp"
 #include "urdf_xml.hpp"
 
 #include <fcntl.h>
@@ -34,6 +36,9 @@
 
 namespace mr {
 namespace {
+
+using detail::fmt_e;
+using detail::fmt_g;
 
 using tinyxml2::XMLElement;
 
@@ -87,53 +92,6 @@ std::string describe(const XMLElement* e) {
   return s + "> (line " + std::to_string(e->GetLineNum()) + ")";
 }
 
-/// `x` printed by an ostream in the classic locale with `flags` and `precision`.
-std::string classic(double x, std::ios_base::fmtflags flags, int precision) {
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  o.flags(flags);
-  o.precision(precision);
-  o << x;
-  return o.str();
-}
-
-/// A finite double as Rust's `{:e}` prints it: the shortest digits that read back the
-/// same, in scientific notation with a bare exponent (`-3.53e-8`, `1e0`, `0e0`).
-std::string fmt_e(double x) {
-  std::string s;
-  for (int digits = 0; digits <= 17; ++digits) {
-    s = classic(x, std::ios_base::scientific, digits);
-    if (strtod_l(s.c_str(), nullptr, c_locale()) == x) break;
-  }
-  const std::size_t e = s.find('e');
-  if (e == std::string::npos) return s;  // inf, nan
-  std::string mant = s.substr(0, e);
-  if (mant.find('.') != std::string::npos) {
-    while (mant.back() == '0') mant.pop_back();
-    if (mant.back() == '.') mant.pop_back();
-  }
-  return mant + "e" + std::to_string(std::atoi(s.c_str() + e + 1));
-}
-
-/// C's `%g` (in the C locale), as the Rust importer's messages print a mass (docs/SPEC.md
-/// §6 rule 8).
-std::string fmt_g(double x) { return classic(x, std::ios_base::fmtflags{}, 6); }
-
-/// `%g`-free formatting of a double close to Rust's `{}` for the messages.
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(17);
-  o << x;
-  std::string s = o.str();
-  // Shortest representation that reads back the same.
-  for (int p = 1; p <= 17; ++p) {
-    std::ostringstream t;
-    t.precision(p);
-    t << x;
-    if (std::strtod(t.str().c_str(), nullptr) == x) return t.str();
-  }
-  return s;
-}
 
 /// XML's white space (space, tab, CR, LF): the only padding a number may have.
 bool xml_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
@@ -368,33 +326,31 @@ void check_physics(const std::string& at, const Inertial& in, InertiaCheck polic
   if (policy == InertiaCheck::strict) check_inertia(at, in.inertia);
 }
 
+/// How many link names a message lists (a document of 10 000 roots is named by its first
+/// few, and counted), as the Rust importer.
+constexpr std::size_t kListedNames = 8;
+
+/// "a", "b", "c": the first kListedNames names of `list`, then "and k more".
 std::string quoted_list(const std::vector<Link>& links, const std::vector<int>& list) {
   std::string s;
-  for (std::size_t k = 0; k < list.size(); ++k) {
+  for (std::size_t k = 0; k < list.size() && k < kListedNames; ++k) {
     if (k > 0) s += ", ";
     s += "\"" + quote(links[list[k]].name) + "\"";
   }
+  if (list.size() > kListedNames) s += " and " + std::to_string(list.size() - kListedNames) + " more";
   return s;
 }
 
+/// The motion of a joint at value q in its joint frame: e^{[S]q} of the joint's screw
+/// (S = (a, 0) for a revolute joint about the unit axis a, (0, a) for a prismatic one), by the
+/// library's one screw exponential (Eq. 3.88, detail/spatial.hpp).
 arma::mat44 motion(Kind kind, const arma::vec3& axis, double q) {
   if (q == 0.0 || !movable(kind)) return arma::mat44(arma::fill::eye);
-  if (kind == Kind::Prismatic) return transform(arma::mat33(arma::fill::eye), axis * q);
-  // Rodrigues (Eq. 3.51) about the unit axis.
-  arma::mat33 w = {{0, -axis(2), axis(1)}, {axis(2), 0, -axis(0)}, {-axis(1), axis(0), 0}};
-  arma::mat33 r = arma::mat33(arma::fill::eye) + std::sin(q) * w + (1 - std::cos(q)) * w * w;
-  return transform(r, arma::vec3(arma::fill::zeros));
-}
-
-arma::mat66 adjoint(const arma::mat44& t) {
-  const arma::mat33 r = t.submat(0, 0, 2, 2);
-  const arma::vec3 p = t.submat(0, 3, 2, 3);
-  const arma::mat33 ph = {{0, -p(2), p(1)}, {p(2), 0, -p(0)}, {-p(1), p(0), 0}};
-  arma::mat66 a(arma::fill::zeros);
-  a.submat(0, 0, 2, 2) = r;
-  a.submat(3, 3, 5, 5) = r;
-  a.submat(3, 0, 5, 2) = ph * r;
-  return a;
+  const detail::V3 a{axis(0), axis(1), axis(2)}, zero{0.0, 0.0, 0.0};
+  const detail::V6 s = kind == Kind::Prismatic ? detail::V6{zero, a} : detail::V6{a, zero};
+  arma::mat44 t;
+  detail::store44(detail::screw_exp(detail::screw_of(s), q), t.memptr());
+  return t;
 }
 
 /// The deepest element nesting a URDF document may have (`<robot>` is depth 1), the Rust
@@ -617,15 +573,15 @@ Robot import(const std::string& text, const UrdfOptions& options) {
       j.limit.has_effort = opt_number(l, "effort", j.limit.effort);
       j.limit.has_velocity = opt_number(l, "velocity", j.limit.velocity);
       if (j.limit.has_effort && j.limit.effort < 0)
-        fail(describe(j.node) + ": <limit> effort=" + num(j.limit.effort) + " is negative");
+        fail(describe(j.node) + ": <limit> effort=" + fmt_g(j.limit.effort) + " is negative");
       if (j.limit.has_velocity && j.limit.velocity < 0)
-        fail(describe(j.node) + ": <limit> velocity=" + num(j.limit.velocity) + " is negative");
+        fail(describe(j.node) + ": <limit> velocity=" + fmt_g(j.limit.velocity) + " is negative");
       if (needs) {
         if (!j.limit.has_effort) fail(describe(j.node) + ": <limit> has no effort");
         if (!j.limit.has_velocity) fail(describe(j.node) + ": <limit> has no velocity");
         if (j.limit.lower > j.limit.upper)
-          fail(describe(j.node) + ": <limit> lower=" + num(j.limit.lower) + " is above upper=" +
-               num(j.limit.upper));
+          fail(describe(j.node) + ": <limit> lower=" + fmt_g(j.limit.lower) + " is above upper=" +
+               fmt_g(j.limit.upper));
       }
     } else if (needs) {
       fail(describe(j.node) + ": a " + t + " joint needs <limit>");
@@ -804,7 +760,7 @@ Robot import(const std::string& text, const UrdfOptions& options) {
     robot.effort(i) = j.has_limit && j.limit.has_effort ? j.limit.effort : inf;
   }
   // Eq. 4.16.
-  robot.Blist = adjoint(inverse(robot.M)) * robot.Slist;
+  robot.Blist = Adjoint(inverse(robot.M)) * robot.Slist;
 
   std::vector<arma::mat44> body_frame(n), body_inv(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -1546,7 +1502,7 @@ void check(const Robot& r) {
       bad("Slist column " + std::to_string(i) + " is not a unit screw of a " +
           type_name(r.types[i]) + " joint (‖ω‖ = " + fmt_g(w) + ", ‖v‖ = " + fmt_g(v) + ")");
   }
-  const arma::mat want = arma::mat(adjoint(inverse(arma::mat44(r.M)))) * r.Slist;
+  const arma::mat want = Adjoint(inverse(arma::mat44(r.M))) * r.Slist;
   const double scale = std::max(largest(r.Blist), 1.0);
   double diff = 0.0;
   for (arma::uword k = 0; k < want.n_elem; ++k) {

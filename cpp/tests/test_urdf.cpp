@@ -49,7 +49,7 @@ const Malformed kMalformed[] = {
     {"limit_without_effort", "", "", "<limit> has no effort"},
     {"limit_without_velocity", "", "", "<limit> has no velocity"},
     {"link_without_name", "", "", "<link> (line 4): attribute name missing"},
-    {"lower_above_upper", "", "", "lower=1 is above upper=-1"},
+    {"lower_above_upper", "", "", "lower=1e+300 is above upper=-1e+300"},
     {"mimic_on_path", "", "", "<joint name=\"j2\"> (line 7): a mimic joint"},
     {"nan_mass", "", "", "value=\"nan\" is not a finite number"},
     {"nan_rpy", "", "", "rpy=\"0 NaN 0\": \"NaN\" is not a finite number"},

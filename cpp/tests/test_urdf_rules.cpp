@@ -519,3 +519,19 @@ TEST_CASE("RobotFromURDF quotes a long value of the document as its first 64 cha
         "RobotFromURDF: <child> (line 5): unknown link \"" + e64 +
             "...\" in <child> of <joint name=\"j\"> (line 5)");
 }
+
+TEST_CASE("RobotFromURDF names the first eight of many leaves and counts the rest", "[urdf]") {
+  std::string doc = "<robot name=\"r\"><link name=\"base\"/>";
+  for (int i = 0; i < 20; ++i) {
+    const std::string l = "l" + std::to_string(i);
+    doc += "<link name=\"" + l + "\"/><joint name=\"j" + std::to_string(i) +
+           "\" type=\"fixed\"><parent link=\"base\"/><child link=\"" + l + "\"/></joint>";
+  }
+  doc += "</robot>";
+  const std::string e = error_of(doc);
+  const std::string tail =
+      "has 20 leaves (\"l0\", \"l1\", \"l2\", \"l3\", \"l4\", \"l5\", \"l6\", \"l7\" and 12 more): "
+      "give the tip link";
+  REQUIRE(e.size() >= tail.size());
+  CHECK(e.substr(e.size() - tail.size()) == tail);
+}

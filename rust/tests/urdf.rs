@@ -113,7 +113,12 @@ const MALFORMED: &[(&str, Option<&str>, Option<&str>, &str)] = &[
         None,
         "<link> (line 4): attribute name missing",
     ),
-    ("lower_above_upper", None, None, "lower=1 is above upper=-1"),
+    (
+        "lower_above_upper",
+        None,
+        None,
+        "lower=1e+300 is above upper=-1e+300",
+    ),
     ("masses_overflow", None, None, "the robot is not finite"),
     (
         "mimic_on_path",

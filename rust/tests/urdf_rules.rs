@@ -696,3 +696,25 @@ fn the_inertia_check_is_scale_safe() {
     let opts = UrdfOptions::new().inertia(InertiaCheck::AsIs);
     assert!(Robot::from_urdf_with(&doc("1e308"), &opts).is_ok());
 }
+
+/// A message about many roots or leaves names the first eight and counts the rest, in
+/// both importers (the C++ test has the same document and message).
+#[test]
+fn many_leaves_are_named_by_the_first_eight() {
+    let mut doc = String::from("<robot name=\"r\"><link name=\"base\"/>");
+    for i in 0..20 {
+        doc += &format!(
+            "<link name=\"l{i}\"/><joint name=\"j{i}\" type=\"fixed\">\
+             <parent link=\"base\"/><child link=\"l{i}\"/></joint>"
+        );
+    }
+    doc += "</robot>";
+    let e = rejected(&doc);
+    assert!(
+        e.ends_with(
+            "has 20 leaves (\"l0\", \"l1\", \"l2\", \"l3\", \"l4\", \"l5\", \"l6\", \"l7\" and 12 more): \
+             give the tip link"
+        ),
+        "{e}"
+    );
+}

@@ -6,6 +6,7 @@
 #ifndef MODERN_ROBOTICS_DETAIL_CHECKS_HPP
 #define MODERN_ROBOTICS_DETAIL_CHECKS_HPP
 
+#include "detail/format.hpp"
 #include <armadillo>
 #include <cmath>
 #include <cstdio>
@@ -27,11 +28,7 @@ inline std::string shape(const arma::mat& m) { return shape_of(m); }
 
 /// A scalar as C's %g prints it ("-1", "0.5", "-1e-300", "nan"; SPEC §6 rule 8), as the
 /// crate's fmt_g does.
-inline std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
+inline std::string num(double x) { return fmt_g(x); }
 
 [[noreturn]] inline void fail_dim(const char* fn, const std::string& what) {
   throw dimension_mismatch(std::string(fn) + ": " + what);

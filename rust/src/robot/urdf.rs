@@ -601,7 +601,10 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
             let velocity = opt_number(doc, l, "velocity")?;
             for (what, v) in [("effort", effort), ("velocity", velocity)] {
                 if let Some(v) = v.filter(|v| *v < 0.0) {
-                    return Err(err(format!("{at}: <limit> {what}={v} is negative")));
+                    return Err(err(format!(
+                        "{at}: <limit> {what}={} is negative",
+                        fmt_g(v)
+                    )));
                 }
             }
             if matches!(kind, Kind::Revolute | Kind::Prismatic) {
@@ -615,7 +618,9 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
                 }
                 if lower > upper {
                     return Err(err(format!(
-                        "{at}: <limit> lower={lower} is above upper={upper}"
+                        "{at}: <limit> lower={} is above upper={}",
+                        fmt_g(lower),
+                        fmt_g(upper)
                     )));
                 }
             }
@@ -702,11 +707,22 @@ fn find_link(tree: &Tree<'_>, name: &str, role: &str) -> Result<usize> {
         .ok_or_else(|| err(format!("{role} link \"{}\" not found", quote(name))))
 }
 
+/// How many link names a message lists (a document of 10 000 roots is named by its first
+/// few, and counted).
+const LISTED_NAMES: usize = 8;
+
+/// `"a", "b", "c"`: the first [`LISTED_NAMES`] names of `list`, then `and k more`.
 fn names(tree: &Tree<'_>, list: &[usize]) -> String {
-    list.iter()
+    let mut s = list
+        .iter()
+        .take(LISTED_NAMES)
         .map(|&l| format!("\"{}\"", quote(tree.links[l].name)))
         .collect::<Vec<_>>()
-        .join(", ")
+        .join(", ");
+    if list.len() > LISTED_NAMES {
+        s += &format!(" and {} more", list.len() - LISTED_NAMES);
+    }
+    s
 }
 
 /// The motion of a joint at value `q`, in its joint frame: `e^{[S]q}` of the joint's screw
