@@ -516,8 +516,12 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
     }
     let name = root.attribute("name").unwrap_or("").to_owned();
 
-    let mut links: Vec<Link<'a>> = Vec::new();
-    let mut index = HashMap::new();
+    // The tables are sized once (no regrowth and rehashing of a table of 40 000 names as it
+    // fills): the load stays linear in the document, cache effects included.
+    let nl = children(root, "link").count();
+    let nj = children(root, "joint").count();
+    let mut links: Vec<Link<'a>> = Vec::with_capacity(nl);
+    let mut index = HashMap::with_capacity(nl);
     for node in children(root, "link") {
         let at = At { doc, node };
         let lname = node
@@ -541,8 +545,8 @@ fn parse<'a>(doc: &'a roxmltree::Document<'a>) -> Result<Tree<'a>> {
         return Err(err(format!("{}: no <link>", describe(doc, root))));
     }
 
-    let mut joints: Vec<Joint<'a>> = Vec::new();
-    let mut joint_index = HashMap::new();
+    let mut joints: Vec<Joint<'a>> = Vec::with_capacity(nj);
+    let mut joint_index = HashMap::with_capacity(nj);
     for node in children(root, "joint") {
         let at = At { doc, node };
         let jname = node
