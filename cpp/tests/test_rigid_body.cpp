@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "modern_robotics/rigid_body.hpp"
+#include "modern_robotics/trajectory.hpp"
 #include "mr_test_helpers.hpp"
 
 namespace {
@@ -229,6 +230,29 @@ TEST_CASE("ad: docstring example", "[rigid_body][ad]") {
                                {6, 0, -4, 3, 0, -1},
                                {-5, 4, 0, -2, 1, 0}}),
                     kTol);
+}
+
+TEST_CASE("MatrixExp6: a subnormal rotation whose v/‖ω‖ is finite but too large is finite",
+          "[rigid_body][MatrixExp6][edge]") {
+  // ‖ω‖ subnormal: v/‖ω‖ ≈ 1e308 is finite, but ω̂ × v̂ overflows; found by fuzz_diff in
+  // ScrewTrajectory. The near-prismatic form gives p = v to rounding.
+  const double wx = 1.151649555672673e-309, wz = 1.03515625e-311;
+  const arma::vec3 v{-0.0517578125, 0.02587890625, 0.20703125};
+  const arma::mat se3{{0, -wz, 0, v(0)}, {wz, 0, -wx, v(1)}, {0, wx, 0, v(2)}, {0, 0, 0, 0}};
+  const arma::mat got = mr::MatrixExp6(se3);
+  INFO("actual:\n" << mr_test::show(got));
+  REQUIRE(got.is_finite());
+  for (int i = 0; i < 3; ++i) CHECK(std::abs(got(i, 3) - v(i)) < 1e-15);
+  arma::mat a(4, 4, arma::fill::eye), b(4, 4, arma::fill::eye);
+  a(1, 2) = 2.2250738585072009e-308;
+  a(0, 3) = 1;
+  a(2, 3) = 1;
+  b(1, 0) = 1e-310;
+  b(0, 1) = -1e-310;
+  b(0, 3) = 0.5;
+  b(1, 3) = 0.25;
+  b(2, 3) = 3;
+  for (const arma::mat& x : mr::ScrewTrajectory(a, b, 1.0, 5, 5)) CHECK(x.is_finite());
 }
 
 TEST_CASE("MatrixExp6: ω tiny next to v (v/‖ω‖ overflows) is finite, as the reference",

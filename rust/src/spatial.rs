@@ -475,7 +475,7 @@ impl Screw {
         } else {
             (om / w, v / w)
         };
-        let near_prismatic = !finite3(&vh) && w.is_finite() && finite3(&v);
+        let near_prismatic = beyond_near_prismatic(&vh) && w.is_finite() && finite3(&v);
         Screw {
             om,
             n2: om.norm_squared(),
@@ -493,6 +493,18 @@ impl Screw {
         }
         exp_unit(&self.om, self.n2, &self.v, self.w * theta)
     }
+}
+
+/// Beyond this `|v/‖ω‖|` a screw is exponentiated in its near-prismatic form (`v` kept, Eq.
+/// 3.88 divided by `‖ω‖`); below it `ω̂ × v̂` and `ω̂ × (ω̂ × v̂)` stay under 8e306, far from
+/// overflow (`docs/SPEC.md` §6 rule 4).
+const NEAR_PRISMATIC_VHAT: f64 = 1e306;
+
+/// Is `v̂ = v/‖ω‖` beyond [`NEAR_PRISMATIC_VHAT`] (or NaN)?
+#[inline(always)]
+fn beyond_near_prismatic(vh: &Vector3<f64>) -> bool {
+    let m = amax(vh.as_slice());
+    m.is_nan() || m > NEAR_PRISMATIC_VHAT
 }
 
 /// `e^{[ξ]}` of a twist `ξ = (w, v)` of any magnitude (the angle folded in): with
@@ -521,7 +533,7 @@ pub(crate) fn exp_twist(w: &Vector3<f64>, v: &Vector3<f64>) -> Rp {
     } else {
         (w / theta, v / theta)
     };
-    if !finite3(&vh) && theta.is_finite() && finite3(v) {
+    if beyond_near_prismatic(&vh) && theta.is_finite() && finite3(v) {
         return exp_near_prismatic(&om, om.norm_squared(), v, theta, 1.0);
     }
     exp_unit(&om, om.norm_squared(), &vh, theta)

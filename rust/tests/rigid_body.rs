@@ -751,3 +751,37 @@ fn non_finite_input_propagates() {
     assert!(DistanceToSO3(&nan3).is_nan());
     assert!(!TestIfSE3(&nan4));
 }
+
+/// A screw whose `v/‖ω‖` is finite but so large that `ω̂ × v̂` overflows (‖ω‖ subnormal;
+/// found by fuzz_diff in ScrewTrajectory) is exponentiated in the near-prismatic form: a
+/// finite transform, `p = v` to rounding, never `∞·0`.
+#[test]
+fn matrix_exp6_of_a_subnormal_rotation_with_a_large_v_over_omega_is_finite() {
+    let (wx, wz) = (1.151649555672673e-309, 1.03515625e-311);
+    let v = [-0.0517578125, 0.02587890625, 0.20703125];
+    let se3 = Matrix4::new(
+        0.0, -wz, 0.0, v[0], //
+        wz, 0.0, -wx, v[1], //
+        0.0, wx, 0.0, v[2], //
+        0.0, 0.0, 0.0, 0.0,
+    );
+    let t = matrix_exp6(&se3);
+    assert!(t.iter().all(|x| x.is_finite()), "{t}");
+    for i in 0..3 {
+        assert!((t[(i, 3)] - v[i]).abs() < 1e-15, "{t}");
+    }
+    // And the trajectory the fuzzer found it in: every frame finite.
+    let mut a = Matrix4::identity();
+    a[(1, 2)] = f64::MIN_POSITIVE;
+    a[(0, 3)] = 1.0;
+    a[(2, 3)] = 1.0;
+    let mut b = Matrix4::identity();
+    b[(1, 0)] = 1e-310;
+    b[(0, 1)] = -1e-310;
+    b[(0, 3)] = 0.5;
+    b[(1, 3)] = 0.25;
+    b[(2, 3)] = 3.0;
+    for x in screw_trajectory(&a, &b, 1.0, 5, 5).unwrap() {
+        assert!(x.iter().all(|e| e.is_finite()), "{x}");
+    }
+}

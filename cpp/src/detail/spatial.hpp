@@ -268,6 +268,11 @@ inline bool finite3(const V3& p) {
 }
 
 /// Prepares S for screw_exp (‖ω‖ scale-safe, SPEC §6 rules 3 and 4).
+/// Beyond this |v/‖ω‖| a screw is exponentiated in its near-prismatic form (v kept, Eq. 3.88
+/// divided by ‖ω‖); below it ω̂ × v̂ and ω̂ × (ω̂ × v̂) stay under 8e306, far from overflow
+/// (SPEC §6 rule 4).
+constexpr double kNearPrismaticVHat = 1e306;
+
 inline Screw screw_of(const V6& s) {
   Screw a{s, {}, s.v, 1.0, false};
   const double w = norm3(s.w);
@@ -283,8 +288,11 @@ inline Screw screw_of(const V6& s) {
       a.w_hat = {s.w.x / w, s.w.y / w, s.w.z / w};
       a.v_hat = {s.v.x / w, s.v.y / w, s.v.z / w};
     }
-    if (!finite3(a.v_hat) && std::isfinite(w) && finite3(s.v)) {
-      // v/w overflows although S is finite: keep v (screw_exp divides Eq. 3.88 by w).
+    // v/w so large (beyond kNearPrismaticVHat) that it, or the products ω̂ × v̂ of Eq. 3.88,
+    // could overflow although S is finite: keep v (screw_exp divides Eq. 3.88 by w).
+    const auto small = [](double x) { return std::fabs(x) <= kNearPrismaticVHat; };
+    if (!(small(a.v_hat.x) && small(a.v_hat.y) && small(a.v_hat.z)) && std::isfinite(w) &&
+        finite3(s.v)) {
       a.v_hat = s.v;
       a.near_prismatic = true;
     }
