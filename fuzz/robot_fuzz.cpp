@@ -233,6 +233,9 @@ void urdf_mode(Src& in) {
   const uint8_t flags = in.u8();
   std::string base = (flags & 1) ? in.name() : "";
   std::string tip = (flags & 2) ? in.name() : "";
+  // The C++ API spells "the default link" as an empty name, the C ABI as NULL: an empty
+  // decoded name is the default in both (a link named "" is not addressable from C++).
+  const bool has_base = (flags & 1) && !base.empty(), has_tip = (flags & 2) && !tip.empty();
   const bool as_is = (flags & 4) != 0;
   const std::string text = in.rest();
 
@@ -242,15 +245,15 @@ void urdf_mode(Src& in) {
 #ifdef MR_INERTIA_AS_IS
   mr_urdf_options opts;
   check_status(mr_urdf_options_default(&opts), "mr_urdf_options_default");
-  opts.base = (flags & 1) ? base.c_str() : nullptr;
-  opts.tip = (flags & 2) ? tip.c_str() : nullptr;
+  opts.base = has_base ? base.c_str() : nullptr;
+  opts.tip = has_tip ? tip.c_str() : nullptr;
   opts.inertia = as_is ? MR_INERTIA_AS_IS : MR_INERTIA_STRICT;
   s = mr_robot_from_urdf_opts(text.c_str(), &opts, &robot);
   check_status(s, "mr_robot_from_urdf_opts");
 #else
   (void)as_is;
-  s = mr_robot_from_urdf(text.c_str(), (flags & 1) ? base.c_str() : nullptr,
-                         (flags & 2) ? tip.c_str() : nullptr, &robot);
+  s = mr_robot_from_urdf(text.c_str(), has_base ? base.c_str() : nullptr,
+                         has_tip ? tip.c_str() : nullptr, &robot);
   check_status(s, "mr_robot_from_urdf");
 #endif
   if (tracing()) std::fprintf(stderr, "urdf: %s %s\n", mr_status_str(s), s ? mr_last_error() : "");
