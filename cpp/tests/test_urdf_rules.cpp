@@ -535,3 +535,26 @@ TEST_CASE("RobotFromURDF names the first eight of many leaves and counts the res
   REQUIRE(e.size() >= tail.size());
   CHECK(e.substr(e.size() - tail.size()) == tail);
 }
+
+TEST_CASE("RobotFromURDF: the XML declaration as expat reads it, as the Rust importer",
+          "[urdf]") {
+  const std::string body =
+      "\n<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"fixed\">"
+      "<parent link=\"a\"/><child link=\"b\"/></joint></robot>";
+  for (const char* ok : {"<?xml version=\"1.0\"?>", "<?xml version='1.0' encoding='UTF-8'?>",
+                         "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"yes\" ?>",
+                         "<?xml version = \"1.0\" standalone='no'?>", "<?xml version=\"2.0\"?>"}) {
+    INFO(ok);
+    CHECK_NOTHROW(mr::RobotFromURDF(ok + body));
+  }
+  for (const char* bad :
+       {"<?xml version=\",.0\"?>", "<?xml version=\"1:0\"?>", "<?xml?>", "<?xml encoding=\"UTF-8\"?>",
+        "<?xml version=\"1.0\" standalone=\"maybe\"?>",
+        "<?xml version=\"1.0\" standalone=\"yes\" encoding=\"UTF-8\"?>",
+        "<?xml version=\"1.0\" encoding=\"-x\"?>", "<?xml version=\"1.0\"encoding=\"UTF-8\"?>",
+        "<?xml version=\"1.0\" foo=\"x\"?>", "<?xml version=\"1.0'?>"}) {
+    INFO(bad);
+    CHECK(error_of(bad + body) ==
+          "RobotFromURDF: not XML (line 1): XML declaration not well-formed");
+  }
+}

@@ -718,3 +718,41 @@ fn many_leaves_are_named_by_the_first_eight() {
         "{e}"
     );
 }
+
+/// The XML declaration is read as expat reads it (the C++ importer's checker; the C++ test
+/// has the same lists): version, then optionally encoding and standalone, in that order.
+#[test]
+fn the_xml_declaration_is_read_as_expat_reads_it() {
+    let body = "\n<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>\
+                <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>\
+                </joint></robot>";
+    for ok in [
+        "<?xml version=\"1.0\"?>",
+        "<?xml version='1.0' encoding='UTF-8'?>",
+        "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"yes\" ?>",
+        "<?xml version = \"1.0\" standalone='no'?>",
+        "<?xml version=\"2.0\"?>",
+    ] {
+        let doc = format!("{ok}{body}");
+        assert!(Robot::from_urdf(&doc, None, None).is_ok(), "{ok}");
+    }
+    for bad in [
+        "<?xml version=\",.0\"?>",
+        "<?xml version=\"1:0\"?>",
+        "<?xml?>",
+        "<?xml encoding=\"UTF-8\"?>",
+        "<?xml version=\"1.0\" standalone=\"maybe\"?>",
+        "<?xml version=\"1.0\" standalone=\"yes\" encoding=\"UTF-8\"?>",
+        "<?xml version=\"1.0\" encoding=\"-x\"?>",
+        "<?xml version=\"1.0\"encoding=\"UTF-8\"?>",
+        "<?xml version=\"1.0\" foo=\"x\"?>",
+        "<?xml version=\"1.0'?>",
+    ] {
+        let doc = format!("{bad}{body}");
+        assert_eq!(
+            rejected(&doc),
+            "RobotFromURDF: not XML (line 1): XML declaration not well-formed",
+            "{bad}"
+        );
+    }
+}

@@ -742,6 +742,67 @@ fn motion(kind: Kind, axis: &Vector3<f64>, q: f64) -> Matrix4<f64> {
     Screw::of(s.as_flattened()).exp(q).matrix()
 }
 
+/// Whether `d` (what follows `<?xml` up to `?>`) is an XML declaration as expat reads one
+/// (the C++ importer's checker, so both importers accept the same documents):
+/// `S version Eq Value`, then optionally `S encoding Eq EncName` and
+/// `S standalone Eq ('yes' | 'no')`, in that order, each value in matching quotes, then
+/// optional white space (`Eq ::= S? '=' S?`, `EncName ::= [A-Za-z] ([A-Za-z0-9._] | '-')*`);
+/// expat takes any version made of `[A-Za-z0-9._-]` (XML 1.0 wants `1.` and digits).
+fn is_xml_declaration(d: &[u8]) -> bool {
+    let ws = |c: u8| matches!(c, b' ' | b'\t' | b'\r' | b'\n');
+    let skip_ws = |i: &mut usize| {
+        while *i < d.len() && ws(d[*i]) {
+            *i += 1;
+        }
+    };
+    // ` name = "value"` at `i`: the value, and `i` past it; None (and `i` unchanged) if the
+    // text there is not that pseudo-attribute.
+    let attr = |i: &mut usize, name: &[u8]| -> Option<&[u8]> {
+        let mut k = *i;
+        let s0 = k;
+        skip_ws(&mut k);
+        if k == s0 || !d[k..].starts_with(name) {
+            return None;
+        }
+        k += name.len();
+        skip_ws(&mut k);
+        if d.get(k) != Some(&b'=') {
+            return None;
+        }
+        k += 1;
+        skip_ws(&mut k);
+        let q = *d.get(k).filter(|&&c| c == b'"' || c == b'\'')?;
+        let v0 = k + 1;
+        let len = d[v0..].iter().position(|&c| c == q)?;
+        *i = v0 + len + 1;
+        Some(&d[v0..v0 + len])
+    };
+    let mut i = 0;
+    let version_ok = |v: &[u8]| {
+        v.iter()
+            .all(|&c| c.is_ascii_alphanumeric() || matches!(c, b'.' | b'_' | b'-'))
+    };
+    match attr(&mut i, b"version") {
+        Some(v) if version_ok(v) => {}
+        _ => return false,
+    }
+    if let Some(e) = attr(&mut i, b"encoding") {
+        let ok = e.first().is_some_and(u8::is_ascii_alphabetic)
+            && e.iter()
+                .all(|&c| c.is_ascii_alphanumeric() || matches!(c, b'.' | b'_' | b'-'));
+        if !ok {
+            return false;
+        }
+    }
+    if let Some(sd) = attr(&mut i, b"standalone") {
+        if sd != b"yes" && sd != b"no" {
+            return false;
+        }
+    }
+    skip_ws(&mut i);
+    i == d.len()
+}
+
 /// Whether `name` (UTF-8 bytes) is an XML name: a letter, `_` or `:` first, then letters,
 /// digits, `.`, `-`, `_`, `:`; every non-ASCII character is taken as a letter (XML 1.0's
 /// name ranges cover nearly all of them).
@@ -811,7 +872,18 @@ fn check_depth(text: &str) -> Result<()> {
                     "not XML (line {line}): a processing instruction's target must be a name"
                 )));
             }
-            find(start + 2, b"?>").map(|e| e + 2)
+            let close = find(start + 2, b"?>");
+            if start == 0 && target == b"xml" {
+                // The XML declaration: roxmltree reads any, expat (the C++ importer's
+                // checker) only its grammar.
+                let body = &b[5..close.unwrap_or(b.len())];
+                if !is_xml_declaration(body) {
+                    return Err(err(
+                        "not XML (line 1): XML declaration not well-formed".to_string()
+                    ));
+                }
+            }
+            close.map(|e| e + 2)
         } else if rest.starts_with(b"<!") {
             // Outside comments, CDATA, processing instructions and attribute values (all
             // skipped whole), `<!` opens a document type declaration (or a declaration that
