@@ -14,7 +14,7 @@
 
 use core::mem::MaybeUninit;
 
-use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
+use nalgebra::{Cholesky, DMatrix, DMatrixViewMut, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::error::{Error, Result};
 use crate::spatial::{ad_mul, ad_tr_mul, amax_lanes, join, Inertia, Rp, Screw};
@@ -344,6 +344,30 @@ pub(crate) fn jacobian_body<A: ExpAxes + ?Sized>(
     u
 }
 
+/// Turns the space Jacobian in `js` (6n numbers, from [`jacobian_space`]) into its time
+/// derivative in place: `J̇ᵢ = [ad_{Vᵢ₋₁}] Jᵢ`, `Vᵢ₋₁ = Σ_{k<i} Jₖθ̇ₖ` (`docs/SPEC.md` §10).
+pub(crate) fn space_jacobian_dot(js: &mut [f64], dtheta: &[f64]) {
+    let mut v = Vector6::zeros();
+    for (i, &qd) in dtheta.iter().enumerate() {
+        let col = &mut js[6 * i..6 * i + 6];
+        let j = Vector6::from_column_slice(col);
+        col.copy_from_slice(ad_mul(&v, &j).as_slice());
+        v += j * qd;
+    }
+}
+
+/// Turns the body Jacobian in `jb` (from [`jacobian_body`]) into its time derivative in
+/// place: `J̇_{b,i} = −[ad_{Uᵢ}] J_{b,i}`, `Uᵢ = Σ_{k>i} J_{b,k}θ̇ₖ` (`docs/SPEC.md` §10).
+pub(crate) fn body_jacobian_dot(jb: &mut [f64], dtheta: &[f64]) {
+    let mut u = Vector6::zeros();
+    for (i, &qd) in dtheta.iter().enumerate().rev() {
+        let col = &mut jb[6 * i..6 * i + 6];
+        let j = Vector6::from_column_slice(col);
+        col.copy_from_slice((-ad_mul(&u, &j)).as_slice());
+        u += j * qd;
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // The chain of the dynamics.
 // ---------------------------------------------------------------------------------------
@@ -651,6 +675,206 @@ impl<J: AsRef<[Joint]>> Chain<J> {
             *q = qdd;
             vd += j.a.s * qdd;
         }
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The derivatives of the dynamics (docs/SPEC.md §10).
+// ---------------------------------------------------------------------------------------
+
+/// The scratch of [`Chain::rnea_derivatives`] for n joints: four 6-vectors per pair
+/// (link i, joint k ≤ i) — `∂Vᵢ/∂θₖ`, `∂Vᵢ/∂θ̇ₖ`, `∂V̇ᵢ/∂θₖ`, `∂V̇ᵢ/∂θ̇ₖ` — then per link `Vᵢ`
+/// and `𝒢ᵢVᵢ`, then the 2n running wrench derivatives. `None` when the count overflows.
+pub(crate) fn derivative_scratch_len(n: usize) -> Option<usize> {
+    let pairs = n.checked_mul(n.checked_add(1)?)? / 2;
+    pairs.checked_mul(4)?.checked_add(n.checked_mul(4)?)
+}
+
+/// A zeroed vector of `len` 6-vectors, reserved fallibly ([`Error::InvalidArgument`] naming
+/// `function` when it cannot be allocated).
+pub(crate) fn alloc_vectors(function: &'static str, n: usize) -> Result<Vec<Vector6<f64>>> {
+    let mut v = Vec::new();
+    match derivative_scratch_len(n) {
+        Some(len) if v.try_reserve_exact(len).is_ok() => {
+            v.resize(len, ZERO6);
+            Ok(v)
+        }
+        _ => Err(Error::invalid(
+            function,
+            format!("the derivatives' workspace for {n} joints is too large to allocate"),
+        )),
+    }
+}
+
+impl<J: AsRef<[Joint]>> Chain<J> {
+    /// The partial derivatives of the RNEA's τ (Eqs. 8.50–8.54) with respect to θ and θ̇,
+    /// into `dq` and `dqd` (n² numbers each, column-major, entry (i, k) = `∂τᵢ/∂θₖ`,
+    /// `∂τᵢ/∂θ̇ₖ`); `scratch` holds [`derivative_scratch_len`]`(n)` vectors.
+    ///
+    /// Forward, for k ≤ i (zero for k > i), differentiating Eqs. 8.50–8.51 term by term with
+    /// `∂([Ad_{T_{i,i−1}}]X)/∂θᵢ = [ad_{[Ad_{T_{i,i−1}}]X}]Aᵢ`:
+    /// `∂Vᵢ/∂θₖ = Ad ∂V_{i−1}/∂θₖ` (k < i), `[ad_{Wᵢ}]Aᵢ` (k = i, `Wᵢ = Ad V_{i−1}`);
+    /// `∂Vᵢ/∂θ̇ₖ = Ad ∂V_{i−1}/∂θ̇ₖ` (k < i), `Aᵢ` (k = i);
+    /// `∂V̇ᵢ/∂x = Ad ∂V̇_{i−1}/∂x + [ad_{∂Vᵢ/∂x}]Aᵢθ̇ᵢ`, plus `[ad_{Ad V̇_{i−1}}]Aᵢ` for
+    /// x = θᵢ and `[ad_{Vᵢ}]Aᵢ` for x = θ̇ᵢ.
+    /// Backward, from `∂F_{n+1} = 0`: `∂Fᵢ/∂x = Adᵀ ∂F_{i+1}/∂x + 𝒢ᵢ∂V̇ᵢ/∂x
+    /// − [ad_{∂Vᵢ/∂x}]ᵀ𝒢ᵢVᵢ − [ad_{Vᵢ}]ᵀ𝒢ᵢ∂Vᵢ/∂x`, plus `−Adᵀ[ad_{A_{i+1}}]ᵀF_{i+1}` for
+    /// x = θ_{i+1}; `∂τᵢ/∂x = Aᵢᵀ ∂Fᵢ/∂x`. O(n²).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn rnea_derivatives(
+        &self,
+        work: &mut [Work],
+        scratch: &mut [Vector6<f64>],
+        theta: &[f64],
+        dtheta: &[f64],
+        ddtheta: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dq: &mut [f64],
+        dqd: &mut [f64],
+    ) {
+        let joints = self.joints.as_ref();
+        let n = joints.len();
+        if n == 0 {
+            return;
+        }
+        let npairs = n * (n + 1) / 2;
+        let (pairs, rest) = scratch.split_at_mut(4 * npairs);
+        let (lv, rest) = rest.split_at_mut(n);
+        let (lh, rest) = rest.split_at_mut(n);
+        let (dfq, rest) = rest.split_at_mut(n);
+        let dfd = &mut rest[..n];
+        // Forward pass: the RNEA's twists and accelerations with their derivatives.
+        let mut v = ZERO6;
+        let mut vd = join(&Vector3::zeros(), &(-g));
+        for (i, (j, w)) in joints.iter().zip(work.iter_mut()).enumerate() {
+            let t = Self::joint_transform(j, theta[i]);
+            w.t = t;
+            let a = j.a.s;
+            let qd = dtheta[i];
+            let wv = t.inv_ad(&v);
+            let wa = t.inv_ad(&vd);
+            v = wv + a * qd;
+            let adva = ad_mul(&v, &a);
+            vd = wa + adva * qd + a * ddtheta[i];
+            let h = j.g.mul(&v);
+            lv[i] = v;
+            lh[i] = h;
+            w.pa = j.g.mul(&vd) - ad_tr_mul(&v, &h);
+            let row = 4 * (i * (i + 1) / 2);
+            if i > 0 {
+                let prev = 4 * ((i - 1) * i / 2);
+                for k in 0..i {
+                    let (p, q) = (prev + 4 * k, row + 4 * k);
+                    let dvq = t.inv_ad(&pairs[p]);
+                    let dvd = t.inv_ad(&pairs[p + 1]);
+                    pairs[q + 2] = t.inv_ad(&pairs[p + 2]) + ad_mul(&dvq, &a) * qd;
+                    pairs[q + 3] = t.inv_ad(&pairs[p + 3]) + ad_mul(&dvd, &a) * qd;
+                    pairs[q] = dvq;
+                    pairs[q + 1] = dvd;
+                }
+            }
+            let q = row + 4 * i;
+            let dvq = ad_mul(&wv, &a);
+            pairs[q] = dvq;
+            pairs[q + 1] = a;
+            pairs[q + 2] = ad_mul(&wa, &a) + ad_mul(&dvq, &a) * qd;
+            pairs[q + 3] = adva;
+        }
+        // Backward pass: the wrenches and their derivatives, F_{n+1} = F_tip.
+        dfq.fill(ZERO6);
+        dfd.fill(ZERO6);
+        let mut f = self.tip.inv_ad_tr(ftip);
+        for i in (0..n).rev() {
+            if i + 1 < n {
+                let t1 = work[i + 1].t;
+                for x in dfq.iter_mut().chain(dfd.iter_mut()) {
+                    *x = t1.inv_ad_tr(x);
+                }
+                dfq[i + 1] -= t1.inv_ad_tr(&ad_tr_mul(&joints[i + 1].a.s, &f));
+                f = t1.inv_ad_tr(&f);
+            }
+            f += work[i].pa;
+            let (gi, vi, hi) = (&joints[i].g, lv[i], lh[i]);
+            let row = 4 * (i * (i + 1) / 2);
+            for k in 0..=i {
+                let p = &pairs[row + 4 * k..row + 4 * k + 4];
+                dfq[k] += gi.mul(&p[2]) - ad_tr_mul(&p[0], &hi) - ad_tr_mul(&vi, &gi.mul(&p[0]));
+                dfd[k] += gi.mul(&p[3]) - ad_tr_mul(&p[1], &hi) - ad_tr_mul(&vi, &gi.mul(&p[1]));
+            }
+            let a = &joints[i].a.s;
+            for k in 0..n {
+                dq[i + n * k] = a.dot(&dfq[k]);
+                dqd[i + n * k] = a.dot(&dfd[k]);
+            }
+        }
+    }
+
+    /// The partial derivatives of the ABA's θ̈ = FD(θ, θ̇, τ) into `dq`, `dqd` (n² each,
+    /// entry (i, k) = `∂θ̈ᵢ/∂θₖ`, `∂θ̈ᵢ/∂θ̇ₖ`) and `minv` (`∂θ̈/∂τ = M(θ)⁻¹`, exactly
+    /// symmetric), differentiating `M(θ)θ̈ + h(θ, θ̇) = τ`: `∂θ̈/∂x = −M⁻¹ ∂τ/∂x` with `∂τ/∂x`
+    /// the RNEA's derivatives at θ̈ = FD(θ, θ̇, τ) ([`Chain::rnea_derivatives`]), `M` by the
+    /// CRBA and its Cholesky factor. The ABA runs first, so a mass matrix that is not
+    /// positive definite fails with ForwardDynamics's [`Error::Singular`] (naming
+    /// `function`). `qdd` receives θ̈ (n numbers); `m` is n² numbers of scratch.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn aba_derivatives(
+        &self,
+        function: &'static str,
+        work: &mut [Work],
+        scratch: &mut [Vector6<f64>],
+        m: &mut Vec<f64>,
+        qdd: &mut [f64],
+        theta: &[f64],
+        dtheta: &[f64],
+        tau: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dq: &mut [f64],
+        dqd: &mut [f64],
+        minv: &mut [f64],
+    ) -> Result<()> {
+        let n = self.joints.as_ref().len();
+        self.aba(function, work, theta, dtheta, tau, g, ftip, qdd)?;
+        if n == 0 {
+            return Ok(());
+        }
+        self.rnea_derivatives(work, scratch, theta, dtheta, qdd, g, ftip, dq, dqd);
+        m.resize(n * n, 0.0);
+        self.crba(work, theta, m);
+        if !crate::spatial::all_finite(m) {
+            // A non-finite θ propagates (docs/SPEC.md §3 rule 11) instead of failing.
+            for x in dq.iter_mut().chain(dqd.iter_mut()).chain(minv.iter_mut()) {
+                *x = f64::NAN;
+            }
+            return Ok(());
+        }
+        let mm = DMatrix::from_vec(n, n, core::mem::take(m));
+        let Some(ch) = Cholesky::new(mm) else {
+            return Err(Error::singular(
+                function,
+                "the mass matrix is not positive definite (its Cholesky factorisation fails)",
+            ));
+        };
+        for out in [&mut *dq, &mut *dqd] {
+            let mut x = DMatrixViewMut::from_slice(out, n, n);
+            ch.solve_mut(&mut x);
+            x.neg_mut();
+        }
+        minv.fill(0.0);
+        for i in 0..n {
+            minv[i + n * i] = 1.0;
+        }
+        ch.solve_mut(&mut DMatrixViewMut::from_slice(minv, n, n));
+        for i in 0..n {
+            for k in 0..i {
+                let s = 0.5 * (minv[i + n * k] + minv[k + n * i]);
+                minv[i + n * k] = s;
+                minv[k + n * i] = s;
+            }
+        }
+        *m = ch.unpack().data.into();
         Ok(())
     }
 }

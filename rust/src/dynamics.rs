@@ -38,7 +38,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Vector3, Vector6};
 
-use crate::chain::{with_chain, Chain, Work};
+use crate::chain::{alloc_vectors, with_chain, Chain, Work};
 use crate::checks::{
     alloc_matrix, check_dt, check_lists, check_mat, check_screw_list, check_vec, SLIST_COLUMNS,
 };
@@ -452,6 +452,278 @@ pub fn euler_step(
     Ok((thetalist + dthetalist * dt, dthetalist + ddthetalist * dt))
 }
 
+/// The partial derivatives of [`inverse_dynamics`] (`InverseDynamicsDerivatives`):
+/// `(∂τ/∂θ, ∂τ/∂θ̇)`, each n×n with entry (i, k) = `∂τᵢ/∂θₖ` (resp. `∂τᵢ/∂θ̇ₖ`), at the
+/// given state, gravity and tip wrench. (`∂τ/∂θ̈` is [`mass_matrix`]; `∂τ/∂F_tip` is the
+/// transpose of the body Jacobian of frame {n+1}.)
+///
+/// Analytic and recursive, O(n²): the RNEA's forward iterations (Eqs. 8.50–8.51) carry the
+/// derivatives of every link twist `Vᵢ` and acceleration `V̇ᵢ` with respect to the joints
+/// inboard of it, using `∂T_{i,i−1}/∂θᵢ = −[Aᵢ]T_{i,i−1}`, so that
+/// `∂([Ad_{T_{i,i−1}}]X)/∂θᵢ = −[ad_{Aᵢ}][Ad_{T_{i,i−1}}]X`; the backward iterations
+/// (Eqs. 8.52–8.54) carry the derivatives of the wrenches `Fᵢ`. The derivation is written
+/// out in `docs/SPEC.md` §10. No finite differences.
+///
+/// # Errors
+/// The errors of [`inverse_dynamics`], and [`Error::InvalidArgument`] when the outputs or
+/// the O(n²) workspace cannot be allocated.
+///
+/// # Example
+/// ```
+/// use modern_robotics::dynamics::{inverse_dynamics, inverse_dynamics_derivatives};
+/// use nalgebra::{DVector, Vector3, Vector6};
+///
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
+/// let th = DVector::from_vec(vec![0.1, 0.1, 0.1]);
+/// let dth = DVector::from_vec(vec![0.1, 0.2, 0.3]);
+/// let ddth = DVector::from_vec(vec![2.0, 1.5, 1.0]);
+/// let (g, ftip) = (Vector3::new(0.0, 0.0, -9.8), Vector6::repeat(1.0));
+/// let (dtau_dtheta, _dtau_ddtheta) =
+///     inverse_dynamics_derivatives(&th, &dth, &ddth, &g, &ftip, &mlist, &glist, &slist)?;
+/// // Column 2 against a central difference of InverseDynamics in θ₂.
+/// let h = 1e-6;
+/// let tau = |d: f64| {
+///     let mut t = th.clone();
+///     t[1] += d;
+///     inverse_dynamics(&t, &dth, &ddth, &g, &ftip, &mlist, &glist, &slist).unwrap()
+/// };
+/// let fd = (tau(h) - tau(-h)) / (2.0 * h);
+/// assert!((dtau_dtheta.column(1) - fd).amax() < 1e-6);
+/// # Ok::<(), modern_robotics::Error>(())
+/// ```
+#[doc(alias = "InverseDynamicsDerivatives")]
+#[allow(clippy::too_many_arguments)]
+pub fn inverse_dynamics_derivatives(
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    ddthetalist: &DVector<f64>,
+    g: &Vector3<f64>,
+    ftip: &Vector6<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+    const F: &str = "InverseDynamicsDerivatives";
+    let n = check_screw_list(F, "Slist", slist)?;
+    check_vec(F, "thetalist", thetalist, n, SLIST_COLUMNS)?;
+    check_vec(F, "dthetalist", dthetalist, n, SLIST_COLUMNS)?;
+    check_vec(F, "ddthetalist", ddthetalist, n, SLIST_COLUMNS)?;
+    check_lists(F, "Mlist", mlist, "Glist", glist, n)?;
+    let mut dq = alloc_matrix(F, "dtau_dtheta", n, n)?;
+    let mut dqd = alloc_matrix(F, "dtau_ddtheta", n, n)?;
+    let mut scratch = alloc_vectors(F, n)?;
+    with_chain(mlist, glist, slist.as_slice(), |chain, work| {
+        chain.rnea_derivatives(
+            work,
+            &mut scratch,
+            thetalist.as_slice(),
+            dthetalist.as_slice(),
+            ddthetalist.as_slice(),
+            g,
+            ftip,
+            dq.as_mut_slice(),
+            dqd.as_mut_slice(),
+        )
+    });
+    Ok((dq, dqd))
+}
+
+/// The partial derivatives of [`forward_dynamics`] (`ForwardDynamicsDerivatives`):
+/// `(∂θ̈/∂θ, ∂θ̈/∂θ̇, ∂θ̈/∂τ)`, each n×n, with `∂θ̈/∂τ = M(θ)⁻¹` (exactly symmetric).
+///
+/// Differentiating `M(θ)θ̈ + h(θ, θ̇) + Jᵀ(θ)F_tip = τ` (Eq. 8.1) at θ̈ = FD(θ, θ̇, τ):
+/// `∂θ̈/∂θ = −M⁻¹ ∂τ/∂θ` and `∂θ̈/∂θ̇ = −M⁻¹ ∂τ/∂θ̇`, with `∂τ/∂·` from
+/// [`inverse_dynamics_derivatives`] evaluated at that θ̈, M by the composite-rigid-body
+/// algorithm and its Cholesky factor (`docs/SPEC.md` §10). θ̈ comes from the
+/// articulated-body algorithm of [`forward_dynamics`], so the singular-inertia rule is its
+/// rule (§6 rule 1). Non-finite inputs propagate.
+///
+/// # Errors
+/// The errors of [`forward_dynamics`] ([`Error::Singular`] when the mass matrix is not
+/// positive definite), and [`Error::InvalidArgument`] when the outputs or the workspace
+/// cannot be allocated.
+///
+/// # Example
+/// ```
+/// use modern_robotics::dynamics::{forward_dynamics_derivatives, mass_matrix};
+/// use nalgebra::{DMatrix, DVector, Vector3, Vector6};
+///
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
+/// let th = DVector::from_vec(vec![0.1, 0.1, 0.1]);
+/// let dth = DVector::from_vec(vec![0.1, 0.2, 0.3]);
+/// let tau = DVector::from_vec(vec![0.5, 0.6, 0.7]);
+/// let (g, ftip) = (Vector3::new(0.0, 0.0, -9.8), Vector6::repeat(1.0));
+/// let (_dq, _dqd, minv) =
+///     forward_dynamics_derivatives(&th, &dth, &tau, &g, &ftip, &mlist, &glist, &slist)?;
+/// // ∂θ̈/∂τ is the inverse of the mass matrix.
+/// let m = mass_matrix(&th, &mlist, &glist, &slist)?;
+/// assert!((minv * m - DMatrix::<f64>::identity(3, 3)).amax() < 1e-12);
+/// # Ok::<(), modern_robotics::Error>(())
+/// ```
+#[doc(alias = "ForwardDynamicsDerivatives")]
+#[allow(clippy::too_many_arguments)]
+pub fn forward_dynamics_derivatives(
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    taulist: &DVector<f64>,
+    g: &Vector3<f64>,
+    ftip: &Vector6<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>)> {
+    const F: &str = "ForwardDynamicsDerivatives";
+    let n = check_forward_dynamics(F, thetalist, dthetalist, taulist, mlist, glist, slist)?;
+    fd_derivatives(
+        F, thetalist, dthetalist, taulist, g, ftip, mlist, glist, slist, n,
+    )
+}
+
+/// The shape checks of ForwardDynamics under another function's name; returns n.
+fn check_forward_dynamics(
+    function: &'static str,
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    taulist: &DVector<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &DMatrix<f64>,
+) -> Result<usize> {
+    let n = check_screw_list(function, "Slist", slist)?;
+    check_vec(function, "thetalist", thetalist, n, SLIST_COLUMNS)?;
+    check_vec(function, "dthetalist", dthetalist, n, SLIST_COLUMNS)?;
+    check_vec(function, "taulist", taulist, n, SLIST_COLUMNS)?;
+    check_lists(function, "Mlist", mlist, "Glist", glist, n)?;
+    Ok(n)
+}
+
+/// [`forward_dynamics_derivatives`] on checked arguments.
+#[allow(clippy::too_many_arguments)]
+fn fd_derivatives(
+    function: &'static str,
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    taulist: &DVector<f64>,
+    g: &Vector3<f64>,
+    ftip: &Vector6<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &DMatrix<f64>,
+    n: usize,
+) -> Result<(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>)> {
+    let mut dq = alloc_matrix(function, "dddtheta_dtheta", n, n)?;
+    let mut dqd = alloc_matrix(function, "dddtheta_ddtheta", n, n)?;
+    let mut minv = alloc_matrix(function, "dddtheta_dtau", n, n)?;
+    let mut scratch = alloc_vectors(function, n)?;
+    let mut m = Vec::new();
+    let mut qdd = vec![0.0; n];
+    with_chain(mlist, glist, slist.as_slice(), |chain, work| {
+        chain.aba_derivatives(
+            function,
+            work,
+            &mut scratch,
+            &mut m,
+            &mut qdd,
+            thetalist.as_slice(),
+            dthetalist.as_slice(),
+            taulist.as_slice(),
+            g,
+            ftip,
+            dq.as_mut_slice(),
+            dqd.as_mut_slice(),
+            minv.as_mut_slice(),
+        )
+    })?;
+    Ok((dq, dqd, minv))
+}
+
+/// The linearisation of one explicit Euler step of the forward dynamics
+/// (`EulerStepDerivatives`), what iLQR/DDP and linear MPC take: for the state `x = (θ, θ̇)`
+/// and the step `x⁺ = (θ + Δt·θ̇, θ̇ + Δt·FD(θ, θ̇, τ))` (`EulerStep` of `ForwardDynamics`, one
+/// step of [`forward_dynamics_trajectory`] with `intRes = 1`), returns `(A, B)` with
+/// `A = ∂x⁺/∂x` (2n×2n) and `B = ∂x⁺/∂τ` (2n×n):
+/// `A = [I, Δt·I; Δt·∂θ̈/∂θ, I + Δt·∂θ̈/∂θ̇]`, `B = [0; Δt·M⁻¹]`, from
+/// [`forward_dynamics_derivatives`].
+///
+/// # Errors
+/// The errors of [`forward_dynamics_derivatives`], then [`Error::InvalidArgument`] when
+/// `dt` is not > 0 (NaN included), as [`euler_step`].
+///
+/// # Example
+/// ```
+/// use modern_robotics::dynamics::euler_step_derivatives;
+/// use nalgebra::{DVector, Vector3, Vector6};
+///
+/// # let (mlist, glist, slist) = modern_robotics::doc_robot::three_link();
+/// let th = DVector::from_vec(vec![0.1, 0.1, 0.1]);
+/// let dth = DVector::from_vec(vec![0.1, 0.2, 0.3]);
+/// let tau = DVector::from_vec(vec![0.5, 0.6, 0.7]);
+/// let (g, ftip) = (Vector3::new(0.0, 0.0, -9.8), Vector6::zeros());
+/// let (a, b) = euler_step_derivatives(&th, &dth, &tau, &g, &ftip, &mlist, &glist, &slist, 0.01)?;
+/// assert_eq!((a.shape(), b.shape()), ((6, 6), (6, 3)));
+/// assert_eq!(a[(0, 3)], 0.01); // ∂θ₁⁺/∂θ̇₁ = Δt
+/// # Ok::<(), modern_robotics::Error>(())
+/// ```
+#[doc(alias = "EulerStepDerivatives")]
+#[allow(clippy::too_many_arguments)]
+pub fn euler_step_derivatives(
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    taulist: &DVector<f64>,
+    g: &Vector3<f64>,
+    ftip: &Vector6<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &DMatrix<f64>,
+    dt: f64,
+) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+    const F: &str = "EulerStepDerivatives";
+    let n = check_forward_dynamics(F, thetalist, dthetalist, taulist, mlist, glist, slist)?;
+    check_dt(F, dt)?;
+    let two_n = n.saturating_mul(2);
+    let mut a = alloc_matrix(F, "A", two_n, two_n)?;
+    let mut b = alloc_matrix(F, "B", two_n, n)?;
+    let (dq, dqd, minv) = fd_derivatives(
+        F, thetalist, dthetalist, taulist, g, ftip, mlist, glist, slist, n,
+    )?;
+    step_blocks(
+        n,
+        dt,
+        dq.as_slice(),
+        dqd.as_slice(),
+        minv.as_slice(),
+        a.as_mut_slice(),
+        b.as_mut_slice(),
+    );
+    Ok((a, b))
+}
+
+/// The blocks of [`euler_step_derivatives`]'s `A` (2n×2n) and `B` (2n×n), column-major,
+/// from `∂θ̈/∂θ`, `∂θ̈/∂θ̇` and `M⁻¹` (n² each).
+pub(crate) fn step_blocks(
+    n: usize,
+    dt: f64,
+    dq: &[f64],
+    dqd: &[f64],
+    minv: &[f64],
+    a: &mut [f64],
+    b: &mut [f64],
+) {
+    let m = 2 * n;
+    a.fill(0.0);
+    b.fill(0.0);
+    for k in 0..n {
+        a[k + m * k] = 1.0;
+        a[k + m * (n + k)] = dt;
+        a[n + k + m * (n + k)] = 1.0;
+        for i in 0..n {
+            a[n + i + m * k] = dt * dq[i + n * k];
+            a[n + i + m * (n + k)] += dt * dqd[i + n * k];
+            b[n + i + m * k] = dt * minv[i + n * k];
+        }
+    }
+}
+
 /// Copies row `i` of `m` into `buf` (an n-vector).
 #[inline]
 pub(crate) fn copy_row(m: &DMatrix<f64>, i: usize, buf: &mut [f64]) {
@@ -677,10 +949,13 @@ pub(crate) fn at_row(e: Error, row: usize) -> Error {
 pub mod textbook {
     pub use super::end_effector_forces as EndEffectorForces;
     pub use super::euler_step as EulerStep;
+    pub use super::euler_step_derivatives as EulerStepDerivatives;
     pub use super::forward_dynamics as ForwardDynamics;
+    pub use super::forward_dynamics_derivatives as ForwardDynamicsDerivatives;
     pub use super::forward_dynamics_trajectory as ForwardDynamicsTrajectory;
     pub use super::gravity_forces as GravityForces;
     pub use super::inverse_dynamics as InverseDynamics;
+    pub use super::inverse_dynamics_derivatives as InverseDynamicsDerivatives;
     pub use super::inverse_dynamics_trajectory as InverseDynamicsTrajectory;
     pub use super::mass_matrix as MassMatrix;
     pub use super::vel_quadratic_forces as VelQuadraticForces;

@@ -193,7 +193,9 @@ pub use ik_robust::{
 pub use inverse_kinematics::textbook::*;
 pub use inverse_kinematics::{ikin_body, ikin_space, IK_MAX_ITERATIONS};
 pub use velocity_kinematics::textbook::*;
-pub use velocity_kinematics::{jacobian_body, jacobian_space};
+pub use velocity_kinematics::{
+    jacobian_body, jacobian_body_dot, jacobian_space, jacobian_space_dot,
+};
 
 pub use control::textbook::*;
 pub use dynamics::textbook::*;
@@ -209,8 +211,9 @@ pub use robot::{
 
 pub use control::{computed_torque, simulate_control};
 pub use dynamics::{
-    end_effector_forces, euler_step, forward_dynamics, forward_dynamics_trajectory, gravity_forces,
-    inverse_dynamics, inverse_dynamics_trajectory, mass_matrix, vel_quadratic_forces,
+    end_effector_forces, euler_step, euler_step_derivatives, forward_dynamics,
+    forward_dynamics_derivatives, forward_dynamics_trajectory, gravity_forces, inverse_dynamics,
+    inverse_dynamics_derivatives, inverse_dynamics_trajectory, mass_matrix, vel_quadratic_forces,
 };
 pub use trajectory::{
     cartesian_trajectory, cubic_time_scaling, joint_trajectory, quintic_time_scaling,

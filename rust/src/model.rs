@@ -65,6 +65,13 @@ pub struct SharedModel {
 #[derive(Clone, Debug, Default)]
 pub struct Workspace {
     work: Vec<Work>,
+    /// The derivatives' O(n²) scratch (grown on their first call).
+    deriv: Vec<Vector6<f64>>,
+    /// The derivatives' mass matrix / Cholesky factor (n²) and θ̈ (n).
+    mm: Vec<f64>,
+    qdd: Vec<f64>,
+    /// `∂θ̈/∂θ`, `∂θ̈/∂θ̇` and `M⁻¹` (3n²) for the Euler-step derivatives.
+    fd: Vec<f64>,
 }
 
 impl Workspace {
@@ -73,10 +80,12 @@ impl Workspace {
         Workspace::default()
     }
 
-    /// A workspace already sized for chains of `n` joints.
+    /// A workspace already sized for chains of `n` joints (the derivatives' scratch grows
+    /// on their first call).
     pub fn with_dof(n: usize) -> Workspace {
         Workspace {
             work: vec![Work::ZERO; n],
+            ..Workspace::default()
         }
     }
 
@@ -88,6 +97,36 @@ impl Workspace {
         }
         &mut self.work[..n]
     }
+
+    /// The workspace of the derivatives for n joints, growing it on first use.
+    fn derivatives(&mut self, function: &'static str, n: usize) -> Result<DerivParts<'_>> {
+        let len = chain::derivative_scratch_len(n).unwrap_or(usize::MAX);
+        if self.deriv.len() < len {
+            self.deriv = chain::alloc_vectors(function, n)?;
+        }
+        if self.work.len() < n {
+            self.work.resize(n, Work::ZERO);
+        }
+        if self.qdd.len() < n {
+            self.qdd.resize(n, 0.0);
+        }
+        Ok(DerivParts {
+            work: &mut self.work[..n],
+            deriv: &mut self.deriv[..len],
+            mm: &mut self.mm,
+            qdd: &mut self.qdd[..n],
+            fd: &mut self.fd,
+        })
+    }
+}
+
+/// The parts of a [`Workspace`] one derivative call uses.
+struct DerivParts<'a> {
+    work: &'a mut [Work],
+    deriv: &'a mut [Vector6<f64>],
+    mm: &'a mut Vec<f64>,
+    qdd: &'a mut [f64],
+    fd: &'a mut Vec<f64>,
 }
 
 /// A joint vector `arg` of length `len` must have one entry per joint.
@@ -294,6 +333,268 @@ impl SharedModel {
             ddthetalist,
         )
     }
+
+    /// The partial derivatives of the inverse dynamics (`InverseDynamicsDerivatives`,
+    /// `docs/SPEC.md` §10) into `dtau_dtheta` and `dtau_ddtheta` (n×n each, entry (i, k) =
+    /// `∂τᵢ/∂θₖ`, `∂τᵢ/∂θ̇ₖ`). O(n²); allocation-free once `ws` has grown to the model.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if a joint vector does not have n entries or an
+    /// output is not n×n; [`crate::Error::InvalidArgument`] if the workspace cannot grow.
+    #[allow(clippy::too_many_arguments)]
+    pub fn inverse_dynamics_derivatives_into(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        ddthetalist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dtau_dtheta: &mut DMatrix<f64>,
+        dtau_ddtheta: &mut DMatrix<f64>,
+    ) -> Result<()> {
+        const F: &str = "Model::inverse_dynamics_derivatives_into";
+        let n = self.dof();
+        check_out_shape(F, "dtau_dtheta", dtau_dtheta, n, n)?;
+        check_out_shape(F, "dtau_ddtheta", dtau_ddtheta, n, n)?;
+        self.inverse_dynamics_derivatives_into_slice(
+            ws,
+            thetalist,
+            dthetalist,
+            ddthetalist,
+            g,
+            ftip,
+            dtau_dtheta.as_mut_slice(),
+            dtau_ddtheta.as_mut_slice(),
+        )
+    }
+
+    /// [`SharedModel::inverse_dynamics_derivatives_into`] into column-major slices of n²
+    /// numbers each.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if a joint vector does not have n entries or an
+    /// output does not have n²; [`crate::Error::InvalidArgument`] if the workspace cannot
+    /// grow.
+    #[allow(clippy::too_many_arguments)]
+    pub fn inverse_dynamics_derivatives_into_slice(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        ddthetalist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dtau_dtheta: &mut [f64],
+        dtau_ddtheta: &mut [f64],
+    ) -> Result<()> {
+        const F: &str = "Model::inverse_dynamics_derivatives_into";
+        let n = self.dof();
+        check(F, "thetalist", thetalist.len(), n)?;
+        check(F, "dthetalist", dthetalist.len(), n)?;
+        check(F, "ddthetalist", ddthetalist.len(), n)?;
+        let nn = n * n;
+        entries(
+            F,
+            "dtau_dtheta",
+            dtau_dtheta.len(),
+            nn,
+            "an n×n matrix",
+            "numbers",
+        )?;
+        entries(
+            F,
+            "dtau_ddtheta",
+            dtau_ddtheta.len(),
+            nn,
+            "an n×n matrix",
+            "numbers",
+        )?;
+        let p = ws.derivatives(F, n)?;
+        self.chain.rnea_derivatives(
+            p.work,
+            p.deriv,
+            thetalist,
+            dthetalist,
+            ddthetalist,
+            g,
+            ftip,
+            dtau_dtheta,
+            dtau_ddtheta,
+        );
+        Ok(())
+    }
+
+    /// The partial derivatives of the forward dynamics (`ForwardDynamicsDerivatives`,
+    /// `docs/SPEC.md` §10) into `dddtheta_dtheta`, `dddtheta_ddtheta` and `dddtheta_dtau`
+    /// (`= M(θ)⁻¹`), n×n each. Allocation-free once `ws` has grown to the model.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::DimensionMismatch`] if a joint vector does not have n entries or an
+    /// output is not n×n; [`crate::Error::Singular`] if the mass matrix is not positive
+    /// definite (the test of [`SharedModel::forward_dynamics_into`]);
+    /// [`crate::Error::InvalidArgument`] if the workspace cannot grow.
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward_dynamics_derivatives_into(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        taulist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dddtheta_dtheta: &mut DMatrix<f64>,
+        dddtheta_ddtheta: &mut DMatrix<f64>,
+        dddtheta_dtau: &mut DMatrix<f64>,
+    ) -> Result<()> {
+        const F: &str = "Model::forward_dynamics_derivatives_into";
+        let n = self.dof();
+        check_out_shape(F, "dddtheta_dtheta", dddtheta_dtheta, n, n)?;
+        check_out_shape(F, "dddtheta_ddtheta", dddtheta_ddtheta, n, n)?;
+        check_out_shape(F, "dddtheta_dtau", dddtheta_dtau, n, n)?;
+        self.forward_dynamics_derivatives_into_slice(
+            ws,
+            thetalist,
+            dthetalist,
+            taulist,
+            g,
+            ftip,
+            dddtheta_dtheta.as_mut_slice(),
+            dddtheta_ddtheta.as_mut_slice(),
+            dddtheta_dtau.as_mut_slice(),
+        )
+    }
+
+    /// [`SharedModel::forward_dynamics_derivatives_into`] into column-major slices of n²
+    /// numbers each.
+    ///
+    /// # Errors
+    ///
+    /// As [`SharedModel::forward_dynamics_derivatives_into`], an output of the wrong length
+    /// being [`crate::Error::DimensionMismatch`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward_dynamics_derivatives_into_slice(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        taulist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dddtheta_dtheta: &mut [f64],
+        dddtheta_ddtheta: &mut [f64],
+        dddtheta_dtau: &mut [f64],
+    ) -> Result<()> {
+        const F: &str = "Model::forward_dynamics_derivatives_into";
+        let n = self.dof();
+        check(F, "thetalist", thetalist.len(), n)?;
+        check(F, "dthetalist", dthetalist.len(), n)?;
+        check(F, "taulist", taulist.len(), n)?;
+        let nn = n * n;
+        for (name, len) in [
+            ("dddtheta_dtheta", dddtheta_dtheta.len()),
+            ("dddtheta_ddtheta", dddtheta_ddtheta.len()),
+            ("dddtheta_dtau", dddtheta_dtau.len()),
+        ] {
+            entries(F, name, len, nn, "an n×n matrix", "numbers")?;
+        }
+        let p = ws.derivatives(F, n)?;
+        self.chain.aba_derivatives(
+            F,
+            p.work,
+            p.deriv,
+            p.mm,
+            p.qdd,
+            thetalist,
+            dthetalist,
+            taulist,
+            g,
+            ftip,
+            dddtheta_dtheta,
+            dddtheta_ddtheta,
+            dddtheta_dtau,
+        )
+    }
+
+    /// The linearisation of one Euler step of the forward dynamics (`EulerStepDerivatives`,
+    /// [`crate::euler_step_derivatives`]) into `a` (2n×2n) and `b` (2n×n).
+    /// Allocation-free once `ws` has grown to the model.
+    ///
+    /// # Errors
+    ///
+    /// As [`SharedModel::forward_dynamics_derivatives_into`] (outputs of the wrong shape
+    /// included), then [`crate::Error::InvalidArgument`] if `dt` is not > 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn euler_step_derivatives_into(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        taulist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dt: f64,
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<()> {
+        const F: &str = "Model::euler_step_derivatives_into";
+        let n = self.dof();
+        check_out_shape(F, "A", a, 2 * n, 2 * n)?;
+        check_out_shape(F, "B", b, 2 * n, n)?;
+        self.euler_step_derivatives_into_slice(
+            ws,
+            thetalist,
+            dthetalist,
+            taulist,
+            g,
+            ftip,
+            dt,
+            a.as_mut_slice(),
+            b.as_mut_slice(),
+        )
+    }
+
+    /// [`SharedModel::euler_step_derivatives_into`] into column-major slices of 4n² and 2n²
+    /// numbers.
+    ///
+    /// # Errors
+    ///
+    /// As [`SharedModel::euler_step_derivatives_into`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn euler_step_derivatives_into_slice(
+        &self,
+        ws: &mut Workspace,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        taulist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dt: f64,
+        a: &mut [f64],
+        b: &mut [f64],
+    ) -> Result<()> {
+        const F: &str = "Model::euler_step_derivatives_into";
+        let n = self.dof();
+        check(F, "thetalist", thetalist.len(), n)?;
+        check(F, "dthetalist", dthetalist.len(), n)?;
+        check(F, "taulist", taulist.len(), n)?;
+        entries(F, "A", a.len(), 4 * n * n, "a 2n×2n matrix", "numbers")?;
+        entries(F, "B", b.len(), 2 * n * n, "a 2n×n matrix", "numbers")?;
+        crate::checks::check_dt(F, dt)?;
+        let p = ws.derivatives(F, n)?;
+        let nn = n * n;
+        p.fd.resize(3 * nn, 0.0);
+        let (dq, rest) = p.fd.split_at_mut(nn);
+        let (dqd, minv) = rest.split_at_mut(nn);
+        self.chain.aba_derivatives(
+            F, p.work, p.deriv, p.mm, p.qdd, thetalist, dthetalist, taulist, g, ftip, dq, dqd, minv,
+        )?;
+        crate::dynamics::step_blocks(n, dt, dq, dqd, minv, a, b);
+        Ok(())
+    }
 }
 
 /// A [`SharedModel`] with its own [`Workspace`]: the single-thread form, whose dynamics
@@ -421,6 +722,94 @@ impl Model {
             g,
             ftip,
             ddthetalist,
+        )
+    }
+
+    /// [`SharedModel::inverse_dynamics_derivatives_into`] with the model's workspace.
+    ///
+    /// # Errors
+    ///
+    /// As [`SharedModel::inverse_dynamics_derivatives_into`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn inverse_dynamics_derivatives_into(
+        &mut self,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        ddthetalist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dtau_dtheta: &mut DMatrix<f64>,
+        dtau_ddtheta: &mut DMatrix<f64>,
+    ) -> Result<()> {
+        self.shared.inverse_dynamics_derivatives_into(
+            &mut self.ws,
+            thetalist,
+            dthetalist,
+            ddthetalist,
+            g,
+            ftip,
+            dtau_dtheta,
+            dtau_ddtheta,
+        )
+    }
+
+    /// [`SharedModel::forward_dynamics_derivatives_into`] with the model's workspace.
+    ///
+    /// # Errors
+    ///
+    /// As [`SharedModel::forward_dynamics_derivatives_into`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward_dynamics_derivatives_into(
+        &mut self,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        taulist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dddtheta_dtheta: &mut DMatrix<f64>,
+        dddtheta_ddtheta: &mut DMatrix<f64>,
+        dddtheta_dtau: &mut DMatrix<f64>,
+    ) -> Result<()> {
+        self.shared.forward_dynamics_derivatives_into(
+            &mut self.ws,
+            thetalist,
+            dthetalist,
+            taulist,
+            g,
+            ftip,
+            dddtheta_dtheta,
+            dddtheta_ddtheta,
+            dddtheta_dtau,
+        )
+    }
+
+    /// [`SharedModel::euler_step_derivatives_into`] with the model's workspace.
+    ///
+    /// # Errors
+    ///
+    /// As [`SharedModel::euler_step_derivatives_into`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn euler_step_derivatives_into(
+        &mut self,
+        thetalist: &[f64],
+        dthetalist: &[f64],
+        taulist: &[f64],
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+        dt: f64,
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<()> {
+        self.shared.euler_step_derivatives_into(
+            &mut self.ws,
+            thetalist,
+            dthetalist,
+            taulist,
+            g,
+            ftip,
+            dt,
+            a,
+            b,
         )
     }
 }

@@ -107,9 +107,107 @@ pub fn jacobian_space(slist: &DMatrix<f64>, thetalist: &DVector<f64>) -> Result<
     Ok(js)
 }
 
+/// The time derivative of the space Jacobian (`JacobianSpaceDot`): `J̇ₛ = d/dt Jₛ(θ(t))` at
+/// the joint values `thetalist` moving at `dthetalist` (6×n), for task-space control's
+/// `J̇θ̇` term (`V̇ₛ = Jₛθ̈ + J̇ₛθ̇`).
+///
+/// With Jₛ's columns `Jᵢ = [Ad_{e^{[S₁]θ₁} ⋯ e^{[S_{i−1}]θ_{i−1}}}] Sᵢ` (Eq. 5.11),
+/// `∂Jᵢ/∂θₖ = [ad_{Jₖ}] Jᵢ` for k < i (and 0 for k ≥ i), so
+/// `J̇ᵢ = [ad_{Vᵢ₋₁}] Jᵢ` with `Vᵢ₋₁ = J₁θ̇₁ + ⋯ + Jᵢ₋₁θ̇ᵢ₋₁` the spatial twist of the link
+/// before joint i (`docs/SPEC.md` §10). O(n).
+///
+/// # Errors
+/// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) when `slist` does not have
+/// 6 rows or `thetalist`/`dthetalist` does not have one entry per column.
+///
+/// # Example
+/// ```
+/// use modern_robotics::{jacobian_space, jacobian_space_dot};
+/// use nalgebra::{DMatrix, DVector};
+///
+/// let slist = DMatrix::from_column_slice(6, 2, &[0., 0., 1., 0., 0., 0., 0., 0., 1., 0., -1., 0.]);
+/// let (th, dth) = (DVector::from_vec(vec![0.3, -0.2]), DVector::from_vec(vec![1.0, 0.5]));
+/// let jdot = jacobian_space_dot(&slist, &th, &dth)?;
+/// // Against a central difference along θ̇.
+/// let h = 1e-6;
+/// let fd = (jacobian_space(&slist, &(&th + &dth * h))? - jacobian_space(&slist, &(&th - &dth * h))?)
+///     / (2.0 * h);
+/// assert!((jdot - fd).amax() < 1e-8);
+/// # Ok::<(), modern_robotics::Error>(())
+/// ```
+#[doc(alias = "JacobianSpaceDot")]
+pub fn jacobian_space_dot(
+    slist: &DMatrix<f64>,
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+) -> Result<DMatrix<f64>> {
+    const F: &str = "JacobianSpaceDot";
+    let n = check_screw_list(F, "Slist", slist)?;
+    check_len(F, "thetalist", thetalist, n, "Slist", "columns")?;
+    check_len(F, "dthetalist", dthetalist, n, "Slist", "columns")?;
+    let mut js = DMatrix::zeros(6, n);
+    chain::jacobian_space(
+        &Columns(slist.as_slice()),
+        thetalist.as_slice(),
+        js.as_mut_slice(),
+        false,
+    );
+    chain::space_jacobian_dot(js.as_mut_slice(), dthetalist.as_slice());
+    Ok(js)
+}
+
+/// The time derivative of the body Jacobian (`JacobianBodyDot`): `J̇_b = d/dt J_b(θ(t))`
+/// (6×n), for `V̇_b = J_bθ̈ + J̇_bθ̇`.
+///
+/// With J_b's columns `J_{b,i} = [Ad_{e^{−[Bₙ]θₙ} ⋯ e^{−[B_{i+1}]θ_{i+1}}}] Bᵢ` (Eq. 5.18),
+/// `∂J_{b,i}/∂θₖ = −[ad_{J_{b,k}}] J_{b,i}` for k > i (and 0 for k ≤ i), so
+/// `J̇_{b,i} = −[ad_{Uᵢ}] J_{b,i}` with `Uᵢ = J_{b,i+1}θ̇_{i+1} + ⋯ + J_{b,n}θ̇ₙ`
+/// (`docs/SPEC.md` §10). O(n).
+///
+/// # Errors
+/// [`Error::DimensionMismatch`](crate::Error::DimensionMismatch) when `blist` does not have
+/// 6 rows or `thetalist`/`dthetalist` does not have one entry per column.
+///
+/// # Example
+/// ```
+/// use modern_robotics::{jacobian_body, jacobian_body_dot};
+/// use nalgebra::{DMatrix, DVector};
+///
+/// let blist = DMatrix::from_column_slice(6, 2, &[0., 0., 1., 0., 2., 0., 0., 0., 1., 0., 1., 0.]);
+/// let (th, dth) = (DVector::from_vec(vec![0.3, -0.2]), DVector::from_vec(vec![1.0, 0.5]));
+/// let jdot = jacobian_body_dot(&blist, &th, &dth)?;
+/// let h = 1e-6;
+/// let fd = (jacobian_body(&blist, &(&th + &dth * h))? - jacobian_body(&blist, &(&th - &dth * h))?)
+///     / (2.0 * h);
+/// assert!((jdot - fd).amax() < 1e-8);
+/// # Ok::<(), modern_robotics::Error>(())
+/// ```
+#[doc(alias = "JacobianBodyDot")]
+pub fn jacobian_body_dot(
+    blist: &DMatrix<f64>,
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+) -> Result<DMatrix<f64>> {
+    const F: &str = "JacobianBodyDot";
+    let n = check_screw_list(F, "Blist", blist)?;
+    check_len(F, "thetalist", thetalist, n, "Blist", "columns")?;
+    check_len(F, "dthetalist", dthetalist, n, "Blist", "columns")?;
+    let mut jb = DMatrix::zeros(6, n);
+    chain::jacobian_body(
+        &Columns(blist.as_slice()),
+        thetalist.as_slice(),
+        jb.as_mut_slice(),
+        false,
+    );
+    chain::body_jacobian_dot(jb.as_mut_slice(), dthetalist.as_slice());
+    Ok(jb)
+}
+
 /// The textbook (PascalCase) names of this module's functions, re-exported at the crate root.
 #[allow(non_snake_case)]
 pub mod textbook {
     pub use super::jacobian_body as JacobianBody;
+    pub use super::jacobian_body_dot as JacobianBodyDot;
     pub use super::jacobian_space as JacobianSpace;
+    pub use super::jacobian_space_dot as JacobianSpaceDot;
 }
