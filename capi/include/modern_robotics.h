@@ -725,6 +725,123 @@ enum mr_status mr_forward_dynamics_trajectory(const double *thetalist,
                                               size_t dthetamat_cap);
 
 /**
+ * InverseDynamicsDerivatives: the partial derivatives of InverseDynamics, `∂τ/∂θ` and
+ * `∂τ/∂θ̇` (n×n each, column-major, entry (i, k) = `∂τᵢ/∂θₖ`), by the analytic O(n²)
+ * recursion of `docs/SPEC.md` §10 (Eqs. 8.50–8.54 differentiated).
+ *
+ * - `thetalist`, `dthetalist`, `ddthetalist` (each with its length): θ, θ̇, θ̈, n entries
+ *   each; `g` (3), `ftip` (6), `mlist`/`mlist_len`, `glist`/`glist_len`,
+ *   `slist`/`slist_rows`/`slist_cols`: as for `mr_inverse_dynamics`.
+ * - `dtau_dtheta_out`, `dtau_dtheta_cap` and `dtau_ddtheta_out`, `dtau_ddtheta_cap`: receive
+ *   the two n×n matrices (capacity ≥ n² each).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+ * `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_INVALID_ARGUMENT` if the outputs overlap
+ * (nothing is written) or the workspace cannot be allocated.
+ *
+ * # Safety
+ *
+ * Every pointer must point to the number of doubles its sizes give (NULL allowed only for
+ * a count of 0); the outputs must be writable for their capacities.
+ */
+enum mr_status mr_inverse_dynamics_derivatives(const double *thetalist,
+                                               size_t thetalist_len,
+                                               const double *dthetalist,
+                                               size_t dthetalist_len,
+                                               const double *ddthetalist,
+                                               size_t ddthetalist_len,
+                                               const double *g,
+                                               const double *ftip,
+                                               const double *mlist,
+                                               size_t mlist_len,
+                                               const double *glist,
+                                               size_t glist_len,
+                                               const double *slist,
+                                               size_t slist_rows,
+                                               size_t slist_cols,
+                                               double *dtau_dtheta_out,
+                                               size_t dtau_dtheta_cap,
+                                               double *dtau_ddtheta_out,
+                                               size_t dtau_ddtheta_cap);
+
+/**
+ * ForwardDynamicsDerivatives: the partial derivatives of ForwardDynamics, `∂θ̈/∂θ`,
+ * `∂θ̈/∂θ̇` and `∂θ̈/∂τ = M(θ)⁻¹` (n×n each, column-major), as `−M⁻¹` times the inverse
+ * dynamics' derivatives at θ̈ = ForwardDynamics(θ, θ̇, τ) (`docs/SPEC.md` §10).
+ *
+ * - `thetalist`, `dthetalist`, `taulist` (each with its length): θ, θ̇, τ; the robot as for
+ *   `mr_forward_dynamics`.
+ * - `dddtheta_dtheta_out`, `dddtheta_ddtheta_out`, `dddtheta_dtau_out` with their
+ *   capacities (≥ n² each): the three results.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+ * `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` as `mr_forward_dynamics`;
+ * `MR_STATUS_INVALID_ARGUMENT` if two outputs overlap (nothing is written).
+ *
+ * # Safety
+ *
+ * As for `mr_inverse_dynamics_derivatives`.
+ */
+enum mr_status mr_forward_dynamics_derivatives(const double *thetalist,
+                                               size_t thetalist_len,
+                                               const double *dthetalist,
+                                               size_t dthetalist_len,
+                                               const double *taulist,
+                                               size_t taulist_len,
+                                               const double *g,
+                                               const double *ftip,
+                                               const double *mlist,
+                                               size_t mlist_len,
+                                               const double *glist,
+                                               size_t glist_len,
+                                               const double *slist,
+                                               size_t slist_rows,
+                                               size_t slist_cols,
+                                               double *dddtheta_dtheta_out,
+                                               size_t dddtheta_dtheta_cap,
+                                               double *dddtheta_ddtheta_out,
+                                               size_t dddtheta_ddtheta_cap,
+                                               double *dddtheta_dtau_out,
+                                               size_t dddtheta_dtau_cap);
+
+/**
+ * EulerStepDerivatives: the linearisation of one Euler step of the forward dynamics,
+ * `x⁺ = (θ + Δt θ̇, θ̇ + Δt·ForwardDynamics(θ, θ̇, τ))`: `A = ∂x⁺/∂(θ, θ̇)` (2n×2n) and
+ * `B = ∂x⁺/∂τ` (2n×n), column-major (`docs/SPEC.md` §10).
+ *
+ * - the inputs of `mr_forward_dynamics`, then `dt` (> 0);
+ * - `a_out`, `a_cap` (≥ 4n²) and `b_out`, `b_cap` (≥ 2n²): the results.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+ * `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` as `mr_forward_dynamics`;
+ * `MR_STATUS_INVALID_ARGUMENT` if `dt` is not > 0 (NaN included) or the outputs overlap.
+ *
+ * # Safety
+ *
+ * As for `mr_inverse_dynamics_derivatives`.
+ */
+enum mr_status mr_euler_step_derivatives(const double *thetalist,
+                                         size_t thetalist_len,
+                                         const double *dthetalist,
+                                         size_t dthetalist_len,
+                                         const double *taulist,
+                                         size_t taulist_len,
+                                         const double *g,
+                                         const double *ftip,
+                                         const double *mlist,
+                                         size_t mlist_len,
+                                         const double *glist,
+                                         size_t glist_len,
+                                         const double *slist,
+                                         size_t slist_rows,
+                                         size_t slist_cols,
+                                         double dt,
+                                         double *a_out,
+                                         size_t a_cap,
+                                         double *b_out,
+                                         size_t b_cap);
+
+/**
  * FKinBody: the end-effector frame `T = M e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ}` from the body-frame
  * screw axes (Eq. 4.16).
  *
@@ -1103,6 +1220,88 @@ enum mr_status mr_model_forward_dynamics(const struct mr_model *model,
                                          const double *ftip,
                                          double *ddthetalist_out,
                                          size_t ddthetalist_cap);
+
+/**
+ * InverseDynamicsDerivatives for the prepared robot (`docs/SPEC.md` §10): `∂τ/∂θ` into
+ * `dtau_dtheta_out` and `∂τ/∂θ̇` into `dtau_ddtheta_out` (n×n column-major each, capacity
+ * ≥ n²). Allocation-free after a thread's first call on a model of this size.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+ * `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_INVALID_ARGUMENT` if the outputs overlap.
+ *
+ * # Safety
+ *
+ * As for `mr_model_inverse_dynamics`; the outputs writable for their capacities.
+ */
+enum mr_status mr_model_inverse_dynamics_derivatives(const struct mr_model *model,
+                                                     const double *thetalist,
+                                                     size_t thetalist_len,
+                                                     const double *dthetalist,
+                                                     size_t dthetalist_len,
+                                                     const double *ddthetalist,
+                                                     size_t ddthetalist_len,
+                                                     const double *g,
+                                                     const double *ftip,
+                                                     double *dtau_dtheta_out,
+                                                     size_t dtau_dtheta_cap,
+                                                     double *dtau_ddtheta_out,
+                                                     size_t dtau_ddtheta_cap);
+
+/**
+ * ForwardDynamicsDerivatives for the prepared robot (`docs/SPEC.md` §10): `∂θ̈/∂θ`,
+ * `∂θ̈/∂θ̇` and `∂θ̈/∂τ = M(θ)⁻¹` (n×n column-major each, capacity ≥ n²).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+ * `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` if the mass matrix is not positive
+ * definite; `MR_STATUS_INVALID_ARGUMENT` if two outputs overlap.
+ *
+ * # Safety
+ *
+ * As for `mr_model_inverse_dynamics`; the outputs writable for their capacities.
+ */
+enum mr_status mr_model_forward_dynamics_derivatives(const struct mr_model *model,
+                                                     const double *thetalist,
+                                                     size_t thetalist_len,
+                                                     const double *dthetalist,
+                                                     size_t dthetalist_len,
+                                                     const double *taulist,
+                                                     size_t taulist_len,
+                                                     const double *g,
+                                                     const double *ftip,
+                                                     double *dddtheta_dtheta_out,
+                                                     size_t dddtheta_dtheta_cap,
+                                                     double *dddtheta_ddtheta_out,
+                                                     size_t dddtheta_ddtheta_cap,
+                                                     double *dddtheta_dtau_out,
+                                                     size_t dddtheta_dtau_cap);
+
+/**
+ * EulerStepDerivatives for the prepared robot (`docs/SPEC.md` §10): `A` (2n×2n, capacity
+ * ≥ 4n²) and `B` (2n×n, capacity ≥ 2n²), column-major, of one Euler step of the forward
+ * dynamics with time step `dt` (> 0).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+ * `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` if the mass matrix is not positive
+ * definite; `MR_STATUS_INVALID_ARGUMENT` if `dt` is not > 0 or the outputs overlap.
+ *
+ * # Safety
+ *
+ * As for `mr_model_inverse_dynamics`; the outputs writable for their capacities.
+ */
+enum mr_status mr_model_euler_step_derivatives(const struct mr_model *model,
+                                               const double *thetalist,
+                                               size_t thetalist_len,
+                                               const double *dthetalist,
+                                               size_t dthetalist_len,
+                                               const double *taulist,
+                                               size_t taulist_len,
+                                               const double *g,
+                                               const double *ftip,
+                                               double dt,
+                                               double *a_out,
+                                               size_t a_cap,
+                                               double *b_out,
+                                               size_t b_cap);
 
 /**
  * NearZero: writes `|z| < 1e-6` (the reference's threshold) to `*out`. NaN is not near
@@ -1964,6 +2163,58 @@ enum mr_status mr_jacobian_space(const double *slist,
                                  size_t thetalist_len,
                                  double *js_out,
                                  size_t js_cap);
+
+/**
+ * JacobianSpaceDot: the time derivative of the space Jacobian, `d/dt J(θ(t))` at θ moving at θ̇
+ * (6×n, column-major; `docs/SPEC.md` §10), for the `J̇θ̇` term of task-space control.
+ *
+ * - `slist`, `slist_rows`, `slist_cols`: Slist (column-major), must be 6×n.
+ * - `thetalist`, `thetalist_len` and `dthetalist`, `dthetalist_len`: θ and θ̇, n each.
+ * - `jdot_out`, `jdot_cap`: receives J̇, 6×n column-major: needs `jdot_cap >= 6 * n`.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` if
+ * Slist is not 6×n or a joint vector does not have n entries; `MR_STATUS_BUFFER_TOO_SMALL`.
+ *
+ * # Safety
+ *
+ * Every pointer must point to the number of doubles given above (NULL allowed only for a
+ * count of 0); `jdot_out` must be writable for `jdot_cap` doubles.
+ */
+enum mr_status mr_jacobian_space_dot(const double *slist,
+                                     size_t slist_rows,
+                                     size_t slist_cols,
+                                     const double *thetalist,
+                                     size_t thetalist_len,
+                                     const double *dthetalist,
+                                     size_t dthetalist_len,
+                                     double *jdot_out,
+                                     size_t jdot_cap);
+
+/**
+ * JacobianBodyDot: the time derivative of the body Jacobian, `d/dt J(θ(t))` at θ moving at θ̇
+ * (6×n, column-major; `docs/SPEC.md` §10), for the `J̇θ̇` term of task-space control.
+ *
+ * - `blist`, `blist_rows`, `blist_cols`: Blist (column-major), must be 6×n.
+ * - `thetalist`, `thetalist_len` and `dthetalist`, `dthetalist_len`: θ and θ̇, n each.
+ * - `jdot_out`, `jdot_cap`: receives J̇, 6×n column-major: needs `jdot_cap >= 6 * n`.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` if
+ * Blist is not 6×n or a joint vector does not have n entries; `MR_STATUS_BUFFER_TOO_SMALL`.
+ *
+ * # Safety
+ *
+ * Every pointer must point to the number of doubles given above (NULL allowed only for a
+ * count of 0); `jdot_out` must be writable for `jdot_cap` doubles.
+ */
+enum mr_status mr_jacobian_body_dot(const double *blist,
+                                    size_t blist_rows,
+                                    size_t blist_cols,
+                                    const double *thetalist,
+                                    size_t thetalist_len,
+                                    const double *dthetalist,
+                                    size_t dthetalist_len,
+                                    double *jdot_out,
+                                    size_t jdot_cap);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -605,3 +605,252 @@ pub unsafe extern "C" fn mr_forward_dynamics_trajectory(
         Ok(())
     })
 }
+
+/// InverseDynamicsDerivatives: the partial derivatives of InverseDynamics, `∂τ/∂θ` and
+/// `∂τ/∂θ̇` (n×n each, column-major, entry (i, k) = `∂τᵢ/∂θₖ`), by the analytic O(n²)
+/// recursion of `docs/SPEC.md` §10 (Eqs. 8.50–8.54 differentiated).
+///
+/// - `thetalist`, `dthetalist`, `ddthetalist` (each with its length): θ, θ̇, θ̈, n entries
+///   each; `g` (3), `ftip` (6), `mlist`/`mlist_len`, `glist`/`glist_len`,
+///   `slist`/`slist_rows`/`slist_cols`: as for `mr_inverse_dynamics`.
+/// - `dtau_dtheta_out`, `dtau_dtheta_cap` and `dtau_ddtheta_out`, `dtau_ddtheta_cap`: receive
+///   the two n×n matrices (capacity ≥ n² each).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+/// `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_INVALID_ARGUMENT` if the outputs overlap
+/// (nothing is written) or the workspace cannot be allocated.
+///
+/// # Safety
+///
+/// Every pointer must point to the number of doubles its sizes give (NULL allowed only for
+/// a count of 0); the outputs must be writable for their capacities.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_inverse_dynamics_derivatives(
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    ddthetalist: *const f64,
+    ddthetalist_len: usize,
+    g: *const f64,
+    ftip: *const f64,
+    mlist: *const f64,
+    mlist_len: usize,
+    glist: *const f64,
+    glist_len: usize,
+    slist: *const f64,
+    slist_rows: usize,
+    slist_cols: usize,
+    dtau_dtheta_out: *mut f64,
+    dtau_dtheta_cap: usize,
+    dtau_ddtheta_out: *mut f64,
+    dtau_ddtheta_cap: usize,
+) -> mr_status {
+    call("InverseDynamicsDerivatives", || {
+        const F: &str = "InverseDynamicsDerivatives";
+        let out1 = Out::sized(dtau_dtheta_out, dtau_dtheta_cap, "dtau_dtheta_out")?;
+        let out2 = Out::sized(dtau_ddtheta_out, dtau_ddtheta_cap, "dtau_ddtheta_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        checks::joints(F, "ddthetalist", ddthetalist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        let nn = count(n, n, "dtau_dtheta_out")?;
+        out1.fits(nn)?;
+        out2.fits(nn)?;
+        checks::disjoint(out1.region(nn), out2.region(nn))?;
+        // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
+        let (th, dth, ddth, g, ftip, ml, gl, sl) = unsafe {
+            (
+                dvec(thetalist, thetalist_len, "thetalist")?,
+                dvec(dthetalist, dthetalist_len, "dthetalist")?,
+                dvec(ddthetalist, ddthetalist_len, "ddthetalist")?,
+                vec3(g, "g")?,
+                vec6(ftip, "Ftip")?,
+                frames4(mlist, mlist_len, "Mlist")?,
+                frames6(glist, glist_len, "Glist")?,
+                dmat(slist, slist_rows, slist_cols, "Slist")?,
+            )
+        };
+        let (a, b) = mr::InverseDynamicsDerivatives(&th, &dth, &ddth, &g, &ftip, ml, gl, &sl)?;
+        out1.fits(a.len())?;
+        out2.fits(b.len())?;
+        // SAFETY: both results fit (checked).
+        unsafe {
+            out1.write(a.as_slice());
+            out2.write(b.as_slice());
+        }
+        Ok(())
+    })
+}
+
+/// ForwardDynamicsDerivatives: the partial derivatives of ForwardDynamics, `∂θ̈/∂θ`,
+/// `∂θ̈/∂θ̇` and `∂θ̈/∂τ = M(θ)⁻¹` (n×n each, column-major), as `−M⁻¹` times the inverse
+/// dynamics' derivatives at θ̈ = ForwardDynamics(θ, θ̇, τ) (`docs/SPEC.md` §10).
+///
+/// - `thetalist`, `dthetalist`, `taulist` (each with its length): θ, θ̇, τ; the robot as for
+///   `mr_forward_dynamics`.
+/// - `dddtheta_dtheta_out`, `dddtheta_ddtheta_out`, `dddtheta_dtau_out` with their
+///   capacities (≥ n² each): the three results.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+/// `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` as `mr_forward_dynamics`;
+/// `MR_STATUS_INVALID_ARGUMENT` if two outputs overlap (nothing is written).
+///
+/// # Safety
+///
+/// As for `mr_inverse_dynamics_derivatives`.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_forward_dynamics_derivatives(
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    taulist: *const f64,
+    taulist_len: usize,
+    g: *const f64,
+    ftip: *const f64,
+    mlist: *const f64,
+    mlist_len: usize,
+    glist: *const f64,
+    glist_len: usize,
+    slist: *const f64,
+    slist_rows: usize,
+    slist_cols: usize,
+    dddtheta_dtheta_out: *mut f64,
+    dddtheta_dtheta_cap: usize,
+    dddtheta_ddtheta_out: *mut f64,
+    dddtheta_ddtheta_cap: usize,
+    dddtheta_dtau_out: *mut f64,
+    dddtheta_dtau_cap: usize,
+) -> mr_status {
+    call("ForwardDynamicsDerivatives", || {
+        const F: &str = "ForwardDynamicsDerivatives";
+        let out1 = Out::sized(
+            dddtheta_dtheta_out,
+            dddtheta_dtheta_cap,
+            "dddtheta_dtheta_out",
+        )?;
+        let out2 = Out::sized(
+            dddtheta_ddtheta_out,
+            dddtheta_ddtheta_cap,
+            "dddtheta_ddtheta_out",
+        )?;
+        let out3 = Out::sized(dddtheta_dtau_out, dddtheta_dtau_cap, "dddtheta_dtau_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        checks::joints(F, "taulist", taulist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        let nn = count(n, n, "dddtheta_dtheta_out")?;
+        out1.fits(nn)?;
+        out2.fits(nn)?;
+        out3.fits(nn)?;
+        checks::disjoint(out1.region(nn), out2.region(nn))?;
+        checks::disjoint(out1.region(nn), out3.region(nn))?;
+        checks::disjoint(out2.region(nn), out3.region(nn))?;
+        // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
+        let (th, dth, tau, g, ftip, ml, gl, sl) = unsafe {
+            (
+                dvec(thetalist, thetalist_len, "thetalist")?,
+                dvec(dthetalist, dthetalist_len, "dthetalist")?,
+                dvec(taulist, taulist_len, "taulist")?,
+                vec3(g, "g")?,
+                vec6(ftip, "Ftip")?,
+                frames4(mlist, mlist_len, "Mlist")?,
+                frames6(glist, glist_len, "Glist")?,
+                dmat(slist, slist_rows, slist_cols, "Slist")?,
+            )
+        };
+        let (a, b, c) = mr::ForwardDynamicsDerivatives(&th, &dth, &tau, &g, &ftip, ml, gl, &sl)?;
+        out1.fits(a.len())?;
+        out2.fits(b.len())?;
+        out3.fits(c.len())?;
+        // SAFETY: the three results fit (checked).
+        unsafe {
+            out1.write(a.as_slice());
+            out2.write(b.as_slice());
+            out3.write(c.as_slice());
+        }
+        Ok(())
+    })
+}
+
+/// EulerStepDerivatives: the linearisation of one Euler step of the forward dynamics,
+/// `x⁺ = (θ + Δt θ̇, θ̇ + Δt·ForwardDynamics(θ, θ̇, τ))`: `A = ∂x⁺/∂(θ, θ̇)` (2n×2n) and
+/// `B = ∂x⁺/∂τ` (2n×n), column-major (`docs/SPEC.md` §10).
+///
+/// - the inputs of `mr_forward_dynamics`, then `dt` (> 0);
+/// - `a_out`, `a_cap` (≥ 4n²) and `b_out`, `b_cap` (≥ 2n²): the results.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+/// `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` as `mr_forward_dynamics`;
+/// `MR_STATUS_INVALID_ARGUMENT` if `dt` is not > 0 (NaN included) or the outputs overlap.
+///
+/// # Safety
+///
+/// As for `mr_inverse_dynamics_derivatives`.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_euler_step_derivatives(
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    taulist: *const f64,
+    taulist_len: usize,
+    g: *const f64,
+    ftip: *const f64,
+    mlist: *const f64,
+    mlist_len: usize,
+    glist: *const f64,
+    glist_len: usize,
+    slist: *const f64,
+    slist_rows: usize,
+    slist_cols: usize,
+    dt: f64,
+    a_out: *mut f64,
+    a_cap: usize,
+    b_out: *mut f64,
+    b_cap: usize,
+) -> mr_status {
+    call("EulerStepDerivatives", || {
+        const F: &str = "EulerStepDerivatives";
+        let out1 = Out::sized(a_out, a_cap, "a_out")?;
+        let out2 = Out::sized(b_out, b_cap, "b_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::joints(F, "thetalist", thetalist_len, n)?;
+        checks::joints(F, "dthetalist", dthetalist_len, n)?;
+        checks::joints(F, "taulist", taulist_len, n)?;
+        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        let two_n = count(2, n, "a_out")?;
+        let (na, nb) = (count(two_n, two_n, "a_out")?, count(two_n, n, "b_out")?);
+        out1.fits(na)?;
+        out2.fits(nb)?;
+        checks::disjoint(out1.region(na), out2.region(nb))?;
+        // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
+        let (th, dth, tau, g, ftip, ml, gl, sl) = unsafe {
+            (
+                dvec(thetalist, thetalist_len, "thetalist")?,
+                dvec(dthetalist, dthetalist_len, "dthetalist")?,
+                dvec(taulist, taulist_len, "taulist")?,
+                vec3(g, "g")?,
+                vec6(ftip, "Ftip")?,
+                frames4(mlist, mlist_len, "Mlist")?,
+                frames6(glist, glist_len, "Glist")?,
+                dmat(slist, slist_rows, slist_cols, "Slist")?,
+            )
+        };
+        let (a, b) = mr::EulerStepDerivatives(&th, &dth, &tau, &g, &ftip, ml, gl, &sl, dt)?;
+        out1.fits(a.len())?;
+        out2.fits(b.len())?;
+        // SAFETY: both results fit (checked).
+        unsafe {
+            out1.write(a.as_slice());
+            out2.write(b.as_slice());
+        }
+        Ok(())
+    })
+}

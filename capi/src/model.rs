@@ -425,6 +425,282 @@ pub unsafe extern "C" fn mr_model_forward_dynamics(
     })
 }
 
+/// The three joint vectors, `g` and `Ftip` of a dynamics call, copied into this thread's
+/// scratch (lengths already checked) and handed to `f` with the scratch's result buffer
+/// (`out_len` doubles) and workspace.
+///
+/// # Safety
+///
+/// Each joint vector pointer must hold n readable doubles (or be null for n = 0), `g` 3
+/// and `ftip` 6.
+#[allow(clippy::too_many_arguments)]
+unsafe fn with_state<R>(
+    n: usize,
+    out_len: usize,
+    (p1, n1): (*const f64, &'static str),
+    (p2, n2): (*const f64, &'static str),
+    (p3, n3): (*const f64, &'static str),
+    g: *const f64,
+    ftip: *const f64,
+    f: impl FnOnce(
+        (&[f64], &[f64], &[f64]),
+        &nalgebra::Vector3<f64>,
+        &nalgebra::Vector6<f64>,
+        &mut [f64],
+        &mut Workspace,
+    ) -> Result<R, Fail>,
+) -> Result<R, Fail> {
+    with_scratch(|s| {
+        let Scratch {
+            a,
+            b,
+            c,
+            out: o,
+            ws,
+        } = s;
+        let (a, b, c) = (sized(a, n), sized(b, n), sized(c, n));
+        // SAFETY: forwarded contract.
+        let (g, ftip) = unsafe {
+            read(p1, n1, a)?;
+            read(p2, n2, b)?;
+            read(p3, n3, c)?;
+            (vec3(g, "g")?, vec6(ftip, "Ftip")?)
+        };
+        f((a, b, c), &g, &ftip, sized(o, out_len), ws)
+    })
+}
+
+/// InverseDynamicsDerivatives for the prepared robot (`docs/SPEC.md` §10): `∂τ/∂θ` into
+/// `dtau_dtheta_out` and `∂τ/∂θ̇` into `dtau_ddtheta_out` (n×n column-major each, capacity
+/// ≥ n²). Allocation-free after a thread's first call on a model of this size.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+/// `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_INVALID_ARGUMENT` if the outputs overlap.
+///
+/// # Safety
+///
+/// As for `mr_model_inverse_dynamics`; the outputs writable for their capacities.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_model_inverse_dynamics_derivatives(
+    model: *const mr_model,
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    ddthetalist: *const f64,
+    ddthetalist_len: usize,
+    g: *const f64,
+    ftip: *const f64,
+    dtau_dtheta_out: *mut f64,
+    dtau_dtheta_cap: usize,
+    dtau_ddtheta_out: *mut f64,
+    dtau_ddtheta_cap: usize,
+) -> mr_status {
+    const F: &str = "Model::inverse_dynamics_derivatives";
+    call(F, || {
+        let out1 = Out::sized(dtau_dtheta_out, dtau_dtheta_cap, "dtau_dtheta_out")?;
+        let out2 = Out::sized(dtau_ddtheta_out, dtau_ddtheta_cap, "dtau_ddtheta_out")?;
+        // SAFETY: caller's contract.
+        let h = unsafe { handle(model) }?;
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        expect(F, "dthetalist", dthetalist_len, n)?;
+        expect(F, "ddthetalist", ddthetalist_len, n)?;
+        let nn = n * n;
+        out1.fits(nn)?;
+        out2.fits(nn)?;
+        crate::checks::disjoint(out1.region(nn), out2.region(nn))?;
+        let body = |(a, b, c): (&[f64], &[f64], &[f64]),
+                    g: &nalgebra::Vector3<f64>,
+                    ftip: &nalgebra::Vector6<f64>,
+                    o: &mut [f64],
+                    ws: &mut Workspace| {
+            let (r1, r2) = o.split_at_mut(nn);
+            h.inverse_dynamics_derivatives_into_slice(ws, a, b, c, g, ftip, r1, r2)?;
+            // SAFETY: checked to fit.
+            unsafe {
+                out1.write(r1);
+                out2.write(r2);
+            }
+            Ok(())
+        };
+        // SAFETY: checked lengths, caller's contract.
+        unsafe {
+            with_state(
+                n,
+                2 * nn,
+                (thetalist, "thetalist"),
+                (dthetalist, "dthetalist"),
+                (ddthetalist, "ddthetalist"),
+                g,
+                ftip,
+                body,
+            )
+        }
+    })
+}
+
+/// ForwardDynamicsDerivatives for the prepared robot (`docs/SPEC.md` §10): `∂θ̈/∂θ`,
+/// `∂θ̈/∂θ̇` and `∂θ̈/∂τ = M(θ)⁻¹` (n×n column-major each, capacity ≥ n²).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+/// `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` if the mass matrix is not positive
+/// definite; `MR_STATUS_INVALID_ARGUMENT` if two outputs overlap.
+///
+/// # Safety
+///
+/// As for `mr_model_inverse_dynamics`; the outputs writable for their capacities.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_model_forward_dynamics_derivatives(
+    model: *const mr_model,
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    taulist: *const f64,
+    taulist_len: usize,
+    g: *const f64,
+    ftip: *const f64,
+    dddtheta_dtheta_out: *mut f64,
+    dddtheta_dtheta_cap: usize,
+    dddtheta_ddtheta_out: *mut f64,
+    dddtheta_ddtheta_cap: usize,
+    dddtheta_dtau_out: *mut f64,
+    dddtheta_dtau_cap: usize,
+) -> mr_status {
+    const F: &str = "Model::forward_dynamics_derivatives";
+    call(F, || {
+        let out1 = Out::sized(
+            dddtheta_dtheta_out,
+            dddtheta_dtheta_cap,
+            "dddtheta_dtheta_out",
+        )?;
+        let out2 = Out::sized(
+            dddtheta_ddtheta_out,
+            dddtheta_ddtheta_cap,
+            "dddtheta_ddtheta_out",
+        )?;
+        let out3 = Out::sized(dddtheta_dtau_out, dddtheta_dtau_cap, "dddtheta_dtau_out")?;
+        // SAFETY: caller's contract.
+        let h = unsafe { handle(model) }?;
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        expect(F, "dthetalist", dthetalist_len, n)?;
+        expect(F, "taulist", taulist_len, n)?;
+        let nn = n * n;
+        out1.fits(nn)?;
+        out2.fits(nn)?;
+        out3.fits(nn)?;
+        crate::checks::disjoint(out1.region(nn), out2.region(nn))?;
+        crate::checks::disjoint(out1.region(nn), out3.region(nn))?;
+        crate::checks::disjoint(out2.region(nn), out3.region(nn))?;
+        let body = |(a, b, c): (&[f64], &[f64], &[f64]),
+                    g: &nalgebra::Vector3<f64>,
+                    ftip: &nalgebra::Vector6<f64>,
+                    o: &mut [f64],
+                    ws: &mut Workspace| {
+            let (r1, rest) = o.split_at_mut(nn);
+            let (r2, r3) = rest.split_at_mut(nn);
+            h.forward_dynamics_derivatives_into_slice(ws, a, b, c, g, ftip, r1, r2, r3)?;
+            // SAFETY: checked to fit.
+            unsafe {
+                out1.write(r1);
+                out2.write(r2);
+                out3.write(r3);
+            }
+            Ok(())
+        };
+        // SAFETY: checked lengths, caller's contract.
+        unsafe {
+            with_state(
+                n,
+                3 * nn,
+                (thetalist, "thetalist"),
+                (dthetalist, "dthetalist"),
+                (taulist, "taulist"),
+                g,
+                ftip,
+                body,
+            )
+        }
+    })
+}
+
+/// EulerStepDerivatives for the prepared robot (`docs/SPEC.md` §10): `A` (2n×2n, capacity
+/// ≥ 4n²) and `B` (2n×n, capacity ≥ 2n²), column-major, of one Euler step of the forward
+/// dynamics with time step `dt` (> 0).
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`;
+/// `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_SINGULAR` if the mass matrix is not positive
+/// definite; `MR_STATUS_INVALID_ARGUMENT` if `dt` is not > 0 or the outputs overlap.
+///
+/// # Safety
+///
+/// As for `mr_model_inverse_dynamics`; the outputs writable for their capacities.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_model_euler_step_derivatives(
+    model: *const mr_model,
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    taulist: *const f64,
+    taulist_len: usize,
+    g: *const f64,
+    ftip: *const f64,
+    dt: f64,
+    a_out: *mut f64,
+    a_cap: usize,
+    b_out: *mut f64,
+    b_cap: usize,
+) -> mr_status {
+    const F: &str = "Model::euler_step_derivatives";
+    call(F, || {
+        let out1 = Out::sized(a_out, a_cap, "a_out")?;
+        let out2 = Out::sized(b_out, b_cap, "b_out")?;
+        // SAFETY: caller's contract.
+        let h = unsafe { handle(model) }?;
+        let n = h.dof();
+        expect(F, "thetalist", thetalist_len, n)?;
+        expect(F, "dthetalist", dthetalist_len, n)?;
+        expect(F, "taulist", taulist_len, n)?;
+        let (na, nb) = (4 * n * n, 2 * n * n);
+        out1.fits(na)?;
+        out2.fits(nb)?;
+        crate::checks::disjoint(out1.region(na), out2.region(nb))?;
+        let body = |(a, b, c): (&[f64], &[f64], &[f64]),
+                    g: &nalgebra::Vector3<f64>,
+                    ftip: &nalgebra::Vector6<f64>,
+                    o: &mut [f64],
+                    ws: &mut Workspace| {
+            let (ra, rb) = o.split_at_mut(na);
+            h.euler_step_derivatives_into_slice(ws, a, b, c, g, ftip, dt, ra, rb)?;
+            // SAFETY: checked to fit.
+            unsafe {
+                out1.write(ra);
+                out2.write(rb);
+            }
+            Ok(())
+        };
+        // SAFETY: checked lengths, caller's contract.
+        unsafe {
+            with_state(
+                n,
+                na + nb,
+                (thetalist, "thetalist"),
+                (dthetalist, "dthetalist"),
+                (taulist, "taulist"),
+                g,
+                ftip,
+                body,
+            )
+        }
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -95,3 +95,103 @@ pub unsafe extern "C" fn mr_jacobian_space(
         Ok(())
     })
 }
+
+/// JacobianSpaceDot: the time derivative of the space Jacobian, `d/dt J(θ(t))` at θ moving at θ̇
+/// (6×n, column-major; `docs/SPEC.md` §10), for the `J̇θ̇` term of task-space control.
+///
+/// - `slist`, `slist_rows`, `slist_cols`: Slist (column-major), must be 6×n.
+/// - `thetalist`, `thetalist_len` and `dthetalist`, `dthetalist_len`: θ and θ̇, n each.
+/// - `jdot_out`, `jdot_cap`: receives J̇, 6×n column-major: needs `jdot_cap >= 6 * n`.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` if
+/// Slist is not 6×n or a joint vector does not have n entries; `MR_STATUS_BUFFER_TOO_SMALL`.
+///
+/// # Safety
+///
+/// Every pointer must point to the number of doubles given above (NULL allowed only for a
+/// count of 0); `jdot_out` must be writable for `jdot_cap` doubles.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_jacobian_space_dot(
+    slist: *const f64,
+    slist_rows: usize,
+    slist_cols: usize,
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    jdot_out: *mut f64,
+    jdot_cap: usize,
+) -> mr_status {
+    call("JacobianSpaceDot", || {
+        const F: &str = "JacobianSpaceDot";
+        let out = Out::sized(jdot_out, jdot_cap, "jdot_out")?;
+        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
+        checks::len(F, "thetalist", thetalist_len, n, "Slist", "columns")?;
+        checks::len(F, "dthetalist", dthetalist_len, n, "Slist", "columns")?;
+        out.fits(count(6, n, "jdot_out")?)?;
+        // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
+        let (s, th, dth) = unsafe {
+            (
+                dmat(slist, slist_rows, slist_cols, "Slist")?,
+                dvec(thetalist, thetalist_len, "thetalist")?,
+                dvec(dthetalist, dthetalist_len, "dthetalist")?,
+            )
+        };
+        let j = mr::jacobian_space_dot(&s, &th, &dth)?;
+        out.fits(j.len())?;
+        // SAFETY: the result fits in `out` (checked).
+        unsafe { out.write(j.as_slice()) };
+        Ok(())
+    })
+}
+
+/// JacobianBodyDot: the time derivative of the body Jacobian, `d/dt J(θ(t))` at θ moving at θ̇
+/// (6×n, column-major; `docs/SPEC.md` §10), for the `J̇θ̇` term of task-space control.
+///
+/// - `blist`, `blist_rows`, `blist_cols`: Blist (column-major), must be 6×n.
+/// - `thetalist`, `thetalist_len` and `dthetalist`, `dthetalist_len`: θ and θ̇, n each.
+/// - `jdot_out`, `jdot_cap`: receives J̇, 6×n column-major: needs `jdot_cap >= 6 * n`.
+///
+/// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` if
+/// Blist is not 6×n or a joint vector does not have n entries; `MR_STATUS_BUFFER_TOO_SMALL`.
+///
+/// # Safety
+///
+/// Every pointer must point to the number of doubles given above (NULL allowed only for a
+/// count of 0); `jdot_out` must be writable for `jdot_cap` doubles.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn mr_jacobian_body_dot(
+    blist: *const f64,
+    blist_rows: usize,
+    blist_cols: usize,
+    thetalist: *const f64,
+    thetalist_len: usize,
+    dthetalist: *const f64,
+    dthetalist_len: usize,
+    jdot_out: *mut f64,
+    jdot_cap: usize,
+) -> mr_status {
+    call("JacobianBodyDot", || {
+        const F: &str = "JacobianBodyDot";
+        let out = Out::sized(jdot_out, jdot_cap, "jdot_out")?;
+        let n = checks::screw_list(F, "Blist", blist_rows, blist_cols)?;
+        checks::len(F, "thetalist", thetalist_len, n, "Blist", "columns")?;
+        checks::len(F, "dthetalist", dthetalist_len, n, "Blist", "columns")?;
+        out.fits(count(6, n, "jdot_out")?)?;
+        // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
+        let (s, th, dth) = unsafe {
+            (
+                dmat(blist, blist_rows, blist_cols, "Blist")?,
+                dvec(thetalist, thetalist_len, "thetalist")?,
+                dvec(dthetalist, dthetalist_len, "dthetalist")?,
+            )
+        };
+        let j = mr::jacobian_body_dot(&s, &th, &dth)?;
+        out.fits(j.len())?;
+        // SAFETY: the result fits in `out` (checked).
+        unsafe { out.write(j.as_slice()) };
+        Ok(())
+    })
+}

@@ -1,6 +1,8 @@
 /* C tests of the Chapter 8 functions of the C ABI. Expected values: the reference's
  * docstring examples; for the two trajectory functions, whose docstrings print no numbers,
  * values computed by the reference (reference_values.h, from gen_reference.py). */
+#include <string.h>
+
 #include "reference_values.h"
 #include "robot3.h"
 
@@ -207,6 +209,124 @@ static void test_forward_dynamics_trajectory(void) {
     CHECK_UNTOUCHED(dth, FDT_N * 3);
 }
 
+/* Central difference of mr_inverse_dynamics (which = 0: in theta, 1: in dtheta) column k. */
+static void id_central(int which, size_t k, double *col) {
+    double th[3], dth[3], tp[3], tm[3];
+    const double h = 1e-6;
+    memcpy(th, TH, sizeof th);
+    memcpy(dth, DTH, sizeof dth);
+    double *x = which == 0 ? th : dth;
+    const double x0 = x[k];
+    x[k] = x0 + h;
+    CHECK_OK(mr_inverse_dynamics(th, 3, dth, 3, DDTH, 3, R3_G, R3_FTIP, R3_MLIST, 4, R3_GLIST,
+                                 3, R3_SLIST, 6, 3, tp, 3));
+    x[k] = x0 - h;
+    CHECK_OK(mr_inverse_dynamics(th, 3, dth, 3, DDTH, 3, R3_G, R3_FTIP, R3_MLIST, 4, R3_GLIST,
+                                 3, R3_SLIST, 6, 3, tm, 3));
+    for (size_t i = 0; i < 3; ++i) col[i] = (tp[i] - tm[i]) / (2 * h);
+}
+
+static void test_dynamics_derivatives(void) {
+    double dq[9], dqd[9], want[9];
+    CHECK_OK(mr_inverse_dynamics_derivatives(TH, 3, DTH, 3, DDTH, 3, R3_G, R3_FTIP, R3_MLIST, 4,
+                                             R3_GLIST, 3, R3_SLIST, 6, 3, dq, 9, dqd, 9));
+    for (size_t k = 0; k < 3; ++k) id_central(0, k, want + 3 * k);
+    CHECK_CLOSE(dq, want, 9, 1e-6);
+    for (size_t k = 0; k < 3; ++k) id_central(1, k, want + 3 * k);
+    CHECK_CLOSE(dqd, want, 9, 1e-6);
+    /* Errors: shapes, capacities, overlapping outputs; nothing written. */
+    fill(dq, 9, SENTINEL);
+    fill(dqd, 9, SENTINEL);
+    CHECK_STATUS(mr_inverse_dynamics_derivatives(TH, 3, DTH, 2, DDTH, 3, R3_G, R3_FTIP,
+                                                 R3_MLIST, 4, R3_GLIST, 3, R3_SLIST, 6, 3, dq,
+                                                 9, dqd, 9),
+                 MR_STATUS_DIMENSION_MISMATCH);
+    CHECK_MESSAGE_HAS("InverseDynamicsDerivatives: dthetalist has 2 entries but Slist has 3");
+    CHECK_STATUS(mr_inverse_dynamics_derivatives(TH, 3, DTH, 3, DDTH, 3, R3_G, R3_FTIP,
+                                                 R3_MLIST, 4, R3_GLIST, 3, R3_SLIST, 6, 3, dq,
+                                                 9, dqd, 8),
+                 MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_STATUS(mr_inverse_dynamics_derivatives(TH, 3, DTH, 3, DDTH, 3, R3_G, R3_FTIP,
+                                                 R3_MLIST, 4, R3_GLIST, 3, R3_SLIST, 6, 3, dq,
+                                                 9, dq + 4, 9),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_UNTOUCHED(dq, 9);
+    CHECK_UNTOUCHED(dqd, 9);
+
+    /* ForwardDynamicsDerivatives: dtau of FD is M^-1, and the theta derivative is
+     * -M^-1 times the ID derivative at the accelerations FD gives. */
+    const double TAU[3] = {0.5, 0.6, 0.7};
+    double fq[9], fqd[9], minv[9], m[9], qdd[3], iq[9], iqd[9];
+    CHECK_OK(mr_forward_dynamics_derivatives(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP, R3_MLIST, 4,
+                                             R3_GLIST, 3, R3_SLIST, 6, 3, fq, 9, fqd, 9, minv,
+                                             9));
+    CHECK_OK(mr_mass_matrix(TH, 3, R3_MLIST, 4, R3_GLIST, 3, R3_SLIST, 6, 3, m, 9));
+    CHECK_OK(mr_forward_dynamics(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP, R3_MLIST, 4, R3_GLIST,
+                                 3, R3_SLIST, 6, 3, qdd, 3));
+    CHECK_OK(mr_inverse_dynamics_derivatives(TH, 3, DTH, 3, qdd, 3, R3_G, R3_FTIP, R3_MLIST, 4,
+                                             R3_GLIST, 3, R3_SLIST, 6, 3, iq, 9, iqd, 9));
+    double eye[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, prod[9], nq[9];
+    for (size_t i = 0; i < 3; ++i)
+        for (size_t j = 0; j < 3; ++j) {
+            double s = 0, t = 0;
+            for (size_t k = 0; k < 3; ++k) {
+                s += minv[i + 3 * k] * m[k + 3 * j];
+                t -= minv[i + 3 * k] * iq[k + 3 * j];
+            }
+            prod[i + 3 * j] = s;
+            nq[i + 3 * j] = t;
+        }
+    CHECK_CLOSE(prod, eye, 9, 1e-10);
+    CHECK_CLOSE(fq, nq, 9, 1e-9);
+    CHECK_STATUS(mr_forward_dynamics_derivatives(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP,
+                                                 R3_MLIST, 4, R3_GLIST, 3, R3_SLIST, 6, 3, fq,
+                                                 9, fqd, 9, fq, 9),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("overlap");
+
+    /* EulerStepDerivatives: the blocks, and dt <= 0. */
+    double a[36], b[18];
+    CHECK_OK(mr_euler_step_derivatives(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP, R3_MLIST, 4,
+                                       R3_GLIST, 3, R3_SLIST, 6, 3, 0.01, a, 36, b, 18));
+    CHECK(a[0] == 1.0 && a[6 * 3] == 0.01 && a[3 + 6 * 0] == 0.01 * fq[0]);
+    CHECK(b[0] == 0.0 && b[3] == 0.01 * minv[0]);
+    CHECK_STATUS(mr_euler_step_derivatives(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP, R3_MLIST, 4,
+                                           R3_GLIST, 3, R3_SLIST, 6, 3, 0.0, a, 36, b, 18),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_MESSAGE_HAS("EulerStepDerivatives: dt");
+    /* A singular inertia is ForwardDynamics's error. */
+    double gl[108];
+    memcpy(gl, R3_GLIST, sizeof gl);
+    memset(gl + 72, 0, 36 * sizeof(double));
+    CHECK_STATUS(mr_forward_dynamics_derivatives(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP,
+                                                 R3_MLIST, 4, gl, 3, R3_SLIST, 6, 3, fq, 9,
+                                                 fqd, 9, minv, 9),
+                 MR_STATUS_SINGULAR);
+
+    /* JacobianSpaceDot against a central difference of JacobianSpace along dtheta. */
+    double jd[18], jp[18], jm[18], tp[3], tm[3], jwant[18];
+    const double h = 1e-6;
+    for (size_t i = 0; i < 3; ++i) {
+        tp[i] = TH[i] + h * DTH[i];
+        tm[i] = TH[i] - h * DTH[i];
+    }
+    CHECK_OK(mr_jacobian_space_dot(R3_SLIST, 6, 3, TH, 3, DTH, 3, jd, 18));
+    CHECK_OK(mr_jacobian_space(R3_SLIST, 6, 3, tp, 3, jp, 18));
+    CHECK_OK(mr_jacobian_space(R3_SLIST, 6, 3, tm, 3, jm, 18));
+    for (size_t i = 0; i < 18; ++i) jwant[i] = (jp[i] - jm[i]) / (2 * h);
+    CHECK_CLOSE(jd, jwant, 18, 1e-7);
+    CHECK_OK(mr_jacobian_body_dot(R3_SLIST, 6, 3, TH, 3, DTH, 3, jd, 18));
+    CHECK_OK(mr_jacobian_body(R3_SLIST, 6, 3, tp, 3, jp, 18));
+    CHECK_OK(mr_jacobian_body(R3_SLIST, 6, 3, tm, 3, jm, 18));
+    for (size_t i = 0; i < 18; ++i) jwant[i] = (jp[i] - jm[i]) / (2 * h);
+    CHECK_CLOSE(jd, jwant, 18, 1e-7);
+    CHECK_STATUS(mr_jacobian_space_dot(R3_SLIST, 6, 3, TH, 3, DTH, 2, jd, 18),
+                 MR_STATUS_DIMENSION_MISMATCH);
+    CHECK_MESSAGE_HAS("JacobianSpaceDot: dthetalist has 2 entries but Slist has 3 columns");
+    CHECK_STATUS(mr_jacobian_body_dot(R3_SLIST, 6, 3, TH, 3, DTH, 3, jd, 17),
+                 MR_STATUS_BUFFER_TOO_SMALL);
+}
+
 int main(void) {
     robot3_init();
     test_inverse_dynamics();
@@ -216,5 +336,6 @@ int main(void) {
     test_euler_step();
     test_inverse_dynamics_trajectory();
     test_forward_dynamics_trajectory();
+    test_dynamics_derivatives();
     return finish("test_dynamics");
 }

@@ -120,9 +120,55 @@ static void test_statuses(void) {
     mr_model_free(model);
 }
 
+static void test_derivatives(void) {
+    mr_model *model = make_model();
+    double a1[9], a2[9], a3[9], b1[9], b2[9], b3[9], ea[36], eb[18], fa[36], fb[18];
+    int round;
+    if (model == NULL) return;
+    for (round = 0; round < 2; ++round) {
+        CHECK_OK(mr_model_inverse_dynamics_derivatives(model, TH, 3, DTH, 3, DDTH, 3, R3_G,
+                                                       R3_FTIP, a1, 9, a2, 9));
+        CHECK_OK(mr_inverse_dynamics_derivatives(TH, 3, DTH, 3, DDTH, 3, R3_G, R3_FTIP,
+                                                 R3_MLIST, 4, R3_GLIST, 3, R3_SLIST, 6, 3, b1,
+                                                 9, b2, 9));
+        CHECK_CLOSE(a1, b1, 9, 1e-12);
+        CHECK_CLOSE(a2, b2, 9, 1e-12);
+        CHECK_OK(mr_model_forward_dynamics_derivatives(model, TH, 3, DTH, 3, TAU, 3, R3_G,
+                                                       R3_FTIP, a1, 9, a2, 9, a3, 9));
+        CHECK_OK(mr_forward_dynamics_derivatives(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP,
+                                                 R3_MLIST, 4, R3_GLIST, 3, R3_SLIST, 6, 3, b1,
+                                                 9, b2, 9, b3, 9));
+        CHECK_CLOSE(a1, b1, 9, 1e-12);
+        CHECK_CLOSE(a2, b2, 9, 1e-12);
+        CHECK_CLOSE(a3, b3, 9, 1e-12);
+        CHECK_OK(mr_model_euler_step_derivatives(model, TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP,
+                                                 0.02, ea, 36, eb, 18));
+        CHECK_OK(mr_euler_step_derivatives(TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP, R3_MLIST, 4,
+                                           R3_GLIST, 3, R3_SLIST, 6, 3, 0.02, fa, 36, fb, 18));
+        CHECK_CLOSE(ea, fa, 36, 1e-12);
+        CHECK_CLOSE(eb, fb, 18, 1e-12);
+    }
+    fill(a1, 9, SENTINEL);
+    CHECK_STATUS(mr_model_inverse_dynamics_derivatives(model, TH, 3, DTH, 2, DDTH, 3, R3_G,
+                                                       R3_FTIP, a1, 9, a2, 9),
+                 MR_STATUS_DIMENSION_MISMATCH);
+    CHECK_STATUS(mr_model_inverse_dynamics_derivatives(model, TH, 3, DTH, 3, DDTH, 3, R3_G,
+                                                       R3_FTIP, a1, 9, a1 + 8, 9),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_STATUS(mr_model_forward_dynamics_derivatives(model, TH, 3, DTH, 3, TAU, 3, R3_G,
+                                                       R3_FTIP, a1, 8, a2, 9, a3, 9),
+                 MR_STATUS_BUFFER_TOO_SMALL);
+    CHECK_STATUS(mr_model_euler_step_derivatives(model, TH, 3, DTH, 3, TAU, 3, R3_G, R3_FTIP,
+                                                 -1.0, ea, 36, eb, 18),
+                 MR_STATUS_INVALID_ARGUMENT);
+    CHECK_UNTOUCHED(a1, 9);
+    mr_model_free(model);
+}
+
 int main(void) {
     robot3_init();
     test_agrees_with_reference_shaped_calls();
     test_statuses();
+    test_derivatives();
     return finish("test_model");
 }
