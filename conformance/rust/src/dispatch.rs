@@ -4,8 +4,9 @@
 use crate::value::{CallErr, Inputs, Out};
 use modern_robotics as mr;
 
-/// The 47 function names (textbook spelling) this runner knows.
-pub const FUNCTIONS: [&str; 47] = [
+/// The function names (textbook spelling) this runner knows: the reference's 47, then the
+/// five derivatives the reference lacks (`docs/SPEC.md` §10).
+pub const FUNCTIONS: [&str; 52] = [
     "NearZero",
     "Normalize",
     "RotInv",
@@ -53,6 +54,11 @@ pub const FUNCTIONS: [&str; 47] = [
     "CartesianTrajectory",
     "ComputedTorque",
     "SimulateControl",
+    "InverseDynamicsDerivatives",
+    "ForwardDynamicsDerivatives",
+    "EulerStepDerivatives",
+    "JacobianSpaceDot",
+    "JacobianBodyDot",
 ];
 
 /// Named outputs of one call.
@@ -62,7 +68,7 @@ fn one(o: Out) -> Result<Outputs, CallErr> {
     Ok(vec![("result", o)])
 }
 
-/// Calls `function` on `input`. `None` when the function is not one of the 47.
+/// Calls `function` on `input`. `None` when the function is not one of [`FUNCTIONS`].
 pub fn call(function: &str, input: &Inputs<'_>) -> Option<Result<Outputs, CallErr>> {
     if crate::urdf::FUNCTIONS.contains(&function) {
         return crate::urdf::call(function, input);
@@ -396,6 +402,64 @@ pub fn call(function: &str, input: &Inputs<'_>) -> Option<Result<Outputs, CallEr
                 ("taumat", Out::matrix(&tau)),
                 ("thetamat", Out::matrix(&theta)),
             ])
+        })(),
+        // --- Beyond the reference: the derivatives (docs/SPEC.md §10) ---
+        "InverseDynamicsDerivatives" => (|| {
+            let th = input.dvec("thetalist")?;
+            let dth = input.dvec("dthetalist")?;
+            let ddth = input.dvec("ddthetalist")?;
+            let g = input.vec3("g")?;
+            let ftip = input.vec6("Ftip")?;
+            let ml = input.mlist("Mlist")?;
+            let gl = input.glist("Glist")?;
+            let s = input.dmat("Slist", 0)?;
+            let (a, b) = mr::InverseDynamicsDerivatives(&th, &dth, &ddth, &g, &ftip, &ml, &gl, &s)?;
+            Ok(vec![
+                ("dtau_dtheta", Out::matrix(&a)),
+                ("dtau_ddtheta", Out::matrix(&b)),
+            ])
+        })(),
+        "ForwardDynamicsDerivatives" => (|| {
+            let th = input.dvec("thetalist")?;
+            let dth = input.dvec("dthetalist")?;
+            let tau = input.dvec("taulist")?;
+            let g = input.vec3("g")?;
+            let ftip = input.vec6("Ftip")?;
+            let ml = input.mlist("Mlist")?;
+            let gl = input.glist("Glist")?;
+            let s = input.dmat("Slist", 0)?;
+            let (a, b, c) =
+                mr::ForwardDynamicsDerivatives(&th, &dth, &tau, &g, &ftip, &ml, &gl, &s)?;
+            Ok(vec![
+                ("dddtheta_dtheta", Out::matrix(&a)),
+                ("dddtheta_ddtheta", Out::matrix(&b)),
+                ("dddtheta_dtau", Out::matrix(&c)),
+            ])
+        })(),
+        "EulerStepDerivatives" => (|| {
+            let th = input.dvec("thetalist")?;
+            let dth = input.dvec("dthetalist")?;
+            let tau = input.dvec("taulist")?;
+            let g = input.vec3("g")?;
+            let ftip = input.vec6("Ftip")?;
+            let ml = input.mlist("Mlist")?;
+            let gl = input.glist("Glist")?;
+            let s = input.dmat("Slist", 0)?;
+            let dt = input.f64("dt")?;
+            let (a, b) = mr::EulerStepDerivatives(&th, &dth, &tau, &g, &ftip, &ml, &gl, &s, dt)?;
+            Ok(vec![("A", Out::matrix(&a)), ("B", Out::matrix(&b))])
+        })(),
+        "JacobianSpaceDot" => (|| {
+            let s = input.dmat("Slist", 0)?;
+            let th = input.dvec("thetalist")?;
+            let dth = input.dvec("dthetalist")?;
+            one(Out::matrix(&mr::JacobianSpaceDot(&s, &th, &dth)?))
+        })(),
+        "JacobianBodyDot" => (|| {
+            let b = input.dmat("Blist", 0)?;
+            let th = input.dvec("thetalist")?;
+            let dth = input.dvec("dthetalist")?;
+            one(Out::matrix(&mr::JacobianBodyDot(&b, &th, &dth)?))
         })(),
         _ => return None,
     })
