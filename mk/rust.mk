@@ -10,6 +10,7 @@ test-rust: deps-rust
 	cargo fmt -p $(RUST_CRATE) -- --check
 	cargo clippy -j $(JOBS) -p $(RUST_CRATE) --all-targets -- -D warnings
 	cargo test -j $(JOBS) -p $(RUST_CRATE)
+	cargo run --release -j $(JOBS) -q -p $(RUST_CRATE) --example ilqr_ur5
 	RUSTDOCFLAGS="-D warnings" cargo doc -j $(JOBS) -p $(RUST_CRATE) --no-deps
 
 # The crate's documentation, at target/doc/modern_robotics/index.html.
@@ -20,3 +21,4 @@ rust-doc: deps-rust
 rust-examples: deps-rust
 	cargo run -j $(JOBS) -q -p $(RUST_CRATE) --example seed
 	cargo run -j $(JOBS) -q -p $(RUST_CRATE) --example ur5_ik
+	cargo run --release -j $(JOBS) -q -p $(RUST_CRATE) --example ilqr_ur5
