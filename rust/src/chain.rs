@@ -707,6 +707,77 @@ pub(crate) fn alloc_vectors(function: &'static str, n: usize) -> Result<Vec<Vect
     }
 }
 
+/// With `m` = M (n², column-major, positive definite): `dq ← −M⁻¹dq`, `dqd ← −M⁻¹dqd`,
+/// `minv ← M⁻¹` (made exactly symmetric), by one Cholesky factorisation (nalgebra's, on a
+/// fixed-size N×N for the chains of up to [`STACK_LINKS`] joints). `false` when M is not
+/// positive definite to working precision.
+fn spd_solve_fixed<const N: usize>(
+    m: &[f64],
+    dq: &mut [f64],
+    dqd: &mut [f64],
+    minv: &mut [f64],
+) -> bool {
+    let Some(ch) = nalgebra::SMatrix::<f64, N, N>::from_column_slice(m).cholesky() else {
+        return false;
+    };
+    for out in [dq, dqd] {
+        let mut x = nalgebra::SMatrix::<f64, N, N>::from_column_slice(out);
+        ch.solve_mut(&mut x);
+        for (o, v) in out.iter_mut().zip(x.iter()) {
+            *o = -v;
+        }
+    }
+    let inv = ch.inverse();
+    symmetrised(N, inv.as_slice(), minv);
+    true
+}
+
+/// [`spd_solve_fixed`] for any n, factorising `m`'s own storage in place (it holds the
+/// Cholesky factor afterwards): no allocation.
+fn spd_solve_dyn(
+    n: usize,
+    m: &mut Vec<f64>,
+    dq: &mut [f64],
+    dqd: &mut [f64],
+    minv: &mut [f64],
+) -> bool {
+    let Some(ch) = Cholesky::new(DMatrix::from_vec(n, n, core::mem::take(m))) else {
+        return false;
+    };
+    for out in [dq, dqd] {
+        let mut x = DMatrixViewMut::from_slice(out, n, n);
+        ch.solve_mut(&mut x);
+        x.neg_mut();
+    }
+    minv.fill(0.0);
+    for i in 0..n {
+        minv[i + n * i] = 1.0;
+    }
+    ch.solve_mut(&mut DMatrixViewMut::from_slice(minv, n, n));
+    for i in 0..n {
+        for k in 0..i {
+            let s = 0.5 * (minv[i + n * k] + minv[k + n * i]);
+            minv[i + n * k] = s;
+            minv[k + n * i] = s;
+        }
+    }
+    *m = ch.unpack().data.into();
+    true
+}
+
+/// `out = (a + aᵀ)/2` for an n×n `a` (column-major).
+fn symmetrised(n: usize, a: &[f64], out: &mut [f64]) {
+    for i in 0..n {
+        for k in 0..n {
+            out[i + n * k] = if i == k {
+                a[i + n * i]
+            } else {
+                0.5 * (a[i + n * k] + a[k + n * i])
+            };
+        }
+    }
+}
+
 impl<J: AsRef<[Joint]>> Chain<J> {
     /// The partial derivatives of the RNEA's τ (Eqs. 8.50–8.54) with respect to θ and θ̇,
     /// into `dq` and `dqd` (n² numbers each, column-major, entry (i, k) = `∂τᵢ/∂θₖ`,
@@ -850,31 +921,23 @@ impl<J: AsRef<[Joint]>> Chain<J> {
             }
             return Ok(());
         }
-        let mm = DMatrix::from_vec(n, n, core::mem::take(m));
-        let Some(ch) = Cholesky::new(mm) else {
+        let solved = match n {
+            1 => spd_solve_fixed::<1>(m, dq, dqd, minv),
+            2 => spd_solve_fixed::<2>(m, dq, dqd, minv),
+            3 => spd_solve_fixed::<3>(m, dq, dqd, minv),
+            4 => spd_solve_fixed::<4>(m, dq, dqd, minv),
+            5 => spd_solve_fixed::<5>(m, dq, dqd, minv),
+            6 => spd_solve_fixed::<6>(m, dq, dqd, minv),
+            7 => spd_solve_fixed::<7>(m, dq, dqd, minv),
+            8 => spd_solve_fixed::<8>(m, dq, dqd, minv),
+            _ => spd_solve_dyn(n, &mut *m, dq, dqd, minv),
+        };
+        if !solved {
             return Err(Error::singular(
                 function,
                 "the mass matrix is not positive definite (its Cholesky factorisation fails)",
             ));
-        };
-        for out in [&mut *dq, &mut *dqd] {
-            let mut x = DMatrixViewMut::from_slice(out, n, n);
-            ch.solve_mut(&mut x);
-            x.neg_mut();
         }
-        minv.fill(0.0);
-        for i in 0..n {
-            minv[i + n * i] = 1.0;
-        }
-        ch.solve_mut(&mut DMatrixViewMut::from_slice(minv, n, n));
-        for i in 0..n {
-            for k in 0..i {
-                let s = 0.5 * (minv[i + n * k] + minv[k + n * i]);
-                minv[i + n * k] = s;
-                minv[k + n * i] = s;
-            }
-        }
-        *m = ch.unpack().data.into();
         Ok(())
     }
 }
