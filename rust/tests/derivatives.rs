@@ -3,7 +3,8 @@
 //! tie them together: `∂θ̈/∂τ · M = I`, `∂θ̈/∂x = −M⁻¹ ∂τ/∂x` at θ̈ = FD(θ, θ̇, τ), the blocks
 //! of the Euler-step linearisation, `J̇_b = [Ad_{T⁻¹}](J̇ₛ − [ad_{Vₛ}]Jₛ)`; `Model` equal to
 //! the free functions; the errors with their messages. Robots: the UR5, the Panda, the
-//! reference's three-link arm and a random 7-joint chain with prismatic joints, general
+//! reference's three-link arm and random 7- and 11-joint chains (the second beyond the
+//! fixed-size factorisation) with prismatic joints, general
 //! (non rigid-body) symmetric positive-definite inertias and a non-zero tip wrench.
 
 #[path = "dynamics_robots.rs"]
@@ -34,12 +35,11 @@ impl Rng {
     }
 }
 
-/// A 7-joint chain no URDF gives: arbitrary revolute and prismatic axes, link frames with
+/// An n-joint chain no URDF gives: arbitrary revolute and prismatic axes, link frames with
 /// rotations, general symmetric positive-definite 6×6 inertias (joint 3 rigid-body
 /// structured, with an offset centre of mass).
-fn random_chain() -> Robot {
+fn random_chain(n: usize) -> Robot {
     let mut r = Rng(0x9e37_79b9_7f4a_7c15);
-    let n = 7;
     let mut slist = DMatrix::zeros(6, n);
     let mut mlist = Vec::new();
     let mut glist = Vec::new();
@@ -277,7 +277,13 @@ fn check_all(r: &Robot, s: &State) {
 }
 
 fn robots() -> Vec<Robot> {
-    vec![ur5(), panda(), three_link(), random_chain()]
+    vec![
+        ur5(),
+        panda(),
+        three_link(),
+        random_chain(7),
+        random_chain(11),
+    ]
 }
 
 fn state_for(r: &Robot, seed: u64) -> State {
@@ -305,7 +311,7 @@ fn derivatives_match_finite_differences_and_identities() {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, .. ProptestConfig::default() })]
     #[test]
-    fn derivatives_on_random_states(which in 0usize..4, seed in 1u64..1_000_000) {
+    fn derivatives_on_random_states(which in 0usize..5, seed in 1u64..1_000_000) {
         let r = &robots()[which];
         check_all(r, &state_for(r, seed));
     }
