@@ -44,6 +44,14 @@ inline void check(mr_status status) {
   if (status != MR_STATUS_OK) throw_status(status);
 }
 
+/// \brief Throws the exception of a size-only probe: a call made with empty outputs, which
+/// runs the C ABI's size checks and stops at the first output's capacity, so a result's
+/// storage is allocated only for arguments whose shapes are right.
+/// \param[in] status the probe's status (MR_STATUS_BUFFER_TOO_SMALL and MR_STATUS_OK pass)
+inline void check_sizes(mr_status status) {
+  if (status != MR_STATUS_OK && status != MR_STATUS_BUFFER_TOO_SMALL) throw_status(status);
+}
+
 /// \brief "r×c" of a matrix, for messages.
 /// \param[in] m any matrix
 /// \return the shape as text

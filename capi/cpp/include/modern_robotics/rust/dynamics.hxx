@@ -7,6 +7,7 @@
 #define MODERN_ROBOTICS_RUST_DYNAMICS_HXX
 
 #include <armadillo>
+#include <tuple>
 #include <utility>
 #include <vector>
 #include "modern_robotics/detail/capi_bridge.hpp"
@@ -115,6 +116,74 @@ inline std::pair<arma::vec, arma::vec> EulerStep(const arma::vec& thetalist,
                               dthetalist.n_elem, ddthetalist.memptr(), ddthetalist.n_elem, dt,
                               a.memptr(), a.n_elem, b.memptr(), b.n_elem));
   return {a, b};
+}
+
+inline std::pair<arma::mat, arma::mat> InverseDynamicsDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& ddthetalist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
+  const char* fn = "InverseDynamicsDerivatives";
+  detail::expect_len(fn, "g", g, 3);
+  detail::expect_len(fn, "Ftip", Ftip, 6);
+  const std::vector<double> m = detail::pack(fn, "Mlist", Mlist, 4, 4);
+  const std::vector<double> gl = detail::pack(fn, "Glist", Glist, 6, 6);
+  auto call = [&](double* a, std::size_t na, double* b, std::size_t nb) {
+    return mr_inverse_dynamics_derivatives(
+        thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(), dthetalist.n_elem,
+        ddthetalist.memptr(), ddthetalist.n_elem, g.memptr(), Ftip.memptr(), m.data(),
+        Mlist.size(), gl.data(), Glist.size(), Slist.memptr(), Slist.n_rows, Slist.n_cols, a,
+        na, b, nb);
+  };
+  detail::check_sizes(call(nullptr, 0, nullptr, 0));
+  const arma::uword n = Slist.n_cols;
+  arma::mat dq(n, n), dqd(n, n);
+  detail::check(call(dq.memptr(), dq.n_elem, dqd.memptr(), dqd.n_elem));
+  return {dq, dqd};
+}
+
+inline std::tuple<arma::mat, arma::mat, arma::mat> ForwardDynamicsDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& taulist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
+  const char* fn = "ForwardDynamicsDerivatives";
+  detail::expect_len(fn, "g", g, 3);
+  detail::expect_len(fn, "Ftip", Ftip, 6);
+  const std::vector<double> m = detail::pack(fn, "Mlist", Mlist, 4, 4);
+  const std::vector<double> gl = detail::pack(fn, "Glist", Glist, 6, 6);
+  auto call = [&](double* a, double* b, double* c, std::size_t cap) {
+    return mr_forward_dynamics_derivatives(
+        thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(), dthetalist.n_elem,
+        taulist.memptr(), taulist.n_elem, g.memptr(), Ftip.memptr(), m.data(), Mlist.size(),
+        gl.data(), Glist.size(), Slist.memptr(), Slist.n_rows, Slist.n_cols, a, cap, b, cap, c,
+        cap);
+  };
+  detail::check_sizes(call(nullptr, nullptr, nullptr, 0));
+  const arma::uword n = Slist.n_cols;
+  arma::mat dq(n, n), dqd(n, n), minv(n, n);
+  detail::check(call(dq.memptr(), dqd.memptr(), minv.memptr(), dq.n_elem));
+  return {dq, dqd, minv};
+}
+
+inline std::pair<arma::mat, arma::mat> EulerStepDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& taulist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist, double dt) {
+  const char* fn = "EulerStepDerivatives";
+  detail::expect_len(fn, "g", g, 3);
+  detail::expect_len(fn, "Ftip", Ftip, 6);
+  const std::vector<double> m = detail::pack(fn, "Mlist", Mlist, 4, 4);
+  const std::vector<double> gl = detail::pack(fn, "Glist", Glist, 6, 6);
+  auto call = [&](double* a, std::size_t na, double* b, std::size_t nb) {
+    return mr_euler_step_derivatives(
+        thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(), dthetalist.n_elem,
+        taulist.memptr(), taulist.n_elem, g.memptr(), Ftip.memptr(), m.data(), Mlist.size(),
+        gl.data(), Glist.size(), Slist.memptr(), Slist.n_rows, Slist.n_cols, dt, a, na, b, nb);
+  };
+  detail::check_sizes(call(nullptr, 0, nullptr, 0));
+  const arma::uword n = Slist.n_cols;
+  arma::mat A(2 * n, 2 * n), B(2 * n, n);
+  detail::check(call(A.memptr(), A.n_elem, B.memptr(), B.n_elem));
+  return {A, B};
 }
 
 inline arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma::mat& dthetamat,

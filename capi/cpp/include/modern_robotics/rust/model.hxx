@@ -102,6 +102,56 @@ inline void Model::ForwardDynamics(const arma::vec& thetalist, const arma::vec& 
       ddthetalist.memptr(), ddthetalist.n_elem));
 }
 
+inline void Model::InverseDynamicsDerivatives(const arma::vec& thetalist,
+                                              const arma::vec& dthetalist,
+                                              const arma::vec& ddthetalist, const arma::vec& g,
+                                              const arma::vec& Ftip, arma::mat& dtau_dtheta,
+                                              arma::mat& dtau_ddtheta) const {
+  detail::expect_len("Model::InverseDynamicsDerivatives", "g", g, 3);
+  detail::expect_len("Model::InverseDynamicsDerivatives", "Ftip", Ftip, 6);
+  const std::size_t n = impl_->n;
+  if (dtau_dtheta.n_rows != n || dtau_dtheta.n_cols != n) dtau_dtheta.set_size(n, n);
+  if (dtau_ddtheta.n_rows != n || dtau_ddtheta.n_cols != n) dtau_ddtheta.set_size(n, n);
+  detail::check(mr_model_inverse_dynamics_derivatives(
+      impl_->handle, thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(),
+      dthetalist.n_elem, ddthetalist.memptr(), ddthetalist.n_elem, g.memptr(), Ftip.memptr(),
+      dtau_dtheta.memptr(), dtau_dtheta.n_elem, dtau_ddtheta.memptr(), dtau_ddtheta.n_elem));
+}
+
+inline void Model::ForwardDynamicsDerivatives(const arma::vec& thetalist,
+                                              const arma::vec& dthetalist,
+                                              const arma::vec& taulist, const arma::vec& g,
+                                              const arma::vec& Ftip, arma::mat& dddtheta_dtheta,
+                                              arma::mat& dddtheta_ddtheta,
+                                              arma::mat& dddtheta_dtau) const {
+  detail::expect_len("Model::ForwardDynamicsDerivatives", "g", g, 3);
+  detail::expect_len("Model::ForwardDynamicsDerivatives", "Ftip", Ftip, 6);
+  const std::size_t n = impl_->n;
+  for (arma::mat* m : {&dddtheta_dtheta, &dddtheta_ddtheta, &dddtheta_dtau}) {
+    if (m->n_rows != n || m->n_cols != n) m->set_size(n, n);
+  }
+  detail::check(mr_model_forward_dynamics_derivatives(
+      impl_->handle, thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(),
+      dthetalist.n_elem, taulist.memptr(), taulist.n_elem, g.memptr(), Ftip.memptr(),
+      dddtheta_dtheta.memptr(), dddtheta_dtheta.n_elem, dddtheta_ddtheta.memptr(),
+      dddtheta_ddtheta.n_elem, dddtheta_dtau.memptr(), dddtheta_dtau.n_elem));
+}
+
+inline void Model::EulerStepDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
+                                        const arma::vec& taulist, const arma::vec& g,
+                                        const arma::vec& Ftip, double dt, arma::mat& A,
+                                        arma::mat& B) const {
+  detail::expect_len("Model::EulerStepDerivatives", "g", g, 3);
+  detail::expect_len("Model::EulerStepDerivatives", "Ftip", Ftip, 6);
+  const std::size_t n = impl_->n;
+  if (A.n_rows != 2 * n || A.n_cols != 2 * n) A.set_size(2 * n, 2 * n);
+  if (B.n_rows != 2 * n || B.n_cols != n) B.set_size(2 * n, n);
+  detail::check(mr_model_euler_step_derivatives(
+      impl_->handle, thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(),
+      dthetalist.n_elem, taulist.memptr(), taulist.n_elem, g.memptr(), Ftip.memptr(), dt,
+      A.memptr(), A.n_elem, B.memptr(), B.n_elem));
+}
+
 }  // namespace mr
 
 #endif  // MODERN_ROBOTICS_RUST_MODEL_HXX

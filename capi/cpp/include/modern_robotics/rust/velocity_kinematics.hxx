@@ -25,6 +25,24 @@ inline arma::mat JacobianSpace(const arma::mat& Slist, const arma::vec& thetalis
   return J;
 }
 
+inline arma::mat JacobianSpaceDot(const arma::mat& Slist, const arma::vec& thetalist,
+                                  const arma::vec& dthetalist) {
+  arma::mat J(6, Slist.n_cols);
+  detail::check(mr_jacobian_space_dot(Slist.memptr(), Slist.n_rows, Slist.n_cols,
+                                      thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(),
+                                      dthetalist.n_elem, J.memptr(), J.n_elem));
+  return J;
+}
+
+inline arma::mat JacobianBodyDot(const arma::mat& Blist, const arma::vec& thetalist,
+                                 const arma::vec& dthetalist) {
+  arma::mat J(6, Blist.n_cols);
+  detail::check(mr_jacobian_body_dot(Blist.memptr(), Blist.n_rows, Blist.n_cols,
+                                     thetalist.memptr(), thetalist.n_elem, dthetalist.memptr(),
+                                     dthetalist.n_elem, J.memptr(), J.n_elem));
+  return J;
+}
+
 }  // namespace mr
 
 #endif  // MODERN_ROBOTICS_RUST_VELOCITY_KINEMATICS_HXX
