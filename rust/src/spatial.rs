@@ -361,7 +361,7 @@ fn rodrigues(om: &Vector3<f64>, n2: f64, s: f64, omc: f64) -> Matrix3<f64> {
 
 /// `e^{[S]φ}` for a screw `S = (ω̂, v)` whose angular part is a unit vector or zero
 /// (Eqs. 3.51 and 3.88): `R = I + sin φ [ω̂] + (1 − cos φ)[ω̂]²`,
-/// `p = φ v + (1 − cos φ)[ω̂]v + (φ − sin φ)[ω̂]²v`. `n2` is `‖ω̂‖²` (1, or 0 for a
+/// `p = φ v + (1 − cos φ)[ω̂]v + (φ − sin φ)[ω̂]²v` (evaluated without cancellation, below). `n2` is `‖ω̂‖²` (1, or 0 for a
 /// prismatic screw, where the formula gives `(I, φv)`), so that `[ω̂]² = ω̂ω̂ᵀ − n2·I`.
 ///
 /// `sin φ` and `1 − cos φ = 2 sin²(φ/2)` come from one `sin_cos(φ/2)` (no cancellation),
@@ -373,11 +373,14 @@ pub(crate) fn exp_unit(om: &Vector3<f64>, n2: f64, v: &Vector3<f64>, phi: f64) -
     let s = 2.0 * sh * ch;
     let omc = 2.0 * sh * sh;
     let r = rodrigues(om, n2, s, omc);
+    // Eq. 3.88 with `[ω̂]²v = ω̂(ω̂·v) − n2·v`: `p = (φ(1 − n2) + n2 sin φ) v + (1 − cos φ)[ω̂]v
+    // + (φ − sin φ)(ω̂·v) ω̂`. The two φ-sized terms `φv` and `−(φ − sin φ)v` of the textbook
+    // form cancel for a revolute joint (ω̂·v = 0) and left an error of φ·ε (2e-10 at
+    // φ = 1e6); here they never meet: for n2 = 1 the coefficient of v is sin φ exactly.
     let kv = om.cross(v);
-    let k2v = om.cross(&kv);
     Rp {
         r,
-        p: v * phi + kv * omc + k2v * (phi - s),
+        p: v * (phi * (1.0 - n2) + n2 * s) + kv * omc + om * (om.dot(v) * (phi - s)),
     }
 }
 
