@@ -63,8 +63,11 @@ ${_mr_api_body}  take(\"Model::dof\", &mr::Model::dof);
   take(\"Model::InverseDynamics\", &mr::Model::InverseDynamics);
   take(\"Model::MassMatrix\", &mr::Model::MassMatrix);
   take(\"Model::ForwardDynamics\", &mr::Model::ForwardDynamics);
-  const int functions = count - 6;
-  std::printf(\"%s backend: %d declared functions and 6 mr::Model members defined\\n\",
+  take(\"Model::InverseDynamicsDerivatives\", &mr::Model::InverseDynamicsDerivatives);
+  take(\"Model::ForwardDynamicsDerivatives\", &mr::Model::ForwardDynamicsDerivatives);
+  take(\"Model::EulerStepDerivatives\", &mr::Model::EulerStepDerivatives);
+  const int functions = count - 9;
+  std::printf(\"%s backend: %d declared functions and 9 mr::Model members defined\\n\",
               MR_BACKEND_RUST ? \"rust\" : \"cpp\", functions);
   const int semantics = mr_api_semantics();
   return functions == ${_mr_api_count} && ${_mr_api_count} >= 47 && semantics == 0 ? 0 : 1;

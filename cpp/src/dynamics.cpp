@@ -1,8 +1,11 @@
 // Chapter 8: dynamics of open chains. Each function checks shapes and domains, describes
-// its inputs as a chain (detail/chain.hpp) and calls the one RNEA, CRBA or ABA there.
+// its inputs as a chain (detail/chain.hpp) and calls the one RNEA, CRBA or ABA there (or
+// their derivatives, docs/SPEC.md §10).
 #include "modern_robotics/dynamics.hpp"
 
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "detail/chain.hpp"
 #include "detail/checks.hpp"
@@ -21,6 +24,19 @@ uword check_chain(const char* fn, const std::vector<arma::mat>& Mlist,
   dd::check_mlist(fn, Mlist, n);
   dd::check_glist(fn, Glist, n);
   return n;
+}
+
+/// The scratch of one derivatives call, `doubles` (as a double, computed without overflow)
+/// doubles for n joints: one allocation, or mr::invalid_value when it is too large to
+/// allocate (SPEC §6 rule 7).
+std::vector<double> derivatives_scratch(const char* fn, uword n, double doubles) {
+  return dd::allocate_output(
+      fn, 8.0 * doubles,
+      [&] {
+        return "the workspace of " + std::to_string(n) +
+               " joints is too large to allocate";
+      },
+      [&] { return std::vector<double>(static_cast<std::size_t>(doubles)); });
 }
 
 }  // namespace
@@ -142,6 +158,84 @@ std::pair<arma::vec, arma::vec> EulerStep(const arma::vec& thetalist,
   dd::check_count(fn, "ddthetalist", ddthetalist.n_elem, n, "thetalist", "entries");
   dd::check_dt(fn, dt);
   return {thetalist + dt * dthetalist, dthetalist + dt * ddthetalist};
+}
+
+std::pair<arma::mat, arma::mat> InverseDynamicsDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& ddthetalist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
+  const char* fn = "InverseDynamicsDerivatives";
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
+  dd::check_joint_vec(fn, "thetalist", thetalist, n);
+  dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
+  dd::check_joint_vec(fn, "ddthetalist", ddthetalist, n);
+  dd::check_len(fn, "g", g, 3);
+  dd::check_len(fn, "Ftip", Ftip, 6);
+  dd::check_mlist(fn, Mlist, n);
+  dd::check_glist(fn, Glist, n);
+  std::vector<double> scratch =
+      derivatives_scratch(fn, n, dd::rnea_derivatives_scratch_doubles(static_cast<double>(n)));
+  arma::mat dtau_dtheta = dd::allocate_matrix(fn, "dtau_dtheta", n, n);
+  arma::mat dtau_ddtheta = dd::allocate_matrix(fn, "dtau_ddtheta", n, n);
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
+  dd::rnea_derivatives(chain, work, dd::view(thetalist), dd::view(dthetalist),
+                       dd::view(ddthetalist), dd::view(g), dd::view(Ftip), scratch.data(),
+                       dtau_dtheta.memptr(), n, dtau_ddtheta.memptr(), n);
+  return {std::move(dtau_dtheta), std::move(dtau_ddtheta)};
+}
+
+std::tuple<arma::mat, arma::mat, arma::mat> ForwardDynamicsDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& taulist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist) {
+  const char* fn = "ForwardDynamicsDerivatives";
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
+  dd::check_joint_vec(fn, "thetalist", thetalist, n);
+  dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
+  dd::check_joint_vec(fn, "taulist", taulist, n);
+  dd::check_len(fn, "g", g, 3);
+  dd::check_len(fn, "Ftip", Ftip, 6);
+  check_chain(fn, Mlist, Glist, Slist);
+  std::vector<double> scratch =
+      derivatives_scratch(fn, n, dd::aba_derivatives_scratch_doubles(static_cast<double>(n)));
+  arma::mat dq = dd::allocate_matrix(fn, "dddtheta_dtheta", n, n);
+  arma::mat dqd = dd::allocate_matrix(fn, "dddtheta_ddtheta", n, n);
+  arma::mat minv = dd::allocate_matrix(fn, "dddtheta_dtau", n, n);
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
+  dd::aba_derivatives(chain, work, dd::view(thetalist), dd::view(dthetalist),
+                      dd::view(taulist), dd::view(g), dd::view(Ftip), scratch.data(),
+                      dq.memptr(), n, dqd.memptr(), n, minv.memptr(), n, fn);
+  return {std::move(dq), std::move(dqd), std::move(minv)};
+}
+
+std::pair<arma::mat, arma::mat> EulerStepDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& taulist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist, double dt) {
+  const char* fn = "EulerStepDerivatives";
+  const uword n = dd::check_screw_list(fn, "Slist", Slist);
+  dd::check_joint_vec(fn, "thetalist", thetalist, n);
+  dd::check_joint_vec(fn, "dthetalist", dthetalist, n);
+  dd::check_joint_vec(fn, "taulist", taulist, n);
+  dd::check_len(fn, "g", g, 3);
+  dd::check_len(fn, "Ftip", Ftip, 6);
+  check_chain(fn, Mlist, Glist, Slist);
+  dd::check_dt(fn, dt);
+  std::vector<double> scratch =
+      derivatives_scratch(fn, n, dd::aba_derivatives_scratch_doubles(static_cast<double>(n)));
+  arma::mat A = dd::allocate_matrix(fn, "A", 2 * n, 2 * n);
+  arma::mat B = dd::allocate_matrix(fn, "B", 2 * n, n);
+  dd::Chain& chain = dd::scratch_chain();
+  dd::build_chain(chain, Mlist, Glist, Slist);
+  dd::LinkState* work = dd::workspace(n).data();
+  dd::euler_step_derivatives(chain, work, dd::view(thetalist), dd::view(dthetalist),
+                             dd::view(taulist), dd::view(g), dd::view(Ftip), dt,
+                             scratch.data(), A.memptr(), B.memptr(), fn);
+  return {std::move(A), std::move(B)};
 }
 
 arma::mat InverseDynamicsTrajectory(const arma::mat& thetamat, const arma::mat& dthetamat,

@@ -117,4 +117,77 @@ void Model::ForwardDynamics(const arma::vec& thetalist, const arma::vec& dthetal
               detail::view(Ftip), ddthetalist.memptr(), 1, "Model::ForwardDynamics");
 }
 
+namespace {
+
+/// Resizes `m` to rows×cols only if it has another shape.
+void shape_output(arma::mat& m, arma::uword rows, arma::uword cols) {
+  if (m.n_rows != rows || m.n_cols != cols) m.set_size(rows, cols);
+}
+
+}  // namespace
+
+void Model::InverseDynamicsDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
+                                       const arma::vec& ddthetalist, const arma::vec& g,
+                                       const arma::vec& Ftip, arma::mat& dtau_dtheta,
+                                       arma::mat& dtau_ddtheta) const {
+  const Impl& d = *impl_;
+  const char* fn = "InverseDynamicsDerivatives";
+  d.check(fn, "thetalist", thetalist);
+  d.check(fn, "dthetalist", dthetalist);
+  d.check(fn, "ddthetalist", ddthetalist);
+  d.check_g_ftip(fn, g, Ftip);
+  const std::size_t n = d.chain.n;
+  shape_output(dtau_dtheta, n, n);
+  shape_output(dtau_ddtheta, n, n);
+  detail::rnea_derivatives(
+      d.chain, detail::workspace(n).data(), detail::view(thetalist), detail::view(dthetalist),
+      detail::view(ddthetalist), detail::view(g), detail::view(Ftip),
+      detail::derivatives_workspace(detail::rnea_derivatives_scratch(n)), dtau_dtheta.memptr(),
+      n, dtau_ddtheta.memptr(), n);
+}
+
+void Model::ForwardDynamicsDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
+                                       const arma::vec& taulist, const arma::vec& g,
+                                       const arma::vec& Ftip, arma::mat& dddtheta_dtheta,
+                                       arma::mat& dddtheta_ddtheta,
+                                       arma::mat& dddtheta_dtau) const {
+  const Impl& d = *impl_;
+  const char* fn = "ForwardDynamicsDerivatives";
+  d.check(fn, "thetalist", thetalist);
+  d.check(fn, "dthetalist", dthetalist);
+  d.check(fn, "taulist", taulist);
+  d.check_g_ftip(fn, g, Ftip);
+  const std::size_t n = d.chain.n;
+  shape_output(dddtheta_dtheta, n, n);
+  shape_output(dddtheta_ddtheta, n, n);
+  shape_output(dddtheta_dtau, n, n);
+  detail::aba_derivatives(
+      d.chain, detail::workspace(n).data(), detail::view(thetalist), detail::view(dthetalist),
+      detail::view(taulist), detail::view(g), detail::view(Ftip),
+      detail::derivatives_workspace(detail::aba_derivatives_scratch(n)),
+      dddtheta_dtheta.memptr(), n, dddtheta_ddtheta.memptr(), n, dddtheta_dtau.memptr(), n,
+      "Model::ForwardDynamicsDerivatives");
+}
+
+void Model::EulerStepDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
+                                 const arma::vec& taulist, const arma::vec& g,
+                                 const arma::vec& Ftip, double dt, arma::mat& A,
+                                 arma::mat& B) const {
+  const Impl& d = *impl_;
+  const char* fn = "EulerStepDerivatives";
+  d.check(fn, "thetalist", thetalist);
+  d.check(fn, "dthetalist", dthetalist);
+  d.check(fn, "taulist", taulist);
+  d.check_g_ftip(fn, g, Ftip);
+  if (!(dt > 0.0)) detail::check_dt("Model::EulerStepDerivatives", dt);
+  const std::size_t n = d.chain.n;
+  shape_output(A, 2 * n, 2 * n);
+  shape_output(B, 2 * n, n);
+  detail::euler_step_derivatives(
+      d.chain, detail::workspace(n).data(), detail::view(thetalist), detail::view(dthetalist),
+      detail::view(taulist), detail::view(g), detail::view(Ftip), dt,
+      detail::derivatives_workspace(detail::aba_derivatives_scratch(n)), A.memptr(), B.memptr(),
+      "Model::EulerStepDerivatives");
+}
+
 }  // namespace mr

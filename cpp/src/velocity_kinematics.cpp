@@ -1,4 +1,5 @@
-// Chapter 5: velocity kinematics (space and body Jacobians), over the chain kernels.
+// Chapter 5: velocity kinematics (space and body Jacobians and their time derivatives),
+// over the chain kernels.
 #include "modern_robotics/velocity_kinematics.hpp"
 
 #include "detail/chain.hpp"
@@ -30,6 +31,28 @@ arma::mat JacobianSpace(const arma::mat& Slist, const arma::vec& thetalist) {
   detail::jacobian_space(Slist.n_cols, detail::ListAxis{Slist.memptr()},
                          detail::view(thetalist), Js.memptr());
   return Js;
+}
+
+arma::mat JacobianSpaceDot(const arma::mat& Slist, const arma::vec& thetalist,
+                           const arma::vec& dthetalist) {
+  const char* fn = "JacobianSpaceDot";
+  check_jacobian(fn, "Slist", Slist, thetalist);
+  detail::check_joint_vec(fn, "dthetalist", dthetalist, Slist.n_cols, "Slist");
+  arma::mat Jdot(6, Slist.n_cols, arma::fill::none);
+  detail::jacobian_space_dot(Slist.n_cols, detail::ListAxis{Slist.memptr()},
+                             detail::view(thetalist), detail::view(dthetalist), Jdot.memptr());
+  return Jdot;
+}
+
+arma::mat JacobianBodyDot(const arma::mat& Blist, const arma::vec& thetalist,
+                          const arma::vec& dthetalist) {
+  const char* fn = "JacobianBodyDot";
+  check_jacobian(fn, "Blist", Blist, thetalist);
+  detail::check_joint_vec(fn, "dthetalist", dthetalist, Blist.n_cols, "Blist");
+  arma::mat Jdot(6, Blist.n_cols, arma::fill::none);
+  detail::jacobian_body_dot(Blist.n_cols, detail::ListAxis{Blist.memptr()},
+                            detail::view(thetalist), detail::view(dthetalist), Jdot.memptr());
+  return Jdot;
 }
 
 }  // namespace mr

@@ -25,6 +25,7 @@
 #include <modern_robotics/backend.hpp>
 
 #include <armadillo>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -177,6 +178,89 @@ std::pair<arma::mat, arma::mat> ForwardDynamicsTrajectory(
     const arma::vec& thetalist, const arma::vec& dthetalist, const arma::mat& taumat,
     const arma::vec& g, const arma::mat& Ftipmat, const std::vector<arma::mat>& Mlist,
     const std::vector<arma::mat>& Glist, const arma::mat& Slist, double dt, int intRes);
+
+// --- Derivatives of the dynamics (beyond the reference; docs/SPEC.md §10) ---------------
+
+/// \brief The partial derivatives of the inverse dynamics τ(θ, θ̇, θ̈) with respect to θ and
+/// θ̇, analytically, by differentiating the recursive Newton–Euler algorithm (Eqs. 8.50–8.54:
+/// V_i = [Ad_{T_{i,i−1}}]V_{i−1} + A_iθ̇_i, V̇_i = [Ad_{T_{i,i−1}}]V̇_{i−1} + [ad_{V_i}]A_iθ̇_i +
+/// A_iθ̈_i, F_i = [Ad_{T_{i+1,i}}]ᵀF_{i+1} + G_iV̇_i − [ad_{V_i}]ᵀG_iV_i, τ_i = A_iᵀF_i) with
+/// ∂[Ad_{T_{i,i−1}}]X/∂θ_i = [ad_{[Ad_{T_{i,i−1}}]X}]A_i, in O(n²); see docs/SPEC.md §10 (the
+/// derivatives). ∂τ/∂θ̈ is the mass matrix (MassMatrix).
+/// \param[in] thetalist   n-vector of joint variables θ
+/// \param[in] dthetalist  n-vector of joint rates θ̇
+/// \param[in] ddthetalist n-vector of joint accelerations θ̈
+/// \param[in] g           3-vector, gravitational acceleration in the space frame
+/// \param[in] Ftip        6-vector, wrench applied by the end-effector, in frame {n+1}
+///                        (constant: it does not depend on θ)
+/// \param[in] Mlist       n+1 matrices, each 4×4: M_{i,i+1} at the home position
+/// \param[in] Glist       n matrices, each 6×6: spatial inertias G_i of the links
+/// \param[in] Slist       6×n screw axes in the space frame, one per column
+/// \return (dtau_dtheta, dtau_ddtheta), each n×n: entry (i, k) is ∂τ_i/∂θ_k, respectively
+///         ∂τ_i/∂θ̇_k, at (θ, θ̇, θ̈); n = 0 gives two 0×0 matrices
+/// \throws mr::dimension_mismatch on any shape mismatch, with InverseDynamics's checks in
+///         its order
+/// \throws mr::invalid_value if the n×n outputs or the O(n²) workspace are too large to
+///         allocate
+std::pair<arma::mat, arma::mat> InverseDynamicsDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& ddthetalist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist);
+
+/// \brief The partial derivatives of the forward dynamics θ̈ = M(θ)⁻¹(τ − c(θ, θ̇) − g(θ) −
+/// Jᵀ(θ)F_tip) (Eq. 8.1 solved for θ̈, §8.5): θ̈ by the articulated-body algorithm (as
+/// ForwardDynamics), then, differentiating M(θ)θ̈ + h(θ, θ̇) = τ,
+/// ∂θ̈/∂θ = −M⁻¹ ∂τ/∂θ and ∂θ̈/∂θ̇ = −M⁻¹ ∂τ/∂θ̇ (InverseDynamicsDerivatives at that θ̈, the
+/// RNEA of Eqs. 8.50–8.54 differentiated) and ∂θ̈/∂τ = M⁻¹, with M(θ) by the
+/// composite-rigid-body algorithm and a Cholesky factorisation; see docs/SPEC.md §10 (the
+/// derivatives).
+/// \param[in] thetalist  n-vector of joint variables θ
+/// \param[in] dthetalist n-vector of joint rates θ̇
+/// \param[in] taulist    n-vector of joint forces/torques τ
+/// \param[in] g          3-vector, gravitational acceleration
+/// \param[in] Ftip       6-vector, wrench applied by the end-effector, in frame {n+1}
+/// \param[in] Mlist      n+1 matrices, each 4×4
+/// \param[in] Glist      n matrices, each 6×6
+/// \param[in] Slist      6×n screw axes in the space frame
+/// \return (dddtheta_dtheta, dddtheta_ddtheta, dddtheta_dtau), each n×n: entry (i, k) is
+///         ∂θ̈_i/∂θ_k, ∂θ̈_i/∂θ̇_k, ∂θ̈_i/∂τ_k; the last is M(θ)⁻¹, exactly symmetric; n = 0
+///         gives three 0×0 matrices
+/// \throws mr::dimension_mismatch on any shape mismatch, with ForwardDynamics's checks in
+///         its order
+/// \throws mr::invalid_value if the outputs or the O(n²) workspace are too large to allocate
+/// \throws mr::singular_error if the mass matrix is not positive definite to working
+///         precision: ForwardDynamics's test (docs/SPEC.md §2, §6 rule 1), in the same
+///         articulated-body pass and with its message
+std::tuple<arma::mat, arma::mat, arma::mat> ForwardDynamicsDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& taulist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist);
+
+/// \brief The derivatives of one Euler step of the forward dynamics (§8.5), x⁺ = (θ + Δt θ̇,
+/// θ̇ + Δt ForwardDynamics(θ, θ̇, τ, …)) — EulerStep of ForwardDynamics, one step of
+/// ForwardDynamicsTrajectory with intRes = 1 — with respect to the state x = (θ, θ̇) and to
+/// τ: A = ∂x⁺/∂x = [[I, Δt I], [Δt ∂θ̈/∂θ, I + Δt ∂θ̈/∂θ̇]], B = ∂x⁺/∂τ = [[0], [Δt M⁻¹]]
+/// (ForwardDynamicsDerivatives' blocks; the linearisation of the discrete dynamics used by
+/// LQR and iLQR); see docs/SPEC.md §10 (the derivatives).
+/// \param[in] thetalist  n-vector of joint variables θ
+/// \param[in] dthetalist n-vector of joint rates θ̇
+/// \param[in] taulist    n-vector of joint forces/torques τ
+/// \param[in] g          3-vector, gravitational acceleration
+/// \param[in] Ftip       6-vector, wrench applied by the end-effector, in frame {n+1}
+/// \param[in] Mlist      n+1 matrices, each 4×4
+/// \param[in] Glist      n matrices, each 6×6
+/// \param[in] Slist      6×n screw axes in the space frame
+/// \param[in] dt         the time step Δt, > 0
+/// \return (A, B): A is 2n×2n, B is 2n×n; n = 0 gives two 0×0 matrices
+/// \throws mr::dimension_mismatch on any shape mismatch (ForwardDynamics's checks)
+/// \throws mr::invalid_value if dt is not > 0 (NaN included; EulerStep's check, after the
+///         shapes), or if the outputs or the workspace are too large to allocate
+/// \throws mr::singular_error if the mass matrix is not positive definite to working
+///         precision (ForwardDynamics's test and message)
+std::pair<arma::mat, arma::mat> EulerStepDerivatives(
+    const arma::vec& thetalist, const arma::vec& dthetalist, const arma::vec& taulist,
+    const arma::vec& g, const arma::vec& Ftip, const std::vector<arma::mat>& Mlist,
+    const std::vector<arma::mat>& Glist, const arma::mat& Slist, double dt);
 
 }  // namespace mr
 

@@ -28,10 +28,11 @@ namespace mr {
 /// A_i = [Ad_{M_{0,i}⁻¹}] S_i, M_{i,i−1} = M_{i−1,i}⁻¹ and the inertias (in ten-number
 /// rigid-body form where they have it).
 ///
-/// The methods compute what FKinSpace, JacobianSpace, InverseDynamics, MassMatrix and
-/// ForwardDynamics compute (same formulas, equal to rounding) and write into the caller's
-/// output. They allocate nothing when the output already has its size (6×n, n×n, n);
-/// otherwise it is resized once. Joint vectors must have n entries. Every spatial inertia
+/// The methods compute what FKinSpace, JacobianSpace, InverseDynamics, MassMatrix,
+/// ForwardDynamics and the three dynamics derivatives compute (same formulas, equal to
+/// rounding) and write into the caller's output. They allocate nothing when the output
+/// already has its size (6×n, n×n, n, 2n×2n, 2n×n) and the calling thread's scratch has
+/// grown to the model; otherwise it is resized once. Joint vectors must have n entries. Every spatial inertia
 /// is used through its symmetric part ½(G + Gᵀ).
 ///
 /// Threads: every method is const and keeps its scratch per calling thread, so one Model
@@ -89,6 +90,67 @@ class Model {
   void ForwardDynamics(const arma::vec& thetalist, const arma::vec& dthetalist,
                        const arma::vec& taulist, const arma::vec& g, const arma::vec& Ftip,
                        arma::vec& ddthetalist) const;
+
+  /// \brief The partial derivatives of the inverse dynamics (InverseDynamicsDerivatives: the
+  /// RNEA of Eqs. 8.50–8.51 and their recursions differentiated, O(n²); docs/SPEC.md §10
+  /// (the derivatives)) into dtau_dtheta and dtau_ddtheta (each n×n, entry (i, k) = ∂τ_i/∂θ_k,
+  /// respectively ∂τ_i/∂θ̇_k).
+  /// \param[in] thetalist n-vector θ
+  /// \param[in] dthetalist n-vector θ̇
+  /// \param[in] ddthetalist n-vector θ̈
+  /// \param[in] g 3-vector, gravitational acceleration
+  /// \param[in] Ftip 6-vector, tip wrench in frame {n+1}
+  /// \param[out] dtau_dtheta ∂τ/∂θ, n×n (resized only if it has another shape)
+  /// \param[out] dtau_ddtheta ∂τ/∂θ̇, n×n (resized only if it has another shape)
+  /// \return nothing; the results are written into the two outputs
+  /// \throws mr::dimension_mismatch if a joint vector does not have n entries, g 3 or Ftip 6
+  void InverseDynamicsDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
+                                  const arma::vec& ddthetalist, const arma::vec& g,
+                                  const arma::vec& Ftip, arma::mat& dtau_dtheta,
+                                  arma::mat& dtau_ddtheta) const;
+
+  /// \brief The partial derivatives of the forward dynamics (ForwardDynamicsDerivatives:
+  /// θ̈ by the articulated-body algorithm, then ∂θ̈/∂θ = −M⁻¹∂τ/∂θ, ∂θ̈/∂θ̇ = −M⁻¹∂τ/∂θ̇ from
+  /// the RNEA of Eqs. 8.50–8.51 differentiated, ∂θ̈/∂τ = M⁻¹; docs/SPEC.md §10 (the
+  /// derivatives)), each n×n.
+  /// \param[in] thetalist n-vector θ
+  /// \param[in] dthetalist n-vector θ̇
+  /// \param[in] taulist n-vector τ
+  /// \param[in] g 3-vector, gravitational acceleration
+  /// \param[in] Ftip 6-vector, tip wrench in frame {n+1}
+  /// \param[out] dddtheta_dtheta ∂θ̈/∂θ, n×n (resized only if it has another shape)
+  /// \param[out] dddtheta_ddtheta ∂θ̈/∂θ̇, n×n (resized only if it has another shape)
+  /// \param[out] dddtheta_dtau ∂θ̈/∂τ = M(θ)⁻¹, n×n, exactly symmetric (resized only if it
+  ///             has another shape)
+  /// \return nothing; the results are written into the three outputs
+  /// \throws mr::dimension_mismatch if a joint vector does not have n entries, g 3 or Ftip 6
+  /// \throws mr::singular_error if the mass matrix is not positive definite to working
+  ///         precision (ForwardDynamics's test and message, docs/SPEC.md §6 rule 1)
+  void ForwardDynamicsDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
+                                  const arma::vec& taulist, const arma::vec& g,
+                                  const arma::vec& Ftip, arma::mat& dddtheta_dtheta,
+                                  arma::mat& dddtheta_ddtheta, arma::mat& dddtheta_dtau) const;
+
+  /// \brief The derivatives of one Euler step of the forward dynamics (EulerStepDerivatives;
+  /// docs/SPEC.md §10 (the derivatives)): with x = (θ, θ̇) and x⁺ = (θ + Δt θ̇,
+  /// θ̇ + Δt θ̈(θ, θ̇, τ)), A = ∂x⁺/∂x = [[I, Δt I], [Δt ∂θ̈/∂θ, I + Δt ∂θ̈/∂θ̇]] and
+  /// B = ∂x⁺/∂τ = [[0], [Δt M⁻¹]], from the RNEA of Eqs. 8.50–8.51 differentiated.
+  /// \param[in] thetalist n-vector θ
+  /// \param[in] dthetalist n-vector θ̇
+  /// \param[in] taulist n-vector τ
+  /// \param[in] g 3-vector, gravitational acceleration
+  /// \param[in] Ftip 6-vector, tip wrench in frame {n+1}
+  /// \param[in] dt the time step Δt, > 0
+  /// \param[out] A 2n×2n (resized only if it has another shape)
+  /// \param[out] B 2n×n (resized only if it has another shape)
+  /// \return nothing; the results are written into A and B
+  /// \throws mr::dimension_mismatch if a joint vector does not have n entries, g 3 or Ftip 6
+  /// \throws mr::invalid_value if dt is not > 0 (NaN included), after the shapes
+  /// \throws mr::singular_error if the mass matrix is not positive definite to working
+  ///         precision (ForwardDynamics's test and message)
+  void EulerStepDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
+                            const arma::vec& taulist, const arma::vec& g, const arma::vec& Ftip,
+                            double dt, arma::mat& A, arma::mat& B) const;
 
  private:
   struct Impl;  ///< the backend's state: a prepared chain, or a C ABI handle

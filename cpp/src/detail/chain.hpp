@@ -1,7 +1,9 @@
 // The chain algorithms of the library (private header, not installed): forward
 // kinematics and the Jacobians (Ch. 4–5, also the inner loop of IK), and the recursive
 // Newton–Euler (RNEA), composite-rigid-body (CRBA) and articulated-body (ABA) algorithms
-// (Ch. 8), over a chain description plus a per-thread workspace.
+// (Ch. 8), over a chain description plus a per-thread workspace; and their derivatives
+// (docs/SPEC.md §10): the time derivatives of the Jacobians and the analytic partial
+// derivatives of the RNEA, of the forward dynamics and of one Euler step.
 //
 // The reference-shaped functions check shapes, describe their inputs as a Chain (or pass
 // their screw lists column by column) and call these kernels; mr::Model holds a Chain
@@ -17,6 +19,7 @@
 #define MODERN_ROBOTICS_DETAIL_CHAIN_HPP
 
 #include <armadillo>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -25,6 +28,7 @@
 
 #include "detail/checks.hpp"
 #include "detail/spatial.hpp"
+#include "detail/spd.hpp"
 #include "modern_robotics/errors.hpp"
 
 namespace mr::detail {
@@ -101,18 +105,53 @@ Rp jacobian_space_at_tip(const Rp& M, std::size_t n, const Axis& axis, VecView t
   return t;
 }
 
+/// The body Jacobian (Eq. 5.18), column by column from the last: `column(i, J_i)` receives
+/// J_i = [Ad_{e^{−[Bₙ]θₙ}⋯e^{−[B_{i+1}]θ_{i+1}}}] B_i. Returns the whole product
+/// e^{−[Bₙ]θₙ} ⋯ e^{−[B₁]θ₁} = (e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ})⁻¹.
+template <class Axis, class Column>
+Rp jacobian_body_columns(std::size_t n, const Axis& axis, VecView theta, Column&& column) {
+  Rp t;
+  for (std::size_t i = n; i-- > 0;) {
+    const Screw a = axis(i);
+    column(i, i + 1 == n ? a.s : t.ad(a.s));
+    t = t * screw_exp(a, -theta[i]);
+  }
+  return t;
+}
+
 /// The body Jacobian (Eq. 5.18) into J (6×n column-major):
 /// J_i = [Ad_{e^{−[Bₙ]θₙ}⋯e^{−[B_{i+1}]θ_{i+1}}}] B_i. Returns the whole product
 /// e^{−[Bₙ]θₙ} ⋯ e^{−[B₁]θ₁} = (e^{[B₁]θ₁} ⋯ e^{[Bₙ]θₙ})⁻¹.
 template <class Axis>
 Rp jacobian_body(std::size_t n, const Axis& axis, VecView theta, double* J) {
-  Rp t;
-  for (std::size_t i = n; i-- > 0;) {
-    const Screw a = axis(i);
-    store6(i + 1 == n ? a.s : t.ad(a.s), J + 6 * i);
-    t = t * screw_exp(a, -theta[i]);
-  }
-  return t;
+  return jacobian_body_columns(n, axis, theta,
+                               [J](std::size_t i, const V6& c) { store6(c, J + 6 * i); });
+}
+
+/// The time derivative of the space Jacobian (Eq. 5.11 along θ(t)) into Jdot (6×n
+/// column-major): J̇_i = [ad_{V_{i−1}}] J_i with V_{i−1} = Σ_{k<i} J_k θ̇_k, the twist the
+/// joints before joint i give (d/dt [Ad_P] = [ad_{ṖP⁻¹}] [Ad_P]); J̇_1 = 0. O(n).
+template <class Axis>
+void jacobian_space_dot(std::size_t n, const Axis& axis, VecView theta, VecView dtheta,
+                        double* Jdot) {
+  V6 v;  // Σ_{k<i} J_k θ̇_k
+  jacobian_space_columns(n, axis, theta, [&](std::size_t i, const V6& c) {
+    store6(i == 0 ? V6{} : ad_mul(v, c), Jdot + 6 * i);
+    v = v + c * dtheta[i];
+  });
+}
+
+/// The time derivative of the body Jacobian (Eq. 5.18 along θ(t)) into Jdot (6×n
+/// column-major): J̇_{b,i} = −[ad_{U_i}] J_{b,i} with U_i = Σ_{k>i} J_{b,k} θ̇_k (the product
+/// e^{−[Bₙ]θₙ}⋯e^{−[B_{i+1}]θ_{i+1}} moves with −U_i); J̇_{b,n} = 0. O(n).
+template <class Axis>
+void jacobian_body_dot(std::size_t n, const Axis& axis, VecView theta, VecView dtheta,
+                       double* Jdot) {
+  V6 u;  // Σ_{k>i} J_{b,k} θ̇_k
+  jacobian_body_columns(n, axis, theta, [&](std::size_t i, const V6& c) {
+    store6(i + 1 == n ? V6{} : -ad_mul(u, c), Jdot + 6 * i);
+    u = u + c * dtheta[i];
+  });
 }
 
 /// The i-th column of a 6×n column-major screw list, prepared (the free functions' axis).
@@ -386,6 +425,224 @@ inline void aba(const Chain& ch, LinkState* w, VecView theta, VecView dtheta, Ve
     ddtheta[i * stride] = qdd;
     s.vd = vd + ch.joints[i].a.s * qdd;
     vdprev = s.vd;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Derivatives of the dynamics (docs/SPEC.md §10). The 6-vectors of the scratch live in a
+// caller's buffer of doubles (one allocation per call for the free functions, the calling
+// thread's reused buffer for mr::Model), read with v6_of and written with store6.
+
+/// Doubles of scratch rnea_derivatives needs for n joints: the derivatives of link i's twist
+/// and acceleration with respect to every θ_k and θ̇_k (4n 6-vectors, overwritten link by
+/// link), the derivatives of each link's own wrench term for every pair k ≤ i
+/// (n(n+1) 6-vectors) and the running derivatives of the inward pass's wrench (2n
+/// 6-vectors).
+inline double rnea_derivatives_scratch_doubles(double n) { return 6.0 * (6.0 * n + n * (n + 1.0)); }
+inline std::size_t rnea_derivatives_scratch(std::size_t n) { return 6 * (6 * n + n * (n + 1)); }
+
+/// Doubles of scratch aba_derivatives (and euler_step_derivatives) needs for n joints:
+/// rnea_derivatives' plus θ̈, the mass matrix and its Cholesky pivots (n² + 2n).
+inline double aba_derivatives_scratch_doubles(double n) {
+  return rnea_derivatives_scratch_doubles(n) + n * n + 2.0 * n;
+}
+inline std::size_t aba_derivatives_scratch(std::size_t n) {
+  return rnea_derivatives_scratch(n) + n * n + 2 * n;
+}
+
+/// The calling thread's scratch buffer of the derivatives (mr::Model), grown to `doubles`.
+inline double* derivatives_workspace(std::size_t doubles) {
+  thread_local std::vector<double> w;
+  if (w.size() < doubles) w.resize(doubles);
+  return w.data();
+}
+
+/// The partial derivatives of the RNEA (Eqs. 8.50–8.54 differentiated): ∂τ_i/∂θ_k into
+/// dq[i + ldq·k] and ∂τ_i/∂θ̇_k into dqd[i + ldqd·k] (column-major n×n with leading
+/// dimensions ldq, ldqd), at the state (θ, θ̇, θ̈) with gravity g and tip wrench F_tip.
+/// `scratch` holds rnea_derivatives_scratch(n) doubles.
+///
+/// With Ad_i X = [Ad_{T_{i,i−1}}] X and T_{i,i−1} = e^{−[A_i]θ_i} M_{i,i−1}, ∂(Ad_i X)/∂θ_i =
+/// [ad_{Ad_i X}] A_i, and ∂([Ad_{T_{i+1,i}}]ᵀ F)/∂θ_{i+1} = −[Ad_{T_{i+1,i}}]ᵀ [ad_{A_{i+1}}]ᵀ F.
+/// Outward, for k ≤ i (zero for k > i): ∂V_i/∂θ_k = Ad_i ∂V_{i−1}/∂θ_k (k < i),
+/// [ad_{Ad_i V_{i−1}}] A_i (k = i); ∂V_i/∂θ̇_k = Ad_i ∂V_{i−1}/∂θ̇_k, A_i;
+/// ∂V̇_i/∂θ_k = Ad_i ∂V̇_{i−1}/∂θ_k + [ad_{∂V_i/∂θ_k}] A_i θ̇_i (k < i), [ad_{Ad_i V̇_{i−1}}] A_i +
+/// [ad_{∂V_i/∂θ_i}] A_i θ̇_i (k = i); ∂V̇_i/∂θ̇_k = Ad_i ∂V̇_{i−1}/∂θ̇_k + [ad_{∂V_i/∂θ̇_k}] A_i θ̇_i,
+/// [ad_{V_i}] A_i. Each link's own wrench term G_i V̇_i − [ad_{V_i}]ᵀ G_i V_i then has the
+/// derivative G_i ∂V̇_i − [ad_{∂V_i}]ᵀ G_i V_i − [ad_{V_i}]ᵀ G_i ∂V_i. Inward (F_n, the tip
+/// wrench in frame {n}, does not depend on θ): ∂F_i = [Ad_{T_{i+1,i}}]ᵀ ∂F_{i+1} (plus
+/// −[Ad_{T_{i+1,i}}]ᵀ [ad_{A_{i+1}}]ᵀ F_{i+1} for θ_{i+1}) + link i's own term, and
+/// ∂τ_i = A_iᵀ ∂F_i. O(n²) time and scratch; nothing is allocated.
+inline void rnea_derivatives(const Chain& ch, LinkState* w, VecView theta, VecView dtheta,
+                             VecView ddtheta, VecView g, VecView ftip, double* scratch,
+                             double* dq, std::size_t ldq, double* dqd, std::size_t ldqd) {
+  const std::size_t n = ch.n;
+  if (n == 0) return;
+  double* const dvq = scratch;          // ∂V_i/∂θ_k, k ≤ i (link i of the outward pass)
+  double* const dvd = dvq + 6 * n;      // ∂V_i/∂θ̇_k
+  double* const daq = dvd + 6 * n;      // ∂V̇_i/∂θ_k
+  double* const dad = daq + 6 * n;      // ∂V̇_i/∂θ̇_k
+  double* const cq = dad + 6 * n;       // ∂/∂θ_k of link i's own wrench term, pair (i, k ≤ i)
+  double* const cd = cq + 3 * n * (n + 1);  // ∂/∂θ̇_k of it
+  double* const dfq = cd + 3 * n * (n + 1);  // ∂F_i/∂θ_k, k = 0 … n−1 (the inward pass)
+  double* const dfd = dfq + 6 * n;           // ∂F_i/∂θ̇_k
+  const auto pair = [](std::size_t i, std::size_t k) { return 6 * (i * (i + 1) / 2 + k); };
+
+  outward(ch, w, theta, dtheta);
+  V6 vprev;
+  V6 vdprev{{0, 0, 0}, {-g[0], -g[1], -g[2]}};
+  for (std::size_t i = 0; i < n; ++i) {
+    LinkState& s = w[i];
+    const Joint& l = ch.joints[i];
+    const V6& a = l.a.s;
+    const V6 adq = a * dtheta[i];
+    const V6 wv = s.t.ad(vprev);   // Ad_i V_{i−1}
+    const V6 wa = s.t.ad(vdprev);  // Ad_i V̇_{i−1}
+    const V6 vd = wa + s.c + a * ddtheta[i];
+    s.vd = vd;
+    s.f = s.f + l.g_mul(vd);  // F_i's own term, as rnea
+    const V6 gv = l.g_mul(s.v);
+    // The derivative of link i's own wrench term from those of V_i (x) and V̇_i (y).
+    const auto own = [&](const V6& x, const V6& y) {
+      return l.g_mul(y) - ad_tr_mul(x, gv) - ad_tr_mul(s.v, l.g_mul(x));
+    };
+    for (std::size_t k = 0; k < i; ++k) {
+      const V6 xq = s.t.ad(v6_of(dvq + 6 * k));
+      const V6 yq = s.t.ad(v6_of(daq + 6 * k)) + ad_mul(xq, adq);
+      const V6 xd = s.t.ad(v6_of(dvd + 6 * k));
+      const V6 yd = s.t.ad(v6_of(dad + 6 * k)) + ad_mul(xd, adq);
+      store6(xq, dvq + 6 * k);
+      store6(yq, daq + 6 * k);
+      store6(xd, dvd + 6 * k);
+      store6(yd, dad + 6 * k);
+      store6(own(xq, yq), cq + pair(i, k));
+      store6(own(xd, yd), cd + pair(i, k));
+    }
+    const V6 xq = ad_mul(wv, a);
+    const V6 yq = ad_mul(wa, a) + ad_mul(xq, adq);
+    const V6 yd = ad_mul(s.v, a);
+    store6(xq, dvq + 6 * i);
+    store6(yq, daq + 6 * i);
+    store6(a, dvd + 6 * i);
+    store6(yd, dad + 6 * i);
+    store6(own(xq, yq), cq + pair(i, i));
+    store6(own(a, yd), cd + pair(i, i));
+    vprev = s.v;
+    vdprev = vd;
+  }
+
+  std::fill(dfq, dfq + 12 * n, 0.0);  // dfq and dfd
+  V6 fnext{{ftip[0], ftip[1], ftip[2]}, {ftip[3], ftip[4], ftip[5]}};
+  const Rp* tnext = &ch.tip;
+  for (std::size_t i = n; i-- > 0;) {
+    const V6& a = ch.joints[i].a.s;
+    const V6 fi = tnext->ad_tr(fnext) + w[i].f;  // F_i, as rnea
+    if (i + 1 < n) {
+      for (std::size_t k = 0; k < n; ++k) {
+        store6(tnext->ad_tr(v6_of(dfq + 6 * k)), dfq + 6 * k);
+        store6(tnext->ad_tr(v6_of(dfd + 6 * k)), dfd + 6 * k);
+      }
+      // θ_{i+1} moves the transform F_{i+1} is carried by.
+      const V6 dtr = tnext->ad_tr(ad_tr_mul(ch.joints[i + 1].a.s, fnext));
+      store6(v6_of(dfq + 6 * (i + 1)) - dtr, dfq + 6 * (i + 1));
+    }
+    for (std::size_t k = 0; k <= i; ++k) {
+      store6(v6_of(dfq + 6 * k) + v6_of(cq + pair(i, k)), dfq + 6 * k);
+      store6(v6_of(dfd + 6 * k) + v6_of(cd + pair(i, k)), dfd + 6 * k);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      dq[i + ldq * k] = dot(a, v6_of(dfq + 6 * k));
+      dqd[i + ldqd * k] = dot(a, v6_of(dfd + 6 * k));
+    }
+    fnext = fi;
+    tnext = &w[i].t;
+  }
+}
+
+/// The partial derivatives of the forward dynamics θ̈ = FD(θ, θ̇, τ): θ̈ by the ABA (whose
+/// singularity test, SPEC §2 and §6 rule 1, throws mr::singular_error naming `fn`), then the
+/// RNEA's derivatives at (θ, θ̇, θ̈) and, with M(θ) by the CRBA, ∂θ̈/∂θ = −M⁻¹ ∂τ/∂θ into dq,
+/// ∂θ̈/∂θ̇ = −M⁻¹ ∂τ/∂θ̇ into dqd and ∂θ̈/∂τ = M⁻¹ (exactly symmetric) into minv, each
+/// column-major n×n with its leading dimension. M is factored by Cholesky from the last
+/// joint to the first (the order in which the ABA eliminates, so its pivots are the ABA's
+/// articulated inertias D_i up to rounding); a pivot that is not > 0 after the ABA accepted
+/// the chain (rounding at the edge of its test) is mr::singular_error too. `scratch` holds
+/// aba_derivatives_scratch(n) doubles.
+inline void aba_derivatives(const Chain& ch, LinkState* w, VecView theta, VecView dtheta,
+                            VecView tau, VecView g, VecView ftip, double* scratch, double* dq,
+                            std::size_t ldq, double* dqd, std::size_t ldqd, double* minv,
+                            std::size_t ldm, const char* fn) {
+  const std::size_t n = ch.n;
+  if (n == 0) return;
+  double* const qdd = scratch;
+  double* const mm = qdd + n;
+  double* const inv_diag = mm + n * n;
+  double* const rest = inv_diag + n;
+  aba(ch, w, theta, dtheta, tau, g, ftip, qdd, 1, fn);
+  rnea_derivatives(ch, w, theta, dtheta, VecView{qdd, 1}, g, ftip, rest, dq, ldq, dqd, ldqd);
+  crba(ch, w, theta, mm);
+  // P M P with P the reversal of the joints: element (i, j) ↔ (n−1−i, n−1−j) is the
+  // reversal of the column-major buffer.
+  std::reverse(mm, mm + n * n);
+  std::size_t bad = 0;
+  double pivot = 0.0;
+  if (!cholesky_factor_in_place(n, mm, n, inv_diag, &bad, &pivot)) {
+    throw singular_error(std::string(fn) +
+                         ": the mass matrix is singular (not positive definite): its Cholesky "
+                         "pivot of joint " +
+                         std::to_string(n - bad) + " is " + num(pivot));
+  }
+  // x ← M⁻¹ x = P (P M P)⁻¹ P x for a contiguous column x.
+  const auto solve = [&](double* x) {
+    std::reverse(x, x + n);
+    cholesky_solve_in_place(n, mm, n, inv_diag, x);
+    std::reverse(x, x + n);
+  };
+  for (std::size_t j = 0; j < n; ++j) {
+    double* col = minv + ldm * j;
+    std::fill(col, col + n, 0.0);
+    col[j] = 1.0;
+    solve(col);
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = j + 1; i < n; ++i) {
+      const double v = 0.5 * (minv[i + ldm * j] + minv[j + ldm * i]);
+      minv[i + ldm * j] = v;
+      minv[j + ldm * i] = v;
+    }
+  for (std::size_t k = 0; k < n; ++k) {
+    for (double* col : {dq + ldq * k, dqd + ldqd * k}) {
+      solve(col);
+      for (std::size_t i = 0; i < n; ++i) col[i] = -col[i];
+    }
+  }
+}
+
+/// The derivatives of one Euler step of the forward dynamics, x⁺ = (θ + Δt θ̇,
+/// θ̇ + Δt FD(θ, θ̇, τ)) with x = (θ, θ̇): A = ∂x⁺/∂x = [[I, Δt I], [Δt ∂θ̈/∂θ, I + Δt ∂θ̈/∂θ̇]]
+/// into the column-major 2n×2n A and B = ∂x⁺/∂τ = [[0], [Δt M⁻¹]] into the column-major
+/// 2n×n B (aba_derivatives writes its three blocks in place). `scratch` holds
+/// aba_derivatives_scratch(n) doubles.
+inline void euler_step_derivatives(const Chain& ch, LinkState* w, VecView theta, VecView dtheta,
+                                   VecView tau, VecView g, VecView ftip, double dt,
+                                   double* scratch, double* A, double* B, const char* fn) {
+  const std::size_t n = ch.n;
+  if (n == 0) return;
+  const std::size_t m = 2 * n;
+  aba_derivatives(ch, w, theta, dtheta, tau, g, ftip, scratch, A + n, m, A + n + m * n, m,
+                  B + n, m, fn);
+  for (std::size_t k = 0; k < n; ++k) {
+    double* a0 = A + m * k;        // column k of A: (e_k, Δt ∂θ̈/∂θ_k)
+    double* a1 = A + m * (n + k);  // column n + k: (Δt e_k, e_k + Δt ∂θ̈/∂θ̇_k)
+    double* b = B + m * k;         // column k of B: (0, Δt M⁻¹ e_k)
+    for (std::size_t i = 0; i < n; ++i) {
+      a0[i] = (i == k) ? 1.0 : 0.0;
+      a0[n + i] *= dt;
+      a1[i] = (i == k) ? dt : 0.0;
+      a1[n + i] = dt * a1[n + i] + ((i == k) ? 1.0 : 0.0);
+      b[i] = 0.0;
+      b[n + i] *= dt;
+    }
   }
 }
 

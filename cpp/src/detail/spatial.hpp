@@ -44,6 +44,7 @@ inline V3 cross(const V3& p, const V3& q) {
 }
 inline V6 operator+(const V6& p, const V6& q) { return {p.w + q.w, p.v + q.v}; }
 inline V6 operator-(const V6& p) { return {-p.w, -p.v}; }
+inline V6 operator-(const V6& p, const V6& q) { return {p.w - q.w, p.v - q.v}; }
 inline V6 operator*(const V6& p, double s) { return {p.w * s, p.v * s}; }
 inline double dot(const V6& p, const V6& q) { return dot(p.w, q.w) + dot(p.v, q.v); }
 

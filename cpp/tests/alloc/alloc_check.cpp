@@ -1,8 +1,9 @@
-// Checks that the per-joint loops of FKinSpace, FKinBody, JacobianSpace, JacobianBody and
-// of the dynamics (InverseDynamics, MassMatrix, ForwardDynamics) allocate nothing: the
-// number of heap allocations of one call must not depend on the number of joints, and is
-// at most one (the output); mr::Model's methods allocate nothing once their outputs have
-// their sizes; IKinSpace/IKinBody allocate their output and one workspace per solve,
+// Checks that the per-joint loops of FKinSpace, FKinBody, JacobianSpace, JacobianBody,
+// JacobianSpaceDot, JacobianBodyDot and of the dynamics (InverseDynamics, MassMatrix,
+// ForwardDynamics) allocate nothing: the number of heap allocations of one call must not
+// depend on the number of joints, and is at most one (the output); the dynamics derivatives
+// allocate their outputs and at most one scratch buffer; mr::Model's methods (the
+// derivatives included) allocate nothing once their outputs have their sizes; IKinSpace/IKinBody allocate their output and one workspace per solve,
 // whatever the number of joints and of Newton steps, and mr::IkSolver::solve allocates
 // nothing. Counts Armadillo's allocations (posix_memalign, interposed here and
 // forwarded to the C library) and global operator new. Built only without sanitizers
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <tuple>
 
 #include <vector>
 
@@ -103,6 +105,28 @@ int main() {
        count([&] { sink = sink + mr::MassMatrix(large.theta, large.Mlist, large.Glist, large.S)(0, 0); })},
       {"ForwardDynamics", count([&] { sink = sink + mr::ForwardDynamics(small.theta, small.theta, small.theta, small.g, small.Ftip, small.Mlist, small.Glist, small.S)[0]; }),
        count([&] { sink = sink + mr::ForwardDynamics(large.theta, large.theta, large.theta, large.g, large.Ftip, large.Mlist, large.Glist, large.S)[0]; })},
+      {"JacobianSpaceDot", count([&] { sink = sink + mr::JacobianSpaceDot(small.S, small.theta, small.theta)(0, 1); }),
+       count([&] { sink = sink + mr::JacobianSpaceDot(large.S, large.theta, large.theta)(0, 1); })},
+      {"JacobianBodyDot", count([&] { sink = sink + mr::JacobianBodyDot(small.S, small.theta, small.theta)(0, 0); }),
+       count([&] { sink = sink + mr::JacobianBodyDot(large.S, large.theta, large.theta)(0, 0); })},
+  };
+  // The derivatives: their outputs and one scratch buffer per call.
+  struct Multi {
+    const char* name;
+    unsigned long outputs;
+    unsigned long a;
+    unsigned long b;
+  };
+  const Multi derivatives[] = {
+      {"InverseDynamicsDerivatives", 2,
+       count([&] { sink = sink + mr::InverseDynamicsDerivatives(small.theta, small.theta, small.theta, small.g, small.Ftip, small.Mlist, small.Glist, small.S).first(0, 0); }),
+       count([&] { sink = sink + mr::InverseDynamicsDerivatives(large.theta, large.theta, large.theta, large.g, large.Ftip, large.Mlist, large.Glist, large.S).first(0, 0); })},
+      {"ForwardDynamicsDerivatives", 3,
+       count([&] { sink = sink + std::get<2>(mr::ForwardDynamicsDerivatives(small.theta, small.theta, small.theta, small.g, small.Ftip, small.Mlist, small.Glist, small.S))(0, 0); }),
+       count([&] { sink = sink + std::get<2>(mr::ForwardDynamicsDerivatives(large.theta, large.theta, large.theta, large.g, large.Ftip, large.Mlist, large.Glist, large.S))(0, 0); })},
+      {"EulerStepDerivatives", 2,
+       count([&] { sink = sink + mr::EulerStepDerivatives(small.theta, small.theta, small.theta, small.g, small.Ftip, small.Mlist, small.Glist, small.S, 0.01).second(30, 0); }),
+       count([&] { sink = sink + mr::EulerStepDerivatives(large.theta, large.theta, large.theta, large.g, large.Ftip, large.Mlist, large.Glist, large.S, 0.01).second(30, 0); })},
   };
   int failures = 0;
   // Every reference-shaped function allocates at most its output (one allocation per call).
@@ -112,10 +136,16 @@ int main() {
       ++failures;
     }
   }
+  for (const Multi& c : derivatives) {
+    const bool ok = c.a == c.b && c.a <= c.outputs + 1;
+    std::printf("%-26s allocations: %lu with 20 joints, %lu with 40 joints (at most %lu)  %s\n",
+                c.name, c.a, c.b, c.outputs + 1, ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+  }
   // mr::Model: nothing at all once the outputs have their sizes.
   for (const Inputs* in : {&small, &large}) {
     const mr::Model model(in->M, in->S, in->Mlist, in->Glist);
-    arma::mat T, J, Mm;
+    arma::mat T, J, Mm, D1, D2, D3, A, B;
     arma::vec tau, dd;
     const unsigned long a = count([&] {
       model.FKinSpace(in->theta, T);
@@ -123,6 +153,9 @@ int main() {
       model.InverseDynamics(in->theta, in->theta, in->theta, in->g, in->Ftip, tau);
       model.MassMatrix(in->theta, Mm);
       model.ForwardDynamics(in->theta, in->theta, in->theta, in->g, in->Ftip, dd);
+      model.InverseDynamicsDerivatives(in->theta, in->theta, in->theta, in->g, in->Ftip, D1, D2);
+      model.ForwardDynamicsDerivatives(in->theta, in->theta, in->theta, in->g, in->Ftip, D1, D2, D3);
+      model.EulerStepDerivatives(in->theta, in->theta, in->theta, in->g, in->Ftip, 0.01, A, B);
     });
     std::printf("Model (%llu joints) allocations: %lu  %s\n",
                 static_cast<unsigned long long>(in->S.n_cols), a, a == 0 ? "ok" : "FAIL");
