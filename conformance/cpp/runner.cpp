@@ -20,6 +20,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -319,6 +320,68 @@ const std::map<std::string, Call>& dispatch() {
   return table;
 }
 
+/// Beyond the reference: the derivatives of the kinematics and dynamics (docs/SPEC.md §10),
+/// dispatched as the reference's functions are (inputs by the reference's names; several
+/// outputs by name, as EulerStep's).
+const std::map<std::string, Call>& derivatives_dispatch() {
+  static const std::map<std::string, Call> table = {
+      {"JacobianSpaceDot",
+       [](const Inputs& in) {
+         const arma::mat S = in.mat("Slist");
+         const arma::vec th = in.vec("thetalist"), dth = in.vec("dthetalist");
+         return one(matrix(mr::JacobianSpaceDot(S, th, dth)));
+       }},
+      {"JacobianBodyDot",
+       [](const Inputs& in) {
+         const arma::mat B = in.mat("Blist");
+         const arma::vec th = in.vec("thetalist"), dth = in.vec("dthetalist");
+         return one(matrix(mr::JacobianBodyDot(B, th, dth)));
+       }},
+      {"InverseDynamicsDerivatives",
+       [](const Inputs& in) {
+         const arma::vec th = in.vec("thetalist"), dth = in.vec("dthetalist"),
+                         ddth = in.vec("ddthetalist"), g = in.vec("g"), ftip = in.vec("Ftip");
+         const auto ml = in.mats("Mlist"), gl = in.mats("Glist");
+         const arma::mat S = in.mat("Slist");
+         auto r = mr::InverseDynamicsDerivatives(th, dth, ddth, g, ftip, ml, gl, S);
+         return Outputs{{"dtau_dtheta", matrix(r.first)}, {"dtau_ddtheta", matrix(r.second)}};
+       }},
+      {"ForwardDynamicsDerivatives",
+       [](const Inputs& in) {
+         const arma::vec th = in.vec("thetalist"), dth = in.vec("dthetalist"),
+                         tau = in.vec("taulist"), g = in.vec("g"), ftip = in.vec("Ftip");
+         const auto ml = in.mats("Mlist"), gl = in.mats("Glist");
+         const arma::mat S = in.mat("Slist");
+         auto r = mr::ForwardDynamicsDerivatives(th, dth, tau, g, ftip, ml, gl, S);
+         return Outputs{{"dddtheta_dtheta", matrix(std::get<0>(r))},
+                        {"dddtheta_ddtheta", matrix(std::get<1>(r))},
+                        {"dddtheta_dtau", matrix(std::get<2>(r))}};
+       }},
+      {"EulerStepDerivatives",
+       [](const Inputs& in) {
+         const arma::vec th = in.vec("thetalist"), dth = in.vec("dthetalist"),
+                         tau = in.vec("taulist"), g = in.vec("g"), ftip = in.vec("Ftip");
+         const auto ml = in.mats("Mlist"), gl = in.mats("Glist");
+         const arma::mat S = in.mat("Slist");
+         const double dt = in.num("dt");
+         auto r = mr::EulerStepDerivatives(th, dth, tau, g, ftip, ml, gl, S, dt);
+         return Outputs{{"A", matrix(r.first)}, {"B", matrix(r.second)}};
+       }},
+  };
+  return table;
+}
+
+/// The call of a fixture function: one of the reference's 47, a derivative or a URDF
+/// function; null for an unknown name.
+const Call* find_call(const std::string& function) {
+  if (auto it = dispatch().find(function); it != dispatch().end()) return &it->second;
+  if (auto it = derivatives_dispatch().find(function); it != derivatives_dispatch().end())
+    return &it->second;
+  if (auto it = mrconf::urdf_dispatch().find(function); it != mrconf::urdf_dispatch().end())
+    return &it->second;
+  return nullptr;
+}
+
 /// The outcome of one call: outputs, or an error category, or a failure to report.
 struct Outcome {
   bool ok = false;
@@ -439,8 +502,7 @@ void run_case(Run& run, const std::string& file, const std::string& function, co
     check.fail("fixture", "", "neither \"expected\" nor \"expected_error\"");
   } else {
     const Inputs in(obj.at("input"));
-    const Outcome o = invoke(
-        dispatch().count(function) ? dispatch().at(function) : mrconf::urdf_dispatch().at(function), in);
+    const Outcome o = invoke(*find_call(function), in);
     if (!o.fixture_error.empty()) {
       check.fail("fixture", "", o.fixture_error);
     } else if (!o.other_error.empty()) {
@@ -538,7 +600,7 @@ void run_file(Run& run, const fs::path& path) {
     mrconf::run_ik_doc(file, doc, ik);
     return merge_ik(run, ik);
   }
-  if (!dispatch().count(function) && !mrconf::urdf_dispatch().count(function)) return run.error(file, "unknown function '" + function + "'");
+  if (!find_call(function)) return run.error(file, "unknown function '" + function + "'");
   mrconf::Tol file_tol;
   if (doc.contains("tolerance")) {
     auto [t, err] = mrconf::Tol::parse(doc.at("tolerance"), file_tol);
