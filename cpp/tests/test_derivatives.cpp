@@ -611,5 +611,24 @@ TEST_CASE("Derivatives: NaN inputs propagate without throwing", "[derivatives][e
                                                       r.Mlist, r.Glist, r.Slist));
   CHECK(std::get<0>(fd).has_nan());
   CHECK_FALSE(std::get<2>(fd).has_nan());  // M⁻¹ does not depend on τ
+  // A NaN joint value makes the mass matrix NaN: propagated, never mr::singular_error.
+  REQUIRE_NOTHROW(fd = mr::ForwardDynamicsDerivatives(th, ok, ok, r.g, F, r.Mlist, r.Glist,
+                                                      r.Slist));
+  CHECK(std::get<0>(fd).has_nan());
+  CHECK(std::get<2>(fd).has_nan());
+  std::pair<arma::mat, arma::mat> es;
+  REQUIRE_NOTHROW(es = mr::EulerStepDerivatives(th, ok, ok, r.g, F, r.Mlist, r.Glist, r.Slist,
+                                                0.1));
+  CHECK(es.second.has_nan());
+  const mr::Model model(r.M, r.Slist, r.Mlist, r.Glist);
+  arma::mat a, b, c;
+  REQUIRE_NOTHROW(model.ForwardDynamicsDerivatives(th, ok, ok, r.g, F, a, b, c));
+  CHECK(c.has_nan());
+  // ∞ in a joint rate: no error either.
+  const double inf = std::numeric_limits<double>::infinity();
+  REQUIRE_NOTHROW(mr::ForwardDynamicsDerivatives(ok, arma::vec{0.1, inf, 0.3}, ok, r.g, F,
+                                                 r.Mlist, r.Glist, r.Slist));
+  REQUIRE_NOTHROW(mr::InverseDynamicsDerivatives(ok, arma::vec{0.1, inf, 0.3}, ok, r.g, F,
+                                                 r.Mlist, r.Glist, r.Slist));
   CHECK(mr::JacobianSpaceDot(r.Slist, ok, arma::vec{nan, 0, 0}).has_nan());
 }

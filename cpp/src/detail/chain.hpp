@@ -565,9 +565,10 @@ inline void rnea_derivatives(const Chain& ch, LinkState* w, VecView theta, VecVi
 /// ∂θ̈/∂θ̇ = −M⁻¹ ∂τ/∂θ̇ into dqd and ∂θ̈/∂τ = M⁻¹ (exactly symmetric) into minv, each
 /// column-major n×n with its leading dimension. M is factored by Cholesky from the last
 /// joint to the first (the order in which the ABA eliminates, so its pivots are the ABA's
-/// articulated inertias D_i up to rounding); a pivot that is not > 0 after the ABA accepted
-/// the chain (rounding at the edge of its test) is mr::singular_error too. `scratch` holds
-/// aba_derivatives_scratch(n) doubles.
+/// articulated inertias D_i up to rounding); a finite pivot that is not > 0 after the ABA
+/// accepted the chain (rounding at the edge of its test) is mr::singular_error too, and a
+/// non-finite one (NaN or ±∞ in θ or the chain) makes all three outputs NaN. `scratch`
+/// holds aba_derivatives_scratch(n) doubles.
 inline void aba_derivatives(const Chain& ch, LinkState* w, VecView theta, VecView dtheta,
                             VecView tau, VecView g, VecView ftip, double* scratch, double* dq,
                             std::size_t ldq, double* dqd, std::size_t ldqd, double* minv,
@@ -587,10 +588,21 @@ inline void aba_derivatives(const Chain& ch, LinkState* w, VecView theta, VecVie
   std::size_t bad = 0;
   double pivot = 0.0;
   if (!cholesky_factor_in_place(n, mm, n, inv_diag, &bad, &pivot)) {
-    throw singular_error(std::string(fn) +
-                         ": the mass matrix is singular (not positive definite): its Cholesky "
-                         "pivot of joint " +
-                         std::to_string(n - bad) + " is " + num(pivot));
+    if (std::isfinite(pivot)) {
+      throw singular_error(std::string(fn) +
+                           ": the mass matrix is singular (not positive definite): its "
+                           "Cholesky pivot of joint " +
+                           std::to_string(n - bad) + " is " + num(pivot));
+    }
+    // A non-finite mass matrix (a NaN or ±∞ in θ or in the chain): NaN propagates (SPEC §2),
+    // into every entry, as M⁻¹ spreads it.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k < n; ++k) {
+      std::fill(dq + ldq * k, dq + ldq * k + n, nan);
+      std::fill(dqd + ldqd * k, dqd + ldqd * k + n, nan);
+      std::fill(minv + ldm * k, minv + ldm * k + n, nan);
+    }
+    return;
   }
   // x ← M⁻¹ x = P (P M P)⁻¹ P x for a contiguous column x.
   const auto solve = [&](double* x) {
