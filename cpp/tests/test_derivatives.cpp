@@ -11,7 +11,9 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <atomic>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -375,6 +377,44 @@ TEST_CASE("Model's derivatives equal the free functions",
     MR_REQUIRE_APPROX(A, es.first, 0.0);
     MR_REQUIRE_APPROX(B, es.second, 0.0);
   }
+}
+
+TEST_CASE("Threads sharing one const Model get the single-thread derivatives",
+          "[derivatives][Model][threads]") {
+  // Each thread's scratch is its own: chains of different sizes on the same threads too.
+  const Chain& c6 = chain_by_index(0);
+  const Chain& c7 = chain_by_index(1);
+  const mr::Model m6(c6.M, c6.Slist, c6.Mlist, c6.Glist);
+  const mr::Model m7(c7.M, c7.Slist, c7.Mlist, c7.Glist);
+  const int kStates = 16;
+  std::mt19937 rng(950u);
+  std::vector<State> s6, s7;
+  std::vector<arma::mat> a6(kStates), b6(kStates), a7(kStates), b7(kStates);
+  for (int k = 0; k < kStates; ++k) {
+    s6.push_back(random_state(rng, 6));
+    s7.push_back(random_state(rng, 7));
+    m6.EulerStepDerivatives(s6[k].th, s6[k].dth, s6[k].tau, c6.g, s6[k].F, 0.01, a6[k], b6[k]);
+    m7.EulerStepDerivatives(s7[k].th, s7[k].dth, s7[k].tau, c7.g, s7[k].F, 0.01, a7[k], b7[k]);
+  }
+  std::atomic<int> wrong{0};
+  auto work = [&](int offset) {
+    arma::mat A, B, D1, D2;
+    for (int it = 0; it < 200; ++it) {
+      const int k = (it * 5 + offset) % kStates;
+      const bool seven = (it + offset) % 2 == 1;
+      const State& s = seven ? s7[k] : s6[k];
+      (seven ? m7 : m6).EulerStepDerivatives(s.th, s.dth, s.tau, seven ? c7.g : c6.g, s.F, 0.01,
+                                             A, B);
+      if (!arma::approx_equal(A, seven ? a7[k] : a6[k], "absdiff", 0.0)) ++wrong;
+      if (!arma::approx_equal(B, seven ? b7[k] : b6[k], "absdiff", 0.0)) ++wrong;
+      (seven ? m7 : m6).InverseDynamicsDerivatives(s.th, s.dth, s.ddth, seven ? c7.g : c6.g, s.F,
+                                                   D1, D2);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < 4; ++t) pool.emplace_back(work, 3 * t);
+  for (auto& t : pool) t.join();
+  CHECK(wrong.load() == 0);
 }
 
 // --- the empty chain ------------------------------------------------------------------------
