@@ -604,10 +604,14 @@ TEST_CASE("ForwardDynamicsDerivatives and EulerStepDerivatives: a singular mass 
     const arma::vec one{0.3};
     CHECK_THROWS_AS(mr::ForwardDynamicsDerivatives(one, one, one, r.g, F, M1, G1, S1), SE);
   }
-  const std::vector<arma::mat> G1{arma::diagmat(arma::vec{1, 1, 1e-12, 1, 1, 1})};
-  const arma::vec one{0.3};
-  const auto fd = mr::ForwardDynamicsDerivatives(one, one, one, r.g, F, M1, G1, S1);
-  CHECK(std::get<2>(fd)(0, 0) == Approx(1e12));
+  // Just above the threshold 64ε ≈ 1.42e-14 the articulated-body pass accepts the chain, and
+  // so does the Cholesky of the mass matrix: M⁻¹ = 1/Izz.
+  for (double izz : {1.5e-14, 1e-12, 1.0}) {
+    const std::vector<arma::mat> G1{arma::diagmat(arma::vec{1, 1, izz, 1, 1, 1})};
+    const arma::vec one{0.3};
+    const auto fd = mr::ForwardDynamicsDerivatives(one, one, one, r.g, F, M1, G1, S1);
+    CHECK(std::get<2>(fd)(0, 0) == Approx(1.0 / izz));
+  }
 }
 
 TEST_CASE("Model's derivatives reject bad shapes naming Model::<method>",
