@@ -438,7 +438,10 @@ inline void aba(const Chain& ch, LinkState* w, VecView theta, VecView dtheta, Ve
 /// link), the derivatives of each link's own wrench term for every pair k ≤ i
 /// (n(n+1) 6-vectors) and the running derivatives of the inward pass's wrench (2n
 /// 6-vectors).
-inline double rnea_derivatives_scratch_doubles(double n) { return 6.0 * (6.0 * n + n * (n + 1.0)); }
+/// (In doubles, for the size check before anything is allocated, which must not overflow.)
+inline double rnea_derivatives_scratch_doubles(double n) {
+  return 6.0 * (6.0 * n + n * (n + 1.0));
+}
 inline std::size_t rnea_derivatives_scratch(std::size_t n) { return 6 * (6 * n + n * (n + 1)); }
 
 /// Doubles of scratch aba_derivatives (and euler_step_derivatives) needs for n joints:
