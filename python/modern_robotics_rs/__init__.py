@@ -21,7 +21,10 @@ once (``*_batch``: the GIL released, every core used, bit-identical to the per-s
 ``M``, ``Slist``, ``Blist``, ``Mlist``, ``Glist``, ``g`` and joint limits, ready for the
 functions above; :class:`IkSolver` (and ``IKinSpaceLimited`` / ``IKinBodyLimited``) solves
 inverse kinematics within joint limits, with restarts and a time budget (``solve_batch``
-over N targets on every core).
+over N targets on every core). ``JacobianSpaceDot`` / ``JacobianBodyDot`` and the analytic
+derivatives ``InverseDynamicsDerivatives``, ``ForwardDynamicsDerivatives`` and
+``EulerStepDerivatives`` (the (A, B) of iLQR and linear MPC; also ``Model`` methods and
+batches) are beyond the reference too.
 """
 
 from ._core import (  # noqa: F401
@@ -50,6 +53,9 @@ from ._core import (  # noqa: F401
     ComputedTorque, SimulateControl,
     # Beyond the reference: IK within joint limits (one-shot forms of IkSolver)
     IKinSpaceLimited, IKinBodyLimited,
+    # Beyond the reference: derivatives of the Jacobians and of the dynamics
+    JacobianSpaceDot, JacobianBodyDot, InverseDynamicsDerivatives,
+    ForwardDynamicsDerivatives, EulerStepDerivatives,
 )
 
 __version__ = "0.1.0"
@@ -67,8 +73,12 @@ FUNCTIONS = (
     "CartesianTrajectory", "ComputedTorque", "SimulateControl",
 )
 
-#: Functions beyond the reference (not in FUNCTIONS): the one-shot robust IK.
-BEYOND_REFERENCE = ("IKinSpaceLimited", "IKinBodyLimited")
+#: Functions beyond the reference (not in FUNCTIONS): the one-shot robust IK, the time
+#: derivatives of the Jacobians and the analytic derivatives of the dynamics.
+BEYOND_REFERENCE = (
+    "IKinSpaceLimited", "IKinBodyLimited", "JacobianSpaceDot", "JacobianBodyDot",
+    "InverseDynamicsDerivatives", "ForwardDynamicsDerivatives", "EulerStepDerivatives",
+)
 
 __all__ = [
     "DimensionMismatch", "InvalidArgument", "Model", "ModernRoboticsError", "Singular",

@@ -161,12 +161,47 @@ def SimulateControl(thetalist: ArrayLike, dthetalist: ArrayLike, g: ArrayLike,
                     intRes: Count) -> tuple[F64, F64]:
     """(taumat Nxn, thetamat Nxn) of computed-torque control (no plot, unlike the reference)."""
 
+# --- beyond the reference: derivatives of the Jacobians and of the dynamics
+def JacobianSpaceDot(Slist: ArrayLike, thetalist: ArrayLike, dthetalist: ArrayLike) -> F64:
+    """dJ_s/dt, 6xn: the time derivative of the space Jacobian (Eq. 5.11) at theta moving
+    at dtheta, for dV_s/dt = J_s ddtheta + dJ_s/dt dtheta. Column i is [ad_V] J_si
+    (Eq. 8.38) with V = J_s1 dtheta_1 + ... + J_s,i-1 dtheta_i-1 (column 1 zero)."""
+def JacobianBodyDot(Blist: ArrayLike, thetalist: ArrayLike, dthetalist: ArrayLike) -> F64:
+    """dJ_b/dt, 6xn: the time derivative of the body Jacobian (Eq. 5.18) at theta moving
+    at dtheta, for dV_b/dt = J_b ddtheta + dJ_b/dt dtheta. Column i is -[ad_U] J_bi
+    (Eq. 8.38) with U = J_b,i+1 dtheta_i+1 + ... + J_bn dtheta_n (column n zero)."""
+def InverseDynamicsDerivatives(thetalist: ArrayLike, dthetalist: ArrayLike,
+                               ddthetalist: ArrayLike, g: ArrayLike, Ftip: ArrayLike,
+                               Mlist: ArrayLike, Glist: ArrayLike,
+                               Slist: ArrayLike) -> tuple[F64, F64]:
+    """(dtau_dtheta nxn, dtau_ddtheta nxn): the partial derivatives of InverseDynamics
+    (tau of Eq. 8.1 by the RNEA, Eqs. 8.50-8.56), entry (i, k) = dtau_i/dtheta_k and
+    dtau_i/d(dtheta_k); dtau/d(ddtheta) is MassMatrix. Analytic, O(n^2)."""
+def ForwardDynamicsDerivatives(thetalist: ArrayLike, dthetalist: ArrayLike,
+                               taulist: ArrayLike, g: ArrayLike, Ftip: ArrayLike,
+                               Mlist: ArrayLike, Glist: ArrayLike,
+                               Slist: ArrayLike) -> tuple[F64, F64, F64]:
+    """(dddtheta_dtheta nxn, dddtheta_ddtheta nxn, dddtheta_dtau nxn): the partial
+    derivatives of ForwardDynamics (ddtheta from Eq. 8.1), entry (i, k) =
+    d(ddtheta_i)/dtheta_k, d(ddtheta_i)/d(dtheta_k), d(ddtheta_i)/dtau_k. Differentiating
+    Eq. 8.1 at ddtheta = ForwardDynamics: the first two are -M^-1 times
+    InverseDynamicsDerivatives there, the third is M(theta)^-1 (symmetric). Raises
+    Singular where ForwardDynamics does."""
+def EulerStepDerivatives(thetalist: ArrayLike, dthetalist: ArrayLike, taulist: ArrayLike,
+                         g: ArrayLike, Ftip: ArrayLike, Mlist: ArrayLike, Glist: ArrayLike,
+                         Slist: ArrayLike, dt: Real) -> tuple[F64, F64]:
+    """(A 2nx2n, B 2nxn): the linearisation of one Euler step of the forward dynamics,
+    x+ = (theta + dt dtheta, dtheta + dt ddtheta), x = (theta, dtheta), ddtheta =
+    ForwardDynamics (Eq. 8.1): A = dx+/dx = [[I, dt I], [dt dddtheta_dtheta,
+    I + dt dddtheta_ddtheta]], B = dx+/dtau = [[0], [dt M^-1]] (the (A, B) of iLQR/DDP and
+    linear MPC). Raises Singular as ForwardDynamics, then InvalidArgument unless dt > 0."""
+
 # --- beyond the reference
 class Model:
     """An open chain prepared once: Model(M, Slist, Mlist, Glist).
 
-    Per-state methods (what FKinSpace, JacobianSpace, InverseDynamics, MassMatrix and
-    ForwardDynamics compute) and *_batch forms over N states (rows), which release the
+    Per-state methods (what FKinSpace, JacobianSpace, InverseDynamics, MassMatrix,
+    ForwardDynamics and the three dynamics derivatives compute) and *_batch forms over N states (rows), which release the
     GIL, run on every core (threads=k for k threads, 1 <= k <= 256) and are bit-identical
     to the per-state methods; out= takes a C-contiguous float64 array of the result's
     shape. Ctrl-C raises KeyboardInterrupt within ~100 ms. Inputs are shape-checked before
@@ -190,6 +225,21 @@ class Model:
     def forward_dynamics(self, thetalist: ArrayLike, dthetalist: ArrayLike,
                          taulist: ArrayLike, g: ArrayLike, Ftip: ArrayLike) -> F64:
         """ddtheta, (n,) (ABA); raises Singular."""
+    def inverse_dynamics_derivatives(self, thetalist: ArrayLike, dthetalist: ArrayLike,
+                                     ddthetalist: ArrayLike, g: ArrayLike,
+                                     Ftip: ArrayLike) -> tuple[F64, F64]:
+        """(dtau_dtheta nxn, dtau_ddtheta nxn), as InverseDynamicsDerivatives (partial
+        derivatives of the RNEA's tau, Eqs. 8.50-8.56)."""
+    def forward_dynamics_derivatives(self, thetalist: ArrayLike, dthetalist: ArrayLike,
+                                     taulist: ArrayLike, g: ArrayLike,
+                                     Ftip: ArrayLike) -> tuple[F64, F64, F64]:
+        """(dddtheta_dtheta, dddtheta_ddtheta, dddtheta_dtau = M^-1), nxn each, as
+        ForwardDynamicsDerivatives (ddtheta of Eq. 8.1); raises Singular."""
+    def euler_step_derivatives(self, thetalist: ArrayLike, dthetalist: ArrayLike,
+                               taulist: ArrayLike, g: ArrayLike, Ftip: ArrayLike,
+                               dt: Real) -> tuple[F64, F64]:
+        """(A 2nx2n, B 2nxn) of one Euler step x+ = (theta + dt dtheta, dtheta + dt ddtheta),
+        as EulerStepDerivatives; raises Singular, InvalidArgument unless dt > 0."""
     def fkin_space_batch(self, thetamat: ArrayLike, out: Optional[F64] = None,
                          threads: Optional[int] = None) -> F64:
         """Nx4x4 from thetamat Nxn."""
@@ -209,6 +259,25 @@ class Model:
                                out: Optional[F64] = None,
                                threads: Optional[int] = None) -> F64:
         """Nxn; Ftip a 6-vector for every state or Nx6; raises Singular naming the state."""
+    def inverse_dynamics_derivatives_batch(
+            self, thetamat: ArrayLike, dthetamat: ArrayLike, ddthetamat: ArrayLike,
+            g: ArrayLike, Ftip: ArrayLike, out: Optional[tuple[F64, F64]] = None,
+            threads: Optional[int] = None) -> tuple[F64, F64]:
+        """(dtau_dtheta Nxnxn, dtau_ddtheta Nxnxn), one state per row of the Nxn inputs;
+        Ftip a 6-vector for every state or Nx6; out a tuple of two arrays."""
+    def forward_dynamics_derivatives_batch(
+            self, thetamat: ArrayLike, dthetamat: ArrayLike, taumat: ArrayLike,
+            g: ArrayLike, Ftip: ArrayLike, out: Optional[tuple[F64, F64, F64]] = None,
+            threads: Optional[int] = None) -> tuple[F64, F64, F64]:
+        """(dddtheta_dtheta, dddtheta_ddtheta, dddtheta_dtau), Nxnxn each; out a tuple of
+        three arrays; raises Singular naming the state."""
+    def euler_step_derivatives_batch(
+            self, thetamat: ArrayLike, dthetamat: ArrayLike, taumat: ArrayLike,
+            g: ArrayLike, Ftip: ArrayLike, dt: Real,
+            out: Optional[tuple[F64, F64]] = None,
+            threads: Optional[int] = None) -> tuple[F64, F64]:
+        """(A Nx2nx2n, B Nx2nxn), one dt for every state; out a tuple of two arrays;
+        InvalidArgument unless dt > 0, Singular naming the state."""
 
 class Robot:
     """An open chain imported from URDF, in Modern Robotics form (docs/SPEC.md §8).

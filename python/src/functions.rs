@@ -387,6 +387,66 @@ pub fn JacobianSpace<'py>(
     Ok(out_mat(py, &mr::jacobian_space(&s, &th).map_err(to_py)?))
 }
 
+/// JacobianSpaceDot(Slist, thetalist, dthetalist) -> ndarray 6xn
+///
+/// The time derivative J̇_s = d/dt J_s(θ(t)) of the space Jacobian (Eq. 5.11) at θ moving
+/// at θ̇, for V̇_s = J_s θ̈ + J̇_s θ̇: column i is [ad_V] J_si (Eq. 8.38) with
+/// V = J_s1 θ̇_1 + ⋯ + J_s,i−1 θ̇_i−1 (column 1 zero). Beyond the reference.
+/// Slist: 6xn; thetalist, dthetalist: n.
+#[pyfunction]
+#[pyo3(signature = (Slist, thetalist, dthetalist))]
+pub fn JacobianSpaceDot<'py>(
+    py: Python<'py>,
+    Slist: &Any<'py>,
+    thetalist: &Any<'py>,
+    dthetalist: &Any<'py>,
+) -> PyResult<Mat<'py>> {
+    const F: &str = "JacobianSpaceDot";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[(thetalist, "thetalist"), (dthetalist, "dthetalist")],
+        None,
+    )?;
+    let s = dmat(Slist, F, "Slist")?;
+    let th = dvec(thetalist, F, "thetalist")?;
+    let dth = dvec(dthetalist, F, "dthetalist")?;
+    Ok(out_mat(
+        py,
+        &mr::jacobian_space_dot(&s, &th, &dth).map_err(to_py)?,
+    ))
+}
+
+/// JacobianBodyDot(Blist, thetalist, dthetalist) -> ndarray 6xn
+///
+/// The time derivative J̇_b = d/dt J_b(θ(t)) of the body Jacobian (Eq. 5.18) at θ moving
+/// at θ̇, for V̇_b = J_b θ̈ + J̇_b θ̇: column i is −[ad_U] J_bi (Eq. 8.38) with
+/// U = J_b,i+1 θ̇_i+1 + ⋯ + J_bn θ̇_n (column n zero). Beyond the reference.
+/// Blist: 6xn; thetalist, dthetalist: n.
+#[pyfunction]
+#[pyo3(signature = (Blist, thetalist, dthetalist))]
+pub fn JacobianBodyDot<'py>(
+    py: Python<'py>,
+    Blist: &Any<'py>,
+    thetalist: &Any<'py>,
+    dthetalist: &Any<'py>,
+) -> PyResult<Mat<'py>> {
+    const F: &str = "JacobianBodyDot";
+    check_chain(
+        F,
+        (Blist, "Blist"),
+        &[(thetalist, "thetalist"), (dthetalist, "dthetalist")],
+        None,
+    )?;
+    let b = dmat(Blist, F, "Blist")?;
+    let th = dvec(thetalist, F, "thetalist")?;
+    let dth = dvec(dthetalist, F, "dthetalist")?;
+    Ok(out_mat(
+        py,
+        &mr::jacobian_body_dot(&b, &th, &dth).map_err(to_py)?,
+    ))
+}
+
 /// IKinBody(Blist, M, T, thetalist0, eomg, ev) -> (thetalist ndarray (n,), success bool)
 ///
 /// Numerical inverse kinematics in the body frame: Newton–Raphson (Algorithm of §6.2) from
@@ -681,6 +741,148 @@ pub fn EulerStep<'py>(
     let dt = scalar(dt, F, "dt")?;
     let (a, b) = mr::euler_step(&th, &dth, &ddth, dt).map_err(to_py)?;
     Ok((out_vec(py, &a), out_vec(py, &b)))
+}
+
+/// InverseDynamicsDerivatives(thetalist, dthetalist, ddthetalist, g, Ftip, Mlist, Glist,
+/// Slist) -> (dtau_dtheta ndarray nxn, dtau_ddtheta ndarray nxn)
+///
+/// The partial derivatives of InverseDynamics (τ of Eq. 8.1 by the RNEA, Eqs. 8.50–8.56):
+/// entry (i, k) of dtau_dtheta is ∂τ_i/∂θ_k, of dtau_ddtheta ∂τ_i/∂θ̇_k (∂τ/∂θ̈ is the mass
+/// matrix, MassMatrix). Analytic, O(n²), no finite differences. Beyond the reference;
+/// the arguments are InverseDynamics's.
+#[pyfunction]
+#[pyo3(signature = (thetalist, dthetalist, ddthetalist, g, Ftip, Mlist, Glist, Slist))]
+#[allow(clippy::too_many_arguments)]
+pub fn InverseDynamicsDerivatives<'py>(
+    py: Python<'py>,
+    thetalist: &Any<'py>,
+    dthetalist: &Any<'py>,
+    ddthetalist: &Any<'py>,
+    g: &Any<'py>,
+    Ftip: &Any<'py>,
+    Mlist: &Any<'py>,
+    Glist: &Any<'py>,
+    Slist: &Any<'py>,
+) -> PyResult<(Mat<'py>, Mat<'py>)> {
+    const F: &str = "InverseDynamicsDerivatives";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[
+            (thetalist, "thetalist"),
+            (dthetalist, "dthetalist"),
+            (ddthetalist, "ddthetalist"),
+        ],
+        Some((Mlist, Glist)),
+    )?;
+    let th = dvec(thetalist, F, "thetalist")?;
+    let dth = dvec(dthetalist, F, "dthetalist")?;
+    let ddth = dvec(ddthetalist, F, "ddthetalist")?;
+    let g = vec3(g, F, "g")?;
+    let ftip = vec6(Ftip, F, "Ftip")?;
+    let ml = mlist(Mlist, F, "Mlist")?;
+    let gl = glist(Glist, F, "Glist")?;
+    let s = dmat(Slist, F, "Slist")?;
+    let (dq, dqd) = mr::inverse_dynamics_derivatives(&th, &dth, &ddth, &g, &ftip, &ml, &gl, &s)
+        .map_err(to_py)?;
+    Ok((out_mat(py, &dq), out_mat(py, &dqd)))
+}
+
+/// ForwardDynamicsDerivatives(thetalist, dthetalist, taulist, g, Ftip, Mlist, Glist, Slist)
+/// -> (dddtheta_dtheta ndarray nxn, dddtheta_ddtheta ndarray nxn, dddtheta_dtau ndarray nxn)
+///
+/// The partial derivatives of ForwardDynamics, θ̈ = M(θ)⁻¹(τ − h(θ, θ̇) − Jᵀ(θ)F_tip)
+/// (Eq. 8.1 solved for θ̈): entry (i, k) of each is ∂θ̈_i/∂θ_k, ∂θ̈_i/∂θ̇_k and ∂θ̈_i/∂τ_k.
+/// Differentiating Eq. 8.1 at θ̈ = ForwardDynamics(...): dddtheta_dtheta = −M⁻¹ ∂τ/∂θ,
+/// dddtheta_ddtheta = −M⁻¹ ∂τ/∂θ̇ (InverseDynamicsDerivatives at that θ̈) and
+/// dddtheta_dtau = M(θ)⁻¹ (symmetric). Raises Singular where ForwardDynamics does.
+/// Beyond the reference; the arguments are ForwardDynamics's.
+#[pyfunction]
+#[pyo3(signature = (thetalist, dthetalist, taulist, g, Ftip, Mlist, Glist, Slist))]
+#[allow(clippy::too_many_arguments)]
+pub fn ForwardDynamicsDerivatives<'py>(
+    py: Python<'py>,
+    thetalist: &Any<'py>,
+    dthetalist: &Any<'py>,
+    taulist: &Any<'py>,
+    g: &Any<'py>,
+    Ftip: &Any<'py>,
+    Mlist: &Any<'py>,
+    Glist: &Any<'py>,
+    Slist: &Any<'py>,
+) -> PyResult<(Mat<'py>, Mat<'py>, Mat<'py>)> {
+    const F: &str = "ForwardDynamicsDerivatives";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[
+            (thetalist, "thetalist"),
+            (dthetalist, "dthetalist"),
+            (taulist, "taulist"),
+        ],
+        Some((Mlist, Glist)),
+    )?;
+    let th = dvec(thetalist, F, "thetalist")?;
+    let dth = dvec(dthetalist, F, "dthetalist")?;
+    let tau = dvec(taulist, F, "taulist")?;
+    let g = vec3(g, F, "g")?;
+    let ftip = vec6(Ftip, F, "Ftip")?;
+    let ml = mlist(Mlist, F, "Mlist")?;
+    let gl = glist(Glist, F, "Glist")?;
+    let s = dmat(Slist, F, "Slist")?;
+    let (dq, dqd, minv) =
+        mr::forward_dynamics_derivatives(&th, &dth, &tau, &g, &ftip, &ml, &gl, &s)
+            .map_err(to_py)?;
+    Ok((out_mat(py, &dq), out_mat(py, &dqd), out_mat(py, &minv)))
+}
+
+/// EulerStepDerivatives(thetalist, dthetalist, taulist, g, Ftip, Mlist, Glist, Slist, dt)
+/// -> (A ndarray 2nx2n, B ndarray 2nxn)
+///
+/// The linearisation of one explicit Euler step of the forward dynamics, what iLQR/DDP and
+/// linear MPC take: for the state x = (θ, θ̇) and x⁺ = (θ + dt·θ̇, θ̇ + dt·θ̈) with
+/// θ̈ = ForwardDynamics(θ, θ̇, τ, ...) (EulerStep of ForwardDynamics, Eq. 8.1),
+/// A = ∂x⁺/∂x = [[I, dt·I], [dt·∂θ̈/∂θ, I + dt·∂θ̈/∂θ̇]] and B = ∂x⁺/∂τ = [[0], [dt·M⁻¹]],
+/// from ForwardDynamicsDerivatives. Raises Singular where ForwardDynamics does, then
+/// InvalidArgument unless dt > 0. Beyond the reference.
+#[pyfunction]
+#[pyo3(signature = (thetalist, dthetalist, taulist, g, Ftip, Mlist, Glist, Slist, dt))]
+#[allow(clippy::too_many_arguments)]
+pub fn EulerStepDerivatives<'py>(
+    py: Python<'py>,
+    thetalist: &Any<'py>,
+    dthetalist: &Any<'py>,
+    taulist: &Any<'py>,
+    g: &Any<'py>,
+    Ftip: &Any<'py>,
+    Mlist: &Any<'py>,
+    Glist: &Any<'py>,
+    Slist: &Any<'py>,
+    dt: &Any<'py>,
+) -> PyResult<(Mat<'py>, Mat<'py>)> {
+    const F: &str = "EulerStepDerivatives";
+    check_chain(
+        F,
+        (Slist, "Slist"),
+        &[
+            (thetalist, "thetalist"),
+            (dthetalist, "dthetalist"),
+            (taulist, "taulist"),
+        ],
+        Some((Mlist, Glist)),
+    )?;
+    let th = dvec(thetalist, F, "thetalist")?;
+    let dth = dvec(dthetalist, F, "dthetalist")?;
+    let tau = dvec(taulist, F, "taulist")?;
+    let g = vec3(g, F, "g")?;
+    let ftip = vec6(Ftip, F, "Ftip")?;
+    let ml = mlist(Mlist, F, "Mlist")?;
+    let gl = glist(Glist, F, "Glist")?;
+    let s = dmat(Slist, F, "Slist")?;
+    let dt = scalar(dt, F, "dt")?;
+    let (a, b) =
+        mr::euler_step_derivatives(&th, &dth, &tau, &g, &ftip, &ml, &gl, &s, dt).map_err(to_py)?;
+    Ok((out_mat(py, &a), out_mat(py, &b)))
 }
 
 /// InverseDynamicsTrajectory(thetamat, dthetamat, ddthetamat, g, Ftipmat, Mlist, Glist, Slist)
@@ -982,7 +1184,7 @@ pub fn SimulateControl<'py>(
     Ok((out_mat(py, &tau), out_mat(py, &theta)))
 }
 
-/// Adds the 47 functions to the module.
+/// Adds the 47 functions, and the five derivatives beyond the reference, to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     macro_rules! add {
         ($($f:ident),* $(,)?) => { $( m.add_function(wrap_pyfunction!($f, m)?)?; )* };
@@ -1035,6 +1237,12 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         CartesianTrajectory,
         ComputedTorque,
         SimulateControl,
+        // beyond the reference: the derivatives
+        JacobianSpaceDot,
+        JacobianBodyDot,
+        InverseDynamicsDerivatives,
+        ForwardDynamicsDerivatives,
+        EulerStepDerivatives,
     );
     Ok(())
 }

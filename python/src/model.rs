@@ -31,7 +31,7 @@ use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethod
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyInt};
+use pyo3::types::{PyBool, PyInt, PyList, PyTuple};
 use rayon::prelude::*;
 use rayon::ThreadPool;
 use std::borrow::Cow;
@@ -41,12 +41,13 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use crate::convert::{
-    array, count, dmat, dvec, glist, mat4, mlist, new_array, out_mat, out_vec, peek, try_buffer,
-    vec3,
+    array, count, dmat, dvec, glist, mat4, mlist, new_array, out_mat, out_vec, peek, scalar,
+    try_buffer, vec3,
 };
 use crate::errors::{dimension_mismatch, invalid_argument, to_py};
 
 type Any<'py> = Bound<'py, PyAny>;
+type Mat<'py> = Bound<'py, PyArray2<f64>>;
 
 /// An open chain prepared once for many kinematics and dynamics evaluations.
 ///
@@ -522,6 +523,127 @@ impl PyModel {
         Ok(out_vec(py, &dd))
     }
 
+    /// inverse_dynamics_derivatives(thetalist, dthetalist, ddthetalist, g, Ftip)
+    /// -> (dtau_dtheta ndarray nxn, dtau_ddtheta ndarray nxn)
+    ///
+    /// What InverseDynamicsDerivatives computes: the partial derivatives of the RNEA's τ
+    /// (Eqs. 8.50–8.56), entry (i, k) = ∂τ_i/∂θ_k and ∂τ_i/∂θ̇_k. Allocation-free after the
+    /// first call.
+    #[pyo3(signature = (thetalist, dthetalist, ddthetalist, g, Ftip))]
+    fn inverse_dynamics_derivatives<'py>(
+        &mut self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+        dthetalist: &Any<'py>,
+        ddthetalist: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+    ) -> PyResult<(Mat<'py>, Mat<'py>)> {
+        const F: &str = "Model.inverse_dynamics_derivatives";
+        let th = dvec(thetalist, F, "thetalist")?;
+        let dth = dvec(dthetalist, F, "dthetalist")?;
+        let ddth = dvec(ddthetalist, F, "ddthetalist")?;
+        let g = vec3(g, F, "g")?;
+        let ftip = crate::convert::vec6(Ftip, F, "Ftip")?;
+        let n = self.model.dof();
+        let (mut dq, mut dqd) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        self.model
+            .inverse_dynamics_derivatives_into(
+                th.as_slice(),
+                dth.as_slice(),
+                ddth.as_slice(),
+                &g,
+                &ftip,
+                &mut dq,
+                &mut dqd,
+            )
+            .map_err(to_py)?;
+        Ok((out_mat(py, &dq), out_mat(py, &dqd)))
+    }
+
+    /// forward_dynamics_derivatives(thetalist, dthetalist, taulist, g, Ftip)
+    /// -> (dddtheta_dtheta ndarray nxn, dddtheta_ddtheta ndarray nxn,
+    ///     dddtheta_dtau ndarray nxn)
+    ///
+    /// What ForwardDynamicsDerivatives computes: ∂θ̈/∂θ, ∂θ̈/∂θ̇ and ∂θ̈/∂τ = M(θ)⁻¹ of θ̈ from
+    /// Eq. 8.1. Raises Singular where forward_dynamics does.
+    #[pyo3(signature = (thetalist, dthetalist, taulist, g, Ftip))]
+    fn forward_dynamics_derivatives<'py>(
+        &mut self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+        dthetalist: &Any<'py>,
+        taulist: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+    ) -> PyResult<(Mat<'py>, Mat<'py>, Mat<'py>)> {
+        const F: &str = "Model.forward_dynamics_derivatives";
+        let th = dvec(thetalist, F, "thetalist")?;
+        let dth = dvec(dthetalist, F, "dthetalist")?;
+        let tau = dvec(taulist, F, "taulist")?;
+        let g = vec3(g, F, "g")?;
+        let ftip = crate::convert::vec6(Ftip, F, "Ftip")?;
+        let n = self.model.dof();
+        let mut dq = DMatrix::zeros(n, n);
+        let mut dqd = DMatrix::zeros(n, n);
+        let mut minv = DMatrix::zeros(n, n);
+        self.model
+            .forward_dynamics_derivatives_into(
+                th.as_slice(),
+                dth.as_slice(),
+                tau.as_slice(),
+                &g,
+                &ftip,
+                &mut dq,
+                &mut dqd,
+                &mut minv,
+            )
+            .map_err(to_py)?;
+        Ok((out_mat(py, &dq), out_mat(py, &dqd), out_mat(py, &minv)))
+    }
+
+    /// euler_step_derivatives(thetalist, dthetalist, taulist, g, Ftip, dt)
+    /// -> (A ndarray 2nx2n, B ndarray 2nxn)
+    ///
+    /// What EulerStepDerivatives computes: A = ∂x⁺/∂x and B = ∂x⁺/∂τ of one Euler step
+    /// x⁺ = (θ + dt·θ̇, θ̇ + dt·θ̈) of the forward dynamics, x = (θ, θ̇). Raises Singular
+    /// where forward_dynamics does, InvalidArgument unless dt > 0.
+    #[pyo3(signature = (thetalist, dthetalist, taulist, g, Ftip, dt))]
+    #[allow(clippy::too_many_arguments)]
+    fn euler_step_derivatives<'py>(
+        &mut self,
+        py: Python<'py>,
+        thetalist: &Any<'py>,
+        dthetalist: &Any<'py>,
+        taulist: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+        dt: &Any<'py>,
+    ) -> PyResult<(Mat<'py>, Mat<'py>)> {
+        const F: &str = "Model.euler_step_derivatives";
+        let th = dvec(thetalist, F, "thetalist")?;
+        let dth = dvec(dthetalist, F, "dthetalist")?;
+        let tau = dvec(taulist, F, "taulist")?;
+        let g = vec3(g, F, "g")?;
+        let ftip = crate::convert::vec6(Ftip, F, "Ftip")?;
+        let dt = scalar(dt, F, "dt")?;
+        let n = self.model.dof();
+        let (mut a, mut b) = (DMatrix::zeros(2 * n, 2 * n), DMatrix::zeros(2 * n, n));
+        self.model
+            .euler_step_derivatives_into(
+                th.as_slice(),
+                dth.as_slice(),
+                tau.as_slice(),
+                &g,
+                &ftip,
+                dt,
+                &mut a,
+                &mut b,
+            )
+            .map_err(to_py)?;
+        Ok((out_mat(py, &a), out_mat(py, &b)))
+    }
+
     /// fkin_space_batch(thetamat, out=None, threads=None) -> ndarray Nx4x4
     ///
     /// fkin_space of each row of thetamat (N x n), on every core.
@@ -695,8 +817,9 @@ impl PyModel {
             Ftip,
             out,
             threads,
-            false,
+            Dyn::Inverse,
         )
+        .map(|mut r| r.remove(0))
     }
 
     /// forward_dynamics_batch(thetamat, dthetamat, taumat, g, Ftip, out=None,
@@ -731,14 +854,229 @@ impl PyModel {
             Ftip,
             out,
             threads,
-            true,
+            Dyn::Forward,
         )
+        .map(|mut r| r.remove(0))
+    }
+
+    /// inverse_dynamics_derivatives_batch(thetamat, dthetamat, ddthetamat, g, Ftip, out=None,
+    /// threads=None) -> (ndarray Nxnxn, ndarray Nxnxn)
+    ///
+    /// inverse_dynamics_derivatives of each row of thetamat, dthetamat, ddthetamat (N x n);
+    /// g a 3-vector, Ftip a 6-vector for every state or an N x 6 array; out a tuple of two
+    /// arrays. On every core.
+    #[pyo3(signature = (thetamat, dthetamat, ddthetamat, g, Ftip, out=None, threads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn inverse_dynamics_derivatives_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        dthetamat: &Any<'py>,
+        ddthetamat: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<&Any<'py>>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        const F: &str = "Model.inverse_dynamics_derivatives_batch";
+        let r = self.dynamics_batch(
+            py,
+            F,
+            thetamat,
+            dthetamat,
+            ddthetamat,
+            "dthetamat",
+            "ddthetamat",
+            g,
+            Ftip,
+            out,
+            threads,
+            Dyn::InverseDerivatives,
+        )?;
+        PyTuple::new(py, r)
+    }
+
+    /// forward_dynamics_derivatives_batch(thetamat, dthetamat, taumat, g, Ftip, out=None,
+    /// threads=None) -> (ndarray Nxnxn, ndarray Nxnxn, ndarray Nxnxn)
+    ///
+    /// forward_dynamics_derivatives of each row of thetamat, dthetamat, taumat (N x n); g a
+    /// 3-vector, Ftip a 6-vector for every state or an N x 6 array; out a tuple of three
+    /// arrays. On every core. Raises Singular naming the first singular state.
+    #[pyo3(signature = (thetamat, dthetamat, taumat, g, Ftip, out=None, threads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn forward_dynamics_derivatives_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        dthetamat: &Any<'py>,
+        taumat: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<&Any<'py>>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        const F: &str = "Model.forward_dynamics_derivatives_batch";
+        let r = self.dynamics_batch(
+            py,
+            F,
+            thetamat,
+            dthetamat,
+            taumat,
+            "dthetamat",
+            "taumat",
+            g,
+            Ftip,
+            out,
+            threads,
+            Dyn::ForwardDerivatives,
+        )?;
+        PyTuple::new(py, r)
+    }
+
+    /// euler_step_derivatives_batch(thetamat, dthetamat, taumat, g, Ftip, dt, out=None,
+    /// threads=None) -> (ndarray Nx2nx2n, ndarray Nx2nxn)
+    ///
+    /// euler_step_derivatives of each row of thetamat, dthetamat, taumat (N x n) with one
+    /// dt; g a 3-vector, Ftip a 6-vector for every state or an N x 6 array; out a tuple of
+    /// two arrays. On every core. InvalidArgument unless dt > 0 (before any work); Singular
+    /// naming the first singular state.
+    #[pyo3(signature = (thetamat, dthetamat, taumat, g, Ftip, dt, out=None, threads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn euler_step_derivatives_batch<'py>(
+        &self,
+        py: Python<'py>,
+        thetamat: &Any<'py>,
+        dthetamat: &Any<'py>,
+        taumat: &Any<'py>,
+        g: &Any<'py>,
+        Ftip: &Any<'py>,
+        dt: &Any<'py>,
+        out: Option<Bound<'py, PyAny>>,
+        threads: Option<&Any<'py>>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        const F: &str = "Model.euler_step_derivatives_batch";
+        let dt = scalar(dt, F, "dt")?;
+        let r = self.dynamics_batch(
+            py,
+            F,
+            thetamat,
+            dthetamat,
+            taumat,
+            "dthetamat",
+            "taumat",
+            g,
+            Ftip,
+            out,
+            threads,
+            Dyn::EulerStepDerivatives(dt),
+        )?;
+        PyTuple::new(py, r)
+    }
+}
+
+/// What a batched dynamics call computes per row (θ, θ̇, x): x = θ̈ (inverse) or τ (the
+/// others).
+#[derive(Clone, Copy)]
+enum Dyn {
+    Inverse,
+    Forward,
+    InverseDerivatives,
+    ForwardDerivatives,
+    EulerStepDerivatives(f64),
+}
+
+impl Dyn {
+    /// The shape of each output's row (the result of one state), for n joints.
+    fn row_shapes(self, n: usize) -> Vec<[usize; 2]> {
+        match self {
+            Dyn::Inverse | Dyn::Forward => vec![[n, 1]],
+            Dyn::InverseDerivatives => vec![[n, n]; 2],
+            Dyn::ForwardDerivatives => vec![[n, n]; 3],
+            Dyn::EulerStepDerivatives(_) => vec![[2 * n, 2 * n], [2 * n, n]],
+        }
+    }
+}
+
+/// The outputs of a batch with several results (a tuple of arrays): `out` a tuple or list
+/// of as many arrays, each checked by [`output`]; new arrays otherwise.
+fn outputs<'py>(
+    py: Python<'py>,
+    out: Option<Bound<'py, PyAny>>,
+    shapes: &[Vec<usize>],
+    function: &str,
+) -> PyResult<Vec<Bound<'py, PyArrayDyn<f64>>>> {
+    if shapes.len() == 1 {
+        return Ok(vec![output(py, out, &shapes[0], function)?]);
+    }
+    let Some(o) = out.filter(|o| !o.is_none()) else {
+        return shapes
+            .iter()
+            .map(|s| output(py, None, s, function))
+            .collect();
+    };
+    let k = shapes.len();
+    let wrong = || {
+        PyTypeError::new_err(format!(
+            "{function}: out must be a tuple of {k} float64 numpy arrays"
+        ))
+    };
+    let items: Vec<Bound<'py, PyAny>> = if let Ok(t) = o.downcast::<PyTuple>() {
+        t.iter().collect()
+    } else if let Ok(l) = o.downcast::<PyList>() {
+        l.iter().collect()
+    } else {
+        return Err(wrong());
+    };
+    if items.len() != k {
+        return Err(wrong());
+    }
+    items
+        .into_iter()
+        .zip(shapes)
+        .map(|(a, s)| output(py, Some(a), s, function))
+        .collect()
+}
+
+/// A further output of a batch beside the one [`run_rows`] deals out: `rows` rows of
+/// `stride` numbers, row k written only by the body that runs row k.
+struct RowsOut {
+    ptr: *mut f64,
+    stride: usize,
+    rows: usize,
+}
+
+// SAFETY: the rows are disjoint and each is written by one body call only (see `with_row`).
+unsafe impl Send for RowsOut {}
+unsafe impl Sync for RowsOut {}
+
+impl RowsOut {
+    fn new(data: &mut [f64], stride: usize) -> RowsOut {
+        RowsOut {
+            ptr: data.as_mut_ptr(),
+            stride,
+            rows: data.len().checked_div(stride).unwrap_or(0),
+        }
+    }
+
+    /// Runs `f` on row k.
+    ///
+    /// # Safety
+    /// The buffer given to [`RowsOut::new`] outlives every call, is not otherwise accessed
+    /// meanwhile, and no two calls with the same k overlap (the body of [`run_rows`] runs
+    /// each row once).
+    unsafe fn with_row(&self, k: usize, f: impl FnOnce(&mut [f64])) {
+        assert!(k < self.rows, "row {k} of {}", self.rows);
+        // SAFETY: row k lies inside the buffer (k < rows), and, by the contract above, no
+        // other reference to it is live.
+        f(unsafe { std::slice::from_raw_parts_mut(self.ptr.add(k * self.stride), self.stride) })
     }
 }
 
 impl PyModel {
-    /// The shared body of the two batched dynamics calls: rows (θ, θ̇, x) with x = θ̈
-    /// (inverse) or τ (forward).
+    /// The shared body of the batched dynamics calls: rows (θ, θ̇, x) with x = θ̈ (inverse
+    /// dynamics and its derivatives) or τ (the others); one output array per result of
+    /// `kind`, all written by one [`run_rows`] (the first as its output, the others row by
+    /// row beside it).
     #[allow(clippy::too_many_arguments)]
     fn dynamics_batch<'py>(
         &self,
@@ -753,8 +1091,8 @@ impl PyModel {
         ftip: &Any<'py>,
         out: Option<Bound<'py, PyAny>>,
         threads: Option<&Any<'py>>,
-        forward: bool,
-    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        kind: Dyn,
+    ) -> PyResult<Vec<Bound<'py, PyArrayDyn<f64>>>> {
         let f = function;
         let n = self.model.dof();
         // The shapes of the arrays first, from their shapes: nothing is copied before they
@@ -796,7 +1134,24 @@ impl PyModel {
                 rows,
             )?;
         }
-        let res = output(py, out, &[rows, n], f)?;
+        let row_shapes = kind.row_shapes(n);
+        let shapes: Vec<Vec<usize>> = row_shapes
+            .iter()
+            .map(|&[r, c]| match kind {
+                Dyn::Inverse | Dyn::Forward => vec![rows, r],
+                _ => vec![rows, r, c],
+            })
+            .collect();
+        let res = outputs(py, out, &shapes, f)?;
+        // The domain (dt > 0) after every shape, before any copy or work.
+        if let Dyn::EulerStepDerivatives(dt) = kind {
+            if !(dt > 0.0) {
+                return Err(invalid_argument(format!(
+                    "{f}: dt must be > 0, got dt = {}",
+                    crate::errors::fmt_g(dt)
+                )));
+            }
+        }
         // The copies (of inputs that are not C-ordered float64), after every shape agrees.
         let th = rows_of(&a0, f, "thetamat", n)?;
         let dth = rows_of(&a1, f, dname, n)?;
@@ -808,41 +1163,66 @@ impl PyModel {
         };
         let pool = pool(threads, f)?;
         {
-            let mut w = res
-                .try_readwrite()
-                .map_err(|e| invalid_argument(format!("{f}: out: {e}")))?;
-            let o = w.as_slice_mut().expect("C-contiguous");
+            let mut guards = res
+                .iter()
+                .map(|r| {
+                    r.try_readwrite()
+                        .map_err(|e| invalid_argument(format!("{f}: out: {e}")))
+                })
+                .collect::<PyResult<Vec<_>>>()?;
+            let (first, others) = guards.split_first_mut().expect("one output at least");
+            let o = first.as_slice_mut().expect("C-contiguous");
+            let extra: Vec<RowsOut> = others
+                .iter_mut()
+                .zip(&row_shapes[1..])
+                .map(|(w, &[r, c])| RowsOut::new(w.as_slice_mut().expect("C-contiguous"), r * c))
+                .collect();
+            let [r0, c0] = row_shapes[0];
             let model = &self.model;
             let (th, dth, x, wrenches) = (&th.data[..], &dth.data[..], &x.data[..], &wrenches);
+            let (extra, row_shapes) = (&extra[..], &row_shapes[..]);
             py.allow_threads(|| {
                 run_rows(
                     model,
                     pool.as_deref(),
                     o,
-                    n,
-                    || (),
-                    |m, _, k, chunk, _| {
+                    r0 * c0,
+                    || match kind {
+                        Dyn::Inverse | Dyn::Forward => Vec::new(),
+                        _ => row_shapes
+                            .iter()
+                            .map(|&[r, c]| DMatrix::zeros(r, c))
+                            .collect(),
+                    },
+                    |m, s: &mut Vec<DMatrix<f64>>, k, chunk, _| {
                         let r = k * n..(k + 1) * n;
+                        let (t, d, xr) = (&th[r.clone()], &dth[r.clone()], &x[r]);
                         let ft = wrenches.at(k);
-                        if forward {
-                            m.forward_dynamics_into(
-                                &th[r.clone()],
-                                &dth[r.clone()],
-                                &x[r],
-                                &g,
-                                &ft,
-                                chunk,
-                            )
-                        } else {
-                            m.inverse_dynamics_into(
-                                &th[r.clone()],
-                                &dth[r.clone()],
-                                &x[r],
-                                &g,
-                                &ft,
-                                chunk,
-                            )
+                        match (kind, &mut s[..]) {
+                            (Dyn::Inverse, _) => {
+                                return m.inverse_dynamics_into(t, d, xr, &g, &ft, chunk)
+                            }
+                            (Dyn::Forward, _) => {
+                                return m.forward_dynamics_into(t, d, xr, &g, &ft, chunk)
+                            }
+                            (Dyn::InverseDerivatives, [a, b]) => {
+                                m.inverse_dynamics_derivatives_into(t, d, xr, &g, &ft, a, b)?
+                            }
+                            (Dyn::ForwardDerivatives, [a, b, c]) => {
+                                m.forward_dynamics_derivatives_into(t, d, xr, &g, &ft, a, b, c)?
+                            }
+                            (Dyn::EulerStepDerivatives(dt), [a, b]) => {
+                                m.euler_step_derivatives_into(t, d, xr, &g, &ft, dt, a, b)?
+                            }
+                            _ => unreachable!("one scratch matrix per output"),
                         }
+                        copy_row_major(&s[0], chunk);
+                        for (e, mat) in extra.iter().zip(&s[1..]) {
+                            // SAFETY: `extra` borrows the outputs' buffers for the whole
+                            // run, and run_rows runs the body of row k once.
+                            unsafe { e.with_row(k, |row| copy_row_major(mat, row)) };
+                        }
+                        Ok(())
                     },
                 )
             })
