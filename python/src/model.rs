@@ -1145,7 +1145,8 @@ impl PyModel {
         let res = outputs(py, out, &shapes, f)?;
         // The domain (dt > 0) after every shape, before any copy or work.
         if let Dyn::EulerStepDerivatives(dt) = kind {
-            if !(dt > 0.0) {
+            let positive = dt > 0.0; // false for a NaN
+            if !positive {
                 return Err(invalid_argument(format!(
                     "{f}: dt must be > 0, got dt = {}",
                     crate::errors::fmt_g(dt)
