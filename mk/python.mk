@@ -6,7 +6,8 @@
 #   make test-python      python-install, then cargo fmt/clippy of the extension and pytest
 #                         python/tests (the reference's docstring examples, a reference
 #                         script with only the import changed, bad inputs, Model and the
-#                         batched calls); part of `make test`
+#                         batched calls, the derivatives against central differences, the
+#                         iLQR example examples/python/ilqr_swingup.py); part of `make test`
 #   make test-python-fresh  what a user does: a new venv (build/python-fresh) with only the
 #                         reference and the test requirements, `pip install ./python` (pip's
 #                         own isolated build through maturin), then the reference's docstring
