@@ -2,7 +2,9 @@
 //! `modern_robotics` (pyo3 + numpy).
 //!
 //! * the 47 functions of the reference `modern_robotics` 1.1.1 under its names, argument
-//!   names and order, returning what it returns (`functions`);
+//!   names and order, returning what it returns (`functions`), and beyond it
+//!   JacobianSpaceDot, JacobianBodyDot and the dynamics derivatives
+//!   InverseDynamicsDerivatives, ForwardDynamicsDerivatives, EulerStepDerivatives;
 //! * `Model` with per-state and batched, multi-core methods (`model`);
 //! * `Robot`, an open chain imported from URDF or read from the robot JSON (`robot`);
 //! * `IkSolver`, `IkReport`, `IKinSpaceLimited`, `IKinBodyLimited`: the robust inverse

@@ -6,7 +6,9 @@
 //! model's workspace) and write every row with the same code as the per-state method, so
 //! row k of a batched result is bit-identical to the per-state call on row k. They write
 //! into `out=` (a C-contiguous, writeable float64 array of exactly the result's shape) when
-//! given, and return it; otherwise into a new array. `threads=k` runs on a pool of k
+//! given, and return it; otherwise into a new array. A batch with several results (the
+//! dynamics derivatives) returns a tuple of arrays and takes `out=` as a tuple of as many
+//! such arrays; one run of the batch runner writes them all. `threads=k` runs on a pool of k
 //! threads (built on first use and kept for the next calls); by default rayon's global
 //! pool (one thread per core, or `RAYON_NUM_THREADS`). The rows are dealt out in blocks of
 //! consecutive rows, about four per thread (at least 32 rows each): each block clones the
@@ -55,8 +57,10 @@ type Mat<'py> = Bound<'py, PyArray2<f64>>;
 /// the 6xn space screw axes (columns), Mlist the n+1 4x4 link frames M_{i-1,i} (at the
 /// centres of mass, the last one the end-effector), Glist the n 6x6 spatial inertias.
 /// The per-state methods compute what FKinSpace, JacobianSpace, InverseDynamics,
-/// MassMatrix and ForwardDynamics compute (to rounding); the *_batch methods do the same
-/// over N states at once, on every core, bit-identical to the per-state methods.
+/// MassMatrix, ForwardDynamics, InverseDynamicsDerivatives, ForwardDynamicsDerivatives and
+/// EulerStepDerivatives compute (to rounding); the *_batch methods do the same over N
+/// states at once, on every core, bit-identical to the per-state methods (the derivatives'
+/// batches return a tuple of arrays, and take out= as a tuple of arrays).
 #[pyclass(name = "Model", module = "modern_robotics_rs")]
 pub struct PyModel {
     model: Model,

@@ -11,6 +11,7 @@ blocks of A and B); batched == per-state bit for bit; the errors (category and m
 
 from __future__ import annotations
 
+import inspect
 import os
 
 import numpy as np
@@ -448,3 +449,54 @@ def test_non_finite_inputs_propagate():
     assert np.isnan(dq).any()
     jd = mr.JacobianSpaceDot(r["Slist"], r["theta"], [np.inf, 0, 0])
     assert not np.isfinite(jd).all()
+
+
+# ------------------------------------------------------------------ bad values, every argument
+
+BAD = {
+    "None": None, "string": "1.0", "object": object(), "ragged": [[1.0, 2.0], [3.0]],
+    "complex": np.array([1 + 2j, 3.0]), "strings": np.array(["a", "b"]),
+    "objects": np.array([1.0, None], dtype=object), "wrong_shape": np.zeros((7, 7)),
+    "empty": np.zeros((0, 0, 0)), "deep": np.zeros((2, 2, 2, 2)),
+}
+
+
+def valid_calls():
+    r = docstring_robot()
+    th, dth, ddth = r["theta"], r["dtheta"], r["ddtheta"]
+    chain = dict(g=r["g"], Ftip=r["Ftip"], Mlist=r["Mlist"], Glist=r["Glist"], Slist=r["Slist"])
+    return {
+        "JacobianSpaceDot": dict(Slist=r["Slist"], thetalist=th, dthetalist=dth),
+        "JacobianBodyDot": dict(Blist=r["Blist"], thetalist=th, dthetalist=dth),
+        "InverseDynamicsDerivatives": dict(thetalist=th, dthetalist=dth, ddthetalist=ddth,
+                                           **chain),
+        "ForwardDynamicsDerivatives": dict(thetalist=th, dthetalist=dth, taulist=ddth, **chain),
+        "EulerStepDerivatives": dict(thetalist=th, dthetalist=dth, taulist=ddth, **chain,
+                                     dt=0.01),
+    }
+
+
+BAD_CALLS = [(name, p) for name, kw in valid_calls().items() for p in kw]
+
+
+@pytest.mark.parametrize("name,param", BAD_CALLS)
+def test_each_bad_value_raises(name, param):
+    kw = valid_calls()[name]
+    f = getattr(mr, name)
+    assert list(kw) == list(inspect.signature(f).parameters)
+    for what, bad in BAD.items():
+        with pytest.raises((mr.ModernRoboticsError, TypeError)) as info:
+            f(**{**kw, param: bad})
+        if what in ("ragged", "wrong_shape", "empty", "deep") and param != "dt":
+            assert isinstance(info.value, mr.DimensionMismatch), (what, info.value)
+        if isinstance(info.value, mr.ModernRoboticsError):
+            assert str(info.value).startswith(name + ": "), str(info.value)
+    for x in (np.nan, np.inf, -np.inf):
+        v = kw[param]
+        bad = np.full(np.shape(v), x) if isinstance(v, np.ndarray) else x
+        try:
+            out = f(**{**kw, param: bad})
+        except mr.ModernRoboticsError as e:
+            assert str(e).startswith(name + ": ")
+            continue
+        assert type(out) is type(f(**kw))
