@@ -35,6 +35,8 @@ include mk/deps.mk
 -include mk/urdf.mk
 -include mk/python.mk
 -include mk/ik.mk
+-include mk/dist.mk
+-include mk/docs.mk
 
 .PHONY: help test
 help:
