@@ -16,6 +16,7 @@
 #                    would take minutes and need an idle machine), and build/bench/compare.svg
 #                    of `make bench` when present -> build/docs/img/
 #                    The guide and SPEC (python-markdown), the READMEs and examples.html
+#   make docs-screenshot  build/docs/landing.png: the landing page as headless chromium draws it
 #   make docs-readme-img  copy the three PNGs to docs/img/ (committed; README.md shows them)
 #   make test-docs   `make docs`, then the browser test (tools/docs/check_site.py): Debian's
 #                    chromium through chromedriver and Selenium opens the landing page and
@@ -42,7 +43,7 @@ DOCS_C_INPUT   := $(ROOT)/capi/include/modern_robotics.h $(ROOT)/docs/doxygen/c-
 DOCS_CPP_INPUT := $(ROOT)/cpp/include/modern_robotics $(ROOT)/docs/doxygen/cpp-api.dox
 
 .PHONY: docs deps-docs docs-rust docs-c docs-cpp docs-python docs-img docs-site \
-        docs-readme-img test-docs
+        docs-readme-img docs-screenshot test-docs
 TEST_TARGETS += test-docs
 
 deps-docs: deps-apt $(DOCS_VENV)/.installed
@@ -106,3 +107,9 @@ docs-readme-img: docs-img
 
 test-docs: docs
 	$(DOCS_PY) tools/docs/check_site.py $(DOCS_DIR) --depth 1
+
+docs-screenshot: deps-apt
+	@test -f $(DOCS_DIR)/index.html || { echo "no $(DOCS_DIR)/index.html: run make docs"; exit 1; }
+	chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,2400 \
+	  --screenshot=$(DOCS_DIR)/landing.png file://$(DOCS_DIR)/index.html 2>/dev/null
+	@echo "docs-screenshot: $(DOCS_DIR)/landing.png"
