@@ -75,7 +75,7 @@ dist-crates: deps-rust
 dist-binary: cpp-install
 	@set -e; mkdir -p $(DIST_DIR); stage=$(DIST_DIR)/stage/$(DIST_BIN_NAME); rm -rf $(DIST_DIR)/stage; \
 	mkdir -p "$$stage"; cp -a $(MR_INSTALL_PREFIX)/. "$$stage"/; \
-	cp README.md "$$stage"/README.md; \
+	cp tools/dist/binary-README.md "$$stage"/README.md; \
 	if grep -rlI -- "$(MR_INSTALL_PREFIX)" "$$stage"; then \
 	  echo "dist-binary: the files above name the install prefix: not relocatable"; exit 1; fi; \
 	tar -C $(DIST_DIR)/stage --owner=0 --group=0 --numeric-owner -czf $(DIST_TARBALL) $(DIST_BIN_NAME); \
