@@ -2,7 +2,7 @@
 (fixtures/urdf/RobotFromURDF.json) and the committed Panda JSON (fixtures/robots/panda.json,
 checked against Pinocchio to 1e-12); the properties feed the package's and the reference's
 dynamics functions unchanged; model(); JSON and pickle round trips; every bad input raises
-the package's exception, OSError or TypeError; the README's Robot + IkSolver example runs."""
+the package's exception, OSError or TypeError; the guide's (docs/guide.md) Robot + IkSolver example runs."""
 
 from __future__ import annotations
 
@@ -256,19 +256,19 @@ def test_bad_inputs(tmp_path):
 
 
 def python_blocks(section):
-    with open(os.path.join(ROOT, "README.md"), encoding="utf-8") as f:
+    with open(os.path.join(ROOT, "docs", "guide.md"), encoding="utf-8") as f:
         readme = f.read()
     start = readme.index(section)
     end = readme.index("\n### ", start + len(section))
     return re.findall(r"```python\n(.*?)```", readme[start:end], re.S)
 
 
-def test_readme_robot_example_runs(monkeypatch):
+def test_guide_robot_example_runs(monkeypatch):
     blocks = [b for b in python_blocks("### From Python") if "Robot.from_urdf_file" in b]
     assert len(blocks) == 1
     monkeypatch.chdir(ROOT)
     scope: dict = {}
-    exec(compile(blocks[0], "README.md", "exec"), scope)  # noqa: S102 -- the README's own code
+    exec(compile(blocks[0], "docs/guide.md", "exec"), scope)  # noqa: S102 -- the guide's own code
     assert scope["success"] and scope["robot"].dof == 6
     np.testing.assert_allclose(mr.FKinSpace(scope["robot"].M, scope["robot"].Slist,
                                             scope["theta"]), scope["T"], atol=1e-5)
