@@ -3,6 +3,8 @@
 #   make conformance   build every backend, run every fixture through each, print the report
 #   make test          every test of every surface (what CI runs)
 #   make bench         the side-by-side benchmarks
+#   make dist          the release artefacts in build/dist (wheel, crates, binary tarball)
+#   make docs          the documentation site, build/docs/index.html
 #
 # Each target installs what it needs (Debian packages, the Python venv, cargo deps, the
 # pinned cbindgen) and is safe to run again. Per-surface rules live in mk/*.mk.
@@ -43,6 +45,8 @@ help:
 	@echo "make conformance [FIXTURES=dir]  build every backend and print the conformance report"
 	@echo "make test                        run every test of every surface"
 	@echo "make bench                       run the benchmarks side by side"
+	@echo "make dist                        the wheel, the crates and the binary tarball in build/dist"
+	@echo "make docs                        the documentation site, build/docs/index.html"
 
 test: deps
 	@t0=$$(date +%s); for t in $(TEST_TARGETS); do echo "=== $$t ==="; s=$$(date +%s); \
