@@ -14,8 +14,11 @@
 #                    static and shared libraries, CMake package, pkg-config files),
 #                    modern-robotics-<version>-linux-<arch>.tar.gz; relocatable: the CMake
 #                    package finds itself from its own path, the .pc files use ${pcfiledir}
-#   make test-dist   part of `make test` (about 2 minutes from a cold build/dist-target,
-#                    seconds when the wheel is fresh); reuses target/ and build/cmake:
+#   make test-dist   part of `make test`: 2.4 minutes measured with the wheel already built
+#                    (a 2-core machine under a load of 10; most of it the wheel test's venv and
+#                    the three CMake builds); building the wheel from a cold build/dist-target
+#                    adds about 2 CPU-minutes. Reuses build/cmake and build/install (cpp-install)
+#                    and the wheel of build/dist when its sources have not changed:
 #     (a) the wheel into a new venv with no cargo or rustc reachable (PATH without
 #         ~/.cargo/bin, RUSTUP_HOME and CARGO_HOME empty directories), the reference's
 #         docstring examples (python/tests/test_docstring_examples.py) from outside the tree

@@ -23,7 +23,9 @@
 #                    the pages it links directly (depth 1: each API reference's front page,
 #                    the guides, examples; not every rustdoc page), and fails on a broken
 #                    local link, an image that did not load or a console error. Part of
-#                    `make test`: about a minute when target/ and the wheel are fresh.
+#                    `make test`: 45 s measured when target/doc and the wheel are fresh (the
+#                    crawl itself 30 s, 18 pages, ~180 links, on a loaded 2-core machine);
+#                    a full crawl of every rustdoc and Doxygen page would take minutes.
 #
 # Doxygen, chromium and chromium-driver are Debian packages (APT_PACKAGES, `make deps`);
 # pdoc, python-markdown, matplotlib and Selenium are pinned in docs/requirements.txt.
