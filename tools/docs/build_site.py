@@ -14,6 +14,7 @@ site is read away from the tree), so that every link left is one the browser tes
 from __future__ import annotations
 
 import argparse
+import glob
 import html
 import os
 import posixpath
@@ -37,8 +38,11 @@ DOCUMENTS = [
     ("fuzz/README.md", "pages/fuzz.html", "Fuzzing"),
 ]
 
+# Every example of the crate (rust/examples/*.rs, whatever is added there) and the downstream
+# projects.
 EXAMPLES = [
-    ("Rust", ["rust/examples/seed.rs", "rust/examples/ur5_ik.rs"]),
+    ("Rust", sorted(os.path.relpath(p, ROOT)
+                    for p in glob.glob(os.path.join(ROOT, "rust", "examples", "*.rs")))),
     ("C (pkg-config)", ["examples/downstream-c/main.c", "examples/downstream-c/Makefile"]),
     ("C++ (CMake, either backend)", ["examples/downstream-cpp/CMakeLists.txt",
                                      "examples/downstream-cpp/main.cpp"]),
