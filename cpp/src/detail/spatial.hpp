@@ -344,8 +344,8 @@ inline Rp screw_exp(const Screw& a, double theta) {
   t.r.a[2][2] = 1.0 + omc * zz;
   const V3& v = a.v_hat;
   const V3 kv = cross(a.w_hat, v);
-  const V3 k2v = cross(a.w_hat, kv);
   if (a.near_prismatic) {
+    const V3 k2v = cross(a.w_hat, kv);
     // v̂ = v/w overflows: Eq. 3.88 divided through by w (1/w = θ/φ),
     // p = θ (v + ((1 − cos φ)/φ)[ω̂]v + ((φ − sin φ)/φ)[ω̂]²v), each coefficient 0 at φ = 0
     // and (1 − cos φ)/φ = sin(φ/2) · sin(φ/2)/(φ/2). Here φ < 1 wherever p is representable
@@ -355,7 +355,12 @@ inline Rp screw_exp(const Screw& a, double theta) {
     t.p = (v + kv * b + k2v * c) * theta;
     return t;
   }
-  t.p = v * phi + kv * omc + k2v * pms;
+  // Eq. 3.88 with [ω̂]²v = ω̂(ω̂·v) − ‖ω̂‖²v: p = (φ(1 − ‖ω̂‖²) + ‖ω̂‖² sin φ) v + (1 − cos φ)[ω̂]v
+  // + (φ − sin φ)(ω̂·v) ω̂. The φ-sized terms φv and −(φ − sin φ)v of the textbook form
+  // cancel for a revolute joint (ω̂·v = 0), leaving an error of φ·ε (2e-10 at φ = 1e6); here
+  // they never meet (for a unit ω̂ the coefficient of v is sin φ exactly).
+  const double n2 = x * x + y * y + z * z;
+  t.p = v * (phi * (1.0 - n2) + n2 * s) + kv * omc + a.w_hat * (dot(a.w_hat, v) * pms);
   return t;
 }
 
