@@ -2,10 +2,13 @@
 """Compare two fixture directories value by value.
 
     python conformance/compare_fixtures.py COMMITTED_DIR REGENERATED_DIR [--tol 1e-12]
-                                           [--loose-records]
+                                           [--loose-records] [--glob PATTERN]
+                                           [--exclude PATTERN]
 
 Both directories must hold the same set of *.json fixture files (subdirectories such as
-robots/ are ignored). Within each file the structure must be identical (same keys, same list
+robots/ are ignored); ``--glob`` narrows the set to the names matching a pattern and
+``--exclude`` (repeatable) leaves names out: the files of one generator only (the
+``*.pinocchio.json`` files come from conformance/urdf/derivatives.py, not conformance/gen). Within each file the structure must be identical (same keys, same list
 lengths, equal strings, booleans and integers) and every pair of floats must satisfy
 |a − b| ≤ tol·(1 + |a|). Exits 0 when everything matches, 1 otherwise, listing every
 difference (the first 50 per file).
@@ -18,6 +21,7 @@ type; a reference that blows up chaotically records different numbers on other a
 """
 
 import argparse
+import fnmatch
 import json
 import math
 import sys
@@ -68,10 +72,17 @@ def main(argv=None):
     ap.add_argument("--tol", type=float, default=1e-12)
     ap.add_argument("--loose-records", action="store_true",
                     help="compare reference_output by shape only")
+    ap.add_argument("--glob", default="*.json", help="file names to compare (default *.json)")
+    ap.add_argument("--exclude", action="append", default=[],
+                    help="file names to leave out (a glob pattern; repeatable)")
     args = ap.parse_args(argv)
     left, right = Path(args.committed), Path(args.regenerated)
-    lf = {p.name for p in left.glob("*.json")}
-    rf = {p.name for p in right.glob("*.json")}
+
+    def names(d):
+        return {p.name for p in d.glob(args.glob)
+                if p.name.endswith(".json") and not any(fnmatch.fnmatch(p.name, x)
+                                                        for x in args.exclude)}
+    lf, rf = names(left), names(right)
     bad = 0
     for name in sorted(lf ^ rf):
         print(f"{name}: only in {left if name in lf else right}")

@@ -18,7 +18,9 @@ FIXTURES_REGEN := $(BUILD)/fixtures-regen
 # empty value means "the default": autodetected kernel, every SIMD target, libm's choice).
 NATIVE_ARITH   := OPENBLAS_CORETYPE= NPY_DISABLE_CPU_FEATURES= GLIBC_TUNABLES=
 # Off x86-64 the canonical kernel does not exist: reference_output is compared by shape.
-COMPARE_OPTS   := $(if $(filter x86_64,$(shell uname -m)),,--loose-records)
+# The *.pinocchio.json files are conformance/urdf/derivatives.py's (mk/urdf.mk checks them).
+COMPARE_OPTS   := $(if $(filter x86_64,$(shell uname -m)),,--loose-records) \
+                  --exclude '*.pinocchio.json'
 
 .PHONY: fixtures test-fixtures fixtures-regen-check fixtures-pytest
 TEST_TARGETS += test-fixtures

@@ -8,7 +8,12 @@
 #                         against Pinocchio at random states (1e-9); malformed files rejected
 #     urdf-walk           every chain of every example-robot-data robot (conformance/urdf/
 #                         walk.py, Pinocchio the oracle) through every runner
+#     urdf-derivatives-check  regenerate the Pinocchio-oracle fixtures of the dynamics
+#                         derivatives and the Jacobians' time derivatives
+#                         (fixtures/*.pinocchio.json, conformance/urdf/derivatives.py) into
+#                         build/ and compare them with the committed files (1e-12)
 #   make urdf-fixtures    regenerate fixtures/urdf/ with Pinocchio (commit the result)
+#   make urdf-derivatives regenerate fixtures/*.pinocchio.json (commit the result)
 #   make urdf-bench       criterion: loading the Panda and UR5 URDFs
 #
 # The oracle's Python environment (Pinocchio, example-robot-data, the reference) lives in
@@ -26,7 +31,7 @@ URDF_RUNNER  := $(ROOT)/target/release/mr_conformance
 URDF_CPP_DIR := $(BUILD)/cmake/conformance/cpp
 
 .PHONY: deps-urdf test-urdf urdf-rust urdf-conformance urdf-tool-check urdf-walk urdf-fixtures \
-        urdf-bench
+        urdf-bench urdf-derivatives urdf-derivatives-check
 TEST_TARGETS += test-urdf
 
 deps-urdf: $(URDF_VENV)/.installed
@@ -36,7 +41,7 @@ $(URDF_VENV)/.installed: $(URDF_REQS)
 	$(URDF_PYTHON) -m pip install -q --disable-pip-version-check -r $(URDF_REQS)
 	@touch $@
 
-test-urdf: urdf-rust urdf-conformance urdf-tool-check urdf-walk
+test-urdf: urdf-rust urdf-conformance urdf-tool-check urdf-walk urdf-derivatives-check
 	@echo "test-urdf: importer, mr-urdf, the URDF fixtures and example-robot-data pass"
 
 urdf-rust: deps-rust
@@ -67,6 +72,17 @@ urdf-walk: conformance-build deps-urdf
 
 urdf-fixtures: deps-urdf
 	$(URDF_PYTHON) conformance/urdf/generate.py --out fixtures/urdf
+
+URDF_DERIV_REGEN := $(BUILD)/urdf-derivatives-regen
+
+urdf-derivatives: deps-urdf
+	$(URDF_PYTHON) conformance/urdf/derivatives.py --out fixtures
+
+urdf-derivatives-check: deps-urdf
+	@rm -rf $(URDF_DERIV_REGEN) && mkdir -p $(URDF_DERIV_REGEN)
+	$(URDF_PYTHON) conformance/urdf/derivatives.py --out $(URDF_DERIV_REGEN)
+	$(URDF_PYTHON) conformance/compare_fixtures.py --glob '*.pinocchio.json' fixtures \
+	  $(URDF_DERIV_REGEN)
 
 urdf-bench: deps-rust
 	cargo bench -j $(JOBS) -p mr-urdf --bench load

@@ -8,7 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import ch3, ch4_5, ch6, ch8, ch9, ch11, edges
+import mpmath
+
+from . import ch3, ch4_5, ch6, ch8, ch9, ch11, derivs, edges
 from .common import DEFAULT_OUT, FUNCTIONS, GENERATOR, PACKAGE_DIR, GenerationError
 from .jsonio import render
 from .oracle import kernel_names
@@ -112,7 +114,19 @@ def main(argv=None):
             print(f"{fn:28s} {len(cases):4d} cases {kinds} dropped {S.dropped[fn]}"
                   f" (unstable across kernels {S.unstable_count[fn]})")
     unstable = sum(S.unstable_count.values())
-    print(f"wrote {len(FUNCTIONS)} files, {total} cases to {out}; the reference under "
+    # The functions the reference does not have: the mpmath oracle (derivs.py).
+    D = derivs.build()
+    dsource = {**source, "mpmath": mpmath.__version__}
+    for fn in derivs.FUNCTIONS:
+        cases = D.cases[fn]
+        (out / f"{fn}.json").write_text(render(fn, cases, dsource, derivs.TOL, derivs.NOTES,
+                                               derivs.ORACLE))
+        total += len(cases)
+        if not args.quiet:
+            errors = sum("expected_error" in c for c in cases)
+            print(f"{fn:28s} {len(cases):4d} cases (oracle {derivs.ORACLE}, {errors} errors)")
+    print(f"wrote {len(FUNCTIONS) + len(derivs.FUNCTIONS)} files, {total} cases to {out}; "
+          f"the reference under "
           f"{len(kernel_names())} kernels ({', '.join(kernel_names())}), "
           f"{unstable} cases dropped as unstable across them")
     return 0

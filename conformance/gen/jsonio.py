@@ -125,10 +125,17 @@ def max_diff(a, b):
     return d if d == d else math.inf
 
 
-def render(fn, cases, source):
+def render(fn, cases, source, tolerance=FILE_TOL, all_notes=NOTES, oracle=None):
+    """The file's text; ``oracle`` (a function the reference does not have) names where
+    its expected values come from, and its notes start with the "oracle" entry."""
     used = {f for c in cases for f in c["flags"]}
-    notes = {k: v for k, v in NOTES.items() if k in used}
-    head = {"format": 1, "function": fn, "source": source, "tolerance": FILE_TOL}
+    if oracle is not None:
+        used.add("oracle")
+    notes = {k: v for k, v in all_notes.items() if k in used}
+    head = {"format": 1, "function": fn}
+    if oracle is not None:
+        head["oracle"] = oracle
+    head.update({"source": source, "tolerance": tolerance})
     if notes:
         head["notes"] = notes
     lines = ["{"]

@@ -18,6 +18,11 @@ keyword arguments (the reference's parameter names), nested lists passed as they
 package converts them), the strings "NaN", "Infinity", "-Infinity" turned into floats, and
 ``[]`` for an N x n matrix turned into a 0 x n array (n from Slist, 6 for Ftipmat).
 
+The five functions the reference does not have (``DERIVATIVE_FUNCTIONS``: the derivatives
+of the dynamics, the Jacobians' time derivatives) are called the same way; their files name
+an ``oracle`` and may be several per function (``<Function>.json``,
+``<Function>.pinocchio.json``), all counted under the function.
+
 Beyond the 47 reference files, as the Rust runner does: the files of the ``urdf/``
 subdirectory (``RobotFromURDF``: the imported robot's n, M, Slist, Blist and limits, or the
 rejection of a malformed document; ``RobotFromURDFStates``: FKinSpace, JacobianSpace,
@@ -62,7 +67,17 @@ OUTPUTS = {
     "EulerStep": ("thetalist", "dthetalist"),
     "ForwardDynamicsTrajectory": ("thetamat", "dthetamat"),
     "SimulateControl": ("taumat", "thetamat"),
+    "InverseDynamicsDerivatives": ("dtau_dtheta", "dtau_ddtheta"),
+    "ForwardDynamicsDerivatives": ("dddtheta_dtheta", "dddtheta_ddtheta", "dddtheta_dtau"),
+    "EulerStepDerivatives": ("A", "B"),
 }
+
+# Beyond the reference, called like the 47 (the package exports them under these names,
+# returning tuples in the order of OUTPUTS, "result" as one array): the analytic derivatives
+# of the dynamics and the Jacobians' time derivatives, whose fixtures name an "oracle"
+# (<Function>.json from mpmath, <Function>.pinocchio.json from Pinocchio; SPEC §4).
+DERIVATIVE_FUNCTIONS = ("InverseDynamicsDerivatives", "ForwardDynamicsDerivatives",
+                        "EulerStepDerivatives", "JacobianSpaceDot", "JacobianBodyDot")
 
 # N x n matrix inputs, whose "[]" means 0 rows: the column count (None: n, from Slist).
 ROW_MATRICES = {
@@ -498,8 +513,11 @@ def run_file(run, path):
         return run.error(path, '"function" missing')
     if function == IK_FUNCTION:
         return run_ik_doc(run, path, doc)
-    if function not in mr.FUNCTIONS and function not in URDF_FUNCTIONS:
+    if function not in mr.FUNCTIONS and function not in URDF_FUNCTIONS \
+            and function not in DERIVATIVE_FUNCTIONS:
         return run.error(path, f"unknown function '{function}'")
+    if function in DERIVATIVE_FUNCTIONS and not callable(getattr(mr, function, None)):
+        return run.error(path, f"modern_robotics_rs has no function '{function}'")
     base = (1e-6, 1e-6)
     try:
         file_tol = parse_tol(doc["tolerance"], base) if "tolerance" in doc else base

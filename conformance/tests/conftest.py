@@ -13,8 +13,23 @@ ROOT = Path(__file__).resolve().parents[2]
 FIXTURE_DIR = Path(os.environ.get("MR_FIXTURES_DIR", ROOT / "fixtures"))
 
 
-def fixture_files():
+def all_json_files():
     return sorted(FIXTURE_DIR.glob("*.json"))
+
+
+def is_oracle_file(path):
+    """A file of a function the reference does not have: it names its "oracle"
+    (docs/SPEC.md §4, "Oracle fixtures"; tested by test_oracle_fixtures.py)."""
+    return "oracle" in load(path)
+
+
+def fixture_files():
+    """The files of the reference's 47 functions."""
+    return [p for p in all_json_files() if not is_oracle_file(p)]
+
+
+def oracle_files():
+    return [p for p in all_json_files() if is_oracle_file(p)]
 
 
 _CACHE = {}
