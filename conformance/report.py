@@ -39,6 +39,11 @@ ORDER = [
     "ForwardDynamics", "EulerStep", "InverseDynamicsTrajectory", "ForwardDynamicsTrajectory",
     "CubicTimeScaling", "QuinticTimeScaling", "JointTrajectory", "ScrewTrajectory",
     "CartesianTrajectory", "ComputedTorque", "SimulateControl",
+    # Beyond the reference: the derivatives of the dynamics and the Jacobians' time
+    # derivatives (their files name an "oracle"; a function's cases from several files,
+    # <Function>.json and <Function>.pinocchio.json, are counted together by the runners).
+    "InverseDynamicsDerivatives", "ForwardDynamicsDerivatives", "EulerStepDerivatives",
+    "JacobianSpaceDot", "JacobianBodyDot",
 ]
 BACKEND_ORDER = ["rust", "cpp", "capi", "python"]
 MAX_MD_FAILURES = 20

@@ -33,6 +33,7 @@ import numpy as np
 from .common import GenerationError
 from .exact import _ad_T, _ad_V, _ad_V_transpose, _ad_T_transpose, _compose, _exp6_list, _inv
 from .edges import one_joint, two_joint
+from .float64 import aba_singular
 from .inputs import DOC3, DOCJ, mm, rot, unit
 from .jsonio import encode_nonfinite
 
@@ -379,6 +380,9 @@ class Collector:
 
     def add(self, fn, comment, flags, vals, tol=None):
         inp = self._inputs(fn, vals)
+        if fn in DYN[1:] and inp["thetalist"] and aba_singular(
+                inp["thetalist"], inp["Mlist"], inp["Glist"], inp["Slist"]):
+            raise GenerationError(f"{fn}: singular by SPEC §2 ({comment})")
         expected, cond = oracle(fn, inp)
         for k, v in expected.items():
             if not all(math.isfinite(x) for x in np.ravel(v)):
@@ -394,6 +398,10 @@ class Collector:
         self._append(fn, case)
 
     def error(self, fn, comment, category, vals, flags=()):
+        if category == "singular":
+            inp = self._inputs(fn, vals)
+            if not aba_singular(inp["thetalist"], inp["Mlist"], inp["Glist"], inp["Slist"]):
+                raise GenerationError(f"{fn}: not singular by SPEC §2 ({comment})")
         case = {"comment": comment, "flags": ["error"] + list(flags),
                 "input": self._inputs(fn, vals), "expected_error": category}
         self._append(fn, case)
