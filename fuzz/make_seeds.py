@@ -19,6 +19,10 @@ import sys
 # kind codes: v value, c count, f<k> fixed k doubles, n joints (a count), r rows (a count),
 # V vector of n, M<r> matrix r x n (6 for screw lists), L4 / L6 frame / inertia lists
 # (n+1 / n), T trajectory matrix rows x n, W rows x 6, R the vector with its own length.
+# The code of the boundary functions (after the 47 reference functions and the five
+# derivatives).
+BOUNDARY = 52
+
 TABLE = {
     "NearZero": (0, [("z", "v")]),
     "Normalize": (1, [("V", "R")]),
@@ -93,6 +97,18 @@ TABLE = {
                              ("ddthetamatd", "T"), ("gtilde", "f3"), ("Mtildelist", "L4"),
                              ("Gtildelist", "L6"), ("Kp", "v"), ("Ki", "v"), ("Kd", "v"),
                              ("dt", "v"), ("intRes", "c")]),
+    # Beyond the reference: the five derivatives (docs/SPEC.md §10).
+    "InverseDynamicsDerivatives": (47, [("thetalist", "V"), ("dthetalist", "V"),
+                                        ("ddthetalist", "V"), ("g", "f3"), ("Ftip", "f6"),
+                                        ("Mlist", "L4"), ("Glist", "L6"), ("Slist", "S")]),
+    "ForwardDynamicsDerivatives": (48, [("thetalist", "V"), ("dthetalist", "V"),
+                                        ("taulist", "V"), ("g", "f3"), ("Ftip", "f6"),
+                                        ("Mlist", "L4"), ("Glist", "L6"), ("Slist", "S")]),
+    "EulerStepDerivatives": (49, [("thetalist", "V"), ("dthetalist", "V"), ("taulist", "V"),
+                                  ("g", "f3"), ("Ftip", "f6"), ("Mlist", "L4"),
+                                  ("Glist", "L6"), ("Slist", "S"), ("dt", "v")]),
+    "JacobianSpaceDot": (50, [("Slist", "S"), ("thetalist", "V"), ("dthetalist", "V")]),
+    "JacobianBodyDot": (51, [("Blist", "S"), ("thetalist", "V"), ("dthetalist", "V")]),
 }
 
 # The harness reads the joint count n (and the row count N) right after the function byte.
@@ -219,7 +235,7 @@ def main():
             (dest / f"{name}-{case['id']}").write_bytes(data)
             written += 1
     # One seed for the boundary functions (status 7, message capacity 3).
-    (dest / "boundary-1").write_bytes(bytes([47]) + struct.pack("<Q", 7) + b"\x03")
+    (dest / "boundary-1").write_bytes(bytes([BOUNDARY]) + struct.pack("<Q", 7) + b"\x03")
     print(f"make_seeds: {written} seeds in {dest} ({skipped} fixture cases not expressible)")
 
 

@@ -34,6 +34,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -413,6 +414,9 @@ Flat F(const std::pair<arma::vec, bool>& p) { return {F(p.first)[0], {p.second ?
 Flat F(const std::pair<arma::mat, arma::mat>& p) { return {F(p.first)[0], F(p.second)[0]}; }
 Flat F(const std::pair<arma::mat, arma::vec>& p) { return {F(p.first)[0], F(p.second)[0]}; }
 Flat F(const std::pair<arma::vec, arma::vec>& p) { return {F(p.first)[0], F(p.second)[0]}; }
+Flat F(const std::tuple<arma::mat, arma::mat, arma::mat>& t) {
+  return {F(std::get<0>(t))[0], F(std::get<1>(t))[0], F(std::get<2>(t))[0]};
+}
 Flat F(const std::vector<arma::mat>& v) {
   std::vector<double> all;
   for (const auto& m : v) all.insert(all.end(), m.memptr(), m.memptr() + m.n_elem);
@@ -492,7 +496,9 @@ double value_bound(const std::string& fn) {
       "FKinBody", "FKinSpace", "JacobianBody", "JacobianSpace", "IKinBody", "IKinSpace",
       "InverseDynamics", "MassMatrix", "VelQuadraticForces", "GravityForces",
       "EndEffectorForces", "ForwardDynamics", "InverseDynamicsTrajectory",
-      "ForwardDynamicsTrajectory", "ComputedTorque", "SimulateControl"};
+      "ForwardDynamicsTrajectory", "ComputedTorque", "SimulateControl",
+      "InverseDynamicsDerivatives", "ForwardDynamicsDerivatives", "EulerStepDerivatives",
+      "JacobianSpaceDot", "JacobianBodyDot"};
   return chain.count(fn) ? 1e3 : 1e100;
 }
 
@@ -651,7 +657,10 @@ bool projection_is_unique(const double* m, size_t ld) {
 // compared only in the C ABI's contract (the C++ API cannot express them).
 bool fits_int(uint64_t v) { return v <= 1000000; }
 
-// The functions, in the order of capi/tests/functions.txt; the first byte picks one.
+// The functions, in the order of capi/tests/functions.txt (the reference's 47, then the five
+// derivatives), then the boundary functions (code 52); the first byte modulo
+// kFunctionCodes picks one.
+constexpr unsigned kFunctionCodes = 53;
 int run(Ctx& c, unsigned which) {
   mr_status st = MR_STATUS_OK;
   switch (which) {
@@ -1165,6 +1174,81 @@ int run(Ctx& c, unsigned which) {
                                  int(int_res)));
       break;
     }
+    case 47: {  // InverseDynamicsDerivatives
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In th = c.vec(n), dth = c.vec(n), ddth = c.vec(n);
+      In g = c.fixed(3), ftip = c.fixed(6);
+      In ml = c.frames(n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      Out a, b;
+      c.out2(a, s.cols * s.cols, b, s.cols * s.cols);
+      st = mr_inverse_dynamics_derivatives(th.ptr(), th.slen(), dth.ptr(), dth.slen(), ddth.ptr(),
+                                           ddth.slen(), g.ptr(), ftip.ptr(), ml.ptr(), ml.scols,
+                                           gl.ptr(), gl.scols, s.ptr(), s.srows, s.scols, a.p,
+                                           a.cap, b.p, b.cap);
+      CHECK_CALL("InverseDynamicsDerivatives");
+      if (ml.rows == 16 && gl.rows == 36)
+        DIFF("InverseDynamicsDerivatives", (std::vector<const Out*>{&a, &b}),
+             mr::InverseDynamicsDerivatives(V(th), V(dth), V(ddth), V(g), V(ftip), L(ml, 4),
+                                            L(gl, 6), A(s)));
+      break;
+    }
+    case 48:
+    case 49: {  // ForwardDynamicsDerivatives, EulerStepDerivatives
+      const bool step = which == 49;
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In th = c.vec(n), dth = c.vec(n), tau = c.vec(n);
+      In g = c.fixed(3), ftip = c.fixed(6);
+      In ml = c.frames(n + 1), gl = c.list(6, n), s = c.mat(6, n);
+      const size_t k = s.cols;
+      if (step) {
+        double dt = c.value();
+        Out a, b;
+        c.out2(a, 4 * k * k, b, 2 * k * k);
+        st = mr_euler_step_derivatives(th.ptr(), th.slen(), dth.ptr(), dth.slen(), tau.ptr(),
+                                       tau.slen(), g.ptr(), ftip.ptr(), ml.ptr(), ml.scols,
+                                       gl.ptr(), gl.scols, s.ptr(), s.srows, s.scols, dt, a.p,
+                                       a.cap, b.p, b.cap);
+        CHECK_CALL("EulerStepDerivatives");
+        if (ml.rows == 16 && gl.rows == 36)
+          DIFF("EulerStepDerivatives", (std::vector<const Out*>{&a, &b}),
+               mr::EulerStepDerivatives(V(th), V(dth), V(tau), V(g), V(ftip), L(ml, 4), L(gl, 6),
+                                        A(s), dt));
+      } else {
+        Out a, b, m;
+        c.out(a, k * k);
+        c.out(b, k * k);
+        c.out(m, k * k);
+        st = mr_forward_dynamics_derivatives(th.ptr(), th.slen(), dth.ptr(), dth.slen(),
+                                             tau.ptr(), tau.slen(), g.ptr(), ftip.ptr(), ml.ptr(),
+                                             ml.scols, gl.ptr(), gl.scols, s.ptr(), s.srows,
+                                             s.scols, a.p, a.cap, b.p, b.cap, m.p, m.cap);
+        CHECK_CALL("ForwardDynamicsDerivatives");
+        if (ml.rows == 16 && gl.rows == 36)
+          DIFF("ForwardDynamicsDerivatives", (std::vector<const Out*>{&a, &b, &m}),
+               mr::ForwardDynamicsDerivatives(V(th), V(dth), V(tau), V(g), V(ftip), L(ml, 4),
+                                              L(gl, 6), A(s)));
+      }
+      break;
+    }
+    case 50:
+    case 51: {  // JacobianSpaceDot, JacobianBodyDot
+      const bool space = which == 50;
+      size_t n = c.src.count();
+      if (n > kMaxJoints) return 0;
+      In s = c.mat(6, n);
+      In th = c.vec(n), dth = c.vec(n);
+      Out o;
+      c.out(o, 6 * s.cols);
+      st = (space ? mr_jacobian_space_dot : mr_jacobian_body_dot)(
+          s.ptr(), s.srows, s.scols, th.ptr(), th.slen(), dth.ptr(), dth.slen(), o.p, o.cap);
+      const char* name = space ? "JacobianSpaceDot" : "JacobianBodyDot";
+      CHECK_CALL(name);
+      DIFF(name, {&o},
+           space ? mr::JacobianSpaceDot(A(s), V(th), V(dth)) : mr::JacobianBodyDot(A(s), V(th), V(dth)));
+      break;
+    }
     default: {  // the boundary functions: any status value, any message capacity
       int s = int(c.src.raw64() & 0xffffffffu);
       const char* str = mr_status_str(s);
@@ -1192,5 +1276,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   g_size = size;
 #endif
   Ctx c(data + 1, size - 1);
-  return run(c, data[0] % 48);
+  return run(c, data[0] % kFunctionCodes);
 }

@@ -428,6 +428,15 @@ def _cond_tol(cond, expected_max):
     return {"abs": float(f"{r * max(1.0, expected_max):.1e}"), "rel": r}
 
 
+def _angle_tol(theta_max):
+    """Per-case tolerance of huge joint values: a float64 evaluation rounds each joint's
+    angle φ = ‖ω‖θ (and every product with it) by about ε|θ| — 2e-10 rad at 1e6 rad —
+    which the derivatives carry with a gain of order one per joint; 64·ε·|θ|max covers
+    that with margin (and is never below the file's 1e-9)."""
+    r = float(f"{max(1e-9, 64.0 * EPS * theta_max):.1e}")
+    return {"abs": r, "rel": r} if r > 1e-9 else None
+
+
 DYN = ("InverseDynamicsDerivatives", "ForwardDynamicsDerivatives", "EulerStepDerivatives")
 N_RANDOM = {"InverseDynamicsDerivatives": 60, "ForwardDynamicsDerivatives": 48,
             "EulerStepDerivatives": 48, "JacobianSpaceDot": 80, "JacobianBodyDot": 80}
@@ -474,7 +483,7 @@ def gen_dynamics(C, fn):
         ch = rand_chain(rng, n, prismatic=0.0)
         th = rng.uniform(0.5, 1.0, n) * mag * rng.choice([-1.0, 1.0], n)
         C.add(fn, f"revolute 4-joint chain, joint values of order {mag:g} rad", ["edge"],
-              {**_state(rng, n, th=th), **ch})
+              {**_state(rng, n, th=th), **ch}, tol=_angle_tol(float(np.max(np.abs(th)))))
     # Near-singular but regular inertias (SPEC §6 rule 1's chains, above its threshold):
     # link 2 spinning about its own axis, Izz down to 1e-12, cond(M) of order 1/Izz.
     for izz in (1e-4, 1e-8, 1e-12):
@@ -584,9 +593,10 @@ def gen_jacobian(C, fn):
         n = 5
         ch = rand_chain(rng, n, prismatic=0.0)
         screws = ch["Slist"] if space else body_list(ch["M"], ch["Slist"])
+        th = rng.uniform(0.5, 1.0, n) * mag
         C.add(fn, f"revolute 5-joint chain, joint values of order {mag:g} rad", ["edge"],
-              {key: screws, "thetalist": rng.uniform(0.5, 1.0, n) * mag,
-               "dthetalist": rng.uniform(-2, 2, n)})
+              {key: screws, "thetalist": th, "dthetalist": rng.uniform(-2, 2, n)},
+              tol=_angle_tol(float(np.max(np.abs(th)))))
     prism = np.zeros((6, 3))
     prism[3:, :] = np.eye(3)
     C.add(fn, "three prismatic joints (J constant, J-dot = 0)", ["edge"],
