@@ -20,17 +20,32 @@ Layout (matrices row-major nested lists, as in the fixtures):
                               "FKinSpace": [N] 4x4, "JacobianSpace": [N] 6xn,
                               "IKinSpace": {"thetalist": [N][n], "success": [N]},  # all true
                               "InverseDynamics": [N][n], "MassMatrix": [N] nxn,
-                              "ForwardDynamics": [N][n]}}]}
+                              "ForwardDynamics": [N][n],
+                              "InverseDynamicsDerivatives": {"dtau_dtheta": [N] nxn,
+                                                             "dtau_ddtheta": [N] nxn},
+                              "ForwardDynamicsDerivatives": {"dddtheta_dtheta": [N] nxn,
+                                                             "dddtheta_ddtheta": [N] nxn,
+                                                             "dddtheta_dtau": [N] nxn}}}]}
+
+The derivative rows' expected values (entry (i, k) = d output_i / d input_k, at the states'
+theta, dtheta, ddtheta for InverseDynamics and theta, dtheta, tau for ForwardDynamics) are not
+the reference's (it has no derivatives): bench/python/derivative_oracle.py computes them at 34
+digits with mpmath, independently of every contestant, on the CPUs this process may use.
 
 Ftip is zero everywhere (Pinocchio's rnea/aba take no tip wrench; zero keeps the
 comparison like with like).
 """
 import argparse
 import json
+import multiprocessing
 import os
+import sys
 
 import modern_robotics as mr
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import derivative_oracle  # noqa: E402
 
 SEED = 20261213
 ROBOTS = (("ur5", "UR5"), ("panda", "Panda"))
@@ -47,7 +62,36 @@ def random_twist(rng):
     return np.concatenate([axis * angle, v])
 
 
-def make_robot(path, key, count, rng):
+_CHAIN = {}
+
+
+def _derivatives(job):
+    """One state's expected derivatives (a worker process's job): floats, row-major lists."""
+    key, params, g, th, dth, ddth, tau = job
+    from mpmath import mp, mpf
+    mp.dps = derivative_oracle.DPS
+    if key not in _CHAIN:
+        _CHAIN[key] = derivative_oracle.Chain(*params)
+    chain = _CHAIN[key]
+    f = lambda m: [[float(x) for x in row] for row in m]  # noqa: E731
+    v = lambda x: [mpf(float(c)) for c in x]  # noqa: E731
+    dq, dv = chain.id_derivatives(v(th), v(dth), v(ddth), g)
+    aq, av, minv, _ = chain.fd_derivatives(v(th), v(dth), v(tau), g)
+    return f(dq), f(dv), f(aq), f(av), f(minv)
+
+
+def derivative_expectations(key, robot, st, pool):
+    """The expected values of the derivative rows on every state (derivative_oracle.py)."""
+    params = (robot["Mlist"], robot["Glist"], robot["Slist"])
+    jobs = [(key, params, robot["g"], st["thetalist"][i], st["dthetalist"][i],
+             st["ddthetalist"][i], st["taulist"][i]) for i in range(len(st["thetalist"]))]
+    out = pool.map(_derivatives, jobs, chunksize=4)
+    return ({"dtau_dtheta": [o[0] for o in out], "dtau_ddtheta": [o[1] for o in out]},
+            {"dddtheta_dtheta": [o[2] for o in out], "dddtheta_ddtheta": [o[3] for o in out],
+             "dddtheta_dtau": [o[4] for o in out]})
+
+
+def make_robot(path, key, count, rng, pool):
     with open(path) as f:
         robot = json.load(f)
     n = robot["n"]
@@ -102,6 +146,8 @@ def make_robot(path, key, count, rng):
         ik["thetalist"].append(np.asarray(sol, dtype=float).tolist())
         ik["success"].append(bool(ok))
     ex["IKinSpace"] = ik
+    ex["InverseDynamicsDerivatives"], ex["ForwardDynamicsDerivatives"] = \
+        derivative_expectations(key, robot, st, pool)
     return {"name": key, "description": robot["name"], "n": n, "g": robot["g"], "M": robot["M"],
             "Slist": robot["Slist"], "Mlist": robot["Mlist"], "Glist": robot["Glist"],
             "states": st, "expected": ex}
@@ -115,12 +161,15 @@ def main():
     ap.add_argument("--out", default=os.path.join(root, "build", "bench", "states.json"))
     args = ap.parse_args()
     rng = np.random.default_rng(SEED)
-    robots = [make_robot(os.path.join(root, "fixtures", "robots", f + ".json"), key, args.count, rng)
-              for f, key in ROBOTS]
+    with multiprocessing.Pool(len(os.sched_getaffinity(0))) as pool:
+        robots = [make_robot(os.path.join(root, "fixtures", "robots", f + ".json"), key,
+                             args.count, rng, pool)
+                  for f, key in ROBOTS]
     doc = {"format": 1, "seed": SEED, "count": args.count, "eomg": EOMG, "ev": EV,
            "generator": "bench/python/make_states.py",
            "reference": {"modern_robotics": mr.__version__ if hasattr(mr, "__version__") else "1.1.1",
                          "numpy": np.__version__},
+           "derivatives": f"bench/python/derivative_oracle.py: mpmath, {derivative_oracle.DPS} digits",
            "robots": robots}
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     tmp = args.out + ".tmp"
