@@ -26,6 +26,13 @@ import sys
 
 FUNCTIONS = ("MatrixExp6", "MatrixLog6", "FKinSpace", "JacobianSpace", "IKinSpace",
              "InverseDynamics", "MassMatrix", "ForwardDynamics")
+# The derivative rows (docs/SPEC.md section 10): their own table, with every column.
+DERIVATIVES = ("InverseDynamicsDerivatives", "ForwardDynamicsDerivatives")
+DERIV_COLUMNS = ("rust", "rust_model", "capi", "capi_model", "cpp", "cpp_model", "pinocchio",
+                 "python", "python_rs", "rust_model_fd")
+DERIV_RATIOS = ("rust_model/pinocchio", "rust/pinocchio", "cpp/rust", "cpp_model/rust_model",
+                "capi/rust", "capi_model/rust_model", "python/python_rs",
+                "rust_model_fd/rust_model")
 COLUMNS = ("rust", "cpp", "capi", "python", "pinocchio")  # the keys compare.json always has
 OPTIONAL = ("python_rs",)                                 # present when measured
 MODEL_COLUMNS = ("rust_model", "cpp_model", "capi_model")
@@ -40,9 +47,11 @@ PIN_EQUIV = {
     "InverseDynamics": "rnea",
     "MassMatrix": "crba",
     "ForwardDynamics": "aba",
+    "InverseDynamicsDerivatives": "computeRNEADerivatives",
+    "ForwardDynamicsDerivatives": "computeABADerivatives",
 }
-# Targets, on every robot: (functions, ratio, limit). Judged on the median of the
-# per-round ratios of one interleaved run.
+# Targets: (functions, ratio, limit[, ">=" for a floor, robots it holds on (default every
+# robot)]). Judged on the median of the per-round ratios of one interleaved run.
 _DYN = ("FKinSpace", "JacobianSpace", "InverseDynamics", "MassMatrix", "ForwardDynamics")
 TARGETS = (
     (("FKinSpace", "JacobianSpace"), "rust_model/pinocchio", 0.7),
@@ -56,12 +65,20 @@ TARGETS = (
     (MODEL_FUNCTIONS, "cpp_model/rust_model", 1.25),
     (FUNCTIONS, "capi/rust", 1.1),
     (MODEL_FUNCTIONS, "capi_model/rust_model", 1.1),
+    (DERIVATIVES, "rust_model/pinocchio", 0.8),
+    (DERIVATIVES, "rust/pinocchio", 1.2),
+    (DERIVATIVES, "cpp/rust", 1.25),
+    (DERIVATIVES, "cpp_model/rust_model", 1.25),
+    (DERIVATIVES, "capi/rust", 1.1),
+    (DERIVATIVES, "capi_model/rust_model", 1.1),
+    (DERIVATIVES, "python/python_rs", 100, ">="),
+    (DERIVATIVES, "rust_model_fd/rust_model", 3, ">=", ("Panda",)),
 )
 # Backends in the picture, in order, with their labels.
 PLOT = (("rust", "Rust"), ("rust_model", "Rust Model"), ("capi", "C ABI"),
         ("capi_model", "C ABI model"), ("cpp", "C++"), ("cpp_model", "C++ Model"),
         ("pinocchio", "Pinocchio"), ("python", "Python reference"),
-        ("python_rs", "Python (Rust)"))
+        ("python_rs", "Python (Rust)"), ("rust_model_fd", "Rust Model, own FD"))
 
 
 def fmt_ns(ns):
@@ -176,7 +193,24 @@ def table(robot, res):
         c, q = r["columns"], r["ratios"]
         lines.append("| " + " | ".join([f] + [fmt_ns(c.get(k, {}).get("ns")) for k in mcols] +
                                         [fmt_ratio(q.get(k)) for k in mratio]) + " |")
-    cyc = [(f, r["columns"]) for f in FUNCTIONS if (r := rows.get(f"{robot}/{f}"))
+    drows = [(f, rows[f"{robot}/{f}"]) for f in DERIVATIVES if f"{robot}/{f}" in rows]
+    if drows:
+        dcols = [k for k in DERIV_COLUMNS if any(k in r["columns"] for _, r in drows)]
+        lines += ["", f"### {robot}: derivatives of the dynamics", "",
+                  "InverseDynamicsDerivatives: ∂τ/∂θ, ∂τ/∂θ̇; ForwardDynamicsDerivatives: ∂θ̈/∂θ, "
+                  "∂θ̈/∂θ̇, M⁻¹. `python` is the reference's own central differences (2n calls "
+                  "of InverseDynamics / ForwardDynamics per differentiated input, M⁻¹ as "
+                  "inv(MassMatrix)); `rust_model_fd` is ours over the Rust Model, the same "
+                  "recipe (rust_model_fd/rust_model = own FD / analytic).", "",
+                  "| function | " + " | ".join(dcols) + " |", "|---|" + "---:|" * len(dcols)]
+        for f, r in drows:
+            c = r["columns"]
+            lines.append("| " + " | ".join([f] + [fmt_ns(c.get(k, {}).get("ns")) for k in dcols]) + " |")
+        dratios = [k for k in DERIV_RATIOS if any(k in r["ratios"] for _, r in drows)]
+        lines += ["", "| function | " + " | ".join(dratios) + " |", "|---|" + "---:|" * len(dratios)]
+        for f, r in drows:
+            lines.append("| " + " | ".join([f] + [fmt_ratio(r["ratios"].get(k)) for k in dratios]) + " |")
+    cyc = [(f, r["columns"]) for f in FUNCTIONS + DERIVATIVES if (r := rows.get(f"{robot}/{f}"))
            and any(v.get("cycles") is not None for v in r["columns"].values())]
     if cyc:
         lines += ["", f"Cycles / instructions per call ({robot}):", "",
@@ -189,7 +223,7 @@ def table(robot, res):
     wins = {f: r["variant_wins"] for f in FUNCTIONS
             if (r := rows.get(f"{robot}/{f}")) and "variant_wins" in r}
     lines += ["", "Pinocchio equivalents: " + "; ".join(
-        f"{f} ↔ {PIN_EQUIV[f] or 'none'}" for f in FUNCTIONS) + ". " +
+        f"{f} ↔ {PIN_EQUIV[f] or 'none'}" for f in FUNCTIONS + DERIVATIVES) + ". " +
         ("crba and aba take a convention: each round counts the faster of LOCAL and WORLD "
          "(rounds won: " + "; ".join(f"{f} " + ", ".join(f"{k.split('.')[-1]} {v}"
                                                           for k, v in sorted(w.items()))
@@ -202,19 +236,24 @@ def targets(robot, res):
     out = [f"### {robot}: targets", "", "| target | median (quartiles) | verdict |",
            "|---|---:|---|"]
     met = total = 0
-    for funcs, name, limit in TARGETS:
+    for target in TARGETS:
+        funcs, name, limit = target[:3]
+        floor = len(target) > 3 and target[3] == ">="
+        if len(target) > 4 and robot not in target[4]:
+            continue
+        sign = "≥" if floor else "≤"
         for f in funcs:
             st = rows.get(f"{robot}/{f}", {}).get("ratios", {}).get(name)
             total += 1
             if st is None:
-                out.append(f"| {f}: {name} ≤ {limit}× | — | not measured |")
+                out.append(f"| {f}: {name} {sign} {limit}× | — | not measured |")
                 continue
-            ok = st["median"] <= limit
+            ok = st["median"] >= limit if floor else st["median"] <= limit
             met += ok
             verdict = "met" if ok else "**missed**"
             if st.get("q1") is not None and st["q1"] <= limit <= st["q3"]:
                 verdict += " (limit inside the quartiles)"
-            out.append(f"| {f}: {name} ≤ {limit}× | {fmt_ratio(st)} | {verdict} |")
+            out.append(f"| {f}: {name} {sign} {limit}× | {fmt_ratio(st)} | {verdict} |")
     out += ["", f"{met} of {total} targets met on the {robot}.", ""]
     return out
 
@@ -249,11 +288,13 @@ def plot(res, path):
                if any(k in r["columns"] for r in res["rows"].values())]
     width = 0.85 / max(1, len(present))
     cmap = plt.get_cmap("tab10")
+    shown = FUNCTIONS + tuple(f for f in DERIVATIVES
+                              if any(r.endswith("/" + f) for r in res["rows"]))
     for ax, robot in zip(axes[:, 0], robots):
         top = 1.0
         for j, (k, lab) in enumerate(present):
             xs, ys, lo, hi = [], [], [], []
-            for i, f in enumerate(FUNCTIONS):
+            for i, f in enumerate(shown):
                 c = res["rows"].get(f"{robot}/{f}", {}).get("columns", {}).get(k)
                 if c is None:
                     continue
@@ -267,8 +308,8 @@ def plot(res, path):
                        error_kw={"elinewidth": 0.8, "capsize": 1.5})
         ax.set_yscale("log")
         ax.set_ylim(top=top * 40)  # room for the legend above the tallest bar
-        ax.set_xticks(range(len(FUNCTIONS)))
-        ax.set_xticklabels(FUNCTIONS, fontsize=9)
+        ax.set_xticks(range(len(shown)))
+        ax.set_xticklabels([f.replace("Derivatives", "\nDerivatives") for f in shown], fontsize=8)
         ax.set_ylabel("time per call (ns, log scale)")
         ax.set_title(f"{robot}: median thread CPU time per call (bars: quartiles over rounds)")
         ax.grid(axis="y", which="both", alpha=0.3)
@@ -300,9 +341,13 @@ def main():
     bad = []
     for robot in robots_of(res):
         funcs, models = {}, {}
-        for f in FUNCTIONS:
+        for f in FUNCTIONS + DERIVATIVES:
             row = res["rows"].get(f"{robot}/{f}")
-            funcs[f] = function_entry(row, cols)
+            if f in DERIVATIVES:
+                if row is not None:
+                    funcs[f] = function_entry(row, DERIV_COLUMNS)
+            else:
+                funcs[f] = function_entry(row, cols)
             if f in MODEL_FUNCTIONS:
                 models[f] = function_entry(row, MODEL_COLUMNS + ("pinocchio",))
             for k, v in (row or {}).get("columns", {}).items():

@@ -5,6 +5,7 @@ The contestants live in persistent worker processes, one per family, each pinned
 same CPU, each speaking the line protocol of bench/common/worker.hpp on stdin/stdout:
 
   rust       target/release/mr_bench_worker              rust, rust_model, capi, capi_model
+                                                          (rust_model_fd on the derivative rows)
   cpp        build/bench/cmake/bench/mr_cpp_bench --worker   cpp, cpp_model
   pinocchio  build/bench/pinocchio/pinocchio_bench --worker  pinocchio (.local/.world variants)
   python     bench/python/worker.py                      python, python_rs (when importable)
@@ -60,6 +61,9 @@ RATIOS = (
     ("cpp_model", "pinocchio"),
     ("cpp_model", "rust_model"),
     ("capi_model", "rust_model"),
+    # The derivative rows: our own central differences over the Model against the analytic
+    # derivatives (what the analytic derivatives gain).
+    ("rust_model_fd", "rust_model"),
 )
 
 # The full run and the quick one: rounds, block length in ms, worker-process segments.

@@ -46,6 +46,10 @@ struct Robot {
   std::vector<Mat> exp6, log6, fk, jac, mass;
   std::vector<std::vector<double>> id, fd, ik;
   std::vector<bool> ik_success;
+  // The derivative rows' 34-digit values (bench/python/derivative_oracle.py), entry (i, k) =
+  // d output_i / d input_k: InverseDynamicsDerivatives' dtau/dtheta and dtau/ddtheta,
+  // ForwardDynamicsDerivatives' dddtheta/dtheta, dddtheta/ddtheta and dddtheta/dtau = M^-1.
+  std::vector<Mat> idd_dtheta, idd_ddtheta, fdd_dtheta, fdd_ddtheta, fdd_dtau;
 
   std::size_t count() const { return thetalist.size(); }
 };
@@ -116,6 +120,11 @@ inline std::vector<Robot> load_states(const std::string& path) {
     rb.fd = to_vecs(e.at("ForwardDynamics"));
     rb.ik = to_vecs(e.at("IKinSpace").at("thetalist"));
     rb.ik_success = e.at("IKinSpace").at("success").get<std::vector<bool>>();
+    rb.idd_dtheta = to_mats(e.at("InverseDynamicsDerivatives").at("dtau_dtheta"));
+    rb.idd_ddtheta = to_mats(e.at("InverseDynamicsDerivatives").at("dtau_ddtheta"));
+    rb.fdd_dtheta = to_mats(e.at("ForwardDynamicsDerivatives").at("dddtheta_dtheta"));
+    rb.fdd_ddtheta = to_mats(e.at("ForwardDynamicsDerivatives").at("dddtheta_ddtheta"));
+    rb.fdd_dtau = to_mats(e.at("ForwardDynamicsDerivatives").at("dddtheta_dtau"));
     robots.push_back(std::move(rb));
   }
   return robots;

@@ -10,7 +10,14 @@
 //   - link i's spatial inertia is G_i (Glist, at the centre-of-mass frame M_{0,i} =
 //     M_{0,1}...M_{i-1,i}, Eq. 8.32), moved into J_i: mass G_i[3,3], centre of mass at the
 //     origin of J_i^{-1} M_{0,i}, rotational inertia R I_b R^T with R its rotation;
-//   - the end-effector is an operational frame on the last joint at J_n^{-1} M.
+//   - the end-effector is an operational frame on the last joint at J_n^{-1} M;
+//   - gravity is the robot's g (model.gravity.linear), which rnea includes exactly as MR's
+//     InverseDynamics does (V-dot_0 = (0, -g)).
+// Pinocchio's q and v are MR's theta and theta-dot joint by joint (q = 0 at MR's home), so
+// its joint-space derivatives are MR's too, entry for entry: computeRNEADerivatives
+// (data.dtau_dq, data.dtau_dv; it also fills data.M = dtau/da, upper triangle) vs
+// InverseDynamicsDerivatives, computeABADerivatives (data.ddq_dq, data.ddq_dv, data.Minv)
+// vs ForwardDynamicsDerivatives, checked against the 34-digit values of the states file.
 // Before any timing, every state of states.json is run through Pinocchio and compared with
 // the Python reference's outputs: rnea vs InverseDynamics, crba (symmetrised) vs
 // MassMatrix, aba vs ForwardDynamics, forwardKinematics + updateFramePlacement vs
@@ -33,11 +40,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/spatial.hpp>
@@ -154,7 +163,8 @@ bool check(PinRobot& pr) {
       mmw{"crba(WORLD) vs MassMatrix", kTol}, fd{"aba vs ForwardDynamics", kTol},
       fdw{"aba(WORLD) vs ForwardDynamics", kTol}, fk{"forwardKinematics+updateFramePlacement vs FKinSpace", kTol},
       jac{"computeJointJacobians vs JacobianSpace", kTol}, ex{"exp6 vs MatrixExp6", kTol},
-      lg{"log6 vs MatrixLog6", kTol};
+      lg{"log6 vs MatrixLog6", kTol}, idd{"computeRNEADerivatives vs InverseDynamicsDerivatives", kTol},
+      fdd{"computeABADerivatives vs ForwardDynamicsDerivatives", kTol};
   for (std::size_t s = 0; s < r.count(); ++s) {
     const std::string at = r.name + " state " + std::to_string(s);
     pinocchio::rnea(pr.model, data, pr.q[s], pr.v[s], pr.a[s]);
@@ -185,6 +195,21 @@ bool check(PinRobot& pr) {
       for (Eigen::Index j = 0; j < n; ++j)
         jac(data.J((i + 3) % 6, j), r.jac[s](static_cast<std::size_t>(i), static_cast<std::size_t>(j)), at);
 
+    auto cmp_mat = [&](mrbench::Checker& c, const MatrixXd& got, const Mat& want) {
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < n; ++j)
+          c(got(i, j), want(static_cast<std::size_t>(i), static_cast<std::size_t>(j)), at);
+    };
+    pinocchio::computeRNEADerivatives(pr.model, data, pr.q[s], pr.v[s], pr.a[s]);
+    cmp_mat(idd, data.dtau_dq, r.idd_dtheta[s]);
+    cmp_mat(idd, data.dtau_dv, r.idd_ddtheta[s]);
+    pinocchio::computeABADerivatives(pr.model, data, pr.q[s], pr.v[s], pr.tau[s]);
+    MatrixXd minv = data.Minv;  // symmetrised from the upper triangle, whatever the lower holds
+    minv.triangularView<Eigen::StrictlyLower>() = minv.transpose().triangularView<Eigen::StrictlyLower>();
+    cmp_mat(fdd, data.ddq_dq, r.fdd_dtheta[s]);
+    cmp_mat(fdd, data.ddq_dv, r.fdd_ddtheta[s]);
+    cmp_mat(fdd, minv, r.fdd_dtau[s]);
+
     const Matrix4d e = pinocchio::exp6(pr.twist[s]).toHomogeneousMatrix();
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) ex(e(i, j), r.exp6[s](static_cast<std::size_t>(i), static_cast<std::size_t>(j)), at);
@@ -197,7 +222,7 @@ bool check(PinRobot& pr) {
       for (int j = 0; j < 4; ++j) lg(lm(i, j), r.log6[s](static_cast<std::size_t>(i), static_cast<std::size_t>(j)), at);
   }
   bool ok = true;
-  for (const mrbench::Checker* c : {&id, &mm, &mmw, &fd, &fdw, &fk, &jac, &ex, &lg}) {
+  for (const mrbench::Checker* c : {&id, &mm, &mmw, &fd, &fdw, &fk, &jac, &ex, &lg, &idd, &fdd}) {
     std::printf("check %-6s %-52s worst %.2e over %zu states: %s\n", r.name.c_str(), c->what.c_str(), c->worst,
                 r.count(), c->failures ? "FAIL" : "ok");
     if (c->failures) {
@@ -314,6 +339,18 @@ std::vector<mrbench::Contestant> worker_contestants(std::vector<PinRobot>& robot
     }));
     out.push_back(mrbench::looped(p + "InverseDynamics", "pinocchio", n, [r, d = data()](std::size_t s) {
       benchmark::DoNotOptimize(pinocchio::rnea(r->model, *d, r->q[s], r->v[s], r->a[s]));
+      benchmark::ClobberMemory();
+    }));
+    // The derivatives: each call's results stay in its Data (dtau_dq, dtau_dv, M; ddq_dq,
+    // ddq_dv, Minv), as Pinocchio's users read them.
+    out.push_back(mrbench::looped(p + "InverseDynamicsDerivatives", "pinocchio", n, [r, d = data()](std::size_t s) {
+      pinocchio::computeRNEADerivatives(r->model, *d, r->q[s], r->v[s], r->a[s]);
+      benchmark::DoNotOptimize(d->dtau_dq.data());
+      benchmark::ClobberMemory();
+    }));
+    out.push_back(mrbench::looped(p + "ForwardDynamicsDerivatives", "pinocchio", n, [r, d = data()](std::size_t s) {
+      pinocchio::computeABADerivatives(r->model, *d, r->q[s], r->v[s], r->tau[s]);
+      benchmark::DoNotOptimize(d->ddq_dq.data());
       benchmark::ClobberMemory();
     }));
     for (int conv = 0; conv < 2; ++conv) {

@@ -60,6 +60,71 @@ def call_pairs(robot, doc, lib=mr):
     }
 
 
+# The derivative rows. The reference has no derivatives: its column is what a reference user
+# would write, central differences of its InverseDynamics / ForwardDynamics (2n calls per
+# differentiated input, step FD_STEP), and M^-1 as np.linalg.inv(MassMatrix) (cheaper than
+# 2n more ForwardDynamics calls). The drop-in's are its analytic functions.
+DERIVATIVES = ("InverseDynamicsDerivatives", "ForwardDynamicsDerivatives")
+# Their outputs' keys in the states file, in the order the functions return them.
+DERIVATIVE_KEYS = {"InverseDynamicsDerivatives": ("dtau_dtheta", "dtau_ddtheta"),
+                   "ForwardDynamicsDerivatives": ("dddtheta_dtheta", "dddtheta_ddtheta",
+                                                  "dddtheta_dtau")}
+FD_STEP = 1e-6
+
+
+def _central(f, x):
+    """(f(x + h e_k) - f(x - h e_k)) / 2h as column k: 2n calls of f."""
+    cols = []
+    for k in range(len(x)):
+        xp = x.copy()
+        xm = x.copy()
+        xp[k] += FD_STEP
+        xm[k] -= FD_STEP
+        cols.append((f(xp) - f(xm)) / (2 * FD_STEP))
+    return np.column_stack(cols)
+
+
+def reference_id_derivatives(th, dth, ddth, g, F, Ml, Gl, S):
+    """(dtau/dtheta, dtau/ddtheta) by central differences of the reference's InverseDynamics."""
+    return (_central(lambda q: mr.InverseDynamics(q, dth, ddth, g, F, Ml, Gl, S), th),
+            _central(lambda v: mr.InverseDynamics(th, v, ddth, g, F, Ml, Gl, S), dth))
+
+
+def reference_fd_derivatives(th, dth, tau, g, F, Ml, Gl, S):
+    """(dddtheta/dtheta, dddtheta/ddtheta, M^-1) by central differences of the reference's
+    ForwardDynamics and the inverse of its MassMatrix."""
+    return (_central(lambda q: mr.ForwardDynamics(q, dth, tau, g, F, Ml, Gl, S), th),
+            _central(lambda v: mr.ForwardDynamics(th, v, tau, g, F, Ml, Gl, S), dth),
+            np.linalg.inv(mr.MassMatrix(th, Ml, Gl, S)))
+
+
+def derivative_pairs(robot, lib=mr):
+    """Per derivative row, one (function, args) pair per state: the reference's central
+    differences for `mr`, the drop-in's functions otherwise (None if it lacks them)."""
+    if lib is mr:
+        fid, ffd = reference_id_derivatives, reference_fd_derivatives
+    else:
+        fid = getattr(lib, "InverseDynamicsDerivatives", None)
+        ffd = getattr(lib, "ForwardDynamicsDerivatives", None)
+        if fid is None or ffd is None:
+            return None
+    g = np.array(robot["g"], dtype=float)
+    S = np.array(robot["Slist"], dtype=float)
+    Ml = [np.array(m, dtype=float) for m in robot["Mlist"]]
+    Gl = [np.array(m, dtype=float) for m in robot["Glist"]]
+    F = np.zeros(6)
+    st = {k: [np.array(x, dtype=float) for x in robot["states"][k]]
+          for k in ("thetalist", "dthetalist", "ddthetalist", "taulist")}
+    th, dth = st["thetalist"], st["dthetalist"]
+    idx = range(len(th))
+    return {
+        "InverseDynamicsDerivatives": [(fid, (th[i], dth[i], st["ddthetalist"][i], g, F, Ml, Gl, S))
+                                       for i in idx],
+        "ForwardDynamicsDerivatives": [(ffd, (th[i], dth[i], st["taulist"][i], g, F, Ml, Gl, S))
+                                       for i in idx],
+    }
+
+
 def calls_for(robot, doc, lib=mr):
     """One zero-argument callable per (function, state): the pairs of call_pairs."""
     return {f: [lambda fn=fn, args=args: fn(*args) for fn, args in pairs]

@@ -15,7 +15,8 @@ bench_reference.call_pairs, of which bench_reference.calls_for makes its lambdas
 
 Each contestant is first checked, through the very pairs that are timed, against the
 reference's outputs stored in the states file (1e-9 relative above 1; IKinSpace's angles
-1e-6 and its success flag exactly): the reference itself on the first states (a
+1e-6 and its success flag exactly; the derivative rows against the file's 34-digit values,
+1e-9 for the drop-in's analytic functions, 1e-5 for the reference's central differences): the reference itself on the first states (a
 determinism check of the file), the drop-in on every state. On any disagreement the worker
 prints "fail ..." and exits 1.
 
@@ -36,10 +37,14 @@ import modern_robotics as mr
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench_reference import FUNCTIONS, call_pairs  # noqa: E402
+from bench_reference import (DERIVATIVE_KEYS, DERIVATIVES, FUNCTIONS, call_pairs,  # noqa: E402
+                             derivative_pairs)
 
 TOL = 1e-9
 IK_TOL = 1e-6
+# The reference's central differences (the python column of the derivative rows) against
+# the 34-digit values: a float central difference agrees to ~1e-7 (bench/rust's FD_TOL).
+FD_TOL = 1e-5
 # States the reference re-checks itself on (it produced the expected values).
 REFERENCE_CHECK_STATES = 16
 
@@ -83,6 +88,35 @@ def check(name, robot, calls, states):
     return ok
 
 
+def check_derivatives(name, robot, pairs, states):
+    """The derivative rows: worst deviation from the states file's 34-digit values (1e-9 for
+    an analytic drop-in, FD_TOL for the reference's central differences)."""
+    ok = True
+    ex = robot["expected"]
+    tol = FD_TOL if name == "python" else TOL
+    for f in DERIVATIVES:
+        worst = 0.0
+        for i in range(states):
+            fn, args = pairs[f][i]
+            try:
+                got = fn(*args)
+            except Exception as e:
+                print(f"check {name} {robot['name']} {f} state {i}: raised {e!r}")
+                worst = float("nan")
+                break
+            if len(got) != len(DERIVATIVE_KEYS[f]):
+                worst = float("inf")
+                break
+            for g, key in zip(got, DERIVATIVE_KEYS[f]):
+                dev = deviation(g, ex[f][key][i])
+                worst = dev if not (dev <= worst) else worst
+        good = worst <= tol
+        ok = ok and good
+        print(f"check {name} {robot['name']:6} {f:26} worst {worst:.2e} (tolerance {tol:g}) over "
+              f"{states} states: {'ok' if good else 'FAIL'}")
+    return ok
+
+
 def looped(pairs):
     """A block runner: k calls on the next states in turn, keeping its place (the cycle)."""
     it = itertools.cycle(pairs)
@@ -117,6 +151,14 @@ def main():
             ok = check(name, robot, calls, min(n, REFERENCE_CHECK_STATES) if name == "python" else n) and ok
             for f in FUNCTIONS:
                 contestants[(f"{robot['name']}/{f}", name)] = looped(calls[f])
+            dpairs = derivative_pairs(robot, lib)
+            if dpairs is None:
+                print(f"check {name} {robot['name']:6} derivatives: not in this package; rows left out")
+                continue
+            ok = check_derivatives(name, robot, dpairs,
+                                   min(n, REFERENCE_CHECK_STATES) if name == "python" else n) and ok
+            for f in DERIVATIVES:
+                contestants[(f"{robot['name']}/{f}", name)] = looped(dpairs[f])
     if not ok:
         print("fail the Python contestants disagree with the reference's outputs; not timing", flush=True)
         return 1

@@ -21,6 +21,8 @@ pub struct Bufs {
     pub nn: Vec<f64>,
     /// IKinSpace's success flag.
     pub ok: bool,
+    /// The derivative rows' n×n results: ∂τ/∂θ or ∂θ̈/∂θ, ∂τ/∂θ̇ or ∂θ̈/∂θ̇, M⁻¹.
+    pub d: [Vec<f64>; 3],
 }
 
 impl Bufs {
@@ -32,6 +34,7 @@ impl Bufs {
             th: vec![0.0; n],
             nn: vec![0.0; n * n],
             ok: false,
+            d: [vec![0.0; n * n], vec![0.0; n * n], vec![0.0; n * n]],
         }
     }
 }
@@ -374,6 +377,157 @@ pub fn check_model(r: &Robot) -> bool {
         ca.slice(&b.th, e.fd[s].as_slice(), &at);
     }
     [cf, cj, cd, cm, ca]
+        .iter()
+        .map(|c| c.report("capi", &r.name, r.count()))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .all(|v| v)
+}
+
+/// `mr_inverse_dynamics_derivatives` on state `s` (∂τ/∂θ into `d[0]`, ∂τ/∂θ̇ into `d[1]`).
+#[inline(always)]
+pub fn idd(r: &Robot, s: usize, b: &mut Bufs) -> mr_status {
+    let (th, dth, ddth) = (&r.thetalist[s], &r.dthetalist[s], &r.ddthetalist[s]);
+    let [d0, d1, _] = &mut b.d;
+    // SAFETY: every buffer holds the number of doubles its size says.
+    unsafe {
+        c::mr_inverse_dynamics_derivatives(
+            th.as_ptr(),
+            th.len(),
+            dth.as_ptr(),
+            dth.len(),
+            ddth.as_ptr(),
+            ddth.len(),
+            r.g.as_ptr(),
+            r.ftip.as_ptr(),
+            r.flat.mlist.as_ptr(),
+            r.n + 1,
+            r.flat.glist.as_ptr(),
+            r.n,
+            r.flat.slist.as_ptr(),
+            6,
+            r.n,
+            d0.as_mut_ptr(),
+            d0.len(),
+            d1.as_mut_ptr(),
+            d1.len(),
+        )
+    }
+}
+
+/// `mr_forward_dynamics_derivatives` on state `s` (∂θ̈/∂θ, ∂θ̈/∂θ̇, M⁻¹ into `d`).
+#[inline(always)]
+pub fn fdd(r: &Robot, s: usize, b: &mut Bufs) -> mr_status {
+    let (th, dth, tau) = (&r.thetalist[s], &r.dthetalist[s], &r.taulist[s]);
+    let [d0, d1, d2] = &mut b.d;
+    // SAFETY: as above.
+    unsafe {
+        c::mr_forward_dynamics_derivatives(
+            th.as_ptr(),
+            th.len(),
+            dth.as_ptr(),
+            dth.len(),
+            tau.as_ptr(),
+            tau.len(),
+            r.g.as_ptr(),
+            r.ftip.as_ptr(),
+            r.flat.mlist.as_ptr(),
+            r.n + 1,
+            r.flat.glist.as_ptr(),
+            r.n,
+            r.flat.slist.as_ptr(),
+            6,
+            r.n,
+            d0.as_mut_ptr(),
+            d0.len(),
+            d1.as_mut_ptr(),
+            d1.len(),
+            d2.as_mut_ptr(),
+            d2.len(),
+        )
+    }
+}
+
+/// `mr_model_inverse_dynamics_derivatives` on state `s`.
+#[inline(always)]
+pub fn model_idd(m: &ModelHandle, r: &Robot, s: usize, b: &mut Bufs) -> mr_status {
+    let (th, dth, ddth) = (&r.thetalist[s], &r.dthetalist[s], &r.ddthetalist[s]);
+    let [d0, d1, _] = &mut b.d;
+    // SAFETY: a live handle; the buffers hold the doubles their sizes say.
+    unsafe {
+        c::mr_model_inverse_dynamics_derivatives(
+            m.h,
+            th.as_ptr(),
+            th.len(),
+            dth.as_ptr(),
+            dth.len(),
+            ddth.as_ptr(),
+            ddth.len(),
+            r.g.as_ptr(),
+            r.ftip.as_ptr(),
+            d0.as_mut_ptr(),
+            d0.len(),
+            d1.as_mut_ptr(),
+            d1.len(),
+        )
+    }
+}
+
+/// `mr_model_forward_dynamics_derivatives` on state `s`.
+#[inline(always)]
+pub fn model_fdd(m: &ModelHandle, r: &Robot, s: usize, b: &mut Bufs) -> mr_status {
+    let (th, dth, tau) = (&r.thetalist[s], &r.dthetalist[s], &r.taulist[s]);
+    let [d0, d1, d2] = &mut b.d;
+    // SAFETY: as above.
+    unsafe {
+        c::mr_model_forward_dynamics_derivatives(
+            m.h,
+            th.as_ptr(),
+            th.len(),
+            dth.as_ptr(),
+            dth.len(),
+            tau.as_ptr(),
+            tau.len(),
+            r.g.as_ptr(),
+            r.ftip.as_ptr(),
+            d0.as_mut_ptr(),
+            d0.len(),
+            d1.as_mut_ptr(),
+            d1.len(),
+            d2.as_mut_ptr(),
+            d2.len(),
+        )
+    }
+}
+
+/// Checks the C ABI's derivative calls (free and through the handle) on every state against
+/// the 34-digit values of the states file; true if all agree.
+pub fn check_derivatives(r: &Robot) -> bool {
+    let e = &r.expected;
+    let m = ModelHandle::new(r);
+    let mut b = Bufs::new(r.n);
+    let mut cid = Checker::new("IDDerivatives", TOL);
+    let mut cfd = Checker::new("FDDerivatives", TOL);
+    let mut mid = Checker::new("Model IDDeriv", TOL);
+    let mut mfd = Checker::new("Model FDDeriv", TOL);
+    for s in 0..r.count() {
+        let at = format!("{} state {s}", r.name);
+        ok(idd(r, s, &mut b));
+        cid.slice(&b.d[0], e.idd_dtheta[s].as_slice(), &at);
+        cid.slice(&b.d[1], e.idd_ddtheta[s].as_slice(), &at);
+        ok(fdd(r, s, &mut b));
+        cfd.slice(&b.d[0], e.fdd_dtheta[s].as_slice(), &at);
+        cfd.slice(&b.d[1], e.fdd_ddtheta[s].as_slice(), &at);
+        cfd.slice(&b.d[2], e.fdd_dtau[s].as_slice(), &at);
+        ok(model_idd(&m, r, s, &mut b));
+        mid.slice(&b.d[0], e.idd_dtheta[s].as_slice(), &at);
+        mid.slice(&b.d[1], e.idd_ddtheta[s].as_slice(), &at);
+        ok(model_fdd(&m, r, s, &mut b));
+        mfd.slice(&b.d[0], e.fdd_dtheta[s].as_slice(), &at);
+        mfd.slice(&b.d[1], e.fdd_ddtheta[s].as_slice(), &at);
+        mfd.slice(&b.d[2], e.fdd_dtau[s].as_slice(), &at);
+    }
+    [cid, cfd, mid, mfd]
         .iter()
         .map(|c| c.report("capi", &r.name, r.count()))
         .collect::<Vec<_>>()

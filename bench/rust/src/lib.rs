@@ -32,6 +32,13 @@ pub const TOL: f64 = 1e-9;
 /// IKinSpace's angles are checked to the fixtures' 1e-6 (the Newton iterates stop at the
 /// tolerance, not at a unique value).
 pub const IK_TOL: f64 = 1e-6;
+/// The central-difference contestants of the derivative rows (`rust_model_fd` here, the
+/// reference's own `python` column) are checked to 1e-5 relative above 1: a float central
+/// difference of step [`FD_STEP`] agrees with the 34-digit values to ~1e-7 on these states
+/// (truncation ~h², rounding ~ε/h, and `∂θ̈/∂θ` of the Panda reaches 10³).
+pub const FD_TOL: f64 = 1e-5;
+/// The step of those central differences (about ε^⅓, the usual choice).
+pub const FD_STEP: f64 = 1e-6;
 
 /// The Python reference's outputs on every state.
 #[derive(Debug, Clone)]
@@ -54,6 +61,17 @@ pub struct Expected {
     pub mass: Vec<DMatrix<f64>>,
     /// ForwardDynamics(thetalist, dthetalist, taulist, g, 0, Mlist, Glist, Slist).
     pub fd: Vec<DVector<f64>>,
+    /// InverseDynamicsDerivatives at (thetalist, dthetalist, ddthetalist): ∂τ/∂θ
+    /// (34-digit values of `bench/python/derivative_oracle.py`, not the reference's).
+    pub idd_dtheta: Vec<DMatrix<f64>>,
+    /// ∂τ/∂θ̇.
+    pub idd_ddtheta: Vec<DMatrix<f64>>,
+    /// ForwardDynamicsDerivatives at (thetalist, dthetalist, taulist): ∂θ̈/∂θ.
+    pub fdd_dtheta: Vec<DMatrix<f64>>,
+    /// ∂θ̈/∂θ̇.
+    pub fdd_ddtheta: Vec<DMatrix<f64>>,
+    /// ∂θ̈/∂τ = M⁻¹.
+    pub fdd_dtau: Vec<DMatrix<f64>>,
 }
 
 /// The robot's parameters as the C ABI takes them: column-major buffers.
@@ -245,6 +263,11 @@ pub fn load(path: &std::path::Path) -> Vec<Robot> {
                     id: vecs(&e["InverseDynamics"]),
                     mass: dms(&e["MassMatrix"]),
                     fd: vecs(&e["ForwardDynamics"]),
+                    idd_dtheta: dms(&e["InverseDynamicsDerivatives"]["dtau_dtheta"]),
+                    idd_ddtheta: dms(&e["InverseDynamicsDerivatives"]["dtau_ddtheta"]),
+                    fdd_dtheta: dms(&e["ForwardDynamicsDerivatives"]["dddtheta_dtheta"]),
+                    fdd_ddtheta: dms(&e["ForwardDynamicsDerivatives"]["dddtheta_ddtheta"]),
+                    fdd_dtau: dms(&e["ForwardDynamicsDerivatives"]["dddtheta_dtau"]),
                 },
                 flat,
             }

@@ -11,7 +11,7 @@ use std::cell::RefCell;
 
 use modern_robotics as mr;
 use mr_bench::capi::{self as c, Bufs, ModelHandle};
-use mr_bench::native::{self, model_of};
+use mr_bench::native::{self, model_of, DerivBufs, OwnFd};
 use mr_bench::worker::{looped, serve, Contestant};
 use mr_bench::Robot;
 use nalgebra::DMatrix;
@@ -149,13 +149,119 @@ fn rust_model_rows<'a>(r: &'a Robot, out: &mut Vec<Contestant<'a>>) {
     }));
 }
 
+/// The derivative rows (`<Robot>/InverseDynamicsDerivatives`, `…/ForwardDynamicsDerivatives`):
+/// the free functions (`rust`, fresh matrices per call), the Model with preallocated
+/// outputs (`rust_model`), and our own central differences over the Model
+/// (`rust_model_fd`, [`OwnFd`]: 4n Model calls per row, the ratio
+/// `rust_model_fd/rust_model` says what the analytic derivatives gain).
+fn derivative_rows<'a>(r: &'a Robot, out: &mut Vec<Contestant<'a>>) {
+    let n = r.count();
+    let row = |f: &str| format!("{}/{f}", r.name);
+    out.push(looped(&row("InverseDynamicsDerivatives"), "rust", n, move |s| {
+        black_box(
+            mr::inverse_dynamics_derivatives(
+                &r.thetalist[s],
+                &r.dthetalist[s],
+                &r.ddthetalist[s],
+                &r.g,
+                &r.ftip,
+                &r.mlist,
+                &r.glist,
+                &r.slist,
+            )
+            .unwrap(),
+        );
+    }));
+    out.push(looped(&row("ForwardDynamicsDerivatives"), "rust", n, move |s| {
+        black_box(
+            mr::forward_dynamics_derivatives(
+                &r.thetalist[s],
+                &r.dthetalist[s],
+                &r.taulist[s],
+                &r.g,
+                &r.ftip,
+                &r.mlist,
+                &r.glist,
+                &r.slist,
+            )
+            .unwrap(),
+        );
+    }));
+    let model: &'a RefCell<_> = Box::leak(Box::new(RefCell::new(model_of(r))));
+    let bufs: &'a RefCell<_> = Box::leak(Box::new(RefCell::new(DerivBufs::new(r.n))));
+    out.push(looped(
+        &row("InverseDynamicsDerivatives"),
+        "rust_model",
+        n,
+        move |s| {
+            let b = &mut *bufs.borrow_mut();
+            model
+                .borrow_mut()
+                .inverse_dynamics_derivatives_into(
+                    r.thetalist[s].as_slice(),
+                    r.dthetalist[s].as_slice(),
+                    r.ddthetalist[s].as_slice(),
+                    &r.g,
+                    &r.ftip,
+                    &mut b.a,
+                    &mut b.b,
+                )
+                .unwrap();
+            black_box(&*b);
+        },
+    ));
+    out.push(looped(
+        &row("ForwardDynamicsDerivatives"),
+        "rust_model",
+        n,
+        move |s| {
+            let b = &mut *bufs.borrow_mut();
+            model
+                .borrow_mut()
+                .forward_dynamics_derivatives_into(
+                    r.thetalist[s].as_slice(),
+                    r.dthetalist[s].as_slice(),
+                    r.taulist[s].as_slice(),
+                    &r.g,
+                    &r.ftip,
+                    &mut b.a,
+                    &mut b.b,
+                    &mut b.c,
+                )
+                .unwrap();
+            black_box(&*b);
+        },
+    ));
+    let own: &'a RefCell<_> = Box::leak(Box::new(RefCell::new(OwnFd::new(r))));
+    out.push(looped(
+        &row("InverseDynamicsDerivatives"),
+        "rust_model_fd",
+        n,
+        move |s| {
+            let b = &mut *bufs.borrow_mut();
+            own.borrow_mut().id_derivatives(r, black_box(s), b);
+            black_box(&*b);
+        },
+    ));
+    out.push(looped(
+        &row("ForwardDynamicsDerivatives"),
+        "rust_model_fd",
+        n,
+        move |s| {
+            let b = &mut *bufs.borrow_mut();
+            own.borrow_mut().fd_derivatives(r, black_box(s), b);
+            black_box(&*b);
+        },
+    ));
+}
+
 type Call = fn(&Robot, usize, &mut Bufs) -> modern_robotics_capi::mr_status;
 type ModelCall = fn(&ModelHandle, &Robot, usize, &mut Bufs) -> modern_robotics_capi::mr_status;
 
 /// The C ABI: inputs as column-major buffers prepared once, outputs into caller buffers.
 fn capi_rows<'a>(r: &'a Robot, out: &mut Vec<Contestant<'a>>) {
     let n = r.count();
-    let calls: [(&str, Call); 8] = [
+    let calls: [(&str, Call); 10] = [
         ("MatrixExp6", c::exp6),
         ("MatrixLog6", c::log6),
         ("FKinSpace", c::fk),
@@ -164,6 +270,8 @@ fn capi_rows<'a>(r: &'a Robot, out: &mut Vec<Contestant<'a>>) {
         ("InverseDynamics", c::id),
         ("MassMatrix", c::mass),
         ("ForwardDynamics", c::fd),
+        ("InverseDynamicsDerivatives", c::idd),
+        ("ForwardDynamicsDerivatives", c::fdd),
     ];
     for (f, call) in calls {
         let mut b = Bufs::new(r.n);
@@ -173,12 +281,14 @@ fn capi_rows<'a>(r: &'a Robot, out: &mut Vec<Contestant<'a>>) {
         }));
     }
     let handle: &'a ModelHandle = Box::leak(Box::new(ModelHandle::new(r)));
-    let calls: [(&str, ModelCall); 5] = [
+    let calls: [(&str, ModelCall); 7] = [
         ("FKinSpace", c::model_fk),
         ("JacobianSpace", c::model_jac),
         ("InverseDynamics", c::model_id),
         ("MassMatrix", c::model_mass),
         ("ForwardDynamics", c::model_fd),
+        ("InverseDynamicsDerivatives", c::model_idd),
+        ("ForwardDynamicsDerivatives", c::model_fdd),
     ];
     for (f, call) in calls {
         let mut b = Bufs::new(r.n);
@@ -203,6 +313,8 @@ fn main() {
         ok &= native::check_model(r);
         ok &= c::check(r);
         ok &= c::check_model(r);
+        ok &= native::check_derivatives(r);
+        ok &= c::check_derivatives(r);
     }
     if !ok {
         println!(
@@ -218,6 +330,7 @@ fn main() {
         rust_rows(r, &mut contestants);
         rust_model_rows(r, &mut contestants);
         capi_rows(r, &mut contestants);
+        derivative_rows(r, &mut contestants);
     }
     serve(contestants, "worker=rust");
 }
