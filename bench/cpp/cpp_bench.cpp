@@ -16,6 +16,8 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <armadillo>
@@ -180,6 +182,43 @@ bool check_model(const ArmaRobot& a) {
   return ok;
 }
 
+// The derivative rows (InverseDynamicsDerivatives, ForwardDynamicsDerivatives) against the
+// 34-digit values of the states file, through the free functions and mr::Model.
+bool check_derivatives(const ArmaRobot& a) {
+  const mrbench::Robot& r = *a.mr;
+  mr::Model model(a.M, a.Slist, a.Mlist, a.Glist);
+  mrbench::Checker cid("IDDerivatives", kTol), cfd("FDDerivatives", kTol), mid("Model IDDeriv", kTol),
+      mfd("Model FDDeriv", kTol);
+  arma::mat d0(r.n, r.n), d1(r.n, r.n), d2(r.n, r.n);
+  for (std::size_t s = 0; s < r.count(); ++s) {
+    const std::string at = r.name + " state " + std::to_string(s);
+    const auto id = mr::InverseDynamicsDerivatives(a.th[s], a.dth[s], a.ddth[s], a.g, a.Ftip, a.Mlist, a.Glist, a.Slist);
+    cmp(cid, id.first, r.idd_dtheta[s], at);
+    cmp(cid, id.second, r.idd_ddtheta[s], at);
+    const auto fd = mr::ForwardDynamicsDerivatives(a.th[s], a.dth[s], a.tau[s], a.g, a.Ftip, a.Mlist, a.Glist, a.Slist);
+    cmp(cfd, std::get<0>(fd), r.fdd_dtheta[s], at);
+    cmp(cfd, std::get<1>(fd), r.fdd_ddtheta[s], at);
+    cmp(cfd, std::get<2>(fd), r.fdd_dtau[s], at);
+    model.InverseDynamicsDerivatives(a.th[s], a.dth[s], a.ddth[s], a.g, a.Ftip, d0, d1);
+    cmp(mid, d0, r.idd_dtheta[s], at);
+    cmp(mid, d1, r.idd_ddtheta[s], at);
+    model.ForwardDynamicsDerivatives(a.th[s], a.dth[s], a.tau[s], a.g, a.Ftip, d0, d1, d2);
+    cmp(mfd, d0, r.fdd_dtheta[s], at);
+    cmp(mfd, d1, r.fdd_ddtheta[s], at);
+    cmp(mfd, d2, r.fdd_dtau[s], at);
+  }
+  bool ok = true;
+  for (const mrbench::Checker* c : {&cid, &cfd, &mid, &mfd}) {
+    std::printf("check %-6s %-16s worst %.2e over %zu states: %s\n", r.name.c_str(), c->what.c_str(), c->worst,
+                r.count(), c->failures ? "FAIL" : "ok");
+    if (c->failures) {
+      std::printf("  %zu values off by more than %.0e; first: %s\n", c->failures, c->tol, c->first_failure.c_str());
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 struct Cycle {
   std::size_t i = 0, count;
   explicit Cycle(std::size_t c) : count(c) {}
@@ -202,6 +241,15 @@ void sink(const std::pair<arma::vec, bool>& r) {
   bool ok = r.second;
   benchmark::DoNotOptimize(ok);
 }
+void sink(const std::pair<arma::mat, arma::mat>& r) {
+  sink(r.first);
+  sink(r.second);
+}
+void sink(const std::tuple<arma::mat, arma::mat, arma::mat>& r) {
+  sink(std::get<0>(r));
+  sink(std::get<1>(r));
+  sink(std::get<2>(r));
+}
 
 template <class F>
 void reg(const std::string& name, const ArmaRobot* a, F f) {
@@ -215,10 +263,11 @@ void reg(const std::string& name, const ArmaRobot* a, F f) {
 
 struct ModelBufs {
   mr::Model model;
-  arma::mat t, js, m;
+  arma::mat t, js, m, d0, d1, d2;
   arma::vec out;
   explicit ModelBufs(const ArmaRobot& a)
-      : model(a.M, a.Slist, a.Mlist, a.Glist), t(4, 4), js(6, a.mr->n), m(a.mr->n, a.mr->n), out(a.mr->n) {}
+      : model(a.M, a.Slist, a.Mlist, a.Glist), t(4, 4), js(6, a.mr->n), m(a.mr->n, a.mr->n), d0(a.mr->n, a.mr->n),
+        d1(a.mr->n, a.mr->n), d2(a.mr->n, a.mr->n), out(a.mr->n) {}
 };
 
 template <class F>
@@ -324,6 +373,26 @@ std::vector<mrbench::Contestant> worker_contestants(const std::vector<ArmaRobot>
       b->model.ForwardDynamics(a->th[s], a->dth[s], a->tau[s], a->g, a->Ftip, b->out);
       sink(b->out);
     }));
+    // The derivative rows.
+    out.push_back(mrbench::looped(p + "InverseDynamicsDerivatives", "cpp", n, [a](std::size_t s) {
+      sink(mr::InverseDynamicsDerivatives(a->th[s], a->dth[s], a->ddth[s], a->g, a->Ftip, a->Mlist, a->Glist,
+                                          a->Slist));
+    }));
+    out.push_back(mrbench::looped(p + "ForwardDynamicsDerivatives", "cpp", n, [a](std::size_t s) {
+      sink(mr::ForwardDynamicsDerivatives(a->th[s], a->dth[s], a->tau[s], a->g, a->Ftip, a->Mlist, a->Glist,
+                                          a->Slist));
+    }));
+    out.push_back(mrbench::looped(p + "InverseDynamicsDerivatives", "cpp_model", n, [a, b](std::size_t s) {
+      b->model.InverseDynamicsDerivatives(a->th[s], a->dth[s], a->ddth[s], a->g, a->Ftip, b->d0, b->d1);
+      sink(b->d0);
+      sink(b->d1);
+    }));
+    out.push_back(mrbench::looped(p + "ForwardDynamicsDerivatives", "cpp_model", n, [a, b](std::size_t s) {
+      b->model.ForwardDynamicsDerivatives(a->th[s], a->dth[s], a->tau[s], a->g, a->Ftip, b->d0, b->d1, b->d2);
+      sink(b->d0);
+      sink(b->d1);
+      sink(b->d2);
+    }));
   }
   return out;
 }
@@ -354,6 +423,7 @@ int main(int argc, char** argv) {
   try {
     for (const ArmaRobot& a : robots) ok = check(a) && ok;
     for (const ArmaRobot& a : robots) ok = check_model(a) && ok;
+    for (const ArmaRobot& a : robots) ok = check_derivatives(a) && ok;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mr_cpp_bench: the check threw: %s\n", e.what());
     return 1;
