@@ -43,7 +43,8 @@ from bench_reference import (DERIVATIVE_KEYS, DERIVATIVES, FUNCTIONS, call_pairs
 TOL = 1e-9
 IK_TOL = 1e-6
 # The reference's central differences (the python column of the derivative rows) against
-# the 34-digit values: a float central difference agrees to ~1e-7 (bench/rust's FD_TOL).
+# the 34-digit values: a float central difference agrees to ~1e-8 (ID), ~2e-6 (FD) here
+# (bench/rust's FD_TOL).
 FD_TOL = 1e-5
 # States the reference re-checks itself on (it produced the expected values).
 REFERENCE_CHECK_STATES = 16

@@ -34,8 +34,9 @@ pub const TOL: f64 = 1e-9;
 pub const IK_TOL: f64 = 1e-6;
 /// The central-difference contestants of the derivative rows (`rust_model_fd` here, the
 /// reference's own `python` column) are checked to 1e-5 relative above 1: a float central
-/// difference of step [`FD_STEP`] agrees with the 34-digit values to ~1e-7 on these states
-/// (truncation ~h², rounding ~ε/h, and `∂θ̈/∂θ` of the Panda reaches 10³).
+/// difference of step [`FD_STEP`] agrees with the 34-digit values only to ~1e-8 (ID) and
+/// ~2e-6 (FD) on these states (truncation ~h², rounding ~ε/h, and `∂θ̈/∂θ` of the Panda
+/// reaches 10³).
 pub const FD_TOL: f64 = 1e-5;
 /// The step of those central differences (about ε^⅓, the usual choice).
 pub const FD_STEP: f64 = 1e-6;
