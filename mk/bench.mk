@@ -58,7 +58,7 @@ $(BENCH_VENV)/.python-rs: $(BENCH_VENV)/.installed $(BENCH_PYRS_SRC)
 
 bench-states: $(BENCH_STATES)
 
-$(BENCH_STATES): bench/python/make_states.py fixtures/robots/ur5.json fixtures/robots/panda.json $(BENCH_VENV)/.installed
+$(BENCH_STATES): bench/python/make_states.py bench/python/derivative_oracle.py fixtures/robots/ur5.json fixtures/robots/panda.json $(BENCH_VENV)/.installed
 	@mkdir -p $(BENCH_DIR)
 	$(BENCH_PY) bench/python/make_states.py --out $@
 
