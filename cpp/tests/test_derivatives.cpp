@@ -11,7 +11,9 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <atomic>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -377,6 +379,44 @@ TEST_CASE("Model's derivatives equal the free functions",
   }
 }
 
+TEST_CASE("Threads sharing one const Model get the single-thread derivatives",
+          "[derivatives][Model][threads]") {
+  // Each thread's scratch is its own: chains of different sizes on the same threads too.
+  const Chain& c6 = chain_by_index(0);
+  const Chain& c7 = chain_by_index(1);
+  const mr::Model m6(c6.M, c6.Slist, c6.Mlist, c6.Glist);
+  const mr::Model m7(c7.M, c7.Slist, c7.Mlist, c7.Glist);
+  const int kStates = 16;
+  std::mt19937 rng(950u);
+  std::vector<State> s6, s7;
+  std::vector<arma::mat> a6(kStates), b6(kStates), a7(kStates), b7(kStates);
+  for (int k = 0; k < kStates; ++k) {
+    s6.push_back(random_state(rng, 6));
+    s7.push_back(random_state(rng, 7));
+    m6.EulerStepDerivatives(s6[k].th, s6[k].dth, s6[k].tau, c6.g, s6[k].F, 0.01, a6[k], b6[k]);
+    m7.EulerStepDerivatives(s7[k].th, s7[k].dth, s7[k].tau, c7.g, s7[k].F, 0.01, a7[k], b7[k]);
+  }
+  std::atomic<int> wrong{0};
+  auto work = [&](int offset) {
+    arma::mat A, B, D1, D2;
+    for (int it = 0; it < 200; ++it) {
+      const int k = (it * 5 + offset) % kStates;
+      const bool seven = (it + offset) % 2 == 1;
+      const State& s = seven ? s7[k] : s6[k];
+      (seven ? m7 : m6).EulerStepDerivatives(s.th, s.dth, s.tau, seven ? c7.g : c6.g, s.F, 0.01,
+                                             A, B);
+      if (!arma::approx_equal(A, seven ? a7[k] : a6[k], "absdiff", 0.0)) ++wrong;
+      if (!arma::approx_equal(B, seven ? b7[k] : b6[k], "absdiff", 0.0)) ++wrong;
+      (seven ? m7 : m6).InverseDynamicsDerivatives(s.th, s.dth, s.ddth, seven ? c7.g : c6.g, s.F,
+                                                   D1, D2);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < 4; ++t) pool.emplace_back(work, 3 * t);
+  for (auto& t : pool) t.join();
+  CHECK(wrong.load() == 0);
+}
+
 // --- the empty chain ------------------------------------------------------------------------
 
 TEST_CASE("Derivatives of an empty chain (n = 0)", "[derivatives][edge]") {
@@ -564,10 +604,14 @@ TEST_CASE("ForwardDynamicsDerivatives and EulerStepDerivatives: a singular mass 
     const arma::vec one{0.3};
     CHECK_THROWS_AS(mr::ForwardDynamicsDerivatives(one, one, one, r.g, F, M1, G1, S1), SE);
   }
-  const std::vector<arma::mat> G1{arma::diagmat(arma::vec{1, 1, 1e-12, 1, 1, 1})};
-  const arma::vec one{0.3};
-  const auto fd = mr::ForwardDynamicsDerivatives(one, one, one, r.g, F, M1, G1, S1);
-  CHECK(std::get<2>(fd)(0, 0) == Approx(1e12));
+  // Just above the threshold 64ε ≈ 1.42e-14 the articulated-body pass accepts the chain, and
+  // so does the Cholesky of the mass matrix: M⁻¹ = 1/Izz.
+  for (double izz : {1.5e-14, 1e-12, 1.0}) {
+    const std::vector<arma::mat> G1{arma::diagmat(arma::vec{1, 1, izz, 1, 1, 1})};
+    const arma::vec one{0.3};
+    const auto fd = mr::ForwardDynamicsDerivatives(one, one, one, r.g, F, M1, G1, S1);
+    CHECK(std::get<2>(fd)(0, 0) == Approx(1.0 / izz));
+  }
 }
 
 TEST_CASE("Model's derivatives reject bad shapes naming Model::<method>",
@@ -611,5 +655,24 @@ TEST_CASE("Derivatives: NaN inputs propagate without throwing", "[derivatives][e
                                                       r.Mlist, r.Glist, r.Slist));
   CHECK(std::get<0>(fd).has_nan());
   CHECK_FALSE(std::get<2>(fd).has_nan());  // M⁻¹ does not depend on τ
+  // A NaN joint value makes the mass matrix NaN: propagated, never mr::singular_error.
+  REQUIRE_NOTHROW(fd = mr::ForwardDynamicsDerivatives(th, ok, ok, r.g, F, r.Mlist, r.Glist,
+                                                      r.Slist));
+  CHECK(std::get<0>(fd).has_nan());
+  CHECK(std::get<2>(fd).has_nan());
+  std::pair<arma::mat, arma::mat> es;
+  REQUIRE_NOTHROW(es = mr::EulerStepDerivatives(th, ok, ok, r.g, F, r.Mlist, r.Glist, r.Slist,
+                                                0.1));
+  CHECK(es.second.has_nan());
+  const mr::Model model(r.M, r.Slist, r.Mlist, r.Glist);
+  arma::mat a, b, c;
+  REQUIRE_NOTHROW(model.ForwardDynamicsDerivatives(th, ok, ok, r.g, F, a, b, c));
+  CHECK(c.has_nan());
+  // ∞ in a joint rate: no error either.
+  const double inf = std::numeric_limits<double>::infinity();
+  REQUIRE_NOTHROW(mr::ForwardDynamicsDerivatives(ok, arma::vec{0.1, inf, 0.3}, ok, r.g, F,
+                                                 r.Mlist, r.Glist, r.Slist));
+  REQUIRE_NOTHROW(mr::InverseDynamicsDerivatives(ok, arma::vec{0.1, inf, 0.3}, ok, r.g, F,
+                                                 r.Mlist, r.Glist, r.Slist));
   CHECK(mr::JacobianSpaceDot(r.Slist, ok, arma::vec{nan, 0, 0}).has_nan());
 }
