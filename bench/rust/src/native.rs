@@ -262,7 +262,11 @@ impl OwnFd {
         self.central(ins, 0, &r.g, &r.ftip, true, &mut b.a);
         self.central(ins, 1, &r.g, &r.ftip, true, &mut b.b);
         self.model.mass_matrix_into(ins[0], &mut self.mass).unwrap();
-        let chol = self.mass.clone().cholesky().expect("a positive definite mass matrix");
+        let chol = self
+            .mass
+            .clone()
+            .cholesky()
+            .expect("a positive definite mass matrix");
         b.c.copy_from(&chol.inverse());
     }
 }

@@ -157,36 +157,46 @@ fn rust_model_rows<'a>(r: &'a Robot, out: &mut Vec<Contestant<'a>>) {
 fn derivative_rows<'a>(r: &'a Robot, out: &mut Vec<Contestant<'a>>) {
     let n = r.count();
     let row = |f: &str| format!("{}/{f}", r.name);
-    out.push(looped(&row("InverseDynamicsDerivatives"), "rust", n, move |s| {
-        black_box(
-            mr::inverse_dynamics_derivatives(
-                &r.thetalist[s],
-                &r.dthetalist[s],
-                &r.ddthetalist[s],
-                &r.g,
-                &r.ftip,
-                &r.mlist,
-                &r.glist,
-                &r.slist,
-            )
-            .unwrap(),
-        );
-    }));
-    out.push(looped(&row("ForwardDynamicsDerivatives"), "rust", n, move |s| {
-        black_box(
-            mr::forward_dynamics_derivatives(
-                &r.thetalist[s],
-                &r.dthetalist[s],
-                &r.taulist[s],
-                &r.g,
-                &r.ftip,
-                &r.mlist,
-                &r.glist,
-                &r.slist,
-            )
-            .unwrap(),
-        );
-    }));
+    out.push(looped(
+        &row("InverseDynamicsDerivatives"),
+        "rust",
+        n,
+        move |s| {
+            black_box(
+                mr::inverse_dynamics_derivatives(
+                    &r.thetalist[s],
+                    &r.dthetalist[s],
+                    &r.ddthetalist[s],
+                    &r.g,
+                    &r.ftip,
+                    &r.mlist,
+                    &r.glist,
+                    &r.slist,
+                )
+                .unwrap(),
+            );
+        },
+    ));
+    out.push(looped(
+        &row("ForwardDynamicsDerivatives"),
+        "rust",
+        n,
+        move |s| {
+            black_box(
+                mr::forward_dynamics_derivatives(
+                    &r.thetalist[s],
+                    &r.dthetalist[s],
+                    &r.taulist[s],
+                    &r.g,
+                    &r.ftip,
+                    &r.mlist,
+                    &r.glist,
+                    &r.slist,
+                )
+                .unwrap(),
+            );
+        },
+    ));
     let model: &'a RefCell<_> = Box::leak(Box::new(RefCell::new(model_of(r))));
     let bufs: &'a RefCell<_> = Box::leak(Box::new(RefCell::new(DerivBufs::new(r.n))));
     out.push(looped(
