@@ -18,7 +18,7 @@
 
 use modern_robotics as mr;
 
-use crate::boundary::{call, mr_status};
+use crate::boundary::{call, mr_status, Fail};
 use crate::buffers::{count, dmat, dvec, frames4, frames6, vec3, vec6, Out};
 use crate::checks;
 
@@ -606,6 +606,77 @@ pub unsafe extern "C" fn mr_forward_dynamics_trajectory(
     })
 }
 
+/// The arguments every derivative of the dynamics takes, as the caller states them: three
+/// joint vectors (θ, θ̇, and θ̈ or τ), `g`, `Ftip` and the robot.
+struct DynArgs {
+    vecs: [(*const f64, usize, &'static str); 3],
+    g: *const f64,
+    ftip: *const f64,
+    mlist: (*const f64, usize),
+    glist: (*const f64, usize),
+    slist: (*const f64, usize, usize),
+}
+
+/// The inputs of a derivative call, copied (the robot's lists borrowed).
+type DynInputs<'a> = (
+    [nalgebra::DVector<f64>; 3],
+    nalgebra::Vector3<f64>,
+    nalgebra::Vector6<f64>,
+    &'a [nalgebra::Matrix4<f64>],
+    &'a [nalgebra::Matrix6<f64>],
+    nalgebra::DMatrix<f64>,
+);
+
+impl DynArgs {
+    /// The size-only checks of the function `f` (the order of InverseDynamics and
+    /// ForwardDynamics): the screw list, the three joint vectors, the two lists. Returns n.
+    fn check(&self, f: &'static str) -> Result<usize, Fail> {
+        let n = checks::screw_list(f, "Slist", self.slist.1, self.slist.2)?;
+        for (_, len, name) in self.vecs {
+            checks::joints(f, name, len, n)?;
+        }
+        checks::lists(f, "Mlist", self.mlist.1, "Glist", self.glist.1, n)?;
+        Ok(n)
+    }
+
+    /// The inputs, read after [`DynArgs::check`].
+    ///
+    /// # Safety
+    ///
+    /// Every pointer must refer to the number of doubles its stated sizes give.
+    unsafe fn read<'a>(&self) -> Result<DynInputs<'a>, Fail> {
+        let [a, b, c] = self.vecs;
+        // SAFETY: forwarded contract.
+        unsafe {
+            Ok((
+                [
+                    dvec(a.0, a.1, a.2)?,
+                    dvec(b.0, b.1, b.2)?,
+                    dvec(c.0, c.1, c.2)?,
+                ],
+                vec3(self.g, "g")?,
+                vec6(self.ftip, "Ftip")?,
+                frames4(self.mlist.0, self.mlist.1, "Mlist")?,
+                frames6(self.glist.0, self.glist.1, "Glist")?,
+                dmat(self.slist.0, self.slist.1, self.slist.2, "Slist")?,
+            ))
+        }
+    }
+}
+
+/// Writes each result into its output (every output already checked to fit its result's
+/// size and to overlap no other).
+fn write_results(outs: &[&Out], results: &[&nalgebra::DMatrix<f64>]) -> Result<(), Fail> {
+    for (o, r) in outs.iter().zip(results) {
+        o.fits(r.len())?;
+    }
+    for (o, r) in outs.iter().zip(results) {
+        // SAFETY: the result fits (checked above).
+        unsafe { o.write(r.as_slice()) };
+    }
+    Ok(())
+}
+
 /// InverseDynamicsDerivatives: the partial derivatives of InverseDynamics, `∂τ/∂θ` and
 /// `∂τ/∂θ̇` (n×n each, column-major, entry (i, k) = `∂τᵢ/∂θₖ`), by the analytic O(n²)
 /// recursion of `docs/SPEC.md` §10 (Eqs. 8.50–8.54 differentiated).
@@ -651,37 +722,27 @@ pub unsafe extern "C" fn mr_inverse_dynamics_derivatives(
         const F: &str = "InverseDynamicsDerivatives";
         let out1 = Out::sized(dtau_dtheta_out, dtau_dtheta_cap, "dtau_dtheta_out")?;
         let out2 = Out::sized(dtau_ddtheta_out, dtau_ddtheta_cap, "dtau_ddtheta_out")?;
-        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
-        checks::joints(F, "thetalist", thetalist_len, n)?;
-        checks::joints(F, "dthetalist", dthetalist_len, n)?;
-        checks::joints(F, "ddthetalist", ddthetalist_len, n)?;
-        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        let args = DynArgs {
+            vecs: [
+                (thetalist, thetalist_len, "thetalist"),
+                (dthetalist, dthetalist_len, "dthetalist"),
+                (ddthetalist, ddthetalist_len, "ddthetalist"),
+            ],
+            g,
+            ftip,
+            mlist: (mlist, mlist_len),
+            glist: (glist, glist_len),
+            slist: (slist, slist_rows, slist_cols),
+        };
+        let n = args.check(F)?;
         let nn = count(n, n, "dtau_dtheta_out")?;
         out1.fits(nn)?;
         out2.fits(nn)?;
         checks::disjoint(out1.region(nn), out2.region(nn))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
-        let (th, dth, ddth, g, ftip, ml, gl, sl) = unsafe {
-            (
-                dvec(thetalist, thetalist_len, "thetalist")?,
-                dvec(dthetalist, dthetalist_len, "dthetalist")?,
-                dvec(ddthetalist, ddthetalist_len, "ddthetalist")?,
-                vec3(g, "g")?,
-                vec6(ftip, "Ftip")?,
-                frames4(mlist, mlist_len, "Mlist")?,
-                frames6(glist, glist_len, "Glist")?,
-                dmat(slist, slist_rows, slist_cols, "Slist")?,
-            )
-        };
+        let ([th, dth, ddth], g, ftip, ml, gl, sl) = unsafe { args.read() }?;
         let (a, b) = mr::InverseDynamicsDerivatives(&th, &dth, &ddth, &g, &ftip, ml, gl, &sl)?;
-        out1.fits(a.len())?;
-        out2.fits(b.len())?;
-        // SAFETY: both results fit (checked).
-        unsafe {
-            out1.write(a.as_slice());
-            out2.write(b.as_slice());
-        }
-        Ok(())
+        write_results(&[&out1, &out2], &[&a, &b])
     })
 }
 
@@ -739,11 +800,19 @@ pub unsafe extern "C" fn mr_forward_dynamics_derivatives(
             "dddtheta_ddtheta_out",
         )?;
         let out3 = Out::sized(dddtheta_dtau_out, dddtheta_dtau_cap, "dddtheta_dtau_out")?;
-        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
-        checks::joints(F, "thetalist", thetalist_len, n)?;
-        checks::joints(F, "dthetalist", dthetalist_len, n)?;
-        checks::joints(F, "taulist", taulist_len, n)?;
-        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        let args = DynArgs {
+            vecs: [
+                (thetalist, thetalist_len, "thetalist"),
+                (dthetalist, dthetalist_len, "dthetalist"),
+                (taulist, taulist_len, "taulist"),
+            ],
+            g,
+            ftip,
+            mlist: (mlist, mlist_len),
+            glist: (glist, glist_len),
+            slist: (slist, slist_rows, slist_cols),
+        };
+        let n = args.check(F)?;
         let nn = count(n, n, "dddtheta_dtheta_out")?;
         out1.fits(nn)?;
         out2.fits(nn)?;
@@ -752,29 +821,9 @@ pub unsafe extern "C" fn mr_forward_dynamics_derivatives(
         checks::disjoint(out1.region(nn), out3.region(nn))?;
         checks::disjoint(out2.region(nn), out3.region(nn))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
-        let (th, dth, tau, g, ftip, ml, gl, sl) = unsafe {
-            (
-                dvec(thetalist, thetalist_len, "thetalist")?,
-                dvec(dthetalist, dthetalist_len, "dthetalist")?,
-                dvec(taulist, taulist_len, "taulist")?,
-                vec3(g, "g")?,
-                vec6(ftip, "Ftip")?,
-                frames4(mlist, mlist_len, "Mlist")?,
-                frames6(glist, glist_len, "Glist")?,
-                dmat(slist, slist_rows, slist_cols, "Slist")?,
-            )
-        };
+        let ([th, dth, tau], g, ftip, ml, gl, sl) = unsafe { args.read() }?;
         let (a, b, c) = mr::ForwardDynamicsDerivatives(&th, &dth, &tau, &g, &ftip, ml, gl, &sl)?;
-        out1.fits(a.len())?;
-        out2.fits(b.len())?;
-        out3.fits(c.len())?;
-        // SAFETY: the three results fit (checked).
-        unsafe {
-            out1.write(a.as_slice());
-            out2.write(b.as_slice());
-            out3.write(c.as_slice());
-        }
-        Ok(())
+        write_results(&[&out1, &out2, &out3], &[&a, &b, &c])
     })
 }
 
@@ -820,37 +869,27 @@ pub unsafe extern "C" fn mr_euler_step_derivatives(
         const F: &str = "EulerStepDerivatives";
         let out1 = Out::sized(a_out, a_cap, "a_out")?;
         let out2 = Out::sized(b_out, b_cap, "b_out")?;
-        let n = checks::screw_list(F, "Slist", slist_rows, slist_cols)?;
-        checks::joints(F, "thetalist", thetalist_len, n)?;
-        checks::joints(F, "dthetalist", dthetalist_len, n)?;
-        checks::joints(F, "taulist", taulist_len, n)?;
-        checks::lists(F, "Mlist", mlist_len, "Glist", glist_len, n)?;
+        let args = DynArgs {
+            vecs: [
+                (thetalist, thetalist_len, "thetalist"),
+                (dthetalist, dthetalist_len, "dthetalist"),
+                (taulist, taulist_len, "taulist"),
+            ],
+            g,
+            ftip,
+            mlist: (mlist, mlist_len),
+            glist: (glist, glist_len),
+            slist: (slist, slist_rows, slist_cols),
+        };
+        let n = args.check(F)?;
         let two_n = count(2, n, "a_out")?;
         let (na, nb) = (count(two_n, two_n, "a_out")?, count(two_n, n, "b_out")?);
         out1.fits(na)?;
         out2.fits(nb)?;
         checks::disjoint(out1.region(na), out2.region(nb))?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
-        let (th, dth, tau, g, ftip, ml, gl, sl) = unsafe {
-            (
-                dvec(thetalist, thetalist_len, "thetalist")?,
-                dvec(dthetalist, dthetalist_len, "dthetalist")?,
-                dvec(taulist, taulist_len, "taulist")?,
-                vec3(g, "g")?,
-                vec6(ftip, "Ftip")?,
-                frames4(mlist, mlist_len, "Mlist")?,
-                frames6(glist, glist_len, "Glist")?,
-                dmat(slist, slist_rows, slist_cols, "Slist")?,
-            )
-        };
+        let ([th, dth, tau], g, ftip, ml, gl, sl) = unsafe { args.read() }?;
         let (a, b) = mr::EulerStepDerivatives(&th, &dth, &tau, &g, &ftip, ml, gl, &sl, dt)?;
-        out1.fits(a.len())?;
-        out2.fits(b.len())?;
-        // SAFETY: both results fit (checked).
-        unsafe {
-            out1.write(a.as_slice());
-            out2.write(b.as_slice());
-        }
-        Ok(())
+        write_results(&[&out1, &out2], &[&a, &b])
     })
 }
