@@ -599,6 +599,30 @@ void compare(const char* fn, const Ctx& c, mr_status st, const std::vector<const
 
 #define DIFF(fn, outs, expr) compare(fn, c, st, outs, [&]() -> Flat { return F(expr); })
 
+// Whether the C++ answer `r2` for the initial state perturbed by a relative 1e-13 (a few
+// hundred ulps) differs from its answer `r` by more than the comparison's tolerance (the
+// integrators' 1e-4 relative): the trajectory is then not determined to that tolerance by
+// its inputs (a chaotic or nearly singular integration, amplifying every difference by more
+// than 1e9), and the two backends' rounding differences, ~1e-16 per operation, may grow
+// past it too. Both answers are right; they are not compared.
+bool sensitive(const Ctx& c, const Flat& r, const std::function<Flat()>& perturbed) {
+  Flat r2;
+  try {
+    r2 = perturbed();
+  } catch (const std::exception&) {
+    return true;  // a perturbation of 1e-13 changes the category: a knife edge
+  }
+  if (r2.size() != r.size()) return true;
+  const double tol = 1e-6 * (1.0 + c.magnitude);
+  for (size_t k = 0; k < r.size(); ++k)
+    for (size_t e = 0; e < r[k].size() && e < r2[k].size(); ++e)
+      if (!same(r[k][e], r2[k][e], tol + 1e-4 * std::fabs(r[k][e]))) return true;
+  return false;
+}
+
+// θ (or θ̇) scaled by 1 + 1e-13, entry by entry.
+arma::vec nudged(const arma::vec& v) { return v * (1.0 + 1e-13); }
+
 // Whether θ solves the IK task within (eomg, ev) as the reference's stopping rule states it:
 // the error twist from FK(θ) to T, in the body frame (IKinBody) or the space frame
 // (IKinSpace), has ‖ω‖ ≤ eomg and ‖v‖ ≤ ev (with a 10⁻⁶ relative slack for rounding).
@@ -1063,10 +1087,22 @@ int run(Ctx& c, unsigned which) {
                                           s.ptr(), s.srows, s.scols, dt, size_t(int_res), a.p,
                                           a.cap, b.p, b.cap);
       CHECK_CALL("ForwardDynamicsTrajectory");
+#if MR_FUZZ_DIFF
       if (ml.rows == 16 && gl.rows == 36 && fits_int(int_res))
-        DIFF("ForwardDynamicsTrajectory", (std::vector<const Out*>{&a, &b}),
-             mr::ForwardDynamicsTrajectory(V(th), V(dth), A(tau), V(g), A(ft), L(ml, 4), L(gl, 6),
-                                           A(s), dt, int(int_res)));
+        compare("ForwardDynamicsTrajectory", c, st, {&a, &b},
+                [&]() -> Flat {
+                  return F(mr::ForwardDynamicsTrajectory(V(th), V(dth), A(tau), V(g), A(ft),
+                                                         L(ml, 4), L(gl, 6), A(s), dt,
+                                                         int(int_res)));
+                },
+                [&](const Flat& r) {
+                  return sensitive(c, r, [&]() -> Flat {
+                    return F(mr::ForwardDynamicsTrajectory(nudged(V(th)), nudged(V(dth)), A(tau),
+                                                           V(g), A(ft), L(ml, 4), L(gl, 6), A(s),
+                                                           dt, int(int_res)));
+                  });
+                });
+#endif
       break;
     }
     case 40:
@@ -1167,11 +1203,23 @@ int run(Ctx& c, unsigned which) {
                                gt.ptr(), mtl.ptr(), mtl.scols, gtl.ptr(), gtl.scols, kp, ki, kd,
                                dt, size_t(int_res), a.p, a.cap, b.p, b.cap);
       CHECK_CALL("SimulateControl");
+#if MR_FUZZ_DIFF
       if (ml.rows == 16 && gl.rows == 36 && mtl.rows == 16 && gtl.rows == 36 && fits_int(int_res))
-        DIFF("SimulateControl", (std::vector<const Out*>{&a, &b}),
-             mr::SimulateControl(V(th), V(dth), V(g), A(ft), L(ml, 4), L(gl, 6), A(s), A(thd),
-                                 A(dthd), A(ddthd), V(gt), L(mtl, 4), L(gtl, 6), kp, ki, kd, dt,
-                                 int(int_res)));
+        compare("SimulateControl", c, st, {&a, &b},
+                [&]() -> Flat {
+                  return F(mr::SimulateControl(V(th), V(dth), V(g), A(ft), L(ml, 4), L(gl, 6),
+                                               A(s), A(thd), A(dthd), A(ddthd), V(gt), L(mtl, 4),
+                                               L(gtl, 6), kp, ki, kd, dt, int(int_res)));
+                },
+                [&](const Flat& r) {
+                  return sensitive(c, r, [&]() -> Flat {
+                    return F(mr::SimulateControl(nudged(V(th)), nudged(V(dth)), V(g), A(ft),
+                                                 L(ml, 4), L(gl, 6), A(s), A(thd), A(dthd),
+                                                 A(ddthd), V(gt), L(mtl, 4), L(gtl, 6), kp, ki,
+                                                 kd, dt, int(int_res)));
+                  });
+                });
+#endif
       break;
     }
     case 47: {  // InverseDynamicsDerivatives
