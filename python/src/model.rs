@@ -1149,13 +1149,7 @@ impl PyModel {
         let res = outputs(py, out, &shapes, f)?;
         // The domain (dt > 0) after every shape, before any copy or work.
         if let Dyn::EulerStepDerivatives(dt) = kind {
-            let positive = dt > 0.0; // false for a NaN
-            if !positive {
-                return Err(invalid_argument(format!(
-                    "{f}: dt must be > 0, got dt = {}",
-                    crate::errors::fmt_g(dt)
-                )));
-            }
+            modern_robotics::checks::dt(f, dt).map_err(crate::errors::to_py)?;
         }
         // The copies (of inputs that are not C-ordered float64), after every shape agrees.
         let th = rows_of(&a0, f, "thetamat", n)?;

@@ -264,9 +264,16 @@ pub(crate) fn check_positive(function: &'static str, name: &str, x: f64) -> Resu
     }
 }
 
-/// `dt > 0` (a NaN is rejected too).
-pub(crate) fn check_dt(function: &'static str, dt: f64) -> Result<()> {
+/// `dt > 0` (a NaN is rejected too), with the crate's wording
+/// (`dt must be > 0, got dt = 0`); public so that the Python package checks a batch's `dt`
+/// before anything is copied, in the same words.
+pub fn dt(function: &'static str, dt: f64) -> Result<()> {
     check_positive(function, "dt", dt)
+}
+
+/// [`dt`] under the name the crate's functions use.
+pub(crate) fn check_dt(function: &'static str, value: f64) -> Result<()> {
+    dt(function, value)
 }
 
 /// `1 ≤ intRes ≤ 1 000 000` ([`MAX_INT_RES`]): bounded work per trajectory row;
