@@ -591,6 +591,11 @@ impl<J: AsRef<[Joint]>> Chain<J> {
     /// `Iᶜᵢ = 𝒢ᵢ + [Ad_{T_{i+1,i}}]ᵀ Iᶜᵢ₊₁ [Ad_{T_{i+1,i}}]`, `M_{ji} = Aⱼᵀ [Ad_{T_{i,j}}]ᵀ Iᶜᵢ Aᵢ`.
     pub(crate) fn crba(&self, work: &mut [Work], theta: &[f64], out: &mut [f64]) {
         self.transforms(work, theta);
+        self.crba_at(work, out);
+    }
+
+    /// [`Chain::crba`] on the transforms already in `work` (a pass at the same θ wrote them).
+    fn crba_at(&self, work: &[Work], out: &mut [f64]) {
         let joints = self.joints.as_ref();
         let n = joints.len();
         if n == 0 {
@@ -709,7 +714,8 @@ pub(crate) fn alloc_vectors(function: &'static str, n: usize) -> Result<Vec<Vect
 
 /// With `m` = M (n², column-major, positive definite): `dq ← −M⁻¹dq`, `dqd ← −M⁻¹dqd`,
 /// `minv ← M⁻¹` (made exactly symmetric), by one Cholesky factorisation (nalgebra's, on a
-/// fixed-size N×N for the chains of up to [`STACK_LINKS`] joints). `false` when M is not
+/// fixed-size N×N for the chains of up to [`STACK_LINKS`] joints), its inverse and two
+/// fixed-size products. `false` when M is not
 /// positive definite to working precision.
 fn spd_solve_fixed<const N: usize>(
     m: &[f64],
@@ -720,15 +726,20 @@ fn spd_solve_fixed<const N: usize>(
     let Some(ch) = nalgebra::SMatrix::<f64, N, N>::from_column_slice(m).cholesky() else {
         return false;
     };
-    for out in [dq, dqd] {
-        let mut x = nalgebra::SMatrix::<f64, N, N>::from_column_slice(out);
-        ch.solve_mut(&mut x);
-        for (o, v) in out.iter_mut().zip(x.iter()) {
-            *o = -v;
+    let mut inv = ch.inverse();
+    // Exactly symmetric: the mean of each pair.
+    for i in 0..N {
+        for k in 0..i {
+            let s = 0.5 * (inv[(i, k)] + inv[(k, i)]);
+            inv[(i, k)] = s;
+            inv[(k, i)] = s;
         }
     }
-    let inv = ch.inverse();
-    symmetrised(N, inv.as_slice(), minv);
+    for out in [dq, dqd] {
+        let x = -(inv * nalgebra::SMatrix::<f64, N, N>::from_column_slice(out));
+        out.copy_from_slice(x.as_slice());
+    }
+    minv.copy_from_slice(inv.as_slice());
     true
 }
 
@@ -765,23 +776,11 @@ fn spd_solve_dyn(
     true
 }
 
-/// `out = (a + aᵀ)/2` for an n×n `a` (column-major).
-fn symmetrised(n: usize, a: &[f64], out: &mut [f64]) {
-    for i in 0..n {
-        for k in 0..n {
-            out[i + n * k] = if i == k {
-                a[i + n * i]
-            } else {
-                0.5 * (a[i + n * k] + a[k + n * i])
-            };
-        }
-    }
-}
-
 impl<J: AsRef<[Joint]>> Chain<J> {
     /// The partial derivatives of the RNEA's τ (Eqs. 8.50–8.54) with respect to θ and θ̇,
     /// into `dq` and `dqd` (n² numbers each, column-major, entry (i, k) = `∂τᵢ/∂θₖ`,
-    /// `∂τᵢ/∂θ̇ₖ`); `scratch` holds [`derivative_scratch_len`]`(n)` vectors.
+    /// `∂τᵢ/∂θ̇ₖ`); `scratch` holds [`derivative_scratch_len`]`(n)` vectors. With
+    /// `transforms_ready`, `work` already holds the transforms at `theta` (the ABA wrote them).
     ///
     /// Forward, for k ≤ i (zero for k > i), differentiating Eqs. 8.50–8.51 term by term with
     /// `∂([Ad_{T_{i,i−1}}]X)/∂θᵢ = [ad_{[Ad_{T_{i,i−1}}]X}]Aᵢ`:
@@ -797,6 +796,7 @@ impl<J: AsRef<[Joint]>> Chain<J> {
         &self,
         work: &mut [Work],
         scratch: &mut [Vector6<f64>],
+        transforms_ready: bool,
         theta: &[f64],
         dtheta: &[f64],
         ddtheta: &[f64],
@@ -820,8 +820,13 @@ impl<J: AsRef<[Joint]>> Chain<J> {
         let mut v = ZERO6;
         let mut vd = join(&Vector3::zeros(), &(-g));
         for (i, (j, w)) in joints.iter().zip(work.iter_mut()).enumerate() {
-            let t = Self::joint_transform(j, theta[i]);
-            w.t = t;
+            let t = if transforms_ready {
+                w.t
+            } else {
+                let t = Self::joint_transform(j, theta[i]);
+                w.t = t;
+                t
+            };
             let a = j.a.s;
             let qd = dtheta[i];
             let wv = t.inv_ad(&v);
@@ -911,9 +916,9 @@ impl<J: AsRef<[Joint]>> Chain<J> {
         if n == 0 {
             return Ok(());
         }
-        self.rnea_derivatives(work, scratch, theta, dtheta, qdd, g, ftip, dq, dqd);
+        self.rnea_derivatives(work, scratch, true, theta, dtheta, qdd, g, ftip, dq, dqd);
         m.resize(n * n, 0.0);
-        self.crba(work, theta, m);
+        self.crba_at(work, m);
         if !crate::spatial::all_finite(m) {
             // A non-finite θ propagates (docs/SPEC.md §3 rule 11) instead of failing.
             for x in dq.iter_mut().chain(dqd.iter_mut()).chain(minv.iter_mut()) {

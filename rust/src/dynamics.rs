@@ -516,6 +516,7 @@ pub fn inverse_dynamics_derivatives(
         chain.rnea_derivatives(
             work,
             &mut scratch,
+            false,
             thetalist.as_slice(),
             dthetalist.as_slice(),
             ddthetalist.as_slice(),

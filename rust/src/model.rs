@@ -416,6 +416,7 @@ impl SharedModel {
         self.chain.rnea_derivatives(
             p.work,
             p.deriv,
+            false,
             thetalist,
             dthetalist,
             ddthetalist,
