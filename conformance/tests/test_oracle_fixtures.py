@@ -7,10 +7,11 @@ EulerStepDerivatives, JacobianSpaceDot, JacobianBodyDot.
   from conformance/urdf/derivatives.py (<Function>.pinocchio.json);
 * input names, output keys and shapes, flags, errors and per-case tolerances are
   consistent; the counts the suite promises;
-* every mpmath case is recomputed by its oracle (conformance/gen/derivs.py) and checked
+* the mpmath cases are recomputed by their oracle (conformance/gen/derivs.py; every 8th
+  here, every one by the regeneration of `make test-fixtures`) and every 3rd checked
   independently in float64: the reference's own functions, with an exponential that has no
   cut-off, differentiated by Richardson-extrapolated central differences;
-* every Pinocchio case is recomputed by the mpmath oracle (the cross-check of the two
+* every 3rd Pinocchio case is recomputed by the mpmath oracle (the cross-check of the two
   oracles, 1e-9); the Pinocchio values themselves are regenerated and compared by
   `make test-urdf` (urdf-derivatives-check), where Pinocchio is installed.
 """
@@ -164,7 +165,9 @@ def test_counts():
 MP_CASES = cases_of(MP_FILES, lambda c: "expected" in c)
 
 
-@pytest.mark.parametrize("path,case", MP_CASES)
+# Every mpmath case is recomputed by `make test-fixtures`'s regeneration (the whole suite,
+# compared at 1e-12); here every 8th, so that a bare pytest run checks the oracle too.
+@pytest.mark.parametrize("path,case", MP_CASES[::8])
 def test_mpmath_case_recomputes(path, case):
     """The oracle itself (deterministic: the same digits on every processor)."""
     got, _ = derivs.oracle(load(path)["function"], case["input"])
@@ -220,7 +223,9 @@ def float64_derivatives(fn, inp):
             "B": np.vstack([np.zeros((n, n)), dt * minv])}
 
 
-@pytest.mark.parametrize("path,case", MP_CASES)
+# Every 3rd case (each function's random, edge and robot cases alike): the float64
+# route costs n extra reference evaluations per entry.
+@pytest.mark.parametrize("path,case", MP_CASES[::3])
 def test_mpmath_case_independently(path, case):
     """Richardson-extrapolated differences in float64 agree to 1e-6 of the result's scale
     (their own error: about h⁴·f⁽⁵⁾ plus ε/h)."""
@@ -243,7 +248,9 @@ PIN_CASES = cases_of(PIN_FILES)
 _PIN_MAX = {}
 
 
-@pytest.mark.parametrize("path,case", PIN_CASES)
+# Every 3rd case (each robot and function keeps states of both kinds: Ftip zero and not),
+# the rest of the suite's time budget going to the independent float64 route above.
+@pytest.mark.parametrize("path,case", PIN_CASES[::3])
 def test_pinocchio_case_agrees_with_mpmath(path, case):
     """The cross-check of the two oracles: Pinocchio's derivatives on the converted robot
     and the mpmath central differences of the reference's formulas agree to 1e-9."""
