@@ -102,7 +102,6 @@ class Model {
   /// \param[in] Ftip 6-vector, tip wrench in frame {n+1}
   /// \param[out] dtau_dtheta ∂τ/∂θ, n×n (resized only if it has another shape)
   /// \param[out] dtau_ddtheta ∂τ/∂θ̇, n×n (resized only if it has another shape)
-  /// \return nothing; the results are written into the two outputs
   /// \throws mr::dimension_mismatch if a joint vector does not have n entries, g 3 or Ftip 6
   void InverseDynamicsDerivatives(const arma::vec& thetalist, const arma::vec& dthetalist,
                                   const arma::vec& ddthetalist, const arma::vec& g,
@@ -122,7 +121,6 @@ class Model {
   /// \param[out] dddtheta_ddtheta ∂θ̈/∂θ̇, n×n (resized only if it has another shape)
   /// \param[out] dddtheta_dtau ∂θ̈/∂τ = M(θ)⁻¹, n×n, exactly symmetric (resized only if it
   ///             has another shape)
-  /// \return nothing; the results are written into the three outputs
   /// \throws mr::dimension_mismatch if a joint vector does not have n entries, g 3 or Ftip 6
   /// \throws mr::singular_error if the mass matrix is not positive definite to working
   ///         precision (ForwardDynamics's test and message, docs/SPEC.md §6 rule 1)
@@ -143,7 +141,6 @@ class Model {
   /// \param[in] dt the time step Δt, > 0
   /// \param[out] A 2n×2n (resized only if it has another shape)
   /// \param[out] B 2n×n (resized only if it has another shape)
-  /// \return nothing; the results are written into A and B
   /// \throws mr::dimension_mismatch if a joint vector does not have n entries, g 3 or Ftip 6
   /// \throws mr::invalid_value if dt is not > 0 (NaN included), after the shapes
   /// \throws mr::singular_error if the mass matrix is not positive definite to working
