@@ -71,7 +71,7 @@ $(IK_BENCH_DIR)/bench_ik: bench/ik/cpp/bench_ik.cpp cpp/src/ik_robust.cpp \
     $(wildcard cpp/include/modern_robotics/*.hpp) capi/include/modern_robotics.h \
     $(ROOT)/target/release/libmodern_robotics_capi.a
 	@mkdir -p $(IK_BENCH_DIR)
-	g++ -std=c++17 -O3 -DNDEBUG -Wall -Wextra -Werror -I$(ROOT)/cpp/include -I$(ROOT)/capi/include \
+	g++ -std=c++17 -O3 -DNDEBUG -Wall -Wextra -Werror -I$(ROOT)/cpp/include -I$(ROOT)/cpp/src -I$(ROOT)/capi/include \
 	  -I/usr/include/eigen3 bench/ik/cpp/bench_ik.cpp cpp/src/ik_robust.cpp \
 	  $(ROOT)/target/release/libmodern_robotics_capi.a -lorocos-kdl -larmadillo -lpthread -ldl -lm \
 	  -o $@
