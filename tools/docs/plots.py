@@ -12,7 +12,9 @@ writes
                         end-effector path in 3-D and the joint angles
   ik_bench.png          solve rate and time per query per solver, from build/bench/ik.json
                         and the per-query times build/bench/ik/<robot>.<solver>.txt of
-                        `make bench-ik`; without them an image saying to run make bench-ik
+                        `make bench-ik`; without them the committed docs/img/ik_bench.png
+                        (the last run's, shown by the README), or else an image saying to
+                        run make bench-ik
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 
 import matplotlib
 
@@ -147,6 +150,11 @@ def ur5_trajectory(out):
 
 def ik_bench(out, bench_dir):
     path = os.path.join(bench_dir, "ik.json")
+    committed = os.path.join(ROOT, "docs", "img", "ik_bench.png")
+    if not os.path.exists(path) and os.path.exists(committed):
+        # No run on this machine: the picture of the last run committed with the README.
+        shutil.copyfile(committed, out)
+        return "committed"
     if not os.path.exists(path):
         fig, ax = plt.subplots(figsize=(8, 2.4))
         ax.axis("off")
@@ -202,8 +210,10 @@ def main():
     simulate_control(os.path.join(args.out_dir, "simulate_control.png"))
     ur5_trajectory(os.path.join(args.out_dir, "ur5_trajectory.png"))
     have = ik_bench(os.path.join(args.out_dir, "ik_bench.png"), args.bench_dir)
+    note = {True: "", "committed": " (docs/img/ik_bench.png: no build/bench/ik.json here)",
+            False: " (placeholder: no build/bench/ik.json)"}[have]
     print(f"plots: {args.out_dir}/simulate_control.png, ur5_trajectory.png, ik_bench.png"
-          + ("" if have else " (placeholder: no build/bench/ik.json)"))
+          + note)
 
 
 if __name__ == "__main__":
