@@ -133,6 +133,7 @@ fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail>
         max_iterations: (o.max_iterations > 0)
             .then(|| usize::try_from(o.max_iterations).unwrap_or(usize::MAX)),
         seed: o.seed,
+        analytic_seeds: false,
     })
 }
 

@@ -128,6 +128,13 @@ pub struct IkOptions {
     pub max_iterations: Option<usize>,
     /// Seed of the restart generator (SplitMix64), re-seeded at every call.
     pub seed: u64,
+    /// Seed attempts from every analytic solution (docs/SPEC.md §11, "With the numerical
+    /// solver"; default false): [`IkSolver::new`] builds the chain's
+    /// [`AnalyticIkSolver`](crate::AnalyticIkSolver) (a chain no analytic family covers is
+    /// then invalid_argument) and every solve, after the attempt from the guess and before
+    /// any random restart, starts one attempt from each analytic solution within the limits,
+    /// nearest the guess first.
+    pub analytic_seeds: bool,
 }
 
 impl Default for IkOptions {
@@ -137,6 +144,7 @@ impl Default for IkOptions {
             max_time: Some(Duration::from_millis(5)),
             max_iterations: None,
             seed: 0x5EED,
+            analytic_seeds: false,
         }
     }
 }

@@ -159,6 +159,7 @@ pub mod checks;
 pub(crate) mod linalg;
 pub(crate) mod spatial;
 
+pub mod analytic_ik;
 pub mod forward_kinematics;
 pub mod ik_robust;
 pub mod inverse_kinematics;
@@ -183,6 +184,12 @@ pub use rigid_body::{
     NEAR_ZERO_TOL,
 };
 
+pub use analytic_ik::textbook::*;
+pub use analytic_ik::{
+    ikin_analytic, subproblem1, subproblem2, subproblem3, subproblem4, AnalyticIkOptions,
+    AnalyticIkQuery, AnalyticIkSolution, AnalyticIkSolver, IkFamily, Subproblem2Solutions,
+    SubproblemSolutions,
+};
 pub use forward_kinematics::textbook::*;
 pub use forward_kinematics::{fkin_body, fkin_space};
 pub use ik_robust::textbook::*;

@@ -193,6 +193,7 @@ fn options(v: Option<&Value>) -> Result<mr::IkOptions, String> {
         max_time,
         max_iterations,
         seed,
+        analytic_seeds: false,
     })
 }
 
