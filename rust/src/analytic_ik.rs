@@ -4,9 +4,19 @@
 //! and [`AnalyticIkSolver`], which detects the kinematic family of a chain once and then
 //! returns every solution of `T(θ) = T_d` (at most 8) by chaining subproblems.
 
-use crate::error::Result;
-use crate::ik_robust::IkForm;
-use nalgebra::{DMatrix, Matrix4, Vector3};
+use crate::chain::Axis;
+use crate::error::{Error, Result};
+use crate::ik_robust::{
+    check_finite, check_limits, check_rigid, damped_dual, eval_tip, local_error, polish_damping,
+    IkForm,
+};
+use crate::spatial::{bot, exp_unit, norm, top, Rp};
+use nalgebra::{DMatrix, Matrix3, Matrix4, Vector3, Vector6};
+use std::f64::consts::PI;
+
+const TWO_PI: f64 = 2.0 * PI;
+/// The most solutions a solve returns (a 6R arm of a covered family has at most 8).
+pub const ANALYTIC_IK_MAX_SOLUTIONS: usize = 8;
 
 /// Solutions of a one-angle subproblem (at most 2).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,18 +82,244 @@ impl Subproblem2Solutions {
     }
 }
 
-/// Subproblem 1: θ with `Rot(ω,q,θ)p = target`.
+/// Relative tolerance of the subproblems' tests (continuum, exactness), times their scale.
+const SP_TOL: f64 = 1e-9;
+
+/// `θ` wrapped into `(−π, π]`.
+#[inline]
+fn wrap_pi(theta: f64) -> f64 {
+    if theta > -PI && theta <= PI {
+        return theta;
+    }
+    let mut t = theta - TWO_PI * (theta / TWO_PI).round();
+    if t <= -PI {
+        t += TWO_PI;
+    } else if t > PI {
+        t -= TWO_PI;
+    }
+    t
+}
+
+/// `R(ω̂, θ) = e^{[ω̂]θ}` (Eq. 3.51) for a unit `ω̂`: the crate's exponential with no
+/// translation.
+#[inline]
+fn rot(w: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
+    exp_unit(w, 1.0, &Vector3::zeros(), theta).r
+}
+
+/// `Rot(ω̂, q, θ) x = q + R(ω̂, θ)(x − q)`.
+#[inline]
+fn rot_about(w: &Vector3<f64>, q: &Vector3<f64>, theta: f64, x: &Vector3<f64>) -> Vector3<f64> {
+    q + rot(w, theta) * (x - q)
+}
+
+/// A checked unit direction: non-finite or zero is invalid_argument.
+fn unit_dir(function: &'static str, name: &str, w: &Vector3<f64>) -> Result<Vector3<f64>> {
+    let n = norm(w.as_slice());
+    if n == 0.0 || !n.is_finite() {
+        return Err(Error::invalid(
+            function,
+            format!(
+                "{name} = [{}, {}, {}] is not a nonzero direction",
+                w[0], w[1], w[2]
+            ),
+        ));
+    }
+    Ok(w / n)
+}
+
+fn finite3(function: &'static str, name: &str, x: &Vector3<f64>) -> Result<()> {
+    check_finite(function, name, x.as_slice())
+}
+
+fn finite1(function: &'static str, name: &str, x: f64) -> Result<()> {
+    check_finite(function, name, &[x])
+}
+
+/// Subproblem 1 on a unit axis through the origin: θ with `R(ω̂,θ)u = v`, least squares
+/// when none; `free` stands for every θ in the continuum. Returns (θ, continuum).
+#[inline]
+fn sp1_raw(
+    w: &Vector3<f64>,
+    u: &Vector3<f64>,
+    v: &Vector3<f64>,
+    scale: f64,
+    free: f64,
+) -> (f64, bool) {
+    let up = u - w * w.dot(u);
+    let vp = v - w * w.dot(v);
+    if up.norm() <= SP_TOL * scale || vp.norm() <= SP_TOL * scale {
+        return (wrap_pi(free), true);
+    }
+    (wrap_pi(w.dot(&up.cross(&vp)).atan2(up.dot(&vp))), false)
+}
+
+/// Subproblem 4 on a unit axis `(ω̂, q)` and a unit `h`: θ with `hᵀRot(ω̂,q,θ)p = d`.
+/// Returns (angles, count, continuum).
+#[inline]
+fn sp4_raw(
+    w: &Vector3<f64>,
+    q: &Vector3<f64>,
+    h: &Vector3<f64>,
+    p: &Vector3<f64>,
+    d: f64,
+    scale: f64,
+    free: f64,
+) -> ([f64; 2], usize, bool) {
+    let u = p - q;
+    let upar = w * w.dot(&u);
+    let uperp = u - upar;
+    let a = h.dot(&uperp);
+    let b = h.dot(&w.cross(&u));
+    let c0 = h.dot(&upar);
+    let rho = a.hypot(b);
+    if rho <= SP_TOL * scale {
+        return ([wrap_pi(free), 0.0], 1, true);
+    }
+    let phi = b.atan2(a);
+    let c = (d - h.dot(q) - c0) / rho;
+    if c.abs() < 1.0 - 1e-12 {
+        let ac = c.acos();
+        ([wrap_pi(phi + ac), wrap_pi(phi - ac)], 2, false)
+    } else if c > 0.0 {
+        ([wrap_pi(phi), 0.0], 1, false)
+    } else {
+        ([wrap_pi(phi + PI), 0.0], 1, false)
+    }
+}
+
+/// Subproblem 3 on a unit axis: θ with `‖Rot(ω̂,q,θ)p − target‖ = δ` (through
+/// [`sp4_raw`]). Returns (angles, count, continuum).
+#[inline]
+fn sp3_raw(
+    w: &Vector3<f64>,
+    q: &Vector3<f64>,
+    p: &Vector3<f64>,
+    target: &Vector3<f64>,
+    delta: f64,
+    scale: f64,
+    free: f64,
+) -> ([f64; 2], usize, bool) {
+    let v = target - q;
+    let nv = v.norm();
+    if nv <= SP_TOL * scale {
+        return ([wrap_pi(free), 0.0], 1, true);
+    }
+    let h = v / nv;
+    let u = p - q;
+    let d = h.dot(q) + (u.norm_squared() + nv * nv - delta * delta) / (2.0 * nv);
+    sp4_raw(w, q, &h, p, d, scale, free)
+}
+
+/// Subproblem 2 on unit, non-parallel axes through the origin: `(θ₁, θ₂)` with
+/// `R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v`. Returns (pairs, count, continuum).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn sp2_raw(
+    w1: &Vector3<f64>,
+    w2: &Vector3<f64>,
+    u: &Vector3<f64>,
+    v: &Vector3<f64>,
+    scale: f64,
+    free1: f64,
+    free2: f64,
+) -> ([[f64; 2]; 2], usize, bool) {
+    let k = w1.dot(w2);
+    let x = w1.cross(w2);
+    let nx2 = x.norm_squared();
+    let den = 1.0 - k * k;
+    let (a1, a2) = (w1.dot(v), w2.dot(u));
+    let alpha = (a1 - k * a2) / den;
+    let beta = (a2 - k * a1) / den;
+    let g2 = (u.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nx2;
+    let base = w1 * alpha + w2 * beta;
+    let mut out = [[0.0; 2]; 2];
+    let mut continuum = false;
+    let count = if g2 > 1e-12 * u.norm_squared() { 2 } else { 1 };
+    let g = if count == 2 { g2.sqrt() } else { 0.0 };
+    for (j, sign) in [1.0, -1.0].iter().take(count).enumerate() {
+        let c = base + x * (sign * g);
+        let (t2, c2) = sp1_raw(w2, u, &c, scale, free2);
+        let (t1, c1) = sp1_raw(w1, &c, v, scale, free1);
+        continuum |= c1 || c2;
+        out[j] = [t1, t2];
+    }
+    (out, count, continuum)
+}
+
+/// Subproblem 1 (Paden–Kahan; *Modern Robotics* §6.1.1): the angle θ that rotates the
+/// point `p` about the axis through `q` along `omega` onto `target`,
+/// `Rot(ω̂,q,θ)p = q + e^{[ω̂]θ}(p − q) = target` (Eq. 3.51; `omega` is normalised).
+///
+/// With `u = p − q`, `v = target − q` and `⊥` their parts normal to the axis,
+/// `θ = atan2(ω̂ᵀ(u⊥ × v⊥), u⊥ᵀv⊥)`: the exact answer when one exists, else the one that
+/// minimises `‖Rot p − target‖` ([`is_exact`](SubproblemSolutions::is_exact) false). When
+/// `p` or `target` lies on the axis every θ does as well as any other:
+/// [`is_continuum`](SubproblemSolutions::is_continuum), and θ = 0 is returned.
+///
+/// Errors (function `"Subproblem1"`): a non-finite input or a zero `omega` →
+/// invalid_argument.
+///
+/// ```
+/// use modern_robotics::subproblem1;
+/// use nalgebra::Vector3;
+/// let z = Vector3::z();
+/// let sol = subproblem1(&z, &Vector3::zeros(), &Vector3::x(), &Vector3::y()).unwrap();
+/// assert!((sol.angles()[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// assert!(sol.is_exact() && !sol.is_continuum());
+/// ```
+#[doc(alias = "Subproblem1")]
+#[doc(alias = "paden_kahan")]
 pub fn subproblem1(
     omega: &Vector3<f64>,
     q: &Vector3<f64>,
     p: &Vector3<f64>,
     target: &Vector3<f64>,
 ) -> Result<SubproblemSolutions> {
-    let _ = (omega, q, p, target);
-    unimplemented!()
+    const F: &str = "Subproblem1";
+    for (name, x) in [("omega", omega), ("q", q), ("p", p), ("target", target)] {
+        finite3(F, name, x)?;
+    }
+    let w = unit_dir(F, "omega", omega)?;
+    let (u, v) = (p - q, target - q);
+    let scale = 1f64.max(u.norm()).max(v.norm());
+    let (t, continuum) = sp1_raw(&w, &u, &v, scale, 0.0);
+    let exact = (rot_about(&w, q, t, p) - target).norm() <= SP_TOL * scale;
+    Ok(SubproblemSolutions {
+        theta: [t, 0.0],
+        len: 1,
+        exact,
+        continuum,
+    })
 }
 
-/// Subproblem 2: (θ₁, θ₂) with `Rot(ω₁,q,θ₁)Rot(ω₂,q,θ₂)p = target`.
+/// Subproblem 2 (Paden–Kahan; *Modern Robotics* §6.1.1): the angles `(θ₁, θ₂)` with
+/// `Rot(ω̂₁,q,θ₁) Rot(ω̂₂,q,θ₂) p = target`, two axes through the same point `q` (the
+/// directions are normalised and must not be parallel).
+///
+/// The intermediate point `c = R(ω̂₂,θ₂)u = R(ω̂₁,−θ₁)v` (`u = p − q`, `v = target − q`)
+/// is `αω̂₁ + βω̂₂ + γ(ω̂₁ × ω̂₂)`, `α, β` from `ω̂₁ᵀc = ω̂₁ᵀv` and `ω̂₂ᵀc = ω̂₂ᵀu`, `γ²` from
+/// `‖c‖ = ‖u‖`: two pairs when `γ² > 1e-12·‖u‖²` (`γ = +√γ²` first), else one (`γ = 0`, a
+/// double root or the least-squares answer); each angle then by [`subproblem1`].
+///
+/// Errors (function `"Subproblem2"`): a non-finite input, a zero direction or parallel
+/// directions (`‖ω̂₁ × ω̂₂‖ ≤ 1e-12`) → invalid_argument.
+///
+/// ```
+/// use modern_robotics::subproblem2;
+/// use nalgebra::Vector3;
+/// let (z, y) = (Vector3::z(), Vector3::y());
+/// // x about y, then about z, onto y: through the intermediate points ±x.
+/// let sol = subproblem2(&z, &y, &Vector3::zeros(), &Vector3::x(), &Vector3::y()).unwrap();
+/// assert_eq!(sol.len(), 2);
+/// assert!(sol.is_exact());
+/// for &[t1, t2] in sol.pairs() {
+///     let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), t1)
+///         * nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::y_axis(), t2);
+///     assert!((r * Vector3::x() - Vector3::y()).norm() < 1e-12);
+/// }
+/// ```
+#[doc(alias = "Subproblem2")]
 pub fn subproblem2(
     omega1: &Vector3<f64>,
     omega2: &Vector3<f64>,
@@ -91,11 +327,61 @@ pub fn subproblem2(
     p: &Vector3<f64>,
     target: &Vector3<f64>,
 ) -> Result<Subproblem2Solutions> {
-    let _ = (omega1, omega2, q, p, target);
-    unimplemented!()
+    const F: &str = "Subproblem2";
+    for (name, x) in [
+        ("omega1", omega1),
+        ("omega2", omega2),
+        ("q", q),
+        ("p", p),
+        ("target", target),
+    ] {
+        finite3(F, name, x)?;
+    }
+    let w1 = unit_dir(F, "omega1", omega1)?;
+    let w2 = unit_dir(F, "omega2", omega2)?;
+    let cross = w1.cross(&w2).norm();
+    if cross <= 1e-12 {
+        return Err(Error::invalid(
+            F,
+            format!("omega1 and omega2 are parallel (‖ω̂₁ × ω̂₂‖ = {cross:e} ≤ 1e-12)"),
+        ));
+    }
+    let (u, v) = (p - q, target - q);
+    let scale = 1f64.max(u.norm()).max(v.norm());
+    let (theta, len, continuum) = sp2_raw(&w1, &w2, &u, &v, scale, 0.0, 0.0);
+    let exact = theta[..len]
+        .iter()
+        .all(|&[t1, t2]| (rot(&w1, t1) * (rot(&w2, t2) * u) - v).norm() <= SP_TOL * scale);
+    Ok(Subproblem2Solutions {
+        theta,
+        len,
+        exact,
+        continuum,
+    })
 }
 
-/// Subproblem 3: θ with `‖Rot(ω,q,θ)p − target‖ = δ`.
+/// Subproblem 3 (Paden–Kahan; *Modern Robotics* §6.1.1): the angles θ that put
+/// `Rot(ω̂,q,θ)p` at distance `delta` from `target`, `‖Rot(ω̂,q,θ)p − target‖ = δ` (0, 1 or
+/// 2 of them; when none, the one minimising `|‖Rot p − target‖ − δ|`, not exact).
+///
+/// It is [`subproblem4`] with `h = (target − q)/‖target − q‖` and
+/// `d = hᵀq + (‖p − q‖² + ‖target − q‖² − δ²)/(2‖target − q‖)`; a target on `q` is the
+/// continuum (θ = 0).
+///
+/// Errors (function `"Subproblem3"`): a non-finite input, a zero `omega`, `delta < 0` →
+/// invalid_argument.
+///
+/// ```
+/// use modern_robotics::subproblem3;
+/// use nalgebra::Vector3;
+/// // The unit circle about z meets the sphere of radius 1 around (1, 0, 0) twice.
+/// let sol = subproblem3(&Vector3::z(), &Vector3::zeros(), &Vector3::x(), &Vector3::x(), 1.0)
+///     .unwrap();
+/// assert_eq!(sol.len(), 2);
+/// assert!(sol.is_exact());
+/// assert!((sol.angles()[0].abs() - std::f64::consts::FRAC_PI_3).abs() < 1e-12);
+/// ```
+#[doc(alias = "Subproblem3")]
 pub fn subproblem3(
     omega: &Vector3<f64>,
     q: &Vector3<f64>,
@@ -103,11 +389,49 @@ pub fn subproblem3(
     target: &Vector3<f64>,
     delta: f64,
 ) -> Result<SubproblemSolutions> {
-    let _ = (omega, q, p, target, delta);
-    unimplemented!()
+    const F: &str = "Subproblem3";
+    for (name, x) in [("omega", omega), ("q", q), ("p", p), ("target", target)] {
+        finite3(F, name, x)?;
+    }
+    finite1(F, "delta", delta)?;
+    if delta < 0.0 {
+        return Err(Error::invalid(F, format!("delta = {delta} must be ≥ 0")));
+    }
+    let w = unit_dir(F, "omega", omega)?;
+    let scale = 1f64.max((p - q).norm()).max((target - q).norm()).max(delta);
+    let (theta, len, continuum) = sp3_raw(&w, q, p, target, delta, scale, 0.0);
+    let exact = theta[..len]
+        .iter()
+        .all(|&t| ((rot_about(&w, q, t, p) - target).norm() - delta).abs() <= SP_TOL * scale);
+    Ok(SubproblemSolutions {
+        theta,
+        len,
+        exact,
+        continuum,
+    })
 }
 
-/// Subproblem 4: θ with `hᵀ Rot(ω,q,θ)p = d`.
+/// Subproblem 4 (*Modern Robotics* §6.1.1; Elias & Wen's numbering): the angles θ with
+/// `hᵀ Rot(ω̂,q,θ)p = d` (`h` normalised): the rotated point on the plane `hᵀx = d`.
+///
+/// `hᵀRot p = hᵀq + C + A cos θ + B sin θ` with `A = hᵀu⊥`, `B = hᵀ(ω̂ × u)`, `C = hᵀu∥`
+/// (`u = p − q`); with `ρ = √(A² + B²)`, `φ = atan2(B, A)`, `c = (d − hᵀq − C)/ρ`: two
+/// angles `φ ± acos c` when `|c| < 1 − 1e-12`, else one (a double root, or the
+/// least-squares answer `φ` for `c > 0`, `φ + π` for `c < 0`); `ρ ≈ 0` is the continuum.
+///
+/// Errors (function `"Subproblem4"`): a non-finite input, a zero `omega` or `h` →
+/// invalid_argument.
+///
+/// ```
+/// use modern_robotics::subproblem4;
+/// use nalgebra::Vector3;
+/// // x rotated about z reaches the plane y = 1 at θ = π/2 only (a double root).
+/// let sol = subproblem4(&Vector3::z(), &Vector3::zeros(), &Vector3::y(), &Vector3::x(), 1.0)
+///     .unwrap();
+/// assert_eq!(sol.len(), 1);
+/// assert!((sol.angles()[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// ```
+#[doc(alias = "Subproblem4")]
 pub fn subproblem4(
     omega: &Vector3<f64>,
     q: &Vector3<f64>,
@@ -115,8 +439,24 @@ pub fn subproblem4(
     p: &Vector3<f64>,
     d: f64,
 ) -> Result<SubproblemSolutions> {
-    let _ = (omega, q, h, p, d);
-    unimplemented!()
+    const F: &str = "Subproblem4";
+    for (name, x) in [("omega", omega), ("q", q), ("h", h), ("p", p)] {
+        finite3(F, name, x)?;
+    }
+    finite1(F, "d", d)?;
+    let w = unit_dir(F, "omega", omega)?;
+    let h = unit_dir(F, "h", h)?;
+    let scale = 1f64.max((p - q).norm()).max(d.abs());
+    let (theta, len, continuum) = sp4_raw(&w, q, &h, p, d, scale, 0.0);
+    let exact = theta[..len]
+        .iter()
+        .all(|&t| (h.dot(&rot_about(&w, q, t, p)) - d).abs() <= SP_TOL * scale);
+    Ok(SubproblemSolutions {
+        theta,
+        len,
+        exact,
+        continuum,
+    })
 }
 
 /// The kinematic family the solver detected.
@@ -144,7 +484,10 @@ impl IkFamily {
 /// Options of [`AnalyticIkSolver`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AnalyticIkOptions {
-    /// τ of the family detection (default `1e-6`, in `(0, 1e-2]`).
+    /// τ of the family detection (default `1e-6`, valid in `(0, 1e-2]`): two axes are
+    /// parallel when `‖ω̂ᵢ × ω̂ⱼ‖ ≤ τ` and intersect when their closest points are within
+    /// `τ·s` (`s` the chain's length scale, `max(1, maxᵢ‖qᵢ‖, ‖p_M‖)`); a joint is of zero
+    /// pitch when `|ω̂ᵀv̂| ≤ τ·s`.
     pub detection_tolerance: f64,
 }
 
@@ -159,36 +502,183 @@ impl Default for AnalyticIkOptions {
 /// One solution of [`AnalyticIkSolver::solve`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AnalyticIkSolution {
-    /// The joint values.
+    /// The joint values (wrapped by whole turns into the limits where a turn does it).
     pub theta: [f64; 6],
-    /// FK(θ) meets the target within `1e-9·s`.
+    /// `FK(θ)` meets the target: every component of the error (KDL's, docs/SPEC.md §9)
+    /// within `1e-9·s`. False for the least-squares answers to an unreachable target.
     pub exact: bool,
-    /// A free angle: a continuum of solutions, this one a representative.
+    /// A subproblem on this solution's branch had every angle as a solution (a wrist
+    /// singularity, `θ₅ = 0` on a UR): this θ is one representative of a continuum, its free
+    /// angle the reference's value for that joint, or 0.
     pub continuum: bool,
     /// Every joint lies within its limits.
     pub within_limits: bool,
 }
 
-/// What a solve returns and in which order.
+/// How a solve reports its solutions.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct AnalyticIkQuery<'a> {
-    /// Sort by distance to this joint vector (and use it for free angles).
+    /// A joint vector (6 values): the solutions come sorted by Euclidean distance to it
+    /// (stable), wrapping picks the turn nearest it, and a continuum's free angle is its value
+    /// for that joint. `None`: the order of enumeration, free angles 0.
     pub reference: Option<&'a [f64]>,
-    /// Keep only the solutions within the limits.
+    /// Drop the solutions that are not within the limits.
     pub within_limits_only: bool,
 }
 
-/// An analytic IK solver for one 6R chain.
+/// One joint's axis: unit direction, the point of the axis nearest the origin, the screw's
+/// linear part for the unit direction, and `‖ω‖` (joint value = angle/‖ω‖).
+#[derive(Debug, Clone, Copy)]
+struct Line {
+    w: Vector3<f64>,
+    q: Vector3<f64>,
+    v: Vector3<f64>,
+    wn: f64,
+}
+
+impl Line {
+    /// `e^{[Ŝ]θ}` for the unit screw `Ŝ = (ω̂, −ω̂ × q)` (Eq. 3.88, the crate's exponential).
+    #[inline]
+    fn exp(&self, theta: f64) -> Rp {
+        exp_unit(&self.w, 1.0, &self.v, theta)
+    }
+}
+
+/// How two axes lie.
+#[derive(Debug, Clone, Copy)]
+enum Rel {
+    Parallel,
+    /// They intersect; the midpoint of their closest points.
+    Meet(Vector3<f64>),
+    /// Skew, this far apart.
+    Apart(f64),
+}
+
+fn relation(a: &Line, b: &Line, tau: f64, scale: f64) -> Rel {
+    let cross = a.w.cross(&b.w).norm();
+    if cross <= tau {
+        return Rel::Parallel;
+    }
+    let w0 = a.q - b.q;
+    let k = a.w.dot(&b.w);
+    let (d, e) = (a.w.dot(&w0), b.w.dot(&w0));
+    let den = 1.0 - k * k;
+    let pa = a.q + a.w * ((k * e - d) / den);
+    let pb = b.q + b.w * ((e - k * d) / den);
+    let dist = (pa - pb).norm();
+    if dist <= tau * scale {
+        Rel::Meet(0.5 * (pa + pb))
+    } else {
+        Rel::Apart(dist)
+    }
+}
+
+/// `Rot p`: a transform applied to a point.
+#[inline]
+fn apply(t: &Rp, x: &Vector3<f64>) -> Vector3<f64> {
+    t.r * x + t.p
+}
+
+/// A unit vector normal to the unit `w`.
+#[inline]
+fn normal_to(w: &Vector3<f64>) -> Vector3<f64> {
+    let e = if w.x.abs() <= w.y.abs() && w.x.abs() <= w.z.abs() {
+        Vector3::x()
+    } else if w.y.abs() <= w.z.abs() {
+        Vector3::y()
+    } else {
+        Vector3::z()
+    };
+    w.cross(&e).normalize()
+}
+
+/// A solution before its refinement: angles about the unit axes, and the continuum flag.
+type Branch = ([f64; 6], bool);
+
+/// Every solution of a 6R arm's inverse kinematics, analytically (*Modern Robotics* §6.1;
+/// docs/SPEC.md §11): the chain's kinematic family is detected once, at construction, and
+/// each solve chains the Paden–Kahan subproblems ([`subproblem1`] … [`subproblem4`]) into
+/// all (at most 8) solutions, each refined on the actual chain, flagged exact or
+/// least-squares, continuum or isolated, and within the limits or not.
+///
+/// Covered ([`IkFamily`]): a spherical wrist (joints 4–6 through one point) with joints 2 ∥ 3
+/// (KUKA, ABB, Fanuc) or with joints 1–2 intersecting (PUMA), and joints 2 ∥ 3 ∥ 4 with 5–6
+/// intersecting (the UR family). The solver is immutable once built and a solve allocates
+/// nothing when its output already has room for 8 solutions.
+///
+/// ```
+/// use modern_robotics::{fkin_space, AnalyticIkOptions, AnalyticIkQuery, AnalyticIkSolver,
+///     IkFamily, IkForm};
+/// use nalgebra::{DMatrix, DVector, Matrix4};
+/// // The UR5 of Modern Robotics Example 4.5.
+/// let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
+/// let m = Matrix4::new(-1.0, 0.0, 0.0, l1 + l2, 0.0, 0.0, 1.0, w1 + w2,
+///                      0.0, 1.0, 0.0, h1 - h2, 0.0, 0.0, 0.0, 1.0);
+/// #[rustfmt::skip]
+/// let s = DMatrix::from_column_slice(6, 6, &[
+///     0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
+///     0.0, 1.0, 0.0, -h1, 0.0, 0.0,
+///     0.0, 1.0, 0.0, -h1, 0.0, l1,
+///     0.0, 1.0, 0.0, -h1, 0.0, l1 + l2,
+///     0.0, 0.0, -1.0, -w1, l1 + l2, 0.0,
+///     0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2,
+/// ]);
+/// let (lo, hi) = ([-6.3; 6], [6.3; 6]);
+/// let ik = AnalyticIkSolver::new(IkForm::Space, &m, &s, &lo, &hi, AnalyticIkOptions::default())
+///     .unwrap();
+/// assert_eq!(ik.family(), IkFamily::ThreeParallelTwoIntersecting);
+/// let theta = [0.3, -1.1, 1.4, -0.5, 0.9, 0.2];
+/// let t = fkin_space(&m, &s, &DVector::from_row_slice(&theta)).unwrap();
+/// let query = AnalyticIkQuery { reference: Some(&theta), within_limits_only: false };
+/// let sols = ik.solve(&t, &query).unwrap();
+/// assert_eq!(sols.len(), 8);
+/// assert!(sols.iter().all(|s| s.exact));
+/// // Sorted by distance to the reference: the original first.
+/// assert!(sols[0].theta.iter().zip(&theta).all(|(a, b)| (a - b).abs() < 1e-9));
+/// ```
 #[derive(Debug, Clone)]
+#[doc(alias = "IKinAnalytic")]
 pub struct AnalyticIkSolver {
     family: IkFamily,
+    /// The space-frame screws, prepared for the chain kernel (FK and Jacobian).
+    axes: Vec<Axis>,
+    lines: [Line; 6],
+    m: Rp,
+    m_inv: Rp,
+    /// `s = max(1, maxᵢ‖qᵢ‖, ‖p_M‖)`.
+    scale: f64,
+    /// The wrist centre (spherical wrist) or the 5–6 meeting point (three parallel).
+    point: Vector3<f64>,
+    /// The 1–2 meeting point (spherical wrist, two intersecting).
+    p12: Vector3<f64>,
+    /// `σᵢ = sign(ω̂ᵢᵀω̂₂)` for joints 2, 3, 4 (three parallel).
+    sigma: [f64; 3],
     lower: [f64; 6],
     upper: [f64; 6],
     options: AnalyticIkOptions,
 }
 
 impl AnalyticIkSolver {
-    /// A solver for the chain `(M, screws)`.
+    /// A solver for the chain `(M, screws)` (`screws` = `Slist` for [`IkForm::Space`],
+    /// `Blist` for [`IkForm::Body`], solved as `Sᵢ = [Ad_M]Bᵢ`, Eq. 4.16) with joint limits
+    /// `lower ≤ θ ≤ upper` (±∞ for an unbounded side). Detects the family (docs/SPEC.md
+    /// §11.3): tested in the order of [`IkFamily`]'s variants, the first that holds.
+    ///
+    /// Errors (function `"AnalyticIkSolver::new"`): `screws` not 6 rows, limits not n
+    /// entries → dimension_mismatch; a non-finite entry of `M` or the screws, the limit rules
+    /// of [`IkSolver`](crate::IkSolver) (NaN, `lower > upper`, `lower = +∞`, `upper = −∞`), a
+    /// tolerance outside `(0, 1e-2]`, n ≠ 6, a joint that is not revolute of zero pitch, a
+    /// chain no family covers (the message names the tests that failed) → invalid_argument.
+    ///
+    /// ```
+    /// use modern_robotics::{AnalyticIkOptions, AnalyticIkSolver, IkForm};
+    /// use nalgebra::{DMatrix, Matrix4};
+    /// // Six parallel axes: no family covers it.
+    /// let s = DMatrix::from_fn(6, 6, |r, c| match r { 2 => 1.0, 4 => c as f64, _ => 0.0 });
+    /// let e = AnalyticIkSolver::new(IkForm::Space, &Matrix4::identity(), &s, &[-1.0; 6],
+    ///     &[1.0; 6], AnalyticIkOptions::default()).unwrap_err();
+    /// assert_eq!(e.category(), "invalid_argument");
+    /// ```
     pub fn new(
         form: IkForm,
         m: &Matrix4<f64>,
@@ -197,66 +687,625 @@ impl AnalyticIkSolver {
         upper: &[f64],
         options: AnalyticIkOptions,
     ) -> Result<AnalyticIkSolver> {
-        let _ = (form, m, screws, lower, upper, options);
-        unimplemented!()
+        const F: &str = "AnalyticIkSolver::new";
+        let list = if form == IkForm::Space {
+            "Slist"
+        } else {
+            "Blist"
+        };
+        let n = crate::checks::check_screw_list(F, list, screws)?;
+        for (name, l) in [("lower", lower), ("upper", upper)] {
+            crate::checks::entries(F, name, l.len(), n, list, "columns")?;
+        }
+        check_finite(F, "M", m.as_slice())?;
+        check_finite(F, list, screws.as_slice())?;
+        check_limits(F, lower, upper)?;
+        let tau = options.detection_tolerance;
+        if !(tau > 0.0 && tau <= 1e-2) {
+            return Err(Error::invalid(
+                F,
+                format!(
+                    "detection_tolerance = {} must be in (0, 1e-2]",
+                    crate::checks::fmt_g(tau)
+                ),
+            ));
+        }
+        if n != 6 {
+            return Err(Error::invalid(
+                F,
+                format!("the chain has {n} joints; the analytic solver covers 6R arms only"),
+            ));
+        }
+        let home = Rp::of(m);
+        let mut axes = Vec::with_capacity(6);
+        let mut lines = [Line {
+            w: Vector3::zeros(),
+            q: Vector3::zeros(),
+            v: Vector3::zeros(),
+            wn: 1.0,
+        }; 6];
+        let mut pitch = [0.0; 6];
+        for (i, line) in lines.iter_mut().enumerate() {
+            let b = screws.fixed_view::<6, 1>(0, i).into_owned();
+            let s: Vector6<f64> = if form == IkForm::Body { home.ad(&b) } else { b };
+            axes.push(Axis::of(s));
+            let (w, v) = (top(&s), bot(&s));
+            let wn = norm(w.as_slice());
+            if !(wn > 0.0) || !wn.is_finite() {
+                return Err(Error::invalid(
+                    F,
+                    format!(
+                        "joint {} is not revolute (ω = 0): the analytic solver needs revolute joints of zero pitch",
+                        i + 1
+                    ),
+                ));
+            }
+            let (wh, vh) = (w / wn, v / wn);
+            let q = wh.cross(&vh);
+            pitch[i] = wh.dot(&vh);
+            *line = Line {
+                w: wh,
+                q,
+                v: -wh.cross(&q),
+                wn,
+            };
+        }
+        let scale = lines
+            .iter()
+            .fold(1f64.max(home.p.norm()), |a, l| a.max(l.q.norm()));
+        for (i, &h) in pitch.iter().enumerate() {
+            if !(h.abs() <= tau * scale) {
+                return Err(Error::invalid(
+                    F,
+                    format!(
+                        "joint {} has pitch {} (|ω̂ᵀv| > τ·s = {}): the analytic solver needs revolute joints of zero pitch",
+                        i + 1,
+                        crate::checks::fmt_g(h),
+                        crate::checks::fmt_g(tau * scale)
+                    ),
+                ));
+            }
+        }
+        let fg = crate::checks::fmt_g;
+        let rel = |i: usize, j: usize| relation(&lines[i - 1], &lines[j - 1], tau, scale);
+        let describe = |r: Rel| match r {
+            Rel::Parallel => "are parallel".to_string(),
+            Rel::Apart(d) => format!("are {} apart", fg(d)),
+            Rel::Meet(_) => "meet".to_string(),
+        };
+        // The spherical wrist.
+        let (r45, r56) = (rel(4, 5), rel(5, 6));
+        let wrist: std::result::Result<Vector3<f64>, String> = match (r45, r56) {
+            (Rel::Meet(a), Rel::Meet(b)) => {
+                let d = (a - b).norm();
+                if d <= tau * scale {
+                    Ok(a)
+                } else {
+                    Err(format!(
+                        "joints 4–6 do not meet in a point (the 4–5 and 5–6 meeting points are {} apart)",
+                        fg(d)
+                    ))
+                }
+            }
+            (Rel::Meet(_), r) => Err(format!(
+                "joints 4–6 do not meet in a point (5–6 {})",
+                describe(r)
+            )),
+            (r, _) => Err(format!(
+                "joints 4–6 do not meet in a point (4–5 {})",
+                describe(r)
+            )),
+        };
+        let par = |r: Rel| matches!(r, Rel::Parallel);
+        let (r12, r23, r34, r24, r25) = (rel(1, 2), rel(2, 3), rel(3, 4), rel(2, 4), rel(2, 5));
+        let mut solver = AnalyticIkSolver {
+            family: IkFamily::SphericalWristTwoParallel,
+            axes,
+            lines,
+            m: home,
+            m_inv: home.inv(),
+            scale,
+            point: Vector3::zeros(),
+            p12: Vector3::zeros(),
+            sigma: [1.0; 3],
+            lower: [0.0; 6],
+            upper: [0.0; 6],
+            options,
+        };
+        solver.lower.copy_from_slice(lower);
+        solver.upper.copy_from_slice(upper);
+        // Tested in order; the first that holds is the family.
+        let mut why: [Vec<String>; 3] = Default::default();
+        if let Err(e) = &wrist {
+            why[0].push(e.clone());
+            why[1].push(e.clone());
+        }
+        if !par(r23) {
+            why[0].push(format!(
+                "joints 2–3 are not parallel (they {})",
+                describe(r23)
+            ));
+        }
+        if par(r12) {
+            why[0].push("joints 1–2 are parallel".to_string());
+        }
+        if let Ok(pw) = wrist {
+            if why[0].is_empty() {
+                solver.family = IkFamily::SphericalWristTwoParallel;
+                solver.point = pw;
+                return Ok(solver);
+            }
+            if let Rel::Meet(p12) = r12 {
+                solver.family = IkFamily::SphericalWristTwoIntersecting;
+                solver.point = pw;
+                solver.p12 = p12;
+                return Ok(solver);
+            }
+        }
+        if !matches!(r12, Rel::Meet(_)) {
+            why[1].push(format!(
+                "joints 1–2 do not intersect (they {})",
+                describe(r12)
+            ));
+        }
+        if !(par(r23) && par(r34) && par(r24)) {
+            why[2].push("joints 2–4 are not parallel".to_string());
+        }
+        let p56 = match r56 {
+            Rel::Meet(p) => Some(p),
+            r => {
+                why[2].push(format!(
+                    "joints 5–6 do not intersect (they {})",
+                    describe(r)
+                ));
+                None
+            }
+        };
+        if par(r12) {
+            why[2].push("joints 1–2 are parallel".to_string());
+        }
+        if par(r25) {
+            why[2].push("joints 2 and 5 are parallel".to_string());
+        }
+        if let (true, Some(p)) = (why[2].is_empty(), p56) {
+            solver.family = IkFamily::ThreeParallelTwoIntersecting;
+            solver.point = p;
+            let h = solver.lines[1].w;
+            for (k, s) in solver.sigma.iter_mut().enumerate() {
+                *s = if solver.lines[k + 1].w.dot(&h) >= 0.0 {
+                    1.0
+                } else {
+                    -1.0
+                };
+            }
+            return Ok(solver);
+        }
+        let fams = [
+            IkFamily::SphericalWristTwoParallel,
+            IkFamily::SphericalWristTwoIntersecting,
+            IkFamily::ThreeParallelTwoIntersecting,
+        ];
+        let parts: Vec<String> = fams
+            .iter()
+            .zip(&why)
+            .map(|(f, w)| format!("not {}: {}", f.name(), w.join(" and ")))
+            .collect();
+        Err(Error::invalid(
+            F,
+            format!("no analytic family covers the chain ({})", parts.join("; ")),
+        ))
     }
-    /// A solver for a robot's chain.
+
+    /// A solver for a robot's chain: its `M`, `Slist` and limits (an unbounded side ±∞).
+    /// Errors: as [`AnalyticIkSolver::new`].
     pub fn from_robot(
         robot: &crate::Robot,
         options: AnalyticIkOptions,
     ) -> Result<AnalyticIkSolver> {
-        let _ = (robot, options);
-        unimplemented!()
+        let lo: Vec<f64> = robot
+            .lower()
+            .iter()
+            .map(|l| l.unwrap_or(f64::NEG_INFINITY))
+            .collect();
+        let hi: Vec<f64> = robot
+            .upper()
+            .iter()
+            .map(|u| u.unwrap_or(f64::INFINITY))
+            .collect();
+        AnalyticIkSolver::new(IkForm::Space, robot.m(), robot.slist(), &lo, &hi, options)
     }
+
     /// The detected family.
     pub fn family(&self) -> IkFamily {
         self.family
     }
+
     /// The number of joints, 6.
     pub fn dof(&self) -> usize {
         6
     }
+
     /// The lower joint limits.
     pub fn lower(&self) -> &[f64] {
         &self.lower
     }
+
     /// The upper joint limits.
     pub fn upper(&self) -> &[f64] {
         &self.upper
     }
+
     /// The options in force.
     pub fn options(&self) -> &AnalyticIkOptions {
         &self.options
     }
-    /// Clears `out` and writes every solution (≤ 8).
+
+    /// Clears `out` and writes every solution of `T(θ) = t` (at most 8; at least one unless
+    /// `query.within_limits_only` drops them: an unreachable target gives least-squares
+    /// answers flagged not exact), in the order of docs/SPEC.md §11.3 or sorted by distance to
+    /// `query.reference`. Allocates nothing when `out.capacity() ≥ 8`. On an error `out` is
+    /// left untouched.
+    ///
+    /// Errors (function `"AnalyticIkSolver::solve"`): a reference not 6 entries →
+    /// dimension_mismatch; a non-finite entry of `t` or the reference, a `t` that is not
+    /// rigid (`‖RᵀR − I‖_F > 1e-6`, `det R ≤ 0`, a bottom row off `[0 0 0 1]` by more than
+    /// 1e-6) → invalid_argument.
     pub fn solve_into(
         &self,
         t: &Matrix4<f64>,
         query: &AnalyticIkQuery<'_>,
         out: &mut Vec<AnalyticIkSolution>,
     ) -> Result<()> {
-        let _ = (t, query, out);
-        unimplemented!()
+        const F: &str = "AnalyticIkSolver::solve";
+        if let Some(r) = query.reference {
+            if r.len() != 6 {
+                return Err(Error::dimension(
+                    F,
+                    format!(
+                        "reference has {} entries but the chain has 6 joints",
+                        r.len()
+                    ),
+                ));
+            }
+        }
+        check_finite(F, "T", t.as_slice())?;
+        if let Some(r) = query.reference {
+            check_finite(F, "reference", r)?;
+        }
+        check_rigid(F, t)?;
+
+        let mut free = [0.0; 6];
+        if let Some(r) = query.reference {
+            for i in 0..6 {
+                free[i] = wrap_pi(r[i] * self.lines[i].wn);
+            }
+        }
+        let target = Rp::of(t);
+        let tm = target.mul(&self.m_inv);
+        let mut raw = [([0.0; 6], false); ANALYTIC_IK_MAX_SOLUTIONS];
+        let mut n_raw = 0usize;
+        self.branches(&tm, &free, &mut |b: Branch| {
+            if n_raw < ANALYTIC_IK_MAX_SOLUTIONS {
+                raw[n_raw] = b;
+                n_raw += 1;
+            }
+        });
+
+        let empty = AnalyticIkSolution {
+            theta: [0.0; 6],
+            exact: false,
+            continuum: false,
+            within_limits: false,
+        };
+        let mut sols = [empty; ANALYTIC_IK_MAX_SOLUTIONS];
+        let mut count = 0usize;
+        for &(angles, continuum) in &raw[..n_raw] {
+            let mut theta = [0.0; 6];
+            for i in 0..6 {
+                theta[i] = angles[i] / self.lines[i].wn;
+            }
+            let err = self.refine(&mut theta, &target);
+            let exact = err.iter().all(|e| e.abs() <= 1e-9 * self.scale);
+            let mut within = true;
+            for i in 0..6 {
+                let wn = self.lines[i].wn;
+                let base = wrap_pi(theta[i] * wn) / wn;
+                let near = query.reference.map_or(base, |r| r[i]);
+                theta[i] = wrap_into(base, TWO_PI / wn, self.lower[i], self.upper[i], near);
+                within &= theta[i] >= self.lower[i] && theta[i] <= self.upper[i];
+            }
+            let sol = AnalyticIkSolution {
+                theta,
+                exact,
+                continuum,
+                within_limits: within,
+            };
+            if let Some(k) = sols[..count]
+                .iter()
+                .position(|s| self.same(&s.theta, &theta))
+            {
+                sols[k].exact |= exact;
+            } else {
+                sols[count] = sol;
+                count += 1;
+            }
+        }
+        if query.within_limits_only {
+            let mut kept = 0;
+            for k in 0..count {
+                if sols[k].within_limits {
+                    sols[kept] = sols[k];
+                    kept += 1;
+                }
+            }
+            count = kept;
+        }
+        if let Some(r) = query.reference {
+            let dist = |s: &AnalyticIkSolution| {
+                s.theta
+                    .iter()
+                    .zip(r)
+                    .map(|(a, b)| (a - b) * (a - b))
+                    .sum::<f64>()
+            };
+            // A stable insertion sort (no allocation).
+            for k in 1..count {
+                let mut j = k;
+                while j > 0 && dist(&sols[j]) < dist(&sols[j - 1]) {
+                    sols.swap(j, j - 1);
+                    j -= 1;
+                }
+            }
+        }
+        out.clear();
+        out.extend_from_slice(&sols[..count]);
+        Ok(())
     }
-    /// Every solution, as a new vector.
+
+    /// Every solution of `T(θ) = t`, as a new vector; see [`AnalyticIkSolver::solve_into`].
     pub fn solve(
         &self,
         t: &Matrix4<f64>,
         query: &AnalyticIkQuery<'_>,
     ) -> Result<Vec<AnalyticIkSolution>> {
-        let mut out = Vec::with_capacity(8);
+        let mut out = Vec::with_capacity(ANALYTIC_IK_MAX_SOLUTIONS);
         self.solve_into(t, query, &mut out)?;
         Ok(out)
     }
+
+    /// Do two joint vectors agree within 1e-9 modulo a turn in every joint?
+    fn same(&self, a: &[f64; 6], b: &[f64; 6]) -> bool {
+        (0..6).all(|i| {
+            let turn = TWO_PI / self.lines[i].wn;
+            let d = a[i] - b[i];
+            (d - turn * (d / turn).round()).abs() <= 1e-9
+        })
+    }
+
+    /// Step 1 of docs/SPEC.md §11.3 "Each solution": up to three Gauss–Newton steps on the
+    /// actual chain (§9's polish) while some error component exceeds `1e-12·s`, each kept
+    /// only if it lowers `½‖e‖²`. Returns the final KDL error.
+    fn refine(&self, theta: &mut [f64; 6], target: &Rp) -> [f64; 6] {
+        let (rd, pd) = (target.r, target.p);
+        let mut jac = [0.0; 36];
+        let mut jac_trial = [0.0; 36];
+        let mut cur = eval_tip(&self.axes, &self.m, theta, &mut jac, &rd, &pd);
+        let mut err = local_error(&rd, &pd, &cur.r, &cur.p);
+        for _ in 0..3 {
+            if err.iter().all(|e| e.abs() <= 1e-12 * self.scale) {
+                break;
+            }
+            let Some(y) = damped_dual(&jac, &[false; 6], &cur.e, polish_damping(&jac)) else {
+                break;
+            };
+            let mut trial = *theta;
+            for (i, t) in trial.iter_mut().enumerate() {
+                *t += Vector6::from_column_slice(&jac[6 * i..6 * i + 6]).dot(&y);
+            }
+            let next = eval_tip(&self.axes, &self.m, &trial, &mut jac_trial, &rd, &pd);
+            if !(next.cost < cur.cost) {
+                break;
+            }
+            *theta = trial;
+            jac = jac_trial;
+            cur = next;
+            err = local_error(&rd, &pd, &cur.r, &cur.p);
+        }
+        err
+    }
+
+    /// The branches of the family's equations (docs/SPEC.md §11.3), in the order of the
+    /// table, for `T M⁻¹ = tm`; `free` holds the free angles of continua.
+    fn branches(&self, tm: &Rp, free: &[f64; 6], emit: &mut dyn FnMut(Branch)) {
+        let l = &self.lines;
+        let sc = self.scale;
+        match self.family {
+            IkFamily::SphericalWristTwoParallel => {
+                let pw = self.point;
+                let pbar = apply(tm, &pw);
+                let h = l[1].w;
+                let (t1s, n1, c1) = sp4_raw(&-l[0].w, &l[0].q, &h, &pbar, h.dot(&pw), sc, free[0]);
+                for &t1 in &t1s[..n1] {
+                    let x = apply(&l[0].exp(t1).inv(), &pbar);
+                    let delta = (x - l[1].q).norm();
+                    let (t3s, n3, c3) = sp3_raw(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
+                    for &t3 in &t3s[..n3] {
+                        let p3 = apply(&l[2].exp(t3), &pw);
+                        let (t2, c2) = sp1_raw(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
+                        self.wrist(tm, [t1, t2, t3], c1 || c2 || c3, free, emit);
+                    }
+                }
+            }
+            IkFamily::SphericalWristTwoIntersecting => {
+                let pw = self.point;
+                let pbar = apply(tm, &pw);
+                let p12 = self.p12;
+                let delta = (pbar - p12).norm();
+                let (t3s, n3, c3) = sp3_raw(&l[2].w, &l[2].q, &pw, &p12, delta, sc, free[2]);
+                for &t3 in &t3s[..n3] {
+                    let p3 = apply(&l[2].exp(t3), &pw);
+                    let (pairs, n12, c12) = sp2_raw(
+                        &l[0].w,
+                        &l[1].w,
+                        &(p3 - p12),
+                        &(pbar - p12),
+                        sc,
+                        free[0],
+                        free[1],
+                    );
+                    for &[t1, t2] in &pairs[..n12] {
+                        self.wrist(tm, [t1, t2, t3], c3 || c12, free, emit);
+                    }
+                }
+            }
+            IkFamily::ThreeParallelTwoIntersecting => {
+                let h = l[1].w;
+                let p56 = self.point;
+                let (rp, [s2, s3, s4]) = (tm.r, self.sigma);
+                let zero = Vector3::zeros();
+                let (t1s, n1, c1) = sp4_raw(
+                    &-l[0].w,
+                    &l[0].q,
+                    &h,
+                    &apply(tm, &p56),
+                    h.dot(&p56),
+                    sc,
+                    free[0],
+                );
+                for &t1 in &t1s[..n1] {
+                    let e1 = l[0].exp(t1);
+                    let r1 = e1.r;
+                    let d5 = h.dot(&(r1.transpose() * rp * l[5].w));
+                    let (t5s, n5, c5) = sp4_raw(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
+                    for &t5 in &t5s[..n5] {
+                        let e5 = l[4].exp(t5);
+                        let (t6, c6) = sp1_raw(
+                            &l[5].w,
+                            &(rp.transpose() * (r1 * h)),
+                            &(e5.r.transpose() * h),
+                            1.0,
+                            free[5],
+                        );
+                        let e6 = l[5].exp(t6);
+                        let rpsi = r1.transpose() * rp * e6.r.transpose() * e5.r.transpose();
+                        let x = normal_to(&h);
+                        let (psi, _) = sp1_raw(&h, &x, &(rpsi * x), 1.0, 0.0);
+                        let g = e1.inv().mul(tm).mul(&e6.inv()).mul(&e5.inv());
+                        let c4 = l[3].q;
+                        let gc4 = apply(&g, &c4);
+                        let delta = (gc4 - l[1].q).norm();
+                        let (t3s, n3, c3) =
+                            sp3_raw(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
+                        for &t3 in &t3s[..n3] {
+                            let p3 = apply(&l[2].exp(t3), &c4);
+                            let (t2, c2) =
+                                sp1_raw(&l[1].w, &(p3 - l[1].q), &(gc4 - l[1].q), sc, free[1]);
+                            let t4 = wrap_pi(s4 * (psi - s2 * t2 - s3 * t3));
+                            emit(([t1, t2, t3, t4, t5, t6], c1 || c5 || c6 || c3 || c2));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The spherical wrist: `R_w = (R₁R₂R₃)ᵀR'`, `(θ₄, θ₅)` by subproblem 2 on
+    /// `R₄R₅ω̂₆ = R_w ω̂₆`, θ₆ by subproblem 1.
+    fn wrist(
+        &self,
+        tm: &Rp,
+        t123: [f64; 3],
+        continuum: bool,
+        free: &[f64; 6],
+        emit: &mut dyn FnMut(Branch),
+    ) {
+        let l = &self.lines;
+        let r123 = rot(&l[0].w, t123[0]) * rot(&l[1].w, t123[1]) * rot(&l[2].w, t123[2]);
+        let rw = r123.transpose() * tm.r;
+        let w6 = l[5].w;
+        let (pairs, n45, c45) = sp2_raw(&l[3].w, &l[4].w, &w6, &(rw * w6), 1.0, free[3], free[4]);
+        let x = normal_to(&w6);
+        for &[t4, t5] in &pairs[..n45] {
+            let r45 = rot(&l[3].w, t4) * rot(&l[4].w, t5);
+            let (t6, c6) = sp1_raw(&w6, &x, &(r45.transpose() * rw * x), 1.0, free[5]);
+            emit((
+                [t123[0], t123[1], t123[2], t4, t5, t6],
+                continuum || c45 || c6,
+            ));
+        }
+    }
 }
 
-/// One-shot, space form, no limits.
+/// `theta` moved by whole turns into `[lo, hi]` when a turn does it: the admissible value
+/// nearest `near` (ties: the smaller); `theta` itself when no turn lands inside.
+fn wrap_into(theta: f64, turn: f64, lo: f64, hi: f64, near: f64) -> f64 {
+    let kmin = ((lo - theta) / turn).ceil();
+    let kmax = ((hi - theta) / turn).floor();
+    if !(kmin <= kmax) {
+        return theta;
+    }
+    let k = (near - theta) / turn;
+    let (a, b) = (k.floor().clamp(kmin, kmax), k.ceil().clamp(kmin, kmax));
+    let (va, vb) = (theta + a * turn, theta + b * turn);
+    let (da, db) = ((va - near).abs(), (vb - near).abs());
+    let v = if db < da || (db == da && vb < va) {
+        vb
+    } else {
+        va
+    };
+    // Rounding can put `theta + k·turn` a hair outside a bound it should meet.
+    if v < lo || v > hi {
+        if theta >= lo && theta <= hi {
+            theta
+        } else {
+            v.clamp(lo, hi)
+        }
+    } else {
+        v
+    }
+}
+
+/// One-shot analytic IK in the space form, no limits: every solution of `T(θ) = t` for the
+/// chain `(M, Slist)` (builds an [`AnalyticIkSolver`], so it allocates). The textbook-style
+/// name is `IKinAnalytic`.
+///
+/// Errors (function `"IKinAnalytic"`): as [`AnalyticIkSolver::new`] and
+/// [`AnalyticIkSolver::solve_into`].
+///
+/// ```
+/// use modern_robotics::{fkin_space, IKinAnalytic};
+/// use nalgebra::{DMatrix, DVector, Matrix4};
+/// let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
+/// let m = Matrix4::new(-1.0, 0.0, 0.0, l1 + l2, 0.0, 0.0, 1.0, w1 + w2,
+///                      0.0, 1.0, 0.0, h1 - h2, 0.0, 0.0, 0.0, 1.0);
+/// #[rustfmt::skip]
+/// let s = DMatrix::from_column_slice(6, 6, &[
+///     0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
+///     0.0, 1.0, 0.0, -h1, 0.0, 0.0,
+///     0.0, 1.0, 0.0, -h1, 0.0, l1,
+///     0.0, 1.0, 0.0, -h1, 0.0, l1 + l2,
+///     0.0, 0.0, -1.0, -w1, l1 + l2, 0.0,
+///     0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2,
+/// ]);
+/// let t = fkin_space(&m, &s, &DVector::from_row_slice(&[0.1, -0.7, 1.2, 0.4, -0.8, 1.5]))
+///     .unwrap();
+/// let sols = IKinAnalytic(&s, &m, &t).unwrap();
+/// for sol in &sols {
+///     let back = fkin_space(&m, &s, &DVector::from_row_slice(&sol.theta)).unwrap();
+///     assert!((back - t).amax() < 1e-9);
+/// }
+/// ```
 #[doc(alias = "IKinAnalytic")]
 pub fn ikin_analytic(
     slist: &DMatrix<f64>,
     m: &Matrix4<f64>,
     t: &Matrix4<f64>,
 ) -> Result<Vec<AnalyticIkSolution>> {
+    const F: &str = "IKinAnalytic";
+    let rename = |e: Error| match e.category() {
+        "dimension_mismatch" => Error::dimension(F, e.message()),
+        _ => Error::invalid(F, e.message()),
+    };
     let n = slist.ncols();
     let lo = vec![f64::NEG_INFINITY; n];
     let hi = vec![f64::INFINITY; n];
@@ -267,8 +1316,10 @@ pub fn ikin_analytic(
         &lo,
         &hi,
         AnalyticIkOptions::default(),
-    )?
+    )
+    .map_err(rename)?
     .solve(t, &AnalyticIkQuery::default())
+    .map_err(rename)
 }
 
 /// Textbook-style name of the analytic solver.

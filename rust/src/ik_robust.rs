@@ -204,7 +204,7 @@ pub fn ik_error_twist(target: &Matrix4<f64>, current: &Matrix4<f64>) -> [f64; 6]
     local_error(&rd, &pd, &r, &p)
 }
 
-fn local_error(
+pub(crate) fn local_error(
     rd: &Matrix3<f64>,
     pd: &Vector3<f64>,
     r: &Matrix3<f64>,
@@ -269,19 +269,107 @@ pub struct IkSolver {
     trial: Vec<f64>,
     best: Vec<f64>,
     held: Vec<bool>,
+    /// The chain's analytic solver when [`IkOptions::analytic_seeds`] is set.
+    analytic: Option<crate::analytic_ik::AnalyticIkSolver>,
+    /// Its solutions for the current target (capacity for all of them, so a solve does not
+    /// allocate).
+    seeds: Vec<crate::analytic_ik::AnalyticIkSolution>,
 }
 
 /// The pose and the space-frame error of one joint vector.
-struct Eval {
-    r: Matrix3<f64>,
-    p: Vector3<f64>,
+pub(crate) struct Eval {
+    pub(crate) r: Matrix3<f64>,
+    pub(crate) p: Vector3<f64>,
     /// `[rotvec(R_d Rᵀ); p_d − p]`, space frame.
-    e: Vector6<f64>,
+    pub(crate) e: Vector6<f64>,
     /// `½‖e‖²`.
-    cost: f64,
+    pub(crate) cost: f64,
 }
 
-fn check_finite(function: &'static str, what: &str, x: &[f64]) -> Result<()> {
+/// FK and the tip Jacobian of the chain `(axes, m)` at `theta` (into `jacobian`, 6n
+/// column-major) and the error against the target `(rd, pd)`. The chain kernel gives the
+/// pose and the space Jacobian (Eq. 5.11) in one pass; each column's linear part is then
+/// taken at the tip point (`v + ω × p`), the velocity of the point the position error is
+/// measured at.
+pub(crate) fn eval_tip(
+    axes: &[Axis],
+    m: &Rp,
+    theta: &[f64],
+    jacobian: &mut [f64],
+    rd: &Matrix3<f64>,
+    pd: &Vector3<f64>,
+) -> Eval {
+    let tip = chain::jacobian_space(axes, theta, jacobian, true).mul(m);
+    for c in jacobian.chunks_exact_mut(6) {
+        let w = Vector3::new(c[0], c[1], c[2]);
+        let v = Vector3::new(c[3], c[4], c[5]) + w.cross(&tip.p);
+        c[3..6].copy_from_slice(v.as_slice());
+    }
+    let w = log3_parts(&(rd * tip.r.transpose())).wt;
+    let dp = pd - tip.p;
+    let e = Vector6::new(w[0], w[1], w[2], dp[0], dp[1], dp[2]);
+    let cost = 0.5 * e.norm_squared();
+    Eval {
+        r: tip.r,
+        p: tip.p,
+        e,
+        cost,
+    }
+}
+
+/// `y = (J Jᵀ + λI)⁻¹ e` over the columns of `jacobian` (6n, column-major) not `held`
+/// (a fixed-size 6×6 Cholesky for any n); the step is then `Δθᵢ = Jᵢᵀ y`. `None` when the
+/// factorisation fails.
+pub(crate) fn damped_dual(
+    jacobian: &[f64],
+    held: &[bool],
+    e: &Vector6<f64>,
+    lambda: f64,
+) -> Option<Vector6<f64>> {
+    let mut a = Matrix6::identity() * lambda;
+    for (c, &h) in jacobian.chunks_exact(6).zip(held) {
+        if !h {
+            let c = Vector6::from_column_slice(c);
+            a += c * c.transpose();
+        }
+    }
+    a.cholesky().map(|ch| ch.solve(e))
+}
+
+/// The damping of a polishing Gauss–Newton step: far below the Jacobian's scale,
+/// `1e-12·(‖J‖²_F + 1)`, but large enough for the Cholesky factorisation of `J Jᵀ + λI`
+/// when J has fewer than six columns.
+pub(crate) fn polish_damping(jacobian: &[f64]) -> f64 {
+    1e-12 * (jacobian.iter().map(|x| x * x).sum::<f64>() + 1.0)
+}
+
+/// The limit rules of docs/SPEC.md §9: no NaN limit, `lower ≤ upper`, no `lower = +∞` or
+/// `upper = −∞` (joints numbered from 0 in the messages).
+pub(crate) fn check_limits(function: &'static str, lower: &[f64], upper: &[f64]) -> Result<()> {
+    for (i, (&lo, &hi)) in lower.iter().zip(upper).enumerate() {
+        if lo.is_nan() || hi.is_nan() {
+            return Err(Error::invalid(
+                function,
+                format!("joint {i}: a limit is NaN"),
+            ));
+        }
+        if lo > hi {
+            return Err(Error::invalid(
+                function,
+                format!("joint {i}: lower = {lo} > upper = {hi}"),
+            ));
+        }
+        if lo == f64::INFINITY || hi == f64::NEG_INFINITY {
+            return Err(Error::invalid(
+                function,
+                format!("joint {i}: limits [{lo}, {hi}] admit no value"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+pub(crate) fn check_finite(function: &'static str, what: &str, x: &[f64]) -> Result<()> {
     if let Some(i) = x.iter().position(|v| !v.is_finite()) {
         return Err(Error::invalid(
             function,
@@ -321,25 +409,22 @@ impl IkSolver {
         }
         check_finite(F, "M", m.as_slice())?;
         check_finite(F, list, screws.as_slice())?;
-        for i in 0..n {
-            let (lo, hi) = (lower[i], upper[i]);
-            if lo.is_nan() || hi.is_nan() {
-                return Err(Error::invalid(F, format!("joint {i}: a limit is NaN")));
-            }
-            if lo > hi {
-                return Err(Error::invalid(
-                    F,
-                    format!("joint {i}: lower = {lo} > upper = {hi}"),
-                ));
-            }
-            if lo == f64::INFINITY || hi == f64::NEG_INFINITY {
-                return Err(Error::invalid(
-                    F,
-                    format!("joint {i}: limits [{lo}, {hi}] admit no value"),
-                ));
-            }
-        }
+        check_limits(F, lower, upper)?;
         check_options(F, &options)?;
+        let analytic = if options.analytic_seeds {
+            let a = crate::analytic_ik::AnalyticIkSolver::new(
+                form,
+                m,
+                screws,
+                lower,
+                upper,
+                crate::analytic_ik::AnalyticIkOptions::default(),
+            )
+            .map_err(|e| Error::invalid(F, format!("analytic_seeds: {}", e.message())))?;
+            Some(a)
+        } else {
+            None
+        };
         let home = Rp::of(m);
         let axes: Vec<Axis> = (0..n)
             .map(|i| {
@@ -360,6 +445,8 @@ impl IkSolver {
             trial: vec![0.0; n],
             best: vec![0.0; n],
             held: vec![false; n],
+            analytic,
+            seeds: Vec::with_capacity(crate::analytic_ik::ANALYTIC_IK_MAX_SOLUTIONS),
         })
     }
 
@@ -504,22 +591,7 @@ impl IkSolver {
             Which::Theta => (&self.theta, &mut self.jac),
             Which::Trial => (&self.trial, &mut self.jac_trial),
         };
-        let tip = chain::jacobian_space(&self.axes[..], theta, jacobian, true).mul(&self.m);
-        for c in jacobian.chunks_exact_mut(6) {
-            let w = Vector3::new(c[0], c[1], c[2]);
-            let v = Vector3::new(c[3], c[4], c[5]) + w.cross(&tip.p);
-            c[3..6].copy_from_slice(v.as_slice());
-        }
-        let w = log3_parts(&(rd * tip.r.transpose())).wt;
-        let dp = pd - tip.p;
-        let e = Vector6::new(w[0], w[1], w[2], dp[0], dp[1], dp[2]);
-        let cost = 0.5 * e.norm_squared();
-        Eval {
-            r: tip.r,
-            p: tip.p,
-            e,
-            cost,
-        }
+        eval_tip(&self.axes, &self.m, theta, jacobian, rd, pd)
     }
 
     /// One damped step from `self.theta` into `self.trial` (projected into the limits). A
@@ -531,15 +603,8 @@ impl IkSolver {
         self.held.iter_mut().for_each(|h| *h = false);
         let mut y = Vector6::zeros();
         for _round in 0..3 {
-            let mut a = Matrix6::identity() * lambda;
-            for (c, &h) in self.jac.chunks_exact(6).zip(&self.held) {
-                if !h {
-                    let c = Vector6::from_column_slice(c);
-                    a += c * c.transpose();
-                }
-            }
-            y = match a.cholesky() {
-                Some(ch) => ch.solve(e),
+            y = match damped_dual(&self.jac, &self.held, e, lambda) {
+                Some(y) => y,
                 None => return false,
             };
             let mut changed = false;
@@ -646,6 +711,19 @@ impl IkSolver {
         let mut best_err = [f64::NAN; 6];
         let mut iterations = 0usize;
         let mut restarts = 0usize;
+        // The analytic solutions within the limits, nearest the guess first: one attempt
+        // from each after the guess's and before any random restart.
+        self.seeds.clear();
+        if let Some(a) = &self.analytic {
+            let query = crate::analytic_ik::AnalyticIkQuery {
+                reference: Some(guess),
+                within_limits_only: true,
+            };
+            if a.solve_into(target, &query, &mut self.seeds).is_err() {
+                self.seeds.clear();
+            }
+        }
+        let mut next_seed = 0usize;
 
         'attempts: loop {
             let mut cur = self.eval(Which::Theta, &rd, &pd);
@@ -711,10 +789,15 @@ impl IkSolver {
                     mu *= 10.0;
                 }
             }
-            restarts += 1;
             if stop() {
                 return None;
             }
+            if next_seed < self.seeds.len() {
+                self.theta.copy_from_slice(&self.seeds[next_seed].theta);
+                next_seed += 1;
+                continue;
+            }
+            restarts += 1;
             self.random_start(&mut rng);
         }
         Some(IkReport {
@@ -739,10 +822,7 @@ impl IkSolver {
                 return;
             }
             *iterations += 1;
-            // A damping far below the Jacobian's scale but large enough for the Cholesky
-            // factorisation of J Jᵀ + λI when J has fewer than six columns.
-            let scale = self.jac.iter().map(|x| x * x).sum::<f64>();
-            if !self.step(&cur.e, 1e-12 * (scale + 1.0)) {
+            if !self.step(&cur.e, polish_damping(&self.jac)) {
                 return;
             }
             let next = self.eval(Which::Trial, rd, pd);
@@ -810,7 +890,7 @@ fn fmt_secs(d: Duration) -> String {
     crate::checks::fmt_g(d.as_secs_f64())
 }
 
-fn check_rigid(function: &'static str, t: &Matrix4<f64>) -> Result<()> {
+pub(crate) fn check_rigid(function: &'static str, t: &Matrix4<f64>) -> Result<()> {
     let r = t.fixed_view::<3, 3>(0, 0).into_owned();
     let off = (r.transpose() * r - Matrix3::identity()).norm();
     let bottom =

@@ -188,7 +188,7 @@ pub use analytic_ik::textbook::*;
 pub use analytic_ik::{
     ikin_analytic, subproblem1, subproblem2, subproblem3, subproblem4, AnalyticIkOptions,
     AnalyticIkQuery, AnalyticIkSolution, AnalyticIkSolver, IkFamily, Subproblem2Solutions,
-    SubproblemSolutions,
+    SubproblemSolutions, ANALYTIC_IK_MAX_SOLUTIONS,
 };
 pub use forward_kinematics::textbook::*;
 pub use forward_kinematics::{fkin_body, fkin_space};
