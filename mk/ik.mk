@@ -46,8 +46,10 @@ IK_DRIVER     := $(PYTHON) bench/ik/driver.py --targets-dir $(IK_BENCH_DIR) --cp
 TEST_TARGETS += test-ik
 
 test-ik: deps-rust
-	cargo test -j $(JOBS) --release --locked -p modern_robotics --test ik_robust --test ik_robust_alloc
+	cargo test -j $(JOBS) --release --locked -p modern_robotics --test ik_robust --test ik_robust_alloc \
+	  --test analytic_ik --test analytic_ik_alloc
 	cargo test -j $(JOBS) --release --locked -p modern_robotics --lib ik_robust
+	cargo test -j $(JOBS) --release --locked -p modern_robotics --lib analytic_ik
 	cargo build -j $(JOBS) --release --locked -p mr_conformance
 	$(ROOT)/target/release/mr_conformance fixtures/ik/IKSolver.json
 

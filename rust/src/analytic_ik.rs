@@ -731,7 +731,7 @@ impl AnalyticIkSolver {
             axes.push(Axis::of(s));
             let (w, v) = (top(&s), bot(&s));
             let wn = norm(w.as_slice());
-            if !(wn > 0.0) || !wn.is_finite() {
+            if !wn.is_finite() || wn <= 0.0 {
                 return Err(Error::invalid(
                     F,
                     format!(
@@ -754,7 +754,7 @@ impl AnalyticIkSolver {
             .iter()
             .fold(1f64.max(home.p.norm()), |a, l| a.max(l.q.norm()));
         for (i, &h) in pitch.iter().enumerate() {
-            if !(h.abs() <= tau * scale) {
+            if h.is_nan() || h.abs() > tau * scale {
                 return Err(Error::invalid(
                     F,
                     format!(
@@ -1103,7 +1103,7 @@ impl AnalyticIkSolver {
                 *t += Vector6::from_column_slice(&jac[6 * i..6 * i + 6]).dot(&y);
             }
             let next = eval_tip(&self.axes, &self.m, &trial, &mut jac_trial, &rd, &pd);
-            if !(next.cost < cur.cost) {
+            if next.cost >= cur.cost || next.cost.is_nan() {
                 break;
             }
             *theta = trial;
@@ -1241,7 +1241,7 @@ impl AnalyticIkSolver {
 fn wrap_into(theta: f64, turn: f64, lo: f64, hi: f64, near: f64) -> f64 {
     let kmin = ((lo - theta) / turn).ceil();
     let kmax = ((hi - theta) / turn).floor();
-    if !(kmin <= kmax) {
+    if kmin.is_nan() || kmax.is_nan() || kmin > kmax {
         return theta;
     }
     let k = (near - theta) / turn;
@@ -1325,4 +1325,115 @@ pub fn ikin_analytic(
 /// Textbook-style name of the analytic solver.
 pub mod textbook {
     pub use super::ikin_analytic as IKinAnalytic;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_pi_is_half_open() {
+        assert_eq!(wrap_pi(PI), PI);
+        assert_eq!(wrap_pi(-PI), PI);
+        assert!((wrap_pi(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((wrap_pi(-3.5 * PI) - 0.5 * PI).abs() < 1e-12);
+        assert_eq!(wrap_pi(0.25), 0.25);
+        for k in -50..50 {
+            let x = k as f64 * 0.37;
+            let w = wrap_pi(x);
+            assert!(w > -PI && w <= PI);
+            assert!(((x - w) / TWO_PI - ((x - w) / TWO_PI).round()).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn wrap_into_picks_the_nearest_admissible_turn() {
+        let t = TWO_PI;
+        // Inside already, no reference: unchanged.
+        assert_eq!(wrap_into(0.5, t, -10.0, 10.0, 0.5), 0.5);
+        // Towards a reference two turns up.
+        assert!((wrap_into(0.5, t, -20.0, 20.0, 0.5 + 2.0 * t) - (0.5 + 2.0 * t)).abs() < 1e-12);
+        // Outside: moved in.
+        assert!((wrap_into(-1.0, t, 0.0, t, -1.0) - (t - 1.0)).abs() < 1e-12);
+        // No turn lands inside: unchanged.
+        assert_eq!(wrap_into(1.0, t, 2.0, 2.5, 1.0), 1.0);
+        // Unbounded.
+        assert_eq!(
+            wrap_into(1.0, t, f64::NEG_INFINITY, f64::INFINITY, 1.0),
+            1.0
+        );
+        // A tie: the smaller.
+        assert!((wrap_into(0.0, t, -10.0, 10.0, PI) - 0.0).abs() < 1e-12);
+        // A non-unit screw: a turn of π.
+        assert_eq!(wrap_into(1.0, PI, -0.5, 2.0, 1.0), 1.0);
+        assert!((wrap_into(-2.0, PI, -0.5, 2.0, -2.0) - (PI - 2.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn relations_of_axes() {
+        let line = |w: Vector3<f64>, q: Vector3<f64>| Line {
+            w,
+            q,
+            v: -w.cross(&q),
+            wn: 1.0,
+        };
+        let a = line(Vector3::z(), Vector3::zeros());
+        assert!(matches!(
+            relation(&a, &line(Vector3::z(), Vector3::x()), 1e-6, 1.0),
+            Rel::Parallel
+        ));
+        match relation(
+            &a,
+            &line(Vector3::x(), Vector3::new(0.0, 0.0, 2.0)),
+            1e-6,
+            1.0,
+        ) {
+            Rel::Meet(p) => assert!((p - Vector3::new(0.0, 0.0, 2.0)).norm() < 1e-12),
+            r => panic!("{r:?}"),
+        }
+        match relation(
+            &a,
+            &line(Vector3::x(), Vector3::new(0.0, 0.3, 2.0)),
+            1e-6,
+            1.0,
+        ) {
+            Rel::Apart(d) => assert!((d - 0.3).abs() < 1e-12),
+            r => panic!("{r:?}"),
+        }
+    }
+
+    #[test]
+    fn continua_take_the_free_angle() {
+        let z = Vector3::z();
+        let (t, c) = sp1_raw(&z, &z, &z, 1.0, 0.7);
+        assert!(c && t == 0.7);
+        let (t, n, c) = sp4_raw(&z, &Vector3::zeros(), &z, &Vector3::x(), 0.0, 1.0, -0.4);
+        assert!(c && n == 1 && t[0] == -0.4);
+        let (t, n, c) = sp3_raw(
+            &z,
+            &Vector3::zeros(),
+            &Vector3::x(),
+            &Vector3::zeros(),
+            1.0,
+            1.0,
+            4.0,
+        );
+        assert!(c && n == 1 && (t[0] - wrap_pi(4.0)).abs() < 1e-15);
+        let (p, n, c) = sp2_raw(&z, &Vector3::y(), &Vector3::x(), &z, 1.0, 0.3, 0.0);
+        assert!(c && n == 1 && p[0][0] == 0.3);
+    }
+
+    #[test]
+    fn normals_are_unit_and_normal() {
+        for w in [
+            Vector3::x(),
+            Vector3::y(),
+            Vector3::z(),
+            Vector3::new(0.3, -0.5, 0.8),
+        ] {
+            let w = w.normalize();
+            let n = normal_to(&w);
+            assert!((n.norm() - 1.0).abs() < 1e-15 && n.dot(&w).abs() < 1e-15);
+        }
+    }
 }

@@ -391,7 +391,7 @@ fn subproblem2_cases() {
         let target = rot_about(&w1, &q, t1, &rot_about(&w2, &q, t2, &p));
         let sol = subproblem2(&w1, &w2, &q, &p, &target).unwrap();
         assert!(sol.is_exact() && !sol.is_continuum());
-        assert!(sol.len() >= 1 && sol.len() <= 2);
+        assert!(!sol.is_empty() && sol.len() <= 2);
         let mut found = false;
         for &[a, b] in sol.pairs() {
             let got = rot_about(&w1, &q, a, &rot_about(&w2, &q, b, &p));
