@@ -29,6 +29,11 @@
 //!   generator seeded with [`IkOptions::seed`] at the start of every call: the same
 //!   inputs, options and seed give the same answer in the same build whenever the iteration
 //!   cap, not the clock, ends the search.
+//! * **Analytic seeds** ([`IkOptions::analytic_seeds`], off by default). For a 6R arm of a
+//!   family [`AnalyticIkSolver`](crate::AnalyticIkSolver) covers, every call starts one
+//!   attempt from each analytic solution within the limits (nearest the guess first) after
+//!   the attempt from the guess and before any random restart; these attempts are not
+//!   counted in [`IkReport::restarts`]. A reachable target then needs no random restart.
 //! * **Polish.** Once the tolerance is met, up to three more Gauss–Newton steps (with a
 //!   vanishing damping) are taken while they reduce the error, so a converged answer is the
 //!   nearby exact solution to far below the tolerance, not merely within it.
@@ -156,7 +161,8 @@ pub struct IkReport {
     pub success: bool,
     /// Steps taken over all attempts (including rejected and polishing steps).
     pub iterations: usize,
-    /// Random restarts taken (0: the answer comes from the caller's guess).
+    /// Random restarts taken (0: the answer comes from the caller's guess or, with
+    /// [`IkOptions::analytic_seeds`], from an analytic seed).
     pub restarts: usize,
     /// The error of the returned θ in the target frame, `[ω; v]` as KDL's `diffRelative`
     /// (rotation vector of `R_dᵀ R`, then `R_dᵀ (p − p_d)`).

@@ -56,6 +56,7 @@
 //! | 4 forward kinematics | [`forward_kinematics`] | `FKinBody`, `FKinSpace` |
 //! | 5 velocity kinematics | [`velocity_kinematics`] | `JacobianBody`, `JacobianSpace` |
 //! | 6 inverse kinematics | [`inverse_kinematics`] | `IKinBody`, `IKinSpace` |
+//! | 6.1 analytic IK (beyond the reference) | [`analytic_ik`] | `IKinAnalytic`, `Subproblem1` … `Subproblem4`, [`AnalyticIkSolver`] |
 //! | 8 dynamics | [`dynamics`] | `InverseDynamics` … `ForwardDynamicsTrajectory` |
 //! | 9 trajectory generation | [`trajectory`] | `CubicTimeScaling` … `CartesianTrajectory` |
 //! | 11 control | [`control`] | `ComputedTorque`, `SimulateControl` |
