@@ -394,7 +394,8 @@ impl IkSolver {
     /// a non-finite entry in `M` or the screws, a NaN limit, `lower > upper`, a lower
     /// bound of `+∞` or upper of `-∞`, or bad options (a tolerance that is not a positive
     /// finite number, a time budget of zero or of more than a day, an iteration cap of 0,
-    /// neither a time budget nor an iteration cap) → invalid_argument.
+    /// neither a time budget nor an iteration cap; with [`IkOptions::analytic_seeds`], a
+    /// chain no analytic family covers) → invalid_argument.
     pub fn new(
         form: IkForm,
         m: &Matrix4<f64>,
@@ -418,16 +419,7 @@ impl IkSolver {
         check_limits(F, lower, upper)?;
         check_options(F, &options)?;
         let analytic = if options.analytic_seeds {
-            let a = crate::analytic_ik::AnalyticIkSolver::new(
-                form,
-                m,
-                screws,
-                lower,
-                upper,
-                crate::analytic_ik::AnalyticIkOptions::default(),
-            )
-            .map_err(|e| Error::invalid(F, format!("analytic_seeds: {}", e.message())))?;
-            Some(a)
+            Some(analytic_for(F, form, m, screws, lower, upper)?)
         } else {
             None
         };
@@ -466,9 +458,29 @@ impl IkSolver {
         &self.options
     }
 
-    /// Replaces the options (same checks as [`IkSolver::new`]).
+    /// Replaces the options (same checks as [`IkSolver::new`]; turning
+    /// [`IkOptions::analytic_seeds`] on builds the chain's analytic solver, so an uncovered
+    /// chain is then invalid_argument and the solver is left unchanged).
     pub fn set_options(&mut self, options: IkOptions) -> Result<()> {
-        check_options("IkSolver::set_options", &options)?;
+        const F: &str = "IkSolver::set_options";
+        check_options(F, &options)?;
+        if options.analytic_seeds && self.analytic.is_none() {
+            let n = self.axes.len();
+            let mut slist = DMatrix::zeros(6, n);
+            for (i, a) in self.axes.iter().enumerate() {
+                slist.fixed_view_mut::<6, 1>(0, i).copy_from(&a.s);
+            }
+            self.analytic = Some(analytic_for(
+                F,
+                IkForm::Space,
+                &self.m.matrix(),
+                &slist,
+                &self.lower,
+                &self.upper,
+            )?);
+        } else if !options.analytic_seeds {
+            self.analytic = None;
+        }
         self.options = options;
         Ok(())
     }
@@ -840,6 +852,27 @@ impl IkSolver {
             *cur = next;
         }
     }
+}
+
+/// The analytic solver of an [`IkSolver`]'s chain, for [`IkOptions::analytic_seeds`]; its
+/// errors (an uncovered chain) as invalid_argument of `function`.
+fn analytic_for(
+    function: &'static str,
+    form: IkForm,
+    m: &Matrix4<f64>,
+    screws: &DMatrix<f64>,
+    lower: &[f64],
+    upper: &[f64],
+) -> Result<crate::analytic_ik::AnalyticIkSolver> {
+    crate::analytic_ik::AnalyticIkSolver::new(
+        form,
+        m,
+        screws,
+        lower,
+        upper,
+        crate::analytic_ik::AnalyticIkOptions::default(),
+    )
+    .map_err(|e| Error::invalid(function, format!("analytic_seeds: {}", e.message())))
 }
 
 #[derive(Clone, Copy)]

@@ -1110,6 +1110,20 @@ fn analytic_seeds_need_no_restart() {
     assert_eq!(e.category(), "invalid_argument");
     assert_eq!(e.function(), "IkSolver::new");
     assert!(e.message().contains("no analytic family"), "{e}");
+    // Turned on later, by set_options: the same seeds; an uncovered chain is rejected and
+    // keeps its options.
+    let mut later = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, capped).unwrap();
+    later.set_options(seeded).unwrap();
+    let t = fk(IkForm::Space, &m, &s, &[2.5, -2.0, 2.2, 1.0, -2.4, 3.0]);
+    let r = later.solve(&t, &guess, &mut out).unwrap();
+    assert!(r.success && r.restarts == 0, "{r:?}");
+    let mut other = IkSolver::new(IkForm::Space, &m, &slist(&axes), &lo, &hi, capped).unwrap();
+    let e = other.set_options(seeded).unwrap_err();
+    assert_eq!(
+        (e.function(), e.category()),
+        ("IkSolver::set_options", "invalid_argument")
+    );
+    assert!(!other.options().analytic_seeds);
 }
 
 // ---------------------------------------------------------------------------------------
