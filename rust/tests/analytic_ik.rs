@@ -719,6 +719,36 @@ fn singular_poses_are_continua() {
     assert!(d < 1e-6, "{:?}", sols[0].theta);
 }
 
+#[test]
+fn near_singular_poses() {
+    // θ₅ within 1.4e-6 of 0 or π is where subproblem 4's double-root rule (|c| ≥ 1 − 1e-12)
+    // returns the singular angle itself; the refinement then recovers the pose. The exact
+    // flag is the KDL criterion (every component within 1e-9·s); the joint values of an
+    // ill-conditioned pose may be off the original by far more (here up to ~1e-5).
+    let mut rng = Rng(60);
+    for (m, s) in [ur5(), kuka()] {
+        let ik = solver(IkForm::Space, &m, &s);
+        let turn = turns(IkForm::Space, &m, &s);
+        for k in 0..120 {
+            let mut theta = rng.theta();
+            let tiny = [0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4][k % 6];
+            theta[4] = if k % 2 == 0 { tiny } else { PI - tiny };
+            let t = fk(IkForm::Space, &m, &s, &theta);
+            let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
+            for sol in sols.iter().filter(|s| s.exact) {
+                let e = modern_robotics::ik_error_twist(&t, &fk(IkForm::Space, &m, &s, &sol.theta));
+                assert!(e.iter().all(|x| x.abs() <= 1e-9), "{e:?}");
+            }
+            assert!(sols[0].exact, "{theta:?}: {sols:?}");
+            assert!(
+                same_mod(&sols[0].theta, &theta, &turn, 1e-4),
+                "{theta:?}: {:?}",
+                sols[0]
+            );
+        }
+    }
+}
+
 fn q_ref(theta: &[f64]) -> AnalyticIkQuery<'_> {
     AnalyticIkQuery {
         reference: Some(theta),
