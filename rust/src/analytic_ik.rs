@@ -1,8 +1,32 @@
 //! Every inverse-kinematics solution of a 6R arm, analytically (docs/SPEC.md §11).
 //!
-//! The Paden–Kahan subproblems ([`subproblem1`] … [`subproblem4`], *Modern Robotics* §6.1)
-//! and [`AnalyticIkSolver`], which detects the kinematic family of a chain once and then
-//! returns every solution of `T(θ) = T_d` (at most 8) by chaining subproblems.
+//! The textbook solves the PUMA and the Stanford arm in closed form (*Modern Robotics*
+//! §6.1) by reducing `T(θ) = e^{[S₁]θ₁} ⋯ e^{[S₆]θ₆} M = T_d` (Eq. 4.14) to geometric
+//! one-angle problems. This module has those building blocks and a solver built on them:
+//!
+//! * The Paden–Kahan subproblems, on a revolute axis `(ω, q)` whose motion is
+//!   `Rot(ω,q,θ)p = q + e^{[ω̂]θ}(p − q)` (Eq. 3.51; the screw `(ω̂, −ω̂ × q)` of Eq. 3.71):
+//!   [`subproblem1`] (rotate a point onto a point), [`subproblem2`] (two intersecting
+//!   axes), [`subproblem3`] (rotate a point to a distance from a point) and [`subproblem4`]
+//!   (rotate a point onto a plane). Each returns its 0–2 solutions with two flags: exact
+//!   (else least squares) and continuum (every angle solves it).
+//! * [`AnalyticIkSolver`]: detects the chain's [`IkFamily`] once (a spherical wrist with
+//!   2 ∥ 3 or with 1–2 intersecting; or 2 ∥ 3 ∥ 4 with 5–6 intersecting, the UR family),
+//!   then returns every solution (at most 8) of a target, each refined on the actual chain,
+//!   flagged, wrapped into the joint limits and deduplicated; [`ikin_analytic`]
+//!   (`IKinAnalytic`) is the one-shot form.
+//!
+//! [`IkSolver`](crate::IkSolver) can start from these solutions
+//! ([`IkOptions::analytic_seeds`](crate::IkOptions::analytic_seeds)).
+//!
+//! ```
+//! use modern_robotics::subproblem3;
+//! use nalgebra::Vector3;
+//! // Where does x, rotated about z, come within 1 of (1, 0, 0)? At ±π/3.
+//! let sol = subproblem3(&Vector3::z(), &Vector3::zeros(), &Vector3::x(), &Vector3::x(), 1.0)?;
+//! assert_eq!(sol.len(), 2);
+//! # Ok::<(), modern_robotics::Error>(())
+//! ```
 
 use crate::chain::Axis;
 use crate::error::{Error, Result};
