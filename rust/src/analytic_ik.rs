@@ -1447,6 +1447,108 @@ mod tests {
         assert!(c && n == 1 && p[0][0] == 0.3);
     }
 
+    /// The UR5 (Modern Robotics Example 4.5) with joint 2's screw scaled by 2 (a turn of π).
+    fn ur5_scaled() -> AnalyticIkSolver {
+        let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
+        let m = Matrix4::new(
+            -1.0,
+            0.0,
+            0.0,
+            l1 + l2,
+            0.0,
+            0.0,
+            1.0,
+            w1 + w2,
+            0.0,
+            1.0,
+            0.0,
+            h1 - h2,
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        );
+        let mut s = DMatrix::from_column_slice(
+            6,
+            6,
+            &[
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                -h1,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                -h1,
+                0.0,
+                l1,
+                0.0,
+                1.0,
+                0.0,
+                -h1,
+                0.0,
+                l1 + l2,
+                0.0,
+                0.0,
+                -1.0,
+                -w1,
+                l1 + l2,
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                h2 - h1,
+                0.0,
+                l1 + l2,
+            ],
+        );
+        for r in 0..6 {
+            s[(r, 1)] *= 2.0;
+        }
+        let (lo, hi) = ([f64::NEG_INFINITY; 6], [f64::INFINITY; 6]);
+        AnalyticIkSolver::new(
+            IkForm::Space,
+            &m,
+            &s,
+            &lo,
+            &hi,
+            AnalyticIkOptions::default(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn duplicates_agree_modulo_each_joints_turn() {
+        let ik = ur5_scaled();
+        let a = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+        let mut b = a;
+        b[0] += TWO_PI;
+        b[1] += PI; // joint 2's turn is π
+        b[5] -= 2.0 * TWO_PI;
+        b[3] += 5e-10;
+        assert!(ik.same(&a, &b));
+        b[3] += 2e-9;
+        assert!(!ik.same(&a, &b));
+        let mut c = a;
+        c[2] += PI; // a half turn of a unit joint is another solution
+        assert!(!ik.same(&a, &c));
+        assert_eq!(ik.lines[1].wn, 2.0);
+    }
+
+    #[test]
+    fn solver_is_send_and_sync() {
+        fn check<T: Send + Sync + Clone>() {}
+        check::<AnalyticIkSolver>();
+    }
+
     #[test]
     fn normals_are_unit_and_normal() {
         for w in [
