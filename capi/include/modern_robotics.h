@@ -34,6 +34,49 @@
 #include <stddef.h>
 
 /**
+ * The most solutions one solve returns (docs/SPEC.md §11.3: 2 × 2 × 2 branches): a
+ * capacity of this many always suffices.
+ */
+#define MR_AIK_MAX_SOLUTIONS 8
+
+/**
+ * Family of [`mr_analytic_ik_solver_family`]: a spherical wrist (joints 4–6 meet in a
+ * point) and joints 2 ∥ 3 (KUKA, ABB, Fanuc); Rust `IkFamily::SphericalWristTwoParallel`,
+ * name `"spherical_wrist_two_parallel"`.
+ */
+#define MR_IK_FAMILY_SPHERICAL_WRIST_TWO_PARALLEL 0
+
+/**
+ * Family: a spherical wrist and joints 1–2 intersecting (PUMA type); name
+ * `"spherical_wrist_two_intersecting"`.
+ */
+#define MR_IK_FAMILY_SPHERICAL_WRIST_TWO_INTERSECTING 1
+
+/**
+ * Family: joints 2 ∥ 3 ∥ 4 and 5–6 intersecting (the UR family); name
+ * `"three_parallel_two_intersecting"`.
+ */
+#define MR_IK_FAMILY_THREE_PARALLEL_TWO_INTERSECTING 2
+
+/**
+ * Flag of a solution (`flags_out` of [`mr_analytic_ik_solve`]): FK(θ) meets the target
+ * within `1e-9·s` (every component of the error twist, docs/SPEC.md §11.3 step 2); without
+ * it the solution is a least-squares answer (an unreachable target).
+ */
+#define MR_AIK_EXACT 1
+
+/**
+ * Flag: a free angle (a wrist singularity): a continuum of solutions, this one its
+ * representative (the reference's value of the free joint, else 0).
+ */
+#define MR_AIK_CONTINUUM 2
+
+/**
+ * Flag: every joint lies within its limits (after wrapping by whole turns).
+ */
+#define MR_AIK_WITHIN_LIMITS 4
+
+/**
  * `form` of [`mr_ik_solver_new`]: the screw axes are Slist (space frame, Eq. 4.14).
  */
 #define MR_IK_FORM_SPACE 0
@@ -129,6 +172,14 @@ typedef enum mr_joint_type {
 } mr_joint_type;
 
 /**
+ * An opaque analytic IK solver: a 6R chain of a covered family with its joint limits.
+ * Created by [`mr_analytic_ik_solver_new`] or [`mr_robot_analytic_ik_solver`] (or copied
+ * by [`mr_analytic_ik_solver_clone`]), released by [`mr_analytic_ik_solver_free`].
+ * Immutable: it may be used by many threads at once.
+ */
+typedef struct mr_analytic_ik_solver mr_analytic_ik_solver;
+
+/**
  * An opaque prepared chain with its limits and workspace. Created by
  * [`mr_ik_solver_new`] (or copied by [`mr_ik_solver_clone`]), released by
  * [`mr_ik_solver_free`].
@@ -148,8 +199,61 @@ typedef struct mr_model mr_model;
 typedef struct mr_robot mr_robot;
 
 /**
+ * The solutions of a one-angle subproblem (1, 3 or 4): `count` (0, 1 or 2) angles in
+ * `theta[0..count]`, each in (−π, π] (the unused entries are 0).
+ */
+typedef struct mr_subproblem_solutions {
+    /**
+     * The angles, `theta[0..count]`.
+     */
+    double theta[2];
+    /**
+     * How many angles (0, 1 or 2).
+     */
+    size_t count;
+    /**
+     * Every returned angle satisfies the equation within `1e-9·s` (else the one angle is
+     * the least-squares answer).
+     */
+    bool exact;
+    /**
+     * Every θ solves the equation (p or the target on the axis, …); `theta[0]` = 0 stands
+     * for them.
+     */
+    bool continuum;
+} mr_subproblem_solutions;
+
+/**
+ * The solutions of subproblem 2: `count` (0, 1 or 2) pairs `(theta1[k], theta2[k])`, each
+ * angle in (−π, π] (the unused entries are 0).
+ */
+typedef struct mr_subproblem2_solutions {
+    /**
+     * θ₁ of each pair (the rotation about `omega1`, applied second).
+     */
+    double theta1[2];
+    /**
+     * θ₂ of each pair (the rotation about `omega2`, applied first).
+     */
+    double theta2[2];
+    /**
+     * How many pairs (0, 1 or 2).
+     */
+    size_t count;
+    /**
+     * Every returned pair satisfies the equation within `1e-9·s`.
+     */
+    bool exact;
+    /**
+     * One of the two angles is free (a continuum of solutions); 0 stands for it.
+     */
+    bool continuum;
+} mr_subproblem2_solutions;
+
+/**
  * Options of the solver. Fill with [`mr_ik_options_default`], then change fields;
- * `struct_size` must stay `sizeof(mr_ik_options)` (it lets later versions add fields).
+ * `struct_size` must stay `sizeof(mr_ik_options)` (it lets later versions add fields: the
+ * size of an older version is accepted too, its missing fields taking their defaults).
  */
 typedef struct mr_ik_options {
     /**
@@ -189,6 +293,16 @@ typedef struct mr_ik_options {
      * Seed of the restart generator (SplitMix64, re-seeded at every solve; default 0x5EED).
      */
     unsigned long long seed;
+    /**
+     * Seed attempts from every analytic solution (docs/SPEC.md §11, "With the numerical
+     * solver"; default false): `mr_ik_solver_new` builds the chain's analytic solver (a
+     * chain no analytic family covers is then `MR_STATUS_INVALID_ARGUMENT`) and every
+     * solve, after the attempt from the guess and before any random restart, starts an
+     * attempt from each analytic solution within the limits, nearest the guess first.
+     * Added after the first release: a caller built against the header without it (its
+     * `struct_size`) is still accepted, with `analytic_seeds` false.
+     */
+    bool analytic_seeds;
 } mr_ik_options;
 
 /**
@@ -294,6 +408,223 @@ const char *mr_last_error(void);
  * `buf` must be `NULL` with `cap == 0`, or point to at least `cap` writable bytes.
  */
 size_t mr_last_error_message(char *buf, size_t cap);
+
+/**
+ * Subproblem 1 (docs/SPEC.md §11.2; *Modern Robotics* §6.1): θ with
+ * `Rot(ω,q,θ)p = target`, the rotation of `p` by θ about the axis through `q` along
+ * `omega` (normalised; need not be unit). One angle: the exact one when it exists, else
+ * the least-squares one (`exact` false); `continuum` when `p` or `target` lies on the axis
+ * (θ = 0 returned).
+ *
+ * - `omega`, `q`, `p`, `target`: 3 doubles each; `out`: the solutions.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` (a
+ * non-finite input, a zero `omega`). `*out` is written only on success.
+ *
+ * # Safety
+ *
+ * `omega`, `q`, `p`, `target` must each be NULL or point to 3 readable doubles; `out`
+ * must be NULL or writable.
+ */
+enum mr_status mr_subproblem1(const double *omega,
+                              const double *q,
+                              const double *p,
+                              const double *target,
+                              struct mr_subproblem_solutions *out);
+
+/**
+ * Subproblem 2 (docs/SPEC.md §11.2): `(θ₁, θ₂)` with
+ * `Rot(ω₁,q,θ₁)Rot(ω₂,q,θ₂)p = target`, both axes through `q` (not parallel): 0 (the
+ * least-squares pair is then returned as one pair, `exact` false), 1 or 2 pairs.
+ *
+ * - `omega1`, `omega2`, `q`, `p`, `target`: 3 doubles each; `out`: the pairs.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` (a
+ * non-finite input, a zero axis, parallel axes). `*out` is written only on success.
+ *
+ * # Safety
+ *
+ * Each input must be NULL or point to 3 readable doubles; `out` NULL or writable.
+ */
+enum mr_status mr_subproblem2(const double *omega1,
+                              const double *omega2,
+                              const double *q,
+                              const double *p,
+                              const double *target,
+                              struct mr_subproblem2_solutions *out);
+
+/**
+ * Subproblem 3 (docs/SPEC.md §11.2): θ with `‖Rot(ω,q,θ)p − target‖ = δ`: 0–2 angles (the
+ * least-squares one, minimising `|‖Rot p − target‖ − δ|`, when none is exact).
+ *
+ * - `omega`, `q`, `p`, `target`: 3 doubles each; `delta` ≥ 0; `out`: the solutions.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` (a
+ * non-finite input, a zero `omega`, `delta` < 0). `*out` is written only on success.
+ *
+ * # Safety
+ *
+ * Each vector must be NULL or point to 3 readable doubles; `out` NULL or writable.
+ */
+enum mr_status mr_subproblem3(const double *omega,
+                              const double *q,
+                              const double *p,
+                              const double *target,
+                              double delta,
+                              struct mr_subproblem_solutions *out);
+
+/**
+ * Subproblem 4 (docs/SPEC.md §11.2): θ with `hᵀ Rot(ω,q,θ)p = d` (`h` normalised): 0–2
+ * angles (the least-squares one when none is exact); `continuum` when the left side does
+ * not depend on θ.
+ *
+ * - `omega`, `q`, `h`, `p`: 3 doubles each; `d`: the target value; `out`: the solutions.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` (a
+ * non-finite input, a zero `omega` or `h`). `*out` is written only on success.
+ *
+ * # Safety
+ *
+ * Each vector must be NULL or point to 3 readable doubles; `out` NULL or writable.
+ */
+enum mr_status mr_subproblem4(const double *omega,
+                              const double *q,
+                              const double *h,
+                              const double *p,
+                              double d,
+                              struct mr_subproblem_solutions *out);
+
+/**
+ * Detects the family of the 6R chain `(M, screws)` (docs/SPEC.md §11.3) and prepares it,
+ * with joint limits `lower ≤ θ ≤ upper` (±INFINITY for an unbounded side), for many solves.
+ *
+ * - `form`: `MR_IK_FORM_SPACE` (screws = Slist) or `MR_IK_FORM_BODY` (screws = Blist,
+ *   solved as the space chain `[Ad_M]Bᵢ`); `m`: M, 16 doubles (column-major);
+ *   `screws`, `screws_rows`, `screws_cols`: 6×6, column-major; `lower`/`lower_len`,
+ *   `upper`/`upper_len`: 6 limits each (as `mr_ik_solver_new`: a pointer may be NULL only
+ *   with a length of 0, which is then a dimension mismatch for a 6-joint chain);
+ *   `detection_tolerance`: τ of the family tests, in (0, 1e-2], or 0 for the default 1e-6.
+ * - `solver_out`: receives the new handle (release it with `mr_analytic_ik_solver_free`).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`
+ * (screws not 6 rows, limits not n entries); `MR_STATUS_INVALID_ARGUMENT` (form not 0/1,
+ * a non-finite M or screw, the limit rules of `mr_ik_solver_new`, a tolerance outside
+ * (0, 1e-2], a joint that is not revolute of zero pitch, n ≠ 6 or a chain of no covered
+ * family — the message names the tests that failed). `*solver_out` is written only on
+ * success.
+ *
+ * # Safety
+ *
+ * Every pointer must point to the number of doubles its sizes give (NULL allowed only for
+ * a count of 0); `solver_out` must be NULL or writable.
+ */
+enum mr_status mr_analytic_ik_solver_new(unsigned int form,
+                                         const double *m,
+                                         const double *screws,
+                                         size_t screws_rows,
+                                         size_t screws_cols,
+                                         const double *lower,
+                                         size_t lower_len,
+                                         const double *upper,
+                                         size_t upper_len,
+                                         double detection_tolerance,
+                                         struct mr_analytic_ik_solver **solver_out);
+
+/**
+ * The analytic solver of `robot`'s chain (`AnalyticIkSolver::from_robot`: its M, Slist
+ * and URDF position limits, continuous joints unbounded), into `solver_out`.
+ *
+ * - `detection_tolerance`: as for `mr_analytic_ik_solver_new` (0: the default 1e-6).
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_INVALID_ARGUMENT` (a bad
+ * tolerance, a prismatic joint, a robot that is not a 6R chain of a covered family).
+ * `*solver_out` is written only on success.
+ *
+ * # Safety
+ *
+ * `robot` must be NULL or a live `mr_robot`; `solver_out` NULL or writable.
+ */
+enum mr_status mr_robot_analytic_ik_solver(const struct mr_robot *robot,
+                                           double detection_tolerance,
+                                           struct mr_analytic_ik_solver **solver_out);
+
+/**
+ * A new handle for the same chain, family, limits and options as `solver`, into
+ * `clone_out` (release it with `mr_analytic_ik_solver_free`).
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`; `*clone_out` is written only on
+ * success.
+ *
+ * # Safety
+ *
+ * `solver` must be NULL or a live handle; `clone_out` NULL or writable.
+ */
+enum mr_status mr_analytic_ik_solver_clone(const struct mr_analytic_ik_solver *solver,
+                                           struct mr_analytic_ik_solver **clone_out);
+
+/**
+ * Releases a handle from `mr_analytic_ik_solver_new`, `mr_robot_analytic_ik_solver` or
+ * `mr_analytic_ik_solver_clone` (NULL is accepted and ignored).
+ *
+ * # Safety
+ *
+ * `solver` must be NULL or a live handle, not used afterwards (nor concurrently).
+ */
+void mr_analytic_ik_solver_free(struct mr_analytic_ik_solver *solver);
+
+/**
+ * The family `solver` detected, into `family_out`: `MR_IK_FAMILY_SPHERICAL_WRIST_TWO_PARALLEL`,
+ * `MR_IK_FAMILY_SPHERICAL_WRIST_TWO_INTERSECTING` or
+ * `MR_IK_FAMILY_THREE_PARALLEL_TWO_INTERSECTING` (docs/SPEC.md §11.3).
+ *
+ * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
+ *
+ * # Safety
+ *
+ * `solver` must be NULL or a live handle; `family_out` NULL or writable.
+ */
+enum mr_status mr_analytic_ik_solver_family(const struct mr_analytic_ik_solver *solver,
+                                            unsigned int *family_out);
+
+/**
+ * Every solution of `T(θ) = t` (docs/SPEC.md §11.3: at most 8, so `capacity` = 8 always
+ * suffices): solution k's θ into `theta_out[6k .. 6k+6]`, its flags (`MR_AIK_EXACT`,
+ * `MR_AIK_CONTINUUM`, `MR_AIK_WITHIN_LIMITS`, or-ed) into `flags_out[k]`, the number of
+ * solutions into `*count_out`. Thread-safe on one handle; allocates nothing after the
+ * calling thread's first solve.
+ *
+ * - `t`: the target, 16 doubles (column-major 4×4, rigid).
+ * - `reference`/`reference_len`: NULL with 0 (no reference), or 6 joint values: the
+ *   solutions are sorted by their distance to it (stable) and a free angle takes its value.
+ * - `within_limits_only`: drop the solutions not within the limits.
+ * - `theta_out` (`6 × capacity` doubles), `flags_out` (`capacity` entries): NULL only with
+ *   `capacity` 0. A size query: `theta_out` and `flags_out` NULL with `capacity` 0 stores
+ *   only the number of solutions (as the string getters of `mr_robot` store only the
+ *   length); a positive capacity below that number is `MR_STATUS_BUFFER_TOO_SMALL`, with
+ *   nothing written (the message gives the room needed) — outputs are written only on
+ *   success.
+ * - Zero solutions (only with `within_limits_only`, when none is within the limits) is a
+ *   success with `*count_out` = 0.
+ *
+ * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH`
+ * (reference not 6 entries); `MR_STATUS_BUFFER_TOO_SMALL`; `MR_STATUS_INVALID_ARGUMENT`
+ * (a non-finite target or reference, a target that is not rigid, outputs that overlap).
+ *
+ * # Safety
+ *
+ * `solver` must be NULL or a live handle; `t` NULL or 16 readable doubles; `reference`
+ * `reference_len` readable doubles; `theta_out` `6 × capacity` and `flags_out` `capacity`
+ * writable entries (NULL allowed with `capacity` 0); `count_out` NULL or writable.
+ */
+enum mr_status mr_analytic_ik_solve(const struct mr_analytic_ik_solver *solver,
+                                    const double *t,
+                                    const double *reference,
+                                    size_t reference_len,
+                                    bool within_limits_only,
+                                    double *theta_out,
+                                    unsigned int *flags_out,
+                                    size_t capacity,
+                                    size_t *count_out);
 
 /**
  * ComputedTorque: the computed-torque control law (Eq. 11.35):
@@ -895,7 +1226,7 @@ enum mr_status mr_fkin_space(const double *m,
 
 /**
  * Fills `options_out` with the defaults: components within 1e-5, a 5 ms budget, no
- * iteration cap, seed 0x5EED.
+ * iteration cap, seed 0x5EED, no analytic seeds.
  *
  * Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
  *
@@ -918,8 +1249,10 @@ enum mr_status mr_ik_options_default(struct mr_ik_options *options_out);
  * Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (screws
  * not 6 rows, limits not n entries); `MR_STATUS_INVALID_ARGUMENT` (form not 0/1, a
  * non-finite M or screw, a NaN limit, lower > upper, bad options: `struct_size` not
- * `sizeof(mr_ik_options)`, a tolerance that is not a positive finite number, `max_time_s`
- * NaN, infinite, negative or more than 86400, neither a time budget nor an iteration cap).
+ * `sizeof(mr_ik_options)` (nor that of the struct before `analytic_seeds`), a tolerance
+ * that is not a positive finite number, `max_time_s` NaN, infinite, negative or more than
+ * 86400, neither a time budget nor an iteration cap; with `analytic_seeds`, a chain no
+ * analytic family covers).
  *
  * # Safety
  *

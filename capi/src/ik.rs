@@ -28,7 +28,8 @@ pub const MR_IK_TOLERANCE_COMPONENTS: c_uint = 0;
 pub const MR_IK_TOLERANCE_NORMS: c_uint = 1;
 
 /// Options of the solver. Fill with [`mr_ik_options_default`], then change fields;
-/// `struct_size` must stay `sizeof(mr_ik_options)` (it lets later versions add fields).
+/// `struct_size` must stay `sizeof(mr_ik_options)` (it lets later versions add fields: the
+/// size of an older version is accepted too, its missing fields taking their defaults).
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
 #[allow(non_camel_case_types)]
@@ -54,7 +55,19 @@ pub struct mr_ik_options {
     pub max_iterations: c_ulonglong,
     /// Seed of the restart generator (SplitMix64, re-seeded at every solve; default 0x5EED).
     pub seed: c_ulonglong,
+    /// Seed attempts from every analytic solution (docs/SPEC.md §11, "With the numerical
+    /// solver"; default false): `mr_ik_solver_new` builds the chain's analytic solver (a
+    /// chain no analytic family covers is then `MR_STATUS_INVALID_ARGUMENT`) and every
+    /// solve, after the attempt from the guess and before any random restart, starts an
+    /// attempt from each analytic solution within the limits, nearest the guess first.
+    /// Added after the first release: a caller built against the header without it (its
+    /// `struct_size`) is still accepted, with `analytic_seeds` false.
+    pub analytic_seeds: bool,
 }
+
+/// `sizeof(mr_ik_options)` before `analytic_seeds` was added: a caller built against that
+/// header (`struct_size` = this) is still accepted, without analytic seeds.
+const IK_OPTIONS_V1_SIZE: usize = std::mem::offset_of!(mr_ik_options, analytic_seeds);
 
 /// What one solve found (θ goes to the caller's buffer).
 #[repr(C)]
@@ -94,18 +107,58 @@ fn defaults() -> mr_ik_options {
         max_time_s: d.max_time.map_or(0.0, |t| t.as_secs_f64()),
         max_iterations: 0,
         seed: d.seed,
+        analytic_seeds: d.analytic_seeds,
+    }
+}
+
+/// Reads a caller's `mr_ik_options`, of the current size or of the size before
+/// `analytic_seeds` (whose fields it then leaves at their defaults); any other
+/// `struct_size` is `MR_STATUS_INVALID_ARGUMENT`. The size is read first, alone, so an older,
+/// smaller struct is never read past its end.
+///
+/// # Safety
+///
+/// `o` must be non-null and point to a readable `mr_ik_options` of (at least) the size its
+/// `struct_size` states.
+unsafe fn read_options(
+    function: &'static str,
+    o: *const mr_ik_options,
+) -> Result<mr_ik_options, Fail> {
+    // SAFETY: non-null and readable for at least its first field (caller's contract).
+    let size = unsafe { std::ptr::addr_of!((*o).struct_size).read_unaligned() };
+    if size == std::mem::size_of::<mr_ik_options>() {
+        // SAFETY: a whole mr_ik_options (its size says so; caller's contract).
+        return Ok(unsafe { o.read_unaligned() });
+    }
+    if size != IK_OPTIONS_V1_SIZE {
+        return Err(Fail::Core(Error::invalid(
+            function,
+            format!(
+                "options.struct_size = {} but sizeof(mr_ik_options) = {} (fill it with mr_ik_options_default)",
+                size,
+                std::mem::size_of::<mr_ik_options>()
+            ),
+        )));
+    }
+    // SAFETY: the caller's struct holds the fields before `analytic_seeds` (its size says
+    // so); the later fields keep their defaults.
+    unsafe {
+        Ok(mr_ik_options {
+            struct_size: size,
+            tolerance_kind: std::ptr::addr_of!((*o).tolerance_kind).read_unaligned(),
+            tolerance: std::ptr::addr_of!((*o).tolerance).read_unaligned(),
+            eomg: std::ptr::addr_of!((*o).eomg).read_unaligned(),
+            ev: std::ptr::addr_of!((*o).ev).read_unaligned(),
+            max_time_s: std::ptr::addr_of!((*o).max_time_s).read_unaligned(),
+            max_iterations: std::ptr::addr_of!((*o).max_iterations).read_unaligned(),
+            seed: std::ptr::addr_of!((*o).seed).read_unaligned(),
+            analytic_seeds: false,
+        })
     }
 }
 
 fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail> {
     let bad = |m: String| Fail::Core(Error::invalid(function, m));
-    if o.struct_size != std::mem::size_of::<mr_ik_options>() {
-        return Err(bad(format!(
-            "options.struct_size = {} but sizeof(mr_ik_options) = {} (fill it with mr_ik_options_default)",
-            o.struct_size,
-            std::mem::size_of::<mr_ik_options>()
-        )));
-    }
     let tolerance = match o.tolerance_kind {
         MR_IK_TOLERANCE_COMPONENTS => IkTolerance::Components(o.tolerance),
         MR_IK_TOLERANCE_NORMS => IkTolerance::Norms {
@@ -133,12 +186,12 @@ fn convert(function: &'static str, o: &mr_ik_options) -> Result<IkOptions, Fail>
         max_iterations: (o.max_iterations > 0)
             .then(|| usize::try_from(o.max_iterations).unwrap_or(usize::MAX)),
         seed: o.seed,
-        analytic_seeds: false,
+        analytic_seeds: o.analytic_seeds,
     })
 }
 
 /// Fills `options_out` with the defaults: components within 1e-5, a 5 ms budget, no
-/// iteration cap, seed 0x5EED.
+/// iteration cap, seed 0x5EED, no analytic seeds.
 ///
 /// Returns `MR_STATUS_OK` or `MR_STATUS_NULL_POINTER`.
 ///
@@ -167,8 +220,10 @@ pub unsafe extern "C" fn mr_ik_options_default(options_out: *mut mr_ik_options) 
 /// Returns `MR_STATUS_OK`; `MR_STATUS_NULL_POINTER`; `MR_STATUS_DIMENSION_MISMATCH` (screws
 /// not 6 rows, limits not n entries); `MR_STATUS_INVALID_ARGUMENT` (form not 0/1, a
 /// non-finite M or screw, a NaN limit, lower > upper, bad options: `struct_size` not
-/// `sizeof(mr_ik_options)`, a tolerance that is not a positive finite number, `max_time_s`
-/// NaN, infinite, negative or more than 86400, neither a time budget nor an iteration cap).
+/// `sizeof(mr_ik_options)` (nor that of the struct before `analytic_seeds`), a tolerance
+/// that is not a positive finite number, `max_time_s` NaN, infinite, negative or more than
+/// 86400, neither a time budget nor an iteration cap; with `analytic_seeds`, a chain no
+/// analytic family covers).
 ///
 /// # Safety
 ///
@@ -201,10 +256,11 @@ pub unsafe extern "C" fn mr_ik_solver_new(
                 dvec(upper, upper_len, "upper")?,
             )
         };
-        // SAFETY: null or a readable mr_ik_options (caller's contract).
-        let opts = match unsafe { options.as_ref() } {
-            None => IkOptions::default(),
-            Some(o) => convert(F, o)?,
+        let opts = if options.is_null() {
+            IkOptions::default()
+        } else {
+            // SAFETY: a readable mr_ik_options of its stated size (caller's contract).
+            convert(F, &unsafe { read_options(F, options) }?)?
         };
         let form = match form {
             MR_IK_FORM_SPACE => IkForm::Space,

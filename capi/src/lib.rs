@@ -38,6 +38,7 @@ mod boundary;
 mod buffers;
 mod checks;
 
+pub mod analytic_ik;
 pub mod control;
 pub mod dynamics;
 pub mod forward_kinematics;
@@ -49,6 +50,7 @@ pub mod robot;
 pub mod trajectory;
 pub mod velocity_kinematics;
 
+pub use analytic_ik::*;
 pub use boundary::{mr_last_error, mr_last_error_message, mr_status, mr_status_str};
 pub use control::*;
 pub use dynamics::*;

@@ -43,6 +43,13 @@ pub enum mr_joint_type {
     MR_JOINT_PRISMATIC = 2,
 }
 
+impl mr_robot {
+    /// The crate's robot (for the other modules of the C ABI).
+    pub(crate) fn robot(&self) -> &Robot {
+        &self.robot
+    }
+}
+
 const IMPORT: &str = "RobotFromURDF";
 
 /// `inertia` of [`mr_urdf_options`]: a non-physical inertia (not positive semi-definite,
