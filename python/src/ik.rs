@@ -41,17 +41,18 @@ const REPORT_FIELDS: usize = 9;
 type Any<'py> = Bound<'py, PyAny>;
 
 /// The option keywords, in the order of the signatures.
-const OPTION_NAMES: [&str; 6] = [
+const OPTION_NAMES: [&str; 7] = [
     "tolerance",
     "eomg",
     "ev",
     "max_time",
     "max_iterations",
     "seed",
+    "analytic_seeds",
 ];
 
 /// `form="space"` or `"body"` (`None`: `"space"`).
-fn parse_form(obj: Option<&Any<'_>>, function: &str) -> PyResult<IkForm> {
+pub(crate) fn parse_form(obj: Option<&Any<'_>>, function: &str) -> PyResult<IkForm> {
     let obj = match obj {
         None => return Ok(IkForm::Space),
         Some(o) if o.is_none() => return Ok(IkForm::Space),
@@ -75,7 +76,7 @@ fn parse_form(obj: Option<&Any<'_>>, function: &str) -> PyResult<IkForm> {
     }
 }
 
-fn form_name(form: IkForm) -> &'static str {
+pub(crate) fn form_name(form: IkForm) -> &'static str {
     match form {
         IkForm::Space => "space",
         IkForm::Body => "body",
@@ -184,7 +185,36 @@ fn parse_options(
             count(&v, function, "seed")?
         };
     }
+    if let Some(v) = item(kw, "analytic_seeds")? {
+        o.analytic_seeds = if v.is_none() {
+            IkOptions::default().analytic_seeds
+        } else {
+            flag(&v, function, "analytic_seeds")?
+        };
+    }
     Ok(o)
+}
+
+/// A boolean option: a Python or NumPy bool (an integer or anything else is a TypeError, so
+/// a misplaced positional number is not taken for a flag).
+fn flag(v: &Any<'_>, function: &str, name: &str) -> PyResult<bool> {
+    if let Ok(b) = v.downcast::<pyo3::types::PyBool>() {
+        return Ok(b.is_true());
+    }
+    let numpy_bool = v
+        .get_type()
+        .name()
+        .is_ok_and(|n| n.to_cow().is_ok_and(|n| n == "bool"));
+    if numpy_bool {
+        return v.is_truthy();
+    }
+    Err(PyTypeError::new_err(format!(
+        "{function}: {name} must be a bool (got {})",
+        v.get_type()
+            .name()
+            .map(|n| n.to_string())
+            .unwrap_or_default()
+    )))
 }
 
 /// `max_time=` as a double: a real number, or an integer too large for a double (then
@@ -208,7 +238,8 @@ fn max_time_arg(v: &Any<'_>, function: &str) -> PyResult<f64> {
 /// from the arrays' shapes before the screws are copied: a broadcast view of billions of
 /// columns is a DimensionMismatch, not a copy. Arguments that are not arrays are left to
 /// the conversion and the crate.
-fn check_chain_shapes(
+pub(crate) fn check_chain_shapes(
+    function: &'static str,
     screws: &Any<'_>,
     list: &str,
     lower: Option<&Any<'_>>,
@@ -218,7 +249,7 @@ fn check_chain_shapes(
         return Ok(());
     };
     use modern_robotics::checks;
-    const F: &str = "IkSolver::new";
+    let F = function;
     checks::screw_list(F, list, r, c).map_err(to_py)?;
     for (name, l) in [("lower", lower), ("upper", upper)] {
         if let Some(len) = l.filter(|o| !o.is_none()).and_then(|o| peek_len(o)) {
@@ -229,7 +260,7 @@ fn check_chain_shapes(
 }
 
 /// Lower or upper limits: `None` for every joint unbounded (`bound`), else an n-vector.
-fn limit_arg(
+pub(crate) fn limit_arg(
     obj: Option<&Any<'_>>,
     function: &str,
     name: &str,
@@ -339,7 +370,10 @@ impl PyIkReport {
 /// twist, metres and radians), or eomg and ev (the reference's norm test); max_time=0.005
 /// seconds (None: no time limit; otherwise in (0, 86400]); max_iterations=None (a cap on
 /// the steps of one solve, at least 1); seed=0x5EED (the restart generator, re-seeded at
-/// every solve).
+/// every solve); analytic_seeds=False (True: the chain's AnalyticIkSolver is built too, so
+/// the chain must be a covered 6R arm, and every solve, after the attempt from the guess
+/// and before any random restart, starts an attempt from each analytic solution within the
+/// limits, nearest the guess first: docs/SPEC.md §11).
 ///
 /// solve uses the solver's own workspace, so one solver serves one thread at a time (a
 /// second thread's call meanwhile raises RuntimeError; build one solver per thread);
@@ -465,6 +499,7 @@ impl PyIkSolver {
         d.set_item("max_time", o.max_time.map(|t| t.as_secs_f64()))?;
         d.set_item("max_iterations", o.max_iterations)?;
         d.set_item("seed", o.seed)?;
+        d.set_item("analytic_seeds", o.analytic_seeds)?;
         Ok(d)
     }
 }
@@ -498,7 +533,7 @@ impl PyIkSolver {
     #[new]
     #[pyo3(signature = (screws, M, lower=None, upper=None, form=None, **options))]
     #[pyo3(
-        text_signature = "(screws, M, lower=None, upper=None, form='space', *, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301)"
+        text_signature = "(screws, M, lower=None, upper=None, form='space', *, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301, analytic_seeds=False)"
     )]
     fn new(
         screws: &Any<'_>,
@@ -514,7 +549,7 @@ impl PyIkSolver {
             IkForm::Space => "Slist",
             IkForm::Body => "Blist",
         };
-        check_chain_shapes(screws, list, lower, upper)?;
+        check_chain_shapes("IkSolver::new", screws, list, lower, upper)?;
         let s = dmat(screws, F, list)?;
         let m = mat4(M, F, "M")?;
         let n = s.ncols();
@@ -530,7 +565,7 @@ impl PyIkSolver {
     #[staticmethod]
     #[pyo3(signature = (robot, form=None, **options))]
     #[pyo3(
-        text_signature = "(robot, form='space', *, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301)"
+        text_signature = "(robot, form='space', *, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301, analytic_seeds=False)"
     )]
     fn from_robot(
         robot: &Bound<'_, crate::robot::PyRobot>,
@@ -565,7 +600,8 @@ impl PyIkSolver {
     }
 
     /// The options in force, as a dict of the option keywords (tolerance, eomg, ev,
-    /// max_time, max_iterations, seed): IkSolver(..., **solver.options) rebuilds them.
+    /// max_time, max_iterations, seed, analytic_seeds): IkSolver(..., **solver.options)
+    /// rebuilds them.
     #[getter]
     fn options<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         self.options_dict(py)
@@ -574,14 +610,25 @@ impl PyIkSolver {
     /// set_options(**options) -> None
     ///
     /// Changes the options given (the others stay); the same keywords and checks as the
-    /// constructor.
+    /// constructor, except that analytic_seeds cannot change (InvalidArgument: it decides
+    /// what the solver builds).
     #[pyo3(signature = (**options))]
     #[pyo3(
-        text_signature = "($self, *, tolerance=None, eomg=None, ev=None, max_time=None, max_iterations=None, seed=None)"
+        text_signature = "($self, *, tolerance=None, eomg=None, ev=None, max_time=None, max_iterations=None, seed=None, analytic_seeds=None)"
     )]
     fn set_options(&mut self, options: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
         const F: &str = "IkSolver.set_options";
-        let o = parse_options(F, options, *self.solver.options())?;
+        let current = *self.solver.options();
+        let o = parse_options(F, options, current)?;
+        // The analytic solver is built (or not) with the chain: switching it on or off
+        // needs a new solver.
+        if o.analytic_seeds != current.analytic_seeds {
+            return Err(invalid_argument(format!(
+                "{F}: analytic_seeds is fixed when the solver is built (build a new IkSolver \
+                 with analytic_seeds={})",
+                if o.analytic_seeds { "True" } else { "False" }
+            )));
+        }
         self.solver.set_options(o).map_err(to_py)
     }
 
@@ -816,7 +863,7 @@ fn limited<'py>(
         IkForm::Space => "Slist",
         IkForm::Body => "Blist",
     };
-    check_chain_shapes(screws, list, lower, upper)?;
+    check_chain_shapes("IkSolver::new", screws, list, lower, upper)?;
     let s = dmat(screws, function, list)?;
     let m = mat4(M, function, "M")?;
     let t = mat4(T, function, "T")?;
@@ -840,7 +887,7 @@ fn limited<'py>(
 #[pyfunction]
 #[pyo3(signature = (Slist, M, T, thetalist0, lower=None, upper=None, *, report=false, **options))]
 #[pyo3(
-    text_signature = "(Slist, M, T, thetalist0, lower=None, upper=None, *, report=False, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301)"
+    text_signature = "(Slist, M, T, thetalist0, lower=None, upper=None, *, report=False, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301, analytic_seeds=False)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn IKinSpaceLimited<'py>(
@@ -876,7 +923,7 @@ pub fn IKinSpaceLimited<'py>(
 #[pyfunction]
 #[pyo3(signature = (Blist, M, T, thetalist0, lower=None, upper=None, *, report=false, **options))]
 #[pyo3(
-    text_signature = "(Blist, M, T, thetalist0, lower=None, upper=None, *, report=False, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301)"
+    text_signature = "(Blist, M, T, thetalist0, lower=None, upper=None, *, report=False, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301, analytic_seeds=False)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn IKinBodyLimited<'py>(

@@ -9,11 +9,14 @@
 //! * `Robot`, an open chain imported from URDF or read from the robot JSON (`robot`);
 //! * `IkSolver`, `IkReport`, `IKinSpaceLimited`, `IKinBodyLimited`: the robust inverse
 //!   kinematics with joint limits (`ik`);
+//! * `Subproblem1` … `Subproblem4`, `AnalyticIkSolver`, `IKinAnalytic`: every IK solution
+//!   of a covered 6R arm, analytically (`analytic_ik`);
 //! * the exceptions `ModernRoboticsError` (a `ValueError`) and its subclasses
 //!   `DimensionMismatch`, `InvalidArgument`, `Singular` (`errors`).
 //!
 //! The Python package `modern_robotics_rs` re-exports everything from here.
 
+mod analytic_ik;
 mod convert;
 mod errors;
 mod functions;
@@ -39,6 +42,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyModel>()?;
     m.add_class::<robot::PyRobot>()?;
     ik::register(m)?;
+    analytic_ik::register(m)?;
     functions::register(m)?;
     Ok(())
 }

@@ -366,7 +366,7 @@ impl PyRobot {
     /// unbounded): IkSolver.from_robot(robot, form, **options).
     #[pyo3(signature = (form=None, **options))]
     #[pyo3(
-        text_signature = "($self, form='space', *, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301)"
+        text_signature = "($self, form='space', *, tolerance=1e-05, eomg=None, ev=None, max_time=0.005, max_iterations=None, seed=24301, analytic_seeds=False)"
     )]
     fn ik_solver(
         &self,
@@ -374,6 +374,20 @@ impl PyRobot {
         options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<crate::ik::PyIkSolver> {
         crate::ik::PyIkSolver::for_robot(&self.robot, form, options)
+    }
+
+    /// analytic_ik_solver(tolerance=1e-6) -> AnalyticIkSolver
+    ///
+    /// The AnalyticIkSolver of this chain (M, Slist and the URDF's position limits,
+    /// continuous joints unbounded): AnalyticIkSolver.from_robot(robot, tolerance). Raises
+    /// InvalidArgument unless the chain is a 6R arm of a covered family.
+    #[pyo3(signature = (tolerance=None))]
+    #[pyo3(text_signature = "($self, tolerance=1e-06)")]
+    fn analytic_ik_solver(
+        &self,
+        tolerance: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<crate::analytic_ik::PyAnalyticIkSolver> {
+        crate::analytic_ik::PyAnalyticIkSolver::for_robot(&self.robot, tolerance)
     }
 
     fn __repr__(&self) -> String {
