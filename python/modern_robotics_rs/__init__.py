@@ -21,13 +21,16 @@ once (``*_batch``: the GIL released, every core used, bit-identical to the per-s
 ``M``, ``Slist``, ``Blist``, ``Mlist``, ``Glist``, ``g`` and joint limits, ready for the
 functions above; :class:`IkSolver` (and ``IKinSpaceLimited`` / ``IKinBodyLimited``) solves
 inverse kinematics within joint limits, with restarts and a time budget (``solve_batch``
-over N targets on every core). ``JacobianSpaceDot`` / ``JacobianBodyDot`` and the analytic
+over N targets on every core); :class:`AnalyticIkSolver` (and ``IKinAnalytic``, built on
+the Paden-Kahan subproblems ``Subproblem1`` ... ``Subproblem4``) returns every solution of a
+covered 6R arm (UR, PUMA-type, most industrial arms) at once. ``JacobianSpaceDot`` / ``JacobianBodyDot`` and the analytic
 derivatives ``InverseDynamicsDerivatives``, ``ForwardDynamicsDerivatives`` and
 ``EulerStepDerivatives`` (the (A, B) of iLQR and linear MPC; also ``Model`` methods and
 batches) are beyond the reference too.
 """
 
 from ._core import (  # noqa: F401
+    AnalyticIkSolver,
     DimensionMismatch,
     IkReport,
     IkSolver,
@@ -53,6 +56,8 @@ from ._core import (  # noqa: F401
     ComputedTorque, SimulateControl,
     # Beyond the reference: IK within joint limits (one-shot forms of IkSolver)
     IKinSpaceLimited, IKinBodyLimited,
+    # Beyond the reference: every IK solution analytically (the Paden-Kahan subproblems)
+    Subproblem1, Subproblem2, Subproblem3, Subproblem4, IKinAnalytic,
     # Beyond the reference: derivatives of the Jacobians and of the dynamics
     JacobianSpaceDot, JacobianBodyDot, InverseDynamicsDerivatives,
     ForwardDynamicsDerivatives, EulerStepDerivatives,
@@ -74,14 +79,16 @@ FUNCTIONS = (
 )
 
 #: Functions beyond the reference (not in FUNCTIONS): the one-shot robust IK, the time
-#: derivatives of the Jacobians and the analytic derivatives of the dynamics.
+#: derivatives of the Jacobians, the analytic derivatives of the dynamics, and the
+#: analytic IK (the Paden-Kahan subproblems and the one-shot IKinAnalytic).
 BEYOND_REFERENCE = (
     "IKinSpaceLimited", "IKinBodyLimited", "JacobianSpaceDot", "JacobianBodyDot",
     "InverseDynamicsDerivatives", "ForwardDynamicsDerivatives", "EulerStepDerivatives",
+    "Subproblem1", "Subproblem2", "Subproblem3", "Subproblem4", "IKinAnalytic",
 )
 
 __all__ = [
     "DimensionMismatch", "InvalidArgument", "Model", "ModernRoboticsError", "Singular",
-    "Robot", "IkSolver", "IkReport",
+    "Robot", "IkSolver", "IkReport", "AnalyticIkSolver",
     "FUNCTIONS", *FUNCTIONS, "BEYOND_REFERENCE", *BEYOND_REFERENCE,
 ]

@@ -365,9 +365,11 @@ class Robot:
     def ik_solver(self, form: str = "space", *, tolerance: Optional[Real] = 1e-05,
                   eomg: Optional[Real] = None, ev: Optional[Real] = None,
                   max_time: Optional[Real] = 0.005, max_iterations: Optional[int] = None,
-                  seed: Optional[int] = 0x5EED) -> "IkSolver":
+                  seed: Optional[int] = 0x5EED, analytic_seeds: bool = False) -> "IkSolver":
         """IkSolver.from_robot(self, form, **options): the URDF limits, continuous joints
         unbounded."""
+    def analytic_ik_solver(self, tolerance: Optional[Real] = 1e-06) -> "AnalyticIkSolver":
+        """AnalyticIkSolver.from_robot(self, tolerance): M, Slist, the URDF limits."""
     def __eq__(self, other: object) -> bool: ...
 
 class IkReport:
@@ -397,7 +399,9 @@ class IkSolver:
     (form="space") or Blist (form="body"), 6xn; M 4x4; lower/upper (n,) (None or -inf/+inf:
     unbounded). Options: tolerance=1e-5 (every error component) or eomg and ev (norms);
     max_time=0.005 s (None: no limit; otherwise seconds in (0, 86400]);
-    max_iterations=None (no cap; 0 is refused); seed=0x5EED. One thread at a time per
+    max_iterations=None (no cap; 0 is refused); seed=0x5EED; analytic_seeds=False (True:
+    attempts from every analytic solution within the limits, before any random restart;
+    the chain must be a covered 6R arm, docs/SPEC.md §11). One thread at a time per
     solver; solve_batch spreads targets across cores (threads=None or 1..256). solve and
     solve_batch release the GIL and raise KeyboardInterrupt within ~100 ms of Ctrl-C.
     """
@@ -406,12 +410,13 @@ class IkSolver:
                  upper: Optional[ArrayLike] = None, form: str = "space", *,
                  tolerance: Optional[Real] = 1e-05, eomg: Optional[Real] = None,
                  ev: Optional[Real] = None, max_time: Optional[Real] = 0.005,
-                 max_iterations: Optional[int] = None, seed: Optional[int] = 0x5EED) -> None: ...
+                 max_iterations: Optional[int] = None, seed: Optional[int] = 0x5EED,
+                 analytic_seeds: bool = False) -> None: ...
     @staticmethod
     def from_robot(robot: Robot, form: str = "space", *, tolerance: Optional[Real] = 1e-05,
                    eomg: Optional[Real] = None, ev: Optional[Real] = None,
                    max_time: Optional[Real] = 0.005, max_iterations: Optional[int] = None,
-                   seed: Optional[int] = 0x5EED) -> "IkSolver":
+                   seed: Optional[int] = 0x5EED, analytic_seeds: bool = False) -> "IkSolver":
         """The solver of robot's chain with its URDF limits (continuous joints unbounded)."""
     @property
     def dof(self) -> int:
@@ -430,8 +435,9 @@ class IkSolver:
         """The options as keywords: IkSolver(..., **solver.options)."""
     def set_options(self, *, tolerance: Optional[Real] = None, eomg: Optional[Real] = None,
                     ev: Optional[Real] = None, max_time: Optional[Real] = None,
-                    max_iterations: Optional[int] = None, seed: Optional[int] = None) -> None:
-        """Changes the options given; the others stay."""
+                    max_iterations: Optional[int] = None, seed: Optional[int] = None,
+                    analytic_seeds: Optional[bool] = None) -> None:
+        """Changes the options given; the others stay (analytic_seeds cannot change)."""
     @overload
     def solve(self, T: ArrayLike, thetalist0: Optional[ArrayLike] = None, *,
               seed: Optional[int] = None, report: Literal[False] = False) -> tuple[F64, bool]: ...
@@ -475,5 +481,66 @@ def IKinBodyLimited(Blist: ArrayLike, M: ArrayLike, T: ArrayLike, thetalist0: Ar
                     lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None, *,
                     report: bool = False, **options: object):
     """One-shot IkSolver(Blist, M, lower, upper, "body", **options).solve(T, thetalist0)."""
+
+def Subproblem1(omega: ArrayLike, q: ArrayLike, p: ArrayLike,
+                target: ArrayLike) -> tuple[list[float], bool, bool]:
+    """Paden-Kahan 1 (SPEC §11.2): ([theta], exact, continuum) with
+    Rot(omega, q, theta) p = target (least squares when unreachable)."""
+def Subproblem2(omega1: ArrayLike, omega2: ArrayLike, q: ArrayLike, p: ArrayLike,
+                target: ArrayLike) -> tuple[list[tuple[float, float]], bool, bool]:
+    """Paden-Kahan 2: ([(theta1, theta2), ...] (0-2 pairs), exact, continuum) with
+    Rot(omega1, q, theta1) Rot(omega2, q, theta2) p = target."""
+def Subproblem3(omega: ArrayLike, q: ArrayLike, p: ArrayLike, target: ArrayLike,
+                delta: Real) -> tuple[list[float], bool, bool]:
+    """Paden-Kahan 3: (0-2 angles, exact, continuum) with
+    ||Rot(omega, q, theta) p - target|| = delta."""
+def Subproblem4(omega: ArrayLike, q: ArrayLike, h: ArrayLike, p: ArrayLike,
+                d: Real) -> tuple[list[float], bool, bool]:
+    """Paden-Kahan 4: (0-2 angles, exact, continuum) with h^T Rot(omega, q, theta) p = d."""
+
+class AnalyticIkSolver:
+    """Every IK solution of a covered 6R arm (docs/SPEC.md §11, Modern Robotics §6.1).
+
+    AnalyticIkSolver(screws, M, lower=None, upper=None, form="space", tolerance=1e-6):
+    screws Slist (form="space") or Blist (form="body"), 6x6, every joint revolute of zero
+    pitch; M 4x4; lower/upper (6,) (None or -inf/+inf: unbounded); tolerance the family
+    detection tolerance in (0, 1e-2]. Immutable; solve releases the GIL and may run on
+    several threads at once.
+    """
+
+    def __init__(self, screws: ArrayLike, M: ArrayLike, lower: Optional[ArrayLike] = None,
+                 upper: Optional[ArrayLike] = None, form: str = "space",
+                 tolerance: Optional[Real] = 1e-06) -> None: ...
+    @staticmethod
+    def from_robot(robot: Robot, tolerance: Optional[Real] = 1e-06) -> "AnalyticIkSolver":
+        """The solver of robot's chain (M, Slist, the URDF limits)."""
+    @property
+    def family(self) -> str:
+        """"spherical_wrist_two_parallel", "spherical_wrist_two_intersecting" or
+        "three_parallel_two_intersecting"."""
+    @property
+    def dof(self) -> int:
+        """Number of joints, 6."""
+    @property
+    def form(self) -> str:
+        """"space" or "body"."""
+    @property
+    def tolerance(self) -> float:
+        """The detection tolerance."""
+    @property
+    def lower(self) -> F64:
+        """Lower limits (6,)."""
+    @property
+    def upper(self) -> F64:
+        """Upper limits (6,)."""
+    def solve(self, T: ArrayLike, *, reference: Optional[ArrayLike] = None,
+              within_limits: bool = False) -> tuple[F64, NDArray[np.bool_], NDArray[np.bool_]]:
+        """(theta (k, 6), exact (k,), continuum (k,)), k <= 8: every solution of
+        T(theta) = T, sorted by distance to reference when given, only those within the
+        limits when within_limits; the GIL released."""
+
+def IKinAnalytic(Slist: ArrayLike, M: ArrayLike,
+                 T: ArrayLike) -> tuple[F64, NDArray[np.bool_], NDArray[np.bool_]]:
+    """One-shot AnalyticIkSolver(Slist, M).solve(T): (theta (k, 6), exact, continuum)."""
 
 __all__: list[str]

@@ -280,7 +280,7 @@ def stub_class(name):
     return {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}[name]
 
 
-@pytest.mark.parametrize("cls", ["Robot", "IkSolver", "IkReport"])
+@pytest.mark.parametrize("cls", ["Robot", "IkSolver", "IkReport", "AnalyticIkSolver"])
 def test_stubs_describe_the_classes(cls):
     node = stub_class(cls)
     members = {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
