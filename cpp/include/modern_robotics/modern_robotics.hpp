@@ -12,6 +12,7 @@
 /// | 8 dynamics of open chains | dynamics.hpp |
 /// | 9 trajectory generation | trajectory.hpp |
 /// | 11 robot control | control.hpp |
+/// | 6 every analytic IK solution of a 6R arm (Paden–Kahan subproblems, mr::AnalyticIkSolver) | analytic_ik.hpp |
 /// | exceptions | errors.hpp |
 /// | mr::Model, a robot prepared once for repeated allocation-free FK/Jacobian/dynamics | model.hpp |
 #ifndef MODERN_ROBOTICS_MODERN_ROBOTICS_HPP
@@ -28,5 +29,6 @@
 #include "modern_robotics/model.hpp"
 #include "modern_robotics/robot.hpp"
 #include "modern_robotics/ik_robust.hpp"
+#include "modern_robotics/analytic_ik.hpp"
 
 #endif  // MODERN_ROBOTICS_MODERN_ROBOTICS_HPP

@@ -1,0 +1,780 @@
+// Every IK solution of a 6R arm, analytically (see analytic_ik.hpp and docs/SPEC.md §11):
+// the Paden–Kahan subproblems on fixed-size vectors, the family detection and the
+// decomposition of each family into them. The rotations are the library's one screw
+// exponential (detail/spatial.hpp), the refinement's pose and Jacobian its chain kernel
+// (detail/chain.hpp), the damped step its fixed-size Cholesky (detail/spd.hpp). A solve
+// allocates nothing: the candidates live in a fixed array on the stack.
+#include "modern_robotics/analytic_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "detail/chain.hpp"
+#include "detail/checks.hpp"
+#include "detail/spatial.hpp"
+#include "detail/spd.hpp"
+#include "modern_robotics/errors.hpp"
+
+namespace mr {
+
+namespace {
+
+using detail::cross;
+using detail::dot;
+using detail::M3;
+using detail::norm3;
+using detail::num;
+using detail::Rp;
+using detail::V3;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kExactTol = 1e-9;      // the exact flag, relative to s
+constexpr double kAxisTol = 1e-9;       // p or target on the axis, relative to s
+constexpr double kTwoRootTol = 1e-12;   // |c| < 1 − this: two roots
+constexpr double kParallelSp2 = 1e-12;  // ‖ω₁ × ω₂‖ at or below: parallel (Subproblem2)
+constexpr double kRefineTol = 1e-12;    // refinement threshold, relative to s
+constexpr double kDedupeTol = 1e-9;
+constexpr double kRigidTol = 1e-6;
+constexpr int kRefineSteps = 3;
+
+// An angle in (−π, π].
+double wrap_pi(double t) {
+  if (!std::isfinite(t)) return t;
+  if (t > -kPi && t <= kPi) return t;
+  t = std::remainder(t, kTwoPi);
+  if (t <= -kPi) t += kTwoPi;
+  return t;
+}
+
+// Rotation about the axis (ω̂, q) by θ as the library's one exponential: the screw
+// S = (ω̂, −ω̂ × q) = (ω̂, q × ω̂).
+Rp rot_about(const V3& w, const V3& q, double theta) {
+  detail::Screw sc;
+  sc.s = {w, cross(q, w)};
+  sc.w_hat = w;
+  sc.v_hat = sc.s.v;
+  sc.w = 1.0;
+  return detail::screw_exp(sc, theta);
+}
+V3 apply(const Rp& t, const V3& p) { return detail::mul(t.r, p) + t.p; }
+V3 rotate(const V3& w, const V3& q, double theta, const V3& p) {
+  return apply(rot_about(w, q, theta), p);
+}
+V3 unit(const V3& v) { return v * (1.0 / norm3(v)); }
+// A unit vector perpendicular to the unit w.
+V3 perpendicular(const V3& w) {
+  const V3 a = std::fabs(w.x) <= std::fabs(w.y) && std::fabs(w.x) <= std::fabs(w.z)
+                   ? V3{1, 0, 0}
+                   : (std::fabs(w.y) <= std::fabs(w.z) ? V3{0, 1, 0} : V3{0, 0, 1});
+  return unit(cross(w, a));
+}
+
+// --- the subproblems on checked, unit-direction inputs -----------------------------------
+// `free_angle` is the angle returned for a continuum (0 for the public functions).
+
+struct Sp {
+  double theta[2] = {0, 0};
+  std::size_t count = 0;
+  bool exact = false;
+  bool continuum = false;
+};
+
+Sp sp1(const V3& w, const V3& q, const V3& p, const V3& target, double free_angle = 0.0) {
+  const V3 u = p - q, v = target - q;
+  const double s = std::max({1.0, norm3(u), norm3(v)});
+  const V3 up = u - w * dot(w, u), vp = v - w * dot(w, v);
+  Sp out;
+  out.count = 1;
+  if (norm3(up) <= kAxisTol * s || norm3(vp) <= kAxisTol * s) {
+    out.continuum = true;
+    out.theta[0] = wrap_pi(free_angle);
+  } else {
+    out.theta[0] = wrap_pi(std::atan2(dot(w, cross(up, vp)), dot(up, vp)));
+  }
+  out.exact = norm3(rotate(w, q, out.theta[0], p) - target) <= kExactTol * s;
+  return out;
+}
+
+// hᵀ Rot(ω, q, θ) p = d with the continuum test at ρ ≤ 1e-9·s (s given).
+Sp sp4_core(const V3& w, const V3& q, const V3& h, const V3& p, double d, double s,
+            double free_angle) {
+  const V3 u = p - q;
+  const V3 upar = w * dot(w, u);
+  const V3 uperp = u - upar;
+  const double A = dot(h, uperp), B = dot(h, cross(w, u)), C = dot(h, upar);
+  const double rho = std::hypot(A, B);
+  const double rest = d - dot(h, q) - C;
+  Sp out;
+  if (rho <= kAxisTol * s) {
+    out.count = 1;
+    out.continuum = true;
+    out.theta[0] = wrap_pi(free_angle);
+    return out;
+  }
+  const double phi = std::atan2(B, A);
+  const double c = rest / rho;
+  if (std::fabs(c) < 1.0 - kTwoRootTol) {
+    const double a = std::acos(c);
+    out.count = 2;
+    out.theta[0] = wrap_pi(phi + a);
+    out.theta[1] = wrap_pi(phi - a);
+  } else {
+    out.count = 1;
+    out.theta[0] = wrap_pi(c > 0.0 ? phi : phi + kPi);
+  }
+  return out;
+}
+
+Sp sp4(const V3& w, const V3& q, const V3& h, const V3& p, double d, double free_angle = 0.0) {
+  const double s = std::max({1.0, norm3(p - q), std::fabs(d)});
+  Sp out = sp4_core(w, q, h, p, d, s, free_angle);
+  out.exact = true;
+  for (std::size_t k = 0; k < out.count; ++k)
+    if (!(std::fabs(dot(h, rotate(w, q, out.theta[k], p)) - d) <= kExactTol * s))
+      out.exact = false;
+  return out;
+}
+
+Sp sp3(const V3& w, const V3& q, const V3& p, const V3& target, double delta,
+       double free_angle = 0.0) {
+  const V3 u = p - q, t = target - q;
+  const double nt = norm3(t);
+  const double s = std::max({1.0, norm3(u), nt, delta});
+  Sp out;
+  if (nt <= kAxisTol * s) {
+    out.count = 1;
+    out.continuum = true;
+    out.theta[0] = wrap_pi(free_angle);
+  } else {
+    const V3 h = t * (1.0 / nt);
+    const double d = dot(h, q) + (dot(u, u) + nt * nt - delta * delta) / (2.0 * nt);
+    out = sp4_core(w, q, h, p, d, s, free_angle);
+  }
+  out.exact = true;
+  for (std::size_t k = 0; k < out.count; ++k)
+    if (!(std::fabs(norm3(rotate(w, q, out.theta[k], p) - target) - delta) <= kExactTol * s))
+      out.exact = false;
+  return out;
+}
+
+struct Sp2 {
+  double theta[2][2] = {{0, 0}, {0, 0}};
+  bool continuum[2] = {false, false};
+  std::size_t count = 0;
+  bool exact = false;
+};
+
+// Both directions unit and not parallel (checked by the caller).
+Sp2 sp2(const V3& w1, const V3& w2, const V3& q, const V3& p, const V3& target,
+        double free1 = 0.0, double free2 = 0.0) {
+  const V3 u = p - q, v = target - q;
+  const double s = std::max({1.0, norm3(u), norm3(v)});
+  const double k = dot(w1, w2);
+  const V3 n = cross(w1, w2);
+  const double nn = dot(n, n);
+  const double a1 = dot(w1, v), a2 = dot(w2, u);
+  const double den = 1.0 - k * k;
+  const double alpha = (a1 - k * a2) / den, beta = (a2 - k * a1) / den;
+  const double uu = dot(u, u);
+  const double g2 = (uu - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nn;
+  Sp2 out;
+  double gammas[2];
+  if (g2 > 1e-12 * uu) {
+    out.count = 2;
+    gammas[0] = std::sqrt(g2);
+    gammas[1] = -gammas[0];
+  } else {
+    out.count = 1;
+    gammas[0] = 0.0;
+  }
+  const V3 zero{};
+  out.exact = true;
+  for (std::size_t i = 0; i < out.count; ++i) {
+    const V3 c = w1 * alpha + w2 * beta + n * gammas[i];
+    const Sp t2 = sp1(w2, zero, u, c, free2);
+    const Sp t1 = sp1(w1, zero, c, v, free1);
+    out.theta[i][0] = t1.theta[0];
+    out.theta[i][1] = t2.theta[0];
+    out.continuum[i] = t1.continuum || t2.continuum;
+    const V3 x = rotate(w1, q, t1.theta[0], rotate(w2, q, t2.theta[0], p));
+    if (!(norm3(x - target) <= kExactTol * s)) out.exact = false;
+  }
+  return out;
+}
+
+// --- the public subproblems' checks ------------------------------------------------------
+
+V3 vec3(const char* fn, const char* name, const arma::vec& v) {
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(v(i)))
+      throw invalid_value(std::string(fn) + ": " + name + "[" + std::to_string(i) + "] = " +
+                          num(v(i)) + " is not finite");
+  return {v(0), v(1), v(2)};
+}
+V3 direction(const char* fn, const char* name, const arma::vec& v) {
+  const V3 x = vec3(fn, name, v);
+  const double nx = norm3(x);
+  if (nx == 0.0) throw invalid_value(std::string(fn) + ": " + name + " is zero (an axis needs a direction)");
+  return x * (1.0 / nx);
+}
+void check_finite_scalar(const char* fn, const char* name, double x) {
+  if (!std::isfinite(x))
+    throw invalid_value(std::string(fn) + ": " + name + " = " + num(x) + " is not finite");
+}
+
+SubproblemSolutions to_public(const Sp& s) {
+  SubproblemSolutions out;
+  out.theta = {s.theta[0], s.theta[1]};
+  out.count = s.count;
+  out.exact = s.exact;
+  out.continuum = s.continuum;
+  return out;
+}
+
+// --- the solver --------------------------------------------------------------------------
+
+V3 v3_at(const double* a, int i) { return {a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
+void put3(double* a, int i, const V3& v) {
+  a[3 * i] = v.x, a[3 * i + 1] = v.y, a[3 * i + 2] = v.z;
+}
+
+// The closest points of two non-parallel lines (q1, w1), (q2, w2) (unit directions).
+struct Closest {
+  V3 mid;
+  double dist;
+};
+Closest closest(const V3& q1, const V3& w1, const V3& q2, const V3& w2) {
+  const V3 r = q1 - q2;
+  const double b = dot(w1, w2), d = dot(w1, r), e = dot(w2, r);
+  const double den = 1.0 - b * b;
+  const double t1 = (b * e - d) / den, t2 = (e - b * d) / den;
+  const V3 p1 = q1 + w1 * t1, p2 = q2 + w2 * t2;
+  return {(p1 + p2) * 0.5, norm3(p1 - p2)};
+}
+
+// The solver's joints as the chain kernel reads them (the space screws, prepared).
+struct SAxis {
+  const double* s;
+  detail::Screw operator()(std::size_t i) const {
+    return detail::screw_of(detail::v6_of(s + 6 * i));
+  }
+};
+
+std::string rename(const std::string& what, const char* from, const char* to) {
+  const std::string f(from);
+  if (what.compare(0, f.size(), f) == 0) return std::string(to) + what.substr(f.size());
+  return what;
+}
+
+}  // namespace
+
+SubproblemSolutions Subproblem1(const arma::vec& omega, const arma::vec& q, const arma::vec& p,
+                                const arma::vec& target) {
+  const char* F = "Subproblem1";
+  detail::check_len(F, "omega", omega, 3);
+  detail::check_len(F, "q", q, 3);
+  detail::check_len(F, "p", p, 3);
+  detail::check_len(F, "target", target, 3);
+  const V3 w = direction(F, "omega", omega);
+  return to_public(sp1(w, vec3(F, "q", q), vec3(F, "p", p), vec3(F, "target", target)));
+}
+
+Subproblem2Solutions Subproblem2(const arma::vec& omega1, const arma::vec& omega2,
+                                 const arma::vec& q, const arma::vec& p,
+                                 const arma::vec& target) {
+  const char* F = "Subproblem2";
+  detail::check_len(F, "omega1", omega1, 3);
+  detail::check_len(F, "omega2", omega2, 3);
+  detail::check_len(F, "q", q, 3);
+  detail::check_len(F, "p", p, 3);
+  detail::check_len(F, "target", target, 3);
+  const V3 w1 = direction(F, "omega1", omega1), w2 = direction(F, "omega2", omega2);
+  const V3 qq = vec3(F, "q", q), pp = vec3(F, "p", p), tt = vec3(F, "target", target);
+  const double nc = norm3(cross(w1, w2));
+  if (nc <= kParallelSp2)
+    throw invalid_value(std::string(F) + ": omega1 and omega2 are parallel (|omega1 x omega2| = " +
+                        num(nc) + " after normalising)");
+  const Sp2 r = sp2(w1, w2, qq, pp, tt);
+  Subproblem2Solutions out;
+  out.count = r.count;
+  out.exact = r.exact;
+  for (std::size_t i = 0; i < r.count; ++i) {
+    out.theta[i] = {r.theta[i][0], r.theta[i][1]};
+    out.continuum = out.continuum || r.continuum[i];
+  }
+  return out;
+}
+
+SubproblemSolutions Subproblem3(const arma::vec& omega, const arma::vec& q, const arma::vec& p,
+                                const arma::vec& target, double delta) {
+  const char* F = "Subproblem3";
+  detail::check_len(F, "omega", omega, 3);
+  detail::check_len(F, "q", q, 3);
+  detail::check_len(F, "p", p, 3);
+  detail::check_len(F, "target", target, 3);
+  const V3 w = direction(F, "omega", omega);
+  const V3 qq = vec3(F, "q", q), pp = vec3(F, "p", p), tt = vec3(F, "target", target);
+  check_finite_scalar(F, "delta", delta);
+  detail::check_nonnegative(F, "delta", delta);
+  return to_public(sp3(w, qq, pp, tt, delta));
+}
+
+SubproblemSolutions Subproblem4(const arma::vec& omega, const arma::vec& q, const arma::vec& h,
+                                const arma::vec& p, double d) {
+  const char* F = "Subproblem4";
+  detail::check_len(F, "omega", omega, 3);
+  detail::check_len(F, "q", q, 3);
+  detail::check_len(F, "h", h, 3);
+  detail::check_len(F, "p", p, 3);
+  const V3 w = direction(F, "omega", omega);
+  const V3 qq = vec3(F, "q", q);
+  const V3 hh = direction(F, "h", h);
+  const V3 pp = vec3(F, "p", p);
+  check_finite_scalar(F, "d", d);
+  return to_public(sp4(w, qq, hh, pp, d));
+}
+
+const char* IkFamilyName(IkFamily family) noexcept {
+  switch (family) {
+    case IkFamily::SphericalWristTwoParallel:
+      return "spherical_wrist_two_parallel";
+    case IkFamily::SphericalWristTwoIntersecting:
+      return "spherical_wrist_two_intersecting";
+    case IkFamily::ThreeParallelTwoIntersecting:
+      return "three_parallel_two_intersecting";
+  }
+  return "unknown";
+}
+
+AnalyticIkSolver::AnalyticIkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
+                                   const arma::vec& lower, const arma::vec& upper,
+                                   const AnalyticIkOptions& options)
+    : options_(options) {
+  const char* F = "AnalyticIkSolver";
+  const char* list = form == IkForm::Space ? "Slist" : "Blist";
+  detail::check_shape(F, "M", M, 4, 4);
+  const std::size_t n = detail::check_screw_list(F, list, screws);
+  detail::check_count(F, "lower", lower.n_elem, n, list, "columns");
+  detail::check_count(F, "upper", upper.n_elem, n, list, "columns");
+  for (std::size_t i = 0; i < 16; ++i)
+    if (!std::isfinite(M(i)))
+      throw invalid_value(std::string(F) + ": M[" + std::to_string(i) + "] = " + num(M(i)) +
+                          " is not finite");
+  for (std::size_t i = 0; i < screws.n_elem; ++i)
+    if (!std::isfinite(screws(i)))
+      throw invalid_value(std::string(F) + ": " + list + "[" + std::to_string(i) + "] = " +
+                          num(screws(i)) + " is not finite");
+  for (std::size_t i = 0; i < n; ++i) {
+    const double lo = lower(i), hi = upper(i);
+    if (std::isnan(lo) || std::isnan(hi))
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": a limit is NaN");
+    if (lo > hi)
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": lower = " +
+                          num(lo) + " > upper = " + num(hi));
+    if (lo == std::numeric_limits<double>::infinity() ||
+        hi == -std::numeric_limits<double>::infinity())
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": limits [" +
+                          num(lo) + ", " + num(hi) + "] admit no value");
+  }
+  const double tau = options.detection_tolerance;
+  if (!(tau > 0.0 && tau <= 1e-2))
+    throw invalid_value(std::string(F) + ": detection_tolerance = " + num(tau) +
+                        " must be in (0, 0.01]");
+
+  // The space screws, their unit directions and points.
+  const Rp home = detail::rp_of44(M.memptr());
+  std::vector<double> S(6 * n), W(n), What(3 * n), Q(3 * n), V(3 * n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const detail::V6 b = detail::v6_of(screws.colptr(c));
+    const detail::V6 sc = form == IkForm::Body ? home.ad(b) : b;
+    detail::store6(sc, &S[6 * c]);
+    const double nw = norm3(sc.w);
+    if (!(nw > 0.0))
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(c + 1) +
+                          " is not revolute (its omega is zero)");
+    const V3 wh = sc.w * (1.0 / nw);
+    const V3 v = sc.v * (1.0 / nw);
+    W[c] = nw;
+    put3(What.data(), static_cast<int>(c), wh);
+    put3(V.data(), static_cast<int>(c), v);
+    put3(Q.data(), static_cast<int>(c), cross(wh, v));
+  }
+  double s = std::max(1.0, norm3(home.p));
+  for (std::size_t c = 0; c < n; ++c) s = std::max(s, norm3(v3_at(Q.data(), static_cast<int>(c))));
+  for (std::size_t c = 0; c < n; ++c) {
+    const double pitch = dot(v3_at(What.data(), static_cast<int>(c)),
+                             v3_at(V.data(), static_cast<int>(c)));
+    if (!(std::fabs(pitch) <= tau * s))
+      throw invalid_value(std::string(F) + ": joint " + std::to_string(c + 1) +
+                          " is not revolute of zero pitch (omega.v/|omega|^2 = " + num(pitch) +
+                          ")");
+  }
+  if (n != 6)
+    throw invalid_value(std::string(F) + ": the chain has " + std::to_string(n) +
+                        " joints but every covered family has 6");
+
+  // Family detection (joints numbered 1–6 in the messages, as in docs/SPEC.md §11.3).
+  const auto wv = [&](int i) { return v3_at(What.data(), i - 1); };
+  const auto qv = [&](int i) { return v3_at(Q.data(), i - 1); };
+  const auto cross_norm = [&](int i, int j) { return norm3(cross(wv(i), wv(j))); };
+  const auto parallel = [&](int i, int j) { return cross_norm(i, j) <= tau; };
+  const auto meet = [&](int i, int j) { return closest(qv(i), wv(i), qv(j), wv(j)); };
+  const auto intersect = [&](int i, int j) { return !parallel(i, j) && meet(i, j).dist <= tau * s; };
+  const auto pair = [](int i, int j) { return std::to_string(i) + "–" + std::to_string(j); };
+  const auto why_not_intersect = [&](int i, int j) -> std::string {
+    if (parallel(i, j)) return pair(i, j) + " are parallel";
+    return pair(i, j) + " are " + num(meet(i, j).dist) + " apart";
+  };
+  bool wrist = intersect(4, 5) && intersect(5, 6);
+  std::string wrist_why;
+  if (wrist) {
+    const double gap = norm3(meet(4, 5).mid - meet(5, 6).mid);
+    if (!(gap <= tau * s)) {
+      wrist = false;
+      wrist_why = "joints 4–6 do not meet in a point (the 4–5 and 5–6 meeting points are " +
+                  num(gap) + " apart)";
+    }
+  } else {
+    wrist_why = "joints 4–6 do not meet in a point (" +
+                (intersect(4, 5) ? why_not_intersect(5, 6) : why_not_intersect(4, 5)) + ")";
+  }
+  const bool p23 = parallel(2, 3), p12 = parallel(1, 2), i12 = intersect(1, 2);
+  const bool p24 = parallel(2, 4), i56 = intersect(5, 6), p25 = parallel(2, 5);
+  double pw[3] = {0, 0, 0};
+  if (wrist && p23 && !p12) {
+    family_ = IkFamily::SphericalWristTwoParallel;
+  } else if (wrist && i12) {
+    family_ = IkFamily::SphericalWristTwoIntersecting;
+    put3(p12_, 0, meet(1, 2).mid);
+  } else if (p23 && p24 && i56 && !p12 && !p25) {
+    family_ = IkFamily::ThreeParallelTwoIntersecting;
+  } else {
+    std::string msg = std::string(F) + ": the chain is in no covered family: ";
+    if (!wrist) {
+      msg += wrist_why;
+    } else {
+      msg += "joints 4–6 meet in a point but ";
+      msg += !p23 ? "joints 2–3 are not parallel" : "joints 1–2 are parallel";
+      msg += " and joints 1–2 do not intersect (" + why_not_intersect(1, 2) + ")";
+    }
+    msg += "; and for three parallel axes: ";
+    std::string parts;
+    const auto add = [&parts](const std::string& x) { parts += (parts.empty() ? "" : ", ") + x; };
+    if (!p23 || !p24) add("joints 2–4 are not parallel");
+    if (!i56) add("joints 5–6 do not intersect (" + why_not_intersect(5, 6) + ")");
+    if (p12) add("joints 1–2 are parallel");
+    if (p25) add("joints 2 and 5 are parallel");
+    msg += parts;
+    throw invalid_value(msg);
+  }
+  put3(pw, 0, family_ == IkFamily::ThreeParallelTwoIntersecting ? meet(5, 6).mid : meet(4, 5).mid);
+
+  scale_ = s;
+  std::copy(M.memptr(), M.memptr() + 16, m_);
+  std::copy(S.begin(), S.end(), s_);
+  std::copy(W.begin(), W.end(), w_);
+  std::copy(What.begin(), What.end(), what_);
+  std::copy(Q.begin(), Q.end(), q_);
+  std::copy(pw, pw + 3, pw_);
+  for (std::size_t i = 0; i < 6; ++i) lower_[i] = lower(i), upper_[i] = upper(i);
+}
+
+AnalyticIkSolver::AnalyticIkSolver(const Robot& robot, const AnalyticIkOptions& options)
+    : AnalyticIkSolver(IkForm::Space, robot.M, robot.Slist, robot.lower, robot.upper, options) {}
+
+IkFamily AnalyticIkSolver::family() const { return family_; }
+std::size_t AnalyticIkSolver::dof() const { return 6; }
+const AnalyticIkOptions& AnalyticIkSolver::options() const { return options_; }
+
+std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
+                                        std::array<AnalyticIkSolution, 8>& buf) const {
+  const auto wv = [this](int i) { return v3_at(what_, i - 1); };
+  const auto qv = [this](int i) { return v3_at(q_, i - 1); };
+  // Free angles (unit-axis angles) of a singular branch: the reference's, else 0.
+  double fr[7] = {0, 0, 0, 0, 0, 0, 0};
+  if (ref)
+    for (int i = 0; i < 6; ++i) fr[i + 1] = wrap_pi(ref[i] * w_[i]);
+  const auto e = [&](int i, double t) { return rot_about(wv(i), qv(i), t); };
+  const auto r = [&](int i, double t) { return rot_about(wv(i), V3{}, t).r; };
+  const V3 zero{};
+
+  const Rp home = detail::rp_of44(m_);
+  const Rp tm = target * home.inv();  // T M⁻¹
+  const M3& Rq = tm.r;
+
+  struct Raw {
+    double t[7];
+    bool cont;
+  };
+  Raw raw[8];
+  std::size_t nraw = 0;
+  const auto push = [&](const double* t, bool cont) {
+    Raw& x = raw[nraw++];
+    for (int i = 1; i <= 6; ++i) x.t[i] = wrap_pi(t[i]);
+    x.cont = cont;
+  };
+  // The spherical wrist's (θ₄, θ₅, θ₆) for (θ₁, θ₂, θ₃) in t.
+  const auto wrist = [&](double* t, bool cont) {
+    const M3 r123 = detail::mul(detail::mul(r(1, t[1]), r(2, t[2])), r(3, t[3]));
+    const M3 rw = detail::mul(detail::transpose(r123), Rq);
+    const Sp2 a = sp2(wv(4), wv(5), zero, wv(6), detail::mul(rw, wv(6)), fr[4], fr[5]);
+    const V3 x = perpendicular(wv(6));
+    for (std::size_t k = 0; k < a.count; ++k) {
+      t[4] = a.theta[k][0];
+      t[5] = a.theta[k][1];
+      const V3 y = detail::tmul(r(5, t[5]), detail::tmul(r(4, t[4]), detail::mul(rw, x)));
+      const Sp b = sp1(wv(6), zero, x, y, fr[6]);
+      t[6] = b.theta[0];
+      push(t, cont || a.continuum[k] || b.continuum);
+    }
+  };
+
+  const V3 pw = v3_at(pw_, 0);
+  double t[7] = {0, 0, 0, 0, 0, 0, 0};
+  if (family_ == IkFamily::SphericalWristTwoParallel) {
+    const V3 pbar = apply(tm, pw);
+    const V3 h = wv(2);
+    const Sp s1 = sp4(-wv(1), qv(1), h, pbar, dot(h, pw), fr[1]);
+    for (std::size_t i1 = 0; i1 < s1.count; ++i1) {
+      t[1] = s1.theta[i1];
+      const V3 x = apply(e(1, t[1]).inv(), pbar);
+      const Sp s3 = sp3(wv(3), qv(3), pw, qv(2), norm3(x - qv(2)), fr[3]);
+      for (std::size_t i3 = 0; i3 < s3.count; ++i3) {
+        t[3] = s3.theta[i3];
+        const Sp s2 = sp1(wv(2), qv(2), apply(e(3, t[3]), pw), x, fr[2]);
+        t[2] = s2.theta[0];
+        wrist(t, s1.continuum || s3.continuum || s2.continuum);
+      }
+    }
+  } else if (family_ == IkFamily::SphericalWristTwoIntersecting) {
+    const V3 pbar = apply(tm, pw);
+    const V3 p12 = v3_at(p12_, 0);
+    const Sp s3 = sp3(wv(3), qv(3), pw, p12, norm3(pbar - p12), fr[3]);
+    for (std::size_t i3 = 0; i3 < s3.count; ++i3) {
+      t[3] = s3.theta[i3];
+      const Sp2 s12 = sp2(wv(1), wv(2), p12, apply(e(3, t[3]), pw), pbar, fr[1], fr[2]);
+      for (std::size_t k = 0; k < s12.count; ++k) {
+        t[1] = s12.theta[k][0];
+        t[2] = s12.theta[k][1];
+        wrist(t, s3.continuum || s12.continuum[k]);
+      }
+    }
+  } else {
+    const V3 h = wv(2);
+    const double sg3 = dot(wv(3), h) >= 0.0 ? 1.0 : -1.0;
+    const double sg4 = dot(wv(4), h) >= 0.0 ? 1.0 : -1.0;
+    const V3 p56 = pw;
+    const Sp s1 = sp4(-wv(1), qv(1), h, apply(tm, p56), dot(h, p56), fr[1]);
+    const V3 xh = perpendicular(h);
+    for (std::size_t i1 = 0; i1 < s1.count; ++i1) {
+      t[1] = s1.theta[i1];
+      const Rp e1 = e(1, t[1]);
+      const M3 r1tr = detail::mul(detail::transpose(e1.r), Rq);  // R₁ᵀR'
+      const Sp s5 = sp4(wv(5), zero, h, wv(6), dot(h, detail::mul(r1tr, wv(6))), fr[5]);
+      for (std::size_t i5 = 0; i5 < s5.count; ++i5) {
+        t[5] = s5.theta[i5];
+        const M3 r5 = r(5, t[5]);
+        const Sp s6 = sp1(wv(6), zero, detail::tmul(r1tr, h), detail::tmul(r5, h), fr[6]);
+        t[6] = s6.theta[0];
+        const M3 r6 = r(6, t[6]);
+        // R(h, ψ) = R₁ᵀR'R₆ᵀR₅ᵀ.
+        const M3 r234 = detail::mul(detail::mul(r1tr, detail::transpose(r6)), detail::transpose(r5));
+        const Sp sp = sp1(h, zero, xh, detail::mul(r234, xh));
+        const double psi = sp.theta[0];
+        const Rp g = e1.inv() * tm * e(6, t[6]).inv() * e(5, t[5]).inv();
+        const V3 c4 = qv(4);
+        const V3 gc4 = apply(g, c4);
+        const Sp s3 = sp3(wv(3), qv(3), c4, qv(2), norm3(gc4 - qv(2)), fr[3]);
+        for (std::size_t i3 = 0; i3 < s3.count; ++i3) {
+          t[3] = s3.theta[i3];
+          const Sp s2 = sp1(wv(2), qv(2), apply(e(3, t[3]), c4), gc4, fr[2]);
+          t[2] = s2.theta[0];
+          t[4] = sg4 * (psi - t[2] - sg3 * t[3]);
+          push(t, s1.continuum || s5.continuum || s6.continuum || s3.continuum || s2.continuum);
+        }
+      }
+    }
+  }
+
+  // Refine, flag, wrap and dedupe each candidate.
+  const double s = scale_;
+  const SAxis axis{s_};
+  std::size_t count = 0;
+  for (std::size_t c = 0; c < nraw; ++c) {
+    double th[6];
+    for (int i = 0; i < 6; ++i) th[i] = raw[c].t[i + 1] / w_[i];
+    const detail::VecView qview{th, 1};
+    std::array<std::array<double, 6>, 6> jac{};
+    const auto col = [&jac](std::size_t i) { return jac[i].data(); };
+    Rp fk = detail::jacobian_space_at_tip(home, 6, axis, qview, col);
+    detail::V6 es = detail::error_in_space(fk, target);
+    double cost = 0.5 * dot(es, es);
+    const auto max_local = [&](const Rp& pose) {
+      double out[6];
+      detail::store6(detail::error_in_target(target, pose), out);
+      double m = 0.0;
+      for (double x : out) m = std::max(m, std::fabs(x));
+      return std::isnan(out[0] + out[1] + out[2] + out[3] + out[4] + out[5])
+                 ? std::numeric_limits<double>::infinity()
+                 : m;
+    };
+    double err = max_local(fk);
+    for (int step = 0; step < kRefineSteps && err > kRefineTol * s; ++step) {
+      double fro = 0.0;
+      for (const auto& cc : jac)
+        for (double x : cc) fro += x * x;
+      const double lambda = 1e-12 * (fro + 1.0);
+      double a[36] = {};
+      for (int k = 0; k < 6; ++k) a[7 * k] = lambda;
+      for (const auto& cc : jac)
+        for (int cl = 0; cl < 6; ++cl)
+          for (int rw = cl; rw < 6; ++rw) a[rw + 6 * cl] += cc[rw] * cc[cl];
+      detail::Cholesky<6> chol;
+      if (!chol.factor(a)) break;
+      double y[6];
+      detail::store6(es, y);
+      chol.solve(y);
+      double trial[6];
+      for (int i = 0; i < 6; ++i) {
+        double d = 0.0;
+        for (int k = 0; k < 6; ++k) d += jac[i][k] * y[k];
+        trial[i] = th[i] + d;
+      }
+      std::array<std::array<double, 6>, 6> jt{};
+      const auto colt = [&jt](std::size_t i) { return jt[i].data(); };
+      const Rp fkt = detail::jacobian_space_at_tip(home, 6, axis, detail::VecView{trial, 1}, colt);
+      const detail::V6 et = detail::error_in_space(fkt, target);
+      const double ct = 0.5 * dot(et, et);
+      if (!(ct < cost)) break;
+      std::copy(trial, trial + 6, th);
+      jac = jt;
+      fk = fkt;
+      es = et;
+      cost = ct;
+      err = max_local(fk);
+    }
+    AnalyticIkSolution sol;
+    sol.exact = err <= kExactTol * s;
+    sol.continuum = raw[c].cont;
+    sol.within_limits = true;
+    for (int i = 0; i < 6; ++i) {
+      const double turn = kTwoPi / w_[i];
+      double x = wrap_pi(th[i] * w_[i]) / w_[i];
+      const double lo = lower_[i], hi = upper_[i];
+      // Whole turns k with x + k·turn in [lo, hi].
+      const double kmin = std::ceil((lo - x) / turn), kmax = std::floor((hi - x) / turn);
+      if (kmin <= kmax) {
+        const double goal = ref ? ref[i] : x;
+        const double kr = (goal - x) / turn;
+        double k = std::floor(kr);
+        if (kr - k > 0.5) k += 1.0;
+        k = std::clamp(k, kmin, kmax);
+        if (k != 0.0) x += k * turn;
+      }
+      if (!(x >= lo && x <= hi)) sol.within_limits = false;
+      sol.theta[i] = x;
+    }
+    // Dedupe against the solutions kept so far.
+    bool dup = false;
+    for (std::size_t k = 0; k < count && !dup; ++k) {
+      bool same = true;
+      for (int i = 0; i < 6 && same; ++i) {
+        const double turn = kTwoPi / w_[i];
+        const double d = std::remainder(sol.theta[i] - buf[k].theta[i], turn);
+        if (!(std::fabs(d) <= kDedupeTol)) same = false;
+      }
+      if (same) {
+        dup = true;
+        buf[k].exact = buf[k].exact || sol.exact;
+      }
+    }
+    if (!dup) buf[count++] = sol;
+  }
+  if (ref) {
+    double dist[8];
+    for (std::size_t k = 0; k < count; ++k) {
+      double acc = 0.0;
+      for (int i = 0; i < 6; ++i) acc += (buf[k].theta[i] - ref[i]) * (buf[k].theta[i] - ref[i]);
+      dist[k] = acc;
+    }
+    // Stable insertion sort by distance.
+    for (std::size_t a = 1; a < count; ++a) {
+      const AnalyticIkSolution x = buf[a];
+      const double dx = dist[a];
+      std::size_t b = a;
+      while (b > 0 && dist[b - 1] > dx) {
+        buf[b] = buf[b - 1];
+        dist[b] = dist[b - 1];
+        --b;
+      }
+      buf[b] = x;
+      dist[b] = dx;
+    }
+  }
+  return count;
+}
+
+void AnalyticIkSolver::solve(const arma::mat& T, std::vector<AnalyticIkSolution>& out,
+                             const AnalyticIkQuery& query) const {
+  const char* F = "AnalyticIkSolver::solve";
+  detail::check_shape(F, "T", T, 4, 4);
+  if (query.reference) detail::check_count(F, "reference", query.reference->n_elem, 6, "the chain", "joints");
+  for (std::size_t i = 0; i < 16; ++i)
+    if (!std::isfinite(T(i)))
+      throw invalid_value(std::string(F) + ": T[" + std::to_string(i) + "] = " + num(T(i)) +
+                          " is not finite");
+  const double* ref = nullptr;
+  if (query.reference) {
+    ref = query.reference->memptr();
+    for (std::size_t i = 0; i < 6; ++i)
+      if (!std::isfinite(ref[i]))
+        throw invalid_value(std::string(F) + ": reference[" + std::to_string(i) + "] = " +
+                            num(ref[i]) + " is not finite");
+  }
+  const Rp target = detail::rp_of44(T.memptr());
+  const double off = detail::orthonormality_error(target.r);
+  const double bottom =
+      std::abs(T(3, 0)) + std::abs(T(3, 1)) + std::abs(T(3, 2)) + std::abs(T(3, 3) - 1.0);
+  const double det = detail::det(target.r);
+  if (!(off <= kRigidTol && bottom <= kRigidTol && det > 0.0))
+    throw invalid_value(std::string(F) + ": T is not a rigid transform (|RtR - I| = " + num(off) +
+                        ", det R = " + num(det) + ", bottom row off by " + num(bottom) + ")");
+  std::array<AnalyticIkSolution, 8> buf;
+  const std::size_t count = solve_raw(target, ref, buf);
+  out.clear();
+  for (std::size_t k = 0; k < count; ++k)
+    if (!query.within_limits_only || buf[k].within_limits) out.push_back(buf[k]);
+}
+
+std::vector<AnalyticIkSolution> AnalyticIkSolver::solve(const arma::mat& T,
+                                                        const AnalyticIkQuery& query) const {
+  std::vector<AnalyticIkSolution> out;
+  out.reserve(8);
+  solve(T, out, query);
+  return out;
+}
+
+std::vector<AnalyticIkSolution> IKinAnalytic(const arma::mat& Slist, const arma::mat& M,
+                                             const arma::mat& T) {
+  const char* F = "IKinAnalytic";
+  try {
+    const std::size_t n = Slist.n_rows == 6 ? Slist.n_cols : 0;
+    const double inf = std::numeric_limits<double>::infinity();
+    arma::vec lo(n), hi(n);
+    lo.fill(-inf);
+    hi.fill(inf);
+    const AnalyticIkSolver solver(IkForm::Space, M, Slist, lo, hi);
+    return solver.solve(T);
+  } catch (const dimension_mismatch& e) {
+    throw dimension_mismatch(
+        rename(rename(e.what(), "AnalyticIkSolver::solve", F), "AnalyticIkSolver", F));
+  } catch (const invalid_value& e) {
+    throw invalid_value(
+        rename(rename(e.what(), "AnalyticIkSolver::solve", F), "AnalyticIkSolver", F));
+  }
+}
+
+}  // namespace mr
