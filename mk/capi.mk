@@ -10,8 +10,9 @@
 #     capi-header-compile     the header compiles as C99 and C++17 (-Wall -Wextra -Werror -pedantic)
 #     capi-test-asan          capi/tests/*.c (+ the C++ layer test) with -fsanitize=address,undefined
 #     capi-test-valgrind      the same programs, unsanitized, under valgrind memcheck
-#     capi-symbols            all 52 mr_ functions (the 47 of the reference and the 5
-#                             derivatives) exported by the .so and declared in the header
+#     capi-symbols            all 62 mr_ functions of capi/tests/functions.txt (the 47 of
+#                             the reference, the 5 derivatives, the 10 of the analytic IK)
+#                             exported by the .so and declared in the header
 #     capi-downstream-c       examples/downstream-c built outside the tree via pkg-config
 #     capi-downstream-cpp     examples/downstream-cpp with -DMR_BACKEND=rust: same output as =cpp
 
@@ -107,7 +108,8 @@ capi-test-valgrind: capi-test-programs
 	@echo "capi-test-valgrind: all tests pass under valgrind memcheck"
 
 # Every function of capi/tests/functions.txt (the 47 reference functions, then the five
-# derivatives: InverseDynamicsDerivatives … JacobianBodyDot) and the three
+# derivatives: InverseDynamicsDerivatives … JacobianBodyDot, then the ten of the analytic
+# IK: mr_subproblem1 … mr_analytic_ik_solve; the fuzzer's codes are the first 52 lines) and the three
 # boundary functions are exported by the shared library and declared in the header, and
 # every exported mr_* symbol is declared in the header.
 capi-symbols: capi-build
@@ -120,7 +122,7 @@ capi-symbols: capi-build
 	  grep -qx "$$f" <<< "$$exported" || { echo "not exported: $$f"; missing=1; }; \
 	  grep -qx "$$f" <<< "$$declared" || { echo "not declared: $$f"; missing=1; }; \
 	done < $(CAPI_FUNCTIONS); \
-	[ "$$n" = 52 ] || { echo "functions.txt lists $$n functions, not 52"; missing=1; }; \
+	[ "$$n" = 62 ] || { echo "functions.txt lists $$n functions, not 62"; missing=1; }; \
 	for f in $$exported; do \
 	  grep -qx "$$f" <<< "$$declared" || { echo "exported but not declared in the header: $$f"; missing=1; }; \
 	done; \
@@ -128,7 +130,7 @@ capi-symbols: capi-build
 	  grep -qx "$$f" <<< "$$exported" || { echo "not exported: $$f"; missing=1; }; \
 	done; \
 	[ "$$missing" = 0 ]; \
-	echo "capi-symbols: all 52 mr_ functions exported by libmodern_robotics_capi.so and declared in modern_robotics.h"
+	echo "capi-symbols: all 62 mr_ functions exported by libmodern_robotics_capi.so and declared in modern_robotics.h"
 
 # A C program outside the tree, built against the installed package through pkg-config.
 capi-downstream-c: cpp-install

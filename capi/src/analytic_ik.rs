@@ -796,8 +796,12 @@ mod tests {
         // The thread's workspace was released by the unwind: the next solve works.
         let st = solve(&mut theta, &mut fl, &mut count);
         assert_eq!(st, mr_status::MR_STATUS_OK);
-        assert_eq!(count, 8);
-        assert!(fl.iter().all(|&f| f & MR_AIK_EXACT != 0));
+        // The home pose (a wrist singularity): θ = 0 among the solutions, exact.
+        assert!((1..=8).contains(&count));
+        assert!(
+            (0..count).any(|k| theta[6 * k..6 * k + 6].iter().all(|x| x.abs() < 1e-12)
+                && fl[k] & MR_AIK_EXACT != 0)
+        );
         // SAFETY: a live handle, freed once.
         unsafe { mr_analytic_ik_solver_free(h) };
     }
