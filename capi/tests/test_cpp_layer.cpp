@@ -4,6 +4,7 @@
 #include <modern_robotics/modern_robotics.hpp>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -282,6 +283,153 @@ void ik_solver() {
   CHECK(b.options().max_iterations == 3000u && b.dof() == 3);
 }
 
+
+// The UR5 of Modern Robotics Example 4.5: M and Slist.
+void ur5(arma::mat& M, arma::mat& S) {
+  const double W1 = 0.109, W2 = 0.082, L1 = 0.425, L2 = 0.392, H1 = 0.089, H2 = 0.095;
+  M = {{-1, 0, 0, L1 + L2}, {0, 0, 1, W1 + W2}, {0, 1, 0, H1 - H2}, {0, 0, 0, 1}};
+  S = arma::mat{{0, 0, 1, 0, 0, 0},
+                {0, 1, 0, -H1, 0, 0},
+                {0, 1, 0, -H1, 0, L1},
+                {0, 1, 0, -H1, 0, L1 + L2},
+                {0, 0, -1, -W1, L1 + L2, 0},
+                {0, 1, 0, H2 - H1, 0, L1 + L2}}
+          .t();
+}
+
+// The analytic IK over the C ABI: the subproblems, mr::AnalyticIkSolver (a copy clones the
+// handle, a move transfers it), mr::IKinAnalytic, the layer's shape checks (the C++
+// library's messages) and the crate's domain errors as the C++ library's exception types.
+void analytic_ik() {
+  // Subproblems.
+  const auto s1 = mr::Subproblem1({0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  CHECK(s1.count == 1 && s1.exact && !s1.continuum && std::abs(s1.theta[0] - M_PI / 2) < 1e-12);
+  const auto s2 = mr::Subproblem2({0, 0, 1}, {0, 1, 0}, {0, 0, 0}, {0, 0, 1}, {1, 0, 0});
+  CHECK(s2.count >= 1 && s2.exact);
+  bool found = false;
+  for (std::size_t k = 0; k < s2.count; ++k)
+    found = found || (std::abs(s2.theta[k][1] - M_PI / 2) < 1e-9 && std::abs(s2.theta[k][0]) < 1e-9);
+  CHECK(found);
+  const auto s3 = mr::Subproblem3({0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, 0.0);
+  CHECK(s3.count == 1 && s3.exact && std::abs(std::abs(s3.theta[0]) - M_PI) < 1e-9);
+  const auto s4 = mr::Subproblem4({0, 0, 1}, {0, 0, 0}, {0, 1, 0}, {1, 0, 0}, 0.5);
+  CHECK(s4.count == 2 && s4.exact);
+  CHECK_THROWS(mr::dimension_mismatch, mr::Subproblem1({0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}),
+               "Subproblem1: omega has 2 entries but must have 3");
+  CHECK_THROWS(mr::dimension_mismatch,
+               mr::Subproblem4({0, 0, 1}, {0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0}, 0.5),
+               "Subproblem4: h has 4 entries but must have 3");
+  CHECK_THROWS(mr::invalid_value, mr::Subproblem1({0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}),
+               "Subproblem1: omega");
+  CHECK_THROWS(mr::invalid_value,
+               mr::Subproblem2({0, 0, 1}, {0, 0, 2}, {0, 0, 0}, {0, 0, 1}, {1, 0, 0}),
+               "Subproblem2: omega1 and omega2 are parallel");
+  CHECK_THROWS(mr::invalid_value,
+               mr::Subproblem3({0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, -1.0),
+               "Subproblem3: delta");
+  CHECK(std::string(mr::IkFamilyName(mr::IkFamily::ThreeParallelTwoIntersecting)) ==
+        "three_parallel_two_intersecting");
+  CHECK(std::string(mr::IkFamilyName(mr::IkFamily::SphericalWristTwoParallel)) ==
+        "spherical_wrist_two_parallel");
+
+  // The solver.
+  arma::mat M, S;
+  ur5(M, S);
+  const arma::vec q0{0.4, -1.1, 1.3, -0.9, 1.2, 0.3};
+  const arma::mat T = mr::FKinSpace(M, S, q0);
+  const double inf = std::numeric_limits<double>::infinity();
+  arma::vec lo(6), hi(6);
+  lo.fill(-inf);
+  hi.fill(inf);
+  mr::AnalyticIkSolver a(mr::IkForm::Space, M, S, lo, hi);
+  CHECK(a.family() == mr::IkFamily::ThreeParallelTwoIntersecting && a.dof() == 6);
+  CHECK(a.options().detection_tolerance == 1e-6);
+  std::vector<mr::AnalyticIkSolution> out;
+  out.reserve(8);
+  mr::AnalyticIkQuery query;
+  query.reference = q0;
+  a.solve(T, out, query);
+  CHECK(out.size() == 8);
+  for (const auto& s : out) {
+    CHECK(s.exact && !s.continuum && s.within_limits);
+    CHECK_NEAR(mr::FKinSpace(M, S, arma::vec(s.theta.data(), 6)), T, 1e-9);
+  }
+  CHECK_NEAR(arma::vec(out[0].theta.data(), 6), q0, 1e-9);
+  // Copy, self-assignment, move; a moved-from solver refuses to solve.
+  mr::AnalyticIkSolver b(a);
+  const auto ob = b.solve(T, query);
+  CHECK(ob.size() == out.size());
+  for (std::size_t k = 0; k < ob.size(); ++k) CHECK(ob[k].theta == out[k].theta);
+  mr::AnalyticIkSolver& self = b;
+  b = self;
+  CHECK(b.solve(T).size() == 8);
+  mr::AnalyticIkSolver c(std::move(b));
+  CHECK(c.solve(T).size() == 8 && c.family() == a.family());
+  CHECK_THROWS(std::logic_error, b.solve(T), "moved from");
+  b = c;
+  CHECK(b.solve(T).size() == 8);
+  // Errors: out untouched.
+  const std::vector<mr::AnalyticIkSolution> before = out;
+  CHECK_THROWS(mr::dimension_mismatch, a.solve(arma::eye(3, 3), out),
+               "AnalyticIkSolver::solve: T is 3x3 but must be 4x4");
+  mr::AnalyticIkQuery bad;
+  bad.reference = arma::vec{0, 0, 0};
+  CHECK_THROWS(mr::dimension_mismatch, a.solve(T, out, bad),
+               "AnalyticIkSolver::solve: reference has 3 entries but the chain has 6 joints");
+  arma::mat Tbad = T;
+  Tbad(0, 0) = NAN;
+  CHECK_THROWS(mr::invalid_value, a.solve(Tbad, out), "not finite");
+  Tbad = T;
+  Tbad(0, 0) *= 1.01;
+  CHECK_THROWS(mr::invalid_value, a.solve(Tbad, out), "rigid");
+  CHECK(out.size() == before.size() && out[0].theta == before[0].theta);
+  CHECK_THROWS(mr::dimension_mismatch, mr::AnalyticIkSolver(mr::IkForm::Space, M, S.rows(0, 4), lo, hi),
+               "AnalyticIkSolver: Slist has 5 rows but must have 6");
+  CHECK_THROWS(mr::dimension_mismatch,
+               mr::AnalyticIkSolver(mr::IkForm::Space, M, S, lo.head(5), hi),
+               "AnalyticIkSolver: lower has 5 entries but Slist has 6 columns");
+  mr::AnalyticIkOptions zero;
+  zero.detection_tolerance = 0.0;
+  CHECK_THROWS(mr::invalid_value, mr::AnalyticIkSolver(mr::IkForm::Space, M, S, lo, hi, zero),
+               "detection_tolerance = 0 must be in");
+  mr::AnalyticIkOptions big;
+  big.detection_tolerance = 0.5;
+  CHECK_THROWS(mr::invalid_value, mr::AnalyticIkSolver(mr::IkForm::Space, M, S, lo, hi, big),
+               "detection_tolerance = 0.5");
+  CHECK_THROWS(mr::invalid_value,
+               mr::AnalyticIkSolver(mr::IkForm::Space, M, S.cols(0, 4), lo.head(5), hi.head(5)),
+               "joints");
+  // The one-shot form: its messages under its own name.
+  const auto all = mr::IKinAnalytic(S, M, T);
+  CHECK(all.size() == 8);
+  CHECK_THROWS(mr::dimension_mismatch, mr::IKinAnalytic(S, M, arma::eye(3, 3)),
+               "IKinAnalytic: T is 3x3");
+  CHECK_THROWS(mr::invalid_value, mr::IKinAnalytic(S.cols(0, 4), M, T), "IKinAnalytic: ");
+}
+
+// IkOptions::analytic_seeds through the C ABI: the seeds make a covered arm's solve need no
+// random restart.
+void ik_analytic_seeds() {
+#if MR_TEST_ANALYTIC_SEEDS
+  arma::mat M, S;
+  ur5(M, S);
+  arma::vec lo(6), hi(6);
+  lo.fill(-M_PI);
+  hi.fill(M_PI);
+  const arma::mat T = mr::FKinSpace(M, S, arma::vec{0.4, -1.1, 1.3, -0.9, 1.2, 0.3});
+  mr::IkOptions o;
+  o.max_time_s = std::nullopt;
+  o.max_iterations = 20000;
+  o.analytic_seeds = true;
+  mr::IkSolver s(mr::IkForm::Space, M, S, lo, hi, o);
+  const auto r = s.solve(T, arma::vec{-2.5, 2.0, -2.0, 2.5, -2.0, 2.0});
+  CHECK(r.second.success && r.second.restarts == 0);
+  CHECK(s.options().analytic_seeds);
+  CHECK_THROWS(mr::invalid_value, mr::IkSolver(mr::IkForm::Space, M, S.cols(0, 4), lo.head(5), hi.head(5), o),
+               "analytic_seeds");
+#endif
+}
+
 }  // namespace
 
 int main() {
@@ -291,6 +439,8 @@ int main() {
   trajectory_control();
   model();
   ik_solver();
+  analytic_ik();
+  ik_analytic_seeds();
   if (failures) {
     std::fprintf(stderr, "test_cpp_layer: %d of %d checks FAILED\n", failures, checks);
     return 1;
