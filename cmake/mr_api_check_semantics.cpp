@@ -1,17 +1,19 @@
 // The semantic half of the API check (cmake/mr_backend_checks.cmake): compiled, with the
 // generated address-taking translation unit, into mr_api_check_cpp and mr_api_check_rust,
 // so one program runs against both backends. It fails to compile when a backend's
-// Model, Robot or IkSolver differs in copy or move semantics from the documented value
+// Model, Robot, IkSolver or AnalyticIkSolver differs in copy or move semantics from the documented value
 // types, and fails at run time when a backend constructs, copies, moves or refuses
 // differently: every expected value and message below is written out once, here.
 #include <modern_robotics/modern_robotics.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -35,6 +37,13 @@ static_assert(kValueType<mr::IkOptions>, "mr::IkOptions must be a value type");
 static_assert(kValueType<mr::IkReport>, "mr::IkReport must be a value type");
 static_assert(!std::is_default_constructible_v<mr::IkSolver>,
               "mr::IkSolver has no empty state to construct");
+static_assert(kValueType<mr::AnalyticIkSolver>,
+              "mr::AnalyticIkSolver must be copyable and nothrow-movable");
+static_assert(!std::is_default_constructible_v<mr::AnalyticIkSolver>,
+              "mr::AnalyticIkSolver has no empty state to construct");
+static_assert(kValueType<mr::AnalyticIkOptions> && kValueType<mr::AnalyticIkSolution> &&
+                  kValueType<mr::SubproblemSolutions> && kValueType<mr::Subproblem2Solutions>,
+              "the analytic IK's option and result types are value types");
 static_assert(std::is_base_of_v<std::invalid_argument, mr::dimension_mismatch> &&
                   std::is_base_of_v<std::invalid_argument, mr::invalid_value> &&
                   std::is_base_of_v<std::runtime_error, mr::singular_error>,
@@ -76,6 +85,99 @@ void expect_throw(int line, F&& f, const std::string& message) {
   std::printf("mr_api_check_semantics.cpp:%d: FAIL: no exception\n", line);
 }
 #define EXPECT_THROW(E, call, msg) expect_throw<E>(__LINE__, [&] { (void)(call); }, msg)
+
+// The UR5 of Modern Robotics Example 4.5.
+void ur5(arma::mat& M, arma::mat& S) {
+  const double W1 = 0.109, W2 = 0.082, L1 = 0.425, L2 = 0.392, H1 = 0.089, H2 = 0.095;
+  M = {{-1, 0, 0, L1 + L2}, {0, 0, 1, W1 + W2}, {0, 1, 0, H1 - H2}, {0, 0, 0, 1}};
+  S = arma::mat{{0, 0, 1, 0, 0, 0},        {0, 1, 0, -H1, 0, 0},
+                {0, 1, 0, -H1, 0, L1},     {0, 1, 0, -H1, 0, L1 + L2},
+                {0, 0, -1, -W1, L1 + L2, 0}, {0, 1, 0, H2 - H1, 0, L1 + L2}}
+          .t();
+}
+
+// The analytic IK (docs/SPEC.md §11): construct, copy, move, solve, and each documented
+// exception. Shape errors are checked by the layer with the C++ library's messages, so
+// they are compared exactly; domain errors are each implementation's own (the Rust
+// crate's through the C ABI), so only their type is.
+void analytic_ik() {
+  const auto s1 = mr::Subproblem1(arma::vec{0, 0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                                  arma::vec{0, 1, 0});
+  EXPECT(s1.count == 1 && s1.exact && !s1.continuum &&
+         std::abs(s1.theta[0] - 1.5707963267948966) < 1e-12);
+  const auto s2 = mr::Subproblem2(arma::vec{0, 0, 1}, arma::vec{0, 1, 0}, arma::vec{0, 0, 0},
+                                  arma::vec{0, 0, 1}, arma::vec{1, 0, 0});
+  EXPECT(s2.count >= 1 && s2.exact);
+  const auto s3 = mr::Subproblem3(arma::vec{0, 0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                                  arma::vec{0, 1, 0}, std::sqrt(2.0));
+  EXPECT(s3.count == 2 && s3.exact);
+  const auto s4 = mr::Subproblem4(arma::vec{0, 0, 1}, arma::vec{0, 0, 0}, arma::vec{0, 1, 0},
+                                  arma::vec{1, 0, 0}, 0.5);
+  EXPECT(s4.count == 2 && s4.exact && !s4.continuum);
+  EXPECT(std::string(mr::IkFamilyName(mr::IkFamily::SphericalWristTwoIntersecting)) ==
+         "spherical_wrist_two_intersecting");
+
+  arma::mat M, S;
+  ur5(M, S);
+  const arma::vec q0{0.4, -1.1, 1.3, -0.9, 1.2, 0.3};
+  const arma::mat T = mr::FKinSpace(M, S, q0);
+  arma::vec lo(6), hi(6);
+  lo.fill(-4.0);
+  hi.fill(4.0);
+  const mr::AnalyticIkSolver solver(mr::IkForm::Space, M, S, lo, hi);
+  EXPECT(solver.family() == mr::IkFamily::ThreeParallelTwoIntersecting && solver.dof() == 6);
+  mr::AnalyticIkQuery query;
+  query.reference = q0;
+  const std::vector<mr::AnalyticIkSolution> sols = solver.solve(T, query);
+  EXPECT(sols.size() == 8);
+  bool fk_ok = true;
+  for (const auto& s : sols)
+    fk_ok = fk_ok && s.exact && arma::approx_equal(mr::FKinSpace(M, S, arma::vec(s.theta.data(), 6)),
+                                                   T, "absdiff", 1e-9);
+  EXPECT(fk_ok);
+  EXPECT(!sols.empty() && arma::approx_equal(arma::vec(sols[0].theta.data(), 6), q0, "absdiff", 1e-9));
+  mr::AnalyticIkSolver copy = solver;
+  mr::AnalyticIkSolver moved = std::move(copy);
+  copy = moved;  // assigning to a moved-from solver makes it usable again
+  const auto again = copy.solve(T, query);
+  EXPECT(again.size() == sols.size() && again[0].theta == sols[0].theta);
+  EXPECT(mr::IKinAnalytic(S, M, T).size() == 8);
+
+  EXPECT_THROW(mr::dimension_mismatch,
+               mr::Subproblem1(arma::vec{0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                               arma::vec{0, 1, 0}),
+               "Subproblem1: omega has 2 entries but must have 3");
+  EXPECT_THROW(mr::invalid_value,
+               mr::Subproblem1(arma::vec{0, 0, 0}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                               arma::vec{0, 1, 0}),
+               "");
+  EXPECT_THROW(mr::invalid_value,
+               mr::Subproblem3(arma::vec{0, 0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                               arma::vec{0, 1, 0}, -1.0),
+               "");
+  EXPECT_THROW(mr::dimension_mismatch, mr::AnalyticIkSolver(mr::IkForm::Space, arma::eye(3, 3), S, lo, hi),
+               "AnalyticIkSolver: M is 3x3 but must be 4x4");
+  EXPECT_THROW(mr::dimension_mismatch,
+               mr::AnalyticIkSolver(mr::IkForm::Body, M, S, lo.head(5), hi),
+               "AnalyticIkSolver: lower has 5 entries but Blist has 6 columns");
+  EXPECT_THROW(mr::invalid_value,
+               mr::AnalyticIkSolver(mr::IkForm::Space, M, S.cols(0, 4), lo.head(5), hi.head(5)),
+               "");
+  mr::AnalyticIkOptions zero;
+  zero.detection_tolerance = 0.0;
+  EXPECT_THROW(mr::invalid_value, mr::AnalyticIkSolver(mr::IkForm::Space, M, S, lo, hi, zero), "");
+  EXPECT_THROW(mr::dimension_mismatch, solver.solve(arma::eye(3, 3)),
+               "AnalyticIkSolver::solve: T is 3x3 but must be 4x4");
+  mr::AnalyticIkQuery short_ref;
+  short_ref.reference = arma::vec{0.0, 0.0};
+  EXPECT_THROW(mr::dimension_mismatch, solver.solve(T, short_ref),
+               "AnalyticIkSolver::solve: reference has 2 entries but the chain has 6 joints");
+  arma::mat not_rigid = T;
+  not_rigid(0, 0) *= 1.01;
+  EXPECT_THROW(mr::invalid_value, solver.solve(not_rigid), "");
+  EXPECT_THROW(mr::dimension_mismatch, mr::IKinAnalytic(S, M, arma::eye(3, 3)),
+               "IKinAnalytic: T is 3x3 but must be 4x4");
+}
 
 // Two revolute joints about z, a side branch ("js", revolute, limits [-1, 1]) on link a.
 const char* const kUrdf = R"(<robot name="two">
@@ -173,6 +275,9 @@ int mr_api_semantics() {
                massless.ForwardDynamics(arma::vec{0, 0}, arma::vec{0, 0}, arma::vec{0, 0},
                                         arma::vec{0, 0, -9.81}, arma::zeros(6), dd),
                "");
+  analytic_ik();
+  // A chain of two joints is no covered 6R arm (from a Robot, as from its matrices).
+  EXPECT_THROW(mr::invalid_value, mr::AnalyticIkSolver(robot), "");
   std::printf("%s backend: %d semantic checks, %d failed\n", MR_BACKEND_RUST ? "rust" : "cpp",
               checks, failures);
   return failures == 0 ? 0 : 1;
