@@ -90,7 +90,7 @@ pub fn Subproblem1<'py>(
 ///
 /// >>> pairs, exact, continuum = Subproblem2([0, 0, 1], [0, 1, 0], [0, 0, 0], [0, 0, 1], [1, 0, 0])
 /// >>> [tuple(round(a, 6) for a in pair) for pair in pairs], exact
-/// ([(0.0, 1.570796)], True)
+/// ([(3.141593, -1.570796), (0.0, 1.570796)], True)
 #[pyfunction]
 #[pyo3(signature = (omega1, omega2, q, p, target))]
 pub fn Subproblem2<'py>(
