@@ -29,6 +29,11 @@
 //!   generator seeded with [`IkOptions::seed`] at the start of every call: the same
 //!   inputs, options and seed give the same answer in the same build whenever the iteration
 //!   cap, not the clock, ends the search.
+//! * **Analytic seeds** ([`IkOptions::analytic_seeds`], off by default). For a 6R arm of a
+//!   family [`AnalyticIkSolver`](crate::AnalyticIkSolver) covers, every call starts one
+//!   attempt from each analytic solution within the limits (nearest the guess first) after
+//!   the attempt from the guess and before any random restart; these attempts are not
+//!   counted in [`IkReport::restarts`]. A reachable target then needs no random restart.
 //! * **Polish.** Once the tolerance is met, up to three more Gauss–Newton steps (with a
 //!   vanishing damping) are taken while they reduce the error, so a converged answer is the
 //!   nearby exact solution to far below the tolerance, not merely within it.
@@ -156,7 +161,8 @@ pub struct IkReport {
     pub success: bool,
     /// Steps taken over all attempts (including rejected and polishing steps).
     pub iterations: usize,
-    /// Random restarts taken (0: the answer comes from the caller's guess).
+    /// Random restarts taken (0: the answer comes from the caller's guess or, with
+    /// [`IkOptions::analytic_seeds`], from an analytic seed).
     pub restarts: usize,
     /// The error of the returned θ in the target frame, `[ω; v]` as KDL's `diffRelative`
     /// (rotation vector of `R_dᵀ R`, then `R_dᵀ (p − p_d)`).
@@ -388,7 +394,8 @@ impl IkSolver {
     /// a non-finite entry in `M` or the screws, a NaN limit, `lower > upper`, a lower
     /// bound of `+∞` or upper of `-∞`, or bad options (a tolerance that is not a positive
     /// finite number, a time budget of zero or of more than a day, an iteration cap of 0,
-    /// neither a time budget nor an iteration cap) → invalid_argument.
+    /// neither a time budget nor an iteration cap; with [`IkOptions::analytic_seeds`], a
+    /// chain no analytic family covers) → invalid_argument.
     pub fn new(
         form: IkForm,
         m: &Matrix4<f64>,
@@ -412,16 +419,7 @@ impl IkSolver {
         check_limits(F, lower, upper)?;
         check_options(F, &options)?;
         let analytic = if options.analytic_seeds {
-            let a = crate::analytic_ik::AnalyticIkSolver::new(
-                form,
-                m,
-                screws,
-                lower,
-                upper,
-                crate::analytic_ik::AnalyticIkOptions::default(),
-            )
-            .map_err(|e| Error::invalid(F, format!("analytic_seeds: {}", e.message())))?;
-            Some(a)
+            Some(analytic_for(F, form, m, screws, lower, upper)?)
         } else {
             None
         };
@@ -460,9 +458,29 @@ impl IkSolver {
         &self.options
     }
 
-    /// Replaces the options (same checks as [`IkSolver::new`]).
+    /// Replaces the options (same checks as [`IkSolver::new`]; turning
+    /// [`IkOptions::analytic_seeds`] on builds the chain's analytic solver, so an uncovered
+    /// chain is then invalid_argument and the solver is left unchanged).
     pub fn set_options(&mut self, options: IkOptions) -> Result<()> {
-        check_options("IkSolver::set_options", &options)?;
+        const F: &str = "IkSolver::set_options";
+        check_options(F, &options)?;
+        if options.analytic_seeds && self.analytic.is_none() {
+            let n = self.axes.len();
+            let mut slist = DMatrix::zeros(6, n);
+            for (i, a) in self.axes.iter().enumerate() {
+                slist.fixed_view_mut::<6, 1>(0, i).copy_from(&a.s);
+            }
+            self.analytic = Some(analytic_for(
+                F,
+                IkForm::Space,
+                &self.m.matrix(),
+                &slist,
+                &self.lower,
+                &self.upper,
+            )?);
+        } else if !options.analytic_seeds {
+            self.analytic = None;
+        }
         self.options = options;
         Ok(())
     }
@@ -834,6 +852,27 @@ impl IkSolver {
             *cur = next;
         }
     }
+}
+
+/// The analytic solver of an [`IkSolver`]'s chain, for [`IkOptions::analytic_seeds`]; its
+/// errors (an uncovered chain) as invalid_argument of `function`.
+fn analytic_for(
+    function: &'static str,
+    form: IkForm,
+    m: &Matrix4<f64>,
+    screws: &DMatrix<f64>,
+    lower: &[f64],
+    upper: &[f64],
+) -> Result<crate::analytic_ik::AnalyticIkSolver> {
+    crate::analytic_ik::AnalyticIkSolver::new(
+        form,
+        m,
+        screws,
+        lower,
+        upper,
+        crate::analytic_ik::AnalyticIkOptions::default(),
+    )
+    .map_err(|e| Error::invalid(function, format!("analytic_seeds: {}", e.message())))
 }
 
 #[derive(Clone, Copy)]

@@ -391,7 +391,7 @@ fn subproblem2_cases() {
         let target = rot_about(&w1, &q, t1, &rot_about(&w2, &q, t2, &p));
         let sol = subproblem2(&w1, &w2, &q, &p, &target).unwrap();
         assert!(sol.is_exact() && !sol.is_continuum());
-        assert!(sol.len() >= 1 && sol.len() <= 2);
+        assert!(!sol.is_empty() && sol.len() <= 2);
         let mut found = false;
         for &[a, b] in sol.pairs() {
             let got = rot_about(&w1, &q, a, &rot_about(&w2, &q, b, &p));
@@ -717,6 +717,36 @@ fn singular_poses_are_continua() {
         .map(|(a, b)| (a - b).abs())
         .sum();
     assert!(d < 1e-6, "{:?}", sols[0].theta);
+}
+
+#[test]
+fn near_singular_poses() {
+    // θ₅ within 1.4e-6 of 0 or π is where subproblem 4's double-root rule (|c| ≥ 1 − 1e-12)
+    // returns the singular angle itself; the refinement then recovers the pose. The exact
+    // flag is the KDL criterion (every component within 1e-9·s); the joint values of an
+    // ill-conditioned pose may be off the original by far more (here up to ~1e-5).
+    let mut rng = Rng(60);
+    for (m, s) in [ur5(), kuka()] {
+        let ik = solver(IkForm::Space, &m, &s);
+        let turn = turns(IkForm::Space, &m, &s);
+        for k in 0..120 {
+            let mut theta = rng.theta();
+            let tiny = [0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4][k % 6];
+            theta[4] = if k % 2 == 0 { tiny } else { PI - tiny };
+            let t = fk(IkForm::Space, &m, &s, &theta);
+            let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
+            for sol in sols.iter().filter(|s| s.exact) {
+                let e = modern_robotics::ik_error_twist(&t, &fk(IkForm::Space, &m, &s, &sol.theta));
+                assert!(e.iter().all(|x| x.abs() <= 1e-9), "{e:?}");
+            }
+            assert!(sols[0].exact, "{theta:?}: {sols:?}");
+            assert!(
+                same_mod(&sols[0].theta, &theta, &turn, 1e-4),
+                "{theta:?}: {:?}",
+                sols[0]
+            );
+        }
+    }
 }
 
 fn q_ref(theta: &[f64]) -> AnalyticIkQuery<'_> {
@@ -1110,6 +1140,20 @@ fn analytic_seeds_need_no_restart() {
     assert_eq!(e.category(), "invalid_argument");
     assert_eq!(e.function(), "IkSolver::new");
     assert!(e.message().contains("no analytic family"), "{e}");
+    // Turned on later, by set_options: the same seeds; an uncovered chain is rejected and
+    // keeps its options.
+    let mut later = IkSolver::new(IkForm::Space, &m, &s, &lo, &hi, capped).unwrap();
+    later.set_options(seeded).unwrap();
+    let t = fk(IkForm::Space, &m, &s, &[2.5, -2.0, 2.2, 1.0, -2.4, 3.0]);
+    let r = later.solve(&t, &guess, &mut out).unwrap();
+    assert!(r.success && r.restarts == 0, "{r:?}");
+    let mut other = IkSolver::new(IkForm::Space, &m, &slist(&axes), &lo, &hi, capped).unwrap();
+    let e = other.set_options(seeded).unwrap_err();
+    assert_eq!(
+        (e.function(), e.category()),
+        ("IkSolver::set_options", "invalid_argument")
+    );
+    assert!(!other.options().analytic_seeds);
 }
 
 // ---------------------------------------------------------------------------------------
