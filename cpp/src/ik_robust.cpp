@@ -6,6 +6,8 @@
 // the solver's, sized once by the constructor.
 #include "modern_robotics/ik_robust.hpp"
 
+#include "modern_robotics/analytic_ik.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -139,6 +141,18 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
                           num(lo) + ", " + num(hi) + "] admit no value");
   }
   check_options(F, options);
+  if (options.analytic_seeds) {
+    try {
+      analytic_ = std::make_shared<const AnalyticIkSolver>(form, M, screws, lower, upper);
+    } catch (const invalid_value& e) {
+      const std::string what = e.what();
+      const std::string prefix = "AnalyticIkSolver: ";
+      throw invalid_value(std::string(F) + ": analytic_seeds: " +
+                          (what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size())
+                                                                       : what));
+    }
+    seeds_.assign(8 * n_, 0.0);
+  }
 
   const detail::Rp home = detail::rp_of44(M.memptr());
   detail::store(home, mr_, mp_);
@@ -286,7 +300,7 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
   bool have_best = false;
   IkReport report;
   report.error.fill(std::numeric_limits<double>::quiet_NaN());
-  std::size_t iterations = 0, restarts = 0;
+  std::size_t iterations = 0, restarts = 0, next_seed = 0;
   Eval cur, next;
   while (true) {
     eval(theta_, rd, pd, &jac_, cur);
@@ -341,6 +355,14 @@ IkReport IkSolver::run(const double rd[9], const double pd[3]) {
       }
     }
     if (out_of_budget) break;
+    if (next_seed < n_seeds_) {
+      // IkOptions::analytic_seeds: the analytic solutions before any random restart.
+      std::copy(seeds_.begin() + static_cast<std::ptrdiff_t>(next_seed * n_),
+                seeds_.begin() + static_cast<std::ptrdiff_t>((next_seed + 1) * n_),
+                theta_.begin());
+      ++next_seed;
+      continue;
+    }
     ++restarts;
     random_start(rng);
   }
@@ -390,6 +412,18 @@ IkReport IkSolver::solve(const arma::mat& T, const arma::vec& guess, arma::vec& 
       throw invalid_value(std::string(F) + ": guess[" + std::to_string(i) + "] = " +
                           num(guess(i)) + " is outside the limits [" + num(lower_[i]) + ", " +
                           num(upper_[i]) + "]");
+  n_seeds_ = 0;
+  if (analytic_) {
+    // Every analytic solution within the limits, wrapped and sorted nearest the guess.
+    std::array<AnalyticIkSolution, 8> buf;
+    const std::size_t count = analytic_->solve_raw(target, guess.memptr(), buf);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!buf[k].within_limits) continue;
+      std::copy(buf[k].theta.begin(), buf[k].theta.end(),
+                seeds_.begin() + static_cast<std::ptrdiff_t>(n_seeds_ * n_));
+      ++n_seeds_;
+    }
+  }
   std::copy(guess.begin(), guess.end(), theta_.begin());
   const IkReport report = run(rd, pd);
   if (theta.n_elem != n_) theta.set_size(n_);

@@ -24,6 +24,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -38,6 +39,8 @@ struct mr_ik_solver;
 #endif
 
 namespace mr {
+
+class AnalyticIkSolver;
 
 /// \brief Whether the screw axes are Slist (space frame, Eq. 4.14) or Blist (end-effector
 /// frame, Eq. 4.16).
@@ -73,6 +76,13 @@ struct IkOptions {
   /// With a cap and no time limit the answer is deterministic.
   std::optional<std::size_t> max_iterations;
   std::uint64_t seed = 0x5EED;  ///< seed of the restart generator (re-seeded every call)
+  /// \brief Seed the search with every analytic solution (docs/SPEC.md §11, "With the
+  /// numerical solver"; default false): the solver builds the chain's mr::AnalyticIkSolver
+  /// at construction (a chain in no covered family is then mr::invalid_value) and, in every
+  /// solve, after the attempt from the guess and before any random restart, starts one
+  /// attempt from each analytic solution within the limits, nearest the guess first. A
+  /// covered robot thus needs no random restart for a reachable target.
+  bool analytic_seeds = false;
 };
 
 /// \brief What one call found (θ goes to the caller's vector).
@@ -211,6 +221,11 @@ class IkSolver {
   std::vector<std::array<double, 6>> jac_, jac_trial_;
   std::vector<double> theta_, trial_, best_;
   std::vector<char> held_;
+  // IkOptions::analytic_seeds: the chain's analytic solver (immutable, so shared by copies)
+  // and the seeds of one solve (up to 8 joint vectors), sized once.
+  std::shared_ptr<const AnalyticIkSolver> analytic_;
+  std::vector<double> seeds_;
+  std::size_t n_seeds_ = 0;
 #endif
 };
 
