@@ -5,7 +5,8 @@
 // allocate their outputs and at most one scratch buffer; mr::Model's methods (the
 // derivatives included) allocate nothing once their outputs have their sizes; IKinSpace/IKinBody allocate their output and one workspace per solve,
 // whatever the number of joints and of Newton steps, and mr::IkSolver::solve allocates
-// nothing. Counts Armadillo's allocations (posix_memalign, interposed here and
+// nothing, nor do mr::AnalyticIkSolver::solve (into a vector with capacity 8, with and
+// without a reference) and mr::IkSolver::solve with analytic_seeds. Counts Armadillo's allocations (posix_memalign, interposed here and
 // forwarded to the C library) and global operator new. Built only without sanitizers
 // (they interpose the allocator themselves). Exit status 0 = pass.
 #include <dlfcn.h>
@@ -17,6 +18,7 @@
 
 #include <vector>
 
+#include "modern_robotics/analytic_ik.hpp"
 #include "modern_robotics/dynamics.hpp"
 #include "modern_robotics/forward_kinematics.hpp"
 #include "modern_robotics/ik_robust.hpp"
@@ -202,6 +204,45 @@ int main() {
     std::printf("IkSolver::solve (%llu joints) allocations: %lu  %s\n",
                 static_cast<unsigned long long>(in->S.n_cols), a, a == 0 ? "ok" : "FAIL");
     failures += a == 0 ? 0 : 1;
+  }
+  {
+    // A UR5 (textbook Example 4.5): every analytic solution, and the seeded numerical solver.
+    const double W1 = 0.109, W2 = 0.082, L1 = 0.425, L2 = 0.392, H1 = 0.089, H2 = 0.095;
+    const arma::mat M{{-1, 0, 0, L1 + L2}, {0, 0, 1, W1 + W2}, {0, 1, 0, H1 - H2}, {0, 0, 0, 1}};
+    const arma::mat S = arma::mat{{0, 0, 1, 0, 0, 0},
+                                  {0, 1, 0, -H1, 0, 0},
+                                  {0, 1, 0, -H1, 0, L1},
+                                  {0, 1, 0, -H1, 0, L1 + L2},
+                                  {0, 0, -1, -W1, L1 + L2, 0},
+                                  {0, 1, 0, H2 - H1, 0, L1 + L2}}
+                            .t();
+    arma::vec lo(6), hi(6);
+    lo.fill(-6.0);
+    hi.fill(6.0);
+    const arma::vec q{0.3, -0.5, 0.6, 0.1, 0.8, -1.2};
+    const arma::mat T = mr::FKinSpace(M, S, q);
+    const mr::AnalyticIkSolver analytic(mr::IkForm::Space, M, S, lo, hi);
+    std::vector<mr::AnalyticIkSolution> out;
+    out.reserve(8);
+    mr::AnalyticIkQuery query;
+    query.reference = arma::vec(6, arma::fill::zeros);
+    const unsigned long a = count([&] { analytic.solve(T, out); });
+    const unsigned long b = count([&] { analytic.solve(T, out, query); });
+    const bool ok = a == 0 && b == 0 && out.size() == 8;
+    std::printf("AnalyticIkSolver::solve allocations: %lu, with a reference %lu  %s\n", a, b,
+                ok ? "ok" : "FAIL");
+    failures += ok ? 0 : 1;
+    mr::IkOptions o;
+    o.max_time_s.reset();
+    o.max_iterations = 300;
+    o.analytic_seeds = true;
+    mr::IkSolver seeded(mr::IkForm::Space, M, S, lo, hi, o);
+    arma::vec theta(6);
+    const arma::vec guess(6, arma::fill::zeros);
+    const unsigned long c = count([&] { sink = sink + seeded.solve(T, guess, theta).iterations; });
+    std::printf("IkSolver::solve with analytic_seeds allocations: %lu  %s\n", c,
+                c == 0 ? "ok" : "FAIL");
+    failures += c == 0 ? 0 : 1;
   }
   for (const Case& c : cases) {
     const bool ok = c.a == c.b;
