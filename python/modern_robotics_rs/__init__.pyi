@@ -437,7 +437,7 @@ class IkSolver:
                     ev: Optional[Real] = None, max_time: Optional[Real] = None,
                     max_iterations: Optional[int] = None, seed: Optional[int] = None,
                     analytic_seeds: Optional[bool] = None) -> None:
-        """Changes the options given; the others stay (analytic_seeds cannot change)."""
+        """Changes the options given; the others stay."""
     @overload
     def solve(self, T: ArrayLike, thetalist0: Optional[ArrayLike] = None, *,
               seed: Optional[int] = None, report: Literal[False] = False) -> tuple[F64, bool]: ...

@@ -610,25 +610,15 @@ impl PyIkSolver {
     /// set_options(**options) -> None
     ///
     /// Changes the options given (the others stay); the same keywords and checks as the
-    /// constructor, except that analytic_seeds cannot change (InvalidArgument: it decides
-    /// what the solver builds).
+    /// constructor (analytic_seeds=True builds the chain's analytic solver: an uncovered
+    /// chain raises InvalidArgument and leaves the solver as it was).
     #[pyo3(signature = (**options))]
     #[pyo3(
         text_signature = "($self, *, tolerance=None, eomg=None, ev=None, max_time=None, max_iterations=None, seed=None, analytic_seeds=None)"
     )]
     fn set_options(&mut self, options: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
         const F: &str = "IkSolver.set_options";
-        let current = *self.solver.options();
-        let o = parse_options(F, options, current)?;
-        // The analytic solver is built (or not) with the chain: switching it on or off
-        // needs a new solver.
-        if o.analytic_seeds != current.analytic_seeds {
-            return Err(invalid_argument(format!(
-                "{F}: analytic_seeds is fixed when the solver is built (build a new IkSolver \
-                 with analytic_seeds={})",
-                if o.analytic_seeds { "True" } else { "False" }
-            )));
-        }
+        let o = parse_options(F, options, *self.solver.options())?;
         self.solver.set_options(o).map_err(to_py)
     }
 

@@ -360,11 +360,17 @@ def test_ik_solver_analytic_seeds():
     with pytest.raises(TypeError, match="analytic_seeds must be a bool"):
         mr.IkSolver(SLIST, M, lo, hi, analytic_seeds=1)
     assert mr.IkSolver(SLIST, M, lo, hi, analytic_seeds=np.bool_(True)).options["analytic_seeds"]
-    # Fixed when the solver is built.
-    with pytest.raises(mr.InvalidArgument, match="analytic_seeds is fixed"):
-        plain.set_options(analytic_seeds=True)
-    plain.set_options(analytic_seeds=False, seed=7)
-    assert plain.options["seed"] == 7
+    # Switched on and off later; an uncovered chain refuses it and keeps its options.
+    plain.set_options(analytic_seeds=True, seed=7)
+    assert plain.options["analytic_seeds"] is True and plain.options["seed"] == 7
+    theta, success, report = plain.solve(T0, guess, report=True)
+    assert success and report.restarts == 0
+    plain.set_options(analytic_seeds=False)
+    assert plain.options["analytic_seeds"] is False
+    five = mr.IkSolver(SLIST[:, :5], M, lo[:5], hi[:5])
+    with pytest.raises(mr.InvalidArgument, match="analytic_seeds"):
+        five.set_options(analytic_seeds=True)
+    assert five.options["analytic_seeds"] is False
 
 
 # --- the docstring examples --------------------------------------------------------------
