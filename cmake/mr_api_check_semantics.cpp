@@ -177,6 +177,27 @@ void analytic_ik() {
   EXPECT_THROW(mr::invalid_value, solver.solve(not_rigid), "");
   EXPECT_THROW(mr::dimension_mismatch, mr::IKinAnalytic(S, M, arma::eye(3, 3)),
                "IKinAnalytic: T is 3x3 but must be 4x4");
+
+  // IkOptions::analytic_seeds: a covered arm needs no random restart; a copy answers as
+  // the original; an uncovered chain is refused.
+  mr::IkOptions seeded;
+  seeded.max_time_s = std::nullopt;
+  seeded.max_iterations = 20000;
+  seeded.analytic_seeds = true;
+  arma::vec plo(6), phi(6);
+  plo.fill(-3.14159);
+  phi.fill(3.14159);
+  mr::IkSolver ik(mr::IkForm::Space, M, S, plo, phi, seeded);
+  mr::IkSolver ik2 = ik;
+  const arma::vec far_guess{-2.5, 2.0, -2.0, 2.5, -2.0, 2.0};
+  const auto [th1, r1] = ik.solve(T, far_guess);
+  const auto [th2, r2] = ik2.solve(T, far_guess);
+  EXPECT(r1.success && r1.restarts == 0 && r2.success && r2.iterations == r1.iterations);
+  EXPECT(arma::approx_equal(mr::FKinSpace(M, S, th1), T, "absdiff", 1e-9));
+  EXPECT(ik2.options().analytic_seeds);
+  EXPECT_THROW(mr::invalid_value,
+               mr::IkSolver(mr::IkForm::Space, M, S.cols(0, 4), plo.head(5), phi.head(5), seeded),
+               "");
 }
 
 // Two revolute joints about z, a side branch ("js", revolute, limits [-1, 1]) on link a.

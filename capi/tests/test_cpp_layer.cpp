@@ -410,7 +410,6 @@ void analytic_ik() {
 // IkOptions::analytic_seeds through the C ABI: the seeds make a covered arm's solve need no
 // random restart.
 void ik_analytic_seeds() {
-#if MR_TEST_ANALYTIC_SEEDS
   arma::mat M, S;
   ur5(M, S);
   arma::vec lo(6), hi(6);
@@ -427,7 +426,6 @@ void ik_analytic_seeds() {
   CHECK(s.options().analytic_seeds);
   CHECK_THROWS(mr::invalid_value, mr::IkSolver(mr::IkForm::Space, M, S.cols(0, 4), lo.head(5), hi.head(5), o),
                "analytic_seeds");
-#endif
 }
 
 }  // namespace

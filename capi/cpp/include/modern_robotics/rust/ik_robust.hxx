@@ -153,6 +153,7 @@ inline IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& scre
   o.max_time_s = options.max_time_s ? *options.max_time_s : 0.0;
   o.max_iterations = options.max_iterations ? *options.max_iterations : 0;
   o.seed = options.seed;
+  o.analytic_seeds = options.analytic_seeds;
   mr_ik_solver* h = nullptr;
   detail::check(mr_ik_solver_new(form == IkForm::Space ? MR_IK_FORM_SPACE : MR_IK_FORM_BODY,
                                  M.memptr(), screws.memptr(), screws.n_rows, screws.n_cols,
