@@ -132,7 +132,7 @@ def test_options_round_trip_and_set_options():
     r = mr.Robot.from_urdf_file(os.path.join(URDF_DIR, "ur5_robot.urdf"), tip="tool0")
     ik = mr.IkSolver(r.Slist, r.M, r.lower, r.upper)
     assert ik.options == {"tolerance": 1e-5, "eomg": None, "ev": None, "max_time": 0.005,
-                          "max_iterations": None, "seed": 0x5EED}
+                          "max_iterations": None, "seed": 0x5EED, "analytic_seeds": False}
     again = mr.IkSolver(r.Slist, r.M, r.lower, r.upper, **ik.options)
     assert again.options == ik.options
     ik.set_options(max_iterations=50, max_time=None)
