@@ -108,6 +108,11 @@ void analytic_ik() {
   const auto s2 = mr::Subproblem2(arma::vec{0, 0, 1}, arma::vec{0, 1, 0}, arma::vec{0, 0, 0},
                                   arma::vec{0, 0, 1}, arma::vec{1, 0, 0});
   EXPECT(s2.count >= 1 && s2.exact);
+  bool pair = false;  // (θ₁, θ₂) = (0, π/2): Rot_z(0) Rot_y(π/2) (0, 0, 1) = (1, 0, 0)
+  for (std::size_t k = 0; k < s2.count; ++k)
+    pair = pair || (std::abs(s2.theta[k][0]) < 1e-9 &&
+                    std::abs(s2.theta[k][1] - 1.5707963267948966) < 1e-9);
+  EXPECT(pair);
   const auto s3 = mr::Subproblem3(arma::vec{0, 0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
                                   arma::vec{0, 1, 0}, std::sqrt(2.0));
   EXPECT(s3.count == 2 && s3.exact);
