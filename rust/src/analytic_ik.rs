@@ -1,8 +1,32 @@
 //! Every inverse-kinematics solution of a 6R arm, analytically (docs/SPEC.md §11).
 //!
-//! The Paden–Kahan subproblems ([`subproblem1`] … [`subproblem4`], *Modern Robotics* §6.1)
-//! and [`AnalyticIkSolver`], which detects the kinematic family of a chain once and then
-//! returns every solution of `T(θ) = T_d` (at most 8) by chaining subproblems.
+//! The textbook solves the PUMA and the Stanford arm in closed form (*Modern Robotics*
+//! §6.1) by reducing `T(θ) = e^{[S₁]θ₁} ⋯ e^{[S₆]θ₆} M = T_d` (Eq. 4.14) to geometric
+//! one-angle problems. This module has those building blocks and a solver built on them:
+//!
+//! * The Paden–Kahan subproblems, on a revolute axis `(ω, q)` whose motion is
+//!   `Rot(ω,q,θ)p = q + e^{[ω̂]θ}(p − q)` (Eq. 3.51; the screw `(ω̂, −ω̂ × q)` of Eq. 3.71):
+//!   [`subproblem1`] (rotate a point onto a point), [`subproblem2`] (two intersecting
+//!   axes), [`subproblem3`] (rotate a point to a distance from a point) and [`subproblem4`]
+//!   (rotate a point onto a plane). Each returns its 0–2 solutions with two flags: exact
+//!   (else least squares) and continuum (every angle solves it).
+//! * [`AnalyticIkSolver`]: detects the chain's [`IkFamily`] once (a spherical wrist with
+//!   2 ∥ 3 or with 1–2 intersecting; or 2 ∥ 3 ∥ 4 with 5–6 intersecting, the UR family),
+//!   then returns every solution (at most 8) of a target, each refined on the actual chain,
+//!   flagged, wrapped into the joint limits and deduplicated; [`ikin_analytic`]
+//!   (`IKinAnalytic`) is the one-shot form.
+//!
+//! [`IkSolver`](crate::IkSolver) can start from these solutions
+//! ([`IkOptions::analytic_seeds`](crate::IkOptions::analytic_seeds)).
+//!
+//! ```
+//! use modern_robotics::subproblem3;
+//! use nalgebra::Vector3;
+//! // Where does x, rotated about z, come within 1 of (1, 0, 0)? At ±π/3.
+//! let sol = subproblem3(&Vector3::z(), &Vector3::zeros(), &Vector3::x(), &Vector3::x(), 1.0)?;
+//! assert_eq!(sol.len(), 2);
+//! # Ok::<(), modern_robotics::Error>(())
+//! ```
 
 use crate::chain::Axis;
 use crate::error::{Error, Result};
@@ -1421,6 +1445,108 @@ mod tests {
         assert!(c && n == 1 && (t[0] - wrap_pi(4.0)).abs() < 1e-15);
         let (p, n, c) = sp2_raw(&z, &Vector3::y(), &Vector3::x(), &z, 1.0, 0.3, 0.0);
         assert!(c && n == 1 && p[0][0] == 0.3);
+    }
+
+    /// The UR5 (Modern Robotics Example 4.5) with joint 2's screw scaled by 2 (a turn of π).
+    fn ur5_scaled() -> AnalyticIkSolver {
+        let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
+        let m = Matrix4::new(
+            -1.0,
+            0.0,
+            0.0,
+            l1 + l2,
+            0.0,
+            0.0,
+            1.0,
+            w1 + w2,
+            0.0,
+            1.0,
+            0.0,
+            h1 - h2,
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        );
+        let mut s = DMatrix::from_column_slice(
+            6,
+            6,
+            &[
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                -h1,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                -h1,
+                0.0,
+                l1,
+                0.0,
+                1.0,
+                0.0,
+                -h1,
+                0.0,
+                l1 + l2,
+                0.0,
+                0.0,
+                -1.0,
+                -w1,
+                l1 + l2,
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                h2 - h1,
+                0.0,
+                l1 + l2,
+            ],
+        );
+        for r in 0..6 {
+            s[(r, 1)] *= 2.0;
+        }
+        let (lo, hi) = ([f64::NEG_INFINITY; 6], [f64::INFINITY; 6]);
+        AnalyticIkSolver::new(
+            IkForm::Space,
+            &m,
+            &s,
+            &lo,
+            &hi,
+            AnalyticIkOptions::default(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn duplicates_agree_modulo_each_joints_turn() {
+        let ik = ur5_scaled();
+        let a = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+        let mut b = a;
+        b[0] += TWO_PI;
+        b[1] += PI; // joint 2's turn is π
+        b[5] -= 2.0 * TWO_PI;
+        b[3] += 5e-10;
+        assert!(ik.same(&a, &b));
+        b[3] += 2e-9;
+        assert!(!ik.same(&a, &b));
+        let mut c = a;
+        c[2] += PI; // a half turn of a unit joint is another solution
+        assert!(!ik.same(&a, &c));
+        assert_eq!(ik.lines[1].wn, 2.0);
+    }
+
+    #[test]
+    fn solver_is_send_and_sync() {
+        fn check<T: Send + Sync + Clone>() {}
+        check::<AnalyticIkSolver>();
     }
 
     #[test]
