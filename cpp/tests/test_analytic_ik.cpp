@@ -275,6 +275,13 @@ TEST_CASE("Subproblem3: two, one, none (least squares), continuum", "[analytic_i
   CHECK_FALSE(ls.exact);
   const double got = std::fabs(arma::norm(rot(w, q, ls.theta[0], p) - target) - (dmax + 1.0));
   CHECK(got <= 1.0 + 1e-6);
+  // The least-squares answer minimises |‖Rot p − target‖ − δ| against a fine scan.
+  for (double dl : {dmax + 1.0, 0.5 * dmin}) {
+    const auto r2 = mr::Subproblem3(w, q, p, target, dl);
+    const double res = std::fabs(arma::norm(rot(w, q, r2.theta[0], p) - target) - dl);
+    for (int k = 0; k < 3600; ++k)
+      CHECK(res <= std::fabs(arma::norm(rot(w, q, -kPi + k * kPi / 1800, p) - target) - dl) + 1e-12);
+  }
   const auto ls2 = mr::Subproblem3(w, q, p, target, 0.5 * dmin);
   REQUIRE(ls2.count == 1);
   CHECK_FALSE(ls2.exact);
@@ -304,6 +311,18 @@ TEST_CASE("Subproblem4: two, one (double root), none (least squares), continuum"
   REQUIRE(ls.count == 1);
   CHECK_FALSE(ls.exact);
   CHECK(ang_diff(ls.theta[0], -kPi / 2) < 1e-12);  // the minimiser of |sin θ + 3|
+  const arma::vec hu = arma::normalise(h);
+  const double res = std::fabs(arma::dot(hu, rot(w, q, ls.theta[0], p)) + 3.0);
+  for (int k = 0; k < 3600; ++k)
+    CHECK(res <= std::fabs(arma::dot(hu, rot(w, q, -kPi + k * kPi / 1800, p)) + 3.0) + 1e-12);
+  // A general axis and direction: two exact roots.
+  const arma::vec w2 = v3(0.3, -0.4, 0.8), q2 = v3(0.1, 0.2, -0.3), h2 = v3(-0.5, 0.6, 0.2);
+  const arma::vec p2 = v3(1.0, -0.7, 0.4);
+  const double d2 = arma::dot(arma::normalise(h2), rot(w2, q2, 2.2, p2));
+  const auto g2 = mr::Subproblem4(w2, q2, h2, p2, d2);
+  REQUIRE(g2.count == 2);
+  CHECK(g2.exact);
+  CHECK((ang_diff(g2.theta[0], 2.2) < 1e-10 || ang_diff(g2.theta[1], 2.2) < 1e-10));
   // h ∥ ω: the height does not depend on θ.
   const auto c = mr::Subproblem4(w, q, v3(0, 0, 1), p, 0.5);
   CHECK(c.continuum);
