@@ -6,6 +6,8 @@
 // differently: every expected value and message below is written out once, here.
 #include <modern_robotics/modern_robotics.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -22,6 +24,11 @@ constexpr bool kValueType = std::is_copy_constructible_v<T> && std::is_copy_assi
                             std::is_nothrow_move_assignable_v<T> && std::is_destructible_v<T>;
 static_assert(kValueType<mr::Model>, "mr::Model must be copyable and nothrow-movable");
 static_assert(kValueType<mr::IkSolver>, "mr::IkSolver must be copyable and nothrow-movable");
+static_assert(kValueType<mr::AnalyticIkSolver>,
+              "mr::AnalyticIkSolver must be copyable and nothrow-movable");
+static_assert(kValueType<mr::AnalyticIkSolution> && kValueType<mr::AnalyticIkOptions> &&
+                  kValueType<mr::SubproblemSolutions> && kValueType<mr::Subproblem2Solutions>,
+              "the analytic IK's option and result types must be value types");
 // mr::Robot holds Armadillo matrices, whose moves are not noexcept (Armadillo 11): copyable
 // and movable, the same on both backends.
 static_assert(std::is_copy_constructible_v<mr::Robot> && std::is_copy_assignable_v<mr::Robot> &&
@@ -173,6 +180,53 @@ int mr_api_semantics() {
                massless.ForwardDynamics(arma::vec{0, 0}, arma::vec{0, 0}, arma::vec{0, 0},
                                         arma::vec{0, 0, -9.81}, arma::zeros(6), dd),
                "");
+  // AnalyticIkSolver: a UR5 (textbook Example 4.5), copied and moved; every solution of a
+  // generic pose is exact and the θ it came from is among them.
+  {
+    const double W1 = 0.109, W2 = 0.082, L1 = 0.425, L2 = 0.392, H1 = 0.089, H2 = 0.095;
+    const arma::mat M{{-1, 0, 0, L1 + L2}, {0, 0, 1, W1 + W2}, {0, 1, 0, H1 - H2}, {0, 0, 0, 1}};
+    const arma::mat S = arma::mat{{0, 0, 1, 0, 0, 0},
+                                  {0, 1, 0, -H1, 0, 0},
+                                  {0, 1, 0, -H1, 0, L1},
+                                  {0, 1, 0, -H1, 0, L1 + L2},
+                                  {0, 0, -1, -W1, L1 + L2, 0},
+                                  {0, 1, 0, H2 - H1, 0, L1 + L2}}
+                            .t();
+    arma::vec lo(6), hi(6);
+    lo.fill(-6.0);
+    hi.fill(6.0);
+    const mr::AnalyticIkSolver a(mr::IkForm::Space, M, S, lo, hi);
+    mr::AnalyticIkSolver b = a;
+    const mr::AnalyticIkSolver c = std::move(b);
+    EXPECT(c.family() == mr::IkFamily::ThreeParallelTwoIntersecting && c.dof() == 6);
+    const arma::vec q{0.3, -0.5, 0.6, 0.1, 0.8, -1.2};
+    const arma::mat T = mr::FKinSpace(M, S, q);
+    mr::AnalyticIkQuery query;
+    query.reference = q;
+    const std::vector<mr::AnalyticIkSolution> sols = c.solve(T, query);
+    EXPECT(sols.size() == 8);
+    bool all_exact = true;
+    for (const auto& x : sols) all_exact = all_exact && x.exact && x.within_limits;
+    EXPECT(all_exact);
+    double d = 0.0;
+    for (int i = 0; i < 6; ++i) d = std::max(d, std::abs(sols[0].theta[i] - q(i)));
+    EXPECT(d < 1e-9);
+    EXPECT(mr::IKinAnalytic(S, M, T).size() == 8);
+    EXPECT(mr::Subproblem1(arma::vec{0, 0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                           arma::vec{0, 1, 0})
+               .count == 1);
+    EXPECT_THROW(mr::dimension_mismatch,
+                 mr::Subproblem1(arma::vec{0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                                 arma::vec{0, 1, 0}),
+                 "");
+    EXPECT_THROW(mr::invalid_value,
+                 mr::Subproblem3(arma::vec{0, 0, 1}, arma::vec{0, 0, 0}, arma::vec{1, 0, 0},
+                                 arma::vec{0, 1, 0}, -1.0),
+                 "");
+    EXPECT_THROW(mr::invalid_value, mr::AnalyticIkSolver(mr::IkForm::Space, M, S.cols(0, 4),
+                                                         lo.head(5), hi.head(5)),
+                 "");
+  }
   std::printf("%s backend: %d semantic checks, %d failed\n", MR_BACKEND_RUST ? "rust" : "cpp",
               checks, failures);
   return failures == 0 ? 0 : 1;

@@ -8,7 +8,8 @@
 #       function and of every mr::Model member, linked against each backend: it links only
 #       if that backend defines everything the one set of headers declares. It prints how
 #       many functions it checked and fails unless every declared one is defined and they
-#       include at least the reference's 47 (the rest: RobotFromURDF, the robust IK).
+#       include at least the reference's 47 (the rest: RobotFromURDF, the robust and the
+#       analytic IK).
 #       Compiled with it, cmake/mr_api_check_semantics.cpp: static_asserts that Model,
 #       Robot, IkSolver (and the option types) are copyable and nothrow-movable value types
 #       on that backend, then constructs, copies and moves them, and catches each
@@ -32,8 +33,9 @@ set(_mr_api_count 0)
 foreach(_h ${_mr_api_headers})
   # A declaration of a free function starts in column 0 with its return type and has the
   # name directly before "(" (members of mr::Model are indented and listed below).
-  # (A return type of the API: arma::…, std::…, bool, double, int or void.)
-  file(STRINGS ${_h} _lines REGEX "^(arma::|std::|bool|double|int|void)[A-Za-z0-9_:<>,& *]* [&*]?[A-Za-z_][A-Za-z0-9_]*\\(")
+  # (A return type of the API: arma::…, std::…, bool, double, int, void, const char* or a
+  # subproblem's result.)
+  file(STRINGS ${_h} _lines REGEX "^(arma::|std::|bool|double|int|void|const char|Subproblem2?Solutions)[A-Za-z0-9_:<>,& *]* [&*]?[A-Za-z_][A-Za-z0-9_]*\\(")
   foreach(_l ${_lines})
     string(REGEX MATCH "([A-Za-z_][A-Za-z0-9_]*)\\(" _m "${_l}")
     string(APPEND _mr_api_body "  take(\"${CMAKE_MATCH_1}\", &mr::${CMAKE_MATCH_1});\n")
