@@ -665,3 +665,30 @@ TEST_CASE("IkSolver: analytic_seeds solves a UR5 without random restarts",
   CHECK_THROWS_WITH(mr::IkSolver(mr::IkForm::Space, a.M, Sr, lo, hi, o),
                     Catch::StartsWith("IkSolver: analytic_seeds: the chain is in no covered family"));
 }
+
+TEST_CASE("AnalyticIkSolver: a chain off its family within the tolerance is refined to exact",
+          "[analytic_ik][solver]") {
+  std::mt19937_64 g(8);
+  std::uniform_real_distribution<double> u(-1e-8, 1e-8);
+  for (const Arm& base : {ur5(), puma()}) {
+    Arm a = base;
+    for (auto& x : a.S) x += u(g);
+    for (arma::uword c = 0; c < 6; ++c) {  // keep ω unit (the joint value stays θ)
+      const double n = arma::norm(a.S.col(c).head(3));
+      a.S.col(c) /= n;
+    }
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    int all = 0;
+    for (int k = 0; k < 50; ++k) all += check_all(a, solver, rand_theta(g), true, false);
+    CHECK(all >= 25);
+  }
+  // Joint 4 tilted by 1e-7 rad: parallel to 2 within the default τ, not within 1e-9.
+  Arm a = ur5();
+  a.S.col(3) = screw(v3(0, 1, 1e-7), v3(0.425 + 0.392, 0, 0.089));
+  CHECK(mr::AnalyticIkSolver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1)).family() ==
+        mr::IkFamily::ThreeParallelTwoIntersecting);
+  mr::AnalyticIkOptions tight;
+  tight.detection_tolerance = 1e-9;
+  CHECK_THROWS_WITH(mr::AnalyticIkSolver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1), tight),
+                    Catch::Contains("joints 2–4 are not parallel"));
+}
