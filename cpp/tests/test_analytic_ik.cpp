@@ -275,6 +275,13 @@ TEST_CASE("Subproblem3: two, one, none (least squares), continuum", "[analytic_i
   CHECK_FALSE(ls.exact);
   const double got = std::fabs(arma::norm(rot(w, q, ls.theta[0], p) - target) - (dmax + 1.0));
   CHECK(got <= 1.0 + 1e-6);
+  // The least-squares answer minimises |‖Rot p − target‖ − δ| against a fine scan.
+  for (double dl : {dmax + 1.0, 0.5 * dmin}) {
+    const auto r2 = mr::Subproblem3(w, q, p, target, dl);
+    const double res = std::fabs(arma::norm(rot(w, q, r2.theta[0], p) - target) - dl);
+    for (int k = 0; k < 3600; ++k)
+      CHECK(res <= std::fabs(arma::norm(rot(w, q, -kPi + k * kPi / 1800, p) - target) - dl) + 1e-12);
+  }
   const auto ls2 = mr::Subproblem3(w, q, p, target, 0.5 * dmin);
   REQUIRE(ls2.count == 1);
   CHECK_FALSE(ls2.exact);
@@ -304,6 +311,18 @@ TEST_CASE("Subproblem4: two, one (double root), none (least squares), continuum"
   REQUIRE(ls.count == 1);
   CHECK_FALSE(ls.exact);
   CHECK(ang_diff(ls.theta[0], -kPi / 2) < 1e-12);  // the minimiser of |sin θ + 3|
+  const arma::vec hu = arma::normalise(h);
+  const double res = std::fabs(arma::dot(hu, rot(w, q, ls.theta[0], p)) + 3.0);
+  for (int k = 0; k < 3600; ++k)
+    CHECK(res <= std::fabs(arma::dot(hu, rot(w, q, -kPi + k * kPi / 1800, p)) + 3.0) + 1e-12);
+  // A general axis and direction: two exact roots.
+  const arma::vec w2 = v3(0.3, -0.4, 0.8), q2 = v3(0.1, 0.2, -0.3), h2 = v3(-0.5, 0.6, 0.2);
+  const arma::vec p2 = v3(1.0, -0.7, 0.4);
+  const double d2 = arma::dot(arma::normalise(h2), rot(w2, q2, 2.2, p2));
+  const auto g2 = mr::Subproblem4(w2, q2, h2, p2, d2);
+  REQUIRE(g2.count == 2);
+  CHECK(g2.exact);
+  CHECK((ang_diff(g2.theta[0], 2.2) < 1e-10 || ang_diff(g2.theta[1], 2.2) < 1e-10));
   // h ∥ ω: the height does not depend on θ.
   const auto c = mr::Subproblem4(w, q, v3(0, 0, 1), p, 0.5);
   CHECK(c.continuum);
@@ -645,4 +664,31 @@ TEST_CASE("IkSolver: analytic_seeds solves a UR5 without random restarts",
   for (int i = 0; i < 6; ++i) Sr.col(i) = screw(rand_unit(g), rand_point(g));
   CHECK_THROWS_WITH(mr::IkSolver(mr::IkForm::Space, a.M, Sr, lo, hi, o),
                     Catch::StartsWith("IkSolver: analytic_seeds: the chain is in no covered family"));
+}
+
+TEST_CASE("AnalyticIkSolver: a chain off its family within the tolerance is refined to exact",
+          "[analytic_ik][solver]") {
+  std::mt19937_64 g(8);
+  std::uniform_real_distribution<double> u(-1e-8, 1e-8);
+  for (const Arm& base : {ur5(), puma()}) {
+    Arm a = base;
+    for (auto& x : a.S) x += u(g);
+    for (arma::uword c = 0; c < 6; ++c) {  // keep ω unit (the joint value stays θ)
+      const double n = arma::norm(a.S.col(c).head(3));
+      a.S.col(c) /= n;
+    }
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    int all = 0;
+    for (int k = 0; k < 50; ++k) all += check_all(a, solver, rand_theta(g), true, false);
+    CHECK(all >= 25);
+  }
+  // Joint 4 tilted by 1e-7 rad: parallel to 2 within the default τ, not within 1e-9.
+  Arm a = ur5();
+  a.S.col(3) = screw(v3(0, 1, 1e-7), v3(0.425 + 0.392, 0, 0.089));
+  CHECK(mr::AnalyticIkSolver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1)).family() ==
+        mr::IkFamily::ThreeParallelTwoIntersecting);
+  mr::AnalyticIkOptions tight;
+  tight.detection_tolerance = 1e-9;
+  CHECK_THROWS_WITH(mr::AnalyticIkSolver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1), tight),
+                    Catch::Contains("joints 2–4 are not parallel"));
 }
