@@ -35,7 +35,7 @@ CAPI_FUNCTIONS   := $(CAPI_DIR)/tests/functions.txt
 CMAKE_BUILD_DIR  ?= $(BUILD)/cmake
 MR_INSTALL_PREFIX ?= $(BUILD)/install
 
-.PHONY: capi-rust-test capi-test-programs capi-tools capi-build capi-header capi-header-check capi-header-compile capi-clippy \
+.PHONY: capi-all-ik-example capi-rust-test capi-test-programs capi-tools capi-build capi-header capi-header-check capi-header-compile capi-clippy \
         capi-test-asan capi-test-valgrind capi-symbols capi-downstream-c capi-downstream-cpp \
         test-capi
 TEST_TARGETS += test-capi
@@ -164,6 +164,26 @@ capi-downstream-cpp: cpp-install
 	  $(ROOT)/examples/downstream-cpp/expected.txt; \
 	echo "capi-downstream-cpp: examples/downstream-cpp prints the same with -DMR_BACKEND=rust as with -DMR_BACKEND=cpp (the reference's numbers)"
 
+# Every IK solution of the UR5 (examples/all-ik): the C program and the C++ one on both
+# backends, built outside the tree against the installed package, each printing expected.txt.
+capi-all-ik-example: cpp-install
+	@set -e; tmp=$$(mktemp -d /tmp/mr-all-ik.XXXXXX); trap 'rm -rf "$$tmp"' EXIT; \
+	cp $(ROOT)/examples/all-ik/CMakeLists.txt $(ROOT)/examples/all-ik/all_ik_ur5.c \
+	  $(ROOT)/examples/all-ik/all_ik_ur5.cpp "$$tmp"/; \
+	urdf=$(ROOT)/fixtures/robots/urdf/ur5_robot.urdf; \
+	for b in cpp rust; do \
+	  cmake -S "$$tmp" -B "$$tmp/build-$$b" -DCMAKE_BUILD_TYPE=Release \
+	    -DCMAKE_PREFIX_PATH=$(MR_INSTALL_PREFIX) -DMR_BACKEND=$$b > "$$tmp/configure-$$b.log"; \
+	  cmake --build "$$tmp/build-$$b" -j$(JOBS) > "$$tmp/build-$$b.log"; \
+	  "$$tmp/build-$$b/all_ik_ur5_cpp" "$$urdf" > "$$tmp/out-cpp-$$b.txt"; \
+	  $(ROOT)/examples/downstream-cpp/check_output.sh "$$tmp/out-cpp-$$b.txt" \
+	    $(ROOT)/examples/all-ik/expected.txt; \
+	done; \
+	"$$tmp/build-cpp/all_ik_ur5_c" "$$urdf" > "$$tmp/out-c.txt"; \
+	$(ROOT)/examples/downstream-cpp/check_output.sh "$$tmp/out-c.txt" $(ROOT)/examples/all-ik/expected.txt; \
+	cat "$$tmp/out-c.txt"; \
+	echo "capi-all-ik-example: the C program and the C++ one on both backends print examples/all-ik/expected.txt"
+
 test-capi: capi-clippy capi-rust-test capi-header-check capi-header-compile capi-test-asan capi-test-valgrind \
-           capi-symbols capi-downstream-c capi-downstream-cpp
+           capi-symbols capi-downstream-c capi-downstream-cpp capi-all-ik-example
 	@echo "test-capi: all passed"

@@ -51,3 +51,52 @@ def test_ilqr_swingup_uses_only_the_analytic_derivatives():
     assert "euler_step_derivatives_batch" in src
     code = "\n".join(line for line in src.splitlines() if not line.lstrip().startswith("#"))
     assert not re.search(r"\beps\b|\+ *h\b|/ *\(2 *\* *h\)", code)
+
+
+def _solutions(text):
+    """(family, count, [(θ, kind)]) of the all_ik_ur5 examples' output."""
+    lines = text.strip().splitlines()
+    head = re.fullmatch(r"(\w+): (\d+) solutions", lines[0])
+    assert head, text
+    rows = []
+    for line in lines[1:]:
+        *nums, kind = line.split()
+        rows.append(([float(x) for x in nums], kind))
+    return head.group(1), int(head.group(2)), rows
+
+
+def test_all_ik_ur5_prints_every_solution_of_the_expected_text():
+    """examples/all-ik/all_ik_ur5.py prints examples/all-ik/expected.txt (the Rust, C and C++
+    versions are compared with the same file by make test-rust and test-capi), and that file
+    holds 8 exact, distinct solutions of the target, checked with the reference's own
+    FKinSpace, θ* first."""
+    import numpy as np
+    import modern_robotics as ref
+    import modern_robotics_rs as mr
+
+    folder = os.path.join(ROOT, "examples", "all-ik")
+    run = subprocess.run([sys.executable, os.path.join(folder, "all_ik_ur5.py")], cwd=ROOT,
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stdout + run.stderr
+    with open(os.path.join(folder, "expected.txt")) as f:
+        expected = f.read()
+    family, count, rows = _solutions(run.stdout)
+    e_family, e_count, e_rows = _solutions(expected)
+    assert (family, count) == (e_family, e_count) == ("three_parallel_two_intersecting", 8)
+    for (q, kind), (eq, ekind) in zip(rows, e_rows):
+        assert kind == ekind == "exact"
+        assert np.allclose(q, eq, atol=1e-6, rtol=0)
+
+    robot = mr.Robot.from_urdf_file(
+        os.path.join(ROOT, "fixtures", "robots", "urdf", "ur5_robot.urdf"), tip="tool0")
+    M, Slist = np.array(robot.M), np.array(robot.Slist)
+    goal = np.array([0.3, -1.0, 1.2, -0.5, 0.6, 0.3])
+    T = ref.FKinSpace(M, Slist, goal)
+    assert np.allclose(e_rows[0][0], goal, atol=1e-6)
+    for q, _ in e_rows:
+        # Printed to 6 decimals: the pose agrees to what 5e-7 rad per joint allows.
+        assert np.allclose(ref.FKinSpace(M, Slist, np.array(q)), T, atol=1e-5)
+    wrapped = [np.mod(np.array(q) + np.pi, 2 * np.pi) for q, _ in e_rows]
+    for i in range(len(wrapped)):
+        for j in range(i):
+            assert np.max(np.abs(wrapped[i] - wrapped[j])) > 1e-3
