@@ -56,6 +56,7 @@
 //! | 4 forward kinematics | [`forward_kinematics`] | `FKinBody`, `FKinSpace` |
 //! | 5 velocity kinematics | [`velocity_kinematics`] | `JacobianBody`, `JacobianSpace` |
 //! | 6 inverse kinematics | [`inverse_kinematics`] | `IKinBody`, `IKinSpace` |
+//! | 6.1 analytic IK (beyond the reference) | [`analytic_ik`] | `IKinAnalytic`, `Subproblem1` … `Subproblem4`, [`AnalyticIkSolver`] |
 //! | 8 dynamics | [`dynamics`] | `InverseDynamics` … `ForwardDynamicsTrajectory` |
 //! | 9 trajectory generation | [`trajectory`] | `CubicTimeScaling` … `CartesianTrajectory` |
 //! | 11 control | [`control`] | `ComputedTorque`, `SimulateControl` |
@@ -159,6 +160,7 @@ pub mod checks;
 pub(crate) mod linalg;
 pub(crate) mod spatial;
 
+pub mod analytic_ik;
 pub mod forward_kinematics;
 pub mod ik_robust;
 pub mod inverse_kinematics;
@@ -183,6 +185,12 @@ pub use rigid_body::{
     NEAR_ZERO_TOL,
 };
 
+pub use analytic_ik::textbook::*;
+pub use analytic_ik::{
+    ikin_analytic, subproblem1, subproblem2, subproblem3, subproblem4, AnalyticIkOptions,
+    AnalyticIkQuery, AnalyticIkSolution, AnalyticIkSolver, IkFamily, Subproblem2Solutions,
+    SubproblemSolutions, ANALYTIC_IK_MAX_SOLUTIONS,
+};
 pub use forward_kinematics::textbook::*;
 pub use forward_kinematics::{fkin_body, fkin_space};
 pub use ik_robust::textbook::*;
