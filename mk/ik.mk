@@ -5,6 +5,11 @@
 #                         runner (part of `make test`; the C and C++ surfaces run the same
 #                         fixtures in `make conformance` and their tests in test-capi)
 #   make ik-fixtures      regenerate fixtures/ik/IKSolver.json (conformance/ik/generate_ik.py)
+#   make analytic-fixtures  regenerate fixtures/ik/Subproblems.json and IKinAnalytic.json
+#                         (conformance/ik/generate_analytic.py: mpmath, ik_geo, the reference
+#                         and Pinocchio in build/urdf-venv; about two minutes)
+#   make analytic-fixtures-check  regenerate them into build/ and compare with the committed
+#                         files at 1e-12 (part of test-urdf)
 #   make bench-ik         TRAC-IK's protocol on the UR5 and the Panda (10,000 queries each):
 #                         Rust, C++, C ABI, IKinSpace, KDL NR_JL, RTB ik_LM, timed in
 #                         interleaved rounds by bench/ik/driver.py (every contestant on the
@@ -41,6 +46,7 @@ IK_DRIVER     := $(PYTHON) bench/ik/driver.py --targets-dir $(IK_BENCH_DIR) --cp
                  $(if $(IK_ROUNDS),--rounds $(IK_ROUNDS)) $(if $(IK_SEED),--seed $(IK_SEED)) \
                  $(IK_WORKERS)
 
+.PHONY: analytic-fixtures analytic-fixtures-check
 .PHONY: test-ik ik-fixtures bench-ik bench-ik-quick bench-ik-stability ik-bench-build \
         ik-bench-deps ik-bench-targets ik-bench-selftest
 TEST_TARGETS += test-ik
@@ -55,6 +61,17 @@ test-ik: deps-rust
 
 ik-fixtures: deps-venv
 	$(PYTHON) conformance/ik/generate_ik.py --out fixtures/ik/IKSolver.json
+
+ANALYTIC_REGEN := $(BUILD)/analytic-fixtures-regen
+
+analytic-fixtures: deps-urdf
+	$(URDF_PYTHON) conformance/ik/generate_analytic.py --out fixtures/ik
+
+analytic-fixtures-check: deps-urdf
+	@rm -rf $(ANALYTIC_REGEN) && mkdir -p $(ANALYTIC_REGEN)
+	$(URDF_PYTHON) conformance/ik/generate_analytic.py --out $(ANALYTIC_REGEN)
+	$(URDF_PYTHON) conformance/compare_fixtures.py --glob '*.json' --exclude IKSolver.json \
+	  fixtures/ik $(ANALYTIC_REGEN)
 
 ik-bench-deps: deps-venv
 	@dpkg -s $(IK_KDL_PKG) >/dev/null 2>&1 || { $(SUDO) apt-get update -qq; \

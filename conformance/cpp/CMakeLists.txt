@@ -19,7 +19,7 @@ set(MR_CONFORMANCE_WARNINGS -Wall -Wextra -Werror)
 set(MR_CONFORMANCE_BACKENDS "")
 
 function(mr_conformance_runner name backend target)
-  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/runner.cpp ${CMAKE_CURRENT_SOURCE_DIR}/urdf.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ik.cpp)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/runner.cpp ${CMAKE_CURRENT_SOURCE_DIR}/urdf.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ik.cpp ${CMAKE_CURRENT_SOURCE_DIR}/analytic.cpp)
   set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
                         CXX_EXTENSIONS OFF)
   target_link_libraries(${name} PRIVATE ${target} nlohmann_json::nlohmann_json)

@@ -5,6 +5,8 @@
 // thetalist_near when that is given.
 #include "ik.hpp"
 
+#include "analytic.hpp"
+
 #include <modern_robotics/modern_robotics.hpp>
 
 #include <algorithm>
@@ -195,6 +197,8 @@ void run_case(const json& c, CaseCheck& check) {
 }  // namespace
 
 void run_ik_doc(const std::string& file, const json& doc, IkRun& run) {
+  if (doc.contains("kind") && (doc.at("kind") == "subproblem_solutions" || doc.at("kind") == "ik_all_solutions"))
+    return run_analytic_doc(file, doc, run.analytic, run.failures, run.errors);
   if (!doc.contains("kind") || doc.at("kind") != "ik_properties") {
     run.errors.push_back({{"file", file}, {"message", "an IKSolver fixture needs \"kind\": \"ik_properties\""}});
     return;

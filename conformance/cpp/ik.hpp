@@ -6,6 +6,7 @@
 #define MR_CONFORMANCE_IK_HPP
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct IkRun {
   Stats stats;                 ///< the IKSolver row
   std::vector<json> failures;  ///< one record per failure (the runner's JSON format)
   std::vector<json> errors;    ///< unreadable files
+  std::map<std::string, Stats> analytic;  ///< the analytic IK rows (Subproblem1..4, IKinAnalytic)
 };
 
 /// \brief Runs the cases of one parsed IK fixture document.

@@ -442,7 +442,17 @@ struct Run {
 // Adds the results of the IK property cases (ik.hpp) to the run.
 void merge_ik(Run& run, const mrconf::IkRun& ik) {
   run.files += ik.files;
-  if (ik.stats.cases == 0 && ik.errors.empty()) return;
+  for (const auto& [name, a] : ik.analytic) {
+    mrconf::Stats& s = run.stats[name];
+    s.cases += a.cases;
+    s.passed += a.passed;
+    s.failed += a.failed;
+    s.max_abs_err = std::max(s.max_abs_err, a.max_abs_err);
+  }
+  if (ik.stats.cases == 0 && ik.errors.empty()) {
+    for (const auto& f : ik.failures) run.failures.push_back(f);
+    return;
+  }
   mrconf::Stats& s = run.stats[mrconf::kIkFunction];
   s.cases += ik.stats.cases;
   s.passed += ik.stats.passed;
@@ -595,7 +605,7 @@ void run_file(Run& run, const fs::path& path) {
   if (!doc.contains("function") || !doc.at("function").is_string())
     return run.error(file, "\"function\" missing");
   const std::string function = doc.at("function").get<std::string>();
-  if (function == mrconf::kIkFunction) {
+  if (function == mrconf::kIkFunction || function == "Subproblems" || function == "IKinAnalytic") {
     mrconf::IkRun ik;
     mrconf::run_ik_doc(file, doc, ik);
     return merge_ik(run, ik);

@@ -807,7 +807,7 @@ class Unusable(Exception):
 
 
 def solution_set(chain, T, family, ikrob, S_space, Mf, rng, theta_star, lo, hi, ref,
-                 within_only, singular=None):
+                 within_only, singular=None, seeds_n=SEEDS, strict=False):
     """The expected solutions of one query; raises Unusable on any disagreement."""
     import modern_robotics as mr  # noqa: PLC0415
     Rd = [[mp.mpf(T[a][b]) for b in range(3)] for a in range(3)]
@@ -815,8 +815,9 @@ def solution_set(chain, T, family, ikrob, S_space, Mf, rng, theta_star, lo, hi, 
     Tn = np.array(T)
     Rg = Tn[:3, :3] @ Mf[:3, :3].T
     cands = [np.array(s) for s, _ in ikrob.get_ik(Rg.T, Tn[:3, 3])]
+    accurate = [c for c in cands if np.abs(mr.FKinSpace(Mf, S_space, c) - Tn).max() < 1e-8]
     seeds = []
-    for _ in range(SEEDS):
+    for _ in range(seeds_n):
         th0 = rng.uniform(-PI, PI, 6)
         th, ok = mr.IKinSpace(S_space, Mf, Tn, th0, 1e-10, 1e-10)
         if ok:
@@ -852,6 +853,9 @@ def solution_set(chain, T, family, ikrob, S_space, Mf, rng, theta_star, lo, hi, 
             return None
         return th, cont
     geo = []
+    if theta_star is not None and is_sing(theta_star):
+        # ik_geo's answer on a singular branch can be far off: θ* itself is on that branch
+        cands = cands + [np.asarray(theta_star, float)]
     for c in cands:
         r = polish(c)
         if r is not None:
@@ -877,6 +881,14 @@ def solution_set(chain, T, family, ikrob, S_space, Mf, rng, theta_star, lo, hi, 
             raise Unusable("θ* not in ik_geo's set")
     if not sols:
         raise Unusable("no solution")
+    if strict:
+        n_acc = []
+        for c in accurate:
+            if not any(max(abs(math.remainder(float(a) - float(b), 2 * PI)) for a, b in zip(c, x)) < 1e-6
+                       for x in n_acc):
+                n_acc.append(c)
+        if len(n_acc) != len(sols):
+            raise Unusable("ik_geo's accurate candidates and the polished set differ in number")
     # SPEC's internal angles lie in (−π, π]: avoid the ±π knife edge and near-duplicates
     for th, _ in sols:
         # (only limits make the choice between π and −π matter: the runners compare modulo
@@ -960,7 +972,7 @@ def ik_cases(t0):
         stats["dropped"][why] = stats["dropped"].get(why, 0) + 1
 
     def make(name, M, S, form, family, th, flags, comment, lo=None, hi=None, ref=None,
-             within_only=False, singular=None, rng=None, T=None):
+             within_only=False, singular=None, rng=None, T=None, strict=False):
         Sc = S if form == "space" else body_of(M, S)
         chain = Chain(form, M, Sc)
         if T is None:
@@ -972,7 +984,9 @@ def ik_cases(t0):
                            [[fl(chain.v[j][r]) for j in range(6)] for r in range(3)])
         try:
             sols, n_geo, n_seed, n_conv = solution_set(chain, T, family, ikrob, S_space, Mf, rng, th,
-                                                       lo, hi, ref, within_only, singular)
+                                                       lo, hi, ref, within_only, singular,
+                                                       seeds_n=3 * SEEDS if strict else SEEDS,
+                                                       strict=strict)
         except Unusable as e:
             drop(str(e))
             return False
@@ -988,8 +1002,8 @@ def ik_cases(t0):
             inp["reference"] = [float(x) for x in ref]
         if within_only:
             inp["within_limits_only"] = True
-        how = (f"{n_all} solutions ({'continuum on the singular branch; ' if singular else ''}"
-               f"ik_geo {n_geo} polished, {n_conv} of {SEEDS} IKinSpace seeds converged onto "
+        how = (f"{n_all} exact solutions ({'continuum on the singular branch; ' if singular else ''}"
+               f"ik_geo {n_geo} polished, {n_conv} of {3 * SEEDS if strict else SEEDS} IKinSpace seeds converged onto "
                f"{n_seed} of them, none outside)")
         if within_only:
             how += f"; {len(sols)} within the limits"
@@ -1082,7 +1096,7 @@ def ik_cases(t0):
                 k += make("random chain", M, S, form, family, th,
                           ["random"] + (["body"] if form == "body" else []),
                           f"{family} chain {c + 1}" + (", body form" if form == "body" else ""),
-                          rng=rng)
+                          rng=rng, strict=family.startswith("three"))
     # shoulder singularity: a two-intersecting chain whose wrist centre starts on axis 1
     rng = np.random.default_rng(zlib.crc32(b"analytic:shoulder"))
     k = 0
@@ -1178,18 +1192,15 @@ def error_cases():
             i["Slist"][3 + r][5] = float(v[r])
     e("joint 6 moved 0.1 off the wrist centre: uncovered", shift_wrist, "invalid_argument")
 
-    def tilt(i):
-        import modern_robotics as mr2  # noqa: PLC0415
-        R = mr2.MatrixExp3(mr2.VecToso3(np.array([0.0, 0.0, 0.3])))
-        Sn = np.array(i["Slist"])
-        w = R @ Sn[:3, 2]
-        _, q = axis_points(Sn)
-        q3 = q[2] + np.array([0.0, 0.05, 0.0])
-        Sn[:3, 2], Sn[3:, 2] = w, -np.cross(w, q3)
-        # and the wrist broken too, so no family holds
-        Sn[3:, 5] = -np.cross(Sn[:3, 5], q[5] + np.array([0.0, 0.0, 0.2]) + 0.2 * np.cross(Sn[:3, 5], [0, 0, 1.0]))
+    def generic(i):
+        rng = np.random.default_rng(zlib.crc32(b"analytic:uncovered"))
+        Sn = np.zeros((6, 6))
+        for j in range(6):
+            w = rng.normal(size=3)
+            w /= np.linalg.norm(w)
+            Sn[:3, j], Sn[3:, j] = w, -np.cross(w, rng.uniform(-0.5, 0.5, 3))
         i["Slist"] = mat(Sn)
-    e("joint 3 tilted 0.3 rad and the wrist broken: uncovered", tilt, "invalid_argument")
+    e("six random axes (no family): uncovered", generic, "invalid_argument")
     return out
 
 

@@ -511,7 +511,7 @@ def run_file(run, path):
     function = doc.get("function")
     if not isinstance(function, str):
         return run.error(path, '"function" missing')
-    if function == IK_FUNCTION:
+    if function in (IK_FUNCTION, "Subproblems", ANALYTIC_IK_FUNCTION):
         return run_ik_doc(run, path, doc)
     if function not in mr.FUNCTIONS and function not in URDF_FUNCTIONS \
             and function not in DERIVATIVE_FUNCTIONS:
@@ -724,8 +724,256 @@ def ik_case(case, check):
         check.fail("fixture", None, 'give exactly one of "expected" and "expected_error"')
 
 
+# ---------------------------------------------------------------------------------------
+# The analytic IK fixtures (fixtures/ik/Subproblems.json, kind "subproblem_solutions", and
+# fixtures/ik/IKinAnalytic.json, kind "ik_all_solutions"; conformance/ik/README.md,
+# "Analytic IK"). Subproblems: the error category, or the same number of angles (pairs),
+# each expected one matched by a distinct returned one modulo 2π within 1e-9, equal flags.
+# IKinAnalytic: the error category, or the family; the exact solutions one-to-one with the
+# expected set (modulo 2π within 1e-6, equal flags; within_limits is computed from the
+# returned angles, Python's solve does not return it); every exact one meets T within 1e-9
+# by FKinSpace/FKinBody; with a reference, non-decreasing distance; unreachable: at least
+# one solution, none exact.
+
+ANALYTIC_FLAGS = ("random", "edge", "error", "non_finite", "robot", "body", "limits",
+                  "singular", "unreachable")
+SUBPROBLEMS = ("Subproblem1", "Subproblem2", "Subproblem3", "Subproblem4")
+ANALYTIC_IK_FUNCTION = "IKinAnalytic"
+
+
+def _adiff(a, b):
+    d = (a - b) % (2 * math.pi)
+    return min(d, 2 * math.pi - d)
+
+
+def _close_mod(a, b, tol):
+    return len(a) == len(b) and all(_adiff(x, y) <= tol for x, y in zip(a, b))
+
+
+def _matching(n, m, ok):
+    used = [False] * m
+
+    def go(i):
+        if i == n:
+            return True
+        for j in range(m):
+            if not used[j] and ok(i, j):
+                used[j] = True
+                if go(i + 1):
+                    return True
+                used[j] = False
+        return False
+    return go(0)
+
+
+def _category(exc):
+    for cls, cat in EXCEPTIONS:
+        if isinstance(exc, cls):
+            return cat
+    return None
+
+
+def _flags_ok(case, check):
+    for f in case.get("flags") or []:
+        if not (isinstance(f, str) and f in ANALYTIC_FLAGS):
+            check.fail("flag", None, f"unknown flag {json.dumps(f)}")
+            return False
+    return True
+
+
+def _arg(v):
+    """a fixture value: a number, a NaN/∞ string, or a list of them"""
+    if isinstance(v, list):
+        return [_arg(x) for x in v]
+    x = ik_number(v)
+    if x is None:
+        raise Fixture(f"{v!r} is not a number")
+    return x
+
+
+def _error_result(check, case, err):
+    want = case.get("expected_error")
+    if want is not None:
+        if err is None:
+            check.fail("error", None, f"expected error {json.dumps(want)} but the call succeeded")
+        elif err[0] != want:
+            check.fail("error", None, f"expected error {want}, got {err[0]}: {err[1]}")
+        return True
+    if err is not None:
+        check.fail("error", None, f"unexpected error {err[0]}: {err[1]}")
+        return True
+    return False
+
+
+def sp_case(case, fn, check):
+    if not _flags_ok(case, check):
+        return
+    inp = case.get("input")
+    if not isinstance(inp, dict):
+        return check.fail("fixture", None, '"input" missing')
+    keys = {"Subproblem1": ("omega", "q", "p", "target"),
+            "Subproblem2": ("omega1", "omega2", "q", "p", "target"),
+            "Subproblem3": ("omega", "q", "p", "target", "delta"),
+            "Subproblem4": ("omega", "q", "h", "p", "d")}[fn]
+    try:
+        args = [_arg(inp[k]) for k in keys]
+    except (KeyError, Fixture) as e:
+        return check.fail("fixture", None, f"bad input: {e}")
+    err, out = None, None
+    try:
+        out = getattr(mr, fn)(*args)
+    except Exception as exc:  # noqa: BLE001 -- every exception is reported
+        cat = _category(exc)
+        if cat is None:
+            return check.fail("exception", None, f"the call raised {type(exc).__name__}: {exc}")
+        err = (cat, str(exc))
+    if _error_result(check, case, err):
+        return
+    exp = case.get("expected") or {}
+    angles, exact, cont = out
+    a = np.asarray(angles, dtype=float)
+    got = [list(map(float, r)) for r in a.reshape(-1, 2)] if fn == "Subproblem2" else \
+        [[float(x)] for x in a.ravel()]
+    want = [list(map(float, p)) for p in exp["pairs"]] if "pairs" in exp else \
+        [[float(x)] for x in exp.get("angles", [])]
+    if len(got) != len(want):
+        check.fail("count", "angles", f"{len(got)} solutions, expected {len(want)}: got {got}, "
+                                      f"expected {want}")
+    elif not _matching(len(want), len(got), lambda i, j: _close_mod(want[i], got[j], 1e-9)):
+        check.fail("value", "angles", f"got {got}, expected {want} (modulo 2π, 1e-9)")
+    for k, v in (("exact", bool(exact)), ("continuum", bool(cont))):
+        if exp.get(k) is not v:
+            check.fail("flag", k, f"{k} = {v}, expected {exp.get(k)}")
+
+
+def aik_case(case, check):
+    if not _flags_ok(case, check):
+        return
+    inp = case.get("input")
+    if not isinstance(inp, dict):
+        return check.fail("fixture", None, '"input" missing')
+    try:
+        form = inp.get("form")
+        if form not in ("space", "body"):
+            raise Fixture('form must be "space" or "body"')
+        key = "Slist" if form == "space" else "Blist"
+        screws = np.array(_arg(inp[key]), dtype=float)
+        M = np.array(_arg(inp["M"]), dtype=float)
+        T = np.array(_arg(inp["T"]), dtype=float)
+        n = screws.shape[1] if screws.ndim == 2 else 0
+        lower = None if "lower" not in inp else ik_limits(inp.get("lower"), "lower", -math.inf)
+        upper = None if "upper" not in inp else ik_limits(inp.get("upper"), "upper", math.inf)
+        ref = None if "reference" not in inp else np.array(_arg(inp["reference"]), dtype=float)
+        wlo = bool(inp.get("within_limits_only", False))
+        kw = {} if "tolerance" not in inp else {"tolerance": float(_arg(inp["tolerance"]))}
+    except (KeyError, Fixture, ValueError) as e:
+        return check.fail("fixture", None, f"bad input: {e}")
+    err = None
+    try:
+        solver = mr.AnalyticIkSolver(screws, M, lower, upper, form=form, **kw)
+        theta, exact, cont = solver.solve(T, reference=ref, within_limits=wlo)
+        family = solver.family
+    except Exception as exc:  # noqa: BLE001 -- every exception is reported
+        cat = _category(exc)
+        if cat is None:
+            return check.fail("exception", None, f"the call raised {type(exc).__name__}: {exc}")
+        err = (cat, str(exc))
+    if _error_result(check, case, err):
+        return
+    exp = case.get("expected") or {}
+    if "family" in exp and exp["family"] != family:
+        check.fail("family", "family", f"family {family}, expected {exp['family']}")
+    theta = np.asarray(theta, dtype=float).reshape(-1, 6)
+    lo = np.full(n, -math.inf) if lower is None else np.asarray(lower, float)
+    hi = np.full(n, math.inf) if upper is None else np.asarray(upper, float)
+    sols = []
+    for k in range(theta.shape[0]):
+        th = theta[k]
+        wl = bool(np.all((th >= lo) & (th <= hi)))
+        sols.append((list(map(float, th)), bool(exact[k]), bool(cont[k]), wl))
+        if exact[k]:
+            F = mr.FKinSpace(M, screws, th) if form == "space" else mr.FKinBody(M, screws, th)
+            e = float(np.max(np.abs(np.asarray(F) - T)))
+            check.max_abs = max(check.max_abs, e)
+            if not e <= 1e-9:
+                check.fail("fk", "theta", f"solution {k} is flagged exact but FK misses T by {e}")
+        if wlo and not wl:
+            check.fail("limits", "theta", f"solution {k} outside the limits in a within_limits query")
+    if ref is not None:
+        d = [float(np.linalg.norm(np.asarray(s[0]) - ref)) for s in sols]
+        if any(b < a - 1e-12 for a, b in zip(d, d[1:])):
+            check.fail("order", None, f"not sorted by distance to the reference: {d}")
+    if exp.get("unreachable") is True:
+        if not sols:
+            check.fail("count", None, "an unreachable target gave no solution")
+        if any(s[1] for s in sols):
+            check.fail("flag", "exact", "an unreachable target gave an exact solution")
+        return
+    if len(sols) > 8:
+        check.fail("count", "solutions", f"{len(sols)} solutions (at most 8)")
+    want = exp.get("solutions", [])
+    got = [s for s in sols if s[1]]
+    if len(got) != len(want):
+        return check.fail("count", "solutions", f"{len(got)} exact solutions, expected "
+                                                f"{len(want)}: got {[g[0] for g in got]}")
+
+    def ok(i, j):
+        w, g = want[i], got[j]
+        return _close_mod(w["theta"], g[0], 1e-6) and \
+            (w["exact"], w["continuum"], w["within_limits"]) == g[1:]
+    if not _matching(len(want), len(got), ok):
+        for i, w in enumerate(want):
+            if not any(ok(i, j) for j in range(len(got))):
+                near = [j for j in range(len(got)) if _close_mod(w["theta"], got[j][0], 1e-6)]
+                why = (f"matched by angle to {near[0]} but the flags (exact, continuum, "
+                       f"within_limits) are {got[near[0]][1:]}") if near else \
+                    f"no returned exact solution within 1e-6 (mod 2π): got {[g[0] for g in got]}"
+                check.fail("value", "solutions", f"expected solution {i} {w['theta']}: {why}")
+        if check.passed():
+            check.fail("value", "solutions", "no one-to-one matching of the solutions")
+
+
+def run_analytic_doc(run, file, doc):
+    cases = doc.get("cases")
+    if not isinstance(cases, list):
+        return run.error(file, '"cases" missing or not a list')
+    sub = doc.get("kind") == "subproblem_solutions"
+    for case in cases:
+        obj = case if isinstance(case, dict) else {}
+        cid = obj.get("id")
+        comment = obj.get("comment") if isinstance(obj.get("comment"), str) else ""
+        check = CaseCheck()
+        if sub:
+            fn = obj.get("function")
+            if fn not in SUBPROBLEMS:
+                check.fail("fixture", None, f"unknown function {json.dumps(fn)}")
+                fn = "Subproblems"
+            else:
+                sp_case(obj, fn, check)
+        else:
+            fn = ANALYTIC_IK_FUNCTION
+            aik_case(obj, check)
+        st = run.stats.setdefault(fn, {"cases": 0, "passed": 0, "failed": 0,
+                                       "max_abs_err": 0.0, "max_rel_err": 0.0})
+        st["cases"] += 1
+        st["max_abs_err"] = max(st["max_abs_err"], check.max_abs)
+        if check.passed():
+            st["passed"] += 1
+            continue
+        st["failed"] += 1
+        for f in check.failures:
+            print(f"FAIL {file} {fn} case {json.dumps(cid)} ({json.dumps(comment)}) "
+                  f"{f['kind']}: {f['message']}")
+            run.failures.append({"file": file, "function": fn, "id": cid,
+                                 "comment": comment, **f,
+                                 "tolerance": {"abs": 0.0, "rel": 0.0}})
+
+
 def run_ik_doc(run, file, doc):
-    """The cases of one IK property document, reported as the function IKSolver."""
+    """The cases of one IK property document, reported as the function IKSolver (the
+    analytic IK documents by their kind, as Subproblem1..4 and IKinAnalytic)."""
+    if doc.get("kind") in ("subproblem_solutions", "ik_all_solutions"):
+        return run_analytic_doc(run, file, doc)
     if doc.get("kind") != "ik_properties":
         return run.error(file, 'an IKSolver fixture needs "kind": "ik_properties"')
     cases = doc.get("cases")

@@ -71,6 +71,11 @@ pub fn run_dir(run: &mut Run, dir: &Path) {
 
 /// Runs the cases of one IK property document.
 pub fn run_doc(run: &mut Run, file: &str, doc: &Value) {
+    match doc.get("kind").and_then(Value::as_str) {
+        Some("subproblem_solutions") => return crate::analytic::run_subproblems(run, file, doc),
+        Some("ik_all_solutions") => return crate::analytic::run_ik(run, file, doc),
+        _ => {}
+    }
     if doc.get("kind").and_then(Value::as_str) != Some("ik_properties") {
         return run.error(
             file,

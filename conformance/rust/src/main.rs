@@ -9,6 +9,7 @@
 //! (subdirectories such as `robots/` and other files are skipped). The exit status is 0 only
 //! if at least one case ran and every case passed; see `conformance/RUNNERS.md`.
 
+mod analytic;
 mod check;
 mod dispatch;
 mod ik;
@@ -114,7 +115,7 @@ fn run_file(run: &mut Run, path: &Path) {
         Some(f) => f.to_owned(),
         None => return run.error(&file, "\"function\" missing".into()),
     };
-    if function == ik::FUNCTION {
+    if function == ik::FUNCTION || function == "Subproblems" || function == analytic::IK_FUNCTION {
         return ik::run_doc(run, &file, &doc);
     }
     if !dispatch::FUNCTIONS.contains(&function.as_str())
