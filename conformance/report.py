@@ -44,6 +44,9 @@ ORDER = [
     # <Function>.json and <Function>.pinocchio.json, are counted together by the runners).
     "InverseDynamicsDerivatives", "ForwardDynamicsDerivatives", "EulerStepDerivatives",
     "JacobianSpaceDot", "JacobianBodyDot",
+    # Beyond the reference: the robust IK's property cases and the analytic IK (the
+    # Paden–Kahan subproblems and every IK solution; fixtures/ik/, dispatched by "kind").
+    "IKSolver", "Subproblem1", "Subproblem2", "Subproblem3", "Subproblem4", "IKinAnalytic",
 ]
 BACKEND_ORDER = ["rust", "cpp", "capi", "python"]
 MAX_MD_FAILURES = 20

@@ -843,8 +843,14 @@ def solution_set(chain, T, family, ikrob, S_space, Mf, rng, theta_star, lo, hi, 
             # for a wrist singularity: T is rounded, so the singular set is met to ~1e-16
             also = [(4, mp.pi * round(float(c[4]) / PI))] if free[0] != 0 else []
             th, res = chain.polish(c, Rd, pd, fixed=(free[0], free[1](ref)), also=also)
+            if th is not None and also:
+                # a chain that fits its family only within τ (the Kinova's URDF angles are
+                # π/2 to 11 digits) is not exactly singular at θ₅ = 0: release θ₅
+                th2, res2 = chain._newton(list(th), Rd, pd, [free[0]], 8)
+                if th2 is not None and res2 < res:
+                    th, res = th2, res2
             cont = True
-            tol = mp.mpf(10) ** -14
+            tol = mp.mpf(10) ** -10
         else:
             th, res = chain.polish(c, Rd, pd)
             cont = False
