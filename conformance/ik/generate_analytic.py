@@ -1008,9 +1008,11 @@ def ik_cases(t0):
             inp["reference"] = [float(x) for x in ref]
         if within_only:
             inp["within_limits_only"] = True
+        # (the seeds' own counts go to stdout only: which seed converges where depends on
+        # float64 LAPACK, and the files must not)
         how = (f"{n_all} exact solutions ({'continuum on the singular branch; ' if singular else ''}"
-               f"ik_geo {n_geo} polished, {n_conv} of {3 * SEEDS if strict else SEEDS} IKinSpace seeds converged onto "
-               f"{n_seed} of them, none outside)")
+               f"ik_geo {n_geo} polished; no IKinSpace seed outside them"
+               f"{'; ik_geo accurate on all' if strict else ''})")
         if within_only:
             how += f"; {len(sols)} within the limits"
         cases.append({"comment": f"{name}: {comment}; {how}", "flags": flags, "input": inp,
@@ -1272,9 +1274,7 @@ def main():
                                 "only if no seed solution lies outside ik_geo's set",
                       "compare": "the same count; each expected solution matched by a distinct "
                                  "returned one, angles modulo 2π within 1e-6, equal flags",
-                      "counts": {"kept": stats["kept"], "dropped": stats["dropped"],
-                                 "ik_geo_solutions": stats["geo_total"],
-                                 "seed_confirmed": stats["seed_found"]}}}
+                      "counts": {"kept": stats["kept"]}}}
     (args.out / "IKinAnalytic.json").write_text(render(head, ic))
     print(f"wrote {args.out / 'IKinAnalytic.json'} ({len(ic)} cases, {time.time() - t1:.1f} s); "
           f"dropped {stats['dropped']}; seeds confirmed {stats['seed_found']} of "
