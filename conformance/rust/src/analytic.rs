@@ -498,7 +498,7 @@ fn ik_case(case: &Value, check: &mut CaseCheck) {
                 Ok(fk) => {
                     let e = (fk - t4).abs().max();
                     check.max_abs = check.max_abs.max(e);
-                    if !(e <= FK_TOL) {
+                    if e.is_nan() || e > FK_TOL {
                         check.fail(
                             "fk",
                             Some("theta"),
