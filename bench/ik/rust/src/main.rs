@@ -29,95 +29,13 @@
 //! (deterministic, for comparing variants of the solver on a busy machine).
 
 use modern_robotics::{ikin_space, IkForm, IkOptions, IkSolver};
-use nalgebra::{DMatrix, DVector, Matrix4};
-use std::io::{BufRead, Write};
+use mr_bench_ik::{read, serve, thread_cpu_ns, Queries};
+use nalgebra::DVector;
+use std::io::Write;
 use std::time::Instant;
 
 /// The contestants of this worker, in the order `list` gives them.
 const CONTESTANTS: [&str; 2] = ["rust", "ikin_space"];
-
-struct Queries {
-    n: usize,
-    lower: Vec<f64>,
-    upper: Vec<f64>,
-    guess: Vec<f64>,
-    m: Matrix4<f64>,
-    slist: DMatrix<f64>,
-    targets: Vec<Matrix4<f64>>,
-}
-
-fn read(path: &str) -> Result<Queries, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
-    let mut lines = text.lines();
-    let mut row = 0usize;
-    let mut nums = |count: Option<usize>| -> Result<Vec<f64>, String> {
-        row += 1;
-        let v = lines
-            .next()
-            .ok_or_else(|| format!("{path}: truncated at line {row}"))?
-            .split_whitespace()
-            .map(|x| {
-                x.parse()
-                    .map_err(|_| format!("{path}: line {row}: '{x}' is not a number"))
-            })
-            .collect::<Result<Vec<f64>, String>>()?;
-        match count {
-            Some(c) if v.len() != c => Err(format!(
-                "{path}: line {row} has {} numbers, {c} expected",
-                v.len()
-            )),
-            _ => Ok(v),
-        }
-    };
-    let head = nums(Some(2))?;
-    let (n, count) = (head[0] as usize, head[1] as usize);
-    if n == 0 {
-        return Err(format!("{path}: a chain of 0 joints"));
-    }
-    let lower = nums(Some(n))?;
-    let upper = nums(Some(n))?;
-    let guess = nums(Some(n))?;
-    let m = Matrix4::from_row_slice(&nums(Some(16))?);
-    let slist = DMatrix::from_row_slice(6, n, &nums(Some(6 * n))?);
-    let targets = (0..count)
-        .map(|_| nums(Some(n + 16)).map(|v| Matrix4::from_row_slice(&v[n..])))
-        .collect::<Result<Vec<_>, String>>()?;
-    Ok(Queries {
-        n,
-        lower,
-        upper,
-        guess,
-        m,
-        slist,
-        targets,
-    })
-}
-
-#[repr(C)]
-struct Timespec {
-    tv_sec: i64,
-    tv_nsec: i64,
-}
-
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-/// Linux's `CLOCK_THREAD_CPUTIME_ID`.
-const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-
-/// The calling thread's CPU time in ns.
-fn thread_cpu_ns() -> u64 {
-    let mut ts = Timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: `ts` is a valid, writable timespec (x86-64 / aarch64 Linux layout) and the
-    // clock id is a constant the kernel knows.
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
 
 /// What one chunk of queries gave: per query the wall time (µs), the solver's flag and θ.
 struct Chunk {
@@ -263,20 +181,7 @@ fn answer(bench: &mut Bench, line: &str) -> String {
 
 fn worker(path: &str) -> Result<(), String> {
     let mut bench = Bench::new(read(path)?)?;
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
-    let io = |e: std::io::Error| e.to_string();
-    writeln!(out, "ready").map_err(io)?;
-    out.flush().map_err(io)?;
-    for line in std::io::stdin().lock().lines() {
-        let line = line.map_err(io)?;
-        if line.trim() == "quit" {
-            break;
-        }
-        writeln!(out, "{}", answer(&mut bench, &line)).map_err(io)?;
-        out.flush().map_err(io)?;
-    }
-    Ok(())
+    serve(|line| answer(&mut bench, line))
 }
 
 /// The one-shot mode: every query through each contestant in turn.
