@@ -19,6 +19,34 @@
 #                         ratio the three values, their largest deviation, verdict ±10 %
 #                         (IK_QUERIES=1000 for three quick runs)
 #
+#   make bench-aik        every IK solution of a 6R arm (AnalyticIkSolver, docs/SPEC.md §11) on
+#                         10,000 poses per robot (the UR5; a PUMA 560 from its DH table):
+#                         FK of joint vectors drawn within the limits (bench/aik/make_poses.py),
+#                         the same poses for every contestant, each timing per pose the call
+#                         that returns all solutions — rust_aik (Rust), cpp_aik (native C++,
+#                         linked from the installed library), capi_aik (a C program against
+#                         the installed C ABI, static, via pkg-config: no LTO across the
+#                         boundary), py_aik (modern_robotics_rs per call), py_ikgeo (PyPI
+#                         ik_geo 1.0.3), rust_ikgeo (crates.io ik-geo 0.1.2), rust_ik (our
+#                         numerical IkSolver, guess 0 clamped into the limits: one solution);
+#                         bench/ik/driver.py's interleaved rounds (AIK_PASSES passes of each
+#                         chunk), all workers pinned to IK_CPU; bench/aik/report.py checks
+#                         every solution (FK recomputed, θ* found modulo a turn, the solution
+#                         count distribution) and writes build/bench/aik.json, aik.md, aik.svg.
+#                         The targets, judged on the medians of the per-round ratios (✓/✗ in
+#                         aik.md):
+#                           py_aik    ≤ 0.5 × py_ikgeo     (Python, all solutions, per call)
+#                           rust_aik  ≤ 0.1 × rust_ik      (all solutions vs one numerical)
+#                           cpp_aik   ≤ 1.15 × rust_aik
+#                           capi_aik  ≤ 1.1 × rust_aik
+#                           rust_aik  ≤ 0.5 × rust_ikgeo
+#                         Not part of `make test`.
+#   make bench-aik-quick  the same on 1,000 poses per robot (AIK_POSES=1000)
+#   make aik-bench-selftest  bench-aik's bookkeeping (bench/aik/test_aik_bench.py: the FK
+#                         check, θ* modulo a turn, the count distribution, the ratio targets,
+#                         IK-Geo's form of the chains, the driver's passes; no timing); run
+#                         before every bench-aik
+#
 # IK_QUERIES (10000), IK_ROUNDS (default about 100 queries a round), IK_SEED (the shuffles'
 # seed; default from the clock, recorded), IK_CPU (1) the CPU the workers are pinned to.
 # Timing refuses to start when the 1-minute load average is above MR_BENCH_MAX_LOAD (0.5),
@@ -42,7 +70,9 @@ IK_DRIVER     := $(PYTHON) bench/ik/driver.py --targets-dir $(IK_BENCH_DIR) --cp
                  $(IK_WORKERS)
 
 .PHONY: test-ik ik-fixtures bench-ik bench-ik-quick bench-ik-stability ik-bench-build \
-        ik-bench-deps ik-bench-targets ik-bench-selftest
+        ik-bench-deps ik-bench-targets ik-bench-selftest \
+        bench-aik bench-aik-quick aik-bench-build aik-bench-deps aik-bench-install \
+        aik-bench-poses aik-bench-selftest
 TEST_TARGETS += test-ik
 
 test-ik: deps-rust
@@ -67,7 +97,7 @@ ik-bench-build: ik-bench-deps
 
 # The C++ harness, rebuilt only when a source, a header or the C ABI's library changed (a
 # build just before timing lifts the load average the driver waits on).
-$(IK_BENCH_DIR)/bench_ik: bench/ik/cpp/bench_ik.cpp cpp/src/ik_robust.cpp \
+$(IK_BENCH_DIR)/bench_ik: bench/ik/cpp/bench_ik.cpp bench/ik/cpp/queries.hpp cpp/src/ik_robust.cpp \
     $(wildcard cpp/include/modern_robotics/*.hpp) capi/include/modern_robotics.h \
     $(ROOT)/target/release/libmodern_robotics_capi.a
 	@mkdir -p $(IK_BENCH_DIR)
@@ -92,3 +122,77 @@ bench-ik-quick:
 bench-ik-stability: ik-bench-build ik-bench-selftest ik-bench-targets
 	$(PYTHON) bench/ik/stability.py --runs 3 --targets-dir $(IK_BENCH_DIR) \
 	  --out-dir $(IK_STABILITY) -- $(IK_DRIVER)
+
+# --- make bench-aik ----------------------------------------------------------------------
+# Everything under build/bench/aik: the poses and results, the bench venv (ik_geo and
+# modern_robotics_rs), a CMake build of the C++ library and the C ABI alone (no tests,
+# conformance or benchmarks) installed into build/bench/aik/install, and the C and C++
+# workers built against that installation as a downstream user would.
+AIK_DIR       := $(BUILD)/bench/aik
+AIK_OUT       := $(BUILD)/bench
+AIK_POSES     ?= 10000
+AIK_PASSES    ?= 5
+AIK_ROBOTS    := UR5 PUMA560
+AIK_VENV      := $(AIK_DIR)/venv
+AIK_PY        := $(AIK_VENV)/bin/python
+AIK_CMAKE     := $(AIK_DIR)/cmake
+AIK_PREFIX    := $(AIK_DIR)/install
+AIK_PKG       := PKG_CONFIG_PATH=$(AIK_PREFIX)/lib/pkgconfig pkg-config
+AIK_WORKERS   := --worker "rust=$(ROOT)/target/release/mr_bench_aik --worker {queries}" \
+                 --worker "cpp=$(AIK_DIR)/bench_aik --worker {queries}" \
+                 --worker "c=$(AIK_DIR)/bench_aik_capi --worker {queries}" \
+                 --worker "python=$(AIK_PY) $(ROOT)/bench/aik/bench_py.py --worker {queries}"
+AIK_DRIVER    := $(PYTHON) bench/ik/driver.py --targets-dir $(AIK_DIR) --robots $(AIK_ROBOTS) \
+                 --cpu $(IK_CPU) --passes $(AIK_PASSES) \
+                 $(if $(IK_ROUNDS),--rounds $(IK_ROUNDS)) $(if $(IK_SEED),--seed $(IK_SEED)) \
+                 $(AIK_WORKERS)
+
+aik-bench-deps: deps-venv deps-rust $(AIK_VENV)/.installed $(AIK_VENV)/.python-rs
+
+$(AIK_VENV)/.installed: bench/aik/requirements.txt
+	@test -x $(AIK_PY) || python3 -m venv $(AIK_VENV)
+	$(AIK_PY) -m pip install -q --disable-pip-version-check -r bench/aik/requirements.txt
+	@touch $@
+
+# modern_robotics_rs (contestant py_aik), rebuilt when its sources or the crate's change.
+$(AIK_VENV)/.python-rs: $(AIK_VENV)/.installed $(MR_PY_SOURCES)
+	CARGO_BUILD_JOBS=$(JOBS) $(AIK_PY) -m pip install -q --disable-pip-version-check \
+	  --force-reinstall --no-deps ./python
+	@touch $@
+
+# The C++ library and the C ABI, installed (the static libraries, headers, pkg-config files).
+aik-bench-install: deps-apt deps-rust
+	cmake -S $(ROOT) -B $(AIK_CMAKE) -DCMAKE_BUILD_TYPE=Release -DMR_BUILD_TESTS=OFF \
+	  -DMR_BUILD_CONFORMANCE=OFF -DMR_BUILD_BENCH=OFF > $(AIK_DIR)/cmake-configure.log
+	cmake --build $(AIK_CMAKE) -j$(JOBS)
+	cmake --install $(AIK_CMAKE) --prefix $(AIK_PREFIX) > $(AIK_DIR)/cmake-install.log
+
+aik-bench-build: aik-bench-deps aik-bench-install
+	cargo build -j $(JOBS) --release --manifest-path bench/aik/rust/Cargo.toml --target-dir $(ROOT)/target
+	@$(MAKE) --no-print-directory $(AIK_DIR)/bench_aik $(AIK_DIR)/bench_aik_capi
+
+# A C program against the installed C ABI: its header and static library only, found
+# through pkg-config, a plain C compiler at -O2 (the Rust side is the release build).
+$(AIK_DIR)/bench_aik_capi: bench/aik/c/bench_aik_capi.c $(AIK_PREFIX)/lib/libmodern_robotics_capi.a
+	cc -std=c99 -O2 -Wall -Wextra -Werror -pedantic $$($(AIK_PKG) --cflags modern_robotics_capi) \
+	  bench/aik/c/bench_aik_capi.c $$($(AIK_PKG) --variable=libdir modern_robotics_capi)/libmodern_robotics_capi.a \
+	  $$($(AIK_PKG) --static --libs-only-l modern_robotics_capi | sed 's/-lmodern_robotics_capi//') -o $@
+
+# The C++ worker against the installed C++ library (static), as the C ABI's.
+$(AIK_DIR)/bench_aik: bench/aik/cpp/bench_aik.cpp bench/ik/cpp/queries.hpp $(AIK_PREFIX)/lib/libmodern_robotics_cpp.a
+	g++ -O2 -DNDEBUG -Wall -Wextra -Werror $$($(AIK_PKG) --cflags modern_robotics_cpp) \
+	  bench/aik/cpp/bench_aik.cpp $$($(AIK_PKG) --variable=libdir modern_robotics_cpp)/libmodern_robotics_cpp.a \
+	  $$($(AIK_PKG) --static --libs-only-l modern_robotics_cpp | sed 's/-lmodern_robotics_cpp//') -o $@
+
+aik-bench-selftest: deps-venv
+	$(PYTHON) -m pytest -q bench/aik/test_aik_bench.py
+
+aik-bench-poses: deps-venv
+	$(PYTHON) bench/aik/make_poses.py --out-dir $(AIK_DIR) --n $(AIK_POSES)
+
+bench-aik: aik-bench-build aik-bench-selftest aik-bench-poses
+	$(AIK_DRIVER) --out-dir $(AIK_DIR)
+	$(PYTHON) bench/aik/report.py --dir $(AIK_DIR) --out-dir $(AIK_OUT)
+
+bench-aik-quick:
+	$(MAKE) --no-print-directory bench-aik AIK_POSES=1000

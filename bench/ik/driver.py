@@ -159,9 +159,17 @@ def bench_robot(robot, args, cpu, env, rng):
             entry = {"first": first, "count": size, "order": order, "cpu_ns": {}, "wall_ns": {},
                      "solved": {}, "t_s": round(time.monotonic() - t0, 3)}
             for c in order:
-                cpu_ns, wall_ns, solved = owner[c].run(c, first, size, outs[c])
-                entry["cpu_ns"][c] = cpu_ns
-                entry["wall_ns"][c] = wall_ns
+                # --passes P: the chunk P times back to back (the last one's results kept),
+                # the times their mean: a chunk of fast calls then outlasts the clock's and the
+                # process switch's noise.
+                cpu_ns = wall_ns = 0
+                for p in range(args.passes):
+                    cpu, wall, solved = owner[c].run(c, first, size,
+                                                     outs[c] if p == args.passes - 1 else "-")
+                    cpu_ns += cpu
+                    wall_ns += wall
+                entry["cpu_ns"][c] = cpu_ns if args.passes == 1 else cpu_ns / args.passes
+                entry["wall_ns"][c] = wall_ns if args.passes == 1 else wall_ns / args.passes
                 entry["solved"][c] = solved
             record["rounds"].append(entry)
             if (r + 1) % max(1, rounds // 10) == 0 or r + 1 == rounds:
@@ -186,7 +194,8 @@ def main():
     ap.add_argument("--targets-dir", default=os.path.join(root, "build", "bench", "ik"),
                     help="where targets_<robot>.txt are")
     ap.add_argument("--out-dir", default=None, help="where to write (default: --targets-dir)")
-    ap.add_argument("--robots", nargs="+", default=["UR5", "Panda"])
+    ap.add_argument("--robots", nargs="+", default=["UR5", "Panda"],
+                    help="the robots, each with its targets_<robot>.txt (make bench-aik: UR5 PUMA560)")
     ap.add_argument("--worker", action="append", default=[], metavar="FAMILY=COMMAND",
                     help="a worker family and its command line, {queries} standing for the "
                          "query file (repeatable)")
@@ -195,6 +204,9 @@ def main():
     ap.add_argument("--segments", type=int, default=None,
                     help="worker restarts per robot, evenly spread (default 3; 1 under 30 rounds)")
     ap.add_argument("--warmup", type=int, default=20, help="queries of the untimed warm-up")
+    ap.add_argument("--passes", type=int, default=1,
+                    help="times each contestant solves a round's chunk, back to back; its time "
+                         "is their mean (default 1; make bench-aik: calls of a microsecond)")
     ap.add_argument("--seed", type=int, default=None,
                     help="seed of the per-round shuffles (default: drawn from the clock; recorded)")
     ap.add_argument("--cpu", type=int, default=int(os.environ.get("IK_CPU", "1")),
@@ -209,6 +221,8 @@ def main():
     args.out_dir = args.out_dir or args.targets_dir
     if not args.worker:
         ap.error("no --worker given")
+    if args.passes < 1:
+        ap.error("--passes must be at least 1")
     if args.rounds is not None and args.rounds < 1:
         ap.error("--rounds must be at least 1")
     if args.cpu not in os.sched_getaffinity(0):
@@ -225,6 +239,7 @@ def main():
     doc = {"format": 1, "machine": mach,
            "method": {"schedule": "interleaved", "seed": seed, "max_load": args.max_load,
                       "warmup_queries": args.warmup, "rounds_requested": args.rounds,
+                      "passes": args.passes,
                       "clock": "per round: the worker thread's CPU time over the chunk "
                                "(CLOCK_THREAD_CPUTIME_ID, Python time.thread_time_ns); per "
                                "query: wall time (steady clock)",

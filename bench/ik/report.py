@@ -94,8 +94,9 @@ def spread(xs):
             if sigma is not None else None}
 
 
-def round_stats(record, solvers):
-    """Per solver the time per query over rounds; per pair the per-round CPU-time ratios."""
+def round_stats(record, solvers, pairs=None):
+    """Per solver the time per query over rounds; per pair ((numerator, denominator), PAIRS
+    by default) the per-round CPU-time ratios."""
     per_query = {c: [] for c in solvers}
     per_query_wall = {c: [] for c in solvers}
     for rd in record["rounds"]:
@@ -112,7 +113,7 @@ def round_stats(record, solvers):
                                      mean=total_us / queries),
                     "round_wall_us": {k: wall[k] for k in ("median", "q1", "q3")}}
     ratios = {}
-    for a, b in PAIRS:
+    for a, b in PAIRS if pairs is None else pairs:
         if a in per_query and b in per_query:
             ratios[f"{a}/{b}"] = spread([x / y for x, y in zip(per_query[a], per_query[b])
                                          if y > 0])

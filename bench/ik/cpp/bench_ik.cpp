@@ -35,55 +35,15 @@
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 
+#include "queries.hpp"
 #include "modern_robotics.h"
 #include "modern_robotics/ik_robust.hpp"
 
 namespace {
 
-struct Queries {
-  std::size_t n = 0;
-  std::vector<double> lower, upper, guess;
-  arma::mat M, Slist;
-  std::vector<arma::mat> targets;
-};
-
-std::vector<double> line_numbers(std::istream& in) {
-  std::string line;
-  std::getline(in, line);
-  std::istringstream s(line);
-  std::vector<double> v;
-  double x;
-  while (s >> x) v.push_back(x);
-  return v;
-}
-
-Queries read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  Queries q;
-  auto head = line_numbers(in);
-  q.n = static_cast<std::size_t>(head.at(0));
-  const auto count = static_cast<std::size_t>(head.at(1));
-  q.lower = line_numbers(in);
-  q.upper = line_numbers(in);
-  q.guess = line_numbers(in);
-  auto m = line_numbers(in);
-  auto s = line_numbers(in);
-  q.M.set_size(4, 4);
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) q.M(i, j) = m.at(4 * i + j);
-  q.Slist.set_size(6, q.n);
-  for (std::size_t i = 0; i < 6; ++i)
-    for (std::size_t j = 0; j < q.n; ++j) q.Slist(i, j) = s.at(q.n * i + j);
-  for (std::size_t k = 0; k < count; ++k) {
-    auto v = line_numbers(in);
-    arma::mat t(4, 4);
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) t(i, j) = v.at(q.n + 4 * i + j);
-    q.targets.push_back(t);
-  }
-  return q;
-}
+using mrbench_ik::Queries;
+using mrbench_ik::read;
+using mrbench_ik::thread_cpu_ns;
 
 // The chain as KDL segments: segment i rotates about the space-frame axis of joint i (the
 // point on it closest to the origin, q = ω × v) with an identity tip frame, so the product
@@ -110,13 +70,6 @@ double us_since(clock_type::time_point t0) {
   return std::chrono::duration<double, std::micro>(clock_type::now() - t0).count();
 }
 
-// The calling thread's CPU time in ns.
-long long thread_cpu_ns() {
-  timespec ts{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0)
-    throw std::runtime_error("clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
 
 const char* const kContestants[] = {"cpp", "capi", "kdl"};
 
