@@ -160,11 +160,13 @@ $(AIK_VENV)/.python-rs: $(AIK_VENV)/.installed $(MR_PY_SOURCES)
 	  --force-reinstall --no-deps ./python
 	@touch $@
 
-# The C++ library and the C ABI, installed (the static libraries, headers, pkg-config files).
+# The C++ library and the C ABI, installed (the libraries, headers, pkg-config files); only
+# the targets the installation needs are built (ALL would build the backend checks too).
 aik-bench-install: deps-apt deps-rust
 	cmake -S $(ROOT) -B $(AIK_CMAKE) -DCMAKE_BUILD_TYPE=Release -DMR_BUILD_TESTS=OFF \
 	  -DMR_BUILD_CONFORMANCE=OFF -DMR_BUILD_BENCH=OFF > $(AIK_DIR)/cmake-configure.log
-	cmake --build $(AIK_CMAKE) -j$(JOBS)
+	cmake --build $(AIK_CMAKE) -j$(JOBS) --target modern_robotics_cpp modern_robotics_cpp_static \
+	  modern_robotics_capi_cargo
 	cmake --install $(AIK_CMAKE) --prefix $(AIK_PREFIX) > $(AIK_DIR)/cmake-install.log
 
 aik-bench-build: aik-bench-deps aik-bench-install

@@ -9,9 +9,14 @@ stdout, the line protocol of bench/ik/rust/src/main.rs:
   cpp   build/bench/ik/bench_ik --worker QUERIES           cpp, capi, kdl
   rtb   build/bench/ik/venv/bin/python bench_rtb.py --worker QUERIES   rtb_lm
 
+make bench-aik runs it too (--robots UR5 PUMA560, --targets-dir build/bench/aik), with the
+workers of bench/aik (rust_aik, rust_ik, rust_ikgeo; cpp_aik; capi_aik; py_aik, py_ikgeo):
+the same protocol, SOLVED then counting the solutions returned.
+
 Method. Per robot, the N queries are cut into R contiguous chunks, one per round. After one
 untimed warm-up chunk per contestant (the first --warmup queries), in every round each
-contestant solves that round's chunk, in an order shuffled per round (random.Random(seed),
+contestant solves that round's chunk (--passes times back to back, its time their mean),
+in an order shuffled per round (random.Random(seed),
 recorded), so the contestants' times of one round are taken within a second or so of each
 other and a drift of the machine's speed hits them alike. Per round and contestant the
 worker reports the thread CPU time of the chunk and the wall time of each query. The union

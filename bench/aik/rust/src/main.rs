@@ -166,6 +166,7 @@ impl Bench {
         contestant: &str,
         first: usize,
         count: usize,
+        keep: bool,
     ) -> Result<(u64, u64, String, usize), String> {
         let n = self.q.n;
         let end = first
@@ -268,12 +269,15 @@ impl Bench {
         let mut lines = String::new();
         let mut total = 0;
         for s in &sols {
+            total += s.len();
+            if !keep {
+                continue; // a warm-up or an earlier pass: nothing to write
+            }
             let _ = write!(lines, "{mean_us:.4} {}", s.len());
             for th in s {
                 fmt_theta(&mut lines, &th[..n]);
             }
             lines.push('\n');
-            total += s.len();
         }
         Ok((cpu_ns, wall_ns, lines, total))
     }
@@ -296,7 +300,7 @@ fn answer(bench: &mut Bench, line: &str) -> String {
             let (Ok(first), Ok(count)) = (first.parse::<usize>(), count.parse::<usize>()) else {
                 return format!("err run: FIRST and COUNT must be counts, got '{first} {count}'");
             };
-            match bench.run(contestant, first, count) {
+            match bench.run(contestant, first, count, *out != "-") {
                 Ok((cpu, wall, lines, total)) => match append(out, &lines) {
                     Ok(()) => format!("ok {cpu} {wall} {total}"),
                     Err(e) => format!("err {e}"),
