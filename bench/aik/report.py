@@ -202,7 +202,8 @@ def svg(doc, out):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--dir", required=True, help="targets_*.txt, the results and rounds.json")
+    ap.add_argument("--dir", required=True, help="the results and rounds.json (which names the "
+                    "targets files)")
     ap.add_argument("--out-dir", required=True)
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args()
@@ -221,7 +222,7 @@ def main():
         rec = records.get(robot)
         if rec is None:
             continue
-        lo, hi, M, S, thetas, T = read_poses(os.path.join(args.dir, f"targets_{robot}.txt"))
+        lo, hi, M, S, thetas, T = read_poses(rec["targets"])  # the file the driver timed
         if rec["queries"] != len(T):
             raise SystemExit(f"{robot}: {rec['queries']} poses timed, {len(T)} in the targets file")
         solvers = [c for c in SOLVERS if c in rec["contestants"]]
@@ -299,7 +300,7 @@ def render(doc):
         for t in tl:
             r = doc["ratios"][robot].get(t["ratio"])
             if r is None:
-                md.append(f"| {robot} | {t['ratio']} | {'≤ %g' % t['target'] if t['target'] else '—'} "
+                md.append(f"| {robot} | {t['ratio']} | {'≤ %g×' % t['target'] if t['target'] else '—'} "
                           "| not run | | |")
                 continue
             mark = "—" if t["met"] is None else ("✓" if t["met"] else "✗")

@@ -109,7 +109,7 @@ int main(int argc, char **argv) {
   mr_analytic_ik_solver *solver = NULL;
   if (mr_analytic_ik_solver_new(MR_IK_FORM_SPACE, q.m, q.screws, 6, 6, q.lower, 6, q.upper, 6,
                                 0.0, &solver) != MR_STATUS_OK) {
-    printf("fail mr_analytic_ik_solver_new: %s\n", mr_last_error_message());
+    printf("fail mr_analytic_ik_solver_new: %s\n", mr_last_error());
     return 1;
   }
   double *theta = malloc(q.count * MAX_SOLUTIONS * 6 * sizeof(double));
@@ -146,7 +146,7 @@ int main(int argc, char **argv) {
         }
         const uint64_t c1 = clock_ns(CLOCK_THREAD_CPUTIME_ID), w1 = clock_ns(CLOCK_MONOTONIC);
         if (failed) {
-          printf("err mr_analytic_ik_solve: %s\n", mr_last_error_message());
+          printf("err mr_analytic_ik_solve: %s\n", mr_last_error());
         } else {
           size_t total = 0;
           FILE *f = strcmp(out, "-") == 0 ? NULL : fopen(out, "a");

@@ -77,7 +77,8 @@ std::string answer(Bench& b, const std::string& line) {
   if (w.size() == 1 && w[0] == "info")
     return std::string("info family=cpp contestants=cpp_aik clock=CLOCK_THREAD_CPUTIME_ID "
                        "aik_family=") +
-           mr::IkFamilyName(b.solver.family()) + " armadillo=" + arma::arma_version::as_string() +
+           mr::IkFamilyName(b.solver.family()) + " armadillo=" + std::to_string(ARMA_VERSION_MAJOR) + "." +
+           std::to_string(ARMA_VERSION_MINOR) + "." + std::to_string(ARMA_VERSION_PATCH) +
            " queries=" + std::to_string(b.q.targets.size());
   if (w.size() == 1 && w[0] == "list") return "contestants cpp_aik";
   if (w.size() == 5 && w[0] == "run") {
