@@ -42,6 +42,11 @@
 #                           rust_aik  ≤ 0.5 × rust_ikgeo
 #                         Not part of `make test`.
 #   make bench-aik-quick  the same on 1,000 poses per robot (AIK_POSES=1000)
+#   make aik-bench-profile  where each native all-solutions call spends its instructions
+#                         (callgrind: instructions per call and the top functions, rust_aik,
+#                         rust_ikgeo, cpp_aik, capi_aik; this VM has no hardware counters for
+#                         perf); writes build/bench/aik-profile.md. Needs the poses (a
+#                         bench-aik run, or aik-bench-poses)
 #   make aik-bench-selftest  bench-aik's bookkeeping (bench/aik/test_aik_bench.py: the FK
 #                         check, θ* modulo a turn, the count distribution, the ratio targets,
 #                         IK-Geo's form of the chains, the driver's passes; no timing); run
@@ -72,7 +77,7 @@ IK_DRIVER     := $(PYTHON) bench/ik/driver.py --targets-dir $(IK_BENCH_DIR) --cp
 .PHONY: test-ik ik-fixtures bench-ik bench-ik-quick bench-ik-stability ik-bench-build \
         ik-bench-deps ik-bench-targets ik-bench-selftest \
         bench-aik bench-aik-quick aik-bench-build aik-bench-deps aik-bench-install \
-        aik-bench-poses aik-bench-selftest
+        aik-bench-poses aik-bench-selftest aik-bench-profile
 TEST_TARGETS += test-ik
 
 test-ik: deps-rust
@@ -198,3 +203,9 @@ bench-aik: aik-bench-build aik-bench-selftest aik-bench-poses
 
 bench-aik-quick:
 	$(MAKE) --no-print-directory bench-aik AIK_POSES=1000
+
+aik-bench-profile: aik-bench-build
+	@test -f $(AIK_DIR)/targets_UR5.txt || $(MAKE) --no-print-directory aik-bench-poses
+	@command -v valgrind >/dev/null || { $(SUDO) apt-get update -qq; \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends valgrind; }
+	$(PYTHON) bench/aik/profile.py --dir $(AIK_DIR) --out $(AIK_OUT)/aik-profile.md
