@@ -136,7 +136,7 @@ bench-ik-stability: ik-bench-build ik-bench-selftest ik-bench-targets
 AIK_DIR       := $(BUILD)/bench/aik
 AIK_OUT       := $(BUILD)/bench
 AIK_POSES     ?= 10000
-AIK_PASSES    ?= 5
+AIK_PASSES    ?= 10
 AIK_ROBOTS    := UR5 PUMA560
 AIK_VENV      := $(AIK_DIR)/venv
 AIK_PY        := $(AIK_VENV)/bin/python

@@ -172,7 +172,7 @@ def svg(doc, out):
             for c, st in per.items() if st.get("round_us")]
     if not rows:
         return
-    W, L, R, rowh, top = 820, 330, 40, 18, 30
+    W, L, R, rowh, top = 760, 160, 40, 18, 30
     H = top + rowh * len(rows) + 50
     lo = min(r["q1"] for _, _, r in rows) / 1.5
     hi = max(r["q3"] for _, _, r in rows) * 1.5
@@ -191,7 +191,7 @@ def svg(doc, out):
         dec *= 10
     for k, (robot, c, r) in enumerate(rows):
         y = top + rowh * k + rowh / 2
-        p.append(f'<text x="{L - 6}" y="{y + 4:.1f}" text-anchor="end">{robot} {LABELS[c]}</text>')
+        p.append(f'<text x="{L - 6}" y="{y + 4:.1f}" text-anchor="end">{robot} {c}</text>')
         p.append(f'<rect x="{L}" y="{y - 5:.1f}" width="{x(r["median"]) - L:.1f}" height="10" '
                  f'fill="{colors.get(robot, "#888")}"/>')
         p.append(f'<line x1="{x(r["q1"]):.1f}" x2="{x(r["q3"]):.1f}" y1="{y:.1f}" y2="{y:.1f}" stroke="black"/>')
