@@ -159,11 +159,13 @@ $(AIK_VENV)/.installed: bench/aik/requirements.txt
 	$(AIK_PY) -m pip install -q --disable-pip-version-check -r bench/aik/requirements.txt
 	@touch $@
 
-# modern_robotics_rs (contestant py_aik), rebuilt when its sources or the crate's change.
+# modern_robotics_rs (contestant py_aik), rebuilt when its sources or the crate's change; a
+# package that does not build leaves py_aik out (the report says "not run"), as in make bench.
 $(AIK_VENV)/.python-rs: $(AIK_VENV)/.installed $(MR_PY_SOURCES)
-	CARGO_BUILD_JOBS=$(JOBS) $(AIK_PY) -m pip install -q --disable-pip-version-check \
-	  --force-reinstall --no-deps ./python
-	@touch $@
+	@if CARGO_BUILD_JOBS=$(JOBS) $(AIK_PY) -m pip install -q --disable-pip-version-check \
+	  --force-reinstall --no-deps ./python; then touch $@; \
+	else echo "bench-aik: ./python did not install; py_aik is left out"; \
+	  $(AIK_PY) -m pip uninstall -q -y modern-robotics-rs || true; fi
 
 # The C++ library and the C ABI, installed (the libraries, headers, pkg-config files); only
 # the targets the installation needs are built (ALL would build the backend checks too).
