@@ -30,7 +30,7 @@
 #                         ik_geo 1.0.3), rust_ikgeo (crates.io ik-geo 0.1.2), rust_ik (our
 #                         numerical IkSolver, guess 0 clamped into the limits: one solution);
 #                         bench/ik/driver.py's interleaved rounds (AIK_PASSES passes of each
-#                         chunk), all workers pinned to IK_CPU; bench/aik/report.py checks
+#                         chunk), all workers pinned to IK_CPU; bench/aik/aik_report.py checks
 #                         every solution (FK recomputed, θ* found modulo a turn, the solution
 #                         count distribution) and writes build/bench/aik.json, aik.md, aik.svg.
 #                         The targets, judged on the medians of the per-round ratios (✓/✗ in
@@ -201,7 +201,7 @@ aik-bench-poses: deps-venv
 
 bench-aik: aik-bench-build aik-bench-selftest aik-bench-poses
 	$(AIK_DRIVER) --out-dir $(AIK_DIR)
-	$(PYTHON) bench/aik/report.py --dir $(AIK_DIR) --out-dir $(AIK_OUT)
+	$(PYTHON) bench/aik/aik_report.py --dir $(AIK_DIR) --out-dir $(AIK_OUT)
 
 bench-aik-quick:
 	$(MAKE) --no-print-directory bench-aik AIK_POSES=1000

@@ -14,10 +14,10 @@ import pytest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "ik"))  # driver (bench/ik/driver.py)
-sys.path.insert(0, HERE)  # first: bench/aik/report.py, not bench/ik/report.py
+sys.path.insert(0, HERE)  # make_poses, aik_report
 
 import make_poses  # noqa: E402
-import report  # noqa: E402  (bench/aik/report.py)
+import aik_report as report  # noqa: E402
 import driver  # noqa: E402  (bench/ik/driver.py)
 
 

@@ -45,7 +45,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from benchlib import LineWorker, WorkerError, first_line, machine as machine_base, wait_for_quiet  # noqa: E402
+from benchlib import (LineWorker, WorkerError, cpu_times, first_line,  # noqa: E402
+                      machine as machine_base, others_busy, wait_for_quiet)
 
 READY_TIMEOUT_S = 300
 REPLY_TIMEOUT_S = 900
@@ -143,8 +144,10 @@ def bench_robot(robot, args, cpu, env, rng):
               "segments": segments, "warmup_queries": warm,
               "load_1min_start": os.getloadavg()[0]}
     t0 = time.monotonic()
+    busy0 = None
     try:
         start()
+        busy0 = cpu_times()  # after the workers' start-up: the other CPUs while timing
         record["contestants"] = list(owner)
         record["workers"] = {w.family: w.info for w in workers}
         for c in owner:
@@ -184,6 +187,9 @@ def bench_robot(robot, args, cpu, env, rng):
             w.close()
     record["timed_seconds"] = time.monotonic() - t0
     record["load_1min_end"] = os.getloadavg()[0]
+    # How busy the CPUs other than the pinned one were (they share its caches and memory
+    # bandwidth; the load average does not show it).
+    record["other_cpus_busy_pct"] = others_busy(busy0, cpu_times(), cpu)
     for c, p in outs.items():
         with open(p) as f:
             lines = sum(1 for _ in f)

@@ -16,7 +16,7 @@
 //! The clock runs around the loop of calls alone (no per-pose clock reads inside it); the
 //! results are then appended to OUT, one line per pose: `time_us count θ(1) … θ(count)`,
 //! `time_us` the chunk's mean wall time per pose, each θ its n joint values. Which solutions
-//! are right, and whether θ* is among them, `bench/aik/report.py` decides from θ alone.
+//! are right, and whether θ* is among them, `bench/aik/aik_report.py` decides from θ alone.
 //! `MR_AIK_CONTESTANTS=a,b` offers only those (for a look at one contestant).
 
 use ik_geo::nalgebra as na32;

@@ -233,7 +233,8 @@ def main():
         doc["rounds"][robot] = {"rounds": len(rec["rounds"]), "segments": rec["segments"],
                                 "timed_seconds": rec["timed_seconds"],
                                 "load_1min_start": rec["load_1min_start"],
-                                "load_1min_end": rec["load_1min_end"]}
+                                "load_1min_end": rec["load_1min_end"],
+                                "other_cpus_busy_pct": rec.get("other_cpus_busy_pct")}
         doc["robots"][robot] = {}
         for c in solvers:
             sols = read_results(os.path.join(args.dir, f"{robot}.{c}.txt"), S.shape[1])
@@ -273,7 +274,9 @@ def render(doc):
                     if k in py) + ".", "",
           "Interleaved rounds (bench/ik/driver.py): " +
           "; ".join(f"{r} {v['rounds']} rounds in {v['segments']} worker segment(s), "
-                    f"{v['timed_seconds']:.0f} s" for r, v in doc["rounds"].items()) +
+                    f"{v['timed_seconds']:.0f} s, the other CPUs "
+                    f"{'?' if v.get('other_cpus_busy_pct') is None else v['other_cpus_busy_pct']} % busy"
+                    for r, v in doc["rounds"].items()) +
           f"; every round, every contestant on the same chunk of poses, in an order shuffled "
           f"per round (seed {meth['seed']}). Each contestant times the call that returns "
           "all solutions of a pose (rust_ik: the numerical solver's one solution), its inputs "
