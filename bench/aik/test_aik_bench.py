@@ -113,6 +113,7 @@ def test_ikgeo_chain_meets_fkinspace(name, tmp_path):
 
 def test_driver_passes_average_and_keep_the_last_results(tmp_path):
     # A fake worker: every pass of a chunk costs 1000 ns a pose on the first pass, 500 after.
+    # Three segments: the workers restart (and are pinned again) before rounds 2 and 3.
     worker = tmp_path / "worker.py"
     worker.write_text(
         "import sys\n"
@@ -134,7 +135,8 @@ def test_driver_passes_average_and_keep_the_last_results(tmp_path):
     out = tmp_path / "out"
     r = subprocess.run([sys.executable, os.path.join(os.path.dirname(HERE), "ik", "driver.py"),
                         "--targets-dir", str(tmp_path), "--out-dir", str(out), "--robots", "R",
-                        "--rounds", "3", "--passes", "4", "--warmup", "0", "--seed", "1",
+                        "--rounds", "3", "--segments", "3", "--passes", "4", "--warmup", "0",
+                        "--seed", "1",
                         "--cpu", str(sorted(os.sched_getaffinity(0))[0]),
                         "--max-load", "1000", "--worker", f"fake={sys.executable} {worker}"],
                        capture_output=True, text=True)

@@ -172,10 +172,10 @@ def bench_robot(robot, args, cpu, env, rng):
                 # process switch's noise.
                 cpu_ns = wall_ns = 0
                 for p in range(args.passes):
-                    cpu, wall, solved = owner[c].run(c, first, size,
-                                                     outs[c] if p == args.passes - 1 else "-")
-                    cpu_ns += cpu
-                    wall_ns += wall
+                    pass_cpu, pass_wall, solved = owner[c].run(
+                        c, first, size, outs[c] if p == args.passes - 1 else "-")
+                    cpu_ns += pass_cpu  # (not `cpu`: start() pins the workers to that)
+                    wall_ns += pass_wall
                 entry["cpu_ns"][c] = cpu_ns if args.passes == 1 else cpu_ns / args.passes
                 entry["wall_ns"][c] = wall_ns if args.passes == 1 else wall_ns / args.passes
                 entry["solved"][c] = solved
