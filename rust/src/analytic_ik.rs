@@ -109,13 +109,65 @@ impl Subproblem2Solutions {
 /// Relative tolerance of the subproblems' tests (continuum, exactness), times their scale.
 const SP_TOL: f64 = 1e-9;
 
+/// Below this magnitude a double converts to `i64` exactly; at or above it every double is
+/// an integer already.
+const INT_EXACT: f64 = 4_503_599_627_370_496.0; // 2^52
+
+/// `x.trunc()` by a truncating conversion (inline code, no libm call); NaN and values
+/// that are integers already (|x| ≥ 2^52, ±∞) go through unchanged.
+#[inline(always)]
+fn trunc_fast(x: f64) -> f64 {
+    if x.abs() < INT_EXACT {
+        // Keep the sign of a negative zero (−0.3 truncates to −0).
+        (x as i64 as f64).copysign(x)
+    } else {
+        x
+    }
+}
+
+/// `x.floor()` without a libm call (same value for every input, NaN and ±∞ included).
+#[inline(always)]
+fn floor_fast(x: f64) -> f64 {
+    let t = trunc_fast(x);
+    if t > x {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.ceil()` without a libm call (same value for every input, NaN and ±∞ included).
+#[inline(always)]
+fn ceil_fast(x: f64) -> f64 {
+    let t = trunc_fast(x);
+    if t < x {
+        t + 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.round()` (half away from zero) without a libm call.
+#[inline(always)]
+fn round_fast(x: f64) -> f64 {
+    let t = trunc_fast(x);
+    let f = x - t; // exact: |x| < 2^52 here or t = x
+    if f >= 0.5 {
+        t + 1.0
+    } else if f <= -0.5 {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
 /// `θ` wrapped into `(−π, π]`.
 #[inline]
 fn wrap_pi(theta: f64) -> f64 {
     if theta > -PI && theta <= PI {
         return theta;
     }
-    let mut t = theta - TWO_PI * (theta / TWO_PI).round();
+    let mut t = theta - TWO_PI * round_fast(theta / TWO_PI);
     if t <= -PI {
         t += TWO_PI;
     } else if t > PI {
@@ -160,8 +212,20 @@ fn finite1(function: &'static str, name: &str, x: f64) -> Result<()> {
     check_finite(function, name, &[x])
 }
 
+/// Margins of an exact, well-separated subproblem answer (docs/SPEC.md §11.3 "Each
+/// solution", step 1): a double-root test `|c| ≤ 1 − SEP_ROOT` (SP3/SP4), `γ² ≥
+/// SEP_ROOT·‖u‖²` (SP2), a distance from the axis `≥ SEP_ROOT·s` (SP1).
+const SEP_ROOT: f64 = 1e-6;
+/// Exactness margin of a well-separated answer, times the scale: the equation's two sides
+/// agree to this before any angle is computed (SP1's radii and heights, SP2's norms).
+const SEP_EXACT: f64 = 1e-10;
+/// A chain fits its family exactly when every deviation the detection measured is at most
+/// this (relative).
+const FIT_EXACT: f64 = 1e-11;
+
 /// Subproblem 1 on a unit axis through the origin: θ with `R(ω̂,θ)u = v`, least squares
-/// when none; `free` stands for every θ in the continuum. Returns (θ, continuum).
+/// when none; `free` stands for every θ in the continuum. Returns (θ, continuum, well
+/// separated: exact with margins, docs/SPEC.md §11.3).
 #[inline]
 fn sp1_raw(
     w: &Vector3<f64>,
@@ -169,17 +233,27 @@ fn sp1_raw(
     v: &Vector3<f64>,
     scale: f64,
     free: f64,
-) -> (f64, bool) {
-    let up = u - w * w.dot(u);
-    let vp = v - w * w.dot(v);
-    if up.norm() <= SP_TOL * scale || vp.norm() <= SP_TOL * scale {
-        return (wrap_pi(free), true);
+) -> (f64, bool, bool) {
+    let (wu, wv) = (w.dot(u), w.dot(v));
+    let up = u - w * wu;
+    let vp = v - w * wv;
+    let (nu, nv) = (up.norm(), vp.norm());
+    if nu <= SP_TOL * scale || nv <= SP_TOL * scale {
+        return (wrap_pi(free), true, false);
     }
-    (wrap_pi(w.dot(&up.cross(&vp)).atan2(up.dot(&vp))), false)
+    let sep = nu >= SEP_ROOT * scale
+        && nv >= SEP_ROOT * scale
+        && (nu - nv).abs() <= SEP_EXACT * scale
+        && (wu - wv).abs() <= SEP_EXACT * scale;
+    (
+        wrap_pi(w.dot(&up.cross(&vp)).atan2(up.dot(&vp))),
+        false,
+        sep,
+    )
 }
 
 /// Subproblem 4 on a unit axis `(ω̂, q)` and a unit `h`: θ with `hᵀRot(ω̂,q,θ)p = d`.
-/// Returns (angles, count, continuum).
+/// Returns (angles, count, continuum, well separated).
 #[inline]
 fn sp4_raw(
     w: &Vector3<f64>,
@@ -189,31 +263,36 @@ fn sp4_raw(
     d: f64,
     scale: f64,
     free: f64,
-) -> ([f64; 2], usize, bool) {
+) -> ([f64; 2], usize, bool, bool) {
     let u = p - q;
     let upar = w * w.dot(&u);
     let uperp = u - upar;
     let a = h.dot(&uperp);
     let b = h.dot(&w.cross(&u));
     let c0 = h.dot(&upar);
-    let rho = a.hypot(b);
+    let rho = (a * a + b * b).sqrt();
     if rho <= SP_TOL * scale {
-        return ([wrap_pi(free), 0.0], 1, true);
+        return ([wrap_pi(free), 0.0], 1, true, false);
     }
     let phi = b.atan2(a);
     let c = (d - h.dot(q) - c0) / rho;
     if c.abs() < 1.0 - 1e-12 {
         let ac = c.acos();
-        ([wrap_pi(phi + ac), wrap_pi(phi - ac)], 2, false)
+        (
+            [wrap_pi(phi + ac), wrap_pi(phi - ac)],
+            2,
+            false,
+            c.abs() <= 1.0 - SEP_ROOT,
+        )
     } else if c > 0.0 {
-        ([wrap_pi(phi), 0.0], 1, false)
+        ([wrap_pi(phi), 0.0], 1, false, false)
     } else {
-        ([wrap_pi(phi + PI), 0.0], 1, false)
+        ([wrap_pi(phi + PI), 0.0], 1, false, false)
     }
 }
 
 /// Subproblem 3 on a unit axis: θ with `‖Rot(ω̂,q,θ)p − target‖ = δ` (through
-/// [`sp4_raw`]). Returns (angles, count, continuum).
+/// [`sp4_raw`]). Returns (angles, count, continuum, well separated).
 #[inline]
 fn sp3_raw(
     w: &Vector3<f64>,
@@ -223,11 +302,11 @@ fn sp3_raw(
     delta: f64,
     scale: f64,
     free: f64,
-) -> ([f64; 2], usize, bool) {
+) -> ([f64; 2], usize, bool, bool) {
     let v = target - q;
     let nv = v.norm();
     if nv <= SP_TOL * scale {
-        return ([wrap_pi(free), 0.0], 1, true);
+        return ([wrap_pi(free), 0.0], 1, true, false);
     }
     let h = v / nv;
     let u = p - q;
@@ -236,7 +315,7 @@ fn sp3_raw(
 }
 
 /// Subproblem 2 on unit, non-parallel axes through the origin: `(θ₁, θ₂)` with
-/// `R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v`. Returns (pairs, count, continuum).
+/// `R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v`. Returns (pairs, count, continuum, well separated).
 #[inline]
 #[allow(clippy::too_many_arguments)]
 fn sp2_raw(
@@ -247,7 +326,7 @@ fn sp2_raw(
     scale: f64,
     free1: f64,
     free2: f64,
-) -> ([[f64; 2]; 2], usize, bool) {
+) -> ([[f64; 2]; 2], usize, bool, bool) {
     let k = w1.dot(w2);
     let x = w1.cross(w2);
     let nx2 = x.norm_squared();
@@ -255,20 +334,24 @@ fn sp2_raw(
     let (a1, a2) = (w1.dot(v), w2.dot(u));
     let alpha = (a1 - k * a2) / den;
     let beta = (a2 - k * a1) / den;
-    let g2 = (u.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nx2;
+    let nu2 = u.norm_squared();
+    let g2 = (nu2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nx2;
     let base = w1 * alpha + w2 * beta;
     let mut out = [[0.0; 2]; 2];
     let mut continuum = false;
-    let count = if g2 > 1e-12 * u.norm_squared() { 2 } else { 1 };
+    let count = if g2 > 1e-12 * nu2 { 2 } else { 1 };
+    let mut sep =
+        count == 2 && g2 >= SEP_ROOT * nu2 && (nu2.sqrt() - v.norm()).abs() <= SEP_EXACT * scale;
     let g = if count == 2 { g2.sqrt() } else { 0.0 };
     for (j, sign) in [1.0, -1.0].iter().take(count).enumerate() {
         let c = base + x * (sign * g);
-        let (t2, c2) = sp1_raw(w2, u, &c, scale, free2);
-        let (t1, c1) = sp1_raw(w1, &c, v, scale, free1);
+        let (t2, c2, s2) = sp1_raw(w2, u, &c, scale, free2);
+        let (t1, c1, s1) = sp1_raw(w1, &c, v, scale, free1);
         continuum |= c1 || c2;
+        sep &= s1 && s2;
         out[j] = [t1, t2];
     }
-    (out, count, continuum)
+    (out, count, continuum, sep && !continuum)
 }
 
 /// Subproblem 1 (Paden–Kahan; *Modern Robotics* §6.1.1): the angle θ that rotates the
@@ -307,7 +390,7 @@ pub fn subproblem1(
     let w = unit_dir(F, "omega", omega)?;
     let (u, v) = (p - q, target - q);
     let scale = 1f64.max(u.norm()).max(v.norm());
-    let (t, continuum) = sp1_raw(&w, &u, &v, scale, 0.0);
+    let (t, continuum, _) = sp1_raw(&w, &u, &v, scale, 0.0);
     let exact = (rot_about(&w, q, t, p) - target).norm() <= SP_TOL * scale;
     Ok(SubproblemSolutions {
         theta: [t, 0.0],
@@ -372,7 +455,7 @@ pub fn subproblem2(
     }
     let (u, v) = (p - q, target - q);
     let scale = 1f64.max(u.norm()).max(v.norm());
-    let (theta, len, continuum) = sp2_raw(&w1, &w2, &u, &v, scale, 0.0, 0.0);
+    let (theta, len, continuum, _) = sp2_raw(&w1, &w2, &u, &v, scale, 0.0, 0.0);
     let exact = theta[..len]
         .iter()
         .all(|&[t1, t2]| (rot(&w1, t1) * (rot(&w2, t2) * u) - v).norm() <= SP_TOL * scale);
@@ -423,7 +506,7 @@ pub fn subproblem3(
     }
     let w = unit_dir(F, "omega", omega)?;
     let scale = 1f64.max((p - q).norm()).max((target - q).norm()).max(delta);
-    let (theta, len, continuum) = sp3_raw(&w, q, p, target, delta, scale, 0.0);
+    let (theta, len, continuum, _) = sp3_raw(&w, q, p, target, delta, scale, 0.0);
     let exact = theta[..len]
         .iter()
         .all(|&t| ((rot_about(&w, q, t, p) - target).norm() - delta).abs() <= SP_TOL * scale);
@@ -471,7 +554,7 @@ pub fn subproblem4(
     let w = unit_dir(F, "omega", omega)?;
     let h = unit_dir(F, "h", h)?;
     let scale = 1f64.max((p - q).norm()).max(d.abs());
-    let (theta, len, continuum) = sp4_raw(&w, q, &h, p, d, scale, 0.0);
+    let (theta, len, continuum, _) = sp4_raw(&w, q, &h, p, d, scale, 0.0);
     let exact = theta[..len]
         .iter()
         .all(|&t| (h.dot(&rot_about(&w, q, t, p)) - d).abs() <= SP_TOL * scale);
@@ -597,6 +680,23 @@ fn relation(a: &Line, b: &Line, tau: f64, scale: f64) -> Rel {
     }
 }
 
+/// How far two axes are from parallel and from meeting: `(‖ω̂_a × ω̂_b‖, the distance of
+/// their closest points / scale, the midpoint of those points)` (the distance 0 and the
+/// midpoint of the axis points when they are parallel).
+fn deviation(a: &Line, b: &Line, scale: f64) -> (f64, f64, Vector3<f64>) {
+    let cross = a.w.cross(&b.w).norm();
+    if cross == 0.0 {
+        return (0.0, 0.0, 0.5 * (a.q + b.q));
+    }
+    let w0 = a.q - b.q;
+    let k = a.w.dot(&b.w);
+    let (d, e) = (a.w.dot(&w0), b.w.dot(&w0));
+    let den = 1.0 - k * k;
+    let pa = a.q + a.w * ((k * e - d) / den);
+    let pb = b.q + b.w * ((e - k * d) / den);
+    (cross, (pa - pb).norm() / scale, 0.5 * (pa + pb))
+}
+
 /// `Rot p`: a transform applied to a point.
 #[inline]
 fn apply(t: &Rp, x: &Vector3<f64>) -> Vector3<f64> {
@@ -616,8 +716,9 @@ fn normal_to(w: &Vector3<f64>) -> Vector3<f64> {
     w.cross(&e).normalize()
 }
 
-/// A solution before its refinement: angles about the unit axes, and the continuum flag.
-type Branch = ([f64; 6], bool);
+/// A solution before its refinement: angles about the unit axes, the continuum flag, and
+/// whether every subproblem on its branch had an exact, well-separated answer.
+type Branch = ([f64; 6], bool, bool);
 
 /// Every solution of a 6R arm's inverse kinematics, analytically (*Modern Robotics* §6.1;
 /// docs/SPEC.md §11): the chain's kinematic family is detected once, at construction, and
@@ -677,6 +778,14 @@ pub struct AnalyticIkSolver {
     p12: Vector3<f64>,
     /// `σᵢ = sign(ω̂ᵢᵀω̂₂)` for joints 2, 3, 4 (three parallel).
     sigma: [f64; 3],
+    /// A unit vector normal to ω̂₂ (three parallel: ψ's subproblem 1).
+    normal_h: Vector3<f64>,
+    /// A unit vector normal to ω̂₆ (spherical wrist: θ₆'s subproblem 1).
+    normal_6: Vector3<f64>,
+    /// The chain fits its family exactly (every deviation the detection measured, and
+    /// every pitch, at most 1e-11 relative): a branch of well-separated subproblem answers
+    /// is then exact by construction (docs/SPEC.md §11.3 "Each solution", step 1).
+    fits_exactly: bool,
     lower: [f64; 6],
     upper: [f64; 6],
     options: AnalyticIkOptions,
@@ -832,6 +941,9 @@ impl AnalyticIkSolver {
             point: Vector3::zeros(),
             p12: Vector3::zeros(),
             sigma: [1.0; 3],
+            normal_h: normal_to(&lines[1].w),
+            normal_6: normal_to(&lines[5].w),
+            fits_exactly: false,
             lower: [0.0; 6],
             upper: [0.0; 6],
             options,
@@ -853,16 +965,26 @@ impl AnalyticIkSolver {
         if par(r12) {
             why[0].push("joints 1–2 are parallel".to_string());
         }
+        // The deviations the detection measured, relative (docs/SPEC.md §11.3 step 1).
+        let dev = |i: usize, j: usize| deviation(&lines[i - 1], &lines[j - 1], scale);
+        let pitch_fit = pitch.iter().all(|h| h.abs() <= FIT_EXACT * scale);
+        let wrist_fit = || {
+            let (_, d45, m45) = dev(4, 5);
+            let (_, d56, m56) = dev(5, 6);
+            d45 <= FIT_EXACT && d56 <= FIT_EXACT && (m45 - m56).norm() <= FIT_EXACT * scale
+        };
         if let Ok(pw) = wrist {
             if why[0].is_empty() {
                 solver.family = IkFamily::SphericalWristTwoParallel;
                 solver.point = pw;
+                solver.fits_exactly = pitch_fit && wrist_fit() && dev(2, 3).0 <= FIT_EXACT;
                 return Ok(solver);
             }
             if let Rel::Meet(p12) = r12 {
                 solver.family = IkFamily::SphericalWristTwoIntersecting;
                 solver.point = pw;
                 solver.p12 = p12;
+                solver.fits_exactly = pitch_fit && wrist_fit() && dev(1, 2).1 <= FIT_EXACT;
                 return Ok(solver);
             }
         }
@@ -894,6 +1016,11 @@ impl AnalyticIkSolver {
         if let (true, Some(p)) = (why[2].is_empty(), p56) {
             solver.family = IkFamily::ThreeParallelTwoIntersecting;
             solver.point = p;
+            solver.fits_exactly = pitch_fit
+                && dev(2, 3).0 <= FIT_EXACT
+                && dev(3, 4).0 <= FIT_EXACT
+                && dev(2, 4).0 <= FIT_EXACT
+                && dev(5, 6).1 <= FIT_EXACT;
             let h = solver.lines[1].w;
             for (k, s) in solver.sigma.iter_mut().enumerate() {
                 *s = if solver.lines[k + 1].w.dot(&h) >= 0.0 {
@@ -1006,7 +1133,7 @@ impl AnalyticIkSolver {
         }
         let target = Rp::of(t);
         let tm = target.mul(&self.m_inv);
-        let mut raw = [([0.0; 6], false); ANALYTIC_IK_MAX_SOLUTIONS];
+        let mut raw = [([0.0; 6], false, false); ANALYTIC_IK_MAX_SOLUTIONS];
         let mut n_raw = 0usize;
         self.branches(&tm, &free, &mut |b: Branch| {
             if n_raw < ANALYTIC_IK_MAX_SOLUTIONS {
@@ -1023,13 +1150,18 @@ impl AnalyticIkSolver {
         };
         let mut sols = [empty; ANALYTIC_IK_MAX_SOLUTIONS];
         let mut count = 0usize;
-        for &(angles, continuum) in &raw[..n_raw] {
+        for &(angles, continuum, separated) in &raw[..n_raw] {
             let mut theta = [0.0; 6];
             for i in 0..6 {
                 theta[i] = angles[i] / self.lines[i].wn;
             }
-            let err = self.refine(&mut theta, &target);
-            let exact = err.iter().all(|e| e.abs() <= 1e-9 * self.scale);
+            let exact = if self.fits_exactly && separated && !continuum {
+                // Exact by construction (docs/SPEC.md §11.3 "Each solution", step 1).
+                true
+            } else {
+                let err = self.check_and_refine(&mut theta, &target);
+                err.iter().all(|e| e.abs() <= 1e-9 * self.scale)
+            };
             let mut within = true;
             for i in 0..6 {
                 let wn = self.lines[i].wn;
@@ -1102,13 +1234,29 @@ impl AnalyticIkSolver {
         (0..6).all(|i| {
             let turn = TWO_PI / self.lines[i].wn;
             let d = a[i] - b[i];
-            (d - turn * (d / turn).round()).abs() <= 1e-9
+            d.abs() <= 1e-9 || (d - turn * round_fast(d / turn)).abs() <= 1e-9
         })
     }
 
-    /// Step 1 of docs/SPEC.md §11.3 "Each solution": up to three Gauss–Newton steps on the
-    /// actual chain (§9's polish) while some error component exceeds `1e-12·s`, each kept
-    /// only if it lowers `½‖e‖²`. Returns the final KDL error.
+    /// Step 1 of docs/SPEC.md §11.3 "Each solution" for a solution that is not exact by
+    /// construction: FK and the KDL error; when its largest component is in
+    /// `(1e-12·s, 1e-6·s]`, up to three Gauss–Newton steps on the actual chain (§9's polish),
+    /// each kept only if it lowers `½‖e‖²`. Above `1e-6·s` (an unreachable branch) θ is left
+    /// as the subproblems gave it. Returns the final KDL error.
+    fn check_and_refine(&self, theta: &mut [f64; 6], target: &Rp) -> [f64; 6] {
+        let (rd, pd) = (target.r, target.p);
+        let tip = crate::chain::product(&self.axes[..], theta).mul(&self.m);
+        let err = local_error(&rd, &pd, &tip.r, &tip.p);
+        let worst = err.iter().fold(0.0f64, |a, e| a.max(e.abs()));
+        if !(worst > 1e-12 * self.scale && worst <= 1e-6 * self.scale) {
+            return err;
+        }
+        self.refine(theta, target)
+    }
+
+    /// Up to three Gauss–Newton steps on the actual chain (§9's polish) while some error
+    /// component exceeds `1e-12·s`, each kept only if it lowers `½‖e‖²`. Returns the final
+    /// KDL error.
     fn refine(&self, theta: &mut [f64; 6], target: &Rp) -> [f64; 6] {
         let (rd, pd) = (target.r, target.p);
         let mut jac = [0.0; 36];
@@ -1148,15 +1296,18 @@ impl AnalyticIkSolver {
                 let pw = self.point;
                 let pbar = apply(tm, &pw);
                 let h = l[1].w;
-                let (t1s, n1, c1) = sp4_raw(&-l[0].w, &l[0].q, &h, &pbar, h.dot(&pw), sc, free[0]);
+                let (t1s, n1, c1, s1) =
+                    sp4_raw(&-l[0].w, &l[0].q, &h, &pbar, h.dot(&pw), sc, free[0]);
                 for &t1 in &t1s[..n1] {
                     let x = apply(&l[0].exp(t1).inv(), &pbar);
                     let delta = (x - l[1].q).norm();
-                    let (t3s, n3, c3) = sp3_raw(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
+                    let (t3s, n3, c3, s3) =
+                        sp3_raw(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
                     for &t3 in &t3s[..n3] {
                         let p3 = apply(&l[2].exp(t3), &pw);
-                        let (t2, c2) = sp1_raw(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
-                        self.wrist(tm, [t1, t2, t3], c1 || c2 || c3, free, emit);
+                        let (t2, c2, s2) =
+                            sp1_raw(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
+                        self.wrist(tm, [t1, t2, t3], c1 || c2 || c3, s1 && s2 && s3, free, emit);
                     }
                 }
             }
@@ -1165,10 +1316,10 @@ impl AnalyticIkSolver {
                 let pbar = apply(tm, &pw);
                 let p12 = self.p12;
                 let delta = (pbar - p12).norm();
-                let (t3s, n3, c3) = sp3_raw(&l[2].w, &l[2].q, &pw, &p12, delta, sc, free[2]);
+                let (t3s, n3, c3, s3) = sp3_raw(&l[2].w, &l[2].q, &pw, &p12, delta, sc, free[2]);
                 for &t3 in &t3s[..n3] {
                     let p3 = apply(&l[2].exp(t3), &pw);
-                    let (pairs, n12, c12) = sp2_raw(
+                    let (pairs, n12, c12, s12) = sp2_raw(
                         &l[0].w,
                         &l[1].w,
                         &(p3 - p12),
@@ -1178,7 +1329,7 @@ impl AnalyticIkSolver {
                         free[1],
                     );
                     for &[t1, t2] in &pairs[..n12] {
-                        self.wrist(tm, [t1, t2, t3], c3 || c12, free, emit);
+                        self.wrist(tm, [t1, t2, t3], c3 || c12, s3 && s12, free, emit);
                     }
                 }
             }
@@ -1187,7 +1338,7 @@ impl AnalyticIkSolver {
                 let p56 = self.point;
                 let (rp, [s2, s3, s4]) = (tm.r, self.sigma);
                 let zero = Vector3::zeros();
-                let (t1s, n1, c1) = sp4_raw(
+                let (t1s, n1, c1, q1) = sp4_raw(
                     &-l[0].w,
                     &l[0].q,
                     &h,
@@ -1196,36 +1347,42 @@ impl AnalyticIkSolver {
                     sc,
                     free[0],
                 );
+                let rpw6 = rp * l[5].w;
+                let rpt = rp.transpose();
+                let x = self.normal_h;
                 for &t1 in &t1s[..n1] {
                     let e1 = l[0].exp(t1);
                     let r1 = e1.r;
-                    let d5 = h.dot(&(r1.transpose() * rp * l[5].w));
-                    let (t5s, n5, c5) = sp4_raw(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
+                    let r1t = r1.transpose();
+                    let d5 = h.dot(&(r1t * rpw6));
+                    let (t5s, n5, c5, q5) = sp4_raw(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
+                    let u6 = rpt * (r1 * h);
+                    let e1i = e1.inv().mul(tm);
+                    let r1rp = r1t * rp;
                     for &t5 in &t5s[..n5] {
                         let e5 = l[4].exp(t5);
-                        let (t6, c6) = sp1_raw(
-                            &l[5].w,
-                            &(rp.transpose() * (r1 * h)),
-                            &(e5.r.transpose() * h),
-                            1.0,
-                            free[5],
-                        );
+                        let r5t = e5.r.transpose();
+                        let (t6, c6, q6) = sp1_raw(&l[5].w, &u6, &(r5t * h), 1.0, free[5]);
                         let e6 = l[5].exp(t6);
-                        let rpsi = r1.transpose() * rp * e6.r.transpose() * e5.r.transpose();
-                        let x = normal_to(&h);
-                        let (psi, _) = sp1_raw(&h, &x, &(rpsi * x), 1.0, 0.0);
-                        let g = e1.inv().mul(tm).mul(&e6.inv()).mul(&e5.inv());
+                        let rpsi = r1rp * e6.r.transpose() * r5t;
+                        let (psi, _, qpsi) = sp1_raw(&h, &x, &(rpsi * x), 1.0, 0.0);
+                        let g = e1i.mul(&e6.inv()).mul(&e5.inv());
                         let c4 = l[3].q;
                         let gc4 = apply(&g, &c4);
                         let delta = (gc4 - l[1].q).norm();
-                        let (t3s, n3, c3) =
+                        let (t3s, n3, c3, q3) =
                             sp3_raw(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
+                        let sep = q1 && q5 && q6 && qpsi && q3;
                         for &t3 in &t3s[..n3] {
                             let p3 = apply(&l[2].exp(t3), &c4);
-                            let (t2, c2) =
+                            let (t2, c2, q2) =
                                 sp1_raw(&l[1].w, &(p3 - l[1].q), &(gc4 - l[1].q), sc, free[1]);
                             let t4 = wrap_pi(s4 * (psi - s2 * t2 - s3 * t3));
-                            emit(([t1, t2, t3, t4, t5, t6], c1 || c5 || c6 || c3 || c2));
+                            emit((
+                                [t1, t2, t3, t4, t5, t6],
+                                c1 || c5 || c6 || c3 || c2,
+                                sep && q2,
+                            ));
                         }
                     }
                 }
@@ -1240,6 +1397,7 @@ impl AnalyticIkSolver {
         tm: &Rp,
         t123: [f64; 3],
         continuum: bool,
+        sep: bool,
         free: &[f64; 6],
         emit: &mut dyn FnMut(Branch),
     ) {
@@ -1247,14 +1405,17 @@ impl AnalyticIkSolver {
         let r123 = rot(&l[0].w, t123[0]) * rot(&l[1].w, t123[1]) * rot(&l[2].w, t123[2]);
         let rw = r123.transpose() * tm.r;
         let w6 = l[5].w;
-        let (pairs, n45, c45) = sp2_raw(&l[3].w, &l[4].w, &w6, &(rw * w6), 1.0, free[3], free[4]);
-        let x = normal_to(&w6);
+        let (pairs, n45, c45, s45) =
+            sp2_raw(&l[3].w, &l[4].w, &w6, &(rw * w6), 1.0, free[3], free[4]);
+        let x = self.normal_6;
+        let rwx = rw * x;
         for &[t4, t5] in &pairs[..n45] {
             let r45 = rot(&l[3].w, t4) * rot(&l[4].w, t5);
-            let (t6, c6) = sp1_raw(&w6, &x, &(r45.transpose() * rw * x), 1.0, free[5]);
+            let (t6, c6, s6) = sp1_raw(&w6, &x, &(r45.transpose() * rwx), 1.0, free[5]);
             emit((
                 [t123[0], t123[1], t123[2], t4, t5, t6],
                 continuum || c45 || c6,
+                sep && s45 && s6,
             ));
         }
     }
@@ -1263,13 +1424,20 @@ impl AnalyticIkSolver {
 /// `theta` moved by whole turns into `[lo, hi]` when a turn does it: the admissible value
 /// nearest `near` (ties: the smaller); `theta` itself when no turn lands inside.
 fn wrap_into(theta: f64, turn: f64, lo: f64, hi: f64, near: f64) -> f64 {
-    let kmin = ((lo - theta) / turn).ceil();
-    let kmax = ((hi - theta) / turn).floor();
+    if near == theta && theta >= lo && theta <= hi {
+        // Already admissible and nearest itself (what the search below would return).
+        return theta;
+    }
+    let kmin = ceil_fast((lo - theta) / turn);
+    let kmax = floor_fast((hi - theta) / turn);
     if kmin.is_nan() || kmax.is_nan() || kmin > kmax {
         return theta;
     }
     let k = (near - theta) / turn;
-    let (a, b) = (k.floor().clamp(kmin, kmax), k.ceil().clamp(kmin, kmax));
+    let (a, b) = (
+        floor_fast(k).clamp(kmin, kmax),
+        ceil_fast(k).clamp(kmin, kmax),
+    );
     let (va, vb) = (theta + a * turn, theta + b * turn);
     let (da, db) = ((va - near).abs(), (vb - near).abs());
     let v = if db < da || (db == da && vb < va) {
@@ -1429,11 +1597,11 @@ mod tests {
     #[test]
     fn continua_take_the_free_angle() {
         let z = Vector3::z();
-        let (t, c) = sp1_raw(&z, &z, &z, 1.0, 0.7);
+        let (t, c, _) = sp1_raw(&z, &z, &z, 1.0, 0.7);
         assert!(c && t == 0.7);
-        let (t, n, c) = sp4_raw(&z, &Vector3::zeros(), &z, &Vector3::x(), 0.0, 1.0, -0.4);
+        let (t, n, c, _) = sp4_raw(&z, &Vector3::zeros(), &z, &Vector3::x(), 0.0, 1.0, -0.4);
         assert!(c && n == 1 && t[0] == -0.4);
-        let (t, n, c) = sp3_raw(
+        let (t, n, c, _) = sp3_raw(
             &z,
             &Vector3::zeros(),
             &Vector3::x(),
@@ -1443,7 +1611,7 @@ mod tests {
             4.0,
         );
         assert!(c && n == 1 && (t[0] - wrap_pi(4.0)).abs() < 1e-15);
-        let (p, n, c) = sp2_raw(&z, &Vector3::y(), &Vector3::x(), &z, 1.0, 0.3, 0.0);
+        let (p, n, c, _) = sp2_raw(&z, &Vector3::y(), &Vector3::x(), &z, 1.0, 0.3, 0.0);
         assert!(c && n == 1 && p[0][0] == 0.3);
     }
 
@@ -1541,6 +1709,69 @@ mod tests {
         c[2] += PI; // a half turn of a unit joint is another solution
         assert!(!ik.same(&a, &c));
         assert_eq!(ik.lines[1].wn, 2.0);
+    }
+
+    #[test]
+    fn unreachable_branches_are_returned_unrefined() {
+        // docs/SPEC.md §11.3 "Each solution", step 1: an error component above 1e-6·s is an
+        // unreachable branch, returned as the subproblems gave it.
+        let ik = ur5_scaled();
+        assert!(ik.fits_exactly);
+        let mut far = Matrix4::identity();
+        far[(0, 3)] = 5.0;
+        let sols = ik.solve(&far, &AnalyticIkQuery::default()).unwrap();
+        let tm = Rp::of(&far).mul(&ik.m_inv);
+        let mut raw = Vec::new();
+        ik.branches(&tm, &[0.0; 6], &mut |b: Branch| raw.push(b));
+        assert!(!sols.is_empty() && sols.len() <= raw.len());
+        for sol in &sols {
+            assert!(!sol.exact);
+            let hit = raw.iter().any(|(angles, _, sep)| {
+                let mut theta = [0.0; 6];
+                for i in 0..6 {
+                    theta[i] = angles[i] / ik.lines[i].wn;
+                }
+                !sep && ik.same(&sol.theta, &theta)
+            });
+            assert!(hit, "{sol:?} is not a branch as the subproblems gave it");
+        }
+    }
+
+    #[test]
+    fn fast_rounding_matches_libm() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            0.49999999999999994,
+            -0.49999999999999994,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+            4503599627370495.5,
+            4503599627370496.0,
+            9.1e18,
+            -9.3e18,
+            1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+        ];
+        for k in -2000..2000 {
+            xs.push(k as f64 * 0.37);
+            xs.push(k as f64 * 0.25);
+        }
+        for &x in &xs {
+            assert_eq!(floor_fast(x).to_bits(), x.floor().to_bits(), "floor {x}");
+            assert_eq!(ceil_fast(x).to_bits(), x.ceil().to_bits(), "ceil {x}");
+            assert_eq!(round_fast(x).to_bits(), x.round().to_bits(), "round {x}");
+        }
+        assert!(floor_fast(f64::NAN).is_nan() && ceil_fast(f64::NAN).is_nan());
+        assert!(round_fast(f64::NAN).is_nan());
     }
 
     #[test]

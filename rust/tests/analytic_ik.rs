@@ -1025,19 +1025,27 @@ fn solver_errors() {
     );
 }
 
-#[test]
-fn family_detection_tolerance() {
-    // The UR5 with joint 6 moved 1e-4 off joint 5: covered with τ = 1e-3 (refined to the
-    // actual chain, so still exact), not with the default.
+/// The UR5 with joint 6's axis moved `off` along x (off joint 5).
+fn ur5_moved(off: f64) -> (Matrix4<f64>, DMatrix<f64>) {
     let (m, s) = ur5();
-    let (lo, hi) = unbounded();
     let y = v(0.0, 1.0, 0.0);
     let mut moved = s.clone();
-    let q6 = v(0.817 + 1e-4, 0.0, -0.006);
+    let q6 = v(0.817 + off, 0.0, -0.006);
     let v6 = -y.cross(&q6);
     for k in 0..3 {
         moved[(k + 3, 5)] = v6[k];
     }
+    (m, moved)
+}
+
+#[test]
+fn family_detection_tolerance() {
+    // The UR5 with joint 6 moved 1e-4 off joint 5: covered with τ = 1e-3, not with the
+    // default. Its branches miss the target by ~1e-4 > 1e-6·s: unreachable branches of the
+    // model, returned unrefined as the subproblems gave them, none exact (docs/SPEC.md
+    // §11.3 "Each solution", step 1).
+    let (m, moved) = ur5_moved(1e-4);
+    let (lo, hi) = unbounded();
     assert!(AnalyticIkSolver::new(
         IkForm::Space,
         &m,
@@ -1055,8 +1063,50 @@ fn family_detection_tolerance() {
     let theta = [0.3, -1.1, 1.4, -0.5, 0.9, 0.2];
     let t = fk(IkForm::Space, &m, &moved, &theta);
     let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
-    let (exact, found) = check(IkForm::Space, &m, &moved, &t, &sols, &theta);
-    assert!(found && exact >= 4, "{exact} exact");
+    let (exact, _) = check(IkForm::Space, &m, &moved, &t, &sols, &theta);
+    assert_eq!(exact, 0);
+    assert_eq!(sols.len(), 8);
+}
+
+#[test]
+fn exact_fit_skips_the_evaluation() {
+    // docs/SPEC.md §11.3 "Each solution", step 1. An exactly fitting chain (the UR5, the
+    // KUKA-like arm): every branch with well-separated subproblem answers is exact by
+    // construction — and it is, within 1e-9 of the target.
+    let mut rng = Rng(77);
+    for (m, s) in [ur5(), kuka()] {
+        let ik = solver(IkForm::Space, &m, &s);
+        for _ in 0..50 {
+            let theta = rng.theta();
+            let t = fk(IkForm::Space, &m, &s, &theta);
+            let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
+            let (exact, found) = check(IkForm::Space, &m, &s, &t, &sols, &theta);
+            assert!(found && exact >= 1, "{theta:?}: {sols:?}");
+        }
+    }
+    // A chain perturbed by 1e-8 in one axis fits within τ, not exactly: every branch is
+    // evaluated and refined (its error ~1e-8 is within (1e-12·s, 1e-6·s]), still exact.
+    let (m, moved) = ur5_moved(1e-8);
+    let ik = solver(IkForm::Space, &m, &moved);
+    let mut rng = Rng(78);
+    for _ in 0..50 {
+        let theta = rng.theta();
+        let t = fk(IkForm::Space, &m, &moved, &theta);
+        let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
+        let (exact, found) = check(IkForm::Space, &m, &moved, &t, &sols, &theta);
+        assert!(found && exact >= 1, "{theta:?}: {sols:?}");
+        // Unrefined, the model's answers would miss by ~1e-8 > 1e-9: the refinement ran.
+        let back = fk(IkForm::Space, &m, &moved, &sols[0].theta);
+        assert!((back - t).amax() <= 1e-9);
+    }
+    // An unreachable branch: unrefined (the subproblems' least-squares answer), not exact.
+    let (m, s) = ur5();
+    let ik = solver(IkForm::Space, &m, &s);
+    let mut far = Matrix4::identity();
+    far[(0, 3)] = 5.0;
+    let sols = ik.solve(&far, &AnalyticIkQuery::default()).unwrap();
+    assert!(!sols.is_empty() && sols.iter().all(|s| !s.exact));
+    // (That they are returned unrefined is checked in the module's own tests.)
 }
 
 #[test]
