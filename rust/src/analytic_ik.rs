@@ -223,9 +223,91 @@ const SEP_EXACT: f64 = 1e-10;
 /// this (relative).
 const FIT_EXACT: f64 = 1e-11;
 
+/// An angle of a subproblem with its cosine and sine, carried from the subproblem's own
+/// algebra (no `sin_cos` to rebuild a rotation from it).
+#[derive(Debug, Clone, Copy)]
+struct Ang {
+    /// θ in `(−π, π]`.
+    t: f64,
+    c: f64,
+    s: f64,
+}
+
+impl Ang {
+    const ZERO: Ang = Ang {
+        t: 0.0,
+        c: 1.0,
+        s: 0.0,
+    };
+
+    /// θ wrapped into `(−π, π]`, its cosine and sine by `sin_cos`.
+    #[inline]
+    fn of(theta: f64) -> Ang {
+        let t = wrap_pi(theta);
+        let (s, c) = t.sin_cos();
+        Ang { t, c, s }
+    }
+
+    /// The angle of the direction `(c, s)` (not necessarily unit, not zero).
+    #[inline]
+    fn of_cs(c: f64, s: f64) -> Ang {
+        let r = (c * c + s * s).sqrt();
+        Ang {
+            t: wrap_pi(s.atan2(c)),
+            c: c / r,
+            s: s / r,
+        }
+    }
+}
+
+/// `R(ω̂, θ)` for a unit `ω̂` from `cos θ` and `sin θ` (Rodrigues' formula, Eq. 3.51).
+#[inline(always)]
+fn rot_cs(w: &Vector3<f64>, a: &Ang) -> Matrix3<f64> {
+    let (x, y, z) = (w[0], w[1], w[2]);
+    let (s, omc) = (a.s, 1.0 - a.c);
+    let (oxy, oxz, oyz) = (omc * x * y, omc * x * z, omc * y * z);
+    let (sx, sy, sz) = (s * x, s * y, s * z);
+    Matrix3::new(
+        1.0 + omc * (x * x - 1.0),
+        oxy - sz,
+        oxz + sy,
+        oxy + sz,
+        1.0 + omc * (y * y - 1.0),
+        oyz - sx,
+        oxz - sy,
+        oyz + sx,
+        1.0 + omc * (z * z - 1.0),
+    )
+}
+
 /// Subproblem 1 on a unit axis through the origin: θ with `R(ω̂,θ)u = v`, least squares
-/// when none; `free` stands for every θ in the continuum. Returns (θ, continuum, well
-/// separated: exact with margins, docs/SPEC.md §11.3).
+/// when none; `free` stands for every θ in the continuum. Returns (θ with its cosine and
+/// sine, continuum, well separated: exact with margins, docs/SPEC.md §11.3).
+#[inline]
+fn sp1_cs(
+    w: &Vector3<f64>,
+    u: &Vector3<f64>,
+    v: &Vector3<f64>,
+    scale: f64,
+    free: f64,
+) -> (Ang, bool, bool) {
+    let (wu, wv) = (w.dot(u), w.dot(v));
+    let up = u - w * wu;
+    let vp = v - w * wv;
+    let (nu2, nv2) = (up.norm_squared(), vp.norm_squared());
+    let tol = SP_TOL * scale;
+    if nu2 <= tol * tol || nv2 <= tol * tol {
+        return (Ang::of(free), true, false);
+    }
+    let (nu, nv) = (nu2.sqrt(), nv2.sqrt());
+    let sep = nu >= SEP_ROOT * scale
+        && nv >= SEP_ROOT * scale
+        && (nu - nv).abs() <= SEP_EXACT * scale
+        && (wu - wv).abs() <= SEP_EXACT * scale;
+    (Ang::of_cs(up.dot(&vp), w.dot(&up.cross(&vp))), false, sep)
+}
+
+/// [`sp1_cs`]'s angle only: (θ, continuum, well separated).
 #[inline]
 fn sp1_raw(
     w: &Vector3<f64>,
@@ -234,26 +316,80 @@ fn sp1_raw(
     scale: f64,
     free: f64,
 ) -> (f64, bool, bool) {
-    let (wu, wv) = (w.dot(u), w.dot(v));
-    let up = u - w * wu;
-    let vp = v - w * wv;
-    let (nu, nv) = (up.norm(), vp.norm());
-    if nu <= SP_TOL * scale || nv <= SP_TOL * scale {
-        return (wrap_pi(free), true, false);
-    }
-    let sep = nu >= SEP_ROOT * scale
-        && nv >= SEP_ROOT * scale
-        && (nu - nv).abs() <= SEP_EXACT * scale
-        && (wu - wv).abs() <= SEP_EXACT * scale;
-    (
-        wrap_pi(w.dot(&up.cross(&vp)).atan2(up.dot(&vp))),
-        false,
-        sep,
-    )
+    let (a, c, s) = sp1_cs(w, u, v, scale, free);
+    (a.t, c, s)
 }
 
 /// Subproblem 4 on a unit axis `(ω̂, q)` and a unit `h`: θ with `hᵀRot(ω̂,q,θ)p = d`.
-/// Returns (angles, count, continuum, well separated).
+/// Returns (angles with their cosines and sines, count, continuum, well separated).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn sp4_cs(
+    w: &Vector3<f64>,
+    q: &Vector3<f64>,
+    h: &Vector3<f64>,
+    p: &Vector3<f64>,
+    d: f64,
+    scale: f64,
+    free: f64,
+) -> ([Ang; 2], usize, bool, bool) {
+    let u = p - q;
+    let wu = w.dot(&u);
+    let uperp = u - w * wu;
+    let a = h.dot(&uperp);
+    let b = h.dot(&w.cross(&u));
+    let c0 = h.dot(w) * wu;
+    let rho = (a * a + b * b).sqrt();
+    if rho <= SP_TOL * scale {
+        return ([Ang::of(free), Ang::ZERO], 1, true, false);
+    }
+    let (ca, sa) = (a / rho, b / rho);
+    let c = (d - h.dot(q) - c0) / rho;
+    if c.abs() < 1.0 - 1e-12 {
+        // φ ± acos c with cos φ = A/ρ, sin φ = B/ρ and sin(acos c) = √(1 − c²).
+        let sq = ((1.0 - c) * (1.0 + c)).sqrt();
+        let (cc, ss) = (ca * c, sa * c);
+        (
+            [
+                Ang::of_cs(cc - sa * sq, ss + ca * sq),
+                Ang::of_cs(cc + sa * sq, ss - ca * sq),
+            ],
+            2,
+            false,
+            c.abs() <= 1.0 - SEP_ROOT,
+        )
+    } else if c > 0.0 {
+        (
+            [
+                Ang {
+                    t: wrap_pi(b.atan2(a)),
+                    c: ca,
+                    s: sa,
+                },
+                Ang::ZERO,
+            ],
+            1,
+            false,
+            false,
+        )
+    } else {
+        (
+            [
+                Ang {
+                    t: wrap_pi(b.atan2(a) + PI),
+                    c: -ca,
+                    s: -sa,
+                },
+                Ang::ZERO,
+            ],
+            1,
+            false,
+            false,
+        )
+    }
+}
+
+/// [`sp4_cs`]'s angles only: (angles, count, continuum, well separated).
 #[inline]
 fn sp4_raw(
     w: &Vector3<f64>,
@@ -264,35 +400,35 @@ fn sp4_raw(
     scale: f64,
     free: f64,
 ) -> ([f64; 2], usize, bool, bool) {
-    let u = p - q;
-    let upar = w * w.dot(&u);
-    let uperp = u - upar;
-    let a = h.dot(&uperp);
-    let b = h.dot(&w.cross(&u));
-    let c0 = h.dot(&upar);
-    let rho = (a * a + b * b).sqrt();
-    if rho <= SP_TOL * scale {
-        return ([wrap_pi(free), 0.0], 1, true, false);
-    }
-    let phi = b.atan2(a);
-    let c = (d - h.dot(q) - c0) / rho;
-    if c.abs() < 1.0 - 1e-12 {
-        let ac = c.acos();
-        (
-            [wrap_pi(phi + ac), wrap_pi(phi - ac)],
-            2,
-            false,
-            c.abs() <= 1.0 - SEP_ROOT,
-        )
-    } else if c > 0.0 {
-        ([wrap_pi(phi), 0.0], 1, false, false)
-    } else {
-        ([wrap_pi(phi + PI), 0.0], 1, false, false)
-    }
+    let (a, n, c, s) = sp4_cs(w, q, h, p, d, scale, free);
+    ([a[0].t, a[1].t], n, c, s)
 }
 
 /// Subproblem 3 on a unit axis: θ with `‖Rot(ω̂,q,θ)p − target‖ = δ` (through
-/// [`sp4_raw`]). Returns (angles, count, continuum, well separated).
+/// [`sp4_cs`]). Returns (angles with their cosines and sines, count, continuum, well
+/// separated).
+#[inline]
+fn sp3_cs(
+    w: &Vector3<f64>,
+    q: &Vector3<f64>,
+    p: &Vector3<f64>,
+    target: &Vector3<f64>,
+    delta: f64,
+    scale: f64,
+    free: f64,
+) -> ([Ang; 2], usize, bool, bool) {
+    let v = target - q;
+    let nv = v.norm();
+    if nv <= SP_TOL * scale {
+        return ([Ang::of(free), Ang::ZERO], 1, true, false);
+    }
+    let h = v / nv;
+    let u = p - q;
+    let d = h.dot(q) + (u.norm_squared() + nv * nv - delta * delta) / (2.0 * nv);
+    sp4_cs(w, q, &h, p, d, scale, free)
+}
+
+/// [`sp3_cs`]'s angles only.
 #[inline]
 fn sp3_raw(
     w: &Vector3<f64>,
@@ -303,19 +439,52 @@ fn sp3_raw(
     scale: f64,
     free: f64,
 ) -> ([f64; 2], usize, bool, bool) {
-    let v = target - q;
-    let nv = v.norm();
-    if nv <= SP_TOL * scale {
-        return ([wrap_pi(free), 0.0], 1, true, false);
-    }
-    let h = v / nv;
-    let u = p - q;
-    let d = h.dot(q) + (u.norm_squared() + nv * nv - delta * delta) / (2.0 * nv);
-    sp4_raw(w, q, &h, p, d, scale, free)
+    let (a, n, c, s) = sp3_cs(w, q, p, target, delta, scale, free);
+    ([a[0].t, a[1].t], n, c, s)
 }
 
 /// Subproblem 2 on unit, non-parallel axes through the origin: `(θ₁, θ₂)` with
-/// `R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v`. Returns (pairs, count, continuum, well separated).
+/// `R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v`. Returns (pairs with their cosines and sines, count,
+/// continuum, well separated).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn sp2_cs(
+    w1: &Vector3<f64>,
+    w2: &Vector3<f64>,
+    u: &Vector3<f64>,
+    v: &Vector3<f64>,
+    scale: f64,
+    free1: f64,
+    free2: f64,
+) -> ([[Ang; 2]; 2], usize, bool, bool) {
+    let k = w1.dot(w2);
+    let x = w1.cross(w2);
+    let nx2 = x.norm_squared();
+    let den = 1.0 - k * k;
+    let (a1, a2) = (w1.dot(v), w2.dot(u));
+    let alpha = (a1 - k * a2) / den;
+    let beta = (a2 - k * a1) / den;
+    let nu2 = u.norm_squared();
+    let g2 = (nu2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nx2;
+    let base = w1 * alpha + w2 * beta;
+    let mut out = [[Ang::ZERO; 2]; 2];
+    let mut continuum = false;
+    let count = if g2 > 1e-12 * nu2 { 2 } else { 1 };
+    let mut sep =
+        count == 2 && g2 >= SEP_ROOT * nu2 && (nu2.sqrt() - v.norm()).abs() <= SEP_EXACT * scale;
+    let g = if count == 2 { g2.sqrt() } else { 0.0 };
+    for (j, sign) in [1.0, -1.0].iter().take(count).enumerate() {
+        let c = base + x * (sign * g);
+        let (t2, c2, s2) = sp1_cs(w2, u, &c, scale, free2);
+        let (t1, c1, s1) = sp1_cs(w1, &c, v, scale, free1);
+        continuum |= c1 || c2;
+        sep &= s1 && s2;
+        out[j] = [t1, t2];
+    }
+    (out, count, continuum, sep && !continuum)
+}
+
+/// [`sp2_cs`]'s angles only.
 #[inline]
 #[allow(clippy::too_many_arguments)]
 fn sp2_raw(
@@ -327,31 +496,8 @@ fn sp2_raw(
     free1: f64,
     free2: f64,
 ) -> ([[f64; 2]; 2], usize, bool, bool) {
-    let k = w1.dot(w2);
-    let x = w1.cross(w2);
-    let nx2 = x.norm_squared();
-    let den = 1.0 - k * k;
-    let (a1, a2) = (w1.dot(v), w2.dot(u));
-    let alpha = (a1 - k * a2) / den;
-    let beta = (a2 - k * a1) / den;
-    let nu2 = u.norm_squared();
-    let g2 = (nu2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nx2;
-    let base = w1 * alpha + w2 * beta;
-    let mut out = [[0.0; 2]; 2];
-    let mut continuum = false;
-    let count = if g2 > 1e-12 * nu2 { 2 } else { 1 };
-    let mut sep =
-        count == 2 && g2 >= SEP_ROOT * nu2 && (nu2.sqrt() - v.norm()).abs() <= SEP_EXACT * scale;
-    let g = if count == 2 { g2.sqrt() } else { 0.0 };
-    for (j, sign) in [1.0, -1.0].iter().take(count).enumerate() {
-        let c = base + x * (sign * g);
-        let (t2, c2, s2) = sp1_raw(w2, u, &c, scale, free2);
-        let (t1, c1, s1) = sp1_raw(w1, &c, v, scale, free1);
-        continuum |= c1 || c2;
-        sep &= s1 && s2;
-        out[j] = [t1, t2];
-    }
-    (out, count, continuum, sep && !continuum)
+    let (a, n, c, s) = sp2_cs(w1, w2, u, v, scale, free1, free2);
+    ([[a[0][0].t, a[0][1].t], [a[1][0].t, a[1][1].t]], n, c, s)
 }
 
 /// Subproblem 1 (Paden–Kahan; *Modern Robotics* §6.1.1): the angle θ that rotates the
@@ -646,8 +792,22 @@ struct Line {
 impl Line {
     /// `e^{[Ŝ]θ}` for the unit screw `Ŝ = (ω̂, −ω̂ × q)` (Eq. 3.88, the crate's exponential).
     #[inline]
+    #[allow(dead_code)]
     fn exp(&self, theta: f64) -> Rp {
         exp_unit(&self.w, 1.0, &self.v, theta)
+    }
+
+    /// `e^{[Ŝ]θ}` from θ's cosine and sine (Eq. 3.88 as the crate's exponential has it:
+    /// `p = sin θ v + (1 − cos θ)[ω̂]v + (θ − sin θ)(ω̂ᵀv)ω̂`).
+    #[inline(always)]
+    fn exp_cs(&self, a: &Ang) -> Rp {
+        let w = &self.w;
+        let v = &self.v;
+        let omc = 1.0 - a.c;
+        Rp {
+            r: rot_cs(w, a),
+            p: v * a.s + w.cross(v) * omc + w * (w.dot(v) * (a.t - a.s)),
+        }
     }
 }
 
@@ -780,6 +940,9 @@ pub struct AnalyticIkSolver {
     sigma: [f64; 3],
     /// A unit vector normal to ω̂₂ (three parallel: ψ's subproblem 1).
     normal_h: Vector3<f64>,
+    /// `ω̂₂ᵀ point`: θ₁'s subproblem 4's right-hand side (spherical wrist with 2 ∥ 3, three
+    /// parallel).
+    h_pw: f64,
     /// A unit vector normal to ω̂₆ (spherical wrist: θ₆'s subproblem 1).
     normal_6: Vector3<f64>,
     /// The chain fits its family exactly (every deviation the detection measured, and
@@ -942,6 +1105,7 @@ impl AnalyticIkSolver {
             p12: Vector3::zeros(),
             sigma: [1.0; 3],
             normal_h: normal_to(&lines[1].w),
+            h_pw: 0.0,
             normal_6: normal_to(&lines[5].w),
             fits_exactly: false,
             lower: [0.0; 6],
@@ -977,6 +1141,7 @@ impl AnalyticIkSolver {
             if why[0].is_empty() {
                 solver.family = IkFamily::SphericalWristTwoParallel;
                 solver.point = pw;
+                solver.h_pw = solver.lines[1].w.dot(&pw);
                 solver.fits_exactly = pitch_fit && wrist_fit() && dev(2, 3).0 <= FIT_EXACT;
                 return Ok(solver);
             }
@@ -1016,6 +1181,7 @@ impl AnalyticIkSolver {
         if let (true, Some(p)) = (why[2].is_empty(), p56) {
             solver.family = IkFamily::ThreeParallelTwoIntersecting;
             solver.point = p;
+            solver.h_pw = solver.lines[1].w.dot(&p);
             solver.fits_exactly = pitch_fit
                 && dev(2, 3).0 <= FIT_EXACT
                 && dev(3, 4).0 <= FIT_EXACT
@@ -1297,17 +1463,28 @@ impl AnalyticIkSolver {
                 let pbar = apply(tm, &pw);
                 let h = l[1].w;
                 let (t1s, n1, c1, s1) =
-                    sp4_raw(&-l[0].w, &l[0].q, &h, &pbar, h.dot(&pw), sc, free[0]);
-                for &t1 in &t1s[..n1] {
-                    let x = apply(&l[0].exp(t1).inv(), &pbar);
+                    sp4_cs(&-l[0].w, &l[0].q, &h, &pbar, self.h_pw, sc, free[0]);
+                for a1 in &t1s[..n1] {
+                    // x = e₁⁻¹ p̄ (θ₁'s subproblem ran on −ω̂₁, whose rotation by θ₁ is e₁⁻¹).
+                    let e1 = l[0].exp_cs(a1);
+                    let x = e1.r.transpose() * (pbar - e1.p);
                     let delta = (x - l[1].q).norm();
                     let (t3s, n3, c3, s3) =
-                        sp3_raw(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
-                    for &t3 in &t3s[..n3] {
-                        let p3 = apply(&l[2].exp(t3), &pw);
-                        let (t2, c2, s2) =
-                            sp1_raw(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
-                        self.wrist(tm, [t1, t2, t3], c1 || c2 || c3, s1 && s2 && s3, free, emit);
+                        sp3_cs(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
+                    for a3 in &t3s[..n3] {
+                        let p3 = apply(&l[2].exp_cs(a3), &pw);
+                        let (a2, c2, s2) =
+                            sp1_cs(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
+                        let r123 = e1.r * rot_cs(&l[1].w, &a2) * rot_cs(&l[2].w, a3);
+                        self.wrist(
+                            tm,
+                            &r123,
+                            [a1.t, a2.t, a3.t],
+                            c1 || c2 || c3,
+                            s1 && s2 && s3,
+                            free,
+                            emit,
+                        );
                     }
                 }
             }
@@ -1316,10 +1493,11 @@ impl AnalyticIkSolver {
                 let pbar = apply(tm, &pw);
                 let p12 = self.p12;
                 let delta = (pbar - p12).norm();
-                let (t3s, n3, c3, s3) = sp3_raw(&l[2].w, &l[2].q, &pw, &p12, delta, sc, free[2]);
-                for &t3 in &t3s[..n3] {
-                    let p3 = apply(&l[2].exp(t3), &pw);
-                    let (pairs, n12, c12, s12) = sp2_raw(
+                let (t3s, n3, c3, s3) = sp3_cs(&l[2].w, &l[2].q, &pw, &p12, delta, sc, free[2]);
+                for a3 in &t3s[..n3] {
+                    let e3 = l[2].exp_cs(a3);
+                    let p3 = apply(&e3, &pw);
+                    let (pairs, n12, c12, s12) = sp2_cs(
                         &l[0].w,
                         &l[1].w,
                         &(p3 - p12),
@@ -1328,8 +1506,17 @@ impl AnalyticIkSolver {
                         free[0],
                         free[1],
                     );
-                    for &[t1, t2] in &pairs[..n12] {
-                        self.wrist(tm, [t1, t2, t3], c3 || c12, s3 && s12, free, emit);
+                    for [a1, a2] in &pairs[..n12] {
+                        let r123 = rot_cs(&l[0].w, a1) * rot_cs(&l[1].w, a2) * e3.r;
+                        self.wrist(
+                            tm,
+                            &r123,
+                            [a1.t, a2.t, a3.t],
+                            c3 || c12,
+                            s3 && s12,
+                            free,
+                            emit,
+                        );
                     }
                 }
             }
@@ -1338,48 +1525,50 @@ impl AnalyticIkSolver {
                 let p56 = self.point;
                 let (rp, [s2, s3, s4]) = (tm.r, self.sigma);
                 let zero = Vector3::zeros();
-                let (t1s, n1, c1, q1) = sp4_raw(
+                let (t1s, n1, c1, q1) = sp4_cs(
                     &-l[0].w,
                     &l[0].q,
                     &h,
                     &apply(tm, &p56),
-                    h.dot(&p56),
+                    self.h_pw,
                     sc,
                     free[0],
                 );
                 let rpw6 = rp * l[5].w;
                 let rpt = rp.transpose();
                 let x = self.normal_h;
-                for &t1 in &t1s[..n1] {
-                    let e1 = l[0].exp(t1);
+                let c4 = l[3].q;
+                for a1 in &t1s[..n1] {
+                    let e1 = l[0].exp_cs(a1);
                     let r1 = e1.r;
                     let r1t = r1.transpose();
                     let d5 = h.dot(&(r1t * rpw6));
-                    let (t5s, n5, c5, q5) = sp4_raw(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
+                    let (t5s, n5, c5, q5) = sp4_cs(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
                     let u6 = rpt * (r1 * h);
                     let e1i = e1.inv().mul(tm);
                     let r1rp = r1t * rp;
-                    for &t5 in &t5s[..n5] {
-                        let e5 = l[4].exp(t5);
+                    for a5 in &t5s[..n5] {
+                        let e5 = l[4].exp_cs(a5);
                         let r5t = e5.r.transpose();
-                        let (t6, c6, q6) = sp1_raw(&l[5].w, &u6, &(r5t * h), 1.0, free[5]);
-                        let e6 = l[5].exp(t6);
-                        let rpsi = r1rp * e6.r.transpose() * r5t;
-                        let (psi, _, qpsi) = sp1_raw(&h, &x, &(rpsi * x), 1.0, 0.0);
-                        let g = e1i.mul(&e6.inv()).mul(&e5.inv());
-                        let c4 = l[3].q;
-                        let gc4 = apply(&g, &c4);
+                        let (a6, c6, q6) = sp1_cs(&l[5].w, &u6, &(r5t * h), 1.0, free[5]);
+                        let e6 = l[5].exp_cs(&a6);
+                        let r6t = e6.r.transpose();
+                        // R_ψ x = R₁ᵀR'R₆ᵀR₅ᵀ x.
+                        let (psi, _, qpsi) = sp1_raw(&h, &x, &(r1rp * (r6t * (r5t * x))), 1.0, 0.0);
+                        // G c₄ = e₁⁻¹ T M⁻¹ e₆⁻¹ e₅⁻¹ c₄.
+                        let y5 = r5t * (c4 - e5.p);
+                        let gc4 = apply(&e1i, &(r6t * (y5 - e6.p)));
                         let delta = (gc4 - l[1].q).norm();
                         let (t3s, n3, c3, q3) =
-                            sp3_raw(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
+                            sp3_cs(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
                         let sep = q1 && q5 && q6 && qpsi && q3;
-                        for &t3 in &t3s[..n3] {
-                            let p3 = apply(&l[2].exp(t3), &c4);
+                        for a3 in &t3s[..n3] {
+                            let p3 = apply(&l[2].exp_cs(a3), &c4);
                             let (t2, c2, q2) =
                                 sp1_raw(&l[1].w, &(p3 - l[1].q), &(gc4 - l[1].q), sc, free[1]);
-                            let t4 = wrap_pi(s4 * (psi - s2 * t2 - s3 * t3));
+                            let t4 = wrap_pi(s4 * (psi - s2 * t2 - s3 * a3.t));
                             emit((
-                                [t1, t2, t3, t4, t5, t6],
+                                [a1.t, t2, a3.t, t4, a5.t, a6.t],
                                 c1 || c5 || c6 || c3 || c2,
                                 sep && q2,
                             ));
@@ -1392,9 +1581,11 @@ impl AnalyticIkSolver {
 
     /// The spherical wrist: `R_w = (R₁R₂R₃)ᵀR'`, `(θ₄, θ₅)` by subproblem 2 on
     /// `R₄R₅ω̂₆ = R_w ω̂₆`, θ₆ by subproblem 1.
+    #[allow(clippy::too_many_arguments)]
     fn wrist(
         &self,
         tm: &Rp,
+        r123: &Matrix3<f64>,
         t123: [f64; 3],
         continuum: bool,
         sep: bool,
@@ -1402,18 +1593,18 @@ impl AnalyticIkSolver {
         emit: &mut dyn FnMut(Branch),
     ) {
         let l = &self.lines;
-        let r123 = rot(&l[0].w, t123[0]) * rot(&l[1].w, t123[1]) * rot(&l[2].w, t123[2]);
         let rw = r123.transpose() * tm.r;
         let w6 = l[5].w;
         let (pairs, n45, c45, s45) =
-            sp2_raw(&l[3].w, &l[4].w, &w6, &(rw * w6), 1.0, free[3], free[4]);
+            sp2_cs(&l[3].w, &l[4].w, &w6, &(rw * w6), 1.0, free[3], free[4]);
         let x = self.normal_6;
         let rwx = rw * x;
-        for &[t4, t5] in &pairs[..n45] {
-            let r45 = rot(&l[3].w, t4) * rot(&l[4].w, t5);
-            let (t6, c6, s6) = sp1_raw(&w6, &x, &(r45.transpose() * rwx), 1.0, free[5]);
+        for [a4, a5] in &pairs[..n45] {
+            // R₅ᵀR₄ᵀ R_w x.
+            let v = rot_cs(&l[4].w, a5).transpose() * (rot_cs(&l[3].w, a4).transpose() * rwx);
+            let (t6, c6, s6) = sp1_raw(&w6, &x, &v, 1.0, free[5]);
             emit((
-                [t123[0], t123[1], t123[2], t4, t5, t6],
+                [t123[0], t123[1], t123[2], a4.t, a5.t, t6],
                 continuum || c45 || c6,
                 sep && s45 && s6,
             ));
