@@ -12,9 +12,26 @@
 //!   (else least squares) and continuum (every angle solves it).
 //! * [`AnalyticIkSolver`]: detects the chain's [`IkFamily`] once (a spherical wrist with
 //!   2 ∥ 3 or with 1–2 intersecting; or 2 ∥ 3 ∥ 4 with 5–6 intersecting, the UR family),
-//!   then returns every solution (at most 8) of a target, each refined on the actual chain,
+//!   then returns every solution (at most 8) of a target, checked on the actual chain,
 //!   flagged, wrapped into the joint limits and deduplicated; [`ikin_analytic`]
 //!   (`IKinAnalytic`) is the one-shot form.
+//!
+//! **Checking** (docs/SPEC.md §11.3 "Each solution", step 1). On a chain that *fits its
+//! family exactly* (every deviation the detection measured — parallel pairs' `‖ω̂ᵢ × ω̂ⱼ‖`,
+//! intersecting pairs' and the wrist's meeting distances over s — and every pitch over s at
+//! most 1e-11), a branch whose subproblems all had exact, well-separated answers (SP3/SP4: two
+//! roots, `|c| ≤ 1 − 1e-6`; SP2: two pairs, `γ² ≥ 1e-6‖u‖²`, `|‖u‖ − ‖v‖| ≤ 1e-10·s`; SP1:
+//! both points ≥ 1e-6·s off the axis, at radii and heights equal within 1e-10·s; no continuum)
+//! is exact by construction and is neither evaluated nor refined. Every other solution is
+//! evaluated (FK and the KDL error) and, when its largest error component is in
+//! `(1e-12·s, 1e-6·s]`, refined by up to three Gauss–Newton steps on the actual chain (the
+//! Jacobian is computed only then); above `1e-6·s` it is an unreachable branch, returned as
+//! the subproblems gave it (a least-squares answer, not exact).
+//!
+//! A solve allocates nothing and calls no libm rounding function: the subproblems carry the
+//! cosine and sine of each angle from their own algebra (a rotation is built from them,
+//! `atan2` gives the returned angle), and the whole-turn arithmetic of wrapping and
+//! deduplication truncates by conversion.
 //!
 //! [`IkSolver`](crate::IkSolver) can start from these solutions
 //! ([`IkOptions::analytic_seeds`](crate::IkOptions::analytic_seeds)).
@@ -758,7 +775,9 @@ pub struct AnalyticIkSolution {
     /// The joint values (wrapped by whole turns into the limits where a turn does it).
     pub theta: [f64; 6],
     /// `FK(θ)` meets the target: every component of the error (KDL's, docs/SPEC.md §9)
-    /// within `1e-9·s`. False for the least-squares answers to an unreachable target.
+    /// within `1e-9·s` — measured, or guaranteed by construction (an exactly fitting chain and
+    /// well-separated subproblem answers; see the [module documentation](self)). False for
+    /// the least-squares answers to an unreachable target.
     pub exact: bool,
     /// A subproblem on this solution's branch had every angle as a solution (a wrist
     /// singularity, `θ₅ = 0` on a UR): this θ is one representative of a continuum, its free
@@ -883,7 +902,8 @@ type Branch = ([f64; 6], bool, bool);
 /// Every solution of a 6R arm's inverse kinematics, analytically (*Modern Robotics* §6.1;
 /// docs/SPEC.md §11): the chain's kinematic family is detected once, at construction, and
 /// each solve chains the Paden–Kahan subproblems ([`subproblem1`] … [`subproblem4`]) into
-/// all (at most 8) solutions, each refined on the actual chain, flagged exact or
+/// all (at most 8) solutions, each checked (and where needed refined) on the actual chain
+/// as the [module documentation](self) describes, flagged exact or
 /// least-squares, continuum or isolated, and within the limits or not.
 ///
 /// Covered ([`IkFamily`]): a spherical wrist (joints 4–6 through one point) with joints 2 ∥ 3
