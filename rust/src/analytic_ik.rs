@@ -300,7 +300,7 @@ fn rot_cs(w: &Vector3<f64>, a: &Ang) -> Matrix3<f64> {
 /// Subproblem 1 on a unit axis through the origin: θ with `R(ω̂,θ)u = v`, least squares
 /// when none; `free` stands for every θ in the continuum. Returns (θ with its cosine and
 /// sine, continuum, well separated: exact with margins, docs/SPEC.md §11.3).
-#[inline]
+#[inline(always)]
 fn sp1_cs(
     w: &Vector3<f64>,
     u: &Vector3<f64>,
@@ -958,6 +958,8 @@ pub struct AnalyticIkSolver {
     p12: Vector3<f64>,
     /// `σᵢ = sign(ω̂ᵢᵀω̂₂)` for joints 2, 3, 4 (three parallel).
     sigma: [f64; 3],
+    /// Each joint's turn, `2π/‖ωᵢ‖`.
+    turn: [f64; 6],
     /// A unit vector normal to ω̂₂ (three parallel: ψ's subproblem 1).
     normal_h: Vector3<f64>,
     /// `ω̂₂ᵀ point`: θ₁'s subproblem 4's right-hand side (spherical wrist with 2 ∥ 3, three
@@ -1124,6 +1126,7 @@ impl AnalyticIkSolver {
             point: Vector3::zeros(),
             p12: Vector3::zeros(),
             sigma: [1.0; 3],
+            turn: lines.map(|l| TWO_PI / l.wn),
             normal_h: normal_to(&lines[1].w),
             h_pw: 0.0,
             normal_6: normal_to(&lines[5].w),
@@ -1353,7 +1356,7 @@ impl AnalyticIkSolver {
                 let wn = self.lines[i].wn;
                 let base = wrap_pi(theta[i] * wn) / wn;
                 let near = query.reference.map_or(base, |r| r[i]);
-                theta[i] = wrap_into(base, TWO_PI / wn, self.lower[i], self.upper[i], near);
+                theta[i] = wrap_into(base, self.turn[i], self.lower[i], self.upper[i], near);
                 within &= theta[i] >= self.lower[i] && theta[i] <= self.upper[i];
             }
             let sol = AnalyticIkSolution {
@@ -1418,9 +1421,11 @@ impl AnalyticIkSolver {
     /// Do two joint vectors agree within 1e-9 modulo a turn in every joint?
     fn same(&self, a: &[f64; 6], b: &[f64; 6]) -> bool {
         (0..6).all(|i| {
-            let turn = TWO_PI / self.lines[i].wn;
+            let turn = self.turn[i];
             let d = a[i] - b[i];
-            d.abs() <= 1e-9 || (d - turn * round_fast(d / turn)).abs() <= 1e-9
+            let ad = d.abs();
+            // Within half a turn the nearest whole turn is 0: no division needed.
+            ad <= 1e-9 || (ad > 0.5 * turn && (d - turn * round_fast(d / turn)).abs() <= 1e-9)
         })
     }
 
@@ -1565,7 +1570,8 @@ impl AnalyticIkSolver {
                     let d5 = h.dot(&(r1t * rpw6));
                     let (t5s, n5, c5, q5) = sp4_cs(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
                     let u6 = rpt * (r1 * h);
-                    let e1i = e1.inv().mul(tm);
+                    // e₁⁻¹ T M⁻¹ applied to a point y is R₁ᵀ(R'y + p' − p₁).
+                    let p1d = tm.p - e1.p;
                     let r1rp = r1t * rp;
                     for a5 in &t5s[..n5] {
                         let e5 = l[4].exp_cs(a5);
@@ -1577,7 +1583,7 @@ impl AnalyticIkSolver {
                         let (psi, _, qpsi) = sp1_raw(&h, &x, &(r1rp * (r6t * (r5t * x))), 1.0, 0.0);
                         // G c₄ = e₁⁻¹ T M⁻¹ e₆⁻¹ e₅⁻¹ c₄.
                         let y5 = r5t * (c4 - e5.p);
-                        let gc4 = apply(&e1i, &(r6t * (y5 - e6.p)));
+                        let gc4 = r1t * (rp * (r6t * (y5 - e6.p)) + p1d);
                         let delta = (gc4 - l[1].q).norm();
                         let (t3s, n3, c3, q3) =
                             sp3_cs(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
