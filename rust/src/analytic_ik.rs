@@ -297,6 +297,20 @@ fn rot_cs(w: &Vector3<f64>, a: &Ang) -> Matrix3<f64> {
     )
 }
 
+/// `R(ω̂, θ)x` for a unit `ω̂` from `cos θ` and `sin θ` without building the matrix
+/// (Rodrigues' formula applied to a vector: `x cos θ + (ω̂ × x) sin θ + ω̂(ω̂ᵀx)(1 − cos θ)`);
+/// `sign` −1 applies the transpose `R(ω̂, −θ)`.
+#[inline(always)]
+fn rot_apply(w: &Vector3<f64>, a: &Ang, sign: f64, x: &Vector3<f64>) -> Vector3<f64> {
+    x * a.c + w.cross(x) * (sign * a.s) + w * (w.dot(x) * (1.0 - a.c))
+}
+
+/// `Rot(ω̂, q, θ)x = q + R(ω̂, θ)(x − q)` from `cos θ` and `sin θ`.
+#[inline(always)]
+fn rot_about_cs(w: &Vector3<f64>, q: &Vector3<f64>, a: &Ang, x: &Vector3<f64>) -> Vector3<f64> {
+    q + rot_apply(w, a, 1.0, &(x - q))
+}
+
 /// Subproblem 1 on a unit axis through the origin: θ with `R(ω̂,θ)u = v`, least squares
 /// when none; `free` stands for every θ in the continuum. Returns (θ with its cosine and
 /// sine, continuum, well separated: exact with margins, docs/SPEC.md §11.3).
@@ -1497,7 +1511,7 @@ impl AnalyticIkSolver {
                     let (t3s, n3, c3, s3) =
                         sp3_cs(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
                     for a3 in &t3s[..n3] {
-                        let p3 = apply(&l[2].exp_cs(a3), &pw);
+                        let p3 = rot_about_cs(&l[2].w, &l[2].q, a3, &pw);
                         let (a2, c2, s2) =
                             sp1_cs(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
                         let r123 = e1.r * rot_cs(&l[1].w, &a2) * rot_cs(&l[2].w, a3);
@@ -1589,7 +1603,7 @@ impl AnalyticIkSolver {
                             sp3_cs(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
                         let sep = q1 && q5 && q6 && qpsi && q3;
                         for a3 in &t3s[..n3] {
-                            let p3 = apply(&l[2].exp_cs(a3), &c4);
+                            let p3 = rot_about_cs(&l[2].w, &l[2].q, a3, &c4);
                             let (t2, c2, q2) =
                                 sp1_raw(&l[1].w, &(p3 - l[1].q), &(gc4 - l[1].q), sc, free[1]);
                             let t4 = wrap_pi(s4 * (psi - s2 * t2 - s3 * a3.t));
@@ -1627,7 +1641,7 @@ impl AnalyticIkSolver {
         let rwx = rw * x;
         for [a4, a5] in &pairs[..n45] {
             // R₅ᵀR₄ᵀ R_w x.
-            let v = rot_cs(&l[4].w, a5).transpose() * (rot_cs(&l[3].w, a4).transpose() * rwx);
+            let v = rot_apply(&l[4].w, a5, -1.0, &rot_apply(&l[3].w, a4, -1.0, &rwx));
             let (t6, c6, s6) = sp1_raw(&w6, &x, &v, 1.0, free[5]);
             emit((
                 [t123[0], t123[1], t123[2], a4.t, a5.t, t6],
