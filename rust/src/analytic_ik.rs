@@ -12,9 +12,26 @@
 //!   (else least squares) and continuum (every angle solves it).
 //! * [`AnalyticIkSolver`]: detects the chain's [`IkFamily`] once (a spherical wrist with
 //!   2 ∥ 3 or with 1–2 intersecting; or 2 ∥ 3 ∥ 4 with 5–6 intersecting, the UR family),
-//!   then returns every solution (at most 8) of a target, each refined on the actual chain,
+//!   then returns every solution (at most 8) of a target, checked on the actual chain,
 //!   flagged, wrapped into the joint limits and deduplicated; [`ikin_analytic`]
 //!   (`IKinAnalytic`) is the one-shot form.
+//!
+//! **Checking** (docs/SPEC.md §11.3 "Each solution", step 1). On a chain that *fits its
+//! family exactly* (every deviation the detection measured — parallel pairs' `‖ω̂ᵢ × ω̂ⱼ‖`,
+//! intersecting pairs' and the wrist's meeting distances over s — and every pitch over s at
+//! most 1e-11), a branch whose subproblems all had exact, well-separated answers (SP3/SP4: two
+//! roots, `|c| ≤ 1 − 1e-6`; SP2: two pairs, `γ² ≥ 1e-6‖u‖²`, `|‖u‖ − ‖v‖| ≤ 1e-10·s`; SP1:
+//! both points ≥ 1e-6·s off the axis, at radii and heights equal within 1e-10·s; no continuum)
+//! is exact by construction and is neither evaluated nor refined. Every other solution is
+//! evaluated (FK and the KDL error) and, when its largest error component is in
+//! `(1e-12·s, 1e-6·s]`, refined by up to three Gauss–Newton steps on the actual chain (the
+//! Jacobian is computed only then); above `1e-6·s` it is an unreachable branch, returned as
+//! the subproblems gave it (a least-squares answer, not exact).
+//!
+//! A solve allocates nothing and calls no libm rounding function: the subproblems carry the
+//! cosine and sine of each angle from their own algebra (a rotation is built from them,
+//! `atan2` gives the returned angle), and the whole-turn arithmetic of wrapping and
+//! deduplication truncates by conversion.
 //!
 //! [`IkSolver`](crate::IkSolver) can start from these solutions
 //! ([`IkOptions::analytic_seeds`](crate::IkOptions::analytic_seeds)).
@@ -109,13 +126,65 @@ impl Subproblem2Solutions {
 /// Relative tolerance of the subproblems' tests (continuum, exactness), times their scale.
 const SP_TOL: f64 = 1e-9;
 
+/// Below this magnitude a double converts to `i64` exactly; at or above it every double is
+/// an integer already.
+const INT_EXACT: f64 = 4_503_599_627_370_496.0; // 2^52
+
+/// `x.trunc()` by a truncating conversion (inline code, no libm call); NaN and values
+/// that are integers already (|x| ≥ 2^52, ±∞) go through unchanged.
+#[inline(always)]
+fn trunc_fast(x: f64) -> f64 {
+    if x.abs() < INT_EXACT {
+        // Keep the sign of a negative zero (−0.3 truncates to −0).
+        (x as i64 as f64).copysign(x)
+    } else {
+        x
+    }
+}
+
+/// `x.floor()` without a libm call (same value for every input, NaN and ±∞ included).
+#[inline(always)]
+fn floor_fast(x: f64) -> f64 {
+    let t = trunc_fast(x);
+    if t > x {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.ceil()` without a libm call (same value for every input, NaN and ±∞ included).
+#[inline(always)]
+fn ceil_fast(x: f64) -> f64 {
+    let t = trunc_fast(x);
+    if t < x {
+        t + 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.round()` (half away from zero) without a libm call.
+#[inline(always)]
+fn round_fast(x: f64) -> f64 {
+    let t = trunc_fast(x);
+    let f = x - t; // exact: |x| < 2^52 here or t = x
+    if f >= 0.5 {
+        t + 1.0
+    } else if f <= -0.5 {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
 /// `θ` wrapped into `(−π, π]`.
 #[inline]
 fn wrap_pi(theta: f64) -> f64 {
     if theta > -PI && theta <= PI {
         return theta;
     }
-    let mut t = theta - TWO_PI * (theta / TWO_PI).round();
+    let mut t = theta - TWO_PI * round_fast(theta / TWO_PI);
     if t <= -PI {
         t += TWO_PI;
     } else if t > PI {
@@ -160,8 +229,116 @@ fn finite1(function: &'static str, name: &str, x: f64) -> Result<()> {
     check_finite(function, name, &[x])
 }
 
+/// Margins of an exact, well-separated subproblem answer (docs/SPEC.md §11.3 "Each
+/// solution", step 1): a double-root test `|c| ≤ 1 − SEP_ROOT` (SP3/SP4), `γ² ≥
+/// SEP_ROOT·‖u‖²` (SP2), a distance from the axis `≥ SEP_ROOT·s` (SP1).
+const SEP_ROOT: f64 = 1e-6;
+/// Exactness margin of a well-separated answer, times the scale: the equation's two sides
+/// agree to this before any angle is computed (SP1's radii and heights, SP2's norms).
+const SEP_EXACT: f64 = 1e-10;
+/// A chain fits its family exactly when every deviation the detection measured is at most
+/// this (relative).
+const FIT_EXACT: f64 = 1e-11;
+
+/// An angle of a subproblem with its cosine and sine, carried from the subproblem's own
+/// algebra (no `sin_cos` to rebuild a rotation from it).
+#[derive(Debug, Clone, Copy)]
+struct Ang {
+    /// θ in `(−π, π]`.
+    t: f64,
+    c: f64,
+    s: f64,
+}
+
+impl Ang {
+    const ZERO: Ang = Ang {
+        t: 0.0,
+        c: 1.0,
+        s: 0.0,
+    };
+
+    /// θ wrapped into `(−π, π]`, its cosine and sine by `sin_cos`.
+    #[inline]
+    fn of(theta: f64) -> Ang {
+        let t = wrap_pi(theta);
+        let (s, c) = t.sin_cos();
+        Ang { t, c, s }
+    }
+
+    /// The angle of the direction `(c, s)` (not necessarily unit, not zero).
+    #[inline]
+    fn of_cs(c: f64, s: f64) -> Ang {
+        let r = (c * c + s * s).sqrt();
+        Ang {
+            t: wrap_pi(s.atan2(c)),
+            c: c / r,
+            s: s / r,
+        }
+    }
+}
+
+/// `R(ω̂, θ)` for a unit `ω̂` from `cos θ` and `sin θ` (Rodrigues' formula, Eq. 3.51).
+#[inline(always)]
+fn rot_cs(w: &Vector3<f64>, a: &Ang) -> Matrix3<f64> {
+    let (x, y, z) = (w[0], w[1], w[2]);
+    let (s, omc) = (a.s, 1.0 - a.c);
+    let (oxy, oxz, oyz) = (omc * x * y, omc * x * z, omc * y * z);
+    let (sx, sy, sz) = (s * x, s * y, s * z);
+    Matrix3::new(
+        1.0 + omc * (x * x - 1.0),
+        oxy - sz,
+        oxz + sy,
+        oxy + sz,
+        1.0 + omc * (y * y - 1.0),
+        oyz - sx,
+        oxz - sy,
+        oyz + sx,
+        1.0 + omc * (z * z - 1.0),
+    )
+}
+
+/// `R(ω̂, θ)x` for a unit `ω̂` from `cos θ` and `sin θ` without building the matrix
+/// (Rodrigues' formula applied to a vector: `x cos θ + (ω̂ × x) sin θ + ω̂(ω̂ᵀx)(1 − cos θ)`);
+/// `sign` −1 applies the transpose `R(ω̂, −θ)`.
+#[inline(always)]
+fn rot_apply(w: &Vector3<f64>, a: &Ang, sign: f64, x: &Vector3<f64>) -> Vector3<f64> {
+    x * a.c + w.cross(x) * (sign * a.s) + w * (w.dot(x) * (1.0 - a.c))
+}
+
+/// `Rot(ω̂, q, θ)x = q + R(ω̂, θ)(x − q)` from `cos θ` and `sin θ`.
+#[inline(always)]
+fn rot_about_cs(w: &Vector3<f64>, q: &Vector3<f64>, a: &Ang, x: &Vector3<f64>) -> Vector3<f64> {
+    q + rot_apply(w, a, 1.0, &(x - q))
+}
+
 /// Subproblem 1 on a unit axis through the origin: θ with `R(ω̂,θ)u = v`, least squares
-/// when none; `free` stands for every θ in the continuum. Returns (θ, continuum).
+/// when none; `free` stands for every θ in the continuum. Returns (θ with its cosine and
+/// sine, continuum, well separated: exact with margins, docs/SPEC.md §11.3).
+#[inline(always)]
+fn sp1_cs(
+    w: &Vector3<f64>,
+    u: &Vector3<f64>,
+    v: &Vector3<f64>,
+    scale: f64,
+    free: f64,
+) -> (Ang, bool, bool) {
+    let (wu, wv) = (w.dot(u), w.dot(v));
+    let up = u - w * wu;
+    let vp = v - w * wv;
+    let (nu2, nv2) = (up.norm_squared(), vp.norm_squared());
+    let tol = SP_TOL * scale;
+    if nu2 <= tol * tol || nv2 <= tol * tol {
+        return (Ang::of(free), true, false);
+    }
+    let (nu, nv) = (nu2.sqrt(), nv2.sqrt());
+    let sep = nu >= SEP_ROOT * scale
+        && nv >= SEP_ROOT * scale
+        && (nu - nv).abs() <= SEP_EXACT * scale
+        && (wu - wv).abs() <= SEP_EXACT * scale;
+    (Ang::of_cs(up.dot(&vp), w.dot(&up.cross(&vp))), false, sep)
+}
+
+/// [`sp1_cs`]'s angle only: (θ, continuum, well separated).
 #[inline]
 fn sp1_raw(
     w: &Vector3<f64>,
@@ -169,17 +346,81 @@ fn sp1_raw(
     v: &Vector3<f64>,
     scale: f64,
     free: f64,
-) -> (f64, bool) {
-    let up = u - w * w.dot(u);
-    let vp = v - w * w.dot(v);
-    if up.norm() <= SP_TOL * scale || vp.norm() <= SP_TOL * scale {
-        return (wrap_pi(free), true);
-    }
-    (wrap_pi(w.dot(&up.cross(&vp)).atan2(up.dot(&vp))), false)
+) -> (f64, bool, bool) {
+    let (a, c, s) = sp1_cs(w, u, v, scale, free);
+    (a.t, c, s)
 }
 
 /// Subproblem 4 on a unit axis `(ω̂, q)` and a unit `h`: θ with `hᵀRot(ω̂,q,θ)p = d`.
-/// Returns (angles, count, continuum).
+/// Returns (angles with their cosines and sines, count, continuum, well separated).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn sp4_cs(
+    w: &Vector3<f64>,
+    q: &Vector3<f64>,
+    h: &Vector3<f64>,
+    p: &Vector3<f64>,
+    d: f64,
+    scale: f64,
+    free: f64,
+) -> ([Ang; 2], usize, bool, bool) {
+    let u = p - q;
+    let wu = w.dot(&u);
+    let uperp = u - w * wu;
+    let a = h.dot(&uperp);
+    let b = h.dot(&w.cross(&u));
+    let c0 = h.dot(w) * wu;
+    let rho = (a * a + b * b).sqrt();
+    if rho <= SP_TOL * scale {
+        return ([Ang::of(free), Ang::ZERO], 1, true, false);
+    }
+    let (ca, sa) = (a / rho, b / rho);
+    let c = (d - h.dot(q) - c0) / rho;
+    if c.abs() < 1.0 - 1e-12 {
+        // φ ± acos c with cos φ = A/ρ, sin φ = B/ρ and sin(acos c) = √(1 − c²).
+        let sq = ((1.0 - c) * (1.0 + c)).sqrt();
+        let (cc, ss) = (ca * c, sa * c);
+        (
+            [
+                Ang::of_cs(cc - sa * sq, ss + ca * sq),
+                Ang::of_cs(cc + sa * sq, ss - ca * sq),
+            ],
+            2,
+            false,
+            c.abs() <= 1.0 - SEP_ROOT,
+        )
+    } else if c > 0.0 {
+        (
+            [
+                Ang {
+                    t: wrap_pi(b.atan2(a)),
+                    c: ca,
+                    s: sa,
+                },
+                Ang::ZERO,
+            ],
+            1,
+            false,
+            false,
+        )
+    } else {
+        (
+            [
+                Ang {
+                    t: wrap_pi(b.atan2(a) + PI),
+                    c: -ca,
+                    s: -sa,
+                },
+                Ang::ZERO,
+            ],
+            1,
+            false,
+            false,
+        )
+    }
+}
+
+/// [`sp4_cs`]'s angles only: (angles, count, continuum, well separated).
 #[inline]
 fn sp4_raw(
     w: &Vector3<f64>,
@@ -189,31 +430,36 @@ fn sp4_raw(
     d: f64,
     scale: f64,
     free: f64,
-) -> ([f64; 2], usize, bool) {
-    let u = p - q;
-    let upar = w * w.dot(&u);
-    let uperp = u - upar;
-    let a = h.dot(&uperp);
-    let b = h.dot(&w.cross(&u));
-    let c0 = h.dot(&upar);
-    let rho = a.hypot(b);
-    if rho <= SP_TOL * scale {
-        return ([wrap_pi(free), 0.0], 1, true);
-    }
-    let phi = b.atan2(a);
-    let c = (d - h.dot(q) - c0) / rho;
-    if c.abs() < 1.0 - 1e-12 {
-        let ac = c.acos();
-        ([wrap_pi(phi + ac), wrap_pi(phi - ac)], 2, false)
-    } else if c > 0.0 {
-        ([wrap_pi(phi), 0.0], 1, false)
-    } else {
-        ([wrap_pi(phi + PI), 0.0], 1, false)
-    }
+) -> ([f64; 2], usize, bool, bool) {
+    let (a, n, c, s) = sp4_cs(w, q, h, p, d, scale, free);
+    ([a[0].t, a[1].t], n, c, s)
 }
 
 /// Subproblem 3 on a unit axis: θ with `‖Rot(ω̂,q,θ)p − target‖ = δ` (through
-/// [`sp4_raw`]). Returns (angles, count, continuum).
+/// [`sp4_cs`]). Returns (angles with their cosines and sines, count, continuum, well
+/// separated).
+#[inline]
+fn sp3_cs(
+    w: &Vector3<f64>,
+    q: &Vector3<f64>,
+    p: &Vector3<f64>,
+    target: &Vector3<f64>,
+    delta: f64,
+    scale: f64,
+    free: f64,
+) -> ([Ang; 2], usize, bool, bool) {
+    let v = target - q;
+    let nv = v.norm();
+    if nv <= SP_TOL * scale {
+        return ([Ang::of(free), Ang::ZERO], 1, true, false);
+    }
+    let h = v / nv;
+    let u = p - q;
+    let d = h.dot(q) + (u.norm_squared() + nv * nv - delta * delta) / (2.0 * nv);
+    sp4_cs(w, q, &h, p, d, scale, free)
+}
+
+/// [`sp3_cs`]'s angles only.
 #[inline]
 fn sp3_raw(
     w: &Vector3<f64>,
@@ -223,20 +469,53 @@ fn sp3_raw(
     delta: f64,
     scale: f64,
     free: f64,
-) -> ([f64; 2], usize, bool) {
-    let v = target - q;
-    let nv = v.norm();
-    if nv <= SP_TOL * scale {
-        return ([wrap_pi(free), 0.0], 1, true);
-    }
-    let h = v / nv;
-    let u = p - q;
-    let d = h.dot(q) + (u.norm_squared() + nv * nv - delta * delta) / (2.0 * nv);
-    sp4_raw(w, q, &h, p, d, scale, free)
+) -> ([f64; 2], usize, bool, bool) {
+    let (a, n, c, s) = sp3_cs(w, q, p, target, delta, scale, free);
+    ([a[0].t, a[1].t], n, c, s)
 }
 
 /// Subproblem 2 on unit, non-parallel axes through the origin: `(θ₁, θ₂)` with
-/// `R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v`. Returns (pairs, count, continuum).
+/// `R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v`. Returns (pairs with their cosines and sines, count,
+/// continuum, well separated).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn sp2_cs(
+    w1: &Vector3<f64>,
+    w2: &Vector3<f64>,
+    u: &Vector3<f64>,
+    v: &Vector3<f64>,
+    scale: f64,
+    free1: f64,
+    free2: f64,
+) -> ([[Ang; 2]; 2], usize, bool, bool) {
+    let k = w1.dot(w2);
+    let x = w1.cross(w2);
+    let nx2 = x.norm_squared();
+    let den = 1.0 - k * k;
+    let (a1, a2) = (w1.dot(v), w2.dot(u));
+    let alpha = (a1 - k * a2) / den;
+    let beta = (a2 - k * a1) / den;
+    let nu2 = u.norm_squared();
+    let g2 = (nu2 - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nx2;
+    let base = w1 * alpha + w2 * beta;
+    let mut out = [[Ang::ZERO; 2]; 2];
+    let mut continuum = false;
+    let count = if g2 > 1e-12 * nu2 { 2 } else { 1 };
+    let mut sep =
+        count == 2 && g2 >= SEP_ROOT * nu2 && (nu2.sqrt() - v.norm()).abs() <= SEP_EXACT * scale;
+    let g = if count == 2 { g2.sqrt() } else { 0.0 };
+    for (j, sign) in [1.0, -1.0].iter().take(count).enumerate() {
+        let c = base + x * (sign * g);
+        let (t2, c2, s2) = sp1_cs(w2, u, &c, scale, free2);
+        let (t1, c1, s1) = sp1_cs(w1, &c, v, scale, free1);
+        continuum |= c1 || c2;
+        sep &= s1 && s2;
+        out[j] = [t1, t2];
+    }
+    (out, count, continuum, sep && !continuum)
+}
+
+/// [`sp2_cs`]'s angles only.
 #[inline]
 #[allow(clippy::too_many_arguments)]
 fn sp2_raw(
@@ -247,28 +526,9 @@ fn sp2_raw(
     scale: f64,
     free1: f64,
     free2: f64,
-) -> ([[f64; 2]; 2], usize, bool) {
-    let k = w1.dot(w2);
-    let x = w1.cross(w2);
-    let nx2 = x.norm_squared();
-    let den = 1.0 - k * k;
-    let (a1, a2) = (w1.dot(v), w2.dot(u));
-    let alpha = (a1 - k * a2) / den;
-    let beta = (a2 - k * a1) / den;
-    let g2 = (u.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nx2;
-    let base = w1 * alpha + w2 * beta;
-    let mut out = [[0.0; 2]; 2];
-    let mut continuum = false;
-    let count = if g2 > 1e-12 * u.norm_squared() { 2 } else { 1 };
-    let g = if count == 2 { g2.sqrt() } else { 0.0 };
-    for (j, sign) in [1.0, -1.0].iter().take(count).enumerate() {
-        let c = base + x * (sign * g);
-        let (t2, c2) = sp1_raw(w2, u, &c, scale, free2);
-        let (t1, c1) = sp1_raw(w1, &c, v, scale, free1);
-        continuum |= c1 || c2;
-        out[j] = [t1, t2];
-    }
-    (out, count, continuum)
+) -> ([[f64; 2]; 2], usize, bool, bool) {
+    let (a, n, c, s) = sp2_cs(w1, w2, u, v, scale, free1, free2);
+    ([[a[0][0].t, a[0][1].t], [a[1][0].t, a[1][1].t]], n, c, s)
 }
 
 /// Subproblem 1 (Paden–Kahan; *Modern Robotics* §6.1.1): the angle θ that rotates the
@@ -307,7 +567,7 @@ pub fn subproblem1(
     let w = unit_dir(F, "omega", omega)?;
     let (u, v) = (p - q, target - q);
     let scale = 1f64.max(u.norm()).max(v.norm());
-    let (t, continuum) = sp1_raw(&w, &u, &v, scale, 0.0);
+    let (t, continuum, _) = sp1_raw(&w, &u, &v, scale, 0.0);
     let exact = (rot_about(&w, q, t, p) - target).norm() <= SP_TOL * scale;
     Ok(SubproblemSolutions {
         theta: [t, 0.0],
@@ -372,7 +632,7 @@ pub fn subproblem2(
     }
     let (u, v) = (p - q, target - q);
     let scale = 1f64.max(u.norm()).max(v.norm());
-    let (theta, len, continuum) = sp2_raw(&w1, &w2, &u, &v, scale, 0.0, 0.0);
+    let (theta, len, continuum, _) = sp2_raw(&w1, &w2, &u, &v, scale, 0.0, 0.0);
     let exact = theta[..len]
         .iter()
         .all(|&[t1, t2]| (rot(&w1, t1) * (rot(&w2, t2) * u) - v).norm() <= SP_TOL * scale);
@@ -423,7 +683,7 @@ pub fn subproblem3(
     }
     let w = unit_dir(F, "omega", omega)?;
     let scale = 1f64.max((p - q).norm()).max((target - q).norm()).max(delta);
-    let (theta, len, continuum) = sp3_raw(&w, q, p, target, delta, scale, 0.0);
+    let (theta, len, continuum, _) = sp3_raw(&w, q, p, target, delta, scale, 0.0);
     let exact = theta[..len]
         .iter()
         .all(|&t| ((rot_about(&w, q, t, p) - target).norm() - delta).abs() <= SP_TOL * scale);
@@ -471,7 +731,7 @@ pub fn subproblem4(
     let w = unit_dir(F, "omega", omega)?;
     let h = unit_dir(F, "h", h)?;
     let scale = 1f64.max((p - q).norm()).max(d.abs());
-    let (theta, len, continuum) = sp4_raw(&w, q, &h, p, d, scale, 0.0);
+    let (theta, len, continuum, _) = sp4_raw(&w, q, &h, p, d, scale, 0.0);
     let exact = theta[..len]
         .iter()
         .all(|&t| (h.dot(&rot_about(&w, q, t, p)) - d).abs() <= SP_TOL * scale);
@@ -529,7 +789,9 @@ pub struct AnalyticIkSolution {
     /// The joint values (wrapped by whole turns into the limits where a turn does it).
     pub theta: [f64; 6],
     /// `FK(θ)` meets the target: every component of the error (KDL's, docs/SPEC.md §9)
-    /// within `1e-9·s`. False for the least-squares answers to an unreachable target.
+    /// within `1e-9·s` — measured, or guaranteed by construction (an exactly fitting chain and
+    /// well-separated subproblem answers; see the [module documentation](self)). False for
+    /// the least-squares answers to an unreachable target.
     pub exact: bool,
     /// A subproblem on this solution's branch had every angle as a solution (a wrist
     /// singularity, `θ₅ = 0` on a UR): this θ is one representative of a continuum, its free
@@ -563,8 +825,22 @@ struct Line {
 impl Line {
     /// `e^{[Ŝ]θ}` for the unit screw `Ŝ = (ω̂, −ω̂ × q)` (Eq. 3.88, the crate's exponential).
     #[inline]
+    #[allow(dead_code)]
     fn exp(&self, theta: f64) -> Rp {
         exp_unit(&self.w, 1.0, &self.v, theta)
+    }
+
+    /// `e^{[Ŝ]θ}` from θ's cosine and sine (Eq. 3.88 as the crate's exponential has it:
+    /// `p = sin θ v + (1 − cos θ)[ω̂]v + (θ − sin θ)(ω̂ᵀv)ω̂`).
+    #[inline(always)]
+    fn exp_cs(&self, a: &Ang) -> Rp {
+        let w = &self.w;
+        let v = &self.v;
+        let omc = 1.0 - a.c;
+        Rp {
+            r: rot_cs(w, a),
+            p: v * a.s + w.cross(v) * omc + w * (w.dot(v) * (a.t - a.s)),
+        }
     }
 }
 
@@ -597,6 +873,23 @@ fn relation(a: &Line, b: &Line, tau: f64, scale: f64) -> Rel {
     }
 }
 
+/// How far two axes are from parallel and from meeting: `(‖ω̂_a × ω̂_b‖, the distance of
+/// their closest points / scale, the midpoint of those points)` (the distance 0 and the
+/// midpoint of the axis points when they are parallel).
+fn deviation(a: &Line, b: &Line, scale: f64) -> (f64, f64, Vector3<f64>) {
+    let cross = a.w.cross(&b.w).norm();
+    if cross == 0.0 {
+        return (0.0, 0.0, 0.5 * (a.q + b.q));
+    }
+    let w0 = a.q - b.q;
+    let k = a.w.dot(&b.w);
+    let (d, e) = (a.w.dot(&w0), b.w.dot(&w0));
+    let den = 1.0 - k * k;
+    let pa = a.q + a.w * ((k * e - d) / den);
+    let pb = b.q + b.w * ((e - k * d) / den);
+    (cross, (pa - pb).norm() / scale, 0.5 * (pa + pb))
+}
+
 /// `Rot p`: a transform applied to a point.
 #[inline]
 fn apply(t: &Rp, x: &Vector3<f64>) -> Vector3<f64> {
@@ -616,13 +909,15 @@ fn normal_to(w: &Vector3<f64>) -> Vector3<f64> {
     w.cross(&e).normalize()
 }
 
-/// A solution before its refinement: angles about the unit axes, and the continuum flag.
-type Branch = ([f64; 6], bool);
+/// A solution before its refinement: angles about the unit axes, the continuum flag, and
+/// whether every subproblem on its branch had an exact, well-separated answer.
+type Branch = ([f64; 6], bool, bool);
 
 /// Every solution of a 6R arm's inverse kinematics, analytically (*Modern Robotics* §6.1;
 /// docs/SPEC.md §11): the chain's kinematic family is detected once, at construction, and
 /// each solve chains the Paden–Kahan subproblems ([`subproblem1`] … [`subproblem4`]) into
-/// all (at most 8) solutions, each refined on the actual chain, flagged exact or
+/// all (at most 8) solutions, each checked (and where needed refined) on the actual chain
+/// as the [module documentation](self) describes, flagged exact or
 /// least-squares, continuum or isolated, and within the limits or not.
 ///
 /// Covered ([`IkFamily`]): a spherical wrist (joints 4–6 through one point) with joints 2 ∥ 3
@@ -677,6 +972,19 @@ pub struct AnalyticIkSolver {
     p12: Vector3<f64>,
     /// `σᵢ = sign(ω̂ᵢᵀω̂₂)` for joints 2, 3, 4 (three parallel).
     sigma: [f64; 3],
+    /// Each joint's turn, `2π/‖ωᵢ‖`.
+    turn: [f64; 6],
+    /// A unit vector normal to ω̂₂ (three parallel: ψ's subproblem 1).
+    normal_h: Vector3<f64>,
+    /// `ω̂₂ᵀ point`: θ₁'s subproblem 4's right-hand side (spherical wrist with 2 ∥ 3, three
+    /// parallel).
+    h_pw: f64,
+    /// A unit vector normal to ω̂₆ (spherical wrist: θ₆'s subproblem 1).
+    normal_6: Vector3<f64>,
+    /// The chain fits its family exactly (every deviation the detection measured, and
+    /// every pitch, at most 1e-11 relative): a branch of well-separated subproblem answers
+    /// is then exact by construction (docs/SPEC.md §11.3 "Each solution", step 1).
+    fits_exactly: bool,
     lower: [f64; 6],
     upper: [f64; 6],
     options: AnalyticIkOptions,
@@ -832,6 +1140,11 @@ impl AnalyticIkSolver {
             point: Vector3::zeros(),
             p12: Vector3::zeros(),
             sigma: [1.0; 3],
+            turn: lines.map(|l| TWO_PI / l.wn),
+            normal_h: normal_to(&lines[1].w),
+            h_pw: 0.0,
+            normal_6: normal_to(&lines[5].w),
+            fits_exactly: false,
             lower: [0.0; 6],
             upper: [0.0; 6],
             options,
@@ -853,16 +1166,27 @@ impl AnalyticIkSolver {
         if par(r12) {
             why[0].push("joints 1–2 are parallel".to_string());
         }
+        // The deviations the detection measured, relative (docs/SPEC.md §11.3 step 1).
+        let dev = |i: usize, j: usize| deviation(&lines[i - 1], &lines[j - 1], scale);
+        let pitch_fit = pitch.iter().all(|h| h.abs() <= FIT_EXACT * scale);
+        let wrist_fit = || {
+            let (_, d45, m45) = dev(4, 5);
+            let (_, d56, m56) = dev(5, 6);
+            d45 <= FIT_EXACT && d56 <= FIT_EXACT && (m45 - m56).norm() <= FIT_EXACT * scale
+        };
         if let Ok(pw) = wrist {
             if why[0].is_empty() {
                 solver.family = IkFamily::SphericalWristTwoParallel;
                 solver.point = pw;
+                solver.h_pw = solver.lines[1].w.dot(&pw);
+                solver.fits_exactly = pitch_fit && wrist_fit() && dev(2, 3).0 <= FIT_EXACT;
                 return Ok(solver);
             }
             if let Rel::Meet(p12) = r12 {
                 solver.family = IkFamily::SphericalWristTwoIntersecting;
                 solver.point = pw;
                 solver.p12 = p12;
+                solver.fits_exactly = pitch_fit && wrist_fit() && dev(1, 2).1 <= FIT_EXACT;
                 return Ok(solver);
             }
         }
@@ -894,6 +1218,12 @@ impl AnalyticIkSolver {
         if let (true, Some(p)) = (why[2].is_empty(), p56) {
             solver.family = IkFamily::ThreeParallelTwoIntersecting;
             solver.point = p;
+            solver.h_pw = solver.lines[1].w.dot(&p);
+            solver.fits_exactly = pitch_fit
+                && dev(2, 3).0 <= FIT_EXACT
+                && dev(3, 4).0 <= FIT_EXACT
+                && dev(2, 4).0 <= FIT_EXACT
+                && dev(5, 6).1 <= FIT_EXACT;
             let h = solver.lines[1].w;
             for (k, s) in solver.sigma.iter_mut().enumerate() {
                 *s = if solver.lines[k + 1].w.dot(&h) >= 0.0 {
@@ -1006,7 +1336,7 @@ impl AnalyticIkSolver {
         }
         let target = Rp::of(t);
         let tm = target.mul(&self.m_inv);
-        let mut raw = [([0.0; 6], false); ANALYTIC_IK_MAX_SOLUTIONS];
+        let mut raw = [([0.0; 6], false, false); ANALYTIC_IK_MAX_SOLUTIONS];
         let mut n_raw = 0usize;
         self.branches(&tm, &free, &mut |b: Branch| {
             if n_raw < ANALYTIC_IK_MAX_SOLUTIONS {
@@ -1023,19 +1353,24 @@ impl AnalyticIkSolver {
         };
         let mut sols = [empty; ANALYTIC_IK_MAX_SOLUTIONS];
         let mut count = 0usize;
-        for &(angles, continuum) in &raw[..n_raw] {
+        for &(angles, continuum, separated) in &raw[..n_raw] {
             let mut theta = [0.0; 6];
             for i in 0..6 {
                 theta[i] = angles[i] / self.lines[i].wn;
             }
-            let err = self.refine(&mut theta, &target);
-            let exact = err.iter().all(|e| e.abs() <= 1e-9 * self.scale);
+            let exact = if self.fits_exactly && separated && !continuum {
+                // Exact by construction (docs/SPEC.md §11.3 "Each solution", step 1).
+                true
+            } else {
+                let err = self.check_and_refine(&mut theta, &target);
+                err.iter().all(|e| e.abs() <= 1e-9 * self.scale)
+            };
             let mut within = true;
             for i in 0..6 {
                 let wn = self.lines[i].wn;
                 let base = wrap_pi(theta[i] * wn) / wn;
                 let near = query.reference.map_or(base, |r| r[i]);
-                theta[i] = wrap_into(base, TWO_PI / wn, self.lower[i], self.upper[i], near);
+                theta[i] = wrap_into(base, self.turn[i], self.lower[i], self.upper[i], near);
                 within &= theta[i] >= self.lower[i] && theta[i] <= self.upper[i];
             }
             let sol = AnalyticIkSolution {
@@ -1100,15 +1435,33 @@ impl AnalyticIkSolver {
     /// Do two joint vectors agree within 1e-9 modulo a turn in every joint?
     fn same(&self, a: &[f64; 6], b: &[f64; 6]) -> bool {
         (0..6).all(|i| {
-            let turn = TWO_PI / self.lines[i].wn;
+            let turn = self.turn[i];
             let d = a[i] - b[i];
-            (d - turn * (d / turn).round()).abs() <= 1e-9
+            let ad = d.abs();
+            // Within half a turn the nearest whole turn is 0: no division needed.
+            ad <= 1e-9 || (ad > 0.5 * turn && (d - turn * round_fast(d / turn)).abs() <= 1e-9)
         })
     }
 
-    /// Step 1 of docs/SPEC.md §11.3 "Each solution": up to three Gauss–Newton steps on the
-    /// actual chain (§9's polish) while some error component exceeds `1e-12·s`, each kept
-    /// only if it lowers `½‖e‖²`. Returns the final KDL error.
+    /// Step 1 of docs/SPEC.md §11.3 "Each solution" for a solution that is not exact by
+    /// construction: FK and the KDL error; when its largest component is in
+    /// `(1e-12·s, 1e-6·s]`, up to three Gauss–Newton steps on the actual chain (§9's polish),
+    /// each kept only if it lowers `½‖e‖²`. Above `1e-6·s` (an unreachable branch) θ is left
+    /// as the subproblems gave it. Returns the final KDL error.
+    fn check_and_refine(&self, theta: &mut [f64; 6], target: &Rp) -> [f64; 6] {
+        let (rd, pd) = (target.r, target.p);
+        let tip = crate::chain::product(&self.axes[..], theta).mul(&self.m);
+        let err = local_error(&rd, &pd, &tip.r, &tip.p);
+        let worst = err.iter().fold(0.0f64, |a, e| a.max(e.abs()));
+        if !(worst > 1e-12 * self.scale && worst <= 1e-6 * self.scale) {
+            return err;
+        }
+        self.refine(theta, target)
+    }
+
+    /// Up to three Gauss–Newton steps on the actual chain (§9's polish) while some error
+    /// component exceeds `1e-12·s`, each kept only if it lowers `½‖e‖²`. Returns the final
+    /// KDL error.
     fn refine(&self, theta: &mut [f64; 6], target: &Rp) -> [f64; 6] {
         let (rd, pd) = (target.r, target.p);
         let mut jac = [0.0; 36];
@@ -1148,15 +1501,29 @@ impl AnalyticIkSolver {
                 let pw = self.point;
                 let pbar = apply(tm, &pw);
                 let h = l[1].w;
-                let (t1s, n1, c1) = sp4_raw(&-l[0].w, &l[0].q, &h, &pbar, h.dot(&pw), sc, free[0]);
-                for &t1 in &t1s[..n1] {
-                    let x = apply(&l[0].exp(t1).inv(), &pbar);
+                let (t1s, n1, c1, s1) =
+                    sp4_cs(&-l[0].w, &l[0].q, &h, &pbar, self.h_pw, sc, free[0]);
+                for a1 in &t1s[..n1] {
+                    // x = e₁⁻¹ p̄ (θ₁'s subproblem ran on −ω̂₁, whose rotation by θ₁ is e₁⁻¹).
+                    let e1 = l[0].exp_cs(a1);
+                    let x = e1.r.transpose() * (pbar - e1.p);
                     let delta = (x - l[1].q).norm();
-                    let (t3s, n3, c3) = sp3_raw(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
-                    for &t3 in &t3s[..n3] {
-                        let p3 = apply(&l[2].exp(t3), &pw);
-                        let (t2, c2) = sp1_raw(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
-                        self.wrist(tm, [t1, t2, t3], c1 || c2 || c3, free, emit);
+                    let (t3s, n3, c3, s3) =
+                        sp3_cs(&l[2].w, &l[2].q, &pw, &l[1].q, delta, sc, free[2]);
+                    for a3 in &t3s[..n3] {
+                        let p3 = rot_about_cs(&l[2].w, &l[2].q, a3, &pw);
+                        let (a2, c2, s2) =
+                            sp1_cs(&l[1].w, &(p3 - l[1].q), &(x - l[1].q), sc, free[1]);
+                        let r123 = e1.r * rot_cs(&l[1].w, &a2) * rot_cs(&l[2].w, a3);
+                        self.wrist(
+                            tm,
+                            &r123,
+                            [a1.t, a2.t, a3.t],
+                            c1 || c2 || c3,
+                            s1 && s2 && s3,
+                            free,
+                            emit,
+                        );
                     }
                 }
             }
@@ -1165,10 +1532,11 @@ impl AnalyticIkSolver {
                 let pbar = apply(tm, &pw);
                 let p12 = self.p12;
                 let delta = (pbar - p12).norm();
-                let (t3s, n3, c3) = sp3_raw(&l[2].w, &l[2].q, &pw, &p12, delta, sc, free[2]);
-                for &t3 in &t3s[..n3] {
-                    let p3 = apply(&l[2].exp(t3), &pw);
-                    let (pairs, n12, c12) = sp2_raw(
+                let (t3s, n3, c3, s3) = sp3_cs(&l[2].w, &l[2].q, &pw, &p12, delta, sc, free[2]);
+                for a3 in &t3s[..n3] {
+                    let e3 = l[2].exp_cs(a3);
+                    let p3 = apply(&e3, &pw);
+                    let (pairs, n12, c12, s12) = sp2_cs(
                         &l[0].w,
                         &l[1].w,
                         &(p3 - p12),
@@ -1177,8 +1545,17 @@ impl AnalyticIkSolver {
                         free[0],
                         free[1],
                     );
-                    for &[t1, t2] in &pairs[..n12] {
-                        self.wrist(tm, [t1, t2, t3], c3 || c12, free, emit);
+                    for [a1, a2] in &pairs[..n12] {
+                        let r123 = rot_cs(&l[0].w, a1) * rot_cs(&l[1].w, a2) * e3.r;
+                        self.wrist(
+                            tm,
+                            &r123,
+                            [a1.t, a2.t, a3.t],
+                            c3 || c12,
+                            s3 && s12,
+                            free,
+                            emit,
+                        );
                     }
                 }
             }
@@ -1187,45 +1564,54 @@ impl AnalyticIkSolver {
                 let p56 = self.point;
                 let (rp, [s2, s3, s4]) = (tm.r, self.sigma);
                 let zero = Vector3::zeros();
-                let (t1s, n1, c1) = sp4_raw(
+                let (t1s, n1, c1, q1) = sp4_cs(
                     &-l[0].w,
                     &l[0].q,
                     &h,
                     &apply(tm, &p56),
-                    h.dot(&p56),
+                    self.h_pw,
                     sc,
                     free[0],
                 );
-                for &t1 in &t1s[..n1] {
-                    let e1 = l[0].exp(t1);
+                let rpw6 = rp * l[5].w;
+                let rpt = rp.transpose();
+                let x = self.normal_h;
+                let c4 = l[3].q;
+                for a1 in &t1s[..n1] {
+                    let e1 = l[0].exp_cs(a1);
                     let r1 = e1.r;
-                    let d5 = h.dot(&(r1.transpose() * rp * l[5].w));
-                    let (t5s, n5, c5) = sp4_raw(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
-                    for &t5 in &t5s[..n5] {
-                        let e5 = l[4].exp(t5);
-                        let (t6, c6) = sp1_raw(
-                            &l[5].w,
-                            &(rp.transpose() * (r1 * h)),
-                            &(e5.r.transpose() * h),
-                            1.0,
-                            free[5],
-                        );
-                        let e6 = l[5].exp(t6);
-                        let rpsi = r1.transpose() * rp * e6.r.transpose() * e5.r.transpose();
-                        let x = normal_to(&h);
-                        let (psi, _) = sp1_raw(&h, &x, &(rpsi * x), 1.0, 0.0);
-                        let g = e1.inv().mul(tm).mul(&e6.inv()).mul(&e5.inv());
-                        let c4 = l[3].q;
-                        let gc4 = apply(&g, &c4);
+                    let r1t = r1.transpose();
+                    let d5 = h.dot(&(r1t * rpw6));
+                    let (t5s, n5, c5, q5) = sp4_cs(&l[4].w, &zero, &h, &l[5].w, d5, 1.0, free[4]);
+                    let u6 = rpt * (r1 * h);
+                    // e₁⁻¹ T M⁻¹ applied to a point y is R₁ᵀ(R'y + p' − p₁).
+                    let p1d = tm.p - e1.p;
+                    let r1rp = r1t * rp;
+                    for a5 in &t5s[..n5] {
+                        let e5 = l[4].exp_cs(a5);
+                        let r5t = e5.r.transpose();
+                        let (a6, c6, q6) = sp1_cs(&l[5].w, &u6, &(r5t * h), 1.0, free[5]);
+                        let e6 = l[5].exp_cs(&a6);
+                        let r6t = e6.r.transpose();
+                        // R_ψ x = R₁ᵀR'R₆ᵀR₅ᵀ x.
+                        let (psi, _, qpsi) = sp1_raw(&h, &x, &(r1rp * (r6t * (r5t * x))), 1.0, 0.0);
+                        // G c₄ = e₁⁻¹ T M⁻¹ e₆⁻¹ e₅⁻¹ c₄.
+                        let y5 = r5t * (c4 - e5.p);
+                        let gc4 = r1t * (rp * (r6t * (y5 - e6.p)) + p1d);
                         let delta = (gc4 - l[1].q).norm();
-                        let (t3s, n3, c3) =
-                            sp3_raw(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
-                        for &t3 in &t3s[..n3] {
-                            let p3 = apply(&l[2].exp(t3), &c4);
-                            let (t2, c2) =
+                        let (t3s, n3, c3, q3) =
+                            sp3_cs(&l[2].w, &l[2].q, &c4, &l[1].q, delta, sc, free[2]);
+                        let sep = q1 && q5 && q6 && qpsi && q3;
+                        for a3 in &t3s[..n3] {
+                            let p3 = rot_about_cs(&l[2].w, &l[2].q, a3, &c4);
+                            let (t2, c2, q2) =
                                 sp1_raw(&l[1].w, &(p3 - l[1].q), &(gc4 - l[1].q), sc, free[1]);
-                            let t4 = wrap_pi(s4 * (psi - s2 * t2 - s3 * t3));
-                            emit(([t1, t2, t3, t4, t5, t6], c1 || c5 || c6 || c3 || c2));
+                            let t4 = wrap_pi(s4 * (psi - s2 * t2 - s3 * a3.t));
+                            emit((
+                                [a1.t, t2, a3.t, t4, a5.t, a6.t],
+                                c1 || c5 || c6 || c3 || c2,
+                                sep && q2,
+                            ));
                         }
                     }
                 }
@@ -1235,26 +1621,32 @@ impl AnalyticIkSolver {
 
     /// The spherical wrist: `R_w = (R₁R₂R₃)ᵀR'`, `(θ₄, θ₅)` by subproblem 2 on
     /// `R₄R₅ω̂₆ = R_w ω̂₆`, θ₆ by subproblem 1.
+    #[allow(clippy::too_many_arguments)]
     fn wrist(
         &self,
         tm: &Rp,
+        r123: &Matrix3<f64>,
         t123: [f64; 3],
         continuum: bool,
+        sep: bool,
         free: &[f64; 6],
         emit: &mut dyn FnMut(Branch),
     ) {
         let l = &self.lines;
-        let r123 = rot(&l[0].w, t123[0]) * rot(&l[1].w, t123[1]) * rot(&l[2].w, t123[2]);
         let rw = r123.transpose() * tm.r;
         let w6 = l[5].w;
-        let (pairs, n45, c45) = sp2_raw(&l[3].w, &l[4].w, &w6, &(rw * w6), 1.0, free[3], free[4]);
-        let x = normal_to(&w6);
-        for &[t4, t5] in &pairs[..n45] {
-            let r45 = rot(&l[3].w, t4) * rot(&l[4].w, t5);
-            let (t6, c6) = sp1_raw(&w6, &x, &(r45.transpose() * rw * x), 1.0, free[5]);
+        let (pairs, n45, c45, s45) =
+            sp2_cs(&l[3].w, &l[4].w, &w6, &(rw * w6), 1.0, free[3], free[4]);
+        let x = self.normal_6;
+        let rwx = rw * x;
+        for [a4, a5] in &pairs[..n45] {
+            // R₅ᵀR₄ᵀ R_w x.
+            let v = rot_apply(&l[4].w, a5, -1.0, &rot_apply(&l[3].w, a4, -1.0, &rwx));
+            let (t6, c6, s6) = sp1_raw(&w6, &x, &v, 1.0, free[5]);
             emit((
-                [t123[0], t123[1], t123[2], t4, t5, t6],
+                [t123[0], t123[1], t123[2], a4.t, a5.t, t6],
                 continuum || c45 || c6,
+                sep && s45 && s6,
             ));
         }
     }
@@ -1263,13 +1655,20 @@ impl AnalyticIkSolver {
 /// `theta` moved by whole turns into `[lo, hi]` when a turn does it: the admissible value
 /// nearest `near` (ties: the smaller); `theta` itself when no turn lands inside.
 fn wrap_into(theta: f64, turn: f64, lo: f64, hi: f64, near: f64) -> f64 {
-    let kmin = ((lo - theta) / turn).ceil();
-    let kmax = ((hi - theta) / turn).floor();
+    if near == theta && theta >= lo && theta <= hi {
+        // Already admissible and nearest itself (what the search below would return).
+        return theta;
+    }
+    let kmin = ceil_fast((lo - theta) / turn);
+    let kmax = floor_fast((hi - theta) / turn);
     if kmin.is_nan() || kmax.is_nan() || kmin > kmax {
         return theta;
     }
     let k = (near - theta) / turn;
-    let (a, b) = (k.floor().clamp(kmin, kmax), k.ceil().clamp(kmin, kmax));
+    let (a, b) = (
+        floor_fast(k).clamp(kmin, kmax),
+        ceil_fast(k).clamp(kmin, kmax),
+    );
     let (va, vb) = (theta + a * turn, theta + b * turn);
     let (da, db) = ((va - near).abs(), (vb - near).abs());
     let v = if db < da || (db == da && vb < va) {
@@ -1429,11 +1828,11 @@ mod tests {
     #[test]
     fn continua_take_the_free_angle() {
         let z = Vector3::z();
-        let (t, c) = sp1_raw(&z, &z, &z, 1.0, 0.7);
+        let (t, c, _) = sp1_raw(&z, &z, &z, 1.0, 0.7);
         assert!(c && t == 0.7);
-        let (t, n, c) = sp4_raw(&z, &Vector3::zeros(), &z, &Vector3::x(), 0.0, 1.0, -0.4);
+        let (t, n, c, _) = sp4_raw(&z, &Vector3::zeros(), &z, &Vector3::x(), 0.0, 1.0, -0.4);
         assert!(c && n == 1 && t[0] == -0.4);
-        let (t, n, c) = sp3_raw(
+        let (t, n, c, _) = sp3_raw(
             &z,
             &Vector3::zeros(),
             &Vector3::x(),
@@ -1443,7 +1842,7 @@ mod tests {
             4.0,
         );
         assert!(c && n == 1 && (t[0] - wrap_pi(4.0)).abs() < 1e-15);
-        let (p, n, c) = sp2_raw(&z, &Vector3::y(), &Vector3::x(), &z, 1.0, 0.3, 0.0);
+        let (p, n, c, _) = sp2_raw(&z, &Vector3::y(), &Vector3::x(), &z, 1.0, 0.3, 0.0);
         assert!(c && n == 1 && p[0][0] == 0.3);
     }
 
@@ -1541,6 +1940,69 @@ mod tests {
         c[2] += PI; // a half turn of a unit joint is another solution
         assert!(!ik.same(&a, &c));
         assert_eq!(ik.lines[1].wn, 2.0);
+    }
+
+    #[test]
+    fn unreachable_branches_are_returned_unrefined() {
+        // docs/SPEC.md §11.3 "Each solution", step 1: an error component above 1e-6·s is an
+        // unreachable branch, returned as the subproblems gave it.
+        let ik = ur5_scaled();
+        assert!(ik.fits_exactly);
+        let mut far = Matrix4::identity();
+        far[(0, 3)] = 5.0;
+        let sols = ik.solve(&far, &AnalyticIkQuery::default()).unwrap();
+        let tm = Rp::of(&far).mul(&ik.m_inv);
+        let mut raw = Vec::new();
+        ik.branches(&tm, &[0.0; 6], &mut |b: Branch| raw.push(b));
+        assert!(!sols.is_empty() && sols.len() <= raw.len());
+        for sol in &sols {
+            assert!(!sol.exact);
+            let hit = raw.iter().any(|(angles, _, sep)| {
+                let mut theta = [0.0; 6];
+                for i in 0..6 {
+                    theta[i] = angles[i] / ik.lines[i].wn;
+                }
+                !sep && ik.same(&sol.theta, &theta)
+            });
+            assert!(hit, "{sol:?} is not a branch as the subproblems gave it");
+        }
+    }
+
+    #[test]
+    fn fast_rounding_matches_libm() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            0.49999999999999994,
+            -0.49999999999999994,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+            4503599627370495.5,
+            4503599627370496.0,
+            9.1e18,
+            -9.3e18,
+            1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+        ];
+        for k in -2000..2000 {
+            xs.push(k as f64 * 0.37);
+            xs.push(k as f64 * 0.25);
+        }
+        for &x in &xs {
+            assert_eq!(floor_fast(x).to_bits(), x.floor().to_bits(), "floor {x}");
+            assert_eq!(ceil_fast(x).to_bits(), x.ceil().to_bits(), "ceil {x}");
+            assert_eq!(round_fast(x).to_bits(), x.round().to_bits(), "round {x}");
+        }
+        assert!(floor_fast(f64::NAN).is_nan() && ceil_fast(f64::NAN).is_nan());
+        assert!(round_fast(f64::NAN).is_nan());
     }
 
     #[test]
