@@ -9,9 +9,14 @@ stdout, the line protocol of bench/ik/rust/src/main.rs:
   cpp   build/bench/ik/bench_ik --worker QUERIES           cpp, capi, kdl
   rtb   build/bench/ik/venv/bin/python bench_rtb.py --worker QUERIES   rtb_lm
 
+make bench-aik runs it too (--robots UR5 PUMA560, --targets-dir build/bench/aik), with the
+workers of bench/aik (rust_aik, rust_ik, rust_ikgeo; cpp_aik; capi_aik; py_aik, py_ikgeo):
+the same protocol, SOLVED then counting the solutions returned.
+
 Method. Per robot, the N queries are cut into R contiguous chunks, one per round. After one
 untimed warm-up chunk per contestant (the first --warmup queries), in every round each
-contestant solves that round's chunk, in an order shuffled per round (random.Random(seed),
+contestant solves that round's chunk (--passes times back to back, its time their mean),
+in an order shuffled per round (random.Random(seed),
 recorded), so the contestants' times of one round are taken within a second or so of each
 other and a drift of the machine's speed hits them alike. Per round and contestant the
 worker reports the thread CPU time of the chunk and the wall time of each query. The union
@@ -40,7 +45,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from benchlib import LineWorker, WorkerError, first_line, machine as machine_base, wait_for_quiet  # noqa: E402
+from benchlib import (LineWorker, WorkerError, cpu_times, first_line,  # noqa: E402
+                      machine as machine_base, others_busy, wait_for_quiet)
 
 READY_TIMEOUT_S = 300
 REPLY_TIMEOUT_S = 900
@@ -138,8 +144,10 @@ def bench_robot(robot, args, cpu, env, rng):
               "segments": segments, "warmup_queries": warm,
               "load_1min_start": os.getloadavg()[0]}
     t0 = time.monotonic()
+    busy0 = None
     try:
         start()
+        busy0 = cpu_times()  # after the workers' start-up: the other CPUs while timing
         record["contestants"] = list(owner)
         record["workers"] = {w.family: w.info for w in workers}
         for c in owner:
@@ -159,9 +167,17 @@ def bench_robot(robot, args, cpu, env, rng):
             entry = {"first": first, "count": size, "order": order, "cpu_ns": {}, "wall_ns": {},
                      "solved": {}, "t_s": round(time.monotonic() - t0, 3)}
             for c in order:
-                cpu_ns, wall_ns, solved = owner[c].run(c, first, size, outs[c])
-                entry["cpu_ns"][c] = cpu_ns
-                entry["wall_ns"][c] = wall_ns
+                # --passes P: the chunk P times back to back (the last one's results kept),
+                # the times their mean: a chunk of fast calls then outlasts the clock's and the
+                # process switch's noise.
+                cpu_ns = wall_ns = 0
+                for p in range(args.passes):
+                    pass_cpu, pass_wall, solved = owner[c].run(
+                        c, first, size, outs[c] if p == args.passes - 1 else "-")
+                    cpu_ns += pass_cpu  # (not `cpu`: start() pins the workers to that)
+                    wall_ns += pass_wall
+                entry["cpu_ns"][c] = cpu_ns if args.passes == 1 else cpu_ns / args.passes
+                entry["wall_ns"][c] = wall_ns if args.passes == 1 else wall_ns / args.passes
                 entry["solved"][c] = solved
             record["rounds"].append(entry)
             if (r + 1) % max(1, rounds // 10) == 0 or r + 1 == rounds:
@@ -171,6 +187,9 @@ def bench_robot(robot, args, cpu, env, rng):
             w.close()
     record["timed_seconds"] = time.monotonic() - t0
     record["load_1min_end"] = os.getloadavg()[0]
+    # How busy the CPUs other than the pinned one were (they share its caches and memory
+    # bandwidth; the load average does not show it).
+    record["other_cpus_busy_pct"] = others_busy(busy0, cpu_times(), cpu)
     for c, p in outs.items():
         with open(p) as f:
             lines = sum(1 for _ in f)
@@ -186,7 +205,8 @@ def main():
     ap.add_argument("--targets-dir", default=os.path.join(root, "build", "bench", "ik"),
                     help="where targets_<robot>.txt are")
     ap.add_argument("--out-dir", default=None, help="where to write (default: --targets-dir)")
-    ap.add_argument("--robots", nargs="+", default=["UR5", "Panda"])
+    ap.add_argument("--robots", nargs="+", default=["UR5", "Panda"],
+                    help="the robots, each with its targets_<robot>.txt (make bench-aik: UR5 PUMA560)")
     ap.add_argument("--worker", action="append", default=[], metavar="FAMILY=COMMAND",
                     help="a worker family and its command line, {queries} standing for the "
                          "query file (repeatable)")
@@ -195,6 +215,9 @@ def main():
     ap.add_argument("--segments", type=int, default=None,
                     help="worker restarts per robot, evenly spread (default 3; 1 under 30 rounds)")
     ap.add_argument("--warmup", type=int, default=20, help="queries of the untimed warm-up")
+    ap.add_argument("--passes", type=int, default=1,
+                    help="times each contestant solves a round's chunk, back to back; its time "
+                         "is their mean (default 1; make bench-aik: calls of a microsecond)")
     ap.add_argument("--seed", type=int, default=None,
                     help="seed of the per-round shuffles (default: drawn from the clock; recorded)")
     ap.add_argument("--cpu", type=int, default=int(os.environ.get("IK_CPU", "1")),
@@ -209,6 +232,8 @@ def main():
     args.out_dir = args.out_dir or args.targets_dir
     if not args.worker:
         ap.error("no --worker given")
+    if args.passes < 1:
+        ap.error("--passes must be at least 1")
     if args.rounds is not None and args.rounds < 1:
         ap.error("--rounds must be at least 1")
     if args.cpu not in os.sched_getaffinity(0):
@@ -225,6 +250,7 @@ def main():
     doc = {"format": 1, "machine": mach,
            "method": {"schedule": "interleaved", "seed": seed, "max_load": args.max_load,
                       "warmup_queries": args.warmup, "rounds_requested": args.rounds,
+                      "passes": args.passes,
                       "clock": "per round: the worker thread's CPU time over the chunk "
                                "(CLOCK_THREAD_CPUTIME_ID, Python time.thread_time_ns); per "
                                "query: wall time (steady clock)",
