@@ -36,33 +36,87 @@ constexpr double kAxisTol = 1e-9;       // p or target on the axis, relative to 
 constexpr double kTwoRootTol = 1e-12;   // |c| < 1 − this: two roots
 constexpr double kParallelSp2 = 1e-12;  // ‖ω₁ × ω₂‖ at or below: parallel (Subproblem2)
 constexpr double kRefineTol = 1e-12;    // refinement threshold, relative to s
+constexpr double kReachTol = 1e-6;      // above: an unreachable branch, unrefined
+constexpr double kFitTol = 1e-11;       // the family fits exactly: every deviation at most
 constexpr double kDedupeTol = 1e-9;
 constexpr double kRigidTol = 1e-6;
 constexpr int kRefineSteps = 3;
+
+// An integer-valued floor and ceil with libm's semantics (exact: every double at or beyond
+// 2^52 in magnitude is already an integer; NaN and ±∞ pass through), without the libm call.
+double floor_exact(double v) {
+  if (!(std::fabs(v) < 4503599627370496.0)) return v;
+  const double t = static_cast<double>(static_cast<long long>(v));
+  return t > v ? t - 1.0 : t;
+}
+double ceil_exact(double v) {
+  if (!(std::fabs(v) < 4503599627370496.0)) return v;
+  const double t = static_cast<double>(static_cast<long long>(v));
+  return t < v ? t + 1.0 : t;
+}
 
 // An angle in (−π, π].
 double wrap_pi(double t) {
   if (!std::isfinite(t)) return t;
   if (t > -kPi && t <= kPi) return t;
+  if (std::fabs(t) < 64.0) {
+    while (t > kPi) t -= kTwoPi;
+    while (t <= -kPi) t += kTwoPi;
+    return t;
+  }
   t = std::remainder(t, kTwoPi);
   if (t <= -kPi) t += kTwoPi;
   return t;
 }
 
-// Rotation about the axis (ω̂, q) by θ as the library's one exponential: the screw
-// S = (ω̂, −ω̂ × q) = (ω̂, q × ω̂).
-Rp rot_about(const V3& w, const V3& q, double theta) {
-  detail::Screw sc;
-  sc.s = {w, cross(q, w)};
-  sc.w_hat = w;
-  sc.v_hat = sc.s.v;
-  sc.w = 1.0;
-  return detail::screw_exp(sc, theta);
+// An angle with its cosine and sine: the subproblems carry the pair where it is algebraic,
+// the rotations are built from it, and atan2 gives the returned angle.
+struct Ang {
+  double t = 0.0, c = 1.0, s = 0.0;
+};
+Ang ang_cs(double c, double s) {
+  Ang a;
+  a.c = c;
+  a.s = s;
+  a.t = std::atan2(s, c);
+  if (a.t == -kPi) a.t = kPi;
+  return a;
+}
+// A free angle (a continuum's): the pair by sin/cos, off the hot path.
+Ang ang_free(double t) {
+  Ang a;
+  a.t = wrap_pi(t);
+  a.c = std::cos(a.t);
+  a.s = std::sin(a.t);
+  return a;
+}
+
+// e^{[ω̂]θ} (Rodrigues, Eq. 3.51) from the unit ω̂ and (cos θ, sin θ).
+M3 rot_cs(const V3& w, double c, double s) {
+  const double k = 1.0 - c;
+  M3 r;
+  r.a[0][0] = c + k * w.x * w.x;
+  r.a[0][1] = k * w.x * w.y - s * w.z;
+  r.a[0][2] = k * w.x * w.z + s * w.y;
+  r.a[1][0] = k * w.x * w.y + s * w.z;
+  r.a[1][1] = c + k * w.y * w.y;
+  r.a[1][2] = k * w.y * w.z - s * w.x;
+  r.a[2][0] = k * w.x * w.z - s * w.y;
+  r.a[2][1] = k * w.y * w.z + s * w.x;
+  r.a[2][2] = c + k * w.z * w.z;
+  return r;
+}
+M3 rot_cs(const V3& w, const Ang& a) { return rot_cs(w, a.c, a.s); }
+// e^{[ω̂]θ} v without the matrix: c v + s ω̂ × v + (1 − c)(ω̂ᵀv) ω̂.
+V3 rotv(const V3& w, double c, double s, const V3& v) {
+  return v * c + cross(w, v) * s + w * ((1.0 - c) * dot(w, v));
+}
+// Rot(ω̂, q, ±θ) p = q + e^{±[ω̂]θ}(p − q).
+V3 rotp(const V3& w, const V3& q, const Ang& a, const V3& p) { return q + rotv(w, a.c, a.s, p - q); }
+V3 rotp_inv(const V3& w, const V3& q, const Ang& a, const V3& p) {
+  return q + rotv(w, a.c, -a.s, p - q);
 }
 V3 apply(const Rp& t, const V3& p) { return detail::mul(t.r, p) + t.p; }
-V3 rotate(const V3& w, const V3& q, double theta, const V3& p) {
-  return apply(rot_about(w, q, theta), p);
-}
 V3 unit(const V3& v) { return v * (1.0 / norm3(v)); }
 // A unit vector perpendicular to the unit w.
 V3 perpendicular(const V3& w) {
@@ -73,105 +127,102 @@ V3 perpendicular(const V3& w) {
 }
 
 // --- the subproblems on checked, unit-direction inputs -----------------------------------
-// `free_angle` is the angle returned for a continuum (0 for the public functions).
+// `sc` is the scale of their tests (the chain's s for points, 1 for unit directions;
+// the public functions' own), `free_angle` the angle returned for a continuum. `clean`:
+// the answer is exact and well separated (docs/SPEC.md §11.3, "Each solution", step 1).
 
 struct Sp {
-  double theta[2] = {0, 0};
+  Ang a[2];
   std::size_t count = 0;
-  bool exact = false;
   bool continuum = false;
+  bool clean = false;
 };
 
-Sp sp1(const V3& w, const V3& q, const V3& p, const V3& target, double free_angle = 0.0) {
-  const V3 u = p - q, v = target - q;
-  const double s = std::max({1.0, norm3(u), norm3(v)});
-  const V3 up = u - w * dot(w, u), vp = v - w * dot(w, v);
+constexpr double kSepRoot = 1e-6;   // SP3/SP4: |c| ≤ 1 − this
+constexpr double kSepGap = 1e-10;   // SP1/SP2: length and axial mismatch, relative to s
+constexpr double kSepLen = 1e-6;    // SP1: ‖u⊥‖, ‖v⊥‖ at least, relative to s; SP2: γ²/‖u‖²
+
+// Rot(ω̂, ·, θ) u = v about an axis through the origin of u and v.
+Sp sp1c(const V3& w, const V3& u, const V3& v, double sc, double free_angle) {
+  const double wu = dot(w, u), wv = dot(w, v);
+  const V3 up = u - w * wu, vp = v - w * wv;
+  const double nu = norm3(up), nv = norm3(vp);
   Sp out;
   out.count = 1;
-  if (norm3(up) <= kAxisTol * s || norm3(vp) <= kAxisTol * s) {
+  if (nu <= kAxisTol * sc || nv <= kAxisTol * sc) {
     out.continuum = true;
-    out.theta[0] = wrap_pi(free_angle);
-  } else {
-    out.theta[0] = wrap_pi(std::atan2(dot(w, cross(up, vp)), dot(up, vp)));
-  }
-  out.exact = norm3(rotate(w, q, out.theta[0], p) - target) <= kExactTol * s;
-  return out;
-}
-
-// hᵀ Rot(ω, q, θ) p = d with the continuum test at ρ ≤ 1e-9·s (s given).
-Sp sp4_core(const V3& w, const V3& q, const V3& h, const V3& p, double d, double s,
-            double free_angle) {
-  const V3 u = p - q;
-  const V3 upar = w * dot(w, u);
-  const V3 uperp = u - upar;
-  const double A = dot(h, uperp), B = dot(h, cross(w, u)), C = dot(h, upar);
-  const double rho = std::hypot(A, B);
-  const double rest = d - dot(h, q) - C;
-  Sp out;
-  if (rho <= kAxisTol * s) {
-    out.count = 1;
-    out.continuum = true;
-    out.theta[0] = wrap_pi(free_angle);
+    out.a[0] = ang_free(free_angle);
     return out;
   }
-  const double phi = std::atan2(B, A);
-  const double c = rest / rho;
-  if (std::fabs(c) < 1.0 - kTwoRootTol) {
-    const double a = std::acos(c);
-    out.count = 2;
-    out.theta[0] = wrap_pi(phi + a);
-    out.theta[1] = wrap_pi(phi - a);
-  } else {
-    out.count = 1;
-    out.theta[0] = wrap_pi(c > 0.0 ? phi : phi + kPi);
-  }
+  const double x = dot(up, vp), y = dot(w, cross(up, vp));
+  const double r = std::sqrt(x * x + y * y);
+  out.a[0] = ang_cs(x / r, y / r);
+  out.clean = nu >= kSepLen * sc && nv >= kSepLen * sc && std::fabs(nu - nv) <= kSepGap * sc &&
+              std::fabs(wu - wv) <= kSepGap * sc;
   return out;
 }
 
-Sp sp4(const V3& w, const V3& q, const V3& h, const V3& p, double d, double free_angle = 0.0) {
-  const double s = std::max({1.0, norm3(p - q), std::fabs(d)});
-  Sp out = sp4_core(w, q, h, p, d, s, free_angle);
-  out.exact = true;
-  for (std::size_t k = 0; k < out.count; ++k)
-    if (!(std::fabs(dot(h, rotate(w, q, out.theta[k], p)) - d) <= kExactTol * s))
-      out.exact = false;
-  return out;
-}
-
-Sp sp3(const V3& w, const V3& q, const V3& p, const V3& target, double delta,
-       double free_angle = 0.0) {
-  const V3 u = p - q, t = target - q;
-  const double nt = norm3(t);
-  const double s = std::max({1.0, norm3(u), nt, delta});
+// hᵀ Rot(ω̂, q, θ) p = d: A cos θ + B sin θ = d − hᵀq − hᵀu∥, θ = φ ± acos(c) with
+// (cos φ, sin φ) = (A, B)/ρ; the pairs cos(φ ± α), sin(φ ± α) algebraically.
+Sp sp4c(const V3& w, const V3& q, const V3& h, const V3& p, double d, double sc,
+        double free_angle) {
+  const V3 u = p - q;
+  const double wu = dot(w, u);
+  const V3 upar = w * wu;
+  const V3 uperp = u - upar;
+  const double A = dot(h, uperp), B = dot(h, cross(w, u)), C = dot(h, upar);
+  const double rho = std::sqrt(A * A + B * B);
+  const double rest = d - dot(h, q) - C;
   Sp out;
-  if (nt <= kAxisTol * s) {
+  if (rho <= kAxisTol * sc) {
     out.count = 1;
     out.continuum = true;
-    out.theta[0] = wrap_pi(free_angle);
-  } else {
-    const V3 h = t * (1.0 / nt);
-    const double d = dot(h, q) + (dot(u, u) + nt * nt - delta * delta) / (2.0 * nt);
-    out = sp4_core(w, q, h, p, d, s, free_angle);
+    out.a[0] = ang_free(free_angle);
+    return out;
   }
-  out.exact = true;
-  for (std::size_t k = 0; k < out.count; ++k)
-    if (!(std::fabs(norm3(rotate(w, q, out.theta[k], p) - target) - delta) <= kExactTol * s))
-      out.exact = false;
+  const double ca = A / rho, sa = B / rho;
+  const double c = rest / rho;
+  if (std::fabs(c) < 1.0 - kTwoRootTol) {
+    const double r = std::sqrt((1.0 - c) * (1.0 + c));
+    out.count = 2;
+    out.a[0] = ang_cs(ca * c - sa * r, sa * c + ca * r);  // φ + α
+    out.a[1] = ang_cs(ca * c + sa * r, sa * c - ca * r);  // φ − α
+    out.clean = std::fabs(c) <= 1.0 - kSepRoot;
+  } else {
+    out.count = 1;
+    out.a[0] = c > 0.0 ? ang_cs(ca, sa) : ang_cs(-ca, -sa);
+  }
   return out;
+}
+
+// ‖Rot(ω̂, q, θ) p − target‖ = δ, through sp4c.
+Sp sp3c(const V3& w, const V3& q, const V3& p, const V3& target, double delta, double sc,
+        double free_angle) {
+  const V3 v = target - q;
+  const double nv = norm3(v);
+  if (nv <= kAxisTol * sc) {
+    Sp out;
+    out.count = 1;
+    out.continuum = true;
+    out.a[0] = ang_free(free_angle);
+    return out;
+  }
+  const V3 h = v * (1.0 / nv);
+  const V3 u = p - q;
+  const double d = dot(h, q) + (dot(u, u) + nv * nv - delta * delta) / (2.0 * nv);
+  return sp4c(w, q, h, p, d, sc, free_angle);
 }
 
 struct Sp2 {
-  double theta[2][2] = {{0, 0}, {0, 0}};
+  Ang a[2][2];  // (θ₁, θ₂) per pair
   bool continuum[2] = {false, false};
   std::size_t count = 0;
-  bool exact = false;
+  bool clean = false;
 };
 
-// Both directions unit and not parallel (checked by the caller).
-Sp2 sp2(const V3& w1, const V3& w2, const V3& q, const V3& p, const V3& target,
-        double free1 = 0.0, double free2 = 0.0) {
-  const V3 u = p - q, v = target - q;
-  const double s = std::max({1.0, norm3(u), norm3(v)});
+// R(ω̂₁,θ₁)R(ω̂₂,θ₂)u = v on unit, non-parallel axes through the origin.
+Sp2 sp2c(const V3& w1, const V3& w2, const V3& u, const V3& v, double sc, double free1,
+         double free2) {
   const double k = dot(w1, w2);
   const V3 n = cross(w1, w2);
   const double nn = dot(n, n);
@@ -181,26 +232,65 @@ Sp2 sp2(const V3& w1, const V3& w2, const V3& q, const V3& p, const V3& target,
   const double uu = dot(u, u);
   const double g2 = (uu - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nn;
   Sp2 out;
-  double gammas[2];
+  double gammas[2] = {0.0, 0.0};
   if (g2 > 1e-12 * uu) {
     out.count = 2;
     gammas[0] = std::sqrt(g2);
     gammas[1] = -gammas[0];
   } else {
     out.count = 1;
-    gammas[0] = 0.0;
   }
-  const V3 zero{};
-  out.exact = true;
+  bool cont = false;
+  const V3 base = w1 * alpha + w2 * beta;
   for (std::size_t i = 0; i < out.count; ++i) {
-    const V3 c = w1 * alpha + w2 * beta + n * gammas[i];
-    const Sp t2 = sp1(w2, zero, u, c, free2);
-    const Sp t1 = sp1(w1, zero, c, v, free1);
-    out.theta[i][0] = t1.theta[0];
-    out.theta[i][1] = t2.theta[0];
+    const V3 c = base + n * gammas[i];
+    const Sp t2 = sp1c(w2, u, c, sc, free2);
+    const Sp t1 = sp1c(w1, c, v, sc, free1);
+    out.a[i][0] = t1.a[0];
+    out.a[i][1] = t2.a[0];
     out.continuum[i] = t1.continuum || t2.continuum;
-    const V3 x = rotate(w1, q, t1.theta[0], rotate(w2, q, t2.theta[0], p));
-    if (!(norm3(x - target) <= kExactTol * s)) out.exact = false;
+    cont = cont || out.continuum[i];
+  }
+  out.clean = out.count == 2 && !cont && g2 >= kSepLen * uu &&
+              std::fabs(std::sqrt(uu) - norm3(v)) <= kSepGap * sc;
+  return out;
+}
+
+// The public subproblems: their own scale, and `exact` checked on the answer.
+Sp sp1_public(const V3& w, const V3& q, const V3& p, const V3& target, bool& exact) {
+  const V3 u = p - q, v = target - q;
+  const double s = std::max({1.0, norm3(u), norm3(v)});
+  const Sp out = sp1c(w, u, v, s, 0.0);
+  exact = norm3(rotp(w, q, out.a[0], p) - target) <= kExactTol * s;
+  return out;
+}
+Sp sp4_public(const V3& w, const V3& q, const V3& h, const V3& p, double d, bool& exact) {
+  const double s = std::max({1.0, norm3(p - q), std::fabs(d)});
+  const Sp out = sp4c(w, q, h, p, d, s, 0.0);
+  exact = true;
+  for (std::size_t k = 0; k < out.count; ++k)
+    if (!(std::fabs(dot(h, rotp(w, q, out.a[k], p)) - d) <= kExactTol * s)) exact = false;
+  return out;
+}
+Sp sp3_public(const V3& w, const V3& q, const V3& p, const V3& target, double delta,
+              bool& exact) {
+  const double s = std::max({1.0, norm3(p - q), norm3(target - q), delta});
+  const Sp out = sp3c(w, q, p, target, delta, s, 0.0);
+  exact = true;
+  for (std::size_t k = 0; k < out.count; ++k)
+    if (!(std::fabs(norm3(rotp(w, q, out.a[k], p) - target) - delta) <= kExactTol * s))
+      exact = false;
+  return out;
+}
+Sp2 sp2_public(const V3& w1, const V3& w2, const V3& q, const V3& p, const V3& target,
+               bool& exact) {
+  const V3 u = p - q, v = target - q;
+  const double s = std::max({1.0, norm3(u), norm3(v)});
+  const Sp2 out = sp2c(w1, w2, u, v, s, 0.0, 0.0);
+  exact = true;
+  for (std::size_t i = 0; i < out.count; ++i) {
+    const V3 x = rotp(w1, q, out.a[i][0], rotp(w2, q, out.a[i][1], p));
+    if (!(norm3(x - target) <= kExactTol * s)) exact = false;
   }
   return out;
 }
@@ -225,11 +315,11 @@ void check_finite_scalar(const char* fn, const char* name, double x) {
     throw invalid_value(std::string(fn) + ": " + name + " = " + num(x) + " is not finite");
 }
 
-SubproblemSolutions to_public(const Sp& s) {
+SubproblemSolutions to_public(const Sp& s, bool exact) {
   SubproblemSolutions out;
-  out.theta = {s.theta[0], s.theta[1]};
+  out.theta = {s.a[0].t, s.count > 1 ? s.a[1].t : 0.0};
   out.count = s.count;
-  out.exact = s.exact;
+  out.exact = exact;
   out.continuum = s.continuum;
   return out;
 }
@@ -279,7 +369,9 @@ SubproblemSolutions Subproblem1(const arma::vec& omega, const arma::vec& q, cons
   detail::check_len(F, "p", p, 3);
   detail::check_len(F, "target", target, 3);
   const V3 w = direction(F, "omega", omega);
-  return to_public(sp1(w, vec3(F, "q", q), vec3(F, "p", p), vec3(F, "target", target)));
+  bool exact = false;
+  const Sp r = sp1_public(w, vec3(F, "q", q), vec3(F, "p", p), vec3(F, "target", target), exact);
+  return to_public(r, exact);
 }
 
 Subproblem2Solutions Subproblem2(const arma::vec& omega1, const arma::vec& omega2,
@@ -297,12 +389,13 @@ Subproblem2Solutions Subproblem2(const arma::vec& omega1, const arma::vec& omega
   if (nc <= kParallelSp2)
     throw invalid_value(std::string(F) + ": omega1 and omega2 are parallel (|omega1 x omega2| = " +
                         num(nc) + " after normalising)");
-  const Sp2 r = sp2(w1, w2, qq, pp, tt);
+  bool exact = false;
+  const Sp2 r = sp2_public(w1, w2, qq, pp, tt, exact);
   Subproblem2Solutions out;
   out.count = r.count;
-  out.exact = r.exact;
+  out.exact = exact;
   for (std::size_t i = 0; i < r.count; ++i) {
-    out.theta[i] = {r.theta[i][0], r.theta[i][1]};
+    out.theta[i] = {r.a[i][0].t, r.a[i][1].t};
     out.continuum = out.continuum || r.continuum[i];
   }
   return out;
@@ -319,7 +412,9 @@ SubproblemSolutions Subproblem3(const arma::vec& omega, const arma::vec& q, cons
   const V3 qq = vec3(F, "q", q), pp = vec3(F, "p", p), tt = vec3(F, "target", target);
   check_finite_scalar(F, "delta", delta);
   detail::check_nonnegative(F, "delta", delta);
-  return to_public(sp3(w, qq, pp, tt, delta));
+  bool exact = false;
+  const Sp r = sp3_public(w, qq, pp, tt, delta, exact);
+  return to_public(r, exact);
 }
 
 SubproblemSolutions Subproblem4(const arma::vec& omega, const arma::vec& q, const arma::vec& h,
@@ -334,7 +429,9 @@ SubproblemSolutions Subproblem4(const arma::vec& omega, const arma::vec& q, cons
   const V3 hh = direction(F, "h", h);
   const V3 pp = vec3(F, "p", p);
   check_finite_scalar(F, "d", d);
-  return to_public(sp4(w, qq, hh, pp, d));
+  bool exact = false;
+  const Sp r = sp4_public(w, qq, hh, pp, d, exact);
+  return to_public(r, exact);
 }
 
 const char* IkFamilyName(IkFamily family) noexcept {
@@ -472,6 +569,27 @@ AnalyticIkSolver::AnalyticIkSolver(IkForm form, const arma::mat& M, const arma::
   }
   put3(pw, 0, family_ == IkFamily::ThreeParallelTwoIntersecting ? meet(5, 6).mid : meet(4, 5).mid);
 
+  // Does the chain fit its family exactly (every deviation the detection measured, over s,
+  // at most 1e-11)? Then a clean branch is exact by construction (docs/SPEC.md §11.3).
+  double dev = 0.0;
+  if (family_ == IkFamily::ThreeParallelTwoIntersecting) {
+    dev = std::max({cross_norm(2, 3), cross_norm(2, 4), meet(5, 6).dist / s});
+  } else {
+    dev = std::max({meet(4, 5).dist / s, meet(5, 6).dist / s,
+                    norm3(meet(4, 5).mid - meet(5, 6).mid) / s});
+    dev = std::max(dev, family_ == IkFamily::SphericalWristTwoParallel ? cross_norm(2, 3)
+                                                                        : meet(1, 2).dist / s);
+  }
+  exact_fit_ = dev <= kFitTol;
+  // The family's constants.
+  const Rp minv = home.inv();
+  detail::store(minv, minv_, minv_ + 9);
+  put3(x6_, 0, perpendicular(wv(6)));
+  put3(xh_, 0, perpendicular(wv(2)));
+  hpw_ = dot(wv(2), v3_at(pw, 0));
+  sg_[0] = dot(wv(3), wv(2)) >= 0.0 ? 1.0 : -1.0;
+  sg_[1] = dot(wv(4), wv(2)) >= 0.0 ? 1.0 : -1.0;
+
   scale_ = s;
   std::copy(M.memptr(), M.memptr() + 16, m_);
   std::copy(S.begin(), S.end(), s_);
@@ -493,42 +611,44 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
                                         std::array<AnalyticIkSolution, 8>& buf) const {
   const auto wv = [this](int i) { return v3_at(what_, i - 1); };
   const auto qv = [this](int i) { return v3_at(q_, i - 1); };
+  const double S = scale_;
   // Free angles (unit-axis angles) of a singular branch: the reference's, else 0.
   double fr[7] = {0, 0, 0, 0, 0, 0, 0};
   if (ref)
     for (int i = 0; i < 6; ++i) fr[i + 1] = wrap_pi(ref[i] * w_[i]);
-  const auto e = [&](int i, double t) { return rot_about(wv(i), qv(i), t); };
-  const auto r = [&](int i, double t) { return rot_about(wv(i), V3{}, t).r; };
-  const V3 zero{};
 
-  const Rp home = detail::rp_of44(m_);
-  const Rp tm = target * home.inv();  // T M⁻¹
+  const Rp tm = target * detail::rp_of(minv_, minv_ + 9);  // T M⁻¹
   const M3& Rq = tm.r;
 
   struct Raw {
     double t[7];
     bool cont;
+    bool clean;
   };
   Raw raw[8];
   std::size_t nraw = 0;
-  const auto push = [&](const double* t, bool cont) {
+  const auto push = [&](const double* t, bool cont, bool clean) {
     Raw& x = raw[nraw++];
     for (int i = 1; i <= 6; ++i) x.t[i] = wrap_pi(t[i]);
     x.cont = cont;
+    x.clean = clean && !cont;
   };
-  // The spherical wrist's (θ₄, θ₅, θ₆) for (θ₁, θ₂, θ₃) in t.
-  const auto wrist = [&](double* t, bool cont) {
-    const M3 r123 = detail::mul(detail::mul(r(1, t[1]), r(2, t[2])), r(3, t[3]));
+  // The spherical wrist's (θ₄, θ₅, θ₆) for R₁R₂R₃ = r123.
+  const V3 x6 = v3_at(x6_, 0);
+  const auto wrist = [&](double* t, const M3& r123, bool cont, bool clean) {
     const M3 rw = detail::mul(detail::transpose(r123), Rq);
-    const Sp2 a = sp2(wv(4), wv(5), zero, wv(6), detail::mul(rw, wv(6)), fr[4], fr[5]);
-    const V3 x = perpendicular(wv(6));
+    const V3 w4 = wv(4), w5 = wv(5), w6 = wv(6);
+    const Sp2 a = sp2c(w4, w5, w6, detail::mul(rw, w6), 1.0, fr[4], fr[5]);
+    const V3 rwx = detail::mul(rw, x6);
     for (std::size_t k = 0; k < a.count; ++k) {
-      t[4] = a.theta[k][0];
-      t[5] = a.theta[k][1];
-      const V3 y = detail::tmul(r(5, t[5]), detail::tmul(r(4, t[4]), detail::mul(rw, x)));
-      const Sp b = sp1(wv(6), zero, x, y, fr[6]);
-      t[6] = b.theta[0];
-      push(t, cont || a.continuum[k] || b.continuum);
+      const Ang& a4 = a.a[k][0];
+      const Ang& a5 = a.a[k][1];
+      t[4] = a4.t;
+      t[5] = a5.t;
+      const V3 y = rotv(w5, a5.c, -a5.s, rotv(w4, a4.c, -a4.s, rwx));
+      const Sp b = sp1c(w6, x6, y, 1.0, fr[6]);
+      t[6] = b.a[0].t;
+      push(t, cont || a.continuum[k] || b.continuum, clean && a.clean && b.clean);
     }
   };
 
@@ -536,128 +656,151 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
   double t[7] = {0, 0, 0, 0, 0, 0, 0};
   if (family_ == IkFamily::SphericalWristTwoParallel) {
     const V3 pbar = apply(tm, pw);
-    const V3 h = wv(2);
-    const Sp s1 = sp4(-wv(1), qv(1), h, pbar, dot(h, pw), fr[1]);
+    const V3 h = wv(2), w1 = wv(1), w2 = wv(2), w3 = wv(3), q1 = qv(1), q2 = qv(2), q3 = qv(3);
+    const Sp s1 = sp4c(-w1, q1, h, pbar, hpw_, S, fr[1]);
     for (std::size_t i1 = 0; i1 < s1.count; ++i1) {
-      t[1] = s1.theta[i1];
-      const V3 x = apply(e(1, t[1]).inv(), pbar);
-      const Sp s3 = sp3(wv(3), qv(3), pw, qv(2), norm3(x - qv(2)), fr[3]);
+      const Ang& a1 = s1.a[i1];
+      t[1] = a1.t;
+      const V3 x = rotp_inv(w1, q1, a1, pbar);
+      const Sp s3 = sp3c(w3, q3, pw, q2, norm3(x - q2), S, fr[3]);
+      const M3 r1 = rot_cs(w1, a1);
       for (std::size_t i3 = 0; i3 < s3.count; ++i3) {
-        t[3] = s3.theta[i3];
-        const Sp s2 = sp1(wv(2), qv(2), apply(e(3, t[3]), pw), x, fr[2]);
-        t[2] = s2.theta[0];
-        wrist(t, s1.continuum || s3.continuum || s2.continuum);
+        const Ang& a3 = s3.a[i3];
+        t[3] = a3.t;
+        const Sp s2 = sp1c(w2, rotp(w3, q3, a3, pw) - q2, x - q2, S, fr[2]);
+        t[2] = s2.a[0].t;
+        const M3 r123 = detail::mul(detail::mul(r1, rot_cs(w2, s2.a[0])), rot_cs(w3, a3));
+        wrist(t, r123, s1.continuum || s3.continuum || s2.continuum,
+              s1.clean && s3.clean && s2.clean);
       }
     }
   } else if (family_ == IkFamily::SphericalWristTwoIntersecting) {
     const V3 pbar = apply(tm, pw);
     const V3 p12 = v3_at(p12_, 0);
-    const Sp s3 = sp3(wv(3), qv(3), pw, p12, norm3(pbar - p12), fr[3]);
+    const V3 w1 = wv(1), w2 = wv(2), w3 = wv(3), q3 = qv(3);
+    const Sp s3 = sp3c(w3, q3, pw, p12, norm3(pbar - p12), S, fr[3]);
     for (std::size_t i3 = 0; i3 < s3.count; ++i3) {
-      t[3] = s3.theta[i3];
-      const Sp2 s12 = sp2(wv(1), wv(2), p12, apply(e(3, t[3]), pw), pbar, fr[1], fr[2]);
+      const Ang& a3 = s3.a[i3];
+      t[3] = a3.t;
+      const Sp2 s12 = sp2c(w1, w2, rotp(w3, q3, a3, pw) - p12, pbar - p12, S, fr[1], fr[2]);
+      const M3 r3 = rot_cs(w3, a3);
       for (std::size_t k = 0; k < s12.count; ++k) {
-        t[1] = s12.theta[k][0];
-        t[2] = s12.theta[k][1];
-        wrist(t, s3.continuum || s12.continuum[k]);
+        t[1] = s12.a[k][0].t;
+        t[2] = s12.a[k][1].t;
+        const M3 r123 =
+            detail::mul(detail::mul(rot_cs(w1, s12.a[k][0]), rot_cs(w2, s12.a[k][1])), r3);
+        wrist(t, r123, s3.continuum || s12.continuum[k], s3.clean && s12.clean);
       }
     }
   } else {
-    const V3 h = wv(2);
-    const double sg3 = dot(wv(3), h) >= 0.0 ? 1.0 : -1.0;
-    const double sg4 = dot(wv(4), h) >= 0.0 ? 1.0 : -1.0;
-    const V3 p56 = pw;
-    const Sp s1 = sp4(-wv(1), qv(1), h, apply(tm, p56), dot(h, p56), fr[1]);
-    const V3 xh = perpendicular(h);
+    const V3 h = wv(2), w1 = wv(1), w2 = wv(2), w3 = wv(3), w5 = wv(5), w6 = wv(6);
+    const V3 q1 = qv(1), q2 = qv(2), q3 = qv(3), q5 = qv(5), q6 = qv(6), c4 = qv(4);
+    const double sg3 = sg_[0], sg4 = sg_[1];
+    const V3 xh = v3_at(xh_, 0);
+    const V3 zero{};
+    const Sp s1 = sp4c(-w1, q1, h, apply(tm, pw), hpw_, S, fr[1]);
+    const V3 rw6 = detail::mul(Rq, w6);
     for (std::size_t i1 = 0; i1 < s1.count; ++i1) {
-      t[1] = s1.theta[i1];
-      const Rp e1 = e(1, t[1]);
-      const M3 r1tr = detail::mul(detail::transpose(e1.r), Rq);  // R₁ᵀR'
-      const Sp s5 = sp4(wv(5), zero, h, wv(6), dot(h, detail::mul(r1tr, wv(6))), fr[5]);
+      const Ang& a1 = s1.a[i1];
+      t[1] = a1.t;
+      const M3 r1 = rot_cs(w1, a1);
+      const M3 r1tr = detail::mul(detail::transpose(r1), Rq);  // R₁ᵀR'
+      const Sp s5 = sp4c(w5, zero, h, w6, dot(h, detail::tmul(r1, rw6)), 1.0, fr[5]);
+      const V3 u6 = detail::tmul(r1tr, h);
       for (std::size_t i5 = 0; i5 < s5.count; ++i5) {
-        t[5] = s5.theta[i5];
-        const M3 r5 = r(5, t[5]);
-        const Sp s6 = sp1(wv(6), zero, detail::tmul(r1tr, h), detail::tmul(r5, h), fr[6]);
-        t[6] = s6.theta[0];
-        const M3 r6 = r(6, t[6]);
-        // R(h, ψ) = R₁ᵀR'R₆ᵀR₅ᵀ.
-        const M3 r234 = detail::mul(detail::mul(r1tr, detail::transpose(r6)), detail::transpose(r5));
-        const Sp sp = sp1(h, zero, xh, detail::mul(r234, xh));
-        const double psi = sp.theta[0];
-        const Rp g = e1.inv() * tm * e(6, t[6]).inv() * e(5, t[5]).inv();
-        const V3 c4 = qv(4);
-        const V3 gc4 = apply(g, c4);
-        const Sp s3 = sp3(wv(3), qv(3), c4, qv(2), norm3(gc4 - qv(2)), fr[3]);
+        const Ang& a5 = s5.a[i5];
+        t[5] = a5.t;
+        const Sp s6 = sp1c(w6, u6, rotv(w5, a5.c, -a5.s, h), 1.0, fr[6]);
+        const Ang& a6 = s6.a[0];
+        t[6] = a6.t;
+        // R(h, ψ) = R₁ᵀR'R₆ᵀR₅ᵀ, applied to xh.
+        const V3 y = detail::mul(r1tr, rotv(w6, a6.c, -a6.s, rotv(w5, a5.c, -a5.s, xh)));
+        const Sp sp = sp1c(h, xh, y, 1.0, 0.0);
+        const double psi = sp.a[0].t;
+        // G c₄ = e₁⁻¹ T M⁻¹ e₆⁻¹ e₅⁻¹ c₄.
+        const V3 gc4 =
+            rotp_inv(w1, q1, a1, apply(tm, rotp_inv(w6, q6, a6, rotp_inv(w5, q5, a5, c4))));
+        const Sp s3 = sp3c(w3, q3, c4, q2, norm3(gc4 - q2), S, fr[3]);
+        const bool clean = s1.clean && s5.clean && s6.clean && sp.clean && s3.clean;
+        const bool cont = s1.continuum || s5.continuum || s6.continuum;
         for (std::size_t i3 = 0; i3 < s3.count; ++i3) {
-          t[3] = s3.theta[i3];
-          const Sp s2 = sp1(wv(2), qv(2), apply(e(3, t[3]), c4), gc4, fr[2]);
-          t[2] = s2.theta[0];
+          const Ang& a3 = s3.a[i3];
+          t[3] = a3.t;
+          const Sp s2 = sp1c(w2, rotp(w3, q3, a3, c4) - q2, gc4 - q2, S, fr[2]);
+          t[2] = s2.a[0].t;
           t[4] = sg4 * (psi - t[2] - sg3 * t[3]);
-          push(t, s1.continuum || s5.continuum || s6.continuum || s3.continuum || s2.continuum);
+          push(t, cont || s3.continuum || s2.continuum, clean && s2.clean);
         }
       }
     }
   }
 
-  // Refine, flag, wrap and dedupe each candidate.
-  const double s = scale_;
+  // Check (where needed), refine, flag, wrap and dedupe each candidate.
+  const Rp home = detail::rp_of44(m_);
   const SAxis axis{s_};
+  const auto max_local = [&](const Rp& pose) {
+    double out[6];
+    detail::store6(detail::error_in_target(target, pose), out);
+    double m = 0.0;
+    for (double x : out) m = std::max(m, std::fabs(x));
+    return std::isnan(out[0] + out[1] + out[2] + out[3] + out[4] + out[5])
+               ? std::numeric_limits<double>::infinity()
+               : m;
+  };
   std::size_t count = 0;
   for (std::size_t c = 0; c < nraw; ++c) {
     double th[6];
     for (int i = 0; i < 6; ++i) th[i] = raw[c].t[i + 1] / w_[i];
-    const detail::VecView qview{th, 1};
-    std::array<std::array<double, 6>, 6> jac{};
-    const auto col = [&jac](std::size_t i) { return jac[i].data(); };
-    Rp fk = detail::jacobian_space_at_tip(home, 6, axis, qview, col);
-    detail::V6 es = detail::error_in_space(fk, target);
-    double cost = 0.5 * dot(es, es);
-    const auto max_local = [&](const Rp& pose) {
-      double out[6];
-      detail::store6(detail::error_in_target(target, pose), out);
-      double m = 0.0;
-      for (double x : out) m = std::max(m, std::fabs(x));
-      return std::isnan(out[0] + out[1] + out[2] + out[3] + out[4] + out[5])
-                 ? std::numeric_limits<double>::infinity()
-                 : m;
-    };
-    double err = max_local(fk);
-    for (int step = 0; step < kRefineSteps && err > kRefineTol * s; ++step) {
-      double fro = 0.0;
-      for (const auto& cc : jac)
-        for (double x : cc) fro += x * x;
-      const double lambda = 1e-12 * (fro + 1.0);
-      double a[36] = {};
-      for (int k = 0; k < 6; ++k) a[7 * k] = lambda;
-      for (const auto& cc : jac)
-        for (int cl = 0; cl < 6; ++cl)
-          for (int rw = cl; rw < 6; ++rw) a[rw + 6 * cl] += cc[rw] * cc[cl];
-      detail::Cholesky<6> chol;
-      if (!chol.factor(a)) break;
-      double y[6];
-      detail::store6(es, y);
-      chol.solve(y);
-      double trial[6];
-      for (int i = 0; i < 6; ++i) {
-        double d = 0.0;
-        for (int k = 0; k < 6; ++k) d += jac[i][k] * y[k];
-        trial[i] = th[i] + d;
+    bool exact = true;
+    if (!(exact_fit_ && raw[c].clean)) {
+      const detail::VecView qview{th, 1};
+      double err = max_local(detail::poe_space(6, axis, qview) * home);
+      if (err > kRefineTol * S && err <= kReachTol * S) {
+        std::array<std::array<double, 6>, 6> jac{};
+        const auto col = [&jac](std::size_t i) { return jac[i].data(); };
+        Rp fk = detail::jacobian_space_at_tip(home, 6, axis, qview, col);
+        detail::V6 es = detail::error_in_space(fk, target);
+        double cost = 0.5 * dot(es, es);
+        for (int step = 0; step < kRefineSteps && err > kRefineTol * S; ++step) {
+          double fro = 0.0;
+          for (const auto& cc : jac)
+            for (double x : cc) fro += x * x;
+          const double lambda = 1e-12 * (fro + 1.0);
+          double a[36] = {};
+          for (int k = 0; k < 6; ++k) a[7 * k] = lambda;
+          for (const auto& cc : jac)
+            for (int cl = 0; cl < 6; ++cl)
+              for (int rw = cl; rw < 6; ++rw) a[rw + 6 * cl] += cc[rw] * cc[cl];
+          detail::Cholesky<6> chol;
+          if (!chol.factor(a)) break;
+          double y[6];
+          detail::store6(es, y);
+          chol.solve(y);
+          double trial[6];
+          for (int i = 0; i < 6; ++i) {
+            double d = 0.0;
+            for (int k = 0; k < 6; ++k) d += jac[i][k] * y[k];
+            trial[i] = th[i] + d;
+          }
+          std::array<std::array<double, 6>, 6> jt{};
+          const auto colt = [&jt](std::size_t i) { return jt[i].data(); };
+          const Rp fkt =
+              detail::jacobian_space_at_tip(home, 6, axis, detail::VecView{trial, 1}, colt);
+          const detail::V6 et = detail::error_in_space(fkt, target);
+          const double ct = 0.5 * dot(et, et);
+          if (!(ct < cost)) break;
+          std::copy(trial, trial + 6, th);
+          jac = jt;
+          fk = fkt;
+          es = et;
+          cost = ct;
+          err = max_local(fk);
+        }
       }
-      std::array<std::array<double, 6>, 6> jt{};
-      const auto colt = [&jt](std::size_t i) { return jt[i].data(); };
-      const Rp fkt = detail::jacobian_space_at_tip(home, 6, axis, detail::VecView{trial, 1}, colt);
-      const detail::V6 et = detail::error_in_space(fkt, target);
-      const double ct = 0.5 * dot(et, et);
-      if (!(ct < cost)) break;
-      std::copy(trial, trial + 6, th);
-      jac = jt;
-      fk = fkt;
-      es = et;
-      cost = ct;
-      err = max_local(fk);
+      exact = err <= kExactTol * S;
     }
     AnalyticIkSolution sol;
-    sol.exact = err <= kExactTol * s;
+    sol.exact = exact;
     sol.continuum = raw[c].cont;
     sol.within_limits = true;
     for (int i = 0; i < 6; ++i) {
@@ -665,11 +808,11 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
       double x = wrap_pi(th[i] * w_[i]) / w_[i];
       const double lo = lower_[i], hi = upper_[i];
       // Whole turns k with x + k·turn in [lo, hi].
-      const double kmin = std::ceil((lo - x) / turn), kmax = std::floor((hi - x) / turn);
+      const double kmin = ceil_exact((lo - x) / turn), kmax = floor_exact((hi - x) / turn);
       if (kmin <= kmax) {
         const double goal = ref ? ref[i] : x;
         const double kr = (goal - x) / turn;
-        double k = std::floor(kr);
+        double k = floor_exact(kr);
         if (kr - k > 0.5) k += 1.0;
         k = std::clamp(k, kmin, kmax);
         if (k != 0.0) x += k * turn;
@@ -677,13 +820,15 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
       if (!(x >= lo && x <= hi)) sol.within_limits = false;
       sol.theta[i] = x;
     }
-    // Dedupe against the solutions kept so far.
+    // Dedupe against the solutions kept so far (angles modulo a turn).
     bool dup = false;
     for (std::size_t k = 0; k < count && !dup; ++k) {
       bool same = true;
       for (int i = 0; i < 6 && same; ++i) {
         const double turn = kTwoPi / w_[i];
-        const double d = std::remainder(sol.theta[i] - buf[k].theta[i], turn);
+        const double d0 = sol.theta[i] - buf[k].theta[i];
+        const double q = d0 / turn;
+        const double d = d0 - floor_exact(q + 0.5) * turn;
         if (!(std::fabs(d) <= kDedupeTol)) same = false;
       }
       if (same) {

@@ -692,3 +692,48 @@ TEST_CASE("AnalyticIkSolver: a chain off its family within the tolerance is refi
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1), tight),
                     Catch::Contains("joints 2–4 are not parallel"));
 }
+
+TEST_CASE("AnalyticIkSolver: exact by construction, refined, or an unreachable branch unrefined",
+          "[analytic_ik][solver]") {
+  std::mt19937_64 g(21);
+  // A chain that fits its family exactly: every branch of a generic reachable pose is exact
+  // by construction, and FK agrees.
+  {
+    const Arm a = ur5();
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    for (int k = 0; k < 20; ++k) CHECK(check_all(a, solver, rand_theta(g), true, true));
+    for (const auto f : {mr::IkFamily::SphericalWristTwoParallel,
+                         mr::IkFamily::SphericalWristTwoIntersecting,
+                         mr::IkFamily::ThreeParallelTwoIntersecting}) {
+      const Arm r = random_arm(g, f);
+      const mr::AnalyticIkSolver s(mr::IkForm::Space, r.M, r.S, infs(-1), infs(1));
+      for (int k = 0; k < 10; ++k) check_all(r, s, rand_theta(g), false, false);
+    }
+  }
+  // One axis tilted by 1e-8 (within τ, not an exact fit): every solution evaluated and
+  // refined to exact.
+  {
+    Arm a = ur5();
+    a.S.col(2) = screw(v3(1e-8, 1, 0), v3(0.425, 0, 0.089));
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    CHECK(solver.family() == mr::IkFamily::ThreeParallelTwoIntersecting);
+    int all = 0;
+    for (int k = 0; k < 20; ++k) all += check_all(a, solver, rand_theta(g), true, false);
+    CHECK(all >= 15);
+  }
+  // An unreachable target: the branches are least-squares answers, returned as the
+  // subproblems gave them (the elbow straight, θ₃ = 0 or π to rounding) and not exact.
+  {
+    const Arm a = ur5();
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    arma::mat T = a.M;
+    T(0, 3) = 1.2;
+    const auto sols = solver.solve(T);
+    REQUIRE(!sols.empty());
+    for (const auto& s : sols) {
+      CHECK_FALSE(s.exact);
+      CHECK(fk_err(a, s.theta, T) > 1e-6);
+      CHECK(std::fabs(std::sin(s.theta[2])) <= 1e-12);
+    }
+  }
+}

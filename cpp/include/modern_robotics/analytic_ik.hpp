@@ -255,6 +255,12 @@ class AnalyticIkSolver {
   double q_[18] = {};           // a point qᵢ on axis i
   double pw_[3] = {};           // the wrist centre (or the 5–6 meeting point)
   double p12_[3] = {};          // the 1–2 meeting point (SphericalWristTwoIntersecting)
+  double minv_[12] = {};        // M⁻¹: R row-major, then p
+  double x6_[3] = {};           // a unit vector ⊥ ω̂₆ (the wrist's θ₆)
+  double xh_[3] = {};           // a unit vector ⊥ ω̂₂ (the three-parallel ψ)
+  double hpw_ = 0.0;            // ω̂₂ᵀ p_w
+  double sg_[2] = {1.0, 1.0};   // sign(ω̂₃ᵀω̂₂), sign(ω̂₄ᵀω̂₂)
+  bool exact_fit_ = false;      // every detection deviation ≤ 1e-11 (docs/SPEC.md §11.3)
   std::array<double, 6> lower_{}, upper_{};
 #endif
 };
