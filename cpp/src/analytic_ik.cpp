@@ -9,10 +9,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <charconv>
 #include <string>
+#include <vector>
 
 #include "detail/chain.hpp"
 #include "detail/checks.hpp"
+#include "detail/format.hpp"
 #include "detail/spatial.hpp"
 #include "detail/spd.hpp"
 #include "modern_robotics/errors.hpp"
@@ -57,8 +60,8 @@ double ceil_exact(double v) {
 
 // An angle in (−π, π].
 double wrap_pi(double t) {
-  if (!std::isfinite(t)) return t;
   if (t > -kPi && t <= kPi) return t;
+  if (!std::isfinite(t)) return t;
   if (std::fabs(t) < 64.0) {
     while (t > kPi) t -= kTwoPi;
     while (t <= -kPi) t += kTwoPi;
@@ -297,22 +300,35 @@ Sp2 sp2_public(const V3& w1, const V3& w2, const V3& q, const V3& p, const V3& t
 
 // --- the public subproblems' checks ------------------------------------------------------
 
-V3 vec3(const char* fn, const char* name, const arma::vec& v) {
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(v(i)))
+// The crate's messages (rust/src/analytic_ik.rs), word for word, so that both backends give
+// the same ones: a number as Rust's `{}` (the shortest digits that read back, never an
+// exponent; "NaN", "inf", "-inf").
+std::string disp(double x) {
+  if (std::isnan(x)) return "NaN";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[400];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed);
+  return std::string(buf, r.ptr);
+}
+void check_finite(const char* fn, const char* name, const double* x, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i]))
       throw invalid_value(std::string(fn) + ": " + name + "[" + std::to_string(i) + "] = " +
-                          num(v(i)) + " is not finite");
+                          disp(x[i]) + " is not finite");
+}
+V3 vec3(const char* fn, const char* name, const arma::vec& v) {
+  check_finite(fn, name, v.memptr(), 3);
   return {v(0), v(1), v(2)};
 }
-V3 direction(const char* fn, const char* name, const arma::vec& v) {
-  const V3 x = vec3(fn, name, v);
+V3 direction(const char* fn, const char* name, const V3& x) {
   const double nx = norm3(x);
-  if (nx == 0.0) throw invalid_value(std::string(fn) + ": " + name + " is zero (an axis needs a direction)");
+  if (nx == 0.0 || !std::isfinite(nx))
+    throw invalid_value(std::string(fn) + ": " + name + " = [" + disp(x.x) + ", " + disp(x.y) +
+                        ", " + disp(x.z) + "] is not a nonzero direction");
   return x * (1.0 / nx);
 }
 void check_finite_scalar(const char* fn, const char* name, double x) {
-  if (!std::isfinite(x))
-    throw invalid_value(std::string(fn) + ": " + name + " = " + num(x) + " is not finite");
+  check_finite(fn, name, &x, 1);
 }
 
 SubproblemSolutions to_public(const Sp& s, bool exact) {
@@ -358,6 +374,13 @@ std::string rename(const std::string& what, const char* from, const char* to) {
   if (what.compare(0, f.size(), f) == 0) return std::string(to) + what.substr(f.size());
   return what;
 }
+// The solver's messages under IKinAnalytic's name.
+std::string renamed(const char* what) {
+  std::string m = what;
+  for (const char* from : {"AnalyticIkSolver::solve", "AnalyticIkSolver::new", "AnalyticIkSolver"})
+    m = rename(m, from, "IKinAnalytic");
+  return m;
+}
 
 }  // namespace
 
@@ -368,9 +391,11 @@ SubproblemSolutions Subproblem1(const arma::vec& omega, const arma::vec& q, cons
   detail::check_len(F, "q", q, 3);
   detail::check_len(F, "p", p, 3);
   detail::check_len(F, "target", target, 3);
-  const V3 w = direction(F, "omega", omega);
+  const V3 w0 = vec3(F, "omega", omega), qq = vec3(F, "q", q), pp = vec3(F, "p", p);
+  const V3 tt = vec3(F, "target", target);
+  const V3 w = direction(F, "omega", w0);
   bool exact = false;
-  const Sp r = sp1_public(w, vec3(F, "q", q), vec3(F, "p", p), vec3(F, "target", target), exact);
+  const Sp r = sp1_public(w, qq, pp, tt, exact);
   return to_public(r, exact);
 }
 
@@ -383,12 +408,13 @@ Subproblem2Solutions Subproblem2(const arma::vec& omega1, const arma::vec& omega
   detail::check_len(F, "q", q, 3);
   detail::check_len(F, "p", p, 3);
   detail::check_len(F, "target", target, 3);
-  const V3 w1 = direction(F, "omega1", omega1), w2 = direction(F, "omega2", omega2);
+  const V3 a1 = vec3(F, "omega1", omega1), a2 = vec3(F, "omega2", omega2);
   const V3 qq = vec3(F, "q", q), pp = vec3(F, "p", p), tt = vec3(F, "target", target);
+  const V3 w1 = direction(F, "omega1", a1), w2 = direction(F, "omega2", a2);
   const double nc = norm3(cross(w1, w2));
   if (nc <= kParallelSp2)
-    throw invalid_value(std::string(F) + ": omega1 and omega2 are parallel (|omega1 x omega2| = " +
-                        num(nc) + " after normalising)");
+    throw invalid_value(std::string(F) + ": omega1 and omega2 are parallel (‖ω̂₁ × ω̂₂‖ = " +
+                        detail::fmt_e(nc) + " ≤ 1e-12)");
   bool exact = false;
   const Sp2 r = sp2_public(w1, w2, qq, pp, tt, exact);
   Subproblem2Solutions out;
@@ -408,10 +434,12 @@ SubproblemSolutions Subproblem3(const arma::vec& omega, const arma::vec& q, cons
   detail::check_len(F, "q", q, 3);
   detail::check_len(F, "p", p, 3);
   detail::check_len(F, "target", target, 3);
-  const V3 w = direction(F, "omega", omega);
+  const V3 w0 = vec3(F, "omega", omega);
   const V3 qq = vec3(F, "q", q), pp = vec3(F, "p", p), tt = vec3(F, "target", target);
   check_finite_scalar(F, "delta", delta);
-  detail::check_nonnegative(F, "delta", delta);
+  if (delta < 0.0)
+    throw invalid_value(std::string(F) + ": delta = " + disp(delta) + " must be ≥ 0");
+  const V3 w = direction(F, "omega", w0);
   bool exact = false;
   const Sp r = sp3_public(w, qq, pp, tt, delta, exact);
   return to_public(r, exact);
@@ -424,11 +452,10 @@ SubproblemSolutions Subproblem4(const arma::vec& omega, const arma::vec& q, cons
   detail::check_len(F, "q", q, 3);
   detail::check_len(F, "h", h, 3);
   detail::check_len(F, "p", p, 3);
-  const V3 w = direction(F, "omega", omega);
-  const V3 qq = vec3(F, "q", q);
-  const V3 hh = direction(F, "h", h);
+  const V3 w0 = vec3(F, "omega", omega), qq = vec3(F, "q", q), h0 = vec3(F, "h", h);
   const V3 pp = vec3(F, "p", p);
   check_finite_scalar(F, "d", d);
+  const V3 w = direction(F, "omega", w0), hh = direction(F, "h", h0);
   bool exact = false;
   const Sp r = sp4_public(w, qq, hh, pp, d, exact);
   return to_public(r, exact);
@@ -456,117 +483,123 @@ AnalyticIkSolver::AnalyticIkSolver(IkForm form, const arma::mat& M, const arma::
   const std::size_t n = detail::check_screw_list(F, list, screws);
   detail::check_count(F, "lower", lower.n_elem, n, list, "columns");
   detail::check_count(F, "upper", upper.n_elem, n, list, "columns");
-  for (std::size_t i = 0; i < 16; ++i)
-    if (!std::isfinite(M(i)))
-      throw invalid_value(std::string(F) + ": M[" + std::to_string(i) + "] = " + num(M(i)) +
-                          " is not finite");
-  for (std::size_t i = 0; i < screws.n_elem; ++i)
-    if (!std::isfinite(screws(i)))
-      throw invalid_value(std::string(F) + ": " + list + "[" + std::to_string(i) + "] = " +
-                          num(screws(i)) + " is not finite");
+  // The domain checks, in the crate's order and with its messages (function
+  // "AnalyticIkSolver::new").
+  const char* FN = "AnalyticIkSolver::new";
+  check_finite(FN, "M", M.memptr(), 16);
+  check_finite(FN, list, screws.memptr(), screws.n_elem);
   for (std::size_t i = 0; i < n; ++i) {
     const double lo = lower(i), hi = upper(i);
-    if (std::isnan(lo) || std::isnan(hi))
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": a limit is NaN");
-    if (lo > hi)
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": lower = " +
-                          num(lo) + " > upper = " + num(hi));
+    const std::string j = std::string(FN) + ": joint " + std::to_string(i) + ": ";
+    if (std::isnan(lo) || std::isnan(hi)) throw invalid_value(j + "a limit is NaN");
+    if (lo > hi) throw invalid_value(j + "lower = " + disp(lo) + " > upper = " + disp(hi));
     if (lo == std::numeric_limits<double>::infinity() ||
         hi == -std::numeric_limits<double>::infinity())
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": limits [" +
-                          num(lo) + ", " + num(hi) + "] admit no value");
+      throw invalid_value(j + "limits [" + disp(lo) + ", " + disp(hi) + "] admit no value");
   }
   const double tau = options.detection_tolerance;
   if (!(tau > 0.0 && tau <= 1e-2))
-    throw invalid_value(std::string(F) + ": detection_tolerance = " + num(tau) +
-                        " must be in (0, 0.01]");
+    throw invalid_value(std::string(FN) + ": detection_tolerance = " + num(tau) +
+                        " must be in (0, 1e-2]");
+  if (n != 6)
+    throw invalid_value(std::string(FN) + ": the chain has " + std::to_string(n) +
+                        " joints; the analytic solver covers 6R arms only");
 
   // The space screws, their unit directions and points.
   const Rp home = detail::rp_of44(M.memptr());
-  std::vector<double> S(6 * n), W(n), What(3 * n), Q(3 * n), V(3 * n);
-  for (std::size_t c = 0; c < n; ++c) {
+  double S[36], W[6], What[18], Q[18], V[18];
+  for (std::size_t c = 0; c < 6; ++c) {
     const detail::V6 b = detail::v6_of(screws.colptr(c));
     const detail::V6 sc = form == IkForm::Body ? home.ad(b) : b;
     detail::store6(sc, &S[6 * c]);
     const double nw = norm3(sc.w);
-    if (!(nw > 0.0))
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(c + 1) +
-                          " is not revolute (its omega is zero)");
+    if (!(nw > 0.0) || !std::isfinite(nw))
+      throw invalid_value(std::string(FN) + ": joint " + std::to_string(c + 1) +
+                          " is not revolute (ω = 0): the analytic solver needs revolute joints "
+                          "of zero pitch");
     const V3 wh = sc.w * (1.0 / nw);
     const V3 v = sc.v * (1.0 / nw);
     W[c] = nw;
-    put3(What.data(), static_cast<int>(c), wh);
-    put3(V.data(), static_cast<int>(c), v);
-    put3(Q.data(), static_cast<int>(c), cross(wh, v));
+    put3(What, static_cast<int>(c), wh);
+    put3(V, static_cast<int>(c), v);
+    put3(Q, static_cast<int>(c), cross(wh, v));
   }
   double s = std::max(1.0, norm3(home.p));
-  for (std::size_t c = 0; c < n; ++c) s = std::max(s, norm3(v3_at(Q.data(), static_cast<int>(c))));
-  for (std::size_t c = 0; c < n; ++c) {
-    const double pitch = dot(v3_at(What.data(), static_cast<int>(c)),
-                             v3_at(V.data(), static_cast<int>(c)));
-    if (!(std::fabs(pitch) <= tau * s))
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(c + 1) +
-                          " is not revolute of zero pitch (omega.v/|omega|^2 = " + num(pitch) +
-                          ")");
+  for (int c = 0; c < 6; ++c) s = std::max(s, norm3(v3_at(Q, c)));
+  for (int c = 0; c < 6; ++c) {
+    const double pitch = dot(v3_at(What, c), v3_at(V, c));
+    if (std::isnan(pitch) || std::fabs(pitch) > tau * s)
+      throw invalid_value(std::string(FN) + ": joint " + std::to_string(c + 1) + " has pitch " +
+                          num(pitch) + " (|ω̂ᵀv| > τ·s = " + num(tau * s) +
+                          "): the analytic solver needs revolute joints of zero pitch");
   }
-  if (n != 6)
-    throw invalid_value(std::string(F) + ": the chain has " + std::to_string(n) +
-                        " joints but every covered family has 6");
 
-  // Family detection (joints numbered 1–6 in the messages, as in docs/SPEC.md §11.3).
-  const auto wv = [&](int i) { return v3_at(What.data(), i - 1); };
-  const auto qv = [&](int i) { return v3_at(Q.data(), i - 1); };
+  // Family detection (joints numbered 1–6 in the messages, as in docs/SPEC.md §11.3), the
+  // crate's tests in its order.
+  const auto wv = [&](int i) { return v3_at(What, i - 1); };
+  const auto qv = [&](int i) { return v3_at(Q, i - 1); };
   const auto cross_norm = [&](int i, int j) { return norm3(cross(wv(i), wv(j))); };
   const auto parallel = [&](int i, int j) { return cross_norm(i, j) <= tau; };
   const auto meet = [&](int i, int j) { return closest(qv(i), wv(i), qv(j), wv(j)); };
   const auto intersect = [&](int i, int j) { return !parallel(i, j) && meet(i, j).dist <= tau * s; };
-  const auto pair = [](int i, int j) { return std::to_string(i) + "–" + std::to_string(j); };
-  const auto why_not_intersect = [&](int i, int j) -> std::string {
-    if (parallel(i, j)) return pair(i, j) + " are parallel";
-    return pair(i, j) + " are " + num(meet(i, j).dist) + " apart";
+  const auto describe = [&](int i, int j) -> std::string {
+    if (parallel(i, j)) return "are parallel";
+    const double d = meet(i, j).dist;
+    if (d <= tau * s) return "meet";
+    return "are " + num(d) + " apart";
   };
-  bool wrist = intersect(4, 5) && intersect(5, 6);
   std::string wrist_why;
-  if (wrist) {
+  if (intersect(4, 5) && intersect(5, 6)) {
     const double gap = norm3(meet(4, 5).mid - meet(5, 6).mid);
-    if (!(gap <= tau * s)) {
-      wrist = false;
+    if (!(gap <= tau * s))
       wrist_why = "joints 4–6 do not meet in a point (the 4–5 and 5–6 meeting points are " +
                   num(gap) + " apart)";
-    }
+  } else if (intersect(4, 5)) {
+    wrist_why = "joints 4–6 do not meet in a point (5–6 " + describe(5, 6) + ")";
   } else {
-    wrist_why = "joints 4–6 do not meet in a point (" +
-                (intersect(4, 5) ? why_not_intersect(5, 6) : why_not_intersect(4, 5)) + ")";
+    wrist_why = "joints 4–6 do not meet in a point (4–5 " + describe(4, 5) + ")";
   }
-  const bool p23 = parallel(2, 3), p12 = parallel(1, 2), i12 = intersect(1, 2);
-  const bool p24 = parallel(2, 4), i56 = intersect(5, 6), p25 = parallel(2, 5);
-  double pw[3] = {0, 0, 0};
-  if (wrist && p23 && !p12) {
+  const bool wrist = wrist_why.empty();
+  std::vector<std::string> why[3];
+  if (!wrist) {
+    why[0].push_back(wrist_why);
+    why[1].push_back(wrist_why);
+  }
+  if (!parallel(2, 3)) why[0].push_back("joints 2–3 are not parallel (they " + describe(2, 3) + ")");
+  if (parallel(1, 2)) why[0].push_back("joints 1–2 are parallel");
+  bool found = false;
+  if (wrist && why[0].empty()) {
     family_ = IkFamily::SphericalWristTwoParallel;
-  } else if (wrist && i12) {
+    found = true;
+  } else if (wrist && intersect(1, 2)) {
     family_ = IkFamily::SphericalWristTwoIntersecting;
     put3(p12_, 0, meet(1, 2).mid);
-  } else if (p23 && p24 && i56 && !p12 && !p25) {
-    family_ = IkFamily::ThreeParallelTwoIntersecting;
-  } else {
-    std::string msg = std::string(F) + ": the chain is in no covered family: ";
-    if (!wrist) {
-      msg += wrist_why;
-    } else {
-      msg += "joints 4–6 meet in a point but ";
-      msg += !p23 ? "joints 2–3 are not parallel" : "joints 1–2 are parallel";
-      msg += " and joints 1–2 do not intersect (" + why_not_intersect(1, 2) + ")";
-    }
-    msg += "; and for three parallel axes: ";
-    std::string parts;
-    const auto add = [&parts](const std::string& x) { parts += (parts.empty() ? "" : ", ") + x; };
-    if (!p23 || !p24) add("joints 2–4 are not parallel");
-    if (!i56) add("joints 5–6 do not intersect (" + why_not_intersect(5, 6) + ")");
-    if (p12) add("joints 1–2 are parallel");
-    if (p25) add("joints 2 and 5 are parallel");
-    msg += parts;
-    throw invalid_value(msg);
+    found = true;
   }
+  if (!found) {
+    if (!intersect(1, 2))
+      why[1].push_back("joints 1–2 do not intersect (they " + describe(1, 2) + ")");
+    if (!(parallel(2, 3) && parallel(3, 4) && parallel(2, 4)))
+      why[2].push_back("joints 2–4 are not parallel");
+    if (!intersect(5, 6))
+      why[2].push_back("joints 5–6 do not intersect (they " + describe(5, 6) + ")");
+    if (parallel(1, 2)) why[2].push_back("joints 1–2 are parallel");
+    if (parallel(2, 5)) why[2].push_back("joints 2 and 5 are parallel");
+    if (why[2].empty()) {
+      family_ = IkFamily::ThreeParallelTwoIntersecting;
+    } else {
+      std::string msg = std::string(FN) + ": no analytic family covers the chain (";
+      const IkFamily fams[3] = {IkFamily::SphericalWristTwoParallel,
+                                IkFamily::SphericalWristTwoIntersecting,
+                                IkFamily::ThreeParallelTwoIntersecting};
+      for (int f = 0; f < 3; ++f) {
+        msg += std::string(f ? "; " : "") + "not " + IkFamilyName(fams[f]) + ": ";
+        for (std::size_t k = 0; k < why[f].size(); ++k) msg += (k ? " and " : "") + why[f][k];
+      }
+      throw invalid_value(msg + ")");
+    }
+  }
+  double pw[3] = {0, 0, 0};
   put3(pw, 0, family_ == IkFamily::ThreeParallelTwoIntersecting ? meet(5, 6).mid : meet(4, 5).mid);
 
   // Does the chain fit its family exactly (every deviation the detection measured, over s,
@@ -592,10 +625,10 @@ AnalyticIkSolver::AnalyticIkSolver(IkForm form, const arma::mat& M, const arma::
 
   scale_ = s;
   std::copy(M.memptr(), M.memptr() + 16, m_);
-  std::copy(S.begin(), S.end(), s_);
-  std::copy(W.begin(), W.end(), w_);
-  std::copy(What.begin(), What.end(), what_);
-  std::copy(Q.begin(), Q.end(), q_);
+  std::copy(S, S + 36, s_);
+  std::copy(W, W + 6, w_);
+  std::copy(What, What + 18, what_);
+  std::copy(Q, Q + 18, q_);
   std::copy(pw, pw + 3, pw_);
   for (std::size_t i = 0; i < 6; ++i) lower_[i] = lower(i), upper_[i] = upper(i);
 }
@@ -629,7 +662,7 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
   std::size_t nraw = 0;
   const auto push = [&](const double* t, bool cont, bool clean) {
     Raw& x = raw[nraw++];
-    for (int i = 1; i <= 6; ++i) x.t[i] = wrap_pi(t[i]);
+    for (int i = 1; i <= 6; ++i) x.t[i] = t[i];  // each in (−π, π] already
     x.cont = cont;
     x.clean = clean && !cont;
   };
@@ -728,7 +761,7 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
           t[3] = a3.t;
           const Sp s2 = sp1c(w2, rotp(w3, q3, a3, c4) - q2, gc4 - q2, S, fr[2]);
           t[2] = s2.a[0].t;
-          t[4] = sg4 * (psi - t[2] - sg3 * t[3]);
+          t[4] = wrap_pi(sg4 * (psi - t[2] - sg3 * t[3]));
           push(t, cont || s3.continuum || s2.continuum, clean && s2.clean);
         }
       }
@@ -804,9 +837,15 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
     sol.continuum = raw[c].cont;
     sol.within_limits = true;
     for (int i = 0; i < 6; ++i) {
-      const double turn = kTwoPi / w_[i];
-      double x = wrap_pi(th[i] * w_[i]) / w_[i];
+      double x = th[i];
+      if (w_[i] != 1.0 || !(x > -kPi && x <= kPi)) x = wrap_pi(th[i] * w_[i]) / w_[i];
       const double lo = lower_[i], hi = upper_[i];
+      // Without a reference an x within the limits stays (no turn is nearer itself).
+      if (!ref && x >= lo && x <= hi) {
+        sol.theta[i] = x;
+        continue;
+      }
+      const double turn = kTwoPi / w_[i];
       // Whole turns k with x + k·turn in [lo, hi].
       const double kmin = ceil_exact((lo - x) / turn), kmax = floor_exact((hi - x) / turn);
       if (kmin <= kmax) {
@@ -825,10 +864,15 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
     for (std::size_t k = 0; k < count && !dup; ++k) {
       bool same = true;
       for (int i = 0; i < 6 && same; ++i) {
-        const double turn = kTwoPi / w_[i];
         const double d0 = sol.theta[i] - buf[k].theta[i];
-        const double q = d0 / turn;
-        const double d = d0 - floor_exact(q + 0.5) * turn;
+        if (std::fabs(d0) <= kDedupeTol) continue;
+        const double turn = kTwoPi / w_[i];
+        // Within half a turn of 0 and not within the tolerance: different.
+        if (std::fabs(d0) < 0.5 * turn) {
+          same = false;
+          continue;
+        }
+        const double d = d0 - floor_exact(d0 / turn + 0.5) * turn;
         if (!(std::fabs(d) <= kDedupeTol)) same = false;
       }
       if (same) {
@@ -867,17 +911,11 @@ void AnalyticIkSolver::solve(const arma::mat& T, std::vector<AnalyticIkSolution>
   const char* F = "AnalyticIkSolver::solve";
   detail::check_shape(F, "T", T, 4, 4);
   if (query.reference) detail::check_count(F, "reference", query.reference->n_elem, 6, "the chain", "joints");
-  for (std::size_t i = 0; i < 16; ++i)
-    if (!std::isfinite(T(i)))
-      throw invalid_value(std::string(F) + ": T[" + std::to_string(i) + "] = " + num(T(i)) +
-                          " is not finite");
+  check_finite(F, "T", T.memptr(), 16);
   const double* ref = nullptr;
   if (query.reference) {
     ref = query.reference->memptr();
-    for (std::size_t i = 0; i < 6; ++i)
-      if (!std::isfinite(ref[i]))
-        throw invalid_value(std::string(F) + ": reference[" + std::to_string(i) + "] = " +
-                            num(ref[i]) + " is not finite");
+    check_finite(F, "reference", ref, 6);
   }
   const Rp target = detail::rp_of44(T.memptr());
   const double off = detail::orthonormality_error(target.r);
@@ -885,8 +923,9 @@ void AnalyticIkSolver::solve(const arma::mat& T, std::vector<AnalyticIkSolution>
       std::abs(T(3, 0)) + std::abs(T(3, 1)) + std::abs(T(3, 2)) + std::abs(T(3, 3) - 1.0);
   const double det = detail::det(target.r);
   if (!(off <= kRigidTol && bottom <= kRigidTol && det > 0.0))
-    throw invalid_value(std::string(F) + ": T is not a rigid transform (|RtR - I| = " + num(off) +
-                        ", det R = " + num(det) + ", bottom row off by " + num(bottom) + ")");
+    throw invalid_value(std::string(F) + ": T is not a rigid transform (‖RᵀR − I‖ = " +
+                        detail::fmt_e(off) + ", det R = " + disp(det) + ", bottom row off by " +
+                        detail::fmt_e(bottom) + ")");
   std::array<AnalyticIkSolution, 8> buf;
   const std::size_t count = solve_raw(target, ref, buf);
   out.clear();
@@ -904,7 +943,6 @@ std::vector<AnalyticIkSolution> AnalyticIkSolver::solve(const arma::mat& T,
 
 std::vector<AnalyticIkSolution> IKinAnalytic(const arma::mat& Slist, const arma::mat& M,
                                              const arma::mat& T) {
-  const char* F = "IKinAnalytic";
   try {
     const std::size_t n = Slist.n_rows == 6 ? Slist.n_cols : 0;
     const double inf = std::numeric_limits<double>::infinity();
@@ -914,11 +952,9 @@ std::vector<AnalyticIkSolution> IKinAnalytic(const arma::mat& Slist, const arma:
     const AnalyticIkSolver solver(IkForm::Space, M, Slist, lo, hi);
     return solver.solve(T);
   } catch (const dimension_mismatch& e) {
-    throw dimension_mismatch(
-        rename(rename(e.what(), "AnalyticIkSolver::solve", F), "AnalyticIkSolver", F));
+    throw dimension_mismatch(renamed(e.what()));
   } catch (const invalid_value& e) {
-    throw invalid_value(
-        rename(rename(e.what(), "AnalyticIkSolver::solve", F), "AnalyticIkSolver", F));
+    throw invalid_value(renamed(e.what()));
   }
 }
 

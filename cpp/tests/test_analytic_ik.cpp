@@ -583,10 +583,10 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   arma::vec bad = lo;
   bad(1) = std::nan("");
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, a.S, bad, hi),
-                    "AnalyticIkSolver: joint 1: a limit is NaN");
+                    "AnalyticIkSolver::new: joint 1: a limit is NaN");
   arma::vec l2(6, arma::fill::value(1.0)), h2(6, arma::fill::zeros);
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, a.S, l2, h2),
-                    "AnalyticIkSolver: joint 0: lower = 1 > upper = 0");
+                    "AnalyticIkSolver::new: joint 0: lower = 1 > upper = 0");
   CHECK_THROWS_AS(mr::AnalyticIkSolver(IkForm::Space, a.M, a.S, infs(1), infs(1)),
                   mr::invalid_value);
   for (double tau : {0.0, -1.0, 0.02, std::nan("")}) {
@@ -597,7 +597,7 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   arma::mat Sp = a.S;
   Sp(5, 0) = 0.1;  // pitch
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, Sp, lo, hi),
-                    Catch::StartsWith("AnalyticIkSolver: joint 1 is not revolute of zero pitch"));
+                    Catch::StartsWith("AnalyticIkSolver::new: joint 1 has pitch"));
   arma::mat Spr = a.S;
   Spr.col(0) = arma::vec{0, 0, 0, 1, 0, 0};
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, Spr, lo, hi),
@@ -615,7 +615,7 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   } catch (const mr::invalid_value& e) {
     const std::string m = e.what();
     INFO(m);
-    CHECK(m.find("AnalyticIkSolver: the chain is in no covered family") == 0);
+    CHECK(m.find("AnalyticIkSolver::new: no analytic family covers the chain (") == 0);
     CHECK(m.find("joints 4–6 do not meet in a point") != std::string::npos);
     CHECK(m.find("joints 2–4 are not parallel") != std::string::npos);
   }
@@ -637,7 +637,7 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   CHECK_THROWS_WITH(s.solve(Tr, out),
                     Catch::StartsWith("AnalyticIkSolver::solve: T is not a rigid transform"));
   CHECK(out.size() == 2);  // untouched on error
-  CHECK_THROWS_WITH(mr::IKinAnalytic(Sr, a.M, a.M), Catch::StartsWith("IKinAnalytic: the chain"));
+  CHECK_THROWS_WITH(mr::IKinAnalytic(Sr, a.M, a.M), Catch::StartsWith("IKinAnalytic: no analytic family covers the chain"));
   CHECK_THROWS_WITH(mr::IKinAnalytic(a.S, a.M, Tr), Catch::StartsWith("IKinAnalytic: T is not"));
   CHECK_THROWS_AS(mr::IKinAnalytic(a.S.rows(0, 2), a.M, a.M), mr::dimension_mismatch);
 }
