@@ -45,6 +45,8 @@ constexpr double kDedupeTol = 1e-9;
 constexpr double kRigidTol = 1e-6;
 constexpr int kRefineSteps = 3;
 
+#define MR_AIK_INLINE inline __attribute__((always_inline))
+
 // An integer-valued floor and ceil with libm's semantics (exact: every double at or beyond
 // 2^52 in magnitude is already an integer; NaN and ±∞ pass through), without the libm call.
 double floor_exact(double v) {
@@ -77,7 +79,7 @@ double wrap_pi(double t) {
 struct Ang {
   double t = 0.0, c = 1.0, s = 0.0;
 };
-Ang ang_cs(double c, double s) {
+MR_AIK_INLINE Ang ang_cs(double c, double s) {
   Ang a;
   a.c = c;
   a.s = s;
@@ -95,7 +97,7 @@ Ang ang_free(double t) {
 }
 
 // e^{[ω̂]θ} (Rodrigues, Eq. 3.51) from the unit ω̂ and (cos θ, sin θ).
-M3 rot_cs(const V3& w, double c, double s) {
+MR_AIK_INLINE M3 rot_cs(const V3& w, double c, double s) {
   const double k = 1.0 - c;
   M3 r;
   r.a[0][0] = c + k * w.x * w.x;
@@ -109,17 +111,17 @@ M3 rot_cs(const V3& w, double c, double s) {
   r.a[2][2] = c + k * w.z * w.z;
   return r;
 }
-M3 rot_cs(const V3& w, const Ang& a) { return rot_cs(w, a.c, a.s); }
+MR_AIK_INLINE M3 rot_cs(const V3& w, const Ang& a) { return rot_cs(w, a.c, a.s); }
 // e^{[ω̂]θ} v without the matrix: c v + s ω̂ × v + (1 − c)(ω̂ᵀv) ω̂.
-V3 rotv(const V3& w, double c, double s, const V3& v) {
+MR_AIK_INLINE V3 rotv(const V3& w, double c, double s, const V3& v) {
   return v * c + cross(w, v) * s + w * ((1.0 - c) * dot(w, v));
 }
 // Rot(ω̂, q, ±θ) p = q + e^{±[ω̂]θ}(p − q).
-V3 rotp(const V3& w, const V3& q, const Ang& a, const V3& p) { return q + rotv(w, a.c, a.s, p - q); }
-V3 rotp_inv(const V3& w, const V3& q, const Ang& a, const V3& p) {
+MR_AIK_INLINE V3 rotp(const V3& w, const V3& q, const Ang& a, const V3& p) { return q + rotv(w, a.c, a.s, p - q); }
+MR_AIK_INLINE V3 rotp_inv(const V3& w, const V3& q, const Ang& a, const V3& p) {
   return q + rotv(w, a.c, -a.s, p - q);
 }
-V3 apply(const Rp& t, const V3& p) { return detail::mul(t.r, p) + t.p; }
+MR_AIK_INLINE V3 apply(const Rp& t, const V3& p) { return detail::mul(t.r, p) + t.p; }
 V3 unit(const V3& v) { return v * (1.0 / norm3(v)); }
 // A unit vector perpendicular to the unit w.
 V3 perpendicular(const V3& w) {
@@ -145,11 +147,13 @@ constexpr double kSepRoot = 1e-6;   // SP3/SP4: |c| ≤ 1 − this
 constexpr double kSepGap = 1e-10;   // SP1/SP2: length and axial mismatch, relative to s
 constexpr double kSepLen = 1e-6;    // SP1: ‖u⊥‖, ‖v⊥‖ at least, relative to s; SP2: γ²/‖u‖²
 
-// Rot(ω̂, ·, θ) u = v about an axis through the origin of u and v.
-Sp sp1c(const V3& w, const V3& u, const V3& v, double sc, double free_angle) {
+// Rot(ω̂, ·, θ) u = v about an axis through the origin of u and v; `pair`: the (cos, sin)
+// pair is wanted too (else only the angle).
+MR_AIK_INLINE Sp sp1c(const V3& w, const V3& u, const V3& v, double sc, double free_angle,
+                      bool pair = true) {
   const double wu = dot(w, u), wv = dot(w, v);
   const V3 up = u - w * wu, vp = v - w * wv;
-  const double nu = norm3(up), nv = norm3(vp);
+  const double nu = std::sqrt(dot(up, up)), nv = std::sqrt(dot(vp, vp));
   Sp out;
   out.count = 1;
   if (nu <= kAxisTol * sc || nv <= kAxisTol * sc) {
@@ -158,8 +162,13 @@ Sp sp1c(const V3& w, const V3& u, const V3& v, double sc, double free_angle) {
     return out;
   }
   const double x = dot(up, vp), y = dot(w, cross(up, vp));
-  const double r = std::sqrt(x * x + y * y);
-  out.a[0] = ang_cs(x / r, y / r);
+  if (pair) {
+    const double r = 1.0 / std::sqrt(x * x + y * y);
+    out.a[0] = ang_cs(x * r, y * r);
+  } else {
+    out.a[0].t = std::atan2(y, x);
+    if (out.a[0].t == -kPi) out.a[0].t = kPi;
+  }
   out.clean = nu >= kSepLen * sc && nv >= kSepLen * sc && std::fabs(nu - nv) <= kSepGap * sc &&
               std::fabs(wu - wv) <= kSepGap * sc;
   return out;
@@ -342,7 +351,7 @@ SubproblemSolutions to_public(const Sp& s, bool exact) {
 
 // --- the solver --------------------------------------------------------------------------
 
-V3 v3_at(const double* a, int i) { return {a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
+MR_AIK_INLINE V3 v3_at(const double* a, int i) { return {a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
 void put3(double* a, int i, const V3& v) {
   a[3 * i] = v.x, a[3 * i + 1] = v.y, a[3 * i + 2] = v.z;
 }
@@ -679,7 +688,7 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
       t[4] = a4.t;
       t[5] = a5.t;
       const V3 y = rotv(w5, a5.c, -a5.s, rotv(w4, a4.c, -a4.s, rwx));
-      const Sp b = sp1c(w6, x6, y, 1.0, fr[6]);
+      const Sp b = sp1c(w6, x6, y, 1.0, fr[6], false);
       t[6] = b.a[0].t;
       push(t, cont || a.continuum[k] || b.continuum, clean && a.clean && b.clean);
     }
@@ -748,7 +757,7 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
         t[6] = a6.t;
         // R(h, ψ) = R₁ᵀR'R₆ᵀR₅ᵀ, applied to xh.
         const V3 y = detail::mul(r1tr, rotv(w6, a6.c, -a6.s, rotv(w5, a5.c, -a5.s, xh)));
-        const Sp sp = sp1c(h, xh, y, 1.0, 0.0);
+        const Sp sp = sp1c(h, xh, y, 1.0, 0.0, false);
         const double psi = sp.a[0].t;
         // G c₄ = e₁⁻¹ T M⁻¹ e₆⁻¹ e₅⁻¹ c₄.
         const V3 gc4 =
@@ -759,7 +768,7 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
         for (std::size_t i3 = 0; i3 < s3.count; ++i3) {
           const Ang& a3 = s3.a[i3];
           t[3] = a3.t;
-          const Sp s2 = sp1c(w2, rotp(w3, q3, a3, c4) - q2, gc4 - q2, S, fr[2]);
+          const Sp s2 = sp1c(w2, rotp(w3, q3, a3, c4) - q2, gc4 - q2, S, fr[2], false);
           t[2] = s2.a[0].t;
           t[4] = wrap_pi(sg4 * (psi - t[2] - sg3 * t[3]));
           push(t, cont || s3.continuum || s2.continuum, clean && s2.clean);
