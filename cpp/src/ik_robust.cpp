@@ -145,11 +145,14 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
     try {
       analytic_ = std::make_shared<const AnalyticIkSolver>(form, M, screws, lower, upper);
     } catch (const invalid_value& e) {
-      const std::string what = e.what();
-      const std::string prefix = "AnalyticIkSolver: ";
-      throw invalid_value(std::string(F) + ": analytic_seeds: " +
-                          (what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size())
-                                                                       : what));
+      // The analytic solver's message without its function name (as the crate gives it).
+      std::string what = e.what();
+      for (const std::string prefix : {"AnalyticIkSolver::new: ", "AnalyticIkSolver: "})
+        if (what.compare(0, prefix.size(), prefix) == 0) {
+          what = what.substr(prefix.size());
+          break;
+        }
+      throw invalid_value(std::string(F) + ": analytic_seeds: " + what);
     }
     seeds_.assign(8 * n_, 0.0);
   }
