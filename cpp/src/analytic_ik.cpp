@@ -1,9 +1,12 @@
 // Every IK solution of a 6R arm, analytically (see analytic_ik.hpp and docs/SPEC.md §11):
 // the Paden–Kahan subproblems on fixed-size vectors, the family detection and the
-// decomposition of each family into them. The rotations are the library's one screw
-// exponential (detail/spatial.hpp), the refinement's pose and Jacobian its chain kernel
-// (detail/chain.hpp), the damped step its fixed-size Cholesky (detail/spd.hpp). A solve
-// allocates nothing: the candidates live in a fixed array on the stack.
+// decomposition of each family into them. The subproblems carry (cos θ, sin θ) where it is
+// algebraic and the rotations are built from the pair (Rodrigues); atan2 (by series, no libm
+// call) gives the returned angles. On a chain that fits its family exactly a branch whose
+// subproblems were all exact and well separated is exact by construction; every other one
+// is checked by FK (the chain kernel, detail/chain.hpp) and, when within 1e-6·s, refined by
+// the damped Gauss–Newton step (the fixed-size Cholesky, detail/spd.hpp). A solve allocates
+// nothing: the candidates live in a fixed array on the stack.
 #include "modern_robotics/analytic_ik.hpp"
 
 #include <algorithm>
