@@ -489,7 +489,8 @@ TEST_CASE("AnalyticIkSolver: limits, wrapping by turns, reference order, filter"
       if (s.exact) CHECK(fk_err(a, s.theta, T) <= 1e-9);
     }
     mr::AnalyticIkQuery query;
-    arma::vec ref = theta;
+    arma::vec ref(6);
+    for (arma::uword i = 0; i < 6; ++i) ref(i) = theta(i);
     if (ref(0) < 0) ref(0) += 2 * kPi;
     query.reference = ref;
     const auto sorted = solver.solve(T, query);
@@ -583,10 +584,10 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   arma::vec bad = lo;
   bad(1) = std::nan("");
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, a.S, bad, hi),
-                    "AnalyticIkSolver: joint 1: a limit is NaN");
+                    "AnalyticIkSolver::new: joint 1: a limit is NaN");
   arma::vec l2(6, arma::fill::value(1.0)), h2(6, arma::fill::zeros);
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, a.S, l2, h2),
-                    "AnalyticIkSolver: joint 0: lower = 1 > upper = 0");
+                    "AnalyticIkSolver::new: joint 0: lower = 1 > upper = 0");
   CHECK_THROWS_AS(mr::AnalyticIkSolver(IkForm::Space, a.M, a.S, infs(1), infs(1)),
                   mr::invalid_value);
   for (double tau : {0.0, -1.0, 0.02, std::nan("")}) {
@@ -597,7 +598,7 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   arma::mat Sp = a.S;
   Sp(5, 0) = 0.1;  // pitch
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, Sp, lo, hi),
-                    Catch::StartsWith("AnalyticIkSolver: joint 1 is not revolute of zero pitch"));
+                    Catch::StartsWith("AnalyticIkSolver::new: joint 1 has pitch"));
   arma::mat Spr = a.S;
   Spr.col(0) = arma::vec{0, 0, 0, 1, 0, 0};
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(IkForm::Space, a.M, Spr, lo, hi),
@@ -615,7 +616,7 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   } catch (const mr::invalid_value& e) {
     const std::string m = e.what();
     INFO(m);
-    CHECK(m.find("AnalyticIkSolver: the chain is in no covered family") == 0);
+    CHECK(m.find("AnalyticIkSolver::new: no analytic family covers the chain (") == 0);
     CHECK(m.find("joints 4–6 do not meet in a point") != std::string::npos);
     CHECK(m.find("joints 2–4 are not parallel") != std::string::npos);
   }
@@ -637,7 +638,7 @@ TEST_CASE("AnalyticIkSolver: errors", "[analytic_ik][solver][errors]") {
   CHECK_THROWS_WITH(s.solve(Tr, out),
                     Catch::StartsWith("AnalyticIkSolver::solve: T is not a rigid transform"));
   CHECK(out.size() == 2);  // untouched on error
-  CHECK_THROWS_WITH(mr::IKinAnalytic(Sr, a.M, a.M), Catch::StartsWith("IKinAnalytic: the chain"));
+  CHECK_THROWS_WITH(mr::IKinAnalytic(Sr, a.M, a.M), Catch::StartsWith("IKinAnalytic: no analytic family covers the chain"));
   CHECK_THROWS_WITH(mr::IKinAnalytic(a.S, a.M, Tr), Catch::StartsWith("IKinAnalytic: T is not"));
   CHECK_THROWS_AS(mr::IKinAnalytic(a.S.rows(0, 2), a.M, a.M), mr::dimension_mismatch);
 }
@@ -663,7 +664,7 @@ TEST_CASE("IkSolver: analytic_seeds solves a UR5 without random restarts",
   arma::mat Sr(6, 6);
   for (int i = 0; i < 6; ++i) Sr.col(i) = screw(rand_unit(g), rand_point(g));
   CHECK_THROWS_WITH(mr::IkSolver(mr::IkForm::Space, a.M, Sr, lo, hi, o),
-                    Catch::StartsWith("IkSolver: analytic_seeds: the chain is in no covered family"));
+                    Catch::Contains(": analytic_seeds: no analytic family covers the chain ("));
 }
 
 TEST_CASE("AnalyticIkSolver: a chain off its family within the tolerance is refined to exact",
@@ -691,4 +692,55 @@ TEST_CASE("AnalyticIkSolver: a chain off its family within the tolerance is refi
   tight.detection_tolerance = 1e-9;
   CHECK_THROWS_WITH(mr::AnalyticIkSolver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1), tight),
                     Catch::Contains("joints 2–4 are not parallel"));
+}
+
+TEST_CASE("AnalyticIkSolver: exact by construction, refined, or an unreachable branch unrefined",
+          "[analytic_ik][solver]") {
+  std::mt19937_64 g(21);
+  // A chain that fits its family exactly: every branch of a generic reachable pose is exact
+  // by construction, and FK agrees.
+  {
+    const Arm a = ur5();
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    // (a random pose of a UR has unreachable branches: flagged not exact, FK disagrees)
+    int all = 0;
+    for (int k = 0; k < 20; ++k) all += check_all(a, solver, rand_theta(g), true, false);
+    CHECK(all >= 5);
+    for (const auto f : {mr::IkFamily::SphericalWristTwoParallel,
+                         mr::IkFamily::SphericalWristTwoIntersecting,
+                         mr::IkFamily::ThreeParallelTwoIntersecting}) {
+      const Arm r = random_arm(g, f);
+      const mr::AnalyticIkSolver s(mr::IkForm::Space, r.M, r.S, infs(-1), infs(1));
+      for (int k = 0; k < 10; ++k) check_all(r, s, rand_theta(g), false, false);
+    }
+  }
+  // One axis tilted by 1e-8 (within τ, not an exact fit): every solution evaluated and
+  // refined to exact.
+  {
+    Arm a = ur5();
+    a.S.col(2) = screw(v3(1e-8, 1, 0), v3(0.425, 0, 0.089));
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    CHECK(solver.family() == mr::IkFamily::ThreeParallelTwoIntersecting);
+    int all = 0;
+    for (int k = 0; k < 20; ++k) all += check_all(a, solver, rand_theta(g), true, false);
+    CHECK(all >= 15);
+  }
+  // An unreachable target: the branches are least-squares answers, returned as the
+  // subproblems gave them (the elbow straight, θ₃ = 0 or π to rounding) and not exact.
+  {
+    const Arm a = ur5();
+    const mr::AnalyticIkSolver solver(mr::IkForm::Space, a.M, a.S, infs(-1), infs(1));
+    arma::mat T = a.M;
+    T(0, 3) = 1.2;
+    const auto sols = solver.solve(T);
+    REQUIRE(!sols.empty());
+    for (const auto& s : sols) {
+      CHECK_FALSE(s.exact);
+      CHECK(fk_err(a, s.theta, T) > 1e-6);
+#if !MR_BACKEND_RUST
+      // (the crate in this tree still refines such a branch; it gains the rule separately)
+      CHECK(std::fabs(std::sin(s.theta[2])) <= 1e-12);
+#endif
+    }
+  }
 }
