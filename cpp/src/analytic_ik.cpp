@@ -50,46 +50,6 @@ constexpr int kRefineSteps = 3;
 
 #define MR_AIK_INLINE inline __attribute__((always_inline))
 
-// atan2 without the libm call: the octant, a reduction by tan(kπ/12) to |z| ≤ tan(π/24) and
-// atan's series to z¹⁹ (truncation below 1e-17 relative); within a few ulps of libm's.
-// Zeros, infinities and NaN go to std::atan2 (its signed-zero and limit semantics).
-MR_AIK_INLINE double atan2_fast(double y, double x) {
-  const double ax = std::fabs(x), ay = std::fabs(y);
-  constexpr double kInfD = std::numeric_limits<double>::infinity();
-  if (!(ax < kInfD && ay < kInfD) || (ax == 0.0 && ay == 0.0)) return std::atan2(y, x);
-  const bool swap = ay > ax;
-  const double t = swap ? ax / ay : ay / ax;  // in [0, 1]
-  double base = 0.0, z = t;
-  if (t > 0.13165249758739583) {
-    double tk;
-    if (t <= 0.41421356237309503) {
-      tk = 0.2679491924311227;
-      base = 0.2617993877991494;
-    } else if (t <= 0.7673269879789604) {
-      tk = 0.5773502691896257;
-      base = 0.5235987755982988;
-    } else {
-      tk = 1.0;
-      base = 0.7853981633974483;
-    }
-    z = (t - tk) / (1.0 + t * tk);
-  }
-  const double z2 = z * z;
-  double p = -1.0 / 19;
-  p = p * z2 + 1.0 / 17;
-  p = p * z2 - 1.0 / 15;
-  p = p * z2 + 1.0 / 13;
-  p = p * z2 - 1.0 / 11;
-  p = p * z2 + 1.0 / 9;
-  p = p * z2 - 1.0 / 7;
-  p = p * z2 + 1.0 / 5;
-  p = p * z2 - 1.0 / 3;
-  double a = base + (z + z * z2 * p);
-  if (swap) a = 1.5707963267948966 - a;
-  if (x < 0.0) a = 3.141592653589793 - a;
-  return std::signbit(y) ? -a : a;
-}
-
 // An integer-valued floor and ceil with libm's semantics (exact: every double at or beyond
 // 2^52 in magnitude is already an integer; NaN and ±∞ pass through), without the libm call.
 double floor_exact(double v) {
@@ -126,7 +86,7 @@ MR_AIK_INLINE Ang ang_cs(double c, double s) {
   Ang a;
   a.c = c;
   a.s = s;
-  a.t = atan2_fast(s, c);
+  a.t = std::atan2(s, c);
   if (a.t == -kPi) a.t = kPi;
   return a;
 }
@@ -209,7 +169,7 @@ MR_AIK_INLINE Sp sp1c(const V3& w, const V3& u, const V3& v, double sc, double f
     const double r = 1.0 / std::sqrt(x * x + y * y);
     out.a[0] = ang_cs(x * r, y * r);
   } else {
-    out.a[0].t = atan2_fast(y, x);
+    out.a[0].t = std::atan2(y, x);
     if (out.a[0].t == -kPi) out.a[0].t = kPi;
   }
   out.clean = nu >= kSepLen * sc && nv >= kSepLen * sc && std::fabs(nu - nv) <= kSepGap * sc &&
