@@ -538,8 +538,10 @@ AnalyticIkSolver::AnalyticIkSolver(IkForm form, const arma::mat& M, const arma::
   }
   double s = std::max(1.0, norm3(home.p));
   for (int c = 0; c < 6; ++c) s = std::max(s, norm3(v3_at(Q, c)));
+  double max_pitch = 0.0;  // for the exact fit below
   for (int c = 0; c < 6; ++c) {
     const double pitch = dot(v3_at(What, c), v3_at(V, c));
+    max_pitch = std::max(max_pitch, std::fabs(pitch));
     if (std::isnan(pitch) || std::fabs(pitch) > tau * s)
       throw invalid_value(std::string(FN) + ": joint " + std::to_string(c + 1) + " has pitch " +
                           num(pitch) + " (|ω̂ᵀv| > τ·s = " + num(tau * s) +
@@ -616,11 +618,13 @@ AnalyticIkSolver::AnalyticIkSolver(IkForm form, const arma::mat& M, const arma::
 
   // Does the chain fit its family exactly (every deviation the detection measured, over s,
   // at most 1e-11)? Then a clean branch is exact by construction (docs/SPEC.md §11.3).
-  double dev = 0.0;
+  // Every pitch counts too: the subproblems model each joint as a pure rotation, so a pitch
+  // the detection let through within τ would be an unmeasured error of its size.
+  double dev = max_pitch / s;
   if (family_ == IkFamily::ThreeParallelTwoIntersecting) {
-    dev = std::max({cross_norm(2, 3), cross_norm(2, 4), meet(5, 6).dist / s});
+    dev = std::max({dev, cross_norm(2, 3), cross_norm(3, 4), cross_norm(2, 4), meet(5, 6).dist / s});
   } else {
-    dev = std::max({meet(4, 5).dist / s, meet(5, 6).dist / s,
+    dev = std::max({dev, meet(4, 5).dist / s, meet(5, 6).dist / s,
                     norm3(meet(4, 5).mid - meet(5, 6).mid) / s});
     dev = std::max(dev, family_ == IkFamily::SphericalWristTwoParallel ? cross_norm(2, 3)
                                                                         : meet(1, 2).dist / s);

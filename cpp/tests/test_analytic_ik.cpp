@@ -737,10 +737,8 @@ TEST_CASE("AnalyticIkSolver: exact by construction, refined, or an unreachable b
     for (const auto& s : sols) {
       CHECK_FALSE(s.exact);
       CHECK(fk_err(a, s.theta, T) > 1e-6);
-#if !MR_BACKEND_RUST
-      // (the crate in this tree still refines such a branch; it gains the rule separately)
+      // Unrefined: the elbow stays stretched (θ₃ = 0 or π), as the subproblems left it.
       CHECK(std::fabs(std::sin(s.theta[2])) <= 1e-12);
-#endif
     }
   }
 }
