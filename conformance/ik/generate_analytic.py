@@ -28,7 +28,8 @@ Oracles (nothing of the implementations under test is used):
   joints solved (Gauss–Newton, 40 digits). Wrapping and sorting follow §11.3 step 3 and the
   query rules.
 
-Deterministic and CPU-independent: fixed seeds, every written number is an mpmath value
+Deterministic and CPU-independent: the process re-executes itself with the fixture
+generator's fixed arithmetic (conformance/gen/kernels.py), fixed seeds, every written number is an mpmath value
 rounded to double (float64 numpy and ik_geo only find candidates), inputs built from
 correctly rounded mpmath values.
 """
@@ -1239,6 +1240,14 @@ def render(head, cases):
 
 
 def main():
+    # The fixed arithmetic of the fixture generator (conformance/gen/kernels.py): OpenBLAS's
+    # Prescott kernel on one thread, numpy's baseline loops, libm's SSE2 code, for every
+    # variable the caller has not set. Only which candidates the float64 IKinSpace seeds and
+    # ik_geo find depends on it (every written number is an mpmath value), but which cases
+    # are kept does, so the file must not depend on the CPU.
+    sys.path.insert(0, str(ROOT))
+    from conformance.gen.kernels import pin_process  # noqa: PLC0415
+    pin_process([str(Path(__file__).resolve())] + sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=ROOT / "fixtures" / "ik")
     ap.add_argument("--only", choices=["subproblems", "ik"], help="write one of the two files")
