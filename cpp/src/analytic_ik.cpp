@@ -242,7 +242,9 @@ Sp2 sp2c(const V3& w1, const V3& w2, const V3& u, const V3& v, double sc, double
   const V3 n = cross(w1, w2);
   const double nn = dot(n, n);
   const double a1 = dot(w1, v), a2 = dot(w2, u);
-  const double den = 1.0 - k * k;
+  // 1 − k² computed as ‖ω̂₁ × ω̂₂‖²: the difference loses every digit for nearly parallel
+  // axes (‖ω̂₁ × ω̂₂‖ ≈ 1e-9 gives 1 − k² = 0 or noise, and α, β = ∞ or NaN).
+  const double den = nn;
   const double alpha = (a1 - k * a2) / den, beta = (a2 - k * a1) / den;
   const double uu = dot(u, u);
   const double g2 = (uu - alpha * alpha - beta * beta - 2.0 * alpha * beta * k) / nn;
@@ -337,7 +339,8 @@ V3 direction(const char* fn, const char* name, const V3& x) {
   if (nx == 0.0 || !std::isfinite(nx))
     throw invalid_value(std::string(fn) + ": " + name + " = [" + disp(x.x) + ", " + disp(x.y) +
                         ", " + disp(x.z) + "] is not a nonzero direction");
-  return x * (1.0 / nx);
+  // Divided, not multiplied by 1/‖x‖: that overflows for a subnormal x (∞·0 = NaN).
+  return V3{x.x / nx, x.y / nx, x.z / nx};
 }
 void check_finite_scalar(const char* fn, const char* name, double x) {
   check_finite(fn, name, &x, 1);
@@ -367,7 +370,8 @@ struct Closest {
 Closest closest(const V3& q1, const V3& w1, const V3& q2, const V3& w2) {
   const V3 r = q1 - q2;
   const double b = dot(w1, w2), d = dot(w1, r), e = dot(w2, r);
-  const double den = 1.0 - b * b;
+  const V3 n = cross(w1, w2);
+  const double den = dot(n, n);  // 1 − b², without its cancellation for nearly parallel axes
   const double t1 = (b * e - d) / den, t2 = (e - b * d) / den;
   const V3 p1 = q1 + w1 * t1, p2 = q2 + w2 * t2;
   return {(p1 + p2) * 0.5, norm3(p1 - p2)};

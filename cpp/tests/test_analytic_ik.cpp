@@ -742,3 +742,29 @@ TEST_CASE("AnalyticIkSolver: exact by construction, refined, or an unreachable b
     }
   }
 }
+
+// Nearly parallel axes (‖ω̂₁ × ω̂₂‖ ≈ 1e-9, above the 1e-12 rejection) and p on their common
+// point: 1 − (ω̂₁ᵀω̂₂)² cancels to nothing in double, ‖ω̂₁ × ω̂₂‖² does not — every angle is
+// finite and in (−π, π] (a fuzzing find: NaN from the cancelled denominator). And a
+// subnormal axis is a direction like any other (normalised by division).
+TEST_CASE("Subproblem2: nearly parallel axes; Subproblem1: a subnormal axis",
+          "[analytic_ik][subproblem]") {
+  const arma::vec w1 = {1.0 + 2.7e-9, 1.0, 1.0}, w2 = {1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0};
+  for (const arma::vec& target : {arma::vec{0.0, 1.0, 0.0}, arma::vec{0.3, -0.2, 0.9}}) {
+    for (const arma::vec& p : {zero, arma::vec{0.5, 0.1, -0.4}}) {
+      const auto r = mr::Subproblem2(w1, w2, zero, p, target);
+      REQUIRE(r.count >= 1);
+      for (std::size_t k = 0; k < r.count; ++k)
+        for (double t : r.theta[k]) {
+          CHECK(std::isfinite(t));
+          CHECK(t > -M_PI - 1e-15);
+          CHECK(t <= M_PI);
+        }
+    }
+  }
+  const arma::vec tiny = {3.4e-309, 0.0, 0.0};
+  const auto r = mr::Subproblem1(tiny, zero, arma::vec{0.0, 1.0, 0.0}, arma::vec{0.0, 0.0, 1.0});
+  REQUIRE(r.count == 1);
+  CHECK(std::fabs(r.theta[0] - M_PI / 2) <= 1e-12);
+  CHECK_FALSE(r.continuum);
+}

@@ -491,7 +491,9 @@ fn sp2_cs(
     let k = w1.dot(w2);
     let x = w1.cross(w2);
     let nx2 = x.norm_squared();
-    let den = 1.0 - k * k;
+    // 1 − k² computed as ‖ω̂₁ × ω̂₂‖²: the difference loses every digit for nearly parallel
+    // axes (‖ω̂₁ × ω̂₂‖ ≈ 1e-9 gives 1 − k² = 0 or noise, and α, β = ∞ or NaN).
+    let den = nx2;
     let (a1, a2) = (w1.dot(v), w2.dot(u));
     let alpha = (a1 - k * a2) / den;
     let beta = (a2 - k * a1) / den;
@@ -862,7 +864,7 @@ fn relation(a: &Line, b: &Line, tau: f64, scale: f64) -> Rel {
     let w0 = a.q - b.q;
     let k = a.w.dot(&b.w);
     let (d, e) = (a.w.dot(&w0), b.w.dot(&w0));
-    let den = 1.0 - k * k;
+    let den = cross * cross; // 1 − k², without its cancellation for nearly parallel axes
     let pa = a.q + a.w * ((k * e - d) / den);
     let pb = b.q + b.w * ((e - k * d) / den);
     let dist = (pa - pb).norm();
@@ -884,7 +886,7 @@ fn deviation(a: &Line, b: &Line, scale: f64) -> (f64, f64, Vector3<f64>) {
     let w0 = a.q - b.q;
     let k = a.w.dot(&b.w);
     let (d, e) = (a.w.dot(&w0), b.w.dot(&w0));
-    let den = 1.0 - k * k;
+    let den = cross * cross; // 1 − k², without its cancellation for nearly parallel axes
     let pa = a.q + a.w * ((k * e - d) / den);
     let pb = b.q + b.w * ((e - k * d) / den);
     (cross, (pa - pb).norm() / scale, 0.5 * (pa + pb))

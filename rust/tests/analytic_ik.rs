@@ -1248,3 +1248,28 @@ fn property_random_family_chains() {
         )
         .unwrap();
 }
+
+/// Nearly parallel axes (‖ω̂₁ × ω̂₂‖ ≈ 1e-9, above the 1e-12 rejection) and p on their common
+/// point: 1 − (ω̂₁ᵀω̂₂)² cancels to nothing in double, ‖ω̂₁ × ω̂₂‖² does not — every angle is
+/// finite and in (−π, π] (a fuzzing find: NaN from the cancelled denominator).
+#[test]
+fn subproblem2_nearly_parallel_axes_give_finite_angles() {
+    let w1 = Vector3::new(1.0 + 2.7e-9, 1.0, 1.0);
+    let w2 = Vector3::new(1.0, 1.0, 1.0);
+    let zero = Vector3::zeros();
+    for target in [Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.3, -0.2, 0.9)] {
+        for p in [zero, Vector3::new(0.5, 0.1, -0.4)] {
+            let sol = modern_robotics::subproblem2(&w1, &w2, &zero, &p, &target).unwrap();
+            assert!(!sol.is_empty());
+            for pair in sol.pairs() {
+                for &t in pair {
+                    assert!(
+                        t.is_finite() && t > -std::f64::consts::PI - 1e-15,
+                        "{pair:?}"
+                    );
+                    assert!(t <= std::f64::consts::PI, "{pair:?}");
+                }
+            }
+        }
+    }
+}
