@@ -749,7 +749,11 @@ TEST_CASE("AnalyticIkSolver: exact by construction, refined, or an unreachable b
 // subnormal axis is a direction like any other (normalised by division).
 TEST_CASE("Subproblem2: nearly parallel axes; Subproblem1: a subnormal axis",
           "[analytic_ik][subproblem]") {
-  const arma::vec w1 = {1.0 + 2.7e-9, 1.0, 1.0}, w2 = {1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0};
+  const arma::vec zero = {0.0, 0.0, 0.0};
+  // At 2.5e255 the normalised directions differ from the unit ones in their last bits,
+  // enough for 1 − k² to round to exactly 0.
+  for (double scale : {1.0, 2.5e255}) {
+  const arma::vec w1 = scale * arma::vec{1.0 + 2.7e-9, 1.0, 1.0}, w2 = scale * arma::vec{1.0, 1.0, 1.0};
   for (const arma::vec& target : {arma::vec{0.0, 1.0, 0.0}, arma::vec{0.3, -0.2, 0.9}}) {
     for (const arma::vec& p : {zero, arma::vec{0.5, 0.1, -0.4}}) {
       const auto r = mr::Subproblem2(w1, w2, zero, p, target);
@@ -761,6 +765,7 @@ TEST_CASE("Subproblem2: nearly parallel axes; Subproblem1: a subnormal axis",
           CHECK(t <= M_PI);
         }
     }
+  }
   }
   const arma::vec tiny = {3.4e-309, 0.0, 0.0};
   const auto r = mr::Subproblem1(tiny, zero, arma::vec{0.0, 1.0, 0.0}, arma::vec{0.0, 0.0, 1.0});

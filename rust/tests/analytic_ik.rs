@@ -1254,20 +1254,27 @@ fn property_random_family_chains() {
 /// finite and in (−π, π] (a fuzzing find: NaN from the cancelled denominator).
 #[test]
 fn subproblem2_nearly_parallel_axes_give_finite_angles() {
-    let w1 = Vector3::new(1.0 + 2.7e-9, 1.0, 1.0);
-    let w2 = Vector3::new(1.0, 1.0, 1.0);
     let zero = Vector3::zeros();
-    for target in [Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.3, -0.2, 0.9)] {
-        for p in [zero, Vector3::new(0.5, 0.1, -0.4)] {
-            let sol = modern_robotics::subproblem2(&w1, &w2, &zero, &p, &target).unwrap();
-            assert!(!sol.is_empty());
-            for pair in sol.pairs() {
-                for &t in pair {
-                    assert!(
-                        t.is_finite() && t > -std::f64::consts::PI - 1e-15,
-                        "{pair:?}"
-                    );
-                    assert!(t <= std::f64::consts::PI, "{pair:?}");
+    // At 2.5e255 the normalised directions differ from the unit ones in their last bits,
+    // enough for 1 − k² to round to exactly 0.
+    for (w1, w2) in [1.0, 2.5e255].map(|scale| {
+        (
+            Vector3::new(1.0 + 2.7e-9, 1.0, 1.0) * scale,
+            Vector3::new(1.0, 1.0, 1.0) * scale,
+        )
+    }) {
+        for target in [Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.3, -0.2, 0.9)] {
+            for p in [zero, Vector3::new(0.5, 0.1, -0.4)] {
+                let sol = modern_robotics::subproblem2(&w1, &w2, &zero, &p, &target).unwrap();
+                assert!(!sol.is_empty());
+                for pair in sol.pairs() {
+                    for &t in pair {
+                        assert!(
+                            t.is_finite() && t > -std::f64::consts::PI - 1e-15,
+                            "{pair:?}"
+                        );
+                        assert!(t <= std::f64::consts::PI, "{pair:?}");
+                    }
                 }
             }
         }
