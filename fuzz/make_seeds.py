@@ -19,9 +19,16 @@ import sys
 # kind codes: v value, c count, f<k> fixed k doubles, n joints (a count), r rows (a count),
 # V vector of n, M<r> matrix r x n (6 for screw lists), L4 / L6 frame / inertia lists
 # (n+1 / n), T trajectory matrix rows x n, W rows x 6, R the vector with its own length.
-# The code of the boundary functions (after the 47 reference functions and the five
-# derivatives).
-BOUNDARY = 52
+# The code of the boundary functions (after the 47 reference functions, the five
+# derivatives and the five analytic IK codes).
+BOUNDARY = 57
+# The analytic IK codes (docs/SPEC.md §11; fuzz/README.md "The analytic IK").
+SUBPROBLEM = {"Subproblem1": 52, "Subproblem2": 53, "Subproblem3": 54, "Subproblem4": 55}
+IKIN_ANALYTIC = 56
+SUBPROBLEM_ARGS = {"Subproblem1": ["omega", "q", "p", "target"],
+                   "Subproblem2": ["omega1", "omega2", "q", "p", "target"],
+                   "Subproblem3": ["omega", "q", "p", "target", "delta"],
+                   "Subproblem4": ["omega", "q", "h", "p", "d"]}
 
 TABLE = {
     "NearZero": (0, [("z", "v")]),
@@ -219,6 +226,125 @@ def encode(name, inp):
     return out
 
 
+def encode_subproblem(case):
+    name = case["function"]
+    out = bytes([SUBPROBLEM[name]])
+    for arg in SUBPROBLEM_ARGS[name]:
+        x = case["input"][arg]
+        out += buf(x) if isinstance(x, list) else value(x)
+    if any(len(case["input"][a]) != 3 for a in SUBPROBLEM_ARGS[name] if isinstance(case["input"][a], list)):
+        raise Skip
+    return out
+
+
+def encode_ikin_analytic(inp):
+    """Code 56 in raw mode (mode byte 0): form, n, the screws, M, limits, tolerance, T,
+    reference and within_limits_only as the harness reads them."""
+    body = inp["form"] == "body"
+    screws = inp["Blist"] if body else inp["Slist"]
+    r, c, d = shape(screws)
+    if r != 6:
+        raise Skip
+    out = bytes([IKIN_ANALYTIC, 0, 1 if body else 0]) + count(c) + buf(d)
+    out += buf(shape(inp["M"])[2])
+    if "lower" in inp:
+        lo = [float("-inf") if x is None else x for x in inp["lower"]]
+        up = [float("inf") if x is None else x for x in inp["upper"]]
+        if len(lo) != c or len(up) != c:
+            raise Skip
+        out += b"\x01" + buf(lo) + buf(up)
+    else:
+        out += b"\x00"
+    out += (b"\x07" + value(inp["tolerance"])) if "tolerance" in inp else b"\x00"
+    out += b"\x00" + buf(shape(inp["T"])[2])  # the target from the bytes (mode 0: as given)
+    q = (1 if "reference" in inp else 0) | (2 if inp.get("within_limits_only") else 0)
+    out += bytes([q])
+    if "reference" in inp:
+        if len(inp["reference"]) != c:
+            raise Skip
+        out += buf(inp["reference"])
+    return out
+
+
+# Family chains built from the bytes (mode byte 1 UR-like, 2 spherical wrist with 2 ∥ 3,
+# 3 spherical wrist with 1–2 meeting and axis 3 tilted): six lengths (and the tilt), the
+# base rotation, base translation and M's rotation (3 values each), the modifier byte.
+FAMILIES = {
+    "ur5": (1, [0.089159, 0.425, 0.39225, 0.10915, 0.09465, 0.0823], None),
+    "ur10": (1, [0.1273, -0.612, -0.5723, 0.163941, 0.1157, 0.0922], None),
+    "kuka": (2, [0.025, 0.4, 0.56, 0.035, 0.515, 0.08], None),
+    "puma": (3, [0.0, 0.6604, 0.4318, 0.0203, 0.4331, 0.056], 0.0),
+    "puma-tilted": (3, [0.0, 0.6604, 0.4318, 0.0203, 0.4331, 0.056], 0.3),
+}
+ANGLES = {
+    "generic": [0.3, -0.7, 1.1, 0.4, -1.2, 0.6],
+    "wrist-singular": [0.3, -0.7, 1.1, 0.4, 0.0, 0.6],
+    "elbow-singular": [0.3, -0.7, 0.0, 0.4, -1.2, 0.6],
+    "home": [0.0] * 6,
+}
+
+
+def encode_family(kind, lengths, tilt, form, angles=None, target=None, base=True,
+                  limits=None, reference=None, within=False, mods=0):
+    out = bytes([IKIN_ANALYTIC, kind, form])
+    out += b"".join(value(x) for x in lengths)
+    if kind == 3:
+        out += value(tilt)
+    r0, b0, rm = ([0.1, -0.2, 0.3], [0.05, 0.0, 0.2], [0.0, 1.5707963267948966, 0.0]) if base \
+        else ([0.0] * 3, [0.0] * 3, [0.0] * 3)
+    out += b"".join(value(x) for x in r0 + b0 + rm) + bytes([mods])
+    if (mods >> 4) & 7:
+        out += b"\x07"  # the perturbed screw entry
+    out += (b"\x01" + buf(limits[0]) + buf(limits[1])) if limits else b"\x00"
+    out += b"\x00"  # the default tolerance
+    if angles is not None:
+        out += b"\x01" + b"".join(value(x) for x in angles)
+    else:
+        out += b"\x00" + buf(target)  # the target from the bytes
+    out += bytes([(1 if reference else 0) | (2 if within else 0)])
+    if reference:
+        out += buf(reference)
+    return out
+
+
+def analytic_seeds(fixtures, dest):
+    written = 0
+    ik = fixtures / "ik"
+    for case in json.loads((ik / "Subproblems.json").read_text())["cases"]:
+        try:
+            data = encode_subproblem(case)
+        except (Skip, KeyError, TypeError, ValueError):
+            continue
+        (dest / f"{case['function']}-{case['id']}").write_bytes(data)
+        written += 1
+    for case in json.loads((ik / "IKinAnalytic.json").read_text())["cases"]:
+        try:
+            data = encode_ikin_analytic(case["input"])
+        except (Skip, KeyError, TypeError, ValueError, IndexError):
+            continue
+        (dest / f"IKinAnalytic-{case['id']}").write_bytes(data)
+        written += 1
+    far = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 10.0, 0, 0, 1]  # unreachable: 10 m away
+    lim = ([-3.0] * 6, [3.0] * 6)
+    for fam, (kind, lengths, tilt) in FAMILIES.items():
+        for aname, angles in ANGLES.items():
+            for form in (0, 1):
+                data = encode_family(kind, lengths, tilt, form, angles=angles)
+                (dest / f"IKinAnalytic-{fam}-{aname}-{'body' if form else 'space'}").write_bytes(data)
+                written += 1
+        (dest / f"IKinAnalytic-{fam}-unreachable").write_bytes(
+            encode_family(kind, lengths, tilt, 0, target=far))
+        (dest / f"IKinAnalytic-{fam}-limits-reference").write_bytes(
+            encode_family(kind, lengths, tilt, 0, angles=ANGLES["generic"], limits=lim,
+                          reference=[0.2, -0.5, 1.0, 0.3, -1.0, 0.5], within=True))
+        (dest / f"IKinAnalytic-{fam}-near-fit").write_bytes(
+            encode_family(kind, lengths, tilt, 0, angles=ANGLES["generic"], mods=0x40))
+        (dest / f"IKinAnalytic-{fam}-unrotated").write_bytes(
+            encode_family(kind, lengths, tilt, 0, angles=ANGLES["wrist-singular"], base=False))
+        written += 4
+    return written
+
+
 def main():
     fixtures, dest = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     dest.mkdir(parents=True, exist_ok=True)
@@ -234,6 +360,7 @@ def main():
                 continue
             (dest / f"{name}-{case['id']}").write_bytes(data)
             written += 1
+    written += analytic_seeds(fixtures, dest)
     # One seed for the boundary functions (status 7, message capacity 3).
     (dest / "boundary-1").write_bytes(bytes([BOUNDARY]) + struct.pack("<Q", 7) + b"\x03")
     print(f"make_seeds: {written} seeds in {dest} ({skipped} fixture cases not expressible)")

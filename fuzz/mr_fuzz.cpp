@@ -681,10 +681,886 @@ bool projection_is_unique(const double* m, size_t ld) {
 // compared only in the C ABI's contract (the C++ API cannot express them).
 bool fits_int(uint64_t v) { return v <= 1000000; }
 
+// --- The analytic IK (codes 52-56; fuzz/README.md "The analytic IK") -----------------------
+//
+// capi/tests/functions.txt lists the analytic functions after the derivatives: its lines
+// 52-55 (mr_subproblem1..4) are codes 52-55, and code 56 (its line 56,
+// mr_analytic_ik_solver_new) stands for the whole solver, IKinAnalytic: the constructor, the
+// family query, clone/free and mr_analytic_ik_solve (the file's other solver lines, 57-61,
+// are reached through code 56, and mr_robot_analytic_ik_solver through fuzz_robot).
+const char* const kSubproblemNames[4] = {"Subproblem1", "Subproblem2", "Subproblem3",
+                                          "Subproblem4"};
+constexpr size_t kSp1Doubles = (sizeof(mr_subproblem_solutions) + 7) / 8;
+constexpr size_t kSp2Doubles = (sizeof(mr_subproblem2_solutions) + 7) / 8;
+
+struct SpResult {
+  size_t count = 0;
+  double t1[2] = {0, 0}, t2[2] = {0, 0};  // t2: θ₂ of Subproblem2's pairs
+  bool exact = false, continuum = false;
+};
+
+SpResult sp_from_c(int k, const void* p) {
+  SpResult r;
+  if (k == 2) {
+    const auto* s = static_cast<const mr_subproblem2_solutions*>(p);
+    r.count = s->count;
+    for (int i = 0; i < 2; ++i) r.t1[i] = s->theta1[i], r.t2[i] = s->theta2[i];
+    r.exact = s->exact;
+    r.continuum = s->continuum;
+  } else {
+    const auto* s = static_cast<const mr_subproblem_solutions*>(p);
+    r.count = s->count;
+    for (int i = 0; i < 2; ++i) r.t1[i] = s->theta[i];
+    r.exact = s->exact;
+    r.continuum = s->continuum;
+  }
+  return r;
+}
+
+// The C ABI's documented shape of a subproblem's answer: 1 or 2 solutions (SP1 exactly 1),
+// every angle finite in (−π, π], the unused entries 0; a continuum is one solution.
+void check_sp_result(const char* fn, const SpResult& r) {
+  if (r.count > 2 || r.count == 0) fail(fn, "count " + std::to_string(r.count));
+  if (std::strcmp(fn, "Subproblem1") == 0 && r.count != 1) fail(fn, "Subproblem1 count != 1");
+  const double pi = 3.141592653589793;
+  for (size_t i = 0; i < 2; ++i) {
+    for (double a : {r.t1[i], r.t2[i]}) {
+      if (i >= r.count) {
+        if (a != 0.0) fail(fn, "an unused angle is not 0");
+      } else if (!(a > -pi - 1e-15 && a <= pi + 1e-15)) {
+        fail(fn, "an angle outside (-pi, pi]: " + std::to_string(a));
+      }
+    }
+  }
+  if (r.continuum && std::strcmp(fn, "Subproblem2") != 0 && (r.count != 1 || r.t1[0] != 0.0))
+    fail(fn, "a continuum that is not the one angle 0");
+}
+
+// A sentinel handle: a failing constructor must leave it as it was.
+mr_analytic_ik_solver* const kSentinelHandle =
+    reinterpret_cast<mr_analytic_ik_solver*>(uintptr_t(0x5eed0000));
+
+// Plain 3-vector helpers for building chains from the bytes.
+struct V3 {
+  double x = 0, y = 0, z = 0;
+};
+V3 v3(double x, double y, double z) { return V3{x, y, z}; }
+V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[maybe_unused]] V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double nrm(V3 a) { return std::sqrt(dot(a, a)); }
+// R = exp([w]) (Rodrigues), row-major.
+void rodrigues(V3 w, double R[9]) {
+  const double th = nrm(w);
+  const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::memcpy(R, I, sizeof I);
+  if (!(th > 1e-300) || !std::isfinite(th)) return;
+  const V3 k = (1.0 / th) * w;
+  const double K[9] = {0, -k.z, k.y, k.z, 0, -k.x, -k.y, k.x, 0};
+  double K2[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      K2[3 * i + j] = 0;
+      for (int l = 0; l < 3; ++l) K2[3 * i + j] += K[3 * i + l] * K[3 * l + j];
+    }
+  for (int e = 0; e < 9; ++e) R[e] += std::sin(th) * K[e] + (1 - std::cos(th)) * K2[e];
+}
+V3 mul(const double R[9], V3 a) {
+  return {R[0] * a.x + R[1] * a.y + R[2] * a.z, R[3] * a.x + R[4] * a.y + R[5] * a.z,
+          R[6] * a.x + R[7] * a.y + R[8] * a.z};
+}
+
+In make_in(const std::vector<double>& d, size_t rows, size_t cols) {
+  In a;
+  a.rows = a.srows = rows;
+  a.cols = a.scols = cols;
+  a.len = d.size();
+  a.block.reset(new double[a.len > 0 ? a.len : 1]);
+  std::copy(d.begin(), d.end(), a.block.get());
+  return a;
+}
+
+// A chain of a covered family built from the bytes (fuzz/README.md "The analytic IK"):
+// kind 1 a UR-like three-parallel chain (d1, a2, a3, d4, d5, d6), kind 2 a spherical wrist
+// with 2 ∥ 3 (a shoulder offset a1, a2, a3, d1, d4, d6; KUKA/ABB-like), kind 3 a spherical
+// wrist whose axis 3 is tilted by a decoded angle out of parallel with 2 and 1–2 meeting
+// (PUMA-like when the angle is 0 → then the two-parallel family is detected first). Then a
+// base rotation and translation, an axis scaled (non-unit ω), and one screw entry perturbed
+// by a listed amount (the detection's and the exact-fit rule's knife edges). Writes 6×6
+// column-major space screws into S and a 4×4 M (column-major).
+void family_chain(Ctx& c, unsigned kind, std::vector<double>& S, std::vector<double>& M) {
+  double L[6];
+  for (double& l : L) l = c.value();
+  const double tilt = kind == 3 ? c.value() : 0.0;
+  V3 w[6], q[6];
+  if (kind == 1) {
+    const double d1 = L[0], a2 = L[1], a3 = L[2], d4 = L[3], d5 = L[4];
+    w[0] = v3(0, 0, 1), q[0] = v3(0, 0, 0);
+    w[1] = v3(0, 1, 0), q[1] = v3(0, 0, d1);
+    w[2] = v3(0, 1, 0), q[2] = v3(a2, 0, d1);
+    w[3] = v3(0, 1, 0), q[3] = v3(a2 + a3, 0, d1);
+    w[4] = v3(0, 0, -1), q[4] = v3(a2 + a3, d4, d1);
+    w[5] = v3(0, 1, 0), q[5] = v3(a2 + a3, d4, d1 - d5);
+  } else {
+    const double a1 = kind == 3 ? 0.0 : L[0], d1 = L[1], a2 = L[2], a3 = L[3], d4 = L[4];
+    const V3 pw = v3(a1 + a2 + a3, 0, d1 + d4);
+    w[0] = v3(0, 0, 1), q[0] = v3(0, 0, 0);
+    w[1] = v3(0, 1, 0), q[1] = v3(a1, 0, d1);
+    w[2] = kind == 3 ? v3(std::sin(tilt), std::cos(tilt), 0) : v3(0, 1, 0);
+    q[2] = v3(a1 + a2, 0, d1);
+    w[3] = v3(0, 0, 1), q[3] = pw;
+    w[4] = v3(0, 1, 0), q[4] = pw;
+    w[5] = v3(0, 0, 1), q[5] = pw;
+  }
+  // The flange: along axis 6's normal by L[5] (UR: d6 along y; wrist: along z).
+  V3 flange = q[5] + L[5] * (kind == 1 ? v3(0, 1, 0) : v3(0, 0, 1));
+  double R0[9], RM[9];
+  const V3 r0 = v3(c.value(), c.value(), c.value());
+  const V3 b0 = v3(c.value(), c.value(), c.value());
+  const V3 rm = v3(c.value(), c.value(), c.value());
+  rodrigues(r0, R0);
+  rodrigues(rm, RM);
+  const uint8_t mods = c.src.u8();
+  static const double kPerturb[] = {0, 1e-13, 1e-11, 1e-9, 1e-7, 1e-5, 1e-3, 0};
+  const double eps = kPerturb[(mods >> 4) & 7];
+  const double wscale = (mods & 8) ? 2.0 : 1.0;  // axis (mods & 7) % 6 gets ‖ω‖ = 2
+  S.assign(36, 0.0);
+  for (int i = 0; i < 6; ++i) {
+    V3 wi = mul(R0, w[i]), qi = mul(R0, q[i]) + b0;
+    V3 vi = -1.0 * cross(wi, qi);
+    double sc = (i == int((mods & 7) % 6)) ? wscale : 1.0;
+    double col[6] = {sc * wi.x, sc * wi.y, sc * wi.z, sc * vi.x, sc * vi.y, sc * vi.z};
+    for (int r = 0; r < 6; ++r) S[6 * i + r] = col[r];
+  }
+  if (eps != 0.0) S[c.src.u8() % 36] += eps;
+  V3 pm = mul(R0, flange) + b0;
+  double RR[9];  // R0 · RM, row-major
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      RR[3 * i + j] = 0;
+      for (int l = 0; l < 3; ++l) RR[3 * i + j] += R0[3 * i + l] * RM[3 * l + j];
+    }
+  M.assign(16, 0.0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) M[i + 4 * j] = RR[3 * i + j];
+  M[12] = pm.x, M[13] = pm.y, M[14] = pm.z, M[15] = 1.0;
+}
+
+// [Ad_{M⁻¹}] S: the body screws of a space chain (so the family chains are fuzzed in
+// MR_IK_FORM_BODY too).
+std::vector<double> to_body(const std::vector<double>& S, const std::vector<double>& M) {
+  // M⁻¹ = (Rᵀ, −Rᵀp); Ad = [[Rᵀ, 0], [[−Rᵀp]Rᵀ, Rᵀ]].
+  double Rt[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Rt[3 * i + j] = M[j + 4 * i];
+  const V3 p = mul(Rt, v3(M[12], M[13], M[14]));
+  const V3 pi = -1.0 * p;
+  std::vector<double> B(36);
+  for (int k = 0; k < 6; ++k) {
+    V3 w = v3(S[6 * k], S[6 * k + 1], S[6 * k + 2]), v = v3(S[6 * k + 3], S[6 * k + 4], S[6 * k + 5]);
+    V3 wb = mul(Rt, w), vb = cross(pi, wb) + mul(Rt, v);
+    B[6 * k] = wb.x, B[6 * k + 1] = wb.y, B[6 * k + 2] = wb.z;
+    B[6 * k + 3] = vb.x, B[6 * k + 4] = vb.y, B[6 * k + 5] = vb.z;
+  }
+  return B;
+}
+
+// The chain scale s of docs/SPEC.md §11.3 (max(1, max‖qᵢ‖, ‖p_M‖)) of a space chain.
+[[maybe_unused]] double chain_scale(const double* S, size_t n, const double* M) {
+  double s = 1.0;
+  for (size_t i = 0; i < n; ++i) {
+    V3 w = v3(S[6 * i], S[6 * i + 1], S[6 * i + 2]), v = v3(S[6 * i + 3], S[6 * i + 4], S[6 * i + 5]);
+    double nw = nrm(w);
+    if (nw > 0 && std::isfinite(nw)) s = std::max(s, nrm(cross((1.0 / nw) * w, v)) / nw);
+  }
+  return std::max(s, nrm(v3(M[12], M[13], M[14])));
+}
+#if MR_FUZZ_DIFF
+// --- fuzz_diff of the analytic IK: the knife edges (fuzz/README.md "The analytic IK") ----
+//
+// docs/SPEC.md §11 decides counts and flags by thresholds: a double root at |c| ≥ 1 − 1e-12,
+// a continuum at 1e-9·s, exact at 1e-9·s, parallel SP2 axes at 1e-12, one SP2 pair at
+// γ² ≤ 1e-12·‖u‖². Two backends rounding differently may fall on either side of one; a
+// difference is accepted only when the harness, recomputing the quantity, finds it within
+// a factor of 100 of its threshold (near()), and is a finding anywhere else.
+bool near(double x, double t) { return std::isfinite(x) && x >= t / 100 && x <= t * 100; }
+
+V3 V3of(const In& a) { return v3(a.block[0], a.block[1], a.block[2]); }
+V3 unit(V3 a) {
+  const double n = nrm(a);
+  return n > 0 && std::isfinite(n) ? (1.0 / n) * a : a;
+}
+// Rot(ω̂, q, θ) p.
+V3 rot(V3 w, V3 q, double th, V3 p) {
+  const V3 u = p - q;
+  return q + std::cos(th) * u + std::sin(th) * cross(w, u) + (1 - std::cos(th)) * dot(w, u) * w;
+}
+double perp(V3 w, V3 u) { return nrm(u - dot(w, u) * w); }
+
+struct SpKnife {
+  bool structure = false;   // near a count / continuum / category threshold
+  bool ill = false;         // the angles are ill-conditioned (values not compared)
+  double s = 1.0;
+};
+
+// SP4's quantities for (ω̂, q, ĥ, p, d) at scale s.
+void sp4_knife(V3 w, V3 q, V3 h, V3 p, double d, double s, SpKnife& k) {
+  const V3 u = p - q, upar = dot(w, u) * w, uperp = u - upar;
+  const double A = dot(h, uperp), B = dot(h, cross(w, u)), C = dot(h, upar);
+  const double rho = std::hypot(A, B);
+  const double cc = (d - dot(h, q) - C) / rho;
+  if (near(rho, 1e-9 * s)) k.structure = true;
+  if (rho < 1e-4 * s) k.ill = true;
+  if (near(1 - std::fabs(cc), 1e-12) || std::fabs(1 - std::fabs(cc)) < 1e-10) k.structure = true;
+  if (std::fabs(1 - std::fabs(cc)) < 1e-6) k.ill = true;
+  if (std::fabs(cc) > 1 && near(rho * (std::fabs(cc) - 1), 1e-9 * s)) k.structure = true;
+}
+
+SpKnife subproblem_knife(int kk, const In* v, double scalar) {
+  SpKnife k;
+  if (kk == 1) {
+    const V3 w = unit(V3of(v[0])), q = V3of(v[1]), u = V3of(v[2]) - q, t = V3of(v[3]) - q;
+    k.s = std::max({1.0, nrm(u), nrm(t)});
+    const double up = perp(w, u), vp = perp(w, t);
+    if (near(up, 1e-9 * k.s) || near(vp, 1e-9 * k.s)) k.structure = true;
+    if (up < 1e-4 * k.s || vp < 1e-4 * k.s) k.ill = true;
+    const double res = std::hypot(up - vp, dot(w, u - t));
+    if (near(res, 1e-9 * k.s)) k.structure = true;
+  } else if (kk == 2) {
+    const V3 w1 = unit(V3of(v[0])), w2 = unit(V3of(v[1])), q = V3of(v[2]);
+    const V3 u = V3of(v[3]) - q, t = V3of(v[4]) - q;
+    k.s = std::max({1.0, nrm(u), nrm(t)});
+    const double ncr = nrm(cross(w1, w2));
+    if (near(ncr, 1e-12) || ncr < 1e-10) k.structure = true;
+    if (ncr < 1e-4) k.ill = true;
+    const double c12 = dot(w1, w2), den = 1 - c12 * c12;
+    const double a = (dot(w1, t) - c12 * dot(w2, u)) / den, b = (dot(w2, u) - c12 * dot(w1, t)) / den;
+    const double g2 = (dot(u, u) - a * a - b * b - 2 * a * b * c12) / (ncr * ncr);
+    const double uu = dot(u, u);
+    const double slack = 100 * (1e-12 * uu + 1e-15 * (uu + dot(t, t)) / (ncr * ncr));
+    if (std::fabs(g2 - 1e-12 * uu) <= slack) k.structure = true;
+    if (std::fabs(g2) < 1e-6 * uu + slack) k.ill = true;
+    const double up = perp(w2, u), vp = perp(w1, t);
+    if (near(up, 1e-9 * k.s) || near(vp, 1e-9 * k.s)) k.structure = true;
+    if (up < 1e-4 * k.s || vp < 1e-4 * k.s) k.ill = true;
+    if (std::fabs(nrm(u) - nrm(t)) > 1e-9 * k.s / 100) {
+      // A least-squares pair: its residual may sit at the exact threshold.
+      if (near(std::fabs(nrm(u) - nrm(t)), 1e-9 * k.s)) k.structure = true;
+      k.ill = true;
+    }
+  } else if (kk == 3) {
+    const V3 w = unit(V3of(v[0])), q = V3of(v[1]), p = V3of(v[2]), tg = V3of(v[3]);
+    const double L = nrm(tg - q), un = nrm(p - q);
+    k.s = std::max({1.0, un, L, scalar});
+    if (near(L, 1e-9 * k.s)) k.structure = true;
+    if (L < 1e-4 * k.s) k.ill = true;
+    const V3 h = (1.0 / L) * (tg - q);
+    const double d = dot(h, q) + (un * un + L * L - scalar * scalar) / (2 * L);
+    sp4_knife(w, q, h, p, d, k.s, k);
+  } else {
+    const V3 w = unit(V3of(v[0])), q = V3of(v[1]), h = unit(V3of(v[2])), p = V3of(v[3]);
+    k.s = std::max({1.0, nrm(p - q), std::fabs(scalar)});
+    sp4_knife(w, q, h, p, scalar, k.s, k);
+  }
+  return k;
+}
+
+// The equation's residual at one solution (harness arithmetic), to find an exact flag at
+// its threshold.
+double sp_residual(int kk, const In* v, double scalar, double a, double b) {
+  if (kk == 1) return nrm(rot(unit(V3of(v[0])), V3of(v[1]), a, V3of(v[2])) - V3of(v[3]));
+  if (kk == 2) {
+    const V3 q = V3of(v[2]);
+    const V3 x = rot(unit(V3of(v[1])), q, b, V3of(v[3]));
+    return nrm(rot(unit(V3of(v[0])), q, a, x) - V3of(v[4]));
+  }
+  if (kk == 3)
+    return std::fabs(nrm(rot(unit(V3of(v[0])), V3of(v[1]), a, V3of(v[2])) - V3of(v[3])) - scalar);
+  return std::fabs(dot(unit(V3of(v[2])), rot(unit(V3of(v[0])), V3of(v[1]), a, V3of(v[3]))) - scalar);
+}
+
+double angdiff(double a, double b) {
+  double d = std::fmod(std::fabs(a - b), 2 * M_PI);
+  return std::min(d, 2 * M_PI - d);
+}
+
+void compare_subproblem(const char* fn, int kk, const Ctx& c, const In* v, double scalar,
+                        const SpResult& cr) {
+  SpResult pr;
+  std::string cat = "ok";
+  try {
+    arma::vec a[5];
+    for (int i = 0; i < (kk == 2 ? 5 : 4); ++i) a[i] = V(v[i]);
+    if (kk == 2) {
+      mr::Subproblem2Solutions r = mr::Subproblem2(a[0], a[1], a[2], a[3], a[4]);
+      pr.count = r.count;
+      for (int i = 0; i < 2; ++i) pr.t1[i] = r.theta[i][0], pr.t2[i] = r.theta[i][1];
+      pr.exact = r.exact, pr.continuum = r.continuum;
+    } else {
+      mr::SubproblemSolutions r = kk == 1   ? mr::Subproblem1(a[0], a[1], a[2], a[3])
+                                  : kk == 3 ? mr::Subproblem3(a[0], a[1], a[2], a[3], scalar)
+                                            : mr::Subproblem4(a[0], a[1], a[2], a[3], scalar);
+      pr.count = r.count;
+      for (int i = 0; i < 2; ++i) pr.t1[i] = r.theta[i];
+      pr.exact = r.exact, pr.continuum = r.continuum;
+    }
+  } catch (const mr::dimension_mismatch&) {
+    cat = "dimension_mismatch";
+  } catch (const mr::invalid_value&) {
+    cat = "invalid_argument";
+  } catch (const std::exception& e) {
+    cat = std::string("other exception (") + e.what() + ")";
+  }
+  if (excluded().count(fn)) return;
+  // Called only when the C ABI succeeded (the caller returns on its errors, compared here
+  // through a C++ call that must then fail too: see compare_subproblem_error).
+  const bool finite_small = !c.nonfinite && c.magnitude <= 1e6;
+  SpKnife k = subproblem_knife(kk, v, scalar);
+  if (cat != "ok") {
+    if (k.structure) return;  // parallel axes at 1e-12
+    difference(fn, "category ok (C ABI) vs " + cat.substr(0, 60) + " (C++)", "");
+    return;
+  }
+  if (!finite_small) return;
+  if (cr.count != pr.count || cr.continuum != pr.continuum) {
+    if (k.structure) return;
+    char b[160];
+    std::snprintf(b, sizeof b, "C ABI %zu solutions (continuum %d) vs C++ %zu (continuum %d)",
+                  cr.count, cr.continuum, pr.count, pr.continuum);
+    difference(fn, "solution count or continuum", b);
+    return;
+  }
+  if (cr.exact != pr.exact) {
+    bool edge = k.structure;
+    for (const SpResult* r : std::initializer_list<const SpResult*>{&cr, &pr})
+      for (size_t i = 0; i < r->count; ++i)
+        if (near(sp_residual(kk, v, scalar, r->t1[i], r->t2[i]), 1e-9 * k.s)) edge = true;
+    if (!edge) {
+      difference(fn, "exact flag", std::string("C ABI ") + (cr.exact ? "exact" : "not exact") +
+                                       ", C++ " + (pr.exact ? "exact" : "not exact"));
+      return;
+    }
+  }
+  if (k.ill || k.structure) return;
+  // The angle sets, modulo 2π, in any order.
+  const double tol = 1e-7;
+  auto pair_d = [&](size_t i, size_t j) {
+    return std::max(angdiff(cr.t1[i], pr.t1[j]), angdiff(cr.t2[i], pr.t2[j]));
+  };
+  bool match = cr.count == 1 ? pair_d(0, 0) <= tol
+                             : (pair_d(0, 0) <= tol && pair_d(1, 1) <= tol) ||
+                                   (pair_d(0, 1) <= tol && pair_d(1, 0) <= tol);
+  if (!match) {
+    char b[240];
+    std::snprintf(b, sizeof b, "C ABI (%.17g, %.17g | %.17g, %.17g) vs C++ (%.17g, %.17g | %.17g, %.17g)",
+                  cr.t1[0], cr.t2[0], cr.t1[1], cr.t2[1], pr.t1[0], pr.t2[0], pr.t1[1], pr.t2[1]);
+    difference(fn, "angles differ", b);
+  }
+}
+
+// A C ABI failure: C++ must fail with the same category (parallel SP2 axes at the edge
+// excepted).
+void compare_subproblem_error(const char* fn, int kk, const In* v, double scalar, mr_status st) {
+  std::string cat = "ok";
+  try {
+    arma::vec a[5];
+    for (int i = 0; i < (kk == 2 ? 5 : 4); ++i) a[i] = V(v[i]);
+    if (kk == 1) mr::Subproblem1(a[0], a[1], a[2], a[3]);
+    else if (kk == 2) mr::Subproblem2(a[0], a[1], a[2], a[3], a[4]);
+    else if (kk == 3) mr::Subproblem3(a[0], a[1], a[2], a[3], scalar);
+    else mr::Subproblem4(a[0], a[1], a[2], a[3], scalar);
+  } catch (const mr::dimension_mismatch&) {
+    cat = "dimension_mismatch";
+  } catch (const mr::invalid_value&) {
+    cat = "invalid_argument";
+  } catch (const std::exception& e) {
+    cat = std::string("other exception (") + e.what() + ")";
+  }
+  if (excluded().count(fn)) return;
+  if (cat == category(st)) return;
+  if (subproblem_knife(kk, v, scalar).structure) return;
+  difference(fn, std::string("category ") + category(st) + " (C ABI) vs " + cat.substr(0, 60) + " (C++)",
+             std::string("C ABI: ") + mr_last_error());
+}
+#endif
+#if MR_FUZZ_DIFF
+void compare_subproblem(const char* fn, int k, const Ctx& c, const In* v, double scalar,
+                        const SpResult& cr);
+struct AikCase {
+  unsigned form = 0;
+  std::vector<double> M, S, lower, upper, T, ref;
+  size_t n = 0, lower_len = 0, upper_len = 0, ref_len = 0;
+  bool lim_given = false, has_ref = false, within_only = false, family = false;
+  double tol = 0;
+};
+void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned cfam,
+                      mr_status st_solve, const double* theta, const unsigned* flags,
+                      size_t count);
+#endif
+
+// Code 56: IKinAnalytic. A mode byte: % 4 == 0 the raw bytes (a form byte % 3, a joint
+// count, the 6×n screws and M: mostly uncovered chains, invalid_argument), 1-3 a covered
+// family built from the bytes (family_chain; a form byte % 2, body screws = [Ad_M⁻¹]S).
+// Then: a limits byte (bit 0: lower and upper follow as vectors of n, else ±∞), a
+// tolerance byte (% 8: 0 the default 0, 1e-6, 1e-9, 1e-3, 1e-2, 1.00001e-2 (refused),
+// −1e-6 (refused), a value), a target byte (bit 0: FK of 6 decoded angles, else 16 values
+// made rigid when the mode byte of that fixed input is odd), a query byte (bit 0 a
+// reference vector of n follows, bit 1 within_limits_only, bit 2 (fuzz_capi) the reference
+// aliases theta_out, bit 3 clone the handle and free the original before solving), and in
+// fuzz_capi an output byte (% 8: 0 capacity 8, 1 the size query NULL/NULL/0, 2 a capacity
+// 1-7 from the next byte, 3 theta_out NULL with capacity 8, 4 flags_out NULL, 5 flags_out
+// inside theta_out, 6 count_out NULL, 7 capacity 0 with both buffers) and a byte whose bit
+// 0 passes solver_out NULL and bit 1 family_out NULL.
+void run_analytic_ik(Ctx& c) {
+  const uint8_t mode = c.src.u8();
+  const unsigned kind = mode % 4;
+  unsigned form;
+  size_t n = 6;
+  In s, m;
+  std::vector<double> Sv, Mv;
+  if (kind == 0) {
+    form = c.src.u8() % 3;
+    n = c.src.count();
+    if (n > kMaxJoints) return;
+    s = c.mat(6, n);
+    m = c.fixed(16);
+  } else {
+    form = c.src.u8() % 2;
+    family_chain(c, kind, Sv, Mv);
+    if (form == 1) Sv = to_body(Sv, Mv);
+    s = make_in(Sv, 6, 6);
+    m = make_in(Mv, 16, 1);
+    for (double x : Sv) (void)(std::isfinite(x) ? c.magnitude = std::max(c.magnitude, std::fabs(x)) : (c.nonfinite = true, 0.0));
+    for (double x : Mv) (void)(std::isfinite(x) ? c.magnitude = std::max(c.magnitude, std::fabs(x)) : (c.nonfinite = true, 0.0));
+  }
+  const size_t nj = s.cols;
+  const uint8_t limb = c.src.u8();
+  In lo, up;
+  if (limb & 1) {
+    lo = c.vec(nj);
+    up = c.vec(nj);
+  } else {
+    lo = make_in(std::vector<double>(nj, -INFINITY), nj, 1);
+    up = make_in(std::vector<double>(nj, INFINITY), nj, 1);
+  }
+  const uint8_t tolb = c.src.u8() % 8;
+  static const double kTol[] = {0.0, 1e-6, 1e-9, 1e-3, 1e-2, 1.00001e-2, -1e-6, 0.0};
+  const double tol = tolb == 7 ? c.value() : kTol[tolb];
+  const uint8_t tb = c.src.u8();
+  In t;
+  if (tb & 1) {
+    std::vector<double> th(6);
+    for (double& x : th) x = c.value();
+    std::vector<double> T(16, kSentinel);
+    mr_status fs = (form == 1 ? mr_fkin_body : mr_fkin_space)(
+        m.block.get(), s.block.get(), 6, nj, th.data(), th.size(), T.data());
+    if (fs != MR_STATUS_OK || nj != 6 || s.rows != 6) {
+      T.assign(16, 0.0);
+      T[0] = T[5] = T[10] = T[15] = 1.0;
+    }
+    t = make_in(T, 16, 1);
+  } else {
+    t = c.fixed(16);
+    if (t.mode & 1) rigid_rotation(t.block.get(), 4);
+  }
+  const uint8_t qb = c.src.u8();
+  In ref;
+  const bool has_ref = qb & 1;
+  if (has_ref) ref = c.vec(nj);
+  const bool within_only = qb & 2;
+  const bool ref_alias = !in_diff_mode() && (qb & 4) && has_ref;
+  const bool do_clone = qb & 8;
+  const uint8_t ob = in_diff_mode() ? 0 : c.src.u8() % 8;
+  const uint8_t nb = in_diff_mode() ? 0 : c.src.u8();
+
+  // The constructor.
+  mr_analytic_ik_solver* h = kSentinelHandle;
+  mr_status st = mr_analytic_ik_solver_new(form, m.ptr(), s.ptr(), s.srows, s.scols, lo.ptr(),
+                                           lo.slen(), up.ptr(), up.slen(), tol,
+                                           (nb & 1) ? nullptr : &h);
+  check_contract("AnalyticIkSolver", c, st);
+  if (st == MR_STATUS_OK && (nb & 1)) fail("AnalyticIkSolver", "succeeded with solver_out NULL");
+  if (st != MR_STATUS_OK && std::getenv("MR_FUZZ_AIK_TRACE"))
+    std::fprintf(stderr, "aik: kind %u form %u constructor %d: %s\n", kind, form, int(st), mr_last_error());
+  if (st != MR_STATUS_OK) {
+    if (h != kSentinelHandle) fail("AnalyticIkSolver", "a failing constructor wrote the handle");
+#if MR_FUZZ_DIFF
+    if (!(nb & 1)) {
+      AikCase k;
+      k.form = form;
+      k.M.assign(m.block.get(), m.block.get() + m.len);
+      k.S.assign(s.block.get(), s.block.get() + s.len);
+      k.n = nj;
+      k.lower.assign(lo.block.get(), lo.block.get() + lo.len);
+      k.upper.assign(up.block.get(), up.block.get() + up.len);
+      k.tol = tol;
+      k.family = kind != 0;
+      compare_analytic(c, k, st, 0, MR_STATUS_OK, nullptr, nullptr, 0);
+    }
+#endif
+    mr_analytic_ik_solver_free(nullptr);
+    return;
+  }
+  unsigned fam = 99;
+  mr_status fs = mr_analytic_ik_solver_family(h, (nb & 2) ? nullptr : &fam);
+  if ((nb & 2) ? fs != MR_STATUS_NULL_POINTER : (fs != MR_STATUS_OK || fam > 2))
+    fail("AnalyticIkSolver", "mr_analytic_ik_solver_family");
+  if (mr_analytic_ik_solver_family(nullptr, &fam) != MR_STATUS_NULL_POINTER)
+    fail("AnalyticIkSolver", "mr_analytic_ik_solver_family(NULL)");
+  if (do_clone) {
+    mr_analytic_ik_solver* h2 = kSentinelHandle;
+    if (mr_analytic_ik_solver_clone(h, &h2) != MR_STATUS_OK || h2 == kSentinelHandle ||
+        h2 == nullptr)
+      fail("AnalyticIkSolver", "mr_analytic_ik_solver_clone");
+    if (mr_analytic_ik_solver_clone(h, nullptr) != MR_STATUS_NULL_POINTER ||
+        mr_analytic_ik_solver_clone(nullptr, &h2) != MR_STATUS_NULL_POINTER)
+      fail("AnalyticIkSolver", "mr_analytic_ik_solver_clone(NULL)");
+    mr_analytic_ik_solver_free(h);
+    h = h2;
+  }
+
+  // The solve's outputs.
+  size_t cap = 8;
+  Out th;
+  th.needed = 48;
+  th.cap = th.alloc = 48;
+  th.base = th.p = c.alloc(48 + 8);  // 8 doubles of slack for flags_out inside it (mode 5)
+  th.alloc = 48 + 8;
+  std::vector<unsigned> fl(8 + 1, 0xA5A5A5A5u);
+  unsigned* flp = fl.data();
+  size_t cnt = 0xDEAD, *cntp = &cnt;
+  double* thp = th.p;
+  bool overlap = false;
+  switch (ob) {
+    case 1: cap = 0, thp = nullptr, flp = nullptr; break;
+    case 2: cap = 1 + c.src.u8() % 7; break;
+    case 3: thp = nullptr; break;
+    case 4: flp = nullptr; break;
+    case 5: {
+      const size_t off = c.src.u8() % 56;
+      flp = reinterpret_cast<unsigned*>(th.base + off);
+      overlap = off < 48;
+      break;
+    }
+    case 6: cntp = nullptr; break;
+    case 7: cap = 0; break;
+    default: break;
+  }
+  const double* refp = ref.ptr();
+  if (ref_alias && refp != nullptr && ref.len <= 48 && thp != nullptr) {
+    std::copy(ref.block.get(), ref.block.get() + ref.len, th.base);
+    refp = th.base;
+  }
+  std::vector<double> th_before(th.base, th.base + th.alloc);
+  // Only the solve's own inputs count now (the constructor's were checked above).
+  c.huge_input = ref.huge;
+  c.overlap = overlap;
+  c.outs.clear();
+  st = mr_analytic_ik_solve(h, t.ptr(), refp, has_ref ? ref.slen() : 0, within_only, thp, flp,
+                            cap, cntp);
+  const char* fn = "AnalyticIkSolver::solve";
+  if (std::getenv("MR_FUZZ_AIK_TRACE")) {
+    std::fprintf(stderr, "aik: kind %u form %u family %u solve %d count %zu flags", kind, form,
+                 fam, int(st), st == MR_STATUS_OK ? cnt : 0);
+    for (size_t i = 0; st == MR_STATUS_OK && cap > 0 && i < cnt; ++i) std::fprintf(stderr, " %u", fl[i]);
+    std::fprintf(stderr, "\n");
+  }
+  {
+    int si = int(st);
+    if (si < 0 || si > 6 || st == MR_STATUS_PANIC) fail(fn, std::string("status ") + mr_last_error());
+    if ((st == MR_STATUS_OK) != (*mr_last_error() == '\0')) fail(fn, "message vs status");
+    if (st != MR_STATUS_OK && std::strncmp(mr_last_error(), "AnalyticIkSolver", 16) != 0)
+      fail(fn, std::string("message: ") + mr_last_error());
+  }
+  const bool ok = st == MR_STATUS_OK;
+  if (ok && (c.overlap || c.huge_input)) fail(fn, "succeeded with overlapping outputs or a huge size");
+  if (ok && cap > 0 && (thp == nullptr || flp == nullptr))
+    fail(fn, "succeeded with a NULL output and a capacity");
+  const bool ref_in_theta = refp == th.base;
+  // Nothing written on failure, nothing past the count on success, nothing at all for a
+  // size query.
+  const size_t written = ok && cap > 0 ? 6 * cnt : 0;
+  if (!ok || cap == 0) {
+    if (cntp != nullptr && !ok && cnt != 0xDEAD) fail(fn, "a failing call wrote the count");
+    for (size_t e = 0; e < th.alloc; ++e)
+      if (!(th.base[e] == th_before[e] || (std::isnan(th.base[e]) && std::isnan(th_before[e]))))
+        fail(fn, "a failing call (or a size query) wrote theta_out");
+    if (flp == fl.data())
+      for (unsigned f : fl)
+        if (f != 0xA5A5A5A5u) fail(fn, "a failing call (or a size query) wrote flags_out");
+  }
+  if (st == MR_STATUS_BUFFER_TOO_SMALL) {
+    if (cap == 0) fail(fn, "buffer_too_small with capacity 0");
+    size_t need = 0;
+    if (mr_analytic_ik_solve(h, t.ptr(), refp, has_ref ? ref.slen() : 0, within_only, nullptr,
+                             nullptr, 0, &need) != MR_STATUS_OK || need <= cap)
+      fail(fn, "buffer_too_small but the size query says it fits");
+  }
+  if (ok) {
+    if (cntp == nullptr) fail(fn, "succeeded with count_out NULL");
+    if (cnt > 8) fail(fn, "more than 8 solutions");
+    if (cap > 0) {
+      if (cnt > cap) fail(fn, "count beyond capacity");
+      for (size_t e = written; e < 48 + 8; ++e)
+        if (!(ref_in_theta && e < ref.len) && !(ob == 5 && e >= 48) &&
+            !(th.base[e] == th_before[e] || (std::isnan(th.base[e]) && std::isnan(th_before[e]))))
+          fail(fn, "wrote theta_out past the count");
+      for (size_t e = cnt; e < fl.size(); ++e)
+        if (fl[e] != 0xA5A5A5A5u) fail(fn, "wrote flags_out past the count");
+      for (size_t k = 0; k < cnt; ++k) {
+        if (fl[k] & ~7u) fail(fn, "unknown flag bits");
+        if (within_only && !(fl[k] & MR_AIK_WITHIN_LIMITS)) fail(fn, "within_limits_only kept one outside");
+        for (size_t j = 0; j < 6; ++j) {
+          const double x = th.base[6 * k + j];
+          if (!std::isfinite(x)) fail(fn, "a non-finite joint value");
+          if ((fl[k] & MR_AIK_WITHIN_LIMITS) && (limb & 1) && lo.len == 6 && up.len == 6 &&
+              !(x >= lo.block[j] - 1e-12 * (1 + std::fabs(x)) &&
+                x <= up.block[j] + 1e-12 * (1 + std::fabs(x))))
+            fail(fn, "flagged within_limits outside the limits");
+        }
+      }
+    }
+  }
+#if MR_FUZZ_DIFF
+  if (ob == 0 && !(nb & 1)) {
+    AikCase k;
+    k.form = form;
+    k.M.assign(m.block.get(), m.block.get() + m.len);
+    k.S.assign(s.block.get(), s.block.get() + s.len);
+    k.n = nj;
+    k.lower.assign(lo.block.get(), lo.block.get() + lo.len);
+    k.upper.assign(up.block.get(), up.block.get() + up.len);
+    k.tol = tol;
+    k.family = kind != 0;
+    k.lim_given = limb & 1;
+    k.T.assign(t.block.get(), t.block.get() + 16);
+    k.has_ref = has_ref;
+    if (has_ref) k.ref.assign(ref.block.get(), ref.block.get() + ref.len);
+    k.within_only = within_only;
+    compare_analytic(c, k, MR_STATUS_OK, fam, st, th.base, fl.data(), ok ? cnt : 0);
+  }
+#endif
+  mr_analytic_ik_solver_free(h);
+}
+#if MR_FUZZ_DIFF
+struct CppAik {
+  std::string cat = "ok";
+  int family = -1;
+  std::vector<mr::AnalyticIkSolution> sols;
+};
+
+std::string cpp_category(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const mr::dimension_mismatch&) {
+    return "dimension_mismatch";
+  } catch (const mr::invalid_value&) {
+    return "invalid_argument";
+  } catch (const mr::singular_error&) {
+    return "singular";
+  } catch (const std::exception& e) {
+    return std::string("other exception (") + e.what() + ")";
+  }
+  return "ok";
+}
+
+// The C++ solver for the case, with detection tolerance `tol` (the C ABI's 0 is C++'s
+// default 1e-6) and target T (solved only when `solve`).
+CppAik cpp_aik(const AikCase& k, double tol, const std::vector<double>& T, bool solve) {
+  CppAik r;
+  std::unique_ptr<mr::AnalyticIkSolver> s;
+  r.cat = cpp_category([&] {
+    arma::mat M(const_cast<double*>(k.M.data()), 4, 4, false, true);
+    arma::mat S(const_cast<double*>(k.S.data()), 6, k.S.size() / 6, false, true);
+    if (k.S.size() % 6 != 0) S = arma::mat(const_cast<double*>(k.S.data()), k.S.size(), 1);
+    arma::vec lo(k.lower), up(k.upper);
+    mr::AnalyticIkOptions o;
+    o.detection_tolerance = tol == 0.0 ? 1e-6 : tol;
+    s.reset(new mr::AnalyticIkSolver(k.form == 0 ? mr::IkForm::Space : mr::IkForm::Body, M, S,
+                                     lo, up, o));
+  });
+  if (r.cat != "ok") return r;
+  r.family = int(s->family());
+  if (!solve) return r;
+  r.cat = cpp_category([&] {
+    mr::AnalyticIkQuery q;
+    if (k.has_ref) q.reference = arma::vec(k.ref);
+    q.within_limits_only = k.within_only;
+    r.sols = s->solve(arma::mat(const_cast<double*>(T.data()), 4, 4, false, true), q);
+  });
+  return r;
+}
+
+// T · exp of a small twist (ε·s in translation, ε in rotation, a fixed direction per `dir`).
+std::vector<double> perturbed_target(const std::vector<double>& T, double eps, double s, int dir) {
+  const V3 w = dir == 0 ? v3(0.6, -0.48, 0.64) : v3(-0.36, 0.8, 0.48);
+  const V3 p = dir == 0 ? v3(-0.48, 0.6, 0.64) : v3(0.8, 0.36, -0.48);
+  double R[9];
+  rodrigues(eps * w, R);
+  std::vector<double> out(T);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double x = 0;
+      for (int l = 0; l < 3; ++l) x += T[i + 4 * l] * R[3 * l + j];
+      out[i + 4 * j] = x;
+    }
+    out[12 + i] = T[12 + i] + eps * s * (i == 0 ? p.x : i == 1 ? p.y : p.z);
+  }
+  return out;
+}
+
+double turn_diff(double a, double b, double turn) {
+  double d = std::fmod(std::fabs(a - b), turn);
+  return std::min(d, turn - d);
+}
+
+// Each solution of `a` has one of `b` within tol (modulo a turn per joint), and the
+// flags of the matched pair agree (flags compared when `flags`). Returns the largest
+// matched distance (∞ when one has no match).
+double match_sets(const std::vector<std::array<double, 6>>& a, const std::vector<unsigned>& fa,
+                  const std::vector<std::array<double, 6>>& b, const std::vector<unsigned>& fb,
+                  const double* turn, double tol, bool flags, bool* flag_diff) {
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    double best = INFINITY;
+    size_t bj = 0;
+    for (size_t j = 0; j < b.size(); ++j) {
+      double d = 0;
+      for (int e = 0; e < 6; ++e) d = std::max(d, turn_diff(a[i][e], b[j][e], turn[e]));
+      if (d < best) best = d, bj = j;
+    }
+    worst = std::max(worst, best);
+    if (flags && best <= tol && fa[i] != fb[bj] && flag_diff) *flag_diff = true;
+  }
+  return worst;
+}
+
+std::vector<std::array<double, 6>> sol_angles(const CppAik& r) {
+  std::vector<std::array<double, 6>> v;
+  for (const auto& s : r.sols) v.push_back(s.theta);
+  return v;
+}
+std::vector<unsigned> sol_flags(const CppAik& r) {
+  std::vector<unsigned> v;
+  for (const auto& s : r.sols)
+    v.push_back((s.exact ? 1u : 0u) | (s.continuum ? 2u : 0u) | (s.within_limits ? 4u : 0u));
+  return v;
+}
+
+// Whether C++'s answer keeps its structure (count and flags) under target perturbations
+// of `eps` (two directions, both signs): false means the target sits within reach of a
+// threshold, where the two backends may rightly differ.
+bool stable_structure(const AikCase& k, const CppAik& base, double eps, double s) {
+  const std::vector<unsigned> f0 = sol_flags(base);
+  for (int dir = 0; dir < 2; ++dir)
+    for (double sg : {1.0, -1.0}) {
+      CppAik r = cpp_aik(k, k.tol, perturbed_target(k.T, sg * eps, s, dir), true);
+      if (r.cat != base.cat || r.sols.size() != base.sols.size()) return false;
+      std::vector<unsigned> f = sol_flags(r);
+      std::vector<unsigned> a = f0, b = f;
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      if (a != b) return false;
+    }
+  return true;
+}
+
+void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned cfam,
+                      mr_status st_solve, const double* theta, const unsigned* flags,
+                      size_t count) {
+  const char* fn = "IKinAnalytic";
+  if (excluded().count(fn)) return;
+  if (k.form > 1) return;  // C++ cannot state another form
+  const bool solve = st_new == MR_STATUS_OK;
+  CppAik r = cpp_aik(k, k.tol, k.T, solve && st_solve != MR_STATUS_BUFFER_TOO_SMALL);
+  // The constructor's outcome and the family. The detection compares deviations with τ:
+  // a chain within a factor of 100 of it (C++'s verdict changes between τ/100 and 100τ) may
+  // rightly be detected differently.
+  auto detection_edge = [&]() {
+    const double t = k.tol == 0.0 ? 1e-6 : k.tol;
+    if (!(t > 0 && t <= 1e-2)) return false;
+    CppAik lo = cpp_aik(k, t / 100, k.T, false), hi = cpp_aik(k, std::min(1e-2, t * 100), k.T, false);
+    return lo.cat != hi.cat || lo.family != hi.family;
+  };
+  const std::string cnew = solve ? "ok" : category(st_new);
+  const std::string pnew = solve ? (r.family >= 0 ? "ok" : r.cat) : r.cat;
+  if (cnew != pnew) {
+    if (c.magnitude > 1e100 || detection_edge()) return;
+    difference(fn, "constructor category " + cnew + " (C ABI) vs " + pnew.substr(0, 60) + " (C++)",
+               std::string("C ABI: ") + mr_last_error());
+    return;
+  }
+  if (!solve) return;
+  if (int(cfam) != r.family) {
+    if (detection_edge()) return;
+    difference(fn, "family", std::to_string(cfam) + " (C ABI) vs " + std::to_string(r.family) + " (C++)");
+    return;
+  }
+  if (st_solve == MR_STATUS_BUFFER_TOO_SMALL) return;
+  const std::string cs = category(st_solve);
+  if (cs != r.cat) {
+    // A target at the rigidity test's threshold (§9's rule) may rightly go either way.
+    const bool edge = !stable_structure(k, r, 1e-7, 1.0);
+    if (edge || c.magnitude > 1e100) return;
+    difference(fn, "solve category " + cs + " (C ABI) vs " + r.cat.substr(0, 60) + " (C++)",
+               std::string("C ABI: ") + mr_last_error());
+    return;
+  }
+  if (st_solve != MR_STATUS_OK) return;
+  if (c.nonfinite || c.magnitude > 1e3) return;
+  const double s = chain_scale(k.form == 0 ? k.S.data() : k.S.data(), k.n, k.M.data());
+  double turn[6];
+  for (int e = 0; e < 6; ++e) {
+    const double nw = std::sqrt(k.S[6 * e] * k.S[6 * e] + k.S[6 * e + 1] * k.S[6 * e + 1] +
+                                k.S[6 * e + 2] * k.S[6 * e + 2]);
+    turn[e] = 2 * M_PI / nw;
+  }
+  std::vector<std::array<double, 6>> ca(count);
+  std::vector<unsigned> cf(flags, flags + count);
+  for (size_t i = 0; i < count; ++i)
+    for (int e = 0; e < 6; ++e) ca[i][e] = theta[6 * i + e];
+  const auto pa = sol_angles(r);
+  const auto pf = sol_flags(r);
+  const double tol = 1e-9 * s;
+  bool fdiff = false;
+  const double d1 = match_sets(ca, cf, pa, pf, turn, tol, true, &fdiff);
+  const double d2 = match_sets(pa, pf, ca, cf, turn, tol, true, &fdiff);
+  if (count == pa.size() && d1 <= tol && d2 <= tol && !fdiff) return;
+  // A difference: accepted at a knife edge (C++'s count or flags change when the target
+  // moves by 1e-7·s, a factor 100 beyond the 1e-9·s thresholds), or for angles that the
+  // target determines only loosely (C++'s own answer moves, under a 1e-12 perturbation,
+  // by at least a hundredth of the difference).
+  if (!stable_structure(k, r, 1e-7, s)) return;
+  char b[300];
+  if (count != pa.size() || fdiff) {
+    std::string cfs, pfs;
+    for (unsigned f : cf) cfs += std::to_string(f) + " ";
+    for (unsigned f : pf) pfs += std::to_string(f) + " ";
+    std::snprintf(b, sizeof b, "C ABI %zu solutions (flags %s) vs C++ %zu (flags %s); match %g / %g",
+                  count, cfs.c_str(), pa.size(), pfs.c_str(), d1, d2);
+    difference(fn, count != pa.size() ? "solution count" : "solution flags", b);
+    return;
+  }
+  double moved = 0;
+  for (int dir = 0; dir < 2; ++dir) {
+    CppAik p = cpp_aik(k, k.tol, perturbed_target(k.T, 1e-12, s, dir), true);
+    if (p.cat != "ok" || p.sols.size() != r.sols.size()) return;
+    moved = std::max(moved, match_sets(pa, pf, sol_angles(p), sol_flags(p), turn, INFINITY, false, nullptr));
+  }
+  const double d = std::max(d1, d2);
+  if (d <= 100 * moved) return;
+  std::snprintf(b, sizeof b, "solutions differ by %g (tol %g; C++ moves %g under a 1e-12 perturbation)",
+                d, tol, moved);
+  difference(fn, "solution angles", b);
+}
+#endif
+
 // The functions, in the order of capi/tests/functions.txt (the reference's 47, then the five
 // derivatives), then the boundary functions (code 52); the first byte modulo
 // kFunctionCodes picks one.
-constexpr unsigned kFunctionCodes = 53;
+constexpr unsigned kFunctionCodes = 58;
 int run(Ctx& c, unsigned which) {
   mr_status st = MR_STATUS_OK;
   switch (which) {
@@ -1296,6 +2172,49 @@ int run(Ctx& c, unsigned which) {
       DIFF(name, {&o},
            space ? mr::JacobianSpaceDot(A(s), V(th), V(dth)) : mr::JacobianBodyDot(A(s), V(th), V(dth)));
       break;
+    }
+    // --- The analytic IK (docs/SPEC.md §11), codes 52-56 -------------------------------
+    case 52:
+    case 53:
+    case 54:
+    case 55: {  // Subproblem1, Subproblem2, Subproblem3, Subproblem4
+      const int k = int(which) - 51;
+      const char* name = kSubproblemNames[k - 1];
+      // The vectors in the C ABI's argument order; SP3's δ and SP4's d after them.
+      const int nvec = (k == 2) ? 5 : 4;
+      In v[5];
+      for (int i = 0; i < nvec; ++i) v[i] = c.fixed(3);
+      const double scalar = (k == 3 || k == 4) ? c.value() : 0.0;
+      // The result struct lives in a sentinel-filled block of doubles (so check_contract
+      // sees whether a failing call wrote it); fuzz_capi may pass NULL instead.
+      Out o;
+      c.fixed_out(o, k == 2 ? kSp2Doubles : kSp1Doubles);
+      void* outp = o.p;
+      switch (k) {
+        case 1: st = mr_subproblem1(v[0].ptr(), v[1].ptr(), v[2].ptr(), v[3].ptr(),
+                                    static_cast<mr_subproblem_solutions*>(outp)); break;
+        case 2: st = mr_subproblem2(v[0].ptr(), v[1].ptr(), v[2].ptr(), v[3].ptr(), v[4].ptr(),
+                                    static_cast<mr_subproblem2_solutions*>(outp)); break;
+        case 3: st = mr_subproblem3(v[0].ptr(), v[1].ptr(), v[2].ptr(), v[3].ptr(), scalar,
+                                    static_cast<mr_subproblem_solutions*>(outp)); break;
+        default: st = mr_subproblem4(v[0].ptr(), v[1].ptr(), v[2].ptr(), v[3].ptr(), scalar,
+                                     static_cast<mr_subproblem_solutions*>(outp)); break;
+      }
+      CHECK_CALL(name);
+#if MR_FUZZ_DIFF
+      if (st != MR_STATUS_OK) compare_subproblem_error(name, k, v, scalar, st);
+#endif
+      if (st != MR_STATUS_OK) break;
+      SpResult cr = sp_from_c(k, outp);
+      check_sp_result(name, cr);
+#if MR_FUZZ_DIFF
+      compare_subproblem(name, k, c, v, scalar, cr);
+#endif
+      break;
+    }
+    case 56: {  // IKinAnalytic: mr_analytic_ik_solver_new + mr_analytic_ik_solve
+      run_analytic_ik(c);
+      return 0;
     }
     default: {  // the boundary functions: any status value, any message capacity
       int s = int(c.src.raw64() & 0xffffffffu);
