@@ -51,7 +51,7 @@ def col_major(rows):
     return [rows[r][c] for c in range(len(rows[0])) for r in range(len(rows))]
 
 
-def ik_seed(robot):
+def ik_seed(robot, options=b"\x00"):
     n = robot["n"]
     m = col_major(robot["M"])
     slist = col_major(robot["Slist"])
@@ -66,7 +66,7 @@ def ik_seed(robot):
     out += b"".join(raw(x) for x in m)  # target: the home pose
     out += b"\x00"
     out += b"".join(raw(0.1) for _ in range(n))  # guess
-    out += b"\x00"  # default options
+    out += options  # the options byte (0: the defaults)
     return bytes(out)
 
 
@@ -81,7 +81,9 @@ def main():
     for robot_file in sorted((root / "robots").glob("*.json")):
         robot = json.loads(robot_file.read_text())
         (out / f"ik-{robot_file.stem}").write_bytes(ik_seed(robot))
-        count += 1
+        # Options byte bit 7: analytic_seeds (UR5: a covered chain; Panda: 7 joints, refused).
+        (out / f"ik-{robot_file.stem}-analytic-seeds").write_bytes(ik_seed(robot, b"\x80"))
+        count += 2
     print(f"make_robot_seeds: {count} seeds in {out}")
 
 

@@ -981,6 +981,23 @@ double sp_residual(int kk, const In* v, double scalar, double a, double b) {
   return std::fabs(dot(unit(V3of(v[2])), rot(unit(V3of(v[0])), V3of(v[1]), a, V3of(v[3]))) - scalar);
 }
 
+// An axis input (ω, ω₁, ω₂, h) whose norm is below 1e-150 (its squared norm underflows):
+// the C++ library normalises it as x · (1/‖x‖), which is NaN or off by the rounding of a
+// subnormal reciprocal, where the crate divides (fuzz/open-findings/README.md). Not
+// compared unless MR_FUZZ_DIFF_TINY_AXES is set, until the C++ side divides too.
+bool tiny_axis(int kk, const In* v) {
+  static const bool compare_them = std::getenv("MR_FUZZ_DIFF_TINY_AXES") != nullptr;
+  if (compare_them) return false;
+  std::vector<int> axes = kk == 2 ? std::vector<int>{0, 1} : kk == 4 ? std::vector<int>{0, 2}
+                                                                     : std::vector<int>{0};
+  for (int i : axes) {
+    const double n = std::max({std::fabs(v[i].block[0]), std::fabs(v[i].block[1]),
+                               std::fabs(v[i].block[2])});
+    if (n > 0 && n < 1e-150) return true;
+  }
+  return false;
+}
+
 double angdiff(double a, double b) {
   double d = std::fmod(std::fabs(a - b), 2 * M_PI);
   return std::min(d, 2 * M_PI - d);
@@ -1013,7 +1030,7 @@ void compare_subproblem(const char* fn, int kk, const Ctx& c, const In* v, doubl
   } catch (const std::exception& e) {
     cat = std::string("other exception (") + e.what() + ")";
   }
-  if (excluded().count(fn)) return;
+  if (excluded().count(fn) || tiny_axis(kk, v)) return;
   // Called only when the C ABI succeeded (the caller returns on its errors, compared here
   // through a C++ call that must then fail too: see compare_subproblem_error).
   const bool finite_small = !c.nonfinite && c.magnitude <= 1e6;
@@ -1078,7 +1095,7 @@ void compare_subproblem_error(const char* fn, int kk, const In* v, double scalar
   } catch (const std::exception& e) {
     cat = std::string("other exception (") + e.what() + ")";
   }
-  if (excluded().count(fn)) return;
+  if (excluded().count(fn) || tiny_axis(kk, v)) return;
   if (cat == category(st)) return;
   if (subproblem_knife(kk, v, scalar).structure) return;
   difference(fn, std::string("category ") + category(st) + " (C ABI) vs " + cat.substr(0, 60) + " (C++)",
@@ -1175,7 +1192,9 @@ void run_analytic_ik(Ctx& c) {
   const uint8_t ob = in_diff_mode() ? 0 : c.src.u8() % 8;
   const uint8_t nb = in_diff_mode() ? 0 : c.src.u8();
 
-  // The constructor.
+  // The constructor (its own inputs' stated sizes: the reference's, decoded above, count
+  // for the solve).
+  c.huge_input = s.huge || lo.huge || up.huge;
   mr_analytic_ik_solver* h = kSentinelHandle;
   mr_status st = mr_analytic_ik_solver_new(form, m.ptr(), s.ptr(), s.srows, s.scols, lo.ptr(),
                                            lo.slen(), up.ptr(), up.slen(), tol,
@@ -1314,7 +1333,12 @@ void run_analytic_ik(Ctx& c) {
         if (within_only && !(fl[k] & MR_AIK_WITHIN_LIMITS)) fail(fn, "within_limits_only kept one outside");
         for (size_t j = 0; j < 6; ++j) {
           const double x = th.base[6 * k + j];
-          if (!std::isfinite(x)) fail(fn, "a non-finite joint value");
+          if (!std::isfinite(x)) {
+            std::string all;
+            for (size_t e = 0; e < 6; ++e) all += " " + std::to_string(th.base[6 * k + e]);
+            fail(fn, "a non-finite joint value: solution " + std::to_string(k) + ":" + all +
+                         " flags " + std::to_string(fl[k]) + ", family " + std::to_string(fam));
+          }
           if ((fl[k] & MR_AIK_WITHIN_LIMITS) && (limb & 1) && lo.len == 6 && up.len == 6 &&
               !(x >= lo.block[j] - 1e-12 * (1 + std::fabs(x)) &&
                 x <= up.block[j] + 1e-12 * (1 + std::fabs(x))))
@@ -1386,7 +1410,9 @@ CppAik cpp_aik(const AikCase& k, double tol, const std::vector<double>& T, bool 
   if (!solve) return r;
   r.cat = cpp_category([&] {
     mr::AnalyticIkQuery q;
-    if (k.has_ref) q.reference = arma::vec(k.ref);
+    // The C ABI's reference_len 0 is "no reference" (an empty C++ reference would be a
+    // dimension mismatch).
+    if (k.has_ref && !k.ref.empty()) q.reference = arma::vec(k.ref);
     q.within_limits_only = k.within_only;
     r.sols = s->solve(arma::mat(const_cast<double*>(T.data()), 4, 4, false, true), q);
   });

@@ -144,6 +144,67 @@ std::vector<double> robot_doubles(const mr_robot* r, int which, size_t count) {
   return out;
 }
 
+// mr_robot_analytic_ik_solver on an imported robot (docs/SPEC.md §11.4): most robots are
+// not a 6R chain of a covered family (invalid_argument, the handle untouched, a message
+// naming AnalyticIkSolver); a covered one gives a handle whose family is known, whose
+// clone solves like it, and which finds at least one solution, every one finite, for the
+// home pose M (FK at θ = 0, a reachable target).
+void analytic_of_robot(const mr_robot* r, const Imported& im) {
+  mr_analytic_ik_solver* const sentinel = sentinel_handle<mr_analytic_ik_solver>();
+  mr_analytic_ik_solver* h = sentinel;
+  if (mr_robot_analytic_ik_solver(r, 0.0, nullptr) != MR_STATUS_NULL_POINTER)
+    fail("mr_robot_analytic_ik_solver with solver_out NULL");
+  if (mr_robot_analytic_ik_solver(nullptr, 0.0, &h) != MR_STATUS_NULL_POINTER || h != sentinel)
+    fail("mr_robot_analytic_ik_solver of NULL");
+  if (mr_robot_analytic_ik_solver(r, -1.0, &h) != MR_STATUS_INVALID_ARGUMENT || h != sentinel)
+    fail("mr_robot_analytic_ik_solver accepted a negative tolerance");
+  int s = mr_robot_analytic_ik_solver(r, 0.0, &h);
+  check_status(s, "mr_robot_analytic_ik_solver");
+  if (tracing())
+    std::fprintf(stderr, "analytic: %s %s\n", mr_status_str(s), s ? mr_last_error() : "");
+  if (s != MR_STATUS_OK) {
+    if (h != sentinel) fail("a failing mr_robot_analytic_ik_solver wrote its output");
+    if (s != MR_STATUS_INVALID_ARGUMENT)
+      fail("mr_robot_analytic_ik_solver failed outside invalid_argument", mr_status_str(s));
+    if (std::strncmp(mr_last_error(), "AnalyticIkSolver", 16) != 0)
+      fail("message does not name AnalyticIkSolver", mr_last_error());
+    return;
+  }
+  if (h == sentinel || h == nullptr || im.n != 6) fail("mr_robot_analytic_ik_solver: the handle");
+  unsigned fam = 99;
+  if (mr_analytic_ik_solver_family(h, &fam) != MR_STATUS_OK || fam > 2)
+    fail("mr_analytic_ik_solver_family");
+  mr_analytic_ik_solver* c = sentinel;
+  if (mr_analytic_ik_solver_clone(h, &c) != MR_STATUS_OK || c == sentinel)
+    fail("mr_analytic_ik_solver_clone");
+  mr_analytic_ik_solver_free(h);
+  size_t count = 99;
+  if (mr_analytic_ik_solve(c, im.m.data(), nullptr, 0, false, nullptr, nullptr, 0, &count) !=
+          MR_STATUS_OK ||
+      count == 0 || count > MR_AIK_MAX_SOLUTIONS)
+    fail("mr_analytic_ik_solve size query at the home pose", mr_last_error());
+  std::vector<double> theta(6 * MR_AIK_MAX_SOLUTIONS, kSentinel);
+  std::vector<unsigned> flags(MR_AIK_MAX_SOLUTIONS, 0xA5A5A5A5u);
+  size_t got = 99;
+  if (count > 1 && mr_analytic_ik_solve(c, im.m.data(), nullptr, 0, false, theta.data(),
+                                        flags.data(), count - 1, &got) !=
+                       MR_STATUS_BUFFER_TOO_SMALL)
+    fail("mr_analytic_ik_solve: a capacity below the count not refused");
+  if (got != 99 || theta[0] != kSentinel || flags[0] != 0xA5A5A5A5u)
+    fail("a refused mr_analytic_ik_solve wrote an output");
+  if (mr_analytic_ik_solve(c, im.m.data(), nullptr, 0, false, theta.data(), flags.data(),
+                           MR_AIK_MAX_SOLUTIONS, &got) != MR_STATUS_OK ||
+      got != count)
+    fail("mr_analytic_ik_solve at the home pose", mr_last_error());
+  for (size_t k = 0; k < 6 * got; ++k)
+    if (!std::isfinite(theta[k])) fail("mr_analytic_ik_solve: a non-finite joint value");
+  for (size_t k = got; k < MR_AIK_MAX_SOLUTIONS; ++k)
+    if (flags[k] != 0xA5A5A5A5u || theta[6 * k] != kSentinel)
+      fail("mr_analytic_ik_solve wrote past the count");
+  mr_analytic_ik_solver_free(c);
+  mr_analytic_ik_solver_free(nullptr);
+}
+
 Imported read_robot(const mr_robot* r) {
   Imported im;
   check_status(mr_robot_dof(r, &im.n), "mr_robot_dof");
@@ -186,6 +247,7 @@ Imported read_robot(const mr_robot* r) {
   check_status(s, "mr_robot_model");
   if (s != MR_STATUS_OK) fail("mr_robot_model of an imported robot", mr_last_error());
   mr_model_free(model);
+  analytic_of_robot(r, im);
   return im;
 }
 
@@ -334,6 +396,9 @@ void ik_mode(Src& in) {
   if (which & 0x10) o.max_time_s = in.value();
   if (which & 0x20) o.max_iterations = in.raw64() % 5 == 0 ? 0 : in.u8();
   if (which & 0x40) o.seed = in.raw64();
+  // Bit 7: seed attempts from the chain's analytic solutions (docs/SPEC.md §11.3): an
+  // uncovered chain is then invalid_argument at construction.
+  o.analytic_seeds = (which & 0x80) != 0;
 
   // The options as given: validation only (no solve), so any budget may be tried.
   mr_ik_solver* const sentinel = sentinel_handle<mr_ik_solver>();
@@ -370,6 +435,7 @@ void ik_mode(Src& in) {
     else
       co.max_iterations = std::size_t(o.max_iterations);
     co.seed = o.seed;
+    co.analytic_seeds = o.analytic_seeds;
     bool cpp_ok = true;
     std::string why;
     try {
