@@ -719,6 +719,7 @@ SpResult sp_from_c(int k, const void* p) {
 
 // The C ABI's documented shape of a subproblem's answer: 1 or 2 solutions (SP1 exactly 1),
 // every angle finite in (−π, π], the unused entries 0; a continuum is one solution.
+bool aik_allow_nan();
 void check_sp_result(const char* fn, const SpResult& r) {
   if (r.count > 2 || r.count == 0) fail(fn, "count " + std::to_string(r.count));
   if (std::strcmp(fn, "Subproblem1") == 0 && r.count != 1) fail(fn, "Subproblem1 count != 1");
@@ -727,7 +728,7 @@ void check_sp_result(const char* fn, const SpResult& r) {
     for (double a : {r.t1[i], r.t2[i]}) {
       if (i >= r.count) {
         if (a != 0.0) fail(fn, "an unused angle is not 0");
-      } else if (!(a > -pi - 1e-15 && a <= pi + 1e-15)) {
+      } else if (!(a > -pi - 1e-15 && a <= pi + 1e-15) && !(std::isnan(a) && aik_allow_nan())) {
         fail(fn, "an angle outside (-pi, pi]: " + std::to_string(a));
       }
     }
@@ -1061,6 +1062,8 @@ void compare_subproblem(const char* fn, int kk, const Ctx& c, const In* v, doubl
     }
   }
   if (k.ill || k.structure) return;
+  for (size_t i = 0; i < cr.count; ++i)
+    if (std::isnan(cr.t1[i]) || std::isnan(cr.t2[i])) return;  // MR_FUZZ_AIK_ALLOW_NAN only
   // The angle sets, modulo 2π, in any order.
   const double tol = 1e-7;
   auto pair_d = [&](size_t i, size_t j) {
@@ -1116,6 +1119,15 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
                       mr_status st_solve, const double* theta, const unsigned* flags,
                       size_t count);
 #endif
+
+// MR_FUZZ_AIK_ALLOW_NAN=1: a non-finite joint value in a solution (the open findings
+// fuzz/open-findings/IKinAnalytic-nan-joint-values*, Subproblem2-nan-angle-p-on-q) is not a
+// failure, and fuzz_diff does not
+// compare such a solve: to look for other classes while that one is open.
+bool aik_allow_nan() {
+  static const bool allow = std::getenv("MR_FUZZ_AIK_ALLOW_NAN") != nullptr;
+  return allow;
+}
 
 // Code 56: IKinAnalytic. A mode byte: % 4 == 0 the raw bytes (a form byte % 3, a joint
 // count, the 6×n screws and M: mostly uncovered chains, invalid_argument), 1-3 a covered
@@ -1333,7 +1345,7 @@ void run_analytic_ik(Ctx& c) {
         if (within_only && !(fl[k] & MR_AIK_WITHIN_LIMITS)) fail(fn, "within_limits_only kept one outside");
         for (size_t j = 0; j < 6; ++j) {
           const double x = th.base[6 * k + j];
-          if (!std::isfinite(x)) {
+          if (!std::isfinite(x) && !aik_allow_nan()) {
             std::string all;
             for (size_t e = 0; e < 6; ++e) all += " " + std::to_string(th.base[6 * k + e]);
             fail(fn, "a non-finite joint value: solution " + std::to_string(k) + ":" + all +
@@ -1543,6 +1555,8 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
                                 k.S[6 * e + 2] * k.S[6 * e + 2]);
     turn[e] = 2 * M_PI / nw;
   }
+  for (size_t i = 0; i < 6 * count; ++i)
+    if (!std::isfinite(theta[i])) return;  // only with MR_FUZZ_AIK_ALLOW_NAN (else failed)
   std::vector<std::array<double, 6>> ca(count);
   std::vector<unsigned> cf(flags, flags + count);
   for (size_t i = 0; i < count; ++i)
