@@ -1257,8 +1257,10 @@ void run_analytic_ik(Ctx& c) {
   Out th;
   th.needed = 48;
   th.cap = th.alloc = 48;
-  th.base = th.p = c.alloc(48 + 8);  // 8 doubles of slack for flags_out inside it (mode 5)
-  th.alloc = 48 + 8;
+  // 12 doubles of slack: flags_out inside it (output byte 5) starts at most 55 doubles in
+  // and holds at most 8 unsigned (4 doubles).
+  th.base = th.p = c.alloc(48 + 12);
+  th.alloc = 48 + 12;
   std::vector<unsigned> fl(8 + 1, 0xA5A5A5A5u);
   unsigned* flp = fl.data();
   size_t cnt = 0xDEAD, *cntp = &cnt;
@@ -1334,24 +1336,29 @@ void run_analytic_ik(Ctx& c) {
     if (cnt > 8) fail(fn, "more than 8 solutions");
     if (cap > 0) {
       if (cnt > cap) fail(fn, "count beyond capacity");
-      for (size_t e = written; e < 48 + 8; ++e)
+      for (size_t e = written; e < th.alloc; ++e)
         if (!(ref_in_theta && e < ref.len) && !(ob == 5 && e >= 48) &&
             !(th.base[e] == th_before[e] || (std::isnan(th.base[e]) && std::isnan(th_before[e]))))
           fail(fn, "wrote theta_out past the count");
-      for (size_t e = cnt; e < fl.size(); ++e)
-        if (fl[e] != 0xA5A5A5A5u) fail(fn, "wrote flags_out past the count");
+      if (flp == fl.data())
+        for (size_t e = cnt; e < fl.size(); ++e)
+          if (fl[e] != 0xA5A5A5A5u) fail(fn, "wrote flags_out past the count");
+      // flags_out may sit inside theta_out's block (output byte 5, not overlapping).
+      unsigned flk[8];
+      std::memcpy(flk, flp, cnt * sizeof(unsigned));
       for (size_t k = 0; k < cnt; ++k) {
-        if (fl[k] & ~7u) fail(fn, "unknown flag bits");
-        if (within_only && !(fl[k] & MR_AIK_WITHIN_LIMITS)) fail(fn, "within_limits_only kept one outside");
+        const unsigned fk = flk[k];
+        if (fk & ~7u) fail(fn, "unknown flag bits");
+        if (within_only && !(fk & MR_AIK_WITHIN_LIMITS)) fail(fn, "within_limits_only kept one outside");
         for (size_t j = 0; j < 6; ++j) {
           const double x = th.base[6 * k + j];
           if (!std::isfinite(x) && !aik_allow_nan()) {
             std::string all;
             for (size_t e = 0; e < 6; ++e) all += " " + std::to_string(th.base[6 * k + e]);
             fail(fn, "a non-finite joint value: solution " + std::to_string(k) + ":" + all +
-                         " flags " + std::to_string(fl[k]) + ", family " + std::to_string(fam));
+                         " flags " + std::to_string(fk) + ", family " + std::to_string(fam));
           }
-          if ((fl[k] & MR_AIK_WITHIN_LIMITS) && (limb & 1) && lo.len == 6 && up.len == 6 &&
+          if ((fk & MR_AIK_WITHIN_LIMITS) && (limb & 1) && lo.len == 6 && up.len == 6 &&
               !(x >= lo.block[j] - 1e-12 * (1 + std::fabs(x)) &&
                 x <= up.block[j] + 1e-12 * (1 + std::fabs(x))))
             fail(fn, "flagged within_limits outside the limits");
@@ -1554,6 +1561,13 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
     const double nw = std::sqrt(k.S[6 * e] * k.S[6 * e] + k.S[6 * e + 1] * k.S[6 * e + 1] +
                                 k.S[6 * e + 2] * k.S[6 * e + 2]);
     turn[e] = 2 * M_PI / nw;
+  }
+  if (std::getenv("MR_FUZZ_AIK_TRACE")) {
+    std::fprintf(stderr, "aik: C++ family %d, %zu solutions:", r.family, r.sols.size());
+    for (const auto& x : r.sols)
+      std::fprintf(stderr, " [%g %g %g %g %g %g e%d c%d w%d]", x.theta[0], x.theta[1], x.theta[2],
+                   x.theta[3], x.theta[4], x.theta[5], x.exact, x.continuum, x.within_limits);
+    std::fprintf(stderr, "\n");
   }
   for (size_t i = 0; i < 6 * count; ++i)
     if (!std::isfinite(theta[i])) return;  // only with MR_FUZZ_AIK_ALLOW_NAN (else failed)
