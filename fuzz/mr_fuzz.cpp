@@ -1111,7 +1111,7 @@ void compare_subproblem(const char* fn, int k, const Ctx& c, const In* v, double
 struct AikCase {
   unsigned form = 0;
   std::vector<double> M, S, lower, upper, T, ref;
-  size_t n = 0, lower_len = 0, upper_len = 0, ref_len = 0;
+  size_t n = 0, rows = 6, cols = 6;
   bool lim_given = false, has_ref = false, within_only = false, family = false;
   double tol = 0;
 };
@@ -1223,6 +1223,8 @@ void run_analytic_ik(Ctx& c) {
       k.form = form;
       k.M.assign(m.block.get(), m.block.get() + m.len);
       k.S.assign(s.block.get(), s.block.get() + s.len);
+      k.rows = s.rows;
+      k.cols = s.cols;
       k.n = nj;
       k.lower.assign(lo.block.get(), lo.block.get() + lo.len);
       k.upper.assign(up.block.get(), up.block.get() + up.len);
@@ -1372,6 +1374,8 @@ void run_analytic_ik(Ctx& c) {
     k.form = form;
     k.M.assign(m.block.get(), m.block.get() + m.len);
     k.S.assign(s.block.get(), s.block.get() + s.len);
+    k.rows = s.rows;
+    k.cols = s.cols;
     k.n = nj;
     k.lower.assign(lo.block.get(), lo.block.get() + lo.len);
     k.upper.assign(up.block.get(), up.block.get() + up.len);
@@ -1390,20 +1394,27 @@ void run_analytic_ik(Ctx& c) {
 #if MR_FUZZ_DIFF
 struct CppAik {
   std::string cat = "ok";
+  std::string what;  // the C++ exception's message
   int family = -1;
   std::vector<mr::AnalyticIkSolution> sols;
 };
 
+std::string g_cpp_what;
 std::string cpp_category(const std::function<void()>& f) {
+  g_cpp_what.clear();
   try {
     f();
-  } catch (const mr::dimension_mismatch&) {
+  } catch (const mr::dimension_mismatch& e) {
+    g_cpp_what = e.what();
     return "dimension_mismatch";
-  } catch (const mr::invalid_value&) {
+  } catch (const mr::invalid_value& e) {
+    g_cpp_what = e.what();
     return "invalid_argument";
-  } catch (const mr::singular_error&) {
+  } catch (const mr::singular_error& e) {
+    g_cpp_what = e.what();
     return "singular";
   } catch (const std::exception& e) {
+    g_cpp_what = e.what();
     return std::string("other exception (") + e.what() + ")";
   }
   return "ok";
@@ -1416,14 +1427,14 @@ CppAik cpp_aik(const AikCase& k, double tol, const std::vector<double>& T, bool 
   std::unique_ptr<mr::AnalyticIkSolver> s;
   r.cat = cpp_category([&] {
     arma::mat M(const_cast<double*>(k.M.data()), 4, 4, false, true);
-    arma::mat S(const_cast<double*>(k.S.data()), 6, k.S.size() / 6, false, true);
-    if (k.S.size() % 6 != 0) S = arma::mat(const_cast<double*>(k.S.data()), k.S.size(), 1);
+    arma::mat S(const_cast<double*>(k.S.data()), k.rows, k.cols);
     arma::vec lo(k.lower), up(k.upper);
     mr::AnalyticIkOptions o;
     o.detection_tolerance = tol == 0.0 ? 1e-6 : tol;
     s.reset(new mr::AnalyticIkSolver(k.form == 0 ? mr::IkForm::Space : mr::IkForm::Body, M, S,
                                      lo, up, o));
   });
+  r.what = g_cpp_what;
   if (r.cat != "ok") return r;
   r.family = int(s->family());
   if (!solve) return r;
@@ -1435,6 +1446,7 @@ CppAik cpp_aik(const AikCase& k, double tol, const std::vector<double>& T, bool 
     q.within_limits_only = k.within_only;
     r.sols = s->solve(arma::mat(const_cast<double*>(T.data()), 4, 4, false, true), q);
   });
+  r.what = g_cpp_what;
   return r;
 }
 
@@ -1512,11 +1524,32 @@ bool stable_structure(const AikCase& k, const CppAik& base, double eps, double s
   return true;
 }
 
+// The largest component of the error twist from FK(θ) to T (C++ arithmetic; NaN when it
+// cannot be computed).
+double fk_error(const AikCase& k, const std::array<double, 6>& th) {
+  try {
+    arma::mat M(const_cast<double*>(k.M.data()), 4, 4), S(const_cast<double*>(k.S.data()), 6, 6);
+    arma::vec t(th.data(), 6);
+    const arma::mat F = k.form == 0 ? mr::FKinSpace(M, S, t) : mr::FKinBody(M, S, t);
+    const arma::mat T(const_cast<double*>(k.T.data()), 4, 4);
+    return arma::abs(mr::se3ToVec(mr::MatrixLog6(mr::TransInv(F) * T))).max();
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
 void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned cfam,
                       mr_status st_solve, const double* theta, const unsigned* flags,
                       size_t count) {
   const char* fn = "IKinAnalytic";
   if (excluded().count(fn)) return;
+  // A screw axis below 1e-150 (not zero): the C++ library's x · (1/‖x‖) again (tiny_axis).
+  if (!std::getenv("MR_FUZZ_DIFF_TINY_AXES") && k.rows == 6)
+    for (size_t j = 0; j < k.cols; ++j) {
+      const double a = std::max({std::fabs(k.S[6 * j]), std::fabs(k.S[6 * j + 1]),
+                                 std::fabs(k.S[6 * j + 2])});
+      if (a > 0 && a < 1e-150) return;
+    }
   if (k.form > 1) return;  // C++ cannot state another form
   const bool solve = st_new == MR_STATUS_OK;
   CppAik r = cpp_aik(k, k.tol, k.T, solve && st_solve != MR_STATUS_BUFFER_TOO_SMALL);
@@ -1534,12 +1567,13 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
   if (cnew != pnew) {
     if (c.magnitude > 1e100 || detection_edge()) return;
     difference(fn, "constructor category " + cnew + " (C ABI) vs " + pnew.substr(0, 60) + " (C++)",
-               std::string("C ABI: ") + mr_last_error());
+               std::string("C ABI: ") + (solve ? "(constructed)" : mr_last_error()) +
+                   "; C++: " + r.what);
     return;
   }
   if (!solve) return;
   if (int(cfam) != r.family) {
-    if (detection_edge()) return;
+    if (c.magnitude > 1e100 || detection_edge()) return;
     difference(fn, "family", std::to_string(cfam) + " (C ABI) vs " + std::to_string(r.family) + " (C++)");
     return;
   }
@@ -1550,7 +1584,7 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
     const bool edge = !stable_structure(k, r, 1e-7, 1.0);
     if (edge || c.magnitude > 1e100) return;
     difference(fn, "solve category " + cs + " (C ABI) vs " + r.cat.substr(0, 60) + " (C++)",
-               std::string("C ABI: ") + mr_last_error());
+               std::string("C ABI: ") + mr_last_error() + "; C++: " + r.what);
     return;
   }
   if (st_solve != MR_STATUS_OK) return;
@@ -1587,6 +1621,14 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
   // target determines only loosely (C++'s own answer moves, under a 1e-12 perturbation,
   // by at least a hundredth of the difference).
   if (!stable_structure(k, r, 1e-7, s)) return;
+  // The refinement's own threshold (SPEC §11.3 step 1: an error above 1e-6·s is an
+  // unreachable branch, returned unrefined): a solution whose FK error is within a factor
+  // of 100 of it may be refined in one backend and not in the other.
+  for (const auto* set : std::initializer_list<const std::vector<std::array<double, 6>>*>{&ca, &pa})
+    for (const auto& th : *set) {
+      const double e = fk_error(k, th);
+      if (!(e < 1e-8 * s) && !(e > 1e-4 * s)) return;
+    }
   char b[300];
   if (count != pa.size() || fdiff) {
     std::string cfs, pfs;
