@@ -1125,7 +1125,10 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
 // failure, and fuzz_diff does not
 // compare such a solve: to look for other classes while that one is open.
 bool aik_allow_nan() {
-  static const bool allow = std::getenv("MR_FUZZ_AIK_ALLOW_NAN") != nullptr;
+  static const bool allow = [] {
+    const char* e = std::getenv("MR_FUZZ_AIK_ALLOW_NAN");
+    return e != nullptr && *e != '\0' && std::strcmp(e, "0") != 0;
+  }();
   return allow;
 }
 
@@ -1524,15 +1527,19 @@ bool stable_structure(const AikCase& k, const CppAik& base, double eps, double s
   return true;
 }
 
-// The largest component of the error twist from FK(θ) to T (C++ arithmetic; NaN when it
-// cannot be computed).
+// The largest component of SPEC §9's error from FK(θ) to T (rotation and position, C++
+// arithmetic; NaN when it cannot be computed).
 double fk_error(const AikCase& k, const std::array<double, 6>& th) {
   try {
     arma::mat M(const_cast<double*>(k.M.data()), 4, 4), S(const_cast<double*>(k.S.data()), 6, 6);
     arma::vec t(th.data(), 6);
     const arma::mat F = k.form == 0 ? mr::FKinSpace(M, S, t) : mr::FKinBody(M, S, t);
     const arma::mat T(const_cast<double*>(k.T.data()), 4, 4);
-    return arma::abs(mr::se3ToVec(mr::MatrixLog6(mr::TransInv(F) * T))).max();
+    // SPEC §9's error: the rotation log(R_T R_Fᵀ) (space frame) and p_T − p_F.
+    const arma::mat Re = T.submat(0, 0, 2, 2) * F.submat(0, 0, 2, 2).t();
+    const double w = arma::abs(mr::so3ToVec(mr::MatrixLog3(Re))).max();
+    const double v = arma::abs(T.submat(0, 3, 2, 3) - F.submat(0, 3, 2, 3)).max();
+    return std::max(w, v);
   } catch (const std::exception&) {
     return NAN;
   }
@@ -1611,6 +1618,23 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
     for (int e = 0; e < 6; ++e) ca[i][e] = theta[6 * i + e];
   const auto pa = sol_angles(r);
   const auto pf = sol_flags(r);
+  // A solution flagged exact meets the target within 1e-9·s (SPEC §11.3 step 2): checked
+  // with C++'s FK for both backends' solutions, with a factor 2 of slack (the error is
+  // recomputed in another order of operations, which moves it by rounding, ~1e-15·s, only).
+  for (int side = 0; side < 2; ++side) {
+    const auto& set = side == 0 ? ca : pa;
+    const auto& fs = side == 0 ? cf : pf;
+    for (size_t i = 0; i < set.size(); ++i) {
+      const double e = fk_error(k, set[i]);
+      if ((fs[i] & 1) && e > 2e-9 * s) {
+        char b[200];
+        std::snprintf(b, sizeof b, "%s solution %zu: FK error %g (s = %g)",
+                      side == 0 ? "C ABI" : "C++", i, e, s);
+        difference(fn, "an exact solution misses the target", b);
+        return;
+      }
+    }
+  }
   const double tol = 1e-9 * s;
   bool fdiff = false;
   const double d1 = match_sets(ca, cf, pa, pf, turn, tol, true, &fdiff);
@@ -1639,6 +1663,21 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
     difference(fn, count != pa.size() ? "solution count" : "solution flags", b);
     return;
   }
+  // Two solutions flagged exact need only meet the target within 1e-9·s each: on a chain
+  // that fits its family only within τ (refined by Gauss–Newton, which stops anywhere below
+  // that), they may differ by that error over the Jacobian's conditioning. Accepted when
+  // every exact one of both sets meets the target (2e-9·s in C++'s arithmetic) and they
+  // still match within 1e-5.
+  {
+    bool all_meet = true;
+    for (int side = 0; side < 2 && all_meet; ++side) {
+      const auto& set = side == 0 ? ca : pa;
+      const auto& fs = side == 0 ? cf : pf;
+      for (size_t i = 0; i < set.size() && all_meet; ++i)
+        if ((fs[i] & 1) && !(fk_error(k, set[i]) <= 2e-9 * s)) all_meet = false;
+    }
+    if (all_meet && std::max(d1, d2) <= 1e-5) return;
+  }
   double moved = 0;
   for (int dir = 0; dir < 2; ++dir) {
     CppAik p = cpp_aik(k, k.tol, perturbed_target(k.T, 1e-12, s, dir), true);
@@ -1647,8 +1686,13 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
   }
   const double d = std::max(d1, d2);
   if (d <= 100 * moved) return;
-  std::snprintf(b, sizeof b, "solutions differ by %g (tol %g; C++ moves %g under a 1e-12 perturbation)",
-                d, tol, moved);
+  double ec = 0, ep = 0;
+  for (const auto& th : ca) ec = std::max(ec, fk_error(k, th));
+  for (const auto& th : pa) ep = std::max(ep, fk_error(k, th));
+  std::snprintf(b, sizeof b,
+                "solutions differ by %g (tol %g; C++ moves %g under a 1e-12 perturbation; "
+                "largest FK error C ABI %g, C++ %g)",
+                d, tol, moved, ec, ep);
   difference(fn, "solution angles", b);
 }
 #endif

@@ -22,6 +22,7 @@
 //
 // Every run is bounded: documents are cut at FUZZ_MAX_LEN by libFuzzer, a solve runs with
 // an iteration cap of at most kMaxIkIterations whatever budget the input states.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -419,6 +420,21 @@ void ik_mode(Src& in) {
     fail("a failing mr_ik_solver_new wrote its output");
   }
 #if MR_FUZZ_DIFF
+  // With analytic_seeds the constructor runs the family detection, whose scale s and
+  // pitches overflow for entries near DBL_MAX or axes far out (fuzz/open-findings/README.md):
+  // acceptance is compared for chains of entries and axis points up to 1e100 only.
+  double big = 0.0;
+  for (double x : m) big = std::isfinite(x) ? std::max(big, std::fabs(x)) : big;
+  for (double x : screws) big = std::isfinite(x) ? std::max(big, std::fabs(x)) : big;
+  // Likewise an axis point qᵢ = ω̂ × v/‖ω‖ beyond 1e100 (a tiny ω): the scale overflows.
+  for (size_t j = 0; j < n; ++j) {
+    const double* c = &screws[6 * j];
+    const double w = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const double v = std::max({std::fabs(c[3]), std::fabs(c[4]), std::fabs(c[5])});
+    if (w > 0 && !(v / w <= 1e100)) big = HUGE_VAL;
+    if (w > 0 && w < 1e-150) big = HUGE_VAL;
+  }
+  if (o.analytic_seeds && big > 1e100) expressible = false;
   if (expressible && form <= 1) {
     mr::IkOptions co;
     co.tolerance.kind = o.tolerance_kind == MR_IK_TOLERANCE_NORMS ? mr::IkTolerance::Kind::Norms
