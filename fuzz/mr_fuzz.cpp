@@ -1158,6 +1158,9 @@ void run_analytic_ik(Ctx& c) {
     if (n > kMaxJoints) return;
     s = c.mat(6, n);
     m = c.fixed(16);
+    // fuzz_diff: an odd mode byte makes M a rigid transform (rigid_frame), so that rigid
+    // home frames, the only ones compared, do get fuzzed.
+    if (in_diff_mode() && (m.mode & 1)) rigid_frame(m.block.get());
   } else {
     form = c.src.u8() % 2;
     family_chain(c, kind, Sv, Mv);
@@ -1558,6 +1561,11 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
       if (a > 0 && a < 1e-150) return;
     }
   if (k.form > 1) return;  // C++ cannot state another form
+  // A home frame M that is not a rigid transform (to 1e-9, bottom row (0, 0, 0, 1)): the
+  // solver inverts it and (body form) takes [Ad_M] of the screws as for a rigid one, so the
+  // two backends need not agree on what it means (as for the dynamics' Mlist frames).
+  if (k.M.size() == 16 && !(rotation_or_nonfinite(k.M.data(), 4) && rigid_bottom_row(k.M.data())))
+    return;
   const bool solve = st_new == MR_STATUS_OK;
   CppAik r = cpp_aik(k, k.tol, k.T, solve && st_solve != MR_STATUS_BUFFER_TOO_SMALL);
   // The constructor's outcome and the family. The detection compares deviations with τ:
