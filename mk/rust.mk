@@ -11,6 +11,7 @@ test-rust: deps-rust
 	cargo clippy -j $(JOBS) -p $(RUST_CRATE) --all-targets -- -D warnings
 	cargo test -j $(JOBS) -p $(RUST_CRATE)
 	cargo run --release -j $(JOBS) -q -p $(RUST_CRATE) --example ilqr_ur5
+	@mkdir -p $(BUILD)
 	cargo run --release -j $(JOBS) -q -p $(RUST_CRATE) --example all_ik_ur5 > $(BUILD)/all_ik_ur5.txt
 	examples/downstream-cpp/check_output.sh $(BUILD)/all_ik_ur5.txt examples/all-ik/expected.txt
 	RUSTDOCFLAGS="-D warnings" cargo doc -j $(JOBS) -p $(RUST_CRATE) --no-deps
