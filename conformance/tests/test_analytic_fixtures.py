@@ -72,13 +72,20 @@ def _fk(inp, theta):
     return T * M if inp["form"] == "space" else M * T
 
 
+@pytest.fixture(autouse=True)
+def _thirty_digits():
+    """30 digits for this module's checks, restored after each test: the other modules'
+    oracles rely on the 50 digits conformance/gen sets for the whole session."""
+    with mp.workdps(30):
+        yield
+
+
 def _ik_cases():
     return [c for c in IK["cases"] if "solutions" in c.get("expected", {})]
 
 
 @pytest.mark.parametrize("case", _ik_cases(), ids=lambda c: f"case{c['id']}")
 def test_ik_solutions(case):
-    mp.mp.dps = 30
     inp, exp = case["input"], case["expected"]
     sols = exp["solutions"]
     assert len(sols) <= 8
@@ -168,7 +175,6 @@ def _residual(fn, inp, ang):
 @pytest.mark.parametrize("case", [c for c in SP["cases"] if "expected" in c],
                          ids=lambda c: f"case{c['id']}")
 def test_subproblem_residuals(case):
-    mp.mp.dps = 30
     exp = case["expected"]
     entries = exp["pairs"] if "pairs" in exp else [[a] for a in exp["angles"]]
     worst = mp.mpf(0)
