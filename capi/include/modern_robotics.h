@@ -588,7 +588,7 @@ enum mr_status mr_analytic_ik_solver_family(const struct mr_analytic_ik_solver *
 
 /**
  * Every solution of `T(θ) = t` (docs/SPEC.md §11.3: at most 8, so `capacity` = 8 always
- * suffices): solution k's θ into theta_out[6k] … theta_out[6k + 5], its flags (`MR_AIK_EXACT`,
+ * suffices): solution k's θ into elements 6k to 6k + 5 of `theta_out`, its flags (`MR_AIK_EXACT`,
  * `MR_AIK_CONTINUUM`, `MR_AIK_WITHIN_LIMITS`, or-ed) into `flags_out[k]`, the number of
  * solutions into `*count_out`. Thread-safe on one handle; allocates nothing after the
  * calling thread's first solve.
