@@ -28,6 +28,7 @@
 
 #include "detail/checks.hpp"
 #include "detail/spatial.hpp"
+#include "detail/spatial_pair.hpp"
 #include "detail/spd.hpp"
 #include "modern_robotics/errors.hpp"
 
@@ -187,7 +188,11 @@ struct Rigid {
     return true;
   }
   /// G V = (I_o ω + h × v, m v − h × ω).
-  V6 mul(const V6& x) const {
+  MR_SPATIAL_INLINE V6 mul(const V6& x) const {
+    return {detail::mul(io, x.w) + cross(h, x.v), x.v * m - cross(h, x.w)};
+  }
+  /// G X for a pair of twists, lane by lane.
+  MR_SPATIAL_INLINE P6 mul(const P6& x) const {
     return {detail::mul(io, x.w) + cross(h, x.v), x.v * m - cross(h, x.w)};
   }
   /// [Ad_t]ᵀ G [Ad_t]: with (R′, p′) = t⁻¹ and h′ = R′h + m p′,
@@ -225,7 +230,7 @@ struct Joint {
   M6 g;          ///< ½(G_i + G_iᵀ)
   bool rigid;    ///< g has the rigid-body form ...
   Rigid rg;      ///< ... and here it is
-  V6 g_mul(const V6& x) const { return rigid ? rg.mul(x) : mul(g, x); }
+  MR_SPATIAL_INLINE V6 g_mul(const V6& x) const { return rigid ? rg.mul(x) : mul(g, x); }
 };
 
 /// An open chain for the dynamics: n joints and the tip frame.
@@ -264,8 +269,8 @@ struct LinkState {
   V6 v;        ///< twist V_i
   V6 vd;       ///< acceleration V̇_i
   V6 c;        ///< [ad_{V_i}] A_i θ̇_i
-  V6 f;        ///< wrench F_i (RNEA) / bias force p^A_i (ABA)
-  M6 ia;       ///< composite (CRBA) or articulated (ABA) inertia
+  V6 f;        ///< wrench F_i (RNEA) / −[ad_{V_i}]ᵀ G_i V_i (the ABA reads it inward)
+  M6 ia;       ///< composite inertia (CRBA on links not of the rigid-body form)
   Rigid ic;    ///< composite inertia in rigid-body form (CRBA on rigid links)
   V6 uu;       ///< I^A_i A_i (ABA)
   double d = 0, u = 0;
@@ -332,9 +337,9 @@ inline void rnea(const Chain& ch, LinkState* w, VecView theta, VecView dtheta,
 /// CRBA: the mass matrix M(θ) (Eq. 8.1) into the n×n column-major Mout, from composite
 /// inertias I^C_i = G_i + [Ad_{T_{i+1,i}}]ᵀ I^C_{i+1} [Ad_{T_{i+1,i}}]; M_{ij} = M_{ji} =
 /// A_jᵀ X_{i,j}ᵀ I^C_i A_i (j ≤ i). Symmetric by construction.
-inline void crba(const Chain& ch, LinkState* w, VecView theta, double* Mout) {
+/// crba_at works on the transforms T_{i,i−1} already in `w` (the ABA's, in aba_derivatives).
+inline void crba_at(const Chain& ch, LinkState* w, double* Mout) {
   const std::size_t n = ch.n;
-  for (std::size_t i = 0; i < n; ++i) w[i].t = link_transform(ch.joints[i], theta[i]);
   for (std::size_t i = n; i-- > 0;) {
     const V6& a = ch.joints[i].a.s;
     V6 f;
@@ -346,7 +351,7 @@ inline void crba(const Chain& ch, LinkState* w, VecView theta, double* Mout) {
     } else {
       M6 ic = ch.joints[i].g;
       if (i + 1 < n) {
-        const M6 child = w[i + 1].t.congruence(w[i + 1].ia);
+        const M6 child = congruence(w[i + 1].t, w[i + 1].ia);
         for (int r = 0; r < 6; ++r)
           for (int c = 0; c < 6; ++c) ic.a[r][c] += child.a[r][c];
       }
@@ -363,6 +368,11 @@ inline void crba(const Chain& ch, LinkState* w, VecView theta, double* Mout) {
   }
 }
 
+inline void crba(const Chain& ch, LinkState* w, VecView theta, double* Mout) {
+  for (std::size_t i = 0; i < ch.n; ++i) w[i].t = link_transform(ch.joints[i], theta[i]);
+  crba_at(ch, w, Mout);
+}
+
 /// Relative threshold of the singularity test: D_i ≤ kSingularRtol · max|I^A_i| · ‖A_i‖₁²
 /// (SPEC §2 and §6 rule 1).
 constexpr double kSingularRtol = 64.0 * std::numeric_limits<double>::epsilon();
@@ -377,17 +387,22 @@ inline void aba(const Chain& ch, LinkState* w, VecView theta, VecView dtheta, Ve
   const std::size_t n = ch.n;
   if (n == 0) return;
   outward(ch, w, theta, dtheta);
-  for (std::size_t i = 0; i < n; ++i) w[i].ia = ch.joints[i].g;
   const V6 ft{{ftip[0], ftip[1], ftip[2]}, {ftip[3], ftip[4], ftip[5]}};
-  w[n - 1].f = w[n - 1].f + ch.tip.ad_tr(ft);
+  // The inward pass carries I^A_i and p^A_i as locals, from I^A_n = G_n and
+  // p^A_n = f_n + [Ad_{T_{n+1,n}}]ᵀ F_tip; nothing but U_i, D_i, u_i is stored per link.
+  M6 ia = ch.joints[n - 1].g;
+  V6 pa = w[n - 1].f + ch.tip.ad_tr(ft);
   for (std::size_t i = n; i-- > 0;) {
-    const V6& a = ch.joints[i].a.s;
+    const V6 a = ch.joints[i].a.s;
     LinkState& s = w[i];
-    const V6 uu = mul(s.ia, a);
+    const V6 uu = mul_sym(ia, a);  // I^A_i stays exactly symmetric (every update below)
     const double dd = dot(a, uu);
-    double amax = 0.0;
+    double amax = 0.0;  // max |I^A_i| (a NaN entry is skipped, as std::fmax would)
     for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < 6; ++c) amax = std::fmax(amax, std::fabs(s.ia.a[r][c]));
+      for (int c = 0; c < 6; ++c) {
+        const double x = std::fabs(ia.a[r][c]);
+        amax = x > amax ? x : amax;
+      }
     const double l1 = std::fabs(a.w.x) + std::fabs(a.w.y) + std::fabs(a.w.z) +
                       std::fabs(a.v.x) + std::fabs(a.v.y) + std::fabs(a.v.z);
     const double scale = amax * l1 * l1;
@@ -399,22 +414,30 @@ inline void aba(const Chain& ch, LinkState* w, VecView theta, VecView dtheta, Ve
                            ", at or below 64 eps max|IA| |A|_1^2 = " +
                            num(kSingularRtol * scale));
     }
-    const double u = tau[i] - dot(a, s.f);
+    const double u = tau[i] - dot(a, pa);
     s.uu = uu;
     s.d = dd;
     s.u = u;
     if (i > 0) {
       const double inv_d = 1.0 / dd;
       const double uv[6] = {uu.w.x, uu.w.y, uu.w.z, uu.v.x, uu.v.y, uu.v.z};
-      M6 ia2 = s.ia;
+      // I^A_i − U_i U_iᵀ / D_i, row by row, its upper triangle mirrored (exactly symmetric).
+      const Row6 urow = row6(uu * inv_d);
+      M6 ia2;
+      for (int r = 0; r < 6; ++r) {
+        Row6 row = row_of(ia, r);
+        row.c[0] = row.c[0] - urow.c[0] * uv[r];
+        row.c[1] = row.c[1] - urow.c[1] * uv[r];
+        row.c[2] = row.c[2] - urow.c[2] * uv[r];
+        store_row(row, ia2, r);
+      }
       for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) ia2.a[r][c] -= uv[r] * uv[c] * inv_d;
-      const V6 pa2 = s.f + mul(ia2, s.c) + uu * (u * inv_d);
-      LinkState& parent = w[i - 1];
-      const M6 moved = s.t.congruence(ia2);
-      for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) parent.ia.a[r][c] += moved.a[r][c];
-      parent.f = parent.f + s.t.ad_tr(pa2);
+        for (int c = r + 1; c < 6; ++c) ia2.a[c][r] = ia2.a[r][c];
+      const V6 pa2 = pa + mul_sym(ia2, s.c) + uu * (u * inv_d);
+      const M6 moved = congruence(s.t, ia2);
+      const M6& gp = ch.joints[i - 1].g;
+      for (int r = 0; r < 6; ++r) store_row(row_of(gp, r) + row_of(moved, r), ia, r);
+      pa = w[i - 1].f + s.t.ad_tr(pa2);
     }
   }
   V6 vdprev{{0, 0, 0}, {-g[0], -g[1], -g[2]}};
@@ -475,91 +498,192 @@ inline double* derivatives_workspace(std::size_t doubles) {
 /// derivative G_i ∂V̇_i − [ad_{∂V_i}]ᵀ G_i V_i − [ad_{V_i}]ᵀ G_i ∂V_i. Inward (F_n, the tip
 /// wrench in frame {n}, does not depend on θ): ∂F_i = [Ad_{T_{i+1,i}}]ᵀ ∂F_{i+1} (plus
 /// −[Ad_{T_{i+1,i}}]ᵀ [ad_{A_{i+1}}]ᵀ F_{i+1} for θ_{i+1}) + link i's own term, and
-/// ∂τ_i = A_iᵀ ∂F_i. O(n²) time and scratch; nothing is allocated.
+/// ∂τ_i = A_iᵀ ∂F_i. O(n²) time and scratch; nothing is allocated. With `ready`, `w`
+/// already holds T_{i,i−1}, V_i and c_i at (θ, θ̇) (the ABA's outward pass wrote them).
 inline void rnea_derivatives(const Chain& ch, LinkState* w, VecView theta, VecView dtheta,
                              VecView ddtheta, VecView g, VecView ftip, double* scratch,
-                             double* dq, std::size_t ldq, double* dqd, std::size_t ldqd) {
+                             double* dq, std::size_t ldq, double* dqd, std::size_t ldqd,
+                             bool ready = false) {
   const std::size_t n = ch.n;
   if (n == 0) return;
-  double* const dvq = scratch;          // ∂V_i/∂θ_k, k ≤ i (link i of the outward pass)
-  double* const dvd = dvq + 6 * n;      // ∂V_i/∂θ̇_k
-  double* const daq = dvd + 6 * n;      // ∂V̇_i/∂θ_k
-  double* const dad = daq + 6 * n;      // ∂V̇_i/∂θ̇_k
-  double* const cq = dad + 6 * n;       // ∂/∂θ_k of link i's own wrench term, pair (i, k ≤ i)
-  double* const cd = cq + 3 * n * (n + 1);  // ∂/∂θ̇_k of it
-  double* const dfq = cd + 3 * n * (n + 1);  // ∂F_i/∂θ_k, k = 0 … n−1 (the inward pass)
-  double* const dfd = dfq + 6 * n;           // ∂F_i/∂θ̇_k
-  const auto pair = [](std::size_t i, std::size_t k) { return 6 * (i * (i + 1) / 2 + k); };
+  // Each quantity is carried as a pair (P6, spatial_pair.hpp): its θ_k derivative in lane 0,
+  // its θ̇_k derivative in lane 1; 12 doubles per pair in the scratch.
+  double* const dv = scratch;              // (∂V_i/∂θ_k, ∂V_i/∂θ̇_k), k ≤ i (link i, outward)
+  double* const da = dv + 12 * n;          // (∂V̇_i/∂θ_k, ∂V̇_i/∂θ̇_k)
+  double* const co = da + 12 * n;          // ∂ of link i's own wrench term, pair (i, k ≤ i)
+  double* const df = co + 6 * n * (n + 1);  // (∂F_i/∂θ_k, ∂F_i/∂θ̇_k), k = 0 … n−1 (inward)
+  const auto pair = [](std::size_t i, std::size_t k) { return 12 * (i * (i + 1) / 2 + k); };
 
-  outward(ch, w, theta, dtheta);
+  // Every loop invariant is a local copy (the transform, the axis, the inertia, V_i, G_i V_i):
+  // the scratch and the outputs are plain doubles, so a store into them could otherwise
+  // alias a field of the chain or the workspace and force a reload after every 6-vector.
   V6 vprev;
   V6 vdprev{{0, 0, 0}, {-g[0], -g[1], -g[2]}};
   for (std::size_t i = 0; i < n; ++i) {
     LinkState& s = w[i];
     const Joint& l = ch.joints[i];
-    const V6& a = l.a.s;
+    const V6 a = l.a.s;
     const V6 adq = a * dtheta[i];
-    const V6 wv = s.t.ad(vprev);   // Ad_i V_{i−1}
-    const V6 wa = s.t.ad(vdprev);  // Ad_i V̇_{i−1}
-    const V6 vd = wa + s.c + a * ddtheta[i];
+    const Rp t = ready ? s.t : link_transform(l, theta[i]);
+    const V6 wv = t.ad(vprev);  // Ad_i V_{i−1}
+    const V6 v = ready ? s.v : wv + adq;
+    const V6 c = ready ? s.c : ad_mul(v, adq);
+    if (!ready) {
+      s.t = t;
+      s.v = v;
+      s.c = c;
+    }
+    const V6 wa = t.ad(vdprev);  // Ad_i V̇_{i−1}
+    const V6 vd = wa + c + a * ddtheta[i];
+    const bool rigid = l.rigid;
+    const Rigid rg = l.rg;
+    const M6* const gm = &l.g;
+    const V6 gv = rigid ? rg.mul(v) : mul(*gm, v);
     s.vd = vd;
-    s.f = s.f + l.g_mul(vd);  // F_i's own term, as rnea
-    const V6 gv = l.g_mul(s.v);
+    s.f = (rigid ? rg.mul(vd) : mul(*gm, vd)) - ad_tr_mul(v, gv);  // F_i's own term, as rnea
     // The derivative of link i's own wrench term from those of V_i (x) and V̇_i (y).
-    const auto own = [&](const V6& x, const V6& y) {
-      return l.g_mul(y) - ad_tr_mul(x, gv) - ad_tr_mul(s.v, l.g_mul(x));
+    const auto own = [&](const P6& x, const P6& y) MR_SPATIAL_LAMBDA_INLINE {
+      const P6 gx = rigid ? rg.mul(x) : mul(*gm, x);
+      const P6 gy = rigid ? rg.mul(y) : mul(*gm, y);
+      return gy - ad_tr_mul(x, gv) - ad_tr_mul(v, gx);
     };
+    double* const coi = co + pair(i, 0);
     for (std::size_t k = 0; k < i; ++k) {
-      const V6 xq = s.t.ad(v6_of(dvq + 6 * k));
-      const V6 yq = s.t.ad(v6_of(daq + 6 * k)) + ad_mul(xq, adq);
-      const V6 xd = s.t.ad(v6_of(dvd + 6 * k));
-      const V6 yd = s.t.ad(v6_of(dad + 6 * k)) + ad_mul(xd, adq);
-      store6(xq, dvq + 6 * k);
-      store6(yq, daq + 6 * k);
-      store6(xd, dvd + 6 * k);
-      store6(yd, dad + 6 * k);
-      store6(own(xq, yq), cq + pair(i, k));
-      store6(own(xd, yd), cd + pair(i, k));
+      const P6 x = ad(t, p6_of(dv + 12 * k));
+      const P6 y = ad(t, p6_of(da + 12 * k)) + ad_mul(x, adq);
+      store12(x, dv + 12 * k);
+      store12(y, da + 12 * k);
+      store12(own(x, y), coi + 12 * k);
     }
     const V6 xq = ad_mul(wv, a);
-    const V6 yq = ad_mul(wa, a) + ad_mul(xq, adq);
-    const V6 yd = ad_mul(s.v, a);
-    store6(xq, dvq + 6 * i);
-    store6(yq, daq + 6 * i);
-    store6(a, dvd + 6 * i);
-    store6(yd, dad + 6 * i);
-    store6(own(xq, yq), cq + pair(i, i));
-    store6(own(a, yd), cd + pair(i, i));
-    vprev = s.v;
+    const P6 x = pair_of(xq, a);
+    const P6 y = pair_of(ad_mul(wa, a) + ad_mul(xq, adq), ad_mul(v, a));
+    store12(x, dv + 12 * i);
+    store12(y, da + 12 * i);
+    store12(own(x, y), coi + 12 * i);
+    vprev = v;
     vdprev = vd;
   }
 
-  std::fill(dfq, dfq + 12 * n, 0.0);  // dfq and dfd
+  std::fill(df, df + 12 * n, 0.0);
   V6 fnext{{ftip[0], ftip[1], ftip[2]}, {ftip[3], ftip[4], ftip[5]}};
-  const Rp* tnext = &ch.tip;
+  Rp tnext = ch.tip;
   for (std::size_t i = n; i-- > 0;) {
-    const V6& a = ch.joints[i].a.s;
-    const V6 fi = tnext->ad_tr(fnext) + w[i].f;  // F_i, as rnea
+    const V6 a = ch.joints[i].a.s;
+    const V6 fi = tnext.ad_tr(fnext) + w[i].f;  // F_i, as rnea
     if (i + 1 < n) {
-      for (std::size_t k = 0; k < n; ++k) {
-        store6(tnext->ad_tr(v6_of(dfq + 6 * k)), dfq + 6 * k);
-        store6(tnext->ad_tr(v6_of(dfd + 6 * k)), dfd + 6 * k);
-      }
-      // θ_{i+1} moves the transform F_{i+1} is carried by.
-      const V6 dtr = tnext->ad_tr(ad_tr_mul(ch.joints[i + 1].a.s, fnext));
-      store6(v6_of(dfq + 6 * (i + 1)) - dtr, dfq + 6 * (i + 1));
+      for (std::size_t k = 0; k < n; ++k) store12(ad_tr(tnext, p6_of(df + 12 * k)), df + 12 * k);
+      // θ_{i+1} moves the transform F_{i+1} is carried by (lane 0 only).
+      const V6 dtr = tnext.ad_tr(ad_tr_mul(ch.joints[i + 1].a.s, fnext));
+      store12(p6_of(df + 12 * (i + 1)) - pair_of(dtr, V6{}), df + 12 * (i + 1));
     }
-    for (std::size_t k = 0; k <= i; ++k) {
-      store6(v6_of(dfq + 6 * k) + v6_of(cq + pair(i, k)), dfq + 6 * k);
-      store6(v6_of(dfd + 6 * k) + v6_of(cd + pair(i, k)), dfd + 6 * k);
-    }
+    const double* const coi = co + pair(i, 0);
+    for (std::size_t k = 0; k <= i; ++k)
+      store12(p6_of(df + 12 * k) + p6_of(coi + 12 * k), df + 12 * k);
     for (std::size_t k = 0; k < n; ++k) {
-      dq[i + ldq * k] = dot(a, v6_of(dfq + 6 * k));
-      dqd[i + ldqd * k] = dot(a, v6_of(dfd + 6 * k));
+      const D2 tau_k = dot(a, p6_of(df + 12 * k));
+      dq[i + ldq * k] = tau_k[0];
+      dqd[i + ldqd * k] = tau_k[1];
     }
     fnext = fi;
-    tnext = &w[i].t;
+    tnext = w[i].t;
   }
+}
+
+/// The last step of aba_derivatives: with the mass matrix M in `mm` (n×n column-major,
+/// from the CRBA), dq ← −M⁻¹ dq, dqd ← −M⁻¹ dqd and minv ← M⁻¹ (made exactly symmetric),
+/// each n×n column-major with its leading dimension. M is factored in place by Cholesky from
+/// the last joint to the first — P M P = L Lᵀ with P the reversal of the joints, the order
+/// in which the ABA eliminates, so the pivots are its articulated inertias D_i up to
+/// rounding. `N` is n when it is known at compile time (the chains of up to 8 joints): then
+/// M⁻¹ = P L⁻ᵀ L⁻¹ P is formed (exactly symmetric) and multiplies dq and dqd, products the
+/// compiler unrolls; otherwise (`N` = 0) each column is solved by the two triangular
+/// substitutions with the reversal in the indexing. A finite pivot that is not > 0 throws mr::singular_error
+/// naming `fn`; false (nothing written) when a pivot is not finite.
+template <std::size_t N>
+inline bool mass_solve(std::size_t n_rt, double* mm, double* inv_diag, double* dq,
+                       std::size_t ldq, double* dqd, std::size_t ldqd, double* minv,
+                       std::size_t ldm, const char* fn) {
+  const std::size_t n = N ? N : n_rt;
+  // P M P: element (i, j) ↔ (n−1−i, n−1−j), the reversal of the column-major buffer.
+  std::reverse(mm, mm + n * n);
+  std::size_t bad = 0;
+  double pivot = 0.0;
+  if (!cholesky_factor_in_place(n, mm, n, inv_diag, &bad, &pivot)) {
+    if (std::isfinite(pivot)) {
+      throw singular_error(std::string(fn) +
+                           ": the mass matrix is singular (not positive definite): its "
+                           "Cholesky pivot of joint " +
+                           std::to_string(n - bad) + " is " + num(pivot));
+    }
+    return false;
+  }
+  if constexpr (N > 0) {
+    // A small chain: M⁻¹ = P L⁻ᵀ L⁻¹ P, then dq ← −M⁻¹ dq and dqd ← −M⁻¹ dqd as products.
+    // Every step is independent across the columns (no chain of dependent substitutions
+    // per right-hand side), so it runs at the machine's throughput.
+    double li[N][N] = {};  // L⁻¹, li[row][col], lower triangular
+    for (std::size_t r = 0; r < N; ++r) {
+      for (std::size_t c = 0; c < r; ++c) {
+        double a = 0.0;
+        for (std::size_t k = c; k < r; ++k) a -= mm[r + N * k] * li[k][c];
+        li[r][c] = a * inv_diag[r];
+      }
+      li[r][r] = inv_diag[r];
+    }
+    for (std::size_t c = 0; c < N; ++c)  // (L⁻ᵀ L⁻¹)_{rc}, mirrored into M⁻¹ reversed
+      for (std::size_t r = c; r < N; ++r) {
+        double a = 0.0;
+        for (std::size_t k = r; k < N; ++k) a += li[k][r] * li[k][c];
+        minv[(N - 1 - r) + ldm * (N - 1 - c)] = a;
+        minv[(N - 1 - c) + ldm * (N - 1 - r)] = a;
+      }
+    for (std::size_t k = 0; k < N; ++k) {
+      for (double* col : {dq + ldq * k, dqd + ldqd * k}) {
+        double x[N];
+        for (std::size_t i = 0; i < N; ++i) x[i] = col[i];
+        double out[N] = {};
+        for (std::size_t j = 0; j < N; ++j)
+          for (std::size_t i = 0; i < N; ++i) out[i] -= minv[i + ldm * j] * x[j];
+        for (std::size_t i = 0; i < N; ++i) col[i] = out[i];
+      }
+    }
+    return true;
+  }
+  // x ← M⁻¹ x for a contiguous column x, reading x[n−1−i] as the i-th entry of P x.
+  const auto solve = [&](double* x) {
+    const auto px = [&](std::size_t i) -> double& { return x[n - 1 - i]; };
+    for (std::size_t i = 0; i < n; ++i) {
+      double a = px(i);
+      for (std::size_t k = 0; k < i; ++k) a -= mm[i + n * k] * px(k);
+      px(i) = a * inv_diag[i];
+    }
+    for (std::size_t i = n; i-- > 0;) {
+      double a = px(i);
+      for (std::size_t k = i + 1; k < n; ++k) a -= mm[k + n * i] * px(k);
+      px(i) = a * inv_diag[i];
+    }
+  };
+
+  for (std::size_t j = 0; j < n; ++j) {
+    double* col = minv + ldm * j;
+    std::fill(col, col + n, 0.0);
+    col[j] = 1.0;
+    solve(col);
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = j + 1; i < n; ++i) {
+      const double v = 0.5 * (minv[i + ldm * j] + minv[j + ldm * i]);
+      minv[i + ldm * j] = v;
+      minv[j + ldm * i] = v;
+    }
+  for (std::size_t k = 0; k < n; ++k) {
+    for (double* col : {dq + ldq * k, dqd + ldqd * k}) {
+      solve(col);
+      for (std::size_t i = 0; i < n; ++i) col[i] = -col[i];
+    }
+  }
+  return true;
 }
 
 /// The partial derivatives of the forward dynamics θ̈ = FD(θ, θ̇, τ): θ̈ by the ABA (whose
@@ -583,20 +707,23 @@ inline void aba_derivatives(const Chain& ch, LinkState* w, VecView theta, VecVie
   double* const inv_diag = mm + n * n;
   double* const rest = inv_diag + n;
   aba(ch, w, theta, dtheta, tau, g, ftip, qdd, 1, fn);
-  rnea_derivatives(ch, w, theta, dtheta, VecView{qdd, 1}, g, ftip, rest, dq, ldq, dqd, ldqd);
-  crba(ch, w, theta, mm);
-  // P M P with P the reversal of the joints: element (i, j) ↔ (n−1−i, n−1−j) is the
-  // reversal of the column-major buffer.
-  std::reverse(mm, mm + n * n);
-  std::size_t bad = 0;
-  double pivot = 0.0;
-  if (!cholesky_factor_in_place(n, mm, n, inv_diag, &bad, &pivot)) {
-    if (std::isfinite(pivot)) {
-      throw singular_error(std::string(fn) +
-                           ": the mass matrix is singular (not positive definite): its "
-                           "Cholesky pivot of joint " +
-                           std::to_string(n - bad) + " is " + num(pivot));
+  rnea_derivatives(ch, w, theta, dtheta, VecView{qdd, 1}, g, ftip, rest, dq, ldq, dqd, ldqd,
+                   true);
+  crba_at(ch, w, mm);
+  const bool ok = [&] {
+    switch (n) {
+      case 1: return mass_solve<1>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      case 2: return mass_solve<2>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      case 3: return mass_solve<3>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      case 4: return mass_solve<4>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      case 5: return mass_solve<5>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      case 6: return mass_solve<6>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      case 7: return mass_solve<7>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      case 8: return mass_solve<8>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
+      default: return mass_solve<0>(n, mm, inv_diag, dq, ldq, dqd, ldqd, minv, ldm, fn);
     }
+  }();
+  if (!ok) {
     // A non-finite mass matrix (a NaN or ±∞ in θ or in the chain): NaN propagates (SPEC §2),
     // into every entry, as M⁻¹ spreads it.
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -604,31 +731,6 @@ inline void aba_derivatives(const Chain& ch, LinkState* w, VecView theta, VecVie
       std::fill(dq + ldq * k, dq + ldq * k + n, nan);
       std::fill(dqd + ldqd * k, dqd + ldqd * k + n, nan);
       std::fill(minv + ldm * k, minv + ldm * k + n, nan);
-    }
-    return;
-  }
-  // x ← M⁻¹ x = P (P M P)⁻¹ P x for a contiguous column x.
-  const auto solve = [&](double* x) {
-    std::reverse(x, x + n);
-    cholesky_solve_in_place(n, mm, n, inv_diag, x);
-    std::reverse(x, x + n);
-  };
-  for (std::size_t j = 0; j < n; ++j) {
-    double* col = minv + ldm * j;
-    std::fill(col, col + n, 0.0);
-    col[j] = 1.0;
-    solve(col);
-  }
-  for (std::size_t j = 0; j < n; ++j)
-    for (std::size_t i = j + 1; i < n; ++i) {
-      const double v = 0.5 * (minv[i + ldm * j] + minv[j + ldm * i]);
-      minv[i + ldm * j] = v;
-      minv[j + ldm * i] = v;
-    }
-  for (std::size_t k = 0; k < n; ++k) {
-    for (double* col : {dq + ldq * k, dqd + ldqd * k}) {
-      solve(col);
-      for (std::size_t i = 0; i < n; ++i) col[i] = -col[i];
     }
   }
 }

@@ -14,6 +14,17 @@
 #include <cstddef>
 #include <limits>
 
+// The small maps the per-joint loops call many times per link (the adjoints, the spatial
+// cross products): always inlined, so that the optimiser sees a loop body whole instead of
+// a call per 6-vector.
+#if defined(__GNUC__) || defined(__clang__)
+#define MR_SPATIAL_INLINE inline __attribute__((always_inline))
+#define MR_SPATIAL_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define MR_SPATIAL_INLINE inline
+#define MR_SPATIAL_LAMBDA_INLINE
+#endif
+
 namespace mr::detail {
 
 /// A 3-vector.
@@ -111,7 +122,7 @@ inline double orthonormality_error(const M3& m) {
 }
 
 /// m x for a 6×6 m.
-inline V6 mul(const M6& m, const V6& x) {
+MR_SPATIAL_INLINE V6 mul(const M6& m, const V6& x) {
   const double xv[6] = {x.w.x, x.w.y, x.w.z, x.v.x, x.v.y, x.v.z};
   double r[6];
   for (int i = 0; i < 6; ++i) {
@@ -123,11 +134,11 @@ inline V6 mul(const M6& m, const V6& x) {
 }
 
 /// [ad_V] X = [ω × x_ω; v × x_ω + ω × x_v] (Eq. 8.38).
-inline V6 ad_mul(const V6& v, const V6& x) {
+MR_SPATIAL_INLINE V6 ad_mul(const V6& v, const V6& x) {
   return {cross(v.w, x.w), cross(v.v, x.w) + cross(v.w, x.v)};
 }
 /// [ad_V]ᵀ F = [−(ω × m + v × f); −ω × f].
-inline V6 ad_tr_mul(const V6& v, const V6& f) {
+MR_SPATIAL_INLINE V6 ad_tr_mul(const V6& v, const V6& f) {
   return {-(cross(v.w, f.w) + cross(v.v, f.v)), -cross(v.w, f.v)};
 }
 
@@ -163,44 +174,12 @@ struct Rp {
     return t;
   }
   /// [Ad_T] V = [Rω; p × Rω + Rv] (Eq. 3.83).
-  V6 ad(const V6& v) const {
+  MR_SPATIAL_INLINE V6 ad(const V6& v) const {
     const V3 w = mul(r, v.w);
     return {w, cross(p, w) + mul(r, v.v)};
   }
   /// [Ad_T]ᵀ F = [Rᵀ(m − p × f); Rᵀ f] (the wrench map of Eq. 3.98).
-  V6 ad_tr(const V6& f) const { return {tmul(r, f.w - cross(p, f.v)), tmul(r, f.v)}; }
-  /// [Ad_T]ᵀ G [Ad_T] for a symmetric 6×6 G = [A B; Bᵀ C], by 3×3 blocks:
-  /// [Rᵀ(A + BP + (BP)ᵀ − PCP)R, Rᵀ(B − PC)R; ·ᵀ, RᵀCR] with P = [p].
-  M6 congruence(const M6& g) const {
-    M3 a, b, c;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        a.a[i][j] = g.a[i][j];
-        b.a[i][j] = g.a[i][j + 3];
-        c.a[i][j] = g.a[i + 3][j + 3];
-      }
-    const M3 pm = skew(p);
-    const M3 bp = mul(b, pm);
-    const M3 pc = mul(pm, c);
-    const M3 pcp = mul(pc, pm);
-    M3 a1, b1;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        a1.a[i][j] = a.a[i][j] + bp.a[i][j] + bp.a[j][i] - pcp.a[i][j];
-        b1.a[i][j] = b.a[i][j] - pc.a[i][j];
-      }
-    const M3 rt = transpose(r);
-    const M3 a2 = mul(mul(rt, a1), r), b2 = mul(mul(rt, b1), r), c2 = mul(mul(rt, c), r);
-    M6 out;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        out.a[i][j] = a2.a[i][j];
-        out.a[i][j + 3] = b2.a[i][j];
-        out.a[j + 3][i] = b2.a[i][j];
-        out.a[i + 3][j + 3] = c2.a[i][j];
-      }
-    return out;
-  }
+  MR_SPATIAL_INLINE V6 ad_tr(const V6& f) const { return {tmul(r, f.w - cross(p, f.v)), tmul(r, f.v)}; }
 };
 
 /// (R, p) of a column-major 4×4 buffer (the bottom row is not read).
