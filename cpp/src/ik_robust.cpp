@@ -7,6 +7,7 @@
 #include "modern_robotics/ik_robust.hpp"
 
 #include "modern_robotics/analytic_ik.hpp"
+#include "modern_robotics/detail/ik_checks.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -30,8 +31,7 @@ constexpr double kDampingBias = 1e-6;
 constexpr std::size_t kStallSteps = 8;
 constexpr std::size_t kAttemptSteps = 100;
 constexpr std::size_t kPolishSteps = 3;
-constexpr double kRigidTol = 1e-6;
-constexpr double kMaxTimeS = 86400.0;  // the longest time budget, one day
+using detail::ik::kMaxTimeS;
 
 using detail::num;
 
@@ -79,36 +79,6 @@ double splitmix_uniform(std::uint64_t& s) {
   return static_cast<double>(splitmix_next(s) >> 11) * (1.0 / 9007199254740992.0);
 }
 
-void check_options(const char* f, const IkOptions& o) {
-  auto ok = [](double x) { return std::isfinite(x) && x > 0.0; };
-  if (o.tolerance.kind == IkTolerance::Kind::Components) {
-    if (!ok(o.tolerance.components))
-      throw invalid_value(std::string(f) + ": tolerance = " + num(o.tolerance.components) +
-                          " must be a positive finite number");
-  } else if (!(ok(o.tolerance.eomg) && ok(o.tolerance.ev))) {
-    throw invalid_value(std::string(f) + ": eomg = " + num(o.tolerance.eomg) +
-                        ", ev = " + num(o.tolerance.ev) + " must be positive finite numbers");
-  }
-  // A budget is nullopt or seconds in (0, one day]: the bound keeps the deadline
-  // representable on the nanosecond clock (it overflows past about 9.2e9 s).
-  if (o.max_time_s && !(*o.max_time_s > 0.0 && *o.max_time_s <= kMaxTimeS))
-    throw invalid_value(std::string(f) + ": max_time_s = " + num(*o.max_time_s) +
-                        " must be a number of seconds in (0, 86400] (use std::nullopt for no "
-                        "limit)");
-  if (o.max_iterations && *o.max_iterations == 0)
-    throw invalid_value(std::string(f) + ": max_iterations = 0 (leave it empty for no cap)");
-  if (!o.max_time_s && !o.max_iterations)
-    throw invalid_value(std::string(f) +
-                        ": neither a time budget nor an iteration cap: the search would not end");
-}
-
-void check_finite(const char* f, const char* what, const double* x, std::size_t len) {
-  for (std::size_t i = 0; i < len; ++i)
-    if (!std::isfinite(x[i]))
-      throw invalid_value(std::string(f) + ": " + what + "[" + std::to_string(i) + "] = " +
-                          num(x[i]) + " is not finite");
-}
-
 }  // namespace
 
 double IkReport::max_error() const {
@@ -126,21 +96,10 @@ IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& screws,
   detail::check_screw_list(F, list, screws);
   detail::check_count(F, "lower", lower.n_elem, n_, list, "columns");
   detail::check_count(F, "upper", upper.n_elem, n_, list, "columns");
-  check_finite(F, "M", M.memptr(), 16);
-  check_finite(F, list, screws.memptr(), screws.n_elem);
-  for (std::size_t i = 0; i < n_; ++i) {
-    const double lo = lower(i), hi = upper(i);
-    if (std::isnan(lo) || std::isnan(hi))
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": a limit is NaN");
-    if (lo > hi)
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": lower = " +
-                          num(lo) + " > upper = " + num(hi));
-    if (lo == std::numeric_limits<double>::infinity() ||
-        hi == -std::numeric_limits<double>::infinity())
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": limits [" +
-                          num(lo) + ", " + num(hi) + "] admit no value");
-  }
-  check_options(F, options);
+  detail::ik::check_finite(F, "M", M.memptr(), 16);
+  detail::ik::check_finite(F, list, screws.memptr(), screws.n_elem);
+  detail::ik::check_limits(F, lower, upper, n_);
+  detail::ik::check_options(F, options);
   if (options.analytic_seeds) {
     try {
       analytic_ = std::make_shared<const AnalyticIkSolver>(form, M, screws, lower, upper);
@@ -397,24 +356,12 @@ IkReport IkSolver::solve(const arma::mat& T, const arma::vec& guess, arma::vec& 
   const char* F = "IkSolver::solve";
   detail::check_shape(F, "T", T, 4, 4);
   detail::check_count(F, "guess", guess.n_elem, n_, "the chain", "joints");
-  check_finite(F, "T", T.memptr(), 16);
-  check_finite(F, "guess", guess.memptr(), n_);
+  detail::ik::check_finite(F, "T", T.memptr(), 16);
+  detail::ik::check_finite(F, "guess", guess.memptr(), n_);
+  detail::ik::check_target_and_guess(F, T, guess, lower_.data(), upper_.data(), n_);
   const detail::Rp target = detail::rp_of44(T.memptr());
   double rd[9], pd[3];
   detail::store(target, rd, pd);
-  const detail::M3& R = target.r;
-  const double off = detail::orthonormality_error(R);
-  const double bottom =
-      std::abs(T(3, 0)) + std::abs(T(3, 1)) + std::abs(T(3, 2)) + std::abs(T(3, 3) - 1.0);
-  const double det = detail::det(R);
-  if (!(off <= kRigidTol && bottom <= kRigidTol && det > 0.0))
-    throw invalid_value(std::string(F) + ": T is not a rigid transform (|RtR - I| = " + num(off) +
-                        ", det R = " + num(det) + ", bottom row off by " + num(bottom) + ")");
-  for (std::size_t i = 0; i < n_; ++i)
-    if (!(guess(i) >= lower_[i] && guess(i) <= upper_[i]))
-      throw invalid_value(std::string(F) + ": guess[" + std::to_string(i) + "] = " +
-                          num(guess(i)) + " is outside the limits [" + num(lower_[i]) + ", " +
-                          num(upper_[i]) + "]");
   n_seeds_ = 0;
   if (analytic_) {
     // Every analytic solution within the limits, wrapped and sorted nearest the guess.

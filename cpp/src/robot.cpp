@@ -7,6 +7,7 @@
 // inertias of each body about its centre of mass.
 #include "modern_robotics/robot.hpp"
 #include "modern_robotics/rigid_body.hpp"
+#include "modern_robotics/detail/robot_json_check.hpp"
 #include "detail/format.hpp"
 #include "detail/spatial.hpp"
 #include "urdf_xml.hpp"
@@ -1047,75 +1048,6 @@ const char* type_name(JointType t) {
   return t == JointType::Revolute ? "revolute" : t == JointType::Continuous ? "continuous" : "prismatic";
 }
 
-/// The checks RobotToJSON makes before writing: shapes, then the numbers JSON cannot hold
-/// (the same as the Rust backend's, capi/cpp/include/modern_robotics/rust/robot.hxx).
-void check_writable(const Robot& r) {
-  const char* F = "RobotToJSON";
-  const std::size_t n = r.joints.size();
-  auto dim = [&](const std::string& what) { throw dimension_mismatch(std::string(F) + ": " + what); };
-  auto shape = [](const arma::mat& m) {
-    return std::to_string(m.n_rows) + "x" + std::to_string(m.n_cols);
-  };
-  const std::string ns = std::to_string(n);
-  if (r.types.size() != n)
-    dim("types has " + std::to_string(r.types.size()) + " entries but joints has " + ns);
-  if (r.M.n_rows != 4 || r.M.n_cols != 4) dim("M is " + shape(r.M) + " but must be 4x4");
-  if (r.Slist.n_rows != 6 || r.Slist.n_cols != n)
-    dim("Slist is " + shape(r.Slist) + " but must be 6x" + ns);
-  if (r.Blist.n_rows != 6 || r.Blist.n_cols != n)
-    dim("Blist is " + shape(r.Blist) + " but must be 6x" + ns);
-  if (r.Mlist.size() != n + 1)
-    dim("Mlist has " + std::to_string(r.Mlist.size()) + " frames but must have " +
-        std::to_string(n + 1));
-  for (std::size_t k = 0; k < r.Mlist.size(); ++k)
-    if (r.Mlist[k].n_rows != 4 || r.Mlist[k].n_cols != 4)
-      dim("Mlist[" + std::to_string(k) + "] is " + shape(r.Mlist[k]) + " but must be 4x4");
-  if (r.Glist.size() != n)
-    dim("Glist has " + std::to_string(r.Glist.size()) + " matrices but must have " + ns);
-  for (std::size_t k = 0; k < r.Glist.size(); ++k)
-    if (r.Glist[k].n_rows != 6 || r.Glist[k].n_cols != 6)
-      dim("Glist[" + std::to_string(k) + "] is " + shape(r.Glist[k]) + " but must be 6x6");
-  if (r.g.n_elem != 3) dim("g has " + std::to_string(r.g.n_elem) + " entries but must have 3");
-  const std::pair<const char*, const arma::vec*> limits[] = {
-      {"lower", &r.lower}, {"upper", &r.upper}, {"velocity", &r.velocity}, {"effort", &r.effort}};
-  for (const auto& [key, v] : limits)
-    if (v->n_elem != n)
-      dim(std::string(key) + " has " + std::to_string(v->n_elem) + " entries but joints has " +
-          ns);
-  auto finite = [&](const arma::mat& m, const std::string& what) {
-    for (arma::uword i = 0; i < m.n_rows; ++i)
-      for (arma::uword j = 0; j < m.n_cols; ++j)
-        if (!std::isfinite(m(i, j)))
-          throw invalid_value(std::string(F) + ": " + what + "[" + std::to_string(i) + "][" +
-                              std::to_string(j) + "] is not finite");
-  };
-  finite(r.M, "M");
-  finite(r.Slist, "Slist");
-  finite(r.Blist, "Blist");
-  for (std::size_t k = 0; k < r.Mlist.size(); ++k)
-    finite(r.Mlist[k], "Mlist[" + std::to_string(k) + "]");
-  for (std::size_t k = 0; k < r.Glist.size(); ++k)
-    finite(r.Glist[k], "Glist[" + std::to_string(k) + "]");
-  for (arma::uword k = 0; k < 3; ++k)
-    if (!std::isfinite(r.g(k)))
-      throw invalid_value(std::string(F) + ": g[" + std::to_string(k) + "] is not finite");
-  for (const auto& [key, v] : limits) {
-    const double none = std::string(key) == "lower" ? -arma::datum::inf : arma::datum::inf;
-    for (arma::uword k = 0; k < n; ++k)
-      if (!std::isfinite((*v)(k)) && (*v)(k) != none)
-        throw invalid_value(std::string(F) + ": " + key + "[" + std::to_string(k) +
-                            "] is neither finite nor " + (none < 0 ? "-inf" : "inf") +
-                            " (no limit)");
-  }
-  auto utf8 = [&](const std::string& s, const std::string& what) {
-    if (!utf8_error(s).empty()) throw invalid_value(std::string(F) + ": " + what + " is not valid UTF-8");
-  };
-  utf8(r.name, "name");
-  utf8(r.base, "base");
-  utf8(r.tip, "tip");
-  for (std::size_t k = 0; k < n; ++k) utf8(r.joints[k], "joints[" + std::to_string(k) + "]");
-}
-
 std::string write(const Robot& r) {
   std::string o;
   o.reserve(4096 + 2048 * r.dof());
@@ -1614,7 +1546,7 @@ Robot RobotFromURDF(const std::string& text_or_path, const std::string& base,
 }
 
 std::string RobotToJSON(const Robot& robot) {
-  json::check_writable(robot);
+  detail::robot_json_check(robot);
   // Only a robot that RobotFromJSON reads back is written (the Rust backend writes through
   // the crate's Robot, which holds only such robots): the same checks, the same messages.
   json::check(robot);

@@ -1,6 +1,8 @@
-// How the C++ library prints a number in a message, written once (the crate's counterparts:
+// How the C++ API prints a number in a message, written once for both backends (the C++
+// library's sources and the Rust backend's bodies include it; the crate's counterparts:
 // modern_robotics::fmt_g for C's %g, and Rust's `{:e}`), so that both backends and both URDF
-// importers word a message alike. Neither depends on the process's locale.
+// importers word a message alike. Neither depends on the process's locale. Private to the
+// library: not part of the API.
 #ifndef MODERN_ROBOTICS_DETAIL_FORMAT_HPP
 #define MODERN_ROBOTICS_DETAIL_FORMAT_HPP
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "modern_robotics/detail/capi_bridge.hpp"
+#include "modern_robotics/detail/ik_checks.hpp"
 #include "modern_robotics/errors.hpp"
 
 namespace mr {
@@ -50,48 +51,6 @@ inline IkHandle& IkHandle::operator=(IkHandle&& other) noexcept {
 
 inline IkHandle::~IkHandle() { mr_ik_solver_free(p_); }
 
-/// The checks of the robust IK solver with the C++ library's messages (cpp/src/ik_robust.cpp).
-namespace ik {
-
-/// A number as the C++ library's messages print it (an ostream's default format).
-inline std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-inline constexpr double kRigidTol = 1e-6;
-inline constexpr double kMaxTimeS = 86400.0;
-
-inline void check_finite(const char* f, const char* what, const double* x, std::size_t len) {
-  for (std::size_t i = 0; i < len; ++i)
-    if (!std::isfinite(x[i]))
-      throw invalid_value(std::string(f) + ": " + what + "[" + std::to_string(i) + "] = " +
-                          num(x[i]) + " is not finite");
-}
-
-inline void check_options(const char* f, const IkOptions& o) {
-  auto ok = [](double x) { return std::isfinite(x) && x > 0.0; };
-  if (o.tolerance.kind == IkTolerance::Kind::Components) {
-    if (!ok(o.tolerance.components))
-      throw invalid_value(std::string(f) + ": tolerance = " + num(o.tolerance.components) +
-                          " must be a positive finite number");
-  } else if (!(ok(o.tolerance.eomg) && ok(o.tolerance.ev))) {
-    throw invalid_value(std::string(f) + ": eomg = " + num(o.tolerance.eomg) +
-                        ", ev = " + num(o.tolerance.ev) + " must be positive finite numbers");
-  }
-  if (o.max_time_s && !(*o.max_time_s > 0.0 && *o.max_time_s <= kMaxTimeS))
-    throw invalid_value(std::string(f) + ": max_time_s = " + num(*o.max_time_s) +
-                        " must be a number of seconds in (0, 86400] (use std::nullopt for no "
-                        "limit)");
-  if (o.max_iterations && *o.max_iterations == 0)
-    throw invalid_value(std::string(f) + ": max_iterations = 0 (leave it empty for no cap)");
-  if (!o.max_time_s && !o.max_iterations)
-    throw invalid_value(std::string(f) +
-                        ": neither a time budget nor an iteration cap: the search would not end");
-}
-
-}  // namespace ik
 }  // namespace detail
 
 inline double IkReport::max_error() const {
@@ -127,18 +86,7 @@ inline IkSolver::IkSolver(IkForm form, const arma::mat& M, const arma::mat& scre
                                std::to_string(n_) + " columns");
   ik::check_finite(F, "M", M.memptr(), 16);
   ik::check_finite(F, list, screws.memptr(), screws.n_elem);
-  for (std::size_t i = 0; i < n_; ++i) {
-    const double lo = lower(i), hi = upper(i);
-    if (std::isnan(lo) || std::isnan(hi))
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": a limit is NaN");
-    if (lo > hi)
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": lower = " +
-                          ik::num(lo) + " > upper = " + ik::num(hi));
-    if (lo == std::numeric_limits<double>::infinity() ||
-        hi == -std::numeric_limits<double>::infinity())
-      throw invalid_value(std::string(F) + ": joint " + std::to_string(i) + ": limits [" +
-                          ik::num(lo) + ", " + ik::num(hi) + "] admit no value");
-  }
+  ik::check_limits(F, lower, upper, n_);
   ik::check_options(F, options);
 
   mr_ik_options o;
@@ -179,32 +127,7 @@ inline IkReport IkSolver::solve(const arma::mat& T, const arma::vec& guess, arma
                              " entries but the chain has " + std::to_string(n_) + " joints");
   ik::check_finite(F, "T", T.memptr(), 16);
   ik::check_finite(F, "guess", guess.memptr(), n_);
-  // The C++ library's rigidity test, with its arithmetic (row-major R, RᵀR).
-  double rd[9];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) rd[3 * i + j] = T(i, j);
-  double off = 0.0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const double rtr = rd[i] * rd[j] + rd[3 + i] * rd[3 + j] + rd[6 + i] * rd[6 + j];
-      const double d = rtr - (i == j ? 1.0 : 0.0);
-      off += d * d;
-    }
-  off = std::sqrt(off);
-  const double bottom =
-      std::abs(T(3, 0)) + std::abs(T(3, 1)) + std::abs(T(3, 2)) + std::abs(T(3, 3) - 1.0);
-  const double det = rd[0] * (rd[4] * rd[8] - rd[5] * rd[7]) -
-                     rd[1] * (rd[3] * rd[8] - rd[5] * rd[6]) +
-                     rd[2] * (rd[3] * rd[7] - rd[4] * rd[6]);
-  if (!(off <= ik::kRigidTol && bottom <= ik::kRigidTol && det > 0.0))
-    throw invalid_value(std::string(F) + ": T is not a rigid transform (|RtR - I| = " +
-                        ik::num(off) + ", det R = " + ik::num(det) + ", bottom row off by " +
-                        ik::num(bottom) + ")");
-  for (std::size_t i = 0; i < n_; ++i)
-    if (!(guess(i) >= lower_[i] && guess(i) <= upper_[i]))
-      throw invalid_value(std::string(F) + ": guess[" + std::to_string(i) + "] = " +
-                          ik::num(guess(i)) + " is outside the limits [" + ik::num(lower_[i]) +
-                          ", " + ik::num(upper_[i]) + "]");
+  ik::check_target_and_guess(F, T, guess, lower_.data(), upper_.data(), n_);
   mr_ik_result r;
   // The C ABI writes θ only on success: straight into the caller's vector when it has n
   // entries (no allocation), else into a new one that then replaces it.
