@@ -69,6 +69,22 @@ pub struct SubproblemSolutions {
 }
 
 impl SubproblemSolutions {
+    /// A subproblem's angles with its exact flag: each angle's `residual` within `SP_TOL·s`.
+    fn checked(
+        theta: [f64; 2],
+        len: usize,
+        continuum: bool,
+        scale: f64,
+        residual: impl Fn(f64) -> f64,
+    ) -> Self {
+        let exact = all_within(&theta[..len], scale, residual);
+        Self {
+            theta,
+            len,
+            exact,
+            continuum,
+        }
+    }
     /// The 0, 1 or 2 angles, each in `(−π, π]`.
     pub fn angles(&self) -> &[f64] {
         &self.theta[..self.len]
@@ -101,6 +117,22 @@ pub struct Subproblem2Solutions {
 }
 
 impl Subproblem2Solutions {
+    /// Subproblem 2's pairs with its exact flag: each pair's `residual` within `SP_TOL·s`.
+    fn checked(
+        theta: [[f64; 2]; 2],
+        len: usize,
+        continuum: bool,
+        scale: f64,
+        residual: impl Fn([f64; 2]) -> f64,
+    ) -> Self {
+        let exact = all_within(&theta[..len], scale, residual);
+        Self {
+            theta,
+            len,
+            exact,
+            continuum,
+        }
+    }
     /// The 0, 1 or 2 pairs `[θ₁, θ₂]`, each angle in `(−π, π]`.
     pub fn pairs(&self) -> &[[f64; 2]] {
         &self.theta[..self.len]
@@ -533,6 +565,33 @@ fn sp2_raw(
     ([[a[0][0].t, a[0][1].t], [a[1][0].t, a[1][1].t]], n, c, s)
 }
 
+/// Whether every solution satisfies its equation within `SP_TOL·s`: the subproblems' exact
+/// flag, from each solution's residual.
+fn all_within<T: Copy>(solutions: &[T], scale: f64, residual: impl Fn(T) -> f64) -> bool {
+    solutions.iter().all(|&x| residual(x) <= SP_TOL * scale)
+}
+
+/// The check every subproblem starts with: each vector, then each number, finite (the error
+/// names the first that is not).
+fn check_inputs(
+    function: &'static str,
+    vectors: &[(&str, &Vector3<f64>)],
+    numbers: &[(&str, f64)],
+) -> Result<()> {
+    for &(name, x) in vectors {
+        finite3(function, name, x)?;
+    }
+    for &(name, x) in numbers {
+        finite1(function, name, x)?;
+    }
+    Ok(())
+}
+
+/// A subproblem's scale `s = max(1, …)` over the given lengths (docs/SPEC.md §11.2).
+fn scale_of(lengths: &[f64]) -> f64 {
+    lengths.iter().fold(1.0, |s: f64, &x| s.max(x))
+}
+
 /// Subproblem 1 (Paden–Kahan; *Modern Robotics* §6.1.1): the angle θ that rotates the
 /// point `p` about the axis through `q` along `omega` onto `target`,
 /// `Rot(ω̂,q,θ)p = q + e^{[ω̂]θ}(p − q) = target` (Eq. 3.51; `omega` is normalised).
@@ -563,20 +622,20 @@ pub fn subproblem1(
     target: &Vector3<f64>,
 ) -> Result<SubproblemSolutions> {
     const F: &str = "Subproblem1";
-    for (name, x) in [("omega", omega), ("q", q), ("p", p), ("target", target)] {
-        finite3(F, name, x)?;
-    }
+    let vectors = [("omega", omega), ("q", q), ("p", p), ("target", target)];
+    check_inputs(F, &vectors, &[])?;
     let w = unit_dir(F, "omega", omega)?;
     let (u, v) = (p - q, target - q);
-    let scale = 1f64.max(u.norm()).max(v.norm());
+    let scale = scale_of(&[u.norm(), v.norm()]);
     let (t, continuum, _) = sp1_raw(&w, &u, &v, scale, 0.0);
-    let exact = (rot_about(&w, q, t, p) - target).norm() <= SP_TOL * scale;
-    Ok(SubproblemSolutions {
-        theta: [t, 0.0],
-        len: 1,
-        exact,
+    let residual = |t| (rot_about(&w, q, t, p) - target).norm();
+    Ok(SubproblemSolutions::checked(
+        [t, 0.0],
+        1,
         continuum,
-    })
+        scale,
+        residual,
+    ))
 }
 
 /// Subproblem 2 (Paden–Kahan; *Modern Robotics* §6.1.1): the angles `(θ₁, θ₂)` with
@@ -614,15 +673,14 @@ pub fn subproblem2(
     target: &Vector3<f64>,
 ) -> Result<Subproblem2Solutions> {
     const F: &str = "Subproblem2";
-    for (name, x) in [
+    let vectors = [
         ("omega1", omega1),
         ("omega2", omega2),
         ("q", q),
         ("p", p),
         ("target", target),
-    ] {
-        finite3(F, name, x)?;
-    }
+    ];
+    check_inputs(F, &vectors, &[])?;
     let w1 = unit_dir(F, "omega1", omega1)?;
     let w2 = unit_dir(F, "omega2", omega2)?;
     let cross = w1.cross(&w2).norm();
@@ -633,17 +691,12 @@ pub fn subproblem2(
         ));
     }
     let (u, v) = (p - q, target - q);
-    let scale = 1f64.max(u.norm()).max(v.norm());
+    let scale = scale_of(&[u.norm(), v.norm()]);
     let (theta, len, continuum, _) = sp2_raw(&w1, &w2, &u, &v, scale, 0.0, 0.0);
-    let exact = theta[..len]
-        .iter()
-        .all(|&[t1, t2]| (rot(&w1, t1) * (rot(&w2, t2) * u) - v).norm() <= SP_TOL * scale);
-    Ok(Subproblem2Solutions {
-        theta,
-        len,
-        exact,
-        continuum,
-    })
+    let residual = |[t1, t2]: [f64; 2]| (rot(&w1, t1) * (rot(&w2, t2) * u) - v).norm();
+    Ok(Subproblem2Solutions::checked(
+        theta, len, continuum, scale, residual,
+    ))
 }
 
 /// Subproblem 3 (Paden–Kahan; *Modern Robotics* §6.1.1): the angles θ that put
@@ -676,25 +729,18 @@ pub fn subproblem3(
     delta: f64,
 ) -> Result<SubproblemSolutions> {
     const F: &str = "Subproblem3";
-    for (name, x) in [("omega", omega), ("q", q), ("p", p), ("target", target)] {
-        finite3(F, name, x)?;
-    }
-    finite1(F, "delta", delta)?;
+    let vectors = [("omega", omega), ("q", q), ("p", p), ("target", target)];
+    check_inputs(F, &vectors, &[("delta", delta)])?;
     if delta < 0.0 {
         return Err(Error::invalid(F, format!("delta = {delta} must be ≥ 0")));
     }
     let w = unit_dir(F, "omega", omega)?;
-    let scale = 1f64.max((p - q).norm()).max((target - q).norm()).max(delta);
+    let scale = scale_of(&[(p - q).norm(), (target - q).norm(), delta]);
     let (theta, len, continuum, _) = sp3_raw(&w, q, p, target, delta, scale, 0.0);
-    let exact = theta[..len]
-        .iter()
-        .all(|&t| ((rot_about(&w, q, t, p) - target).norm() - delta).abs() <= SP_TOL * scale);
-    Ok(SubproblemSolutions {
-        theta,
-        len,
-        exact,
-        continuum,
-    })
+    let residual = |t| ((rot_about(&w, q, t, p) - target).norm() - delta).abs();
+    Ok(SubproblemSolutions::checked(
+        theta, len, continuum, scale, residual,
+    ))
 }
 
 /// Subproblem 4 (*Modern Robotics* §6.1.1; Elias & Wen's numbering): the angles θ with
@@ -726,23 +772,16 @@ pub fn subproblem4(
     d: f64,
 ) -> Result<SubproblemSolutions> {
     const F: &str = "Subproblem4";
-    for (name, x) in [("omega", omega), ("q", q), ("h", h), ("p", p)] {
-        finite3(F, name, x)?;
-    }
-    finite1(F, "d", d)?;
+    let vectors = [("omega", omega), ("q", q), ("h", h), ("p", p)];
+    check_inputs(F, &vectors, &[("d", d)])?;
     let w = unit_dir(F, "omega", omega)?;
     let h = unit_dir(F, "h", h)?;
-    let scale = 1f64.max((p - q).norm()).max(d.abs());
+    let scale = scale_of(&[(p - q).norm(), d.abs()]);
     let (theta, len, continuum, _) = sp4_raw(&w, q, &h, p, d, scale, 0.0);
-    let exact = theta[..len]
-        .iter()
-        .all(|&t| (h.dot(&rot_about(&w, q, t, p)) - d).abs() <= SP_TOL * scale);
-    Ok(SubproblemSolutions {
-        theta,
-        len,
-        exact,
-        continuum,
-    })
+    let residual = |t| (h.dot(&rot_about(&w, q, t, p)) - d).abs();
+    Ok(SubproblemSolutions::checked(
+        theta, len, continuum, scale, residual,
+    ))
 }
 
 /// The kinematic family the solver detected.
