@@ -1887,69 +1887,15 @@ mod tests {
         assert!(c && n == 1 && p[0][0] == 0.3);
     }
 
-    /// The UR5 (Modern Robotics Example 4.5) with joint 2's screw scaled by 2 (a turn of π).
+    /// The UR5 of the integration tests (Modern Robotics Example 4.5), written down once.
+    #[allow(dead_code)]
+    mod ur5 {
+        include!("../tests/common/ur5.rs");
+    }
+
+    /// The UR5 with joint 2's screw scaled by 2 (a turn of π).
     fn ur5_scaled() -> AnalyticIkSolver {
-        let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
-        let m = Matrix4::new(
-            -1.0,
-            0.0,
-            0.0,
-            l1 + l2,
-            0.0,
-            0.0,
-            1.0,
-            w1 + w2,
-            0.0,
-            1.0,
-            0.0,
-            h1 - h2,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-        );
-        let mut s = DMatrix::from_column_slice(
-            6,
-            6,
-            &[
-                0.0,
-                0.0,
-                1.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                1.0,
-                0.0,
-                -h1,
-                0.0,
-                0.0,
-                0.0,
-                1.0,
-                0.0,
-                -h1,
-                0.0,
-                l1,
-                0.0,
-                1.0,
-                0.0,
-                -h1,
-                0.0,
-                l1 + l2,
-                0.0,
-                0.0,
-                -1.0,
-                -w1,
-                l1 + l2,
-                0.0,
-                0.0,
-                1.0,
-                0.0,
-                h2 - h1,
-                0.0,
-                l1 + l2,
-            ],
-        );
+        let (m, mut s) = ur5::ur5();
         for r in 0..6 {
             s[(r, 1)] *= 2.0;
         }

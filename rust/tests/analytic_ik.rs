@@ -14,6 +14,9 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::f64::consts::PI;
 
+mod common;
+use common::ur5::{ur5, UR5_LENGTHS};
+
 type V3 = Vector3<f64>;
 
 fn v(x: f64, y: f64, z: f64) -> V3 {
@@ -81,42 +84,9 @@ fn pose(r: &Matrix3<f64>, p: &V3) -> Matrix4<f64> {
     t
 }
 
-/// The UR5 of Modern Robotics Example 4.5.
-fn ur5() -> (Matrix4<f64>, DMatrix<f64>) {
-    let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
-    let m = Matrix4::new(
-        -1.0,
-        0.0,
-        0.0,
-        l1 + l2,
-        0.0,
-        0.0,
-        1.0,
-        w1 + w2,
-        0.0,
-        1.0,
-        0.0,
-        h1 - h2,
-        0.0,
-        0.0,
-        0.0,
-        1.0,
-    );
-    #[rustfmt::skip]
-    let s = DMatrix::from_column_slice(6, 6, &[
-        0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, l1,
-        0.0, 1.0, 0.0, -h1, 0.0, l1 + l2,
-        0.0, 0.0, -1.0, -w1, l1 + l2, 0.0,
-        0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2,
-    ]);
-    (m, s)
-}
-
 /// The UR5 built from its axes: the same chain (a check of the construction helper).
 fn ur5_axes() -> (Matrix4<f64>, DMatrix<f64>) {
-    let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
+    let (w1, _, l1, l2, h1, h2) = UR5_LENGTHS;
     let y = v(0.0, 1.0, 0.0);
     let axes = [
         (v(0.0, 0.0, 1.0), v(0.0, 0.0, 0.0)),
@@ -126,25 +96,7 @@ fn ur5_axes() -> (Matrix4<f64>, DMatrix<f64>) {
         (v(0.0, 0.0, -1.0), v(l1 + l2, w1, 0.0)),
         (y, v(l1 + l2, 0.0, h1 - h2)),
     ];
-    let m = Matrix4::new(
-        -1.0,
-        0.0,
-        0.0,
-        l1 + l2,
-        0.0,
-        0.0,
-        1.0,
-        w1 + w2,
-        0.0,
-        1.0,
-        0.0,
-        h1 - h2,
-        0.0,
-        0.0,
-        0.0,
-        1.0,
-    );
-    (m, slist(&axes))
+    (ur5().0, slist(&axes))
 }
 
 /// A PUMA-type arm: axes 1–2 intersect at the shoulder, 2 ∥ 3, a spherical wrist.

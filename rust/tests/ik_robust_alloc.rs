@@ -2,10 +2,13 @@
 //! the thread that calls it (the test harness's own threads allocate too).
 
 use modern_robotics::{fkin_space, IkForm, IkOptions, IkSolver};
-use nalgebra::{DMatrix, DVector, Matrix4};
+use nalgebra::{DVector, Matrix4};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
+
+mod common;
+use common::ur5::ur5;
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -30,35 +33,8 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn solve_does_not_allocate() {
-    // A 6R chain (the UR5's axes, Modern Robotics Example 4.5).
-    let (w1, l1, l2, h1, h2) = (0.109, 0.425, 0.392, 0.089, 0.095);
-    let m = Matrix4::new(
-        -1.0,
-        0.0,
-        0.0,
-        l1 + l2,
-        0.0,
-        0.0,
-        1.0,
-        w1 + 0.082,
-        0.0,
-        1.0,
-        0.0,
-        h1 - h2,
-        0.0,
-        0.0,
-        0.0,
-        1.0,
-    );
-    #[rustfmt::skip]
-    let s = DMatrix::from_column_slice(6, 6, &[
-        0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, l1,
-        0.0, 1.0, 0.0, -h1, 0.0, l1 + l2,
-        0.0, 0.0, -1.0, -w1, l1 + l2, 0.0,
-        0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2,
-    ]);
+    // A 6R chain (the UR5, Modern Robotics Example 4.5).
+    let (m, s) = ur5();
     let lo = vec![-6.0; 6];
     let hi = vec![6.0; 6];
     let options = IkOptions {

@@ -1,8 +1,9 @@
-//! Helpers shared by the integration tests of chapters 3–6.
+//! Helpers shared by the integration tests of chapters 3–6 and of the analytic and robust IK.
 #![allow(dead_code)]
 
 #[rustfmt::skip]
 pub mod reference_values;
+pub mod ur5;
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6};
 
