@@ -19,14 +19,17 @@ use std::os::raw::c_uint;
 
 use modern_robotics::{
     subproblem1, subproblem2, subproblem3, subproblem4, AnalyticIkOptions, AnalyticIkQuery,
-    AnalyticIkSolution, AnalyticIkSolver, Error, IkFamily, IkForm, Subproblem2Solutions,
+    AnalyticIkSolution, AnalyticIkSolver, Error, IkFamily, Subproblem2Solutions,
     SubproblemSolutions,
 };
 
+use nalgebra::Vector3;
+
 use crate::boundary::{call, mr_status, Fail};
-use crate::buffers::{dmat, dvec, mat4, vec3, Scalar};
+use crate::buffers::{mat4, vec3, Scalar};
 use crate::checks::{disjoint, Region};
-use crate::ik::{MR_IK_FORM_BODY, MR_IK_FORM_SPACE};
+use crate::handles;
+use crate::ik::{chain_inputs, ik_form};
 use crate::robot::mr_robot;
 
 /// The most solutions one solve returns (docs/SPEC.md §11.3: 2 × 2 × 2 branches): a
@@ -121,6 +124,33 @@ impl From<Subproblem2Solutions> for mr_subproblem2_solutions {
     }
 }
 
+/// The body of `mr_subproblem1` … `mr_subproblem4` (`function`): reads the 3-vectors
+/// `inputs` in order (NULL is `MR_STATUS_NULL_POINTER` naming it), checks `out`, solves and
+/// writes `*out` only on success.
+///
+/// # Safety
+///
+/// Each input must be NULL or point to 3 readable doubles; `out` NULL or writable.
+unsafe fn subproblem<const N: usize, S, C: Copy + From<S>>(
+    function: &'static str,
+    inputs: [(*const f64, &'static str); N],
+    out: *mut C,
+    solve: impl FnOnce([Vector3<f64>; N]) -> modern_robotics::Result<S>,
+) -> mr_status {
+    call(function, || {
+        let mut v = [Vector3::zeros(); N];
+        for (x, &(p, arg)) in v.iter_mut().zip(&inputs) {
+            // SAFETY: 3 readable doubles (the caller's contract, forwarded).
+            *x = unsafe { vec3(p, arg) }?;
+        }
+        let out = Scalar::new(out, "out")?;
+        let s = solve(v)?;
+        // SAFETY: non-null and writable (the caller's contract, forwarded).
+        unsafe { out.write(s.into()) };
+        Ok(())
+    })
+}
+
 /// Subproblem 1 (docs/SPEC.md §11.2; *Modern Robotics* §6.1): θ with
 /// `Rot(ω,q,θ)p = target`, the rotation of `p` by θ about the axis through `q` along
 /// `omega` (normalised; need not be unit). One angle: the exact one when it exists, else
@@ -144,22 +174,13 @@ pub unsafe extern "C" fn mr_subproblem1(
     target: *const f64,
     out: *mut mr_subproblem_solutions,
 ) -> mr_status {
-    call("Subproblem1", || {
-        // SAFETY: 3 readable doubles each (caller's contract).
-        let (w, q, p, t) = unsafe {
-            (
-                vec3(omega, "omega")?,
-                vec3(q, "q")?,
-                vec3(p, "p")?,
-                vec3(target, "target")?,
-            )
-        };
-        let out = Scalar::new(out, "out")?;
-        let s = subproblem1(&w, &q, &p, &t)?;
-        // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(s.into()) };
-        Ok(())
-    })
+    let inputs = [(omega, "omega"), (q, "q"), (p, "p"), (target, "target")];
+    // SAFETY: 3 readable doubles each, `out` writable (caller's contract).
+    unsafe {
+        subproblem("Subproblem1", inputs, out, |[w, q, p, t]| {
+            subproblem1(&w, &q, &p, &t)
+        })
+    }
 }
 
 /// Subproblem 2 (docs/SPEC.md §11.2): `(θ₁, θ₂)` with
@@ -183,23 +204,19 @@ pub unsafe extern "C" fn mr_subproblem2(
     target: *const f64,
     out: *mut mr_subproblem2_solutions,
 ) -> mr_status {
-    call("Subproblem2", || {
-        // SAFETY: 3 readable doubles each (caller's contract).
-        let (w1, w2, q, p, t) = unsafe {
-            (
-                vec3(omega1, "omega1")?,
-                vec3(omega2, "omega2")?,
-                vec3(q, "q")?,
-                vec3(p, "p")?,
-                vec3(target, "target")?,
-            )
-        };
-        let out = Scalar::new(out, "out")?;
-        let s = subproblem2(&w1, &w2, &q, &p, &t)?;
-        // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(s.into()) };
-        Ok(())
-    })
+    let inputs = [
+        (omega1, "omega1"),
+        (omega2, "omega2"),
+        (q, "q"),
+        (p, "p"),
+        (target, "target"),
+    ];
+    // SAFETY: 3 readable doubles each, `out` writable (caller's contract).
+    unsafe {
+        subproblem("Subproblem2", inputs, out, |[w1, w2, q, p, t]| {
+            subproblem2(&w1, &w2, &q, &p, &t)
+        })
+    }
 }
 
 /// Subproblem 3 (docs/SPEC.md §11.2): θ with `‖Rot(ω,q,θ)p − target‖ = δ`: 0–2 angles (the
@@ -222,22 +239,13 @@ pub unsafe extern "C" fn mr_subproblem3(
     delta: f64,
     out: *mut mr_subproblem_solutions,
 ) -> mr_status {
-    call("Subproblem3", || {
-        // SAFETY: 3 readable doubles each (caller's contract).
-        let (w, q, p, t) = unsafe {
-            (
-                vec3(omega, "omega")?,
-                vec3(q, "q")?,
-                vec3(p, "p")?,
-                vec3(target, "target")?,
-            )
-        };
-        let out = Scalar::new(out, "out")?;
-        let s = subproblem3(&w, &q, &p, &t, delta)?;
-        // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(s.into()) };
-        Ok(())
-    })
+    let inputs = [(omega, "omega"), (q, "q"), (p, "p"), (target, "target")];
+    // SAFETY: 3 readable doubles each, `out` writable (caller's contract).
+    unsafe {
+        subproblem("Subproblem3", inputs, out, |[w, q, p, t]| {
+            subproblem3(&w, &q, &p, &t, delta)
+        })
+    }
 }
 
 /// Subproblem 4 (docs/SPEC.md §11.2): θ with `hᵀ Rot(ω,q,θ)p = d` (`h` normalised): 0–2
@@ -261,22 +269,13 @@ pub unsafe extern "C" fn mr_subproblem4(
     d: f64,
     out: *mut mr_subproblem_solutions,
 ) -> mr_status {
-    call("Subproblem4", || {
-        // SAFETY: 3 readable doubles each (caller's contract).
-        let (w, q, h, p) = unsafe {
-            (
-                vec3(omega, "omega")?,
-                vec3(q, "q")?,
-                vec3(h, "h")?,
-                vec3(p, "p")?,
-            )
-        };
-        let out = Scalar::new(out, "out")?;
-        let s = subproblem4(&w, &q, &h, &p, d)?;
-        // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(s.into()) };
-        Ok(())
-    })
+    let inputs = [(omega, "omega"), (q, "q"), (h, "h"), (p, "p")];
+    // SAFETY: 3 readable doubles each, `out` writable (caller's contract).
+    unsafe {
+        subproblem("Subproblem4", inputs, out, |[w, q, h, p]| {
+            subproblem4(&w, &q, &h, &p, d)
+        })
+    }
 }
 
 /// An opaque analytic IK solver: a 6R chain of a covered family with its joint limits.
@@ -312,21 +311,6 @@ fn options(detection_tolerance: f64) -> AnalyticIkOptions {
             detection_tolerance,
         }
     }
-}
-
-/// Boxes `solver` and stores the new handle.
-///
-/// # Safety
-///
-/// `out`'s pointer must be writable (caller's contract).
-unsafe fn put(
-    out: Scalar<*mut mr_analytic_ik_solver>,
-    solver: AnalyticIkSolver,
-) -> Result<(), Fail> {
-    let h = Box::new(mr_analytic_ik_solver { solver });
-    // SAFETY: non-null and writable (the caller's contract, forwarded).
-    unsafe { out.write(Box::into_raw(h)) };
-    Ok(())
 }
 
 /// Detects the family of the 6R chain `(M, screws)` (docs/SPEC.md §11.3) and prepares it,
@@ -371,23 +355,18 @@ pub unsafe extern "C" fn mr_analytic_ik_solver_new(
         let out = Scalar::new(solver_out, "solver_out")?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (m, s, lo, hi) = unsafe {
-            (
-                mat4(m, "M")?,
-                dmat(screws, screws_rows, screws_cols, "screws")?,
-                dvec(lower, lower_len, "lower")?,
-                dvec(upper, upper_len, "upper")?,
+            chain_inputs(
+                m,
+                screws,
+                screws_rows,
+                screws_cols,
+                lower,
+                lower_len,
+                upper,
+                upper_len,
             )
-        };
-        let form = match form {
-            MR_IK_FORM_SPACE => IkForm::Space,
-            MR_IK_FORM_BODY => IkForm::Body,
-            f => {
-                return Err(Fail::Core(Error::invalid(
-                    F,
-                    format!("form = {f} is not MR_IK_FORM_SPACE (0) or MR_IK_FORM_BODY (1)"),
-                )))
-            }
-        };
+        }?;
+        let form = ik_form(F, form)?;
         let solver = AnalyticIkSolver::new(
             form,
             &m,
@@ -397,7 +376,8 @@ pub unsafe extern "C" fn mr_analytic_ik_solver_new(
             options(detection_tolerance),
         )?;
         // SAFETY: `solver_out` is non-null and writable (caller's contract).
-        unsafe { put(out, solver) }
+        unsafe { handles::put(&out, mr_analytic_ik_solver { solver }) };
+        Ok(())
     })
 }
 
@@ -422,13 +402,11 @@ pub unsafe extern "C" fn mr_robot_analytic_ik_solver(
     call("AnalyticIkSolver", || {
         let out = Scalar::new(solver_out, "solver_out")?;
         // SAFETY: null or a live robot (caller's contract).
-        let r = unsafe { robot.as_ref() }.ok_or(Fail::Null {
-            arg: "robot",
-            len: 1,
-        })?;
+        let r = unsafe { handles::get(robot, "robot") }?;
         let solver = AnalyticIkSolver::from_robot(r.robot(), options(detection_tolerance))?;
         // SAFETY: `solver_out` is non-null and writable (caller's contract).
-        unsafe { put(out, solver) }
+        unsafe { handles::put(&out, mr_analytic_ik_solver { solver }) };
+        Ok(())
     })
 }
 
@@ -446,18 +424,8 @@ pub unsafe extern "C" fn mr_analytic_ik_solver_clone(
     solver: *const mr_analytic_ik_solver,
     clone_out: *mut *mut mr_analytic_ik_solver,
 ) -> mr_status {
-    call("AnalyticIkSolver", || {
-        let out = Scalar::new(clone_out, "clone_out")?;
-        // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
-            arg: "solver",
-            len: 1,
-        })?;
-        let copy = Box::new(h.clone());
-        // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(Box::into_raw(copy)) };
-        Ok(())
-    })
+    // SAFETY: null or a live handle, `clone_out` null or writable (caller's contract).
+    unsafe { handles::clone_into("AnalyticIkSolver", solver, "solver", clone_out) }
 }
 
 /// Releases a handle from `mr_analytic_ik_solver_new`, `mr_robot_analytic_ik_solver` or
@@ -468,10 +436,8 @@ pub unsafe extern "C" fn mr_analytic_ik_solver_clone(
 /// `solver` must be NULL or a live handle, not used afterwards (nor concurrently).
 #[no_mangle]
 pub unsafe extern "C" fn mr_analytic_ik_solver_free(solver: *mut mr_analytic_ik_solver) {
-    if !solver.is_null() {
-        // SAFETY: a live handle from `Box::into_raw` (caller's contract).
-        drop(unsafe { Box::from_raw(solver) });
-    }
+    // SAFETY: null or a live handle, not used afterwards (caller's contract).
+    unsafe { handles::free(solver) }
 }
 
 /// The family `solver` detected, into `family_out`: `MR_IK_FAMILY_SPHERICAL_WRIST_TWO_PARALLEL`,
@@ -491,10 +457,7 @@ pub unsafe extern "C" fn mr_analytic_ik_solver_family(
     call("AnalyticIkSolver", || {
         let out = Scalar::new(family_out, "family_out")?;
         // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
-            arg: "solver",
-            len: 1,
-        })?;
+        let h = unsafe { handles::get(solver, "solver") }?;
         // SAFETY: non-null and writable (caller's contract).
         unsafe { out.write(family_code(h.solver.family())) };
         Ok(())
@@ -565,10 +528,7 @@ pub unsafe extern "C" fn mr_analytic_ik_solve(
     const F: &str = "AnalyticIkSolver::solve";
     call(F, || {
         // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
-            arg: "solver",
-            len: 1,
-        })?;
+        let h = unsafe { handles::get(solver, "solver") }?;
         let dof = h.solver.dof();
         // Sizes before work: the reference's stated length, with the crate's message.
         if reference_len != 0 {
@@ -676,43 +636,29 @@ fn reference_length(function: &'static str, len: usize, dof: usize) -> Result<()
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ik::MR_IK_FORM_SPACE;
 
-    /// The UR5 of Example 4.5, column-major M and Slist.
+    /// The UR5 of Example 4.5, column-major M and Slist (the crate's tests share theirs in
+    /// rust/tests/common/ur5.rs, outside this package).
     fn ur5() -> ([f64; 16], [f64; 36]) {
         let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
-        let m = nalgebra::Matrix4::new(
-            -1.0,
-            0.0,
-            0.0,
-            l1 + l2,
-            0.0,
-            0.0,
-            1.0,
-            w1 + w2,
-            0.0,
-            1.0,
-            0.0,
-            h1 - h2,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-        );
-        let s = [
-            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0, -h1, 0.0, 0.0],
-            [0.0, 1.0, 0.0, -h1, 0.0, l1],
-            [0.0, 1.0, 0.0, -h1, 0.0, l1 + l2],
-            [0.0, 0.0, -1.0, -w1, l1 + l2, 0.0],
-            [0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2],
+        #[rustfmt::skip]
+        let m = [
+            -1.0, 0.0, 0.0, 0.0,
+            0.0, 0.0, 1.0, 0.0,
+            0.0, 1.0, 0.0, 0.0,
+            l1 + l2, w1 + w2, h1 - h2, 1.0,
         ];
-        let mut mm = [0.0; 16];
-        mm.copy_from_slice(m.as_slice());
-        let mut ss = [0.0; 36];
-        for (j, col) in s.iter().enumerate() {
-            ss[6 * j..6 * j + 6].copy_from_slice(col);
-        }
-        (mm, ss)
+        #[rustfmt::skip]
+        let s = [
+            0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
+            0.0, 1.0, 0.0, -h1, 0.0, 0.0,
+            0.0, 1.0, 0.0, -h1, 0.0, l1,
+            0.0, 1.0, 0.0, -h1, 0.0, l1 + l2,
+            0.0, 0.0, -1.0, -w1, l1 + l2, 0.0,
+            0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2,
+        ];
+        (m, s)
     }
 
     #[test]

@@ -14,13 +14,58 @@ use modern_robotics::ik_robust::ik_max_time_from_secs;
 use modern_robotics::{Error, IkForm, IkOptions, IkReport, IkSolver, IkTolerance};
 use std::os::raw::{c_uint, c_ulonglong};
 
+use nalgebra::{DMatrix, DVector, Matrix4};
+
 use crate::boundary::{call, mr_status, Fail};
 use crate::buffers::{dmat, dvec, mat4, Out, Scalar};
+use crate::handles;
 
 /// `form` of [`mr_ik_solver_new`]: the screw axes are Slist (space frame, Eq. 4.14).
 pub const MR_IK_FORM_SPACE: c_uint = 0;
 /// `form` of [`mr_ik_solver_new`]: the screw axes are Blist (end-effector frame, Eq. 4.16).
 pub const MR_IK_FORM_BODY: c_uint = 1;
+
+/// The `form` argument of a solver's constructor (`function`): `MR_IK_FORM_SPACE` or
+/// `MR_IK_FORM_BODY`, anything else invalid_argument.
+pub(crate) fn ik_form(function: &'static str, form: c_uint) -> Result<IkForm, Fail> {
+    match form {
+        MR_IK_FORM_SPACE => Ok(IkForm::Space),
+        MR_IK_FORM_BODY => Ok(IkForm::Body),
+        f => Err(Fail::Core(Error::invalid(
+            function,
+            format!("form = {f} is not MR_IK_FORM_SPACE (0) or MR_IK_FORM_BODY (1)"),
+        ))),
+    }
+}
+
+/// The chain a solver's constructor reads, in this order: M (16 doubles), the screws
+/// (`screws_rows × screws_cols`) and the two limit vectors.
+///
+/// # Safety
+///
+/// Every pointer must point to the number of doubles its sizes give (NULL allowed only for
+/// a count of 0).
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn chain_inputs(
+    m: *const f64,
+    screws: *const f64,
+    screws_rows: usize,
+    screws_cols: usize,
+    lower: *const f64,
+    lower_len: usize,
+    upper: *const f64,
+    upper_len: usize,
+) -> Result<(Matrix4<f64>, DMatrix<f64>, DVector<f64>, DVector<f64>), Fail> {
+    // SAFETY: each pointer refers to the stated number of doubles (the caller's contract).
+    unsafe {
+        Ok((
+            mat4(m, "M")?,
+            dmat(screws, screws_rows, screws_cols, "screws")?,
+            dvec(lower, lower_len, "lower")?,
+            dvec(upper, upper_len, "upper")?,
+        ))
+    }
+}
 /// `tolerance_kind`: every component of the error twist (KDL's `diffRelative`: rotation
 /// vector of R_dᵀR and R_dᵀ(p − p_d), in the target frame) within `tolerance`.
 pub const MR_IK_TOLERANCE_COMPONENTS: c_uint = 0;
@@ -249,38 +294,33 @@ pub unsafe extern "C" fn mr_ik_solver_new(
         let out = Scalar::new(solver_out, "solver_out")?;
         // SAFETY: each pointer refers to the stated number of doubles (caller's contract).
         let (m, s, lo, hi) = unsafe {
-            (
-                mat4(m, "M")?,
-                dmat(screws, screws_rows, screws_cols, "screws")?,
-                dvec(lower, lower_len, "lower")?,
-                dvec(upper, upper_len, "upper")?,
+            chain_inputs(
+                m,
+                screws,
+                screws_rows,
+                screws_cols,
+                lower,
+                lower_len,
+                upper,
+                upper_len,
             )
-        };
+        }?;
         let opts = if options.is_null() {
             IkOptions::default()
         } else {
             // SAFETY: a readable mr_ik_options of its stated size (caller's contract).
             convert(F, &unsafe { read_options(F, options) }?)?
         };
-        let form = match form {
-            MR_IK_FORM_SPACE => IkForm::Space,
-            MR_IK_FORM_BODY => IkForm::Body,
-            f => {
-                return Err(Fail::Core(Error::invalid(
-                    F,
-                    format!("form = {f} is not MR_IK_FORM_SPACE (0) or MR_IK_FORM_BODY (1)"),
-                )))
-            }
-        };
+        let form = ik_form(F, form)?;
         let solver = IkSolver::new(form, &m, &s, lo.as_slice(), hi.as_slice(), opts)?;
         let n = solver.dof();
-        let h = Box::new(mr_ik_solver {
+        let h = mr_ik_solver {
             solver,
             guess: vec![0.0; n],
             theta: vec![0.0; n],
-        });
+        };
         // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(Box::into_raw(h)) };
+        unsafe { handles::put(&out, h) };
         Ok(())
     })
 }
@@ -302,18 +342,8 @@ pub unsafe extern "C" fn mr_ik_solver_clone(
     solver: *const mr_ik_solver,
     clone_out: *mut *mut mr_ik_solver,
 ) -> mr_status {
-    call("IkSolver", || {
-        let out = Scalar::new(clone_out, "clone_out")?;
-        // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
-            arg: "solver",
-            len: 1,
-        })?;
-        let copy = Box::new(h.clone());
-        // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(Box::into_raw(copy)) };
-        Ok(())
-    })
+    // SAFETY: null or a live handle, `clone_out` null or writable (caller's contract).
+    unsafe { handles::clone_into("IkSolver", solver, "solver", clone_out) }
 }
 
 /// Releases a handle from `mr_ik_solver_new` or `mr_ik_solver_clone` (NULL is accepted and
@@ -324,10 +354,8 @@ pub unsafe extern "C" fn mr_ik_solver_clone(
 /// `solver` must be null or a live handle, not used afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn mr_ik_solver_free(solver: *mut mr_ik_solver) {
-    if !solver.is_null() {
-        // SAFETY: a live handle from `Box::into_raw` in `mr_ik_solver_new`.
-        drop(unsafe { Box::from_raw(solver) });
-    }
+    // SAFETY: null or a live handle from `mr_ik_solver_new` (caller's contract).
+    unsafe { handles::free(solver) }
 }
 
 /// The number of joints n of `solver`, into `n_out`.
@@ -345,10 +373,7 @@ pub unsafe extern "C" fn mr_ik_solver_dof(
     call("IkSolver", || {
         let out = Scalar::new(n_out, "n_out")?;
         // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { solver.as_ref() }.ok_or(Fail::Null {
-            arg: "solver",
-            len: 1,
-        })?;
+        let h = unsafe { handles::get(solver, "solver") }?;
         // SAFETY: non-null and writable.
         unsafe { out.write(h.solver.dof()) };
         Ok(())
@@ -384,10 +409,7 @@ pub unsafe extern "C" fn mr_ik_solve(
 ) -> mr_status {
     call("IkSolver", || {
         // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { solver.as_mut() }.ok_or(Fail::Null {
-            arg: "solver",
-            len: 1,
-        })?;
+        let h = unsafe { handles::get_mut(solver, "solver") }?;
         let n = h.solver.dof();
         // SAFETY: 16 readable doubles.
         let target = unsafe { mat4(t, "T") }?;

@@ -37,6 +37,7 @@ compile_error!(
 mod boundary;
 mod buffers;
 mod checks;
+mod handles;
 
 pub mod analytic_ik;
 pub mod control;
