@@ -11,12 +11,12 @@
 //! `within_limits` one lies within the limits; with a reference, non-decreasing distance;
 //! an unreachable case: at least one solution, none exact.
 
-use crate::check::{num_json, CaseCheck, CATEGORIES};
-use crate::value::number;
+use crate::check::{CaseCheck, Tol, CATEGORIES};
+use crate::value::{matrix, number, nums};
 use crate::Run;
 use modern_robotics as mr;
 use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
-use serde_json::{json, Value};
+use serde_json::Value;
 use std::f64::consts::PI;
 
 /// Flags of the analytic fixtures.
@@ -36,15 +36,6 @@ const SP_TOL: f64 = 1e-9;
 const IK_TOL: f64 = 1e-6;
 const FK_TOL: f64 = 1e-9;
 
-fn nums(v: Option<&Value>, what: &str) -> Result<Vec<f64>, String> {
-    let a = v
-        .and_then(Value::as_array)
-        .ok_or_else(|| format!("{what} missing or not a list"))?;
-    a.iter()
-        .map(|x| number(x).ok_or_else(|| format!("{what}: {x} is not a number")))
-        .collect()
-}
-
 fn limits(v: Option<&Value>, n: usize, inf: f64) -> Result<Vec<f64>, String> {
     match v {
         None => Ok(vec![inf; n]),
@@ -57,21 +48,6 @@ fn limits(v: Option<&Value>, n: usize, inf: f64) -> Result<Vec<f64>, String> {
             .collect(),
         Some(_) => Err("limits not a list".into()),
     }
-}
-
-fn matrix(v: Option<&Value>, what: &str) -> Result<DMatrix<f64>, String> {
-    let rows = v
-        .and_then(Value::as_array)
-        .ok_or_else(|| format!("{what} missing or not a list"))?;
-    let r: Vec<Vec<f64>> = rows
-        .iter()
-        .map(|row| nums(Some(row), what))
-        .collect::<Result<_, _>>()?;
-    let ncols = r.first().map_or(0, Vec::len);
-    if r.iter().any(|x| x.len() != ncols) {
-        return Err(format!("{what}: ragged rows"));
-    }
-    Ok(DMatrix::from_fn(r.len(), ncols, |i, j| r[i][j]))
 }
 
 /// Angle difference modulo 2π.
@@ -151,34 +127,13 @@ fn error_check(check: &mut CaseCheck, got: Result<(), (String, String)>, cat: &V
     }
 }
 
+/// Records a case against the subproblems' tolerance.
 fn record(run: &mut Run, file: &str, function: &str, case: &Value, check: CaseCheck) {
-    let id = case.get("id").cloned().unwrap_or(Value::Null);
-    let comment = case
-        .get("comment")
-        .and_then(Value::as_str)
-        .unwrap_or("")
-        .to_owned();
-    let stats = run.stats.entry(function.to_owned()).or_default();
-    stats.cases += 1;
-    stats.max_abs_err = stats.max_abs_err.max(check.max_abs);
-    if check.passed() {
-        stats.passed += 1;
-        return;
-    }
-    stats.failed += 1;
-    for f in &check.failures {
-        println!(
-            "FAIL {file} {function} case {id} ({comment:?}) {}: {}",
-            f.kind, f.message
-        );
-        run.failures.push(json!({
-            "file": file, "function": function, "id": id, "comment": comment,
-            "kind": f.kind, "output": f.output, "index": f.index,
-            "actual": f.actual, "expected": f.expected,
-            "tolerance": {"abs": num_json(SP_TOL), "rel": num_json(0.0)},
-            "message": f.message,
-        }));
-    }
+    let tol = Tol {
+        abs: SP_TOL,
+        rel: 0.0,
+    };
+    run.record(file, function, case, &check, tol);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -350,8 +305,8 @@ fn sp_case(case: &Value, function: &str, check: &mut CaseCheck) {
 
 /// Runs a `subproblem_solutions` document: each case is reported under its own function.
 pub fn run_subproblems(run: &mut Run, file: &str, doc: &Value) {
-    let Some(cases) = doc.get("cases").and_then(Value::as_array) else {
-        return run.error(file, "\"cases\" missing or not a list".into());
+    let Some(cases) = run.cases(file, doc) else {
+        return;
     };
     for case in cases {
         let mut check = CaseCheck::default();
@@ -654,8 +609,8 @@ fn ik_case(case: &Value, check: &mut CaseCheck) {
 
 /// Runs an `ik_all_solutions` document.
 pub fn run_ik(run: &mut Run, file: &str, doc: &Value) {
-    let Some(cases) = doc.get("cases").and_then(Value::as_array) else {
-        return run.error(file, "\"cases\" missing or not a list".into());
+    let Some(cases) = run.cases(file, doc) else {
+        return;
     };
     for case in cases {
         let mut check = CaseCheck::default();

@@ -8,12 +8,12 @@
 //! the target as KDL's `diffRelative` measures it, and, when `thetalist_near` is given,
 //! every |θᵢ − nearᵢ| ≤ `near_tol`.
 
-use crate::check::{num_json, CaseCheck, Tol, CATEGORIES};
-use crate::value::number;
+use crate::check::{CaseCheck, Tol, CATEGORIES};
+use crate::value::{matrix, number, nums};
 use crate::Run;
 use modern_robotics as mr;
 use nalgebra::{DMatrix, Matrix3, Matrix4, Vector3};
-use serde_json::{json, Map, Value};
+use serde_json::{Map, Value};
 use std::path::Path;
 use std::time::Duration;
 
@@ -82,49 +82,15 @@ pub fn run_doc(run: &mut Run, file: &str, doc: &Value) {
             "an IKSolver fixture needs \"kind\": \"ik_properties\"".into(),
         );
     }
-    let Some(cases) = doc.get("cases").and_then(Value::as_array) else {
-        return run.error(file, "\"cases\" missing or not a list".into());
+    let Some(cases) = run.cases(file, doc) else {
+        return;
     };
     for case in cases {
         let mut check = CaseCheck::default();
-        let id = case.get("id").cloned().unwrap_or(Value::Null);
-        let comment = case
-            .get("comment")
-            .and_then(Value::as_str)
-            .unwrap_or("")
-            .to_owned();
         run_case(case, &mut check);
-        let stats = run.stats.entry(FUNCTION.to_owned()).or_default();
-        stats.cases += 1;
-        stats.max_abs_err = stats.max_abs_err.max(check.max_abs);
-        if check.passed() {
-            stats.passed += 1;
-            continue;
-        }
-        stats.failed += 1;
-        for f in &check.failures {
-            println!(
-                "FAIL {file} {FUNCTION} case {id} ({comment:?}) {}: {}",
-                f.kind, f.message
-            );
-            run.failures.push(json!({
-                "file": file, "function": FUNCTION, "id": id, "comment": comment,
-                "kind": f.kind, "output": f.output, "index": f.index,
-                "actual": f.actual, "expected": f.expected,
-                "tolerance": {"abs": num_json(0.0), "rel": num_json(0.0)},
-                "message": f.message,
-            }));
-        }
+        let tol = Tol { abs: 0.0, rel: 0.0 };
+        run.record(file, FUNCTION, case, &check, tol);
     }
-}
-
-fn nums(v: Option<&Value>, what: &str) -> Result<Vec<f64>, String> {
-    let a = v
-        .and_then(Value::as_array)
-        .ok_or_else(|| format!("{what} missing or not a list"))?;
-    a.iter()
-        .map(|x| number(x).ok_or_else(|| format!("{what}: {x} is not a number")))
-        .collect()
 }
 
 /// A limit list: `null` is ±∞ (`inf` gives the sign).
@@ -138,22 +104,6 @@ fn limits(v: Option<&Value>, what: &str, inf: f64) -> Result<Vec<f64>, String> {
             x => number(x).ok_or_else(|| format!("{what}: {x} is not a number")),
         })
         .collect()
-}
-
-/// A row-major nested list as a matrix (`cols` for an empty list).
-fn matrix(v: Option<&Value>, what: &str) -> Result<DMatrix<f64>, String> {
-    let rows = v
-        .and_then(Value::as_array)
-        .ok_or_else(|| format!("{what} missing or not a list"))?;
-    let r: Vec<Vec<f64>> = rows
-        .iter()
-        .map(|row| nums(Some(row), what))
-        .collect::<Result<_, _>>()?;
-    let ncols = r.first().map_or(0, Vec::len);
-    if r.iter().any(|x| x.len() != ncols) {
-        return Err(format!("{what}: ragged rows"));
-    }
-    Ok(DMatrix::from_fn(r.len(), ncols, |i, j| r[i][j]))
 }
 
 fn mat4(v: Option<&Value>, what: &str) -> Result<Matrix4<f64>, String> {

@@ -16,7 +16,7 @@ mod ik;
 mod urdf;
 mod value;
 
-use check::{num_json, CaseCheck, Stats, Tol, CATEGORIES, FLAGS};
+use check::{num_json, CaseCheck, Failure, Stats, Tol, CATEGORIES, FLAGS};
 use serde_json::{json, Map, Value};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
@@ -79,6 +79,75 @@ impl Run {
         eprintln!("ERROR {file}: {message}");
         self.errors.push(json!({"file": file, "message": message}));
     }
+
+    /// The document's `cases`; a missing or non-list one is an error of `file` (`None`).
+    fn cases<'a>(&mut self, file: &str, doc: &'a Value) -> Option<&'a Vec<Value>> {
+        let cases = doc.get("cases").and_then(Value::as_array);
+        if cases.is_none() {
+            self.error(file, "\"cases\" missing or not a list".into());
+        }
+        cases
+    }
+
+    /// Counts one case's check in `function`'s statistics; true when the case passed.
+    fn tally(&mut self, function: &str, check: &CaseCheck) -> bool {
+        let stats = self.stats.entry(function.to_owned()).or_default();
+        stats.cases += 1;
+        stats.max_abs_err = stats.max_abs_err.max(check.max_abs);
+        stats.max_rel_err = stats.max_rel_err.max(check.max_rel);
+        if check.passed() {
+            stats.passed += 1;
+        } else {
+            stats.failed += 1;
+        }
+        check.passed()
+    }
+
+    /// One failure of case `id` (with its `comment`) in the report.
+    fn push_failure(
+        &mut self,
+        file: &str,
+        function: &str,
+        (id, comment): (&Value, &str),
+        f: &Failure,
+        tol: Tol,
+    ) {
+        self.failures.push(json!({
+            "file": file, "function": function, "id": id, "comment": comment,
+            "kind": f.kind, "output": f.output, "index": f.index,
+            "actual": f.actual, "expected": f.expected,
+            "tolerance": {"abs": num_json(tol.abs), "rel": num_json(tol.rel)},
+            "message": f.message,
+        }));
+    }
+
+    /// Records a case of the robust-IK, subproblem and all-solutions documents (checked
+    /// against `tol`): its statistics, and each failure as a `FAIL` line and a report entry.
+    fn record(&mut self, file: &str, function: &str, case: &Value, check: &CaseCheck, tol: Tol) {
+        if self.tally(function, check) {
+            return;
+        }
+        let (id, comment) = case_label(case);
+        for f in &check.failures {
+            println!(
+                "FAIL {file} {function} case {id} ({comment:?}) {}: {}",
+                f.kind, f.message
+            );
+            self.push_failure(file, function, (&id, &comment), f, tol);
+        }
+    }
+}
+
+/// A case's `id` (null when absent) and `comment` (empty when absent), as the report
+/// names it.
+fn case_label(case: &Value) -> (Value, String) {
+    let id = case.get("id").cloned().unwrap_or(Value::Null);
+    let comment = case
+        .get("comment")
+        .and_then(Value::as_str)
+        .unwrap_or("")
+        .to_owned();
+    (id, comment)
 }
 
 fn fixture_files(path: &Path) -> Result<Vec<PathBuf>, String> {
@@ -134,9 +203,8 @@ fn run_file(run: &mut Run, path: &Path) {
             Err(e) => return run.error(&file, e),
         },
     };
-    let cases = match doc.get("cases").and_then(Value::as_array) {
-        Some(c) => c,
-        None => return run.error(&file, "\"cases\" missing or not a list".into()),
+    let Some(cases) = run.cases(&file, &doc) else {
+        return;
     };
     for case in cases {
         run_case(run, &file, &function, case, file_tol);
@@ -146,12 +214,7 @@ fn run_file(run: &mut Run, path: &Path) {
 fn run_case(run: &mut Run, file: &str, function: &str, case: &Value, file_tol: Tol) {
     let empty = Map::new();
     let obj = case.as_object().unwrap_or(&empty);
-    let id = obj.get("id").cloned().unwrap_or(Value::Null);
-    let comment = obj
-        .get("comment")
-        .and_then(Value::as_str)
-        .unwrap_or("")
-        .to_owned();
+    let (id, comment) = case_label(case);
     let mut check = CaseCheck::default();
     let mut tol = file_tol;
 
@@ -275,15 +338,9 @@ fn run_case(run: &mut Run, file: &str, function: &str, case: &Value, file_tol: T
         }
     }
 
-    let stats = run.stats.entry(function.to_owned()).or_default();
-    stats.cases += 1;
-    stats.max_abs_err = stats.max_abs_err.max(check.max_abs);
-    stats.max_rel_err = stats.max_rel_err.max(check.max_rel);
-    if check.passed() {
-        stats.passed += 1;
+    if run.tally(function, &check) {
         return;
     }
-    stats.failed += 1;
     for f in &check.failures {
         let index = f
             .index
@@ -305,13 +362,7 @@ fn run_case(run: &mut Run, file: &str, function: &str, case: &Value, file_tol: T
             "FAIL {file} {function} case {id} ({comment:?}){what}:{values} tol(abs {:e}, rel {:e}) {}: {}",
             tol.abs, tol.rel, f.kind, f.message
         );
-        run.failures.push(json!({
-            "file": file, "function": function, "id": id, "comment": comment,
-            "kind": f.kind, "output": f.output, "index": f.index,
-            "actual": f.actual, "expected": f.expected,
-            "tolerance": {"abs": num_json(tol.abs), "rel": num_json(tol.rel)},
-            "message": f.message,
-        }));
+        run.push_failure(file, function, (&id, &comment), f, tol);
     }
     if check.suppressed > 0 {
         println!(

@@ -106,6 +106,33 @@ pub fn number(v: &Value) -> Option<f64> {
     }
 }
 
+/// A list of numbers (each read by [`number`]); `what` names it in the messages.
+pub fn nums(v: Option<&Value>, what: &str) -> Result<Vec<f64>, String> {
+    let a = v
+        .and_then(Value::as_array)
+        .ok_or_else(|| format!("{what} missing or not a list"))?;
+    a.iter()
+        .map(|x| number(x).ok_or_else(|| format!("{what}: {x} is not a number")))
+        .collect()
+}
+
+/// A row-major nested list of numbers as a matrix (0 columns for an empty list); `what`
+/// names it in the messages.
+pub fn matrix(v: Option<&Value>, what: &str) -> Result<DMatrix<f64>, String> {
+    let rows = v
+        .and_then(Value::as_array)
+        .ok_or_else(|| format!("{what} missing or not a list"))?;
+    let r: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|row| nums(Some(row), what))
+        .collect::<Result<_, _>>()?;
+    let ncols = r.first().map_or(0, Vec::len);
+    if r.iter().any(|x| x.len() != ncols) {
+        return Err(format!("{what}: ragged rows"));
+    }
+    Ok(DMatrix::from_fn(r.len(), ncols, |i, j| r[i][j]))
+}
+
 /// A short description of a JSON value's shape, for messages ("2x2", "list of 4", "number").
 pub fn shape_of(v: &Value) -> String {
     match v {
