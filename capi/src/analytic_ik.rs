@@ -454,14 +454,18 @@ pub unsafe extern "C" fn mr_analytic_ik_solver_family(
     solver: *const mr_analytic_ik_solver,
     family_out: *mut c_uint,
 ) -> mr_status {
-    call("AnalyticIkSolver", || {
-        let out = Scalar::new(family_out, "family_out")?;
-        // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { handles::get(solver, "solver") }?;
-        // SAFETY: non-null and writable (caller's contract).
-        unsafe { out.write(family_code(h.solver.family())) };
-        Ok(())
-    })
+    let family = |h: &mr_analytic_ik_solver| family_code(h.solver.family());
+    // SAFETY: null or a live handle, `family_out` null or writable (caller's contract).
+    unsafe {
+        handles::query(
+            "AnalyticIkSolver",
+            solver,
+            "solver",
+            family_out,
+            "family_out",
+            family,
+        )
+    }
 }
 
 /// The C number of a family.

@@ -60,6 +60,31 @@ pub(crate) unsafe fn clone_into<T: Clone>(
     })
 }
 
+/// The body of a getter (`mr_ik_solver_dof`, …): `what` of the handle `src` (argument
+/// `arg`) into `*out` (argument `out_arg`); `out` is checked first, and written only on
+/// success.
+///
+/// # Safety
+///
+/// `src` must be NULL or a live handle; `out` NULL or writable.
+pub(crate) unsafe fn query<T, V: Copy>(
+    function: &'static str,
+    src: *const T,
+    arg: &'static str,
+    out: *mut V,
+    out_arg: &'static str,
+    what: impl FnOnce(&T) -> V,
+) -> mr_status {
+    call(function, || {
+        let out = Scalar::new(out, out_arg)?;
+        // SAFETY: null or a live handle (the caller's contract, forwarded).
+        let h = unsafe { get(src, arg) }?;
+        // SAFETY: non-null and writable (the caller's contract, forwarded).
+        unsafe { out.write(what(h)) };
+        Ok(())
+    })
+}
+
 /// The body of an `mr_*_free`: releases the handle `p` (NULL is accepted and ignored).
 ///
 /// # Safety

@@ -38,6 +38,9 @@ pub(crate) fn ik_form(function: &'static str, form: c_uint) -> Result<IkForm, Fa
     }
 }
 
+/// A solver's chain as its constructor reads it: M, the screws, the lower and upper limits.
+pub(crate) type Chain = (Matrix4<f64>, DMatrix<f64>, DVector<f64>, DVector<f64>);
+
 /// The chain a solver's constructor reads, in this order: M (16 doubles), the screws
 /// (`screws_rows × screws_cols`) and the two limit vectors.
 ///
@@ -55,7 +58,7 @@ pub(crate) unsafe fn chain_inputs(
     lower_len: usize,
     upper: *const f64,
     upper_len: usize,
-) -> Result<(Matrix4<f64>, DMatrix<f64>, DVector<f64>, DVector<f64>), Fail> {
+) -> Result<Chain, Fail> {
     // SAFETY: each pointer refers to the stated number of doubles (the caller's contract).
     unsafe {
         Ok((
@@ -370,14 +373,9 @@ pub unsafe extern "C" fn mr_ik_solver_dof(
     solver: *const mr_ik_solver,
     n_out: *mut usize,
 ) -> mr_status {
-    call("IkSolver", || {
-        let out = Scalar::new(n_out, "n_out")?;
-        // SAFETY: null or a live handle (caller's contract).
-        let h = unsafe { handles::get(solver, "solver") }?;
-        // SAFETY: non-null and writable.
-        unsafe { out.write(h.solver.dof()) };
-        Ok(())
-    })
+    let dof = |h: &mr_ik_solver| h.solver.dof();
+    // SAFETY: null or a live handle, `n_out` null or writable (caller's contract).
+    unsafe { handles::query("IkSolver", solver, "solver", n_out, "n_out", dof) }
 }
 
 /// Solves `T(θ) = t` from `guess`: θ into `theta_out` (capacity `theta_cap` ≥ n), the

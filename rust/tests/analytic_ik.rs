@@ -217,7 +217,18 @@ fn unbounded() -> ([f64; 6], [f64; 6]) {
 
 fn solver(form: IkForm, m: &Matrix4<f64>, s: &DMatrix<f64>) -> AnalyticIkSolver {
     let (lo, hi) = unbounded();
-    AnalyticIkSolver::new(form, m, s, &lo, &hi, AnalyticIkOptions::default()).unwrap()
+    solver_within(form, m, s, &lo, &hi)
+}
+
+/// The solver of `(m, s)` with the limits `lo ≤ θ ≤ hi` and the default options.
+fn solver_within(
+    form: IkForm,
+    m: &Matrix4<f64>,
+    s: &DMatrix<f64>,
+    lo: &[f64],
+    hi: &[f64],
+) -> AnalyticIkSolver {
+    AnalyticIkSolver::new(form, m, s, lo, hi, AnalyticIkOptions::default()).unwrap()
 }
 
 /// Joint `i`'s turn, `2π/‖ωᵢ‖`.
@@ -732,15 +743,7 @@ fn limits_wrapping_filter_and_order() {
     hi[0] = 2.0 * PI;
     lo[1] = -PI;
     hi[1] = 0.0;
-    let ik = AnalyticIkSolver::new(
-        IkForm::Space,
-        &m,
-        &s,
-        &lo,
-        &hi,
-        AnalyticIkOptions::default(),
-    )
-    .unwrap();
+    let ik = solver_within(IkForm::Space, &m, &s, &lo, &hi);
     assert_eq!(ik.lower(), &lo);
     assert_eq!(ik.upper(), &hi);
     let all = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
@@ -786,15 +789,7 @@ fn limits_wrapping_filter_and_order() {
     let mut hi2 = [10.0; 6];
     lo2[5] = 0.25;
     hi2[5] = 0.26;
-    let ik2 = AnalyticIkSolver::new(
-        IkForm::Space,
-        &m,
-        &s,
-        &lo2,
-        &hi2,
-        AnalyticIkOptions::default(),
-    )
-    .unwrap();
+    let ik2 = solver_within(IkForm::Space, &m, &s, &lo2, &hi2);
     let sols = ik2.solve(&t, &AnalyticIkQuery::default()).unwrap();
     assert!(sols.iter().all(|s| !s.within_limits));
     let none = ik2
