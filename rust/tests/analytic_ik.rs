@@ -99,38 +99,28 @@ fn ur5_axes() -> (Matrix4<f64>, DMatrix<f64>) {
     (ur5().0, slist(&axes))
 }
 
+/// A PUMA-type arm: joints 1–2 (z, y) meet at the origin, joint 3 is `elbow` (ω, q), a
+/// spherical wrist (x, y, x) at `pw`, the tool `tool` further along x.
+fn puma_type(elbow: (V3, V3), pw: V3, tool: f64) -> (Matrix4<f64>, DMatrix<f64>) {
+    let (x, y, z) = (v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0));
+    let o = V3::zeros();
+    let axes = [(z, o), (y, o), elbow, (x, pw), (y, pw), (x, pw)];
+    let m = pose(&Matrix3::identity(), &(pw + v(tool, 0.0, 0.0)));
+    (m, slist(&axes))
+}
+
 /// A PUMA-type arm: axes 1–2 intersect at the shoulder, 2 ∥ 3, a spherical wrist.
 fn puma() -> (Matrix4<f64>, DMatrix<f64>) {
     let (a2, d3, a3, d4) = (0.4318, 0.15, 0.0203, 0.4318);
-    let (z, y) = (v(0.0, 0.0, 1.0), v(0.0, 1.0, 0.0));
-    let pw = v(a2 + d4, d3, -a3);
-    let axes = [
-        (z, v(0.0, 0.0, 0.0)),
-        (y, v(0.0, 0.0, 0.0)),
-        (y, v(a2, 0.0, 0.0)),
-        (v(1.0, 0.0, 0.0), pw),
-        (y, pw),
-        (v(1.0, 0.0, 0.0), pw),
-    ];
-    let m = pose(&Matrix3::identity(), &(pw + v(0.0563, 0.0, 0.0)));
-    (m, slist(&axes))
+    let elbow = (v(0.0, 1.0, 0.0), v(a2, 0.0, 0.0));
+    puma_type(elbow, v(a2 + d4, d3, -a3), 0.0563)
 }
 
 /// A PUMA-type arm whose elbow is twisted (axis 3 not parallel to 2): only the
 /// two-intersecting family covers it.
 fn twisted_puma() -> (Matrix4<f64>, DMatrix<f64>) {
-    let (z, y) = (v(0.0, 0.0, 1.0), v(0.0, 1.0, 0.0));
-    let pw = v(0.8, 0.15, 0.1);
-    let axes = [
-        (z, v(0.0, 0.0, 0.0)),
-        (y, v(0.0, 0.0, 0.0)),
-        (v(0.0, 0.5f64.sqrt(), 0.5f64.sqrt()), v(0.43, 0.0, 0.0)),
-        (v(1.0, 0.0, 0.0), pw),
-        (y, pw),
-        (v(1.0, 0.0, 0.0), pw),
-    ];
-    let m = pose(&Matrix3::identity(), &(pw + v(0.1, 0.0, 0.0)));
-    (m, slist(&axes))
+    let elbow = (v(0.0, 0.5f64.sqrt(), 0.5f64.sqrt()), v(0.43, 0.0, 0.0));
+    puma_type(elbow, v(0.8, 0.15, 0.1), 0.1)
 }
 
 /// A KUKA-type arm: an offset shoulder (1 and 2 skew), 2 ∥ 3, a spherical wrist.

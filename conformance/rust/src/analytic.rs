@@ -12,7 +12,7 @@
 //! an unreachable case: at least one solution, none exact.
 
 use crate::check::{CaseCheck, Tol, CATEGORIES};
-use crate::value::{matrix, number, nums};
+use crate::value::{ik_form, matrix, number, nums};
 use crate::Run;
 use modern_robotics as mr;
 use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
@@ -89,6 +89,19 @@ fn matching(
     let mut used = vec![false; act.len()];
     let mut out = Vec::new();
     go(0, exp.len(), &mut used, &mut out, ok, act.len()).then_some(out)
+}
+
+/// How far `w` is from the nearest of `got`: the largest angle difference modulo 2π of the
+/// closest one (`None` when `got` is empty).
+fn nearest(w: &[f64], got: &[Vec<f64>]) -> Option<f64> {
+    got.iter()
+        .map(|g| {
+            w.iter()
+                .zip(g)
+                .map(|(x, y)| adiff(*x, *y))
+                .fold(0.0, f64::max)
+        })
+        .reduce(f64::min)
 }
 
 fn close_mod(a: &[f64], b: &[f64], tol: f64) -> bool {
@@ -276,15 +289,7 @@ fn sp_case(case: &Value, function: &str, check: &mut CaseCheck) {
         );
     }
     for (i, w) in want.iter().enumerate() {
-        let best = angles
-            .iter()
-            .map(|a| {
-                w.iter()
-                    .zip(a)
-                    .map(|(x, y)| adiff(*x, *y))
-                    .fold(0.0, f64::max)
-            })
-            .fold(f64::INFINITY, f64::min);
+        let best = nearest(w, &angles).unwrap_or(f64::INFINITY);
         if best.is_finite() && i < angles.len() {
             check.max_abs = check.max_abs.max(best);
         }
@@ -350,16 +355,7 @@ fn ik_case(case: &Value, check: &mut CaseCheck) {
         return check.fail("fixture", None, "\"input\" missing".into());
     };
     let parsed = (|| -> Result<_, String> {
-        let form = match input.get("form").and_then(Value::as_str) {
-            Some("space") => mr::IkForm::Space,
-            Some("body") => mr::IkForm::Body,
-            _ => return Err("form must be \"space\" or \"body\"".into()),
-        };
-        let key = if form == mr::IkForm::Space {
-            "Slist"
-        } else {
-            "Blist"
-        };
+        let (form, key) = ik_form(input.get("form"))?;
         let screws = matrix(input.get(key), key)?;
         let n = screws.ncols();
         let reference = match input.get("reference") {
@@ -591,16 +587,7 @@ fn ik_case(case: &Value, check: &mut CaseCheck) {
         }
     }
     for (i, w) in wt.iter().enumerate() {
-        if let Some(best) = got
-            .iter()
-            .map(|g| {
-                w.iter()
-                    .zip(g)
-                    .map(|(x, y)| adiff(*x, *y))
-                    .fold(0.0, f64::max)
-            })
-            .reduce(f64::min)
-        {
+        if let Some(best) = nearest(w, &got) {
             let _ = i;
             check.max_abs = check.max_abs.max(best.min(1.0));
         }

@@ -9,7 +9,7 @@
 //! every |θᵢ − nearᵢ| ≤ `near_tol`.
 
 use crate::check::{CaseCheck, Tol, CATEGORIES};
-use crate::value::{matrix, number, nums};
+use crate::value::{ik_form, matrix, number, nums};
 use crate::Run;
 use modern_robotics as mr;
 use nalgebra::{DMatrix, Matrix3, Matrix4, Vector3};
@@ -179,16 +179,7 @@ fn run_case(case: &Value, check: &mut CaseCheck) {
         return check.fail("fixture", None, "\"input\" missing".into());
     };
     let parsed = (|| -> Result<_, String> {
-        let form = match input.get("form").and_then(Value::as_str) {
-            Some("space") => mr::IkForm::Space,
-            Some("body") => mr::IkForm::Body,
-            _ => return Err("form must be \"space\" or \"body\"".into()),
-        };
-        let key = if form == mr::IkForm::Space {
-            "Slist"
-        } else {
-            "Blist"
-        };
+        let (form, key) = ik_form(input.get("form"))?;
         let screws = matrix(input.get(key), key)?;
         let screws = if screws.nrows() == 0 {
             DMatrix::zeros(6, 0)

@@ -133,6 +133,16 @@ pub fn matrix(v: Option<&Value>, what: &str) -> Result<DMatrix<f64>, String> {
     Ok(DMatrix::from_fn(r.len(), ncols, |i, j| r[i][j]))
 }
 
+/// An IK case's `form` (`"space"` or `"body"`) and the key of its screw list (`"Slist"` or
+/// `"Blist"`).
+pub fn ik_form(form: Option<&Value>) -> Result<(mr::IkForm, &'static str), String> {
+    match form.and_then(Value::as_str) {
+        Some("space") => Ok((mr::IkForm::Space, "Slist")),
+        Some("body") => Ok((mr::IkForm::Body, "Blist")),
+        _ => Err("form must be \"space\" or \"body\"".into()),
+    }
+}
+
 /// A short description of a JSON value's shape, for messages ("2x2", "list of 4", "number").
 pub fn shape_of(v: &Value) -> String {
     match v {
