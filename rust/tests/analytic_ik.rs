@@ -709,6 +709,12 @@ fn q_ref(theta: &[f64]) -> AnalyticIkQuery<'_> {
     }
 }
 
+/// No reference, only the solutions within the limits.
+const LIMITS_ONLY: AnalyticIkQuery<'static> = AnalyticIkQuery {
+    reference: None,
+    within_limits_only: true,
+};
+
 #[test]
 fn unreachable_targets_give_least_squares_answers() {
     for (m, s) in [ur5(), kuka(), twisted_puma()] {
@@ -748,15 +754,7 @@ fn limits_wrapping_filter_and_order() {
         }
     }
     assert!(all.iter().any(|s| !s.within_limits));
-    let kept = ik
-        .solve(
-            &t,
-            &AnalyticIkQuery {
-                reference: None,
-                within_limits_only: true,
-            },
-        )
-        .unwrap();
+    let kept = ik.solve(&t, &LIMITS_ONLY).unwrap();
     assert_eq!(kept.len(), all.iter().filter(|s| s.within_limits).count());
     assert!(kept.iter().all(|s| s.within_limits));
     // Wrapping by turns towards the reference: joint 3 can be θ or θ ± 2π.
@@ -782,15 +780,7 @@ fn limits_wrapping_filter_and_order() {
     let ik2 = solver_within(IkForm::Space, &m, &s, &lo2, &hi2);
     let sols = ik2.solve(&t, &AnalyticIkQuery::default()).unwrap();
     assert!(sols.iter().all(|s| !s.within_limits));
-    let none = ik2
-        .solve(
-            &t,
-            &AnalyticIkQuery {
-                reference: None,
-                within_limits_only: true,
-            },
-        )
-        .unwrap();
+    let none = ik2.solve(&t, &LIMITS_ONLY).unwrap();
     assert!(none.is_empty());
 }
 
