@@ -636,40 +636,18 @@ fn singular_poses_are_continua() {
     let (m, s) = ur5();
     let ik = solver(IkForm::Space, &m, &s);
     let theta = [0.3, -1.1, 1.4, -0.5, 0.0, 0.2];
-    let t = fk(IkForm::Space, &m, &s, &theta);
-    let sols = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
-    let (exact, _) = check(IkForm::Space, &m, &s, &t, &sols, &theta);
+    let (t, sols, exact, _) = solve_at(&ik, &m, &s, &theta, &AnalyticIkQuery::default());
     assert!(exact >= 1);
     assert!(sols.iter().any(|s| s.continuum && s.exact));
     // With a reference, the free angle is the reference's: the original comes back first.
-    let q = AnalyticIkQuery {
-        reference: Some(&theta),
-        within_limits_only: false,
-    };
-    let sols = ik.solve(&t, &q).unwrap();
-    assert!(sols[0].continuum && sols[0].exact);
-    let d: f64 = sols[0]
-        .theta
-        .iter()
-        .zip(&theta)
-        .map(|(a, b)| (a - b).abs())
-        .sum();
-    assert!(d < 1e-6, "{:?}", sols[0].theta);
+    let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
+    assert_first_is_continuum_at(&sols, &theta);
     // A spherical wrist at θ₅ = 0 (axes 4 and 6 aligned).
     let (m, s) = kuka();
     let ik = solver(IkForm::Space, &m, &s);
     let theta = [0.4, 0.3, -0.6, 0.8, 0.0, -1.2];
-    let t = fk(IkForm::Space, &m, &s, &theta);
-    let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
-    check(IkForm::Space, &m, &s, &t, &sols, &theta);
-    assert!(sols[0].continuum && sols[0].exact);
-    let d: f64 = sols[0]
-        .theta
-        .iter()
-        .zip(&theta)
-        .map(|(a, b)| (a - b).abs())
-        .sum();
-    assert!(d < 1e-6, "{:?}", sols[0].theta);
+    let (_, sols, _, _) = solve_at(&ik, &m, &s, &theta, &q_ref(&theta));
+    assert_first_is_continuum_at(&sols, &theta);
 }
 
 #[test]
@@ -714,6 +692,37 @@ const LIMITS_ONLY: AnalyticIkQuery<'static> = AnalyticIkQuery {
     reference: None,
     within_limits_only: true,
 };
+
+/// `ik`'s solutions at FK(`theta`) of the space chain `(m, s)` for `query`, with the checks
+/// of [`check`]: (the target, the solutions, how many are exact, whether `theta` is among
+/// them).
+#[track_caller]
+fn solve_at(
+    ik: &AnalyticIkSolver,
+    m: &Matrix4<f64>,
+    s: &DMatrix<f64>,
+    theta: &[f64; 6],
+    query: &AnalyticIkQuery,
+) -> (Matrix4<f64>, Vec<AnalyticIkSolution>, usize, bool) {
+    let t = fk(IkForm::Space, m, s, theta);
+    let sols = ik.solve(&t, query).unwrap();
+    let (exact, found) = check(IkForm::Space, m, s, &t, &sols, theta);
+    (t, sols, exact, found)
+}
+
+/// The first solution is an exact continuum's representative at `theta` (the reference's
+/// free angle).
+#[track_caller]
+fn assert_first_is_continuum_at(sols: &[AnalyticIkSolution], theta: &[f64; 6]) {
+    assert!(sols[0].continuum && sols[0].exact);
+    let d: f64 = sols[0]
+        .theta
+        .iter()
+        .zip(theta)
+        .map(|(a, b)| (a - b).abs())
+        .sum();
+    assert!(d < 1e-6, "{:?}", sols[0].theta);
+}
 
 #[test]
 fn unreachable_targets_give_least_squares_answers() {
@@ -808,9 +817,7 @@ fn dedupe_at_a_stretched_elbow() {
     let (m, s) = ur5();
     let ik = solver(IkForm::Space, &m, &s);
     let theta = [0.3, -1.1, 0.0, -0.5, 0.9, 0.2];
-    let t = fk(IkForm::Space, &m, &s, &theta);
-    let sols = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
-    let (_, found) = check(IkForm::Space, &m, &s, &t, &sols, &theta);
+    let (_, sols, _, found) = solve_at(&ik, &m, &s, &theta, &AnalyticIkQuery::default());
     assert!(found);
     assert!(sols.len() < 8, "{} solutions", sols.len());
 }
@@ -1005,9 +1012,7 @@ fn exact_fit_skips_the_evaluation() {
         let ik = solver(IkForm::Space, &m, &s);
         for _ in 0..50 {
             let theta = rng.theta();
-            let t = fk(IkForm::Space, &m, &s, &theta);
-            let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
-            let (exact, found) = check(IkForm::Space, &m, &s, &t, &sols, &theta);
+            let (_, sols, exact, found) = solve_at(&ik, &m, &s, &theta, &q_ref(&theta));
             assert!(found && exact >= 1, "{theta:?}: {sols:?}");
         }
     }
