@@ -14,6 +14,9 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::f64::consts::PI;
 
+mod common;
+use common::ur5::{ur5, UR5_LENGTHS};
+
 type V3 = Vector3<f64>;
 
 fn v(x: f64, y: f64, z: f64) -> V3 {
@@ -81,42 +84,9 @@ fn pose(r: &Matrix3<f64>, p: &V3) -> Matrix4<f64> {
     t
 }
 
-/// The UR5 of Modern Robotics Example 4.5.
-fn ur5() -> (Matrix4<f64>, DMatrix<f64>) {
-    let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
-    let m = Matrix4::new(
-        -1.0,
-        0.0,
-        0.0,
-        l1 + l2,
-        0.0,
-        0.0,
-        1.0,
-        w1 + w2,
-        0.0,
-        1.0,
-        0.0,
-        h1 - h2,
-        0.0,
-        0.0,
-        0.0,
-        1.0,
-    );
-    #[rustfmt::skip]
-    let s = DMatrix::from_column_slice(6, 6, &[
-        0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, l1,
-        0.0, 1.0, 0.0, -h1, 0.0, l1 + l2,
-        0.0, 0.0, -1.0, -w1, l1 + l2, 0.0,
-        0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2,
-    ]);
-    (m, s)
-}
-
 /// The UR5 built from its axes: the same chain (a check of the construction helper).
 fn ur5_axes() -> (Matrix4<f64>, DMatrix<f64>) {
-    let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
+    let (w1, _, l1, l2, h1, h2) = UR5_LENGTHS;
     let y = v(0.0, 1.0, 0.0);
     let axes = [
         (v(0.0, 0.0, 1.0), v(0.0, 0.0, 0.0)),
@@ -126,59 +96,31 @@ fn ur5_axes() -> (Matrix4<f64>, DMatrix<f64>) {
         (v(0.0, 0.0, -1.0), v(l1 + l2, w1, 0.0)),
         (y, v(l1 + l2, 0.0, h1 - h2)),
     ];
-    let m = Matrix4::new(
-        -1.0,
-        0.0,
-        0.0,
-        l1 + l2,
-        0.0,
-        0.0,
-        1.0,
-        w1 + w2,
-        0.0,
-        1.0,
-        0.0,
-        h1 - h2,
-        0.0,
-        0.0,
-        0.0,
-        1.0,
-    );
+    (ur5().0, slist(&axes))
+}
+
+/// A PUMA-type arm: joints 1–2 (z, y) meet at the origin, joint 3 is `elbow` (ω, q), a
+/// spherical wrist (x, y, x) at `pw`, the tool `tool` further along x.
+fn puma_type(elbow: (V3, V3), pw: V3, tool: f64) -> (Matrix4<f64>, DMatrix<f64>) {
+    let (x, y, z) = (v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0));
+    let o = V3::zeros();
+    let axes = [(z, o), (y, o), elbow, (x, pw), (y, pw), (x, pw)];
+    let m = pose(&Matrix3::identity(), &(pw + v(tool, 0.0, 0.0)));
     (m, slist(&axes))
 }
 
 /// A PUMA-type arm: axes 1–2 intersect at the shoulder, 2 ∥ 3, a spherical wrist.
 fn puma() -> (Matrix4<f64>, DMatrix<f64>) {
     let (a2, d3, a3, d4) = (0.4318, 0.15, 0.0203, 0.4318);
-    let (z, y) = (v(0.0, 0.0, 1.0), v(0.0, 1.0, 0.0));
-    let pw = v(a2 + d4, d3, -a3);
-    let axes = [
-        (z, v(0.0, 0.0, 0.0)),
-        (y, v(0.0, 0.0, 0.0)),
-        (y, v(a2, 0.0, 0.0)),
-        (v(1.0, 0.0, 0.0), pw),
-        (y, pw),
-        (v(1.0, 0.0, 0.0), pw),
-    ];
-    let m = pose(&Matrix3::identity(), &(pw + v(0.0563, 0.0, 0.0)));
-    (m, slist(&axes))
+    let elbow = (v(0.0, 1.0, 0.0), v(a2, 0.0, 0.0));
+    puma_type(elbow, v(a2 + d4, d3, -a3), 0.0563)
 }
 
 /// A PUMA-type arm whose elbow is twisted (axis 3 not parallel to 2): only the
 /// two-intersecting family covers it.
 fn twisted_puma() -> (Matrix4<f64>, DMatrix<f64>) {
-    let (z, y) = (v(0.0, 0.0, 1.0), v(0.0, 1.0, 0.0));
-    let pw = v(0.8, 0.15, 0.1);
-    let axes = [
-        (z, v(0.0, 0.0, 0.0)),
-        (y, v(0.0, 0.0, 0.0)),
-        (v(0.0, 0.5f64.sqrt(), 0.5f64.sqrt()), v(0.43, 0.0, 0.0)),
-        (v(1.0, 0.0, 0.0), pw),
-        (y, pw),
-        (v(1.0, 0.0, 0.0), pw),
-    ];
-    let m = pose(&Matrix3::identity(), &(pw + v(0.1, 0.0, 0.0)));
-    (m, slist(&axes))
+    let elbow = (v(0.0, 0.5f64.sqrt(), 0.5f64.sqrt()), v(0.43, 0.0, 0.0));
+    puma_type(elbow, v(0.8, 0.15, 0.1), 0.1)
 }
 
 /// A KUKA-type arm: an offset shoulder (1 and 2 skew), 2 ∥ 3, a spherical wrist.
@@ -265,7 +207,18 @@ fn unbounded() -> ([f64; 6], [f64; 6]) {
 
 fn solver(form: IkForm, m: &Matrix4<f64>, s: &DMatrix<f64>) -> AnalyticIkSolver {
     let (lo, hi) = unbounded();
-    AnalyticIkSolver::new(form, m, s, &lo, &hi, AnalyticIkOptions::default()).unwrap()
+    solver_within(form, m, s, &lo, &hi)
+}
+
+/// The solver of `(m, s)` with the limits `lo ≤ θ ≤ hi` and the default options.
+fn solver_within(
+    form: IkForm,
+    m: &Matrix4<f64>,
+    s: &DMatrix<f64>,
+    lo: &[f64],
+    hi: &[f64],
+) -> AnalyticIkSolver {
+    AnalyticIkSolver::new(form, m, s, lo, hi, AnalyticIkOptions::default()).unwrap()
 }
 
 /// Joint `i`'s turn, `2π/‖ωᵢ‖`.
@@ -683,40 +636,18 @@ fn singular_poses_are_continua() {
     let (m, s) = ur5();
     let ik = solver(IkForm::Space, &m, &s);
     let theta = [0.3, -1.1, 1.4, -0.5, 0.0, 0.2];
-    let t = fk(IkForm::Space, &m, &s, &theta);
-    let sols = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
-    let (exact, _) = check(IkForm::Space, &m, &s, &t, &sols, &theta);
+    let (t, sols, exact, _) = solve_at(&ik, &m, &s, &theta, &AnalyticIkQuery::default());
     assert!(exact >= 1);
     assert!(sols.iter().any(|s| s.continuum && s.exact));
     // With a reference, the free angle is the reference's: the original comes back first.
-    let q = AnalyticIkQuery {
-        reference: Some(&theta),
-        within_limits_only: false,
-    };
-    let sols = ik.solve(&t, &q).unwrap();
-    assert!(sols[0].continuum && sols[0].exact);
-    let d: f64 = sols[0]
-        .theta
-        .iter()
-        .zip(&theta)
-        .map(|(a, b)| (a - b).abs())
-        .sum();
-    assert!(d < 1e-6, "{:?}", sols[0].theta);
+    let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
+    assert_first_is_continuum_at(&sols, &theta);
     // A spherical wrist at θ₅ = 0 (axes 4 and 6 aligned).
     let (m, s) = kuka();
     let ik = solver(IkForm::Space, &m, &s);
     let theta = [0.4, 0.3, -0.6, 0.8, 0.0, -1.2];
-    let t = fk(IkForm::Space, &m, &s, &theta);
-    let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
-    check(IkForm::Space, &m, &s, &t, &sols, &theta);
-    assert!(sols[0].continuum && sols[0].exact);
-    let d: f64 = sols[0]
-        .theta
-        .iter()
-        .zip(&theta)
-        .map(|(a, b)| (a - b).abs())
-        .sum();
-    assert!(d < 1e-6, "{:?}", sols[0].theta);
+    let (_, sols, _, _) = solve_at(&ik, &m, &s, &theta, &q_ref(&theta));
+    assert_first_is_continuum_at(&sols, &theta);
 }
 
 #[test]
@@ -756,6 +687,43 @@ fn q_ref(theta: &[f64]) -> AnalyticIkQuery<'_> {
     }
 }
 
+/// No reference, only the solutions within the limits.
+const LIMITS_ONLY: AnalyticIkQuery<'static> = AnalyticIkQuery {
+    reference: None,
+    within_limits_only: true,
+};
+
+/// `ik`'s solutions at FK(`theta`) of the space chain `(m, s)` for `query`, with the checks
+/// of [`check`]: (the target, the solutions, how many are exact, whether `theta` is among
+/// them).
+#[track_caller]
+fn solve_at(
+    ik: &AnalyticIkSolver,
+    m: &Matrix4<f64>,
+    s: &DMatrix<f64>,
+    theta: &[f64; 6],
+    query: &AnalyticIkQuery,
+) -> (Matrix4<f64>, Vec<AnalyticIkSolution>, usize, bool) {
+    let t = fk(IkForm::Space, m, s, theta);
+    let sols = ik.solve(&t, query).unwrap();
+    let (exact, found) = check(IkForm::Space, m, s, &t, &sols, theta);
+    (t, sols, exact, found)
+}
+
+/// The first solution is an exact continuum's representative at `theta` (the reference's
+/// free angle).
+#[track_caller]
+fn assert_first_is_continuum_at(sols: &[AnalyticIkSolution], theta: &[f64; 6]) {
+    assert!(sols[0].continuum && sols[0].exact);
+    let d: f64 = sols[0]
+        .theta
+        .iter()
+        .zip(theta)
+        .map(|(a, b)| (a - b).abs())
+        .sum();
+    assert!(d < 1e-6, "{:?}", sols[0].theta);
+}
+
 #[test]
 fn unreachable_targets_give_least_squares_answers() {
     for (m, s) in [ur5(), kuka(), twisted_puma()] {
@@ -780,15 +748,7 @@ fn limits_wrapping_filter_and_order() {
     hi[0] = 2.0 * PI;
     lo[1] = -PI;
     hi[1] = 0.0;
-    let ik = AnalyticIkSolver::new(
-        IkForm::Space,
-        &m,
-        &s,
-        &lo,
-        &hi,
-        AnalyticIkOptions::default(),
-    )
-    .unwrap();
+    let ik = solver_within(IkForm::Space, &m, &s, &lo, &hi);
     assert_eq!(ik.lower(), &lo);
     assert_eq!(ik.upper(), &hi);
     let all = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
@@ -803,15 +763,7 @@ fn limits_wrapping_filter_and_order() {
         }
     }
     assert!(all.iter().any(|s| !s.within_limits));
-    let kept = ik
-        .solve(
-            &t,
-            &AnalyticIkQuery {
-                reference: None,
-                within_limits_only: true,
-            },
-        )
-        .unwrap();
+    let kept = ik.solve(&t, &LIMITS_ONLY).unwrap();
     assert_eq!(kept.len(), all.iter().filter(|s| s.within_limits).count());
     assert!(kept.iter().all(|s| s.within_limits));
     // Wrapping by turns towards the reference: joint 3 can be θ or θ ± 2π.
@@ -834,26 +786,10 @@ fn limits_wrapping_filter_and_order() {
     let mut hi2 = [10.0; 6];
     lo2[5] = 0.25;
     hi2[5] = 0.26;
-    let ik2 = AnalyticIkSolver::new(
-        IkForm::Space,
-        &m,
-        &s,
-        &lo2,
-        &hi2,
-        AnalyticIkOptions::default(),
-    )
-    .unwrap();
+    let ik2 = solver_within(IkForm::Space, &m, &s, &lo2, &hi2);
     let sols = ik2.solve(&t, &AnalyticIkQuery::default()).unwrap();
     assert!(sols.iter().all(|s| !s.within_limits));
-    let none = ik2
-        .solve(
-            &t,
-            &AnalyticIkQuery {
-                reference: None,
-                within_limits_only: true,
-            },
-        )
-        .unwrap();
+    let none = ik2.solve(&t, &LIMITS_ONLY).unwrap();
     assert!(none.is_empty());
 }
 
@@ -881,9 +817,7 @@ fn dedupe_at_a_stretched_elbow() {
     let (m, s) = ur5();
     let ik = solver(IkForm::Space, &m, &s);
     let theta = [0.3, -1.1, 0.0, -0.5, 0.9, 0.2];
-    let t = fk(IkForm::Space, &m, &s, &theta);
-    let sols = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
-    let (_, found) = check(IkForm::Space, &m, &s, &t, &sols, &theta);
+    let (_, sols, _, found) = solve_at(&ik, &m, &s, &theta, &AnalyticIkQuery::default());
     assert!(found);
     assert!(sols.len() < 8, "{} solutions", sols.len());
 }
@@ -1078,9 +1012,7 @@ fn exact_fit_skips_the_evaluation() {
         let ik = solver(IkForm::Space, &m, &s);
         for _ in 0..50 {
             let theta = rng.theta();
-            let t = fk(IkForm::Space, &m, &s, &theta);
-            let sols = ik.solve(&t, &q_ref(&theta)).unwrap();
-            let (exact, found) = check(IkForm::Space, &m, &s, &t, &sols, &theta);
+            let (_, sols, exact, found) = solve_at(&ik, &m, &s, &theta, &q_ref(&theta));
             assert!(found && exact >= 1, "{theta:?}: {sols:?}");
         }
     }
