@@ -16,8 +16,7 @@ use modern_robotics::{
     ikin_analytic, subproblem1, subproblem2, subproblem3, subproblem4, AnalyticIkOptions,
     AnalyticIkQuery, AnalyticIkSolution, AnalyticIkSolver, IkForm, SubproblemSolutions,
 };
-use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray1};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
 
@@ -203,7 +202,12 @@ fn options(obj: Option<&Any<'_>>, function: &str) -> PyResult<AnalyticIkOptions>
 
 /// The solutions as `(theta, exact, continuum)`: (k, 6) float64 and two (k,) bool arrays.
 fn result<'py>(py: Python<'py>, sols: &[AnalyticIkSolution]) -> PyResult<Bound<'py, PyTuple>> {
-    let theta = Array2::from_shape_fn((sols.len(), 6), |(k, i)| sols[k].theta[i]).into_pyarray(py);
+    // SAFETY: the new array is C-contiguous and not yet shared; every entry is written next.
+    let theta = unsafe { PyArray2::<f64>::new(py, [sols.len(), 6], false) };
+    let out = unsafe { theta.as_slice_mut() }.expect("a new array is contiguous");
+    for (row, s) in out.chunks_exact_mut(6).zip(sols) {
+        row.copy_from_slice(&s.theta);
+    }
     let exact = PyArray1::from_iter(py, sols.iter().map(|s| s.exact));
     let continuum = PyArray1::from_iter(py, sols.iter().map(|s| s.continuum));
     PyTuple::new(
