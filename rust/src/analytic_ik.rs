@@ -867,7 +867,8 @@ fn relation(a: &Line, b: &Line, tau: f64, scale: f64) -> Rel {
     let den = cross * cross; // 1 − k², without its cancellation for nearly parallel axes
     let pa = a.q + a.w * ((k * e - d) / den);
     let pb = b.q + b.w * ((e - k * d) / den);
-    let dist = (pa - pb).norm();
+    // Scale-safe (§6 rule 3): the squares of lengths near 1e±154 overflow or underflow.
+    let dist = norm((pa - pb).as_slice());
     if dist <= tau * scale {
         Rel::Meet(0.5 * (pa + pb))
     } else {
@@ -889,7 +890,7 @@ fn deviation(a: &Line, b: &Line, scale: f64) -> (f64, f64, Vector3<f64>) {
     let den = cross * cross; // 1 − k², without its cancellation for nearly parallel axes
     let pa = a.q + a.w * ((k * e - d) / den);
     let pb = b.q + b.w * ((e - k * d) / den);
-    (cross, (pa - pb).norm() / scale, 0.5 * (pa + pb))
+    (cross, norm((pa - pb).as_slice()) / scale, 0.5 * (pa + pb))
 }
 
 /// `Rot p`: a transform applied to a point.
@@ -976,6 +977,9 @@ pub struct AnalyticIkSolver {
     sigma: [f64; 3],
     /// Each joint's turn, `2π/‖ωᵢ‖`.
     turn: [f64; 6],
+    /// Each joint's pitch `ω̂ᵢᵀvᵢ/‖ωᵢ‖` (zero within τ·s): a whole turn of the joint moves
+    /// the points of its axis by `2π·pitch` along it, so wrapping changes FK by that much.
+    pitch: [f64; 6],
     /// A unit vector normal to ω̂₂ (three parallel: ψ's subproblem 1).
     normal_h: Vector3<f64>,
     /// `ω̂₂ᵀ point`: θ₁'s subproblem 4's right-hand side (spherical wrist with 2 ∥ 3, three
@@ -1084,9 +1088,14 @@ impl AnalyticIkSolver {
                 wn,
             };
         }
+        // Every length of the detection scale-safe (§6 rule 3, as C++'s norm3): a plain
+        // `√Σx²` overflows to ∞ for entries ~1e155 (then τ·s = ∞ passes any pitch) and
+        // underflows to 0 below ~1e-154 (then distinct axes "meet").
         let scale = lines
             .iter()
-            .fold(1f64.max(home.p.norm()), |a, l| a.max(l.q.norm()));
+            .fold(1f64.max(norm(home.p.as_slice())), |a, l| {
+                a.max(norm(l.q.as_slice()))
+            });
         for (i, &h) in pitch.iter().enumerate() {
             if h.is_nan() || h.abs() > tau * scale {
                 return Err(Error::invalid(
@@ -1111,7 +1120,7 @@ impl AnalyticIkSolver {
         let (r45, r56) = (rel(4, 5), rel(5, 6));
         let wrist: std::result::Result<Vector3<f64>, String> = match (r45, r56) {
             (Rel::Meet(a), Rel::Meet(b)) => {
-                let d = (a - b).norm();
+                let d = norm((a - b).as_slice());
                 if d <= tau * scale {
                     Ok(a)
                 } else {
@@ -1143,6 +1152,7 @@ impl AnalyticIkSolver {
             p12: Vector3::zeros(),
             sigma: [1.0; 3],
             turn: lines.map(|l| TWO_PI / l.wn),
+            pitch,
             normal_h: normal_to(&lines[1].w),
             h_pw: 0.0,
             normal_6: normal_to(&lines[5].w),
@@ -1174,7 +1184,9 @@ impl AnalyticIkSolver {
         let wrist_fit = || {
             let (_, d45, m45) = dev(4, 5);
             let (_, d56, m56) = dev(5, 6);
-            d45 <= FIT_EXACT && d56 <= FIT_EXACT && (m45 - m56).norm() <= FIT_EXACT * scale
+            d45 <= FIT_EXACT
+                && d56 <= FIT_EXACT
+                && norm((m45 - m56).as_slice()) <= FIT_EXACT * scale
         };
         if let Ok(pw) = wrist {
             if why[0].is_empty() {
@@ -1360,20 +1372,36 @@ impl AnalyticIkSolver {
             for i in 0..6 {
                 theta[i] = angles[i] / self.lines[i].wn;
             }
-            let exact = if self.fits_exactly && separated && !continuum {
+            let mut exact = if self.fits_exactly && separated && !continuum {
                 // Exact by construction (docs/SPEC.md §11.3 "Each solution", step 1).
                 true
             } else {
                 let err = self.check_and_refine(&mut theta, &target);
-                err.iter().all(|e| e.abs() <= 1e-9 * self.scale)
+                self.meets(&err)
             };
             let mut within = true;
+            // How far the whole turns of wrapping move the tip: a turn of a joint of pitch h
+            // is a translation by 2π·h along its axis (zero for a joint of zero pitch).
+            let mut shift = 0.0;
             for i in 0..6 {
                 let wn = self.lines[i].wn;
                 let base = wrap_pi(theta[i] * wn) / wn;
                 let near = query.reference.map_or(base, |r| r[i]);
-                theta[i] = wrap_into(base, self.turn[i], self.lower[i], self.upper[i], near);
+                let wrapped = wrap_into(base, self.turn[i], self.lower[i], self.upper[i], near);
+                shift += ((wrapped - theta[i]) * wn * self.pitch[i]).abs();
+                theta[i] = wrapped;
                 within &= theta[i] >= self.lower[i] && theta[i] <= self.upper[i];
+            }
+            // A branch whose arithmetic overflowed (lengths whose squares leave the double
+            // range, a target or a chain beyond ~1e154) is dropped: every θ returned is
+            // finite (docs/SPEC.md §11.3 step 3).
+            if !theta.iter().all(|t| t.is_finite()) {
+                continue;
+            }
+            // The flags are the returned θ's: a wrap that moved a joint of nonzero pitch
+            // moved the tip, so the solution is evaluated again where it now is.
+            if shift != 0.0 {
+                exact = self.meets(&self.error_at(&theta, &target));
             }
             let sol = AnalyticIkSolution {
                 theta,
@@ -1451,14 +1479,23 @@ impl AnalyticIkSolver {
     /// each kept only if it lowers `½‖e‖²`. Above `1e-6·s` (an unreachable branch) θ is left
     /// as the subproblems gave it. Returns the final KDL error.
     fn check_and_refine(&self, theta: &mut [f64; 6], target: &Rp) -> [f64; 6] {
-        let (rd, pd) = (target.r, target.p);
-        let tip = crate::chain::product(&self.axes[..], theta).mul(&self.m);
-        let err = local_error(&rd, &pd, &tip.r, &tip.p);
+        let err = self.error_at(theta, target);
         let worst = err.iter().fold(0.0f64, |a, e| a.max(e.abs()));
         if !(worst > 1e-12 * self.scale && worst <= 1e-6 * self.scale) {
             return err;
         }
         self.refine(theta, target)
+    }
+
+    /// The KDL error (docs/SPEC.md §9) of `FK(θ)` against the target.
+    fn error_at(&self, theta: &[f64; 6], target: &Rp) -> [f64; 6] {
+        let tip = crate::chain::product(&self.axes[..], theta).mul(&self.m);
+        local_error(&target.r, &target.p, &tip.r, &tip.p)
+    }
+
+    /// Every component of an error within `1e-9·s` (the exact flag; NaN never is).
+    fn meets(&self, err: &[f64; 6]) -> bool {
+        err.iter().all(|e| e.abs() <= 1e-9 * self.scale)
     }
 
     /// Up to three Gauss–Newton steps on the actual chain (§9's polish) while some error
