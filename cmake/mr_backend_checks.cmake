@@ -16,7 +16,8 @@
 #       documented exception type with the exact message both backends must give.
 #   mr_cpp_layer_tests
 #       the C++ tests written against the public API only (cpp/tests/test_edges_both_backends.cpp,
-#       cpp/tests/test_urdf_both_backends.cpp and cpp/tests/test_analytic_ik.cpp, also part of
+#       cpp/tests/test_urdf_both_backends.cpp, cpp/tests/test_analytic_ik.cpp and
+#       cpp/tests/test_analytic_ik_findings.cpp, also part of
 #       mr_cpp_tests), compiled
 #       against modern_robotics::rust.
 #   mr_robot_json_both
@@ -98,6 +99,7 @@ if(MR_BUILD_TESTS AND TARGET modern_robotics::rust)
   add_executable(mr_cpp_layer_tests ${PROJECT_SOURCE_DIR}/cpp/tests/test_edges_both_backends.cpp
                                     ${PROJECT_SOURCE_DIR}/cpp/tests/test_urdf_both_backends.cpp
                                     ${PROJECT_SOURCE_DIR}/cpp/tests/test_analytic_ik.cpp
+                                    ${PROJECT_SOURCE_DIR}/cpp/tests/test_analytic_ik_findings.cpp
                                     ${PROJECT_SOURCE_DIR}/cpp/tests/test_main.cpp)
   target_compile_definitions(mr_cpp_layer_tests PRIVATE MR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(mr_cpp_layer_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/tests)

@@ -856,6 +856,9 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
     sol.exact = exact;
     sol.continuum = raw[c].cont;
     sol.within_limits = true;
+    // How far the whole turns of wrapping move the tip: a turn of a joint of pitch h is a
+    // translation by 2π·h along its axis (zero for a joint of zero pitch).
+    double shift = 0.0;
     for (int i = 0; i < 6; ++i) {
       double x = th[i];
       if (w_[i] != 1.0 || !(x > -kPi && x <= kPi)) x = wrap_pi(th[i] * w_[i]) / w_[i];
@@ -878,6 +881,24 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
       }
       if (!(x >= lo && x <= hi)) sol.within_limits = false;
       sol.theta[i] = x;
+      if (x != th[i]) {
+        // The constructor's pitch, ω̂ᵀv/‖ω‖, of the space screw.
+        const detail::V6 si = detail::v6_of(s_ + 6 * i);
+        const double pitch = dot(si.w * (1.0 / w_[i]), si.v * (1.0 / w_[i]));
+        shift += std::fabs((x - th[i]) * w_[i] * pitch);
+      }
+    }
+    // A branch whose arithmetic overflowed (lengths whose squares leave the double range, a
+    // target or a chain beyond ~1e154) is dropped: every θ returned is finite (docs/SPEC.md
+    // §11.3 step 3).
+    bool finite = true;
+    for (double x : sol.theta) finite = finite && std::isfinite(x);
+    if (!finite) continue;
+    // The flags are the returned θ's: a wrap that moved a joint of nonzero pitch moved the
+    // tip, so the solution is evaluated again where it now is.
+    if (shift != 0.0) {
+      const detail::VecView qview{sol.theta.data(), 1};
+      sol.exact = max_local(detail::poe_space(6, axis, qview) * home) <= kExactTol * S;
     }
     // Dedupe against the solutions kept so far (angles modulo a turn).
     bool dup = false;

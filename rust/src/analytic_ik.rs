@@ -1309,10 +1309,11 @@ impl AnalyticIkSolver {
     }
 
     /// Clears `out` and writes every solution of `T(θ) = t` (at most 8; at least one unless
-    /// `query.within_limits_only` drops them: an unreachable target gives least-squares
-    /// answers flagged not exact), in the order of docs/SPEC.md §11.3 or sorted by distance to
-    /// `query.reference`. Allocates nothing when `out.capacity() ≥ 8`. On an error `out` is
-    /// left untouched.
+    /// `query.within_limits_only` drops them, or every branch's arithmetic overflows for a
+    /// target beyond ~1e154 (such a branch is dropped, docs/SPEC.md §11.3 step 3): an
+    /// unreachable target gives least-squares answers flagged not exact), in the order of
+    /// docs/SPEC.md §11.3 or sorted by distance to `query.reference`. Allocates nothing when
+    /// `out.capacity() ≥ 8`. On an error `out` is left untouched.
     ///
     /// Errors (function `"AnalyticIkSolver::solve"`): a reference not 6 entries →
     /// dimension_mismatch; a non-finite entry of `t` or the reference, a `t` that is not

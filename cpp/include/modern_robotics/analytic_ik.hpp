@@ -216,7 +216,9 @@ class AnalyticIkSolver {
   /// each refined on the chain, flagged, wrapped into the limits by whole turns where that
   /// works, deduplicated; sorted by distance to the query's reference when it has one.
   /// \param[in] T target, 4×4 rigid transform
-  /// \param[out] out the solutions (at least one unless within_limits_only drops them all)
+  /// \param[out] out the solutions (at least one unless within_limits_only drops them all,
+  ///            or every branch's arithmetic overflows: a target beyond ~1e154, whose
+  ///            branches are dropped, docs/SPEC.md §11.3 step 3)
   /// \param[in] query reference and filter
   /// \throws mr::dimension_mismatch T not 4×4, a reference not n entries
   /// \throws mr::invalid_value non-finite T or reference, T not rigid (the rule of
