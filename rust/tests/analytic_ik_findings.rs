@@ -3,6 +3,10 @@
 //! free of overflow and underflow, and the exact flag true only of a θ that meets the target.
 //! The chains are the fuzzer's, column-major as it passed them.
 
+// The chains' values are the fuzzer's doubles printed with 17 significant digits (each
+// reads back to the same double), so some carry more digits than an f64 shows.
+#![allow(clippy::excessive_precision)]
+
 use modern_robotics::{
     adjoint, fkin_body, fkin_space, AnalyticIkOptions, AnalyticIkQuery, AnalyticIkSolver, IkFamily,
     IkForm,
