@@ -719,7 +719,6 @@ SpResult sp_from_c(int k, const void* p) {
 
 // The C ABI's documented shape of a subproblem's answer: 1 or 2 solutions (SP1 exactly 1),
 // every angle finite in (−π, π], the unused entries 0; a continuum is one solution.
-bool aik_allow_nan();
 void check_sp_result(const char* fn, const SpResult& r) {
   if (r.count > 2 || r.count == 0) fail(fn, "count " + std::to_string(r.count));
   if (std::strcmp(fn, "Subproblem1") == 0 && r.count != 1) fail(fn, "Subproblem1 count != 1");
@@ -728,7 +727,7 @@ void check_sp_result(const char* fn, const SpResult& r) {
     for (double a : {r.t1[i], r.t2[i]}) {
       if (i >= r.count) {
         if (a != 0.0) fail(fn, "an unused angle is not 0");
-      } else if (!(a > -pi - 1e-15 && a <= pi + 1e-15) && !(std::isnan(a) && aik_allow_nan())) {
+      } else if (!(a > -pi - 1e-15 && a <= pi + 1e-15)) {
         fail(fn, "an angle outside (-pi, pi]: " + std::to_string(a));
       }
     }
@@ -1062,8 +1061,6 @@ void compare_subproblem(const char* fn, int kk, const Ctx& c, const In* v, doubl
     }
   }
   if (k.ill || k.structure) return;
-  for (size_t i = 0; i < cr.count; ++i)
-    if (std::isnan(cr.t1[i]) || std::isnan(cr.t2[i])) return;  // MR_FUZZ_AIK_ALLOW_NAN only
   // The angle sets, modulo 2π, in any order.
   const double tol = 1e-7;
   auto pair_d = [&](size_t i, size_t j) {
@@ -1120,17 +1117,6 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
                       size_t count);
 #endif
 
-// MR_FUZZ_AIK_ALLOW_NAN=1: a non-finite joint value in a solution (the open findings
-// fuzz/open-findings/IKinAnalytic-nan-joint-values*, Subproblem2-nan-angle-p-on-q) is not a
-// failure, and fuzz_diff does not
-// compare such a solve: to look for other classes while that one is open.
-bool aik_allow_nan() {
-  static const bool allow = [] {
-    const char* e = std::getenv("MR_FUZZ_AIK_ALLOW_NAN");
-    return e != nullptr && *e != '\0' && std::strcmp(e, "0") != 0;
-  }();
-  return allow;
-}
 
 // Code 56: IKinAnalytic. A mode byte: % 4 == 0 the raw bytes (a form byte % 3, a joint
 // count, the 6×n screws and M: mostly uncovered chains, invalid_argument), 1-3 a covered
@@ -1308,6 +1294,29 @@ void run_analytic_ik(Ctx& c) {
     for (size_t i = 0; st == MR_STATUS_OK && cap > 0 && i < cnt; ++i) std::fprintf(stderr, " %u", fl[i]);
     std::fprintf(stderr, "\n");
   }
+  if (std::getenv("MR_FUZZ_AIK_DUMP")) {
+    // The decoded case, every value round-trippable (%.17g, column-major as passed), to
+    // rebuild it in a unit test.
+    const auto dump = [](const char* name, const double* x, size_t len) {
+      std::fprintf(stderr, "aik-dump %s [", name);
+      for (size_t i = 0; x != nullptr && i < len; ++i)
+        std::fprintf(stderr, "%s%.17g", i ? ", " : "", x[i]);
+      std::fprintf(stderr, "]\n");
+    };
+    std::fprintf(stderr, "aik-dump form %u tol %.17g within_only %d has_ref %d\n", form, tol,
+                 int(within_only), int(has_ref));
+    dump("M", m.block.get(), m.len);
+    dump("S", s.block.get(), s.len);
+    dump("lower", lo.block.get(), lo.len);
+    dump("upper", up.block.get(), up.len);
+    dump("T", t.block.get(), 16);
+    if (has_ref) dump("ref", ref.block.get(), ref.len);
+    for (size_t k = 0; st == MR_STATUS_OK && cap > 0 && k < cnt; ++k) {
+      std::fprintf(stderr, "aik-dump C ABI solution %zu flags %u:", k, fl[k]);
+      for (size_t j = 0; j < 6; ++j) std::fprintf(stderr, " %.17g", th.base[6 * k + j]);
+      std::fprintf(stderr, "\n");
+    }
+  }
   {
     int si = int(st);
     if (si < 0 || si > 6 || st == MR_STATUS_PANIC) fail(fn, std::string("status ") + mr_last_error());
@@ -1360,7 +1369,7 @@ void run_analytic_ik(Ctx& c) {
         if (within_only && !(fk & MR_AIK_WITHIN_LIMITS)) fail(fn, "within_limits_only kept one outside");
         for (size_t j = 0; j < 6; ++j) {
           const double x = th.base[6 * k + j];
-          if (!std::isfinite(x) && !aik_allow_nan()) {
+          if (!std::isfinite(x)) {
             std::string all;
             for (size_t e = 0; e < 6; ++e) all += " " + std::to_string(th.base[6 * k + e]);
             fail(fn, "a non-finite joint value: solution " + std::to_string(k) + ":" + all +
@@ -1603,6 +1612,17 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
     return;
   }
   if (st_solve != MR_STATUS_OK) return;
+  // Every joint value C++ returns is finite (SPEC §11.3), whatever the inputs' magnitude
+  // (the C ABI's are checked in run_analytic_ik).
+  for (size_t i = 0; i < r.sols.size(); ++i)
+    for (double x : r.sols[i].theta)
+      if (!std::isfinite(x)) {
+        std::string all;
+        for (double y : r.sols[i].theta) all += " " + std::to_string(y);
+        difference(fn, "a non-finite joint value (C++)",
+                   "C++ solution " + std::to_string(i) + ":" + all);
+        return;
+      }
   if (c.nonfinite || c.magnitude > 1e3) return;
   const double s = chain_scale(k.form == 0 ? k.S.data() : k.S.data(), k.n, k.M.data());
   double turn[6];
@@ -1618,8 +1638,12 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
                    x.theta[3], x.theta[4], x.theta[5], x.exact, x.continuum, x.within_limits);
     std::fprintf(stderr, "\n");
   }
-  for (size_t i = 0; i < 6 * count; ++i)
-    if (!std::isfinite(theta[i])) return;  // only with MR_FUZZ_AIK_ALLOW_NAN (else failed)
+  if (std::getenv("MR_FUZZ_AIK_DUMP"))
+    for (size_t i = 0; i < r.sols.size(); ++i) {
+      std::fprintf(stderr, "aik-dump C++ solution %zu flags %u:", i, sol_flags(r)[i]);
+      for (double x : r.sols[i].theta) std::fprintf(stderr, " %.17g", x);
+      std::fprintf(stderr, "\n");
+    }
   std::vector<std::array<double, 6>> ca(count);
   std::vector<unsigned> cf(flags, flags + count);
   for (size_t i = 0; i < count; ++i)
@@ -1661,6 +1685,43 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
       const double e = fk_error(k, th);
       if (!(e < 1e-8 * s) && !(e > 1e-4 * s)) return;
     }
+  // within_limits at a limit's knife edge: a joint within rounding (1e-12·(1 + |θ|)) of a
+  // finite limit is inside or outside by the last bits of the wrap's arithmetic (the crate
+  // pulls a value a hair outside a bound back onto it, C++ leaves it), e.g.
+  // fuzz/regressions/diff/IKinAnalytic-within-limits-count-1-vs-0: limits [−0, −0] and a
+  // continuum's free θ₄ = 5e-324 taken from the reference. Such a flag, and with
+  // within_limits_only the count, may differ. C++'s solutions are looked at without the
+  // filter (the C ABI's are those it returned).
+  if ((count != pa.size() || fdiff) && k.lim_given && k.lower.size() == 6 && k.upper.size() == 6) {
+    AikCase all = k;
+    all.within_only = false;
+    const CppAik ra = cpp_aik(all, k.tol, k.T, true);
+    auto at_edge = [&](const std::array<double, 6>& th) {
+      for (int e = 0; e < 6; ++e)
+        for (double lim : {k.lower[e], k.upper[e]})
+          if (std::isfinite(lim) && std::fabs(th[e] - lim) <= 1e-12 * (1 + std::fabs(th[e])))
+            return true;
+      return false;
+    };
+    bool edge = false;
+    for (const auto& th : ca) edge = edge || at_edge(th);
+    for (const auto& x : ra.sols) edge = edge || at_edge(x.theta);
+    if (edge) {
+      // Only the within_limits bit may differ: the sets must match otherwise.
+      bool other = false;
+      const std::vector<unsigned> fa = sol_flags(ra);
+      for (size_t i = 0; i < ca.size(); ++i) {
+        bool found = false;
+        for (size_t j = 0; j < ra.sols.size() && !found; ++j) {
+          double d = 0;
+          for (int e = 0; e < 6; ++e) d = std::max(d, turn_diff(ca[i][e], ra.sols[j].theta[e], turn[e]));
+          found = d <= tol && (cf[i] & 3u) == (fa[j] & 3u);
+        }
+        if (!found) other = true;
+      }
+      if (!other) return;
+    }
+  }
   char b[300];
   if (count != pa.size() || fdiff) {
     std::string cfs, pfs;

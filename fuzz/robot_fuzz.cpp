@@ -420,21 +420,20 @@ void ik_mode(Src& in) {
     fail("a failing mr_ik_solver_new wrote its output");
   }
 #if MR_FUZZ_DIFF
-  // With analytic_seeds the constructor runs the family detection, whose scale s and
-  // pitches overflow for entries near DBL_MAX or axes far out (fuzz/open-findings/README.md):
-  // acceptance is compared for chains of entries and axis points up to 1e100 only.
-  double big = 0.0;
-  for (double x : m) big = std::isfinite(x) ? std::max(big, std::fabs(x)) : big;
-  for (double x : screws) big = std::isfinite(x) ? std::max(big, std::fabs(x)) : big;
-  // Likewise an axis point qᵢ = ω̂ × v/‖ω‖ beyond 1e100 (a tiny ω): the scale overflows.
+  // With analytic_seeds the constructor runs the family detection. Its lengths are
+  // scale-safe in both backends (the crate's scale once overflowed to ∞ for entries ~1e235,
+  // fuzz/regressions/robot_diff/analytic-seeds-overflowing-chain), so acceptance is compared
+  // at every magnitude, except for an axis whose ω is below 1e-150 (the C++ x · (1/‖x‖)
+  // class fuzz_diff leaves out too) or whose point qᵢ = ω̂ × v/‖ω‖ leaves the double range.
+  bool odd_axis = false;
   for (size_t j = 0; j < n; ++j) {
     const double* c = &screws[6 * j];
     const double w = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
     const double v = std::max({std::fabs(c[3]), std::fabs(c[4]), std::fabs(c[5])});
-    if (w > 0 && !(v / w <= 1e100)) big = HUGE_VAL;
-    if (w > 0 && w < 1e-150) big = HUGE_VAL;
+    if (w > 0 && !(v / w <= 1e300)) odd_axis = true;
+    if (w > 0 && w < 1e-150) odd_axis = true;
   }
-  if (o.analytic_seeds && big > 1e100) expressible = false;
+  if (o.analytic_seeds && odd_axis) expressible = false;
   if (expressible && form <= 1) {
     mr::IkOptions co;
     co.tolerance.kind = o.tolerance_kind == MR_IK_TOLERANCE_NORMS ? mr::IkTolerance::Kind::Norms

@@ -54,11 +54,6 @@ FUZZ_SECONDS      ?= 60
 FUZZ_SMOKE_RUNS   ?= 4000
 FUZZ_MAX_LEN      ?= 65536
 FUZZ_DIFF_EXCLUDE ?=
-# FUZZ_AIK_ALLOW_NAN: passed as MR_FUZZ_AIK_ALLOW_NAN to every target (fuzz/README.md, "The
-# analytic IK"): 1 (the default while fuzz/open-findings/ lists the analytic IK's NaN
-# solutions) lets a NaN angle or joint value through uncompared; empty or 0 makes it a
-# finding again (`make fuzz FUZZ_AIK_ALLOW_NAN=` to see them).
-FUZZ_AIK_ALLOW_NAN ?= 1
 
 .PHONY: fuzz-deps fuzz-build fuzz-seeds fuzz test-fuzz-smoke fuzz-diff-report
 TEST_TARGETS += test-fuzz-smoke
@@ -109,11 +104,11 @@ define fuzz_run
 	mkdir -p $(FUZZ_DIR)/corpus/$$t $(FUZZ_DIR)/artifacts; \
 	if ls $$reg/* >/dev/null 2>&1; then \
 	  echo "$$t: replaying $$(ls $$reg | wc -l) regression inputs from fuzz/regressions/$${t#fuzz_}"; \
-	  $(FUZZ_ENV) MR_FUZZ_DIFF_EXCLUDE="$(FUZZ_DIFF_EXCLUDE)" MR_FUZZ_AIK_ALLOW_NAN="$(FUZZ_AIK_ALLOW_NAN)" $(FUZZ_DIR)/$$t $$reg/* > $(FUZZ_DIR)/$$t-replay.log 2>&1 \
+	  $(FUZZ_ENV) MR_FUZZ_DIFF_EXCLUDE="$(FUZZ_DIFF_EXCLUDE)" $(FUZZ_DIR)/$$t $$reg/* > $(FUZZ_DIR)/$$t-replay.log 2>&1 \
 	    || { tail -n 40 $(FUZZ_DIR)/$$t-replay.log; exit 1; }; \
 	fi; \
 	echo "$$t: fuzzing ($(2))"; \
-	$(FUZZ_ENV) MR_FUZZ_DIFF_EXCLUDE="$(FUZZ_DIFF_EXCLUDE)" MR_FUZZ_AIK_ALLOW_NAN="$(FUZZ_AIK_ALLOW_NAN)" $(FUZZ_DIR)/$$t $(2) -max_len=$(FUZZ_MAX_LEN) \
+	$(FUZZ_ENV) MR_FUZZ_DIFF_EXCLUDE="$(FUZZ_DIFF_EXCLUDE)" $(FUZZ_DIR)/$$t $(2) -max_len=$(FUZZ_MAX_LEN) \
 	  -artifact_prefix=$(FUZZ_DIR)/artifacts/$$t- -print_final_stats=1 \
 	  $(FUZZ_DIR)/corpus/$$t $(3) > $(FUZZ_DIR)/$$t.log 2>&1 \
 	  || { tail -n 60 $(FUZZ_DIR)/$$t.log; echo "$$t: FAILED (log: $(FUZZ_DIR)/$$t.log)"; exit 1; }; \
@@ -138,7 +133,7 @@ test-fuzz-smoke: fuzz-build fuzz-seeds
 
 fuzz-diff-report: fuzz-build fuzz-seeds
 	@mkdir -p $(FUZZ_DIR)/corpus/fuzz_diff
-	-$(FUZZ_ENV) MR_FUZZ_DIFF_REPORT=1 MR_FUZZ_DIFF_EXCLUDE= MR_FUZZ_AIK_ALLOW_NAN="$(FUZZ_AIK_ALLOW_NAN)" $(FUZZ_DIR)/fuzz_diff \
+	-$(FUZZ_ENV) MR_FUZZ_DIFF_REPORT=1 MR_FUZZ_DIFF_EXCLUDE= $(FUZZ_DIR)/fuzz_diff \
 	  -max_total_time=$(FUZZ_SECONDS) -timeout=25 -max_len=$(FUZZ_MAX_LEN) -print_final_stats=1 \
 	  $(FUZZ_DIR)/corpus/fuzz_diff $(FUZZ_SEEDS) 2>&1 | tee $(FUZZ_DIR)/fuzz_diff-report.log | grep -A1 '^DIFFERENCE'
 	@echo "fuzz-diff-report: $$(grep -c '^DIFFERENCE' $(FUZZ_DIR)/fuzz_diff-report.log) difference classes (log: $(FUZZ_DIR)/fuzz_diff-report.log)"
