@@ -1350,6 +1350,11 @@ impl AnalyticIkSolver {
             }
         }
         let target = Rp::of(t);
+        // The subproblems treat R' as a rotation: a target whose R is off SO(3) by more than
+        // rounding (the rigidity test admits 1e-6) is met by no θ, so no branch of it is
+        // exact by construction; each is evaluated.
+        let trusted = self.fits_exactly
+            && (target.r.transpose() * target.r - Matrix3::identity()).norm() <= FIT_EXACT;
         let tm = target.mul(&self.m_inv);
         let mut raw = [([0.0; 6], false, false); ANALYTIC_IK_MAX_SOLUTIONS];
         let mut n_raw = 0usize;
@@ -1373,7 +1378,7 @@ impl AnalyticIkSolver {
             for i in 0..6 {
                 theta[i] = angles[i] / self.lines[i].wn;
             }
-            let mut exact = if self.fits_exactly && separated && !continuum {
+            let mut exact = if trusted && separated && !continuum {
                 // Exact by construction (docs/SPEC.md §11.3 "Each solution", step 1).
                 true
             } else {

@@ -8,8 +8,8 @@
 #![allow(clippy::excessive_precision)]
 
 use modern_robotics::{
-    adjoint, fkin_body, fkin_space, AnalyticIkOptions, AnalyticIkQuery, AnalyticIkSolver, IkFamily,
-    IkForm,
+    adjoint, fkin_body, fkin_space, matrix_log3, so3_to_vec, AnalyticIkOptions, AnalyticIkQuery,
+    AnalyticIkSolver, IkFamily, IkForm,
 };
 use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
 
@@ -488,4 +488,106 @@ fn the_exact_flag_holds_for_the_wrapped_joint_values() {
     // The target is reachable (the fuzzer's FK of six angles): without a reference no turn
     // moves a joint and all eight are exact.
     assert!(exact >= 8);
+}
+
+// fuzz/regressions/diff/IKinAnalytic-exact-flag-target-off-so3: a spherical-wrist chain that
+// fits its family exactly, and a target whose R is off SO(3) by ‖RᵀR − I‖_F = 8.5e-8 (the
+// rigidity test admits 1e-6). The branches were exact by construction (well separated on an
+// exactly fitting chain) and returned unrefined, 2.8e-8 off in the error's rotation part, yet
+// flagged exact. A target off SO(3) beyond rounding is now evaluated (and refined) like any
+// other: a solution flagged exact has every component of SPEC §9's error (the rotation
+// log(R_Tᵀ R_FK), the position difference) within 1e-9·s.
+#[test]
+fn a_target_off_so3_is_not_exact_by_construction() {
+    let m = m4(&[
+        -1.9586554600412991e-11,
+        4.6898155430979853e-12,
+        -1.0,
+        0.0,
+        1.0,
+        -5.3102848643357576e-12,
+        -1.9586554600437897e-11,
+        0.0,
+        -5.3102848644276126e-12,
+        -1.0,
+        -4.6897045206915121e-12,
+        0.0,
+        0.0097999999953655749,
+        -9.8441555727129484e-14,
+        -0.087200000000055802,
+        1.0,
+    ]);
+    let s = s6(&[
+        -1.0127380200115618e-24,
+        -2.0682310711021444e-13,
+        -1.0,
+        3.2419522039526115e-14,
+        -1.5874668463590131e-25,
+        0.0,
+        1.0,
+        -5.1034617572204801e-12,
+        -4.8966386501092101e-12,
+        1.4060037141140836e-12,
+        0.27549999999999214,
+        -2.4229326997960002e-14,
+        -1.0,
+        4.8966386501102659e-12,
+        4.8966386501092529e-12,
+        6.585978984395742e-13,
+        0.13450000000000784,
+        -6.0237229945436357e-14,
+        -9.7932773002205318e-12,
+        -4.1364621417146196e-13,
+        -1.0,
+        9.5463302999578631e-14,
+        0.0097999999982945011,
+        -4.0537328991097531e-15,
+        1.0,
+        -5.1034617572245304e-12,
+        -1.4689915950327675e-11,
+        9.0101617323803567e-13,
+        0.17655000000008816,
+        -2.7579861333290231e-14,
+        1.9586554600437981e-11,
+        2.0682310701126794e-13,
+        1.0,
+        -8.0406580795735372e-14,
+        -0.0097999999970735229,
+        2.0268664496800506e-15,
+    ]);
+    let t = m4(&[
+        -0.92582439951417095,
+        0.37165635748006076,
+        0.068707592075971685,
+        0.0,
+        -0.03735768723500784,
+        0.090912602317552688,
+        -0.99515792814221293,
+        0.0,
+        -0.37610315668533822,
+        -0.92390824797947546,
+        -0.070284943091921251,
+        0.0,
+        -0.23138487786324186,
+        0.029244545237894579,
+        -0.20838626830330112,
+        1.0,
+    ]);
+    let ik = solver(IkForm::Space, &m, &s, 1e-6);
+    let scale = chain_scale(IkForm::Space, &m, &s);
+    let sols = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
+    assert!(!sols.is_empty());
+    let rt = t.fixed_view::<3, 3>(0, 0).into_owned();
+    for x in sols.iter().filter(|x| x.exact) {
+        let f = fkin_space(&m, &s, &DVector::from_row_slice(&x.theta)).unwrap();
+        let rf = f.fixed_view::<3, 3>(0, 0).into_owned();
+        let w = so3_to_vec(&matrix_log3(&(rt.transpose() * rf)));
+        let p = (f - t).fixed_view::<3, 1>(0, 3).amax();
+        let e = w.amax().max(p);
+        assert!(
+            e <= 1e-9 * scale,
+            "flagged exact, error {e:e}: {:?}",
+            x.theta
+        );
+    }
 }
