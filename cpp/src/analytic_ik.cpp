@@ -800,12 +800,16 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
                ? std::numeric_limits<double>::infinity()
                : m;
   };
+  // The subproblems treat R' as a rotation: a target whose R is off SO(3) by more than
+  // rounding (the rigidity test admits 1e-6) is met by no θ, so no branch of it is exact by
+  // construction; each is evaluated.
+  const bool trusted = exact_fit_ && detail::orthonormality_error(target.r) <= kFitTol;
   std::size_t count = 0;
   for (std::size_t c = 0; c < nraw; ++c) {
     double th[6];
     for (int i = 0; i < 6; ++i) th[i] = raw[c].t[i + 1] / w_[i];
     bool exact = true;
-    if (!(exact_fit_ && raw[c].clean)) {
+    if (!(trusted && raw[c].clean)) {
       const detail::VecView qview{th, 1};
       double err = max_local(detail::poe_space(6, axis, qview) * home);
       if (err > kRefineTol * S && err <= kReachTol * S) {

@@ -232,3 +232,32 @@ TEST_CASE("analytic IK findings: the exact flag holds for the wrapped joint valu
   // joint and all eight are exact.
   CHECK(exact >= 8);
 }
+
+// fuzz/regressions/diff/IKinAnalytic-exact-flag-target-off-so3: a spherical-wrist chain
+// that fits its family exactly, and a target whose R is off SO(3) by ‖RᵀR − I‖_F = 8.5e-8
+// (the rigidity test admits 1e-6). The branches were exact by construction and returned
+// unrefined, 2.8e-8 off in the error's rotation part, yet flagged exact (both backends). A
+// target off SO(3) beyond rounding is now evaluated (and refined) like any other: a solution
+// flagged exact has every component of SPEC §9's error (the rotation log(R_Tᵀ R_FK), the
+// position difference) within 1e-9·s.
+TEST_CASE("analytic IK findings: a target off SO(3) is not exact by construction",
+          "[analytic_ik]") {
+  const double m[16] = {-1.9586554600412991e-11, 4.6898155430979853e-12, -1, 0, 1, -5.3102848643357576e-12, -1.9586554600437897e-11, 0, -5.3102848644276126e-12, -1, -4.6897045206915121e-12, 0, 0.0097999999953655749, -9.8441555727129484e-14, -0.087200000000055802, 1};
+  const double s[36] = {-1.0127380200115618e-24, -2.0682310711021444e-13, -1, 3.2419522039526115e-14, -1.5874668463590131e-25, 0, 1, -5.1034617572204801e-12, -4.8966386501092101e-12, 1.4060037141140836e-12, 0.27549999999999214, -2.4229326997960002e-14, -1, 4.8966386501102659e-12, 4.8966386501092529e-12, 6.585978984395742e-13, 0.13450000000000784, -6.0237229945436357e-14, -9.7932773002205318e-12, -4.1364621417146196e-13, -1, 9.5463302999578631e-14, 0.0097999999982945011, -4.0537328991097531e-15, 1, -5.1034617572245304e-12, -1.4689915950327675e-11, 9.0101617323803567e-13, 0.17655000000008816, -2.7579861333290231e-14, 1.9586554600437981e-11, 2.0682310701126794e-13, 1, -8.0406580795735372e-14, -0.0097999999970735229, 2.0268664496800506e-15};
+  const double t[16] = {-0.92582439951417095, 0.37165635748006076, 0.068707592075971685, 0, -0.03735768723500784, 0.090912602317552688, -0.99515792814221293, 0, -0.37610315668533822, -0.92390824797947546, -0.070284943091921251, 0, -0.23138487786324186, 0.029244545237894579, -0.20838626830330112, 1};
+  const arma::mat M = mat(m, 4, 4), S = mat(s, 6, 6), T = mat(t, 4, 4);
+  const mr::AnalyticIkSolver ik = make(mr::IkForm::Space, M, S, 1e-6);
+  const double scale = chain_scale(mr::IkForm::Space, M, S);
+  const auto sols = ik.solve(T);
+  CHECK_FALSE(sols.empty());
+  const arma::mat Rt = T.submat(0, 0, 2, 2);
+  for (const auto& x : sols) {
+    if (!x.exact) continue;
+    const arma::mat F = mr::FKinSpace(M, S, arma::vec(x.theta.data(), 6));
+    const arma::mat Rf = F.submat(0, 0, 2, 2);
+    const double w = arma::abs(mr::so3ToVec(mr::MatrixLog3(Rt.t() * Rf))).max();
+    const double p = arma::abs(F.submat(0, 3, 2, 3) - T.submat(0, 3, 2, 3)).max();
+    INFO("flagged exact: error " << std::max(w, p));
+    CHECK(std::max(w, p) <= 1e-9 * scale);
+  }
+}
