@@ -8,7 +8,8 @@
 #                        replaces) and compare that too; then run the pytest suite (schema,
 #                        totals, every case not flagged reference_defect/beyond_reference
 #                        recomputed through the reference, every flagged case checked
-#                        independently)
+#                        independently), and beside it the analytic-IK fixtures' regeneration
+#                        check (mk/ik.mk: analytic-fixtures-check)
 #
 # The generator is the package conformance/gen (python -m conformance.gen, run from the
 # repository root); each file's generator_sha256 covers every module of it.
@@ -22,16 +23,24 @@ NATIVE_ARITH   := OPENBLAS_CORETYPE= NPY_DISABLE_CPU_FEATURES= GLIBC_TUNABLES=
 COMPARE_OPTS   := $(if $(filter x86_64,$(shell uname -m)),,--loose-records) \
                   --exclude '*.pinocchio.json'
 
-.PHONY: fixtures test-fixtures fixtures-regen-check fixtures-pytest
+.PHONY: fixtures test-fixtures fixtures-regen-check fixtures-regen-pinned fixtures-regen-native \
+        fixtures-pytest
 TEST_TARGETS += test-fixtures
 
 fixtures: deps-venv
 	$(PYTHON) -m conformance.gen --out fixtures
 
+# The two regenerations are independent single-threaded processes: on two cores they run
+# side by side (test-fixtures).
 fixtures-regen-check: deps-venv
+	@$(MAKE) --no-print-directory -j2 -O fixtures-regen-pinned fixtures-regen-native
+
+fixtures-regen-pinned: deps-venv
 	@rm -rf $(FIXTURES_REGEN) && mkdir -p $(FIXTURES_REGEN)
 	$(PYTHON) -m conformance.gen --quiet --out $(FIXTURES_REGEN)
 	$(PYTHON) conformance/compare_fixtures.py $(COMPARE_OPTS) fixtures $(FIXTURES_REGEN)
+
+fixtures-regen-native: deps-venv
 	@rm -rf $(FIXTURES_REGEN)-native && mkdir -p $(FIXTURES_REGEN)-native
 	$(NATIVE_ARITH) $(PYTHON) -m conformance.gen --quiet --out $(FIXTURES_REGEN)-native
 	$(PYTHON) conformance/compare_fixtures.py $(COMPARE_OPTS) fixtures $(FIXTURES_REGEN)-native
@@ -42,5 +51,5 @@ fixtures-pytest: deps-venv
 test-fixtures: deps-venv
 	@start=$$(date +%s); \
 	$(MAKE) --no-print-directory fixtures-regen-check && \
-	$(MAKE) --no-print-directory fixtures-pytest && \
+	$(MAKE) --no-print-directory -j2 -O fixtures-pytest analytic-fixtures-check && \
 	echo "test-fixtures: passed in $$(( $$(date +%s) - start )) s"

@@ -12,8 +12,8 @@
 #                         derivatives and the Jacobians' time derivatives
 #                         (fixtures/*.pinocchio.json, conformance/urdf/derivatives.py) into
 #                         build/ and compare them with the committed files (1e-12)
-#     analytic-fixtures-check  regenerate the analytic IK fixtures (fixtures/ik/Subproblems.json,
-#                         IKinAnalytic.json; mk/ik.mk) into build/ and compare (1e-12)
+#   (the analytic IK fixtures' regeneration check, analytic-fixtures-check of mk/ik.mk, runs
+#   in test-fixtures beside the pytest suite)
 #   make urdf-fixtures    regenerate fixtures/urdf/ with Pinocchio (commit the result)
 #   make urdf-derivatives regenerate fixtures/*.pinocchio.json (commit the result)
 #   make urdf-bench       criterion: loading the Panda and UR5 URDFs
@@ -43,8 +43,7 @@ $(URDF_VENV)/.installed: $(URDF_REQS)
 	$(URDF_PYTHON) -m pip install -q --disable-pip-version-check -r $(URDF_REQS)
 	@touch $@
 
-test-urdf: urdf-rust urdf-conformance urdf-tool-check urdf-walk urdf-derivatives-check \
-    analytic-fixtures-check
+test-urdf: urdf-rust urdf-conformance urdf-tool-check urdf-walk urdf-derivatives-check
 	@echo "test-urdf: importer, mr-urdf, the URDF fixtures and example-robot-data pass"
 
 urdf-rust: deps-rust
