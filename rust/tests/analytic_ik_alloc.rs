@@ -6,10 +6,13 @@
 use modern_robotics::{
     fkin_space, AnalyticIkOptions, AnalyticIkQuery, AnalyticIkSolver, IkForm, IkOptions, IkSolver,
 };
-use nalgebra::{DMatrix, DVector, Matrix4};
+use nalgebra::{DVector, Matrix4};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
+
+mod common;
+use common::ur5::ur5;
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -31,28 +34,6 @@ unsafe impl GlobalAlloc for Counting {
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
-
-fn ur5() -> (Matrix4<f64>, DMatrix<f64>) {
-    // The UR5 of Modern Robotics Example 4.5.
-    let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
-    #[rustfmt::skip]
-    let m = Matrix4::new(
-        -1.0, 0.0, 0.0, l1 + l2,
-        0.0, 0.0, 1.0, w1 + w2,
-        0.0, 1.0, 0.0, h1 - h2,
-        0.0, 0.0, 0.0, 1.0,
-    );
-    #[rustfmt::skip]
-    let s = DMatrix::from_column_slice(6, 6, &[
-        0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, 0.0,
-        0.0, 1.0, 0.0, -h1, 0.0, l1,
-        0.0, 1.0, 0.0, -h1, 0.0, l1 + l2,
-        0.0, 0.0, -1.0, -w1, l1 + l2, 0.0,
-        0.0, 1.0, 0.0, h2 - h1, 0.0, l1 + l2,
-    ]);
-    (m, s)
-}
 
 #[test]
 fn solve_into_and_seeded_solve_do_not_allocate() {

@@ -11,37 +11,11 @@
 #include <string>
 #include <utility>
 
+#include "modern_robotics/detail/utf8.hpp"
 #include "modern_robotics/errors.hpp"
 #include "modern_robotics/robot.hpp"
 
 namespace mr::detail {
-
-/// Whether `s` is well-formed UTF-8 (no overlong form, surrogate or code point past
-/// U+10FFFF), as Rust's `str` requires.
-inline bool valid_utf8(const std::string& s) {
-  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
-  const std::size_t n = s.size();
-  auto cont = [&](std::size_t k) { return k < n && (b[k] & 0xC0) == 0x80; };
-  for (std::size_t i = 0; i < n;) {
-    const unsigned char c = b[i];
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    const int width = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3
-                                              : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
-    if (width == 0 || i + 1 >= n) return false;
-    const unsigned char d = b[i + 1];
-    const bool second = c == 0xE0   ? d >= 0xA0 && d <= 0xBF
-                        : c == 0xED ? d >= 0x80 && d <= 0x9F
-                        : c == 0xF0 ? d >= 0x90 && d <= 0xBF
-                        : c == 0xF4 ? d >= 0x80 && d <= 0x8F
-                                    : cont(i + 1);
-    if (!second || (width >= 3 && !cont(i + 2)) || (width == 4 && !cont(i + 3))) return false;
-    i += static_cast<std::size_t>(width);
-  }
-  return true;
-}
 
 /// Throws mr::dimension_mismatch (a field of the wrong shape or count, in the order of the
 /// fields) or mr::invalid_value (a non-finite number, a limit neither finite nor the "no
@@ -105,7 +79,7 @@ inline void robot_json_check(const Robot& r) {
                             " (no limit)");
   }
   auto utf8 = [&](const std::string& s, const std::string& what) {
-    if (!valid_utf8(s)) throw invalid_value(std::string(F) + ": " + what + " is not valid UTF-8");
+    if (!utf8_error(s).empty()) throw invalid_value(std::string(F) + ": " + what + " is not valid UTF-8");
   };
   utf8(r.name, "name");
   utf8(r.base, "base");
