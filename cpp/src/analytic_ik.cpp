@@ -258,6 +258,10 @@ Sp2 sp2c(const V3& w1, const V3& w2, const V3& u, const V3& v, double sc, double
     out.count = 1;
   }
   bool cont = false;
+  // Separated: two well-apart pairs, equal lengths, and each of the four angles a
+  // separated SP1 (an intermediate point near an axis makes its angle ill-conditioned).
+  bool sep = out.count == 2 && g2 >= kSepLen * uu &&
+             std::fabs(std::sqrt(uu) - norm3(v)) <= kSepGap * sc;
   const V3 base = w1 * alpha + w2 * beta;
   for (std::size_t i = 0; i < out.count; ++i) {
     const V3 c = base + n * gammas[i];
@@ -267,9 +271,9 @@ Sp2 sp2c(const V3& w1, const V3& w2, const V3& u, const V3& v, double sc, double
     out.a[i][1] = t2.a[0];
     out.continuum[i] = t1.continuum || t2.continuum;
     cont = cont || out.continuum[i];
+    sep = sep && t1.clean && t2.clean;
   }
-  out.clean = out.count == 2 && !cont && g2 >= kSepLen * uu &&
-              std::fabs(std::sqrt(uu) - norm3(v)) <= kSepGap * sc;
+  out.clean = sep && !cont;
   return out;
 }
 
@@ -868,23 +872,22 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
       if (w_[i] != 1.0 || !(x > -kPi && x <= kPi)) x = wrap_pi(th[i] * w_[i]) / w_[i];
       const double lo = lower_[i], hi = upper_[i];
       // Without a reference an x within the limits stays (no turn is nearer itself).
-      if (!ref && x >= lo && x <= hi) {
-        sol.theta[i] = x;
-        continue;
+      if (ref || !(x >= lo && x <= hi)) {
+        const double turn = kTwoPi / w_[i];
+        // Whole turns k with x + k·turn in [lo, hi].
+        const double kmin = ceil_exact((lo - x) / turn), kmax = floor_exact((hi - x) / turn);
+        if (kmin <= kmax) {
+          const double goal = ref ? ref[i] : x;
+          const double kr = (goal - x) / turn;
+          double k = floor_exact(kr);
+          if (kr - k > 0.5) k += 1.0;
+          k = std::clamp(k, kmin, kmax);
+          if (k != 0.0) x += k * turn;
+        }
+        if (!(x >= lo && x <= hi)) sol.within_limits = false;
       }
-      const double turn = kTwoPi / w_[i];
-      // Whole turns k with x + k·turn in [lo, hi].
-      const double kmin = ceil_exact((lo - x) / turn), kmax = floor_exact((hi - x) / turn);
-      if (kmin <= kmax) {
-        const double goal = ref ? ref[i] : x;
-        const double kr = (goal - x) / turn;
-        double k = floor_exact(kr);
-        if (kr - k > 0.5) k += 1.0;
-        k = std::clamp(k, kmin, kmax);
-        if (k != 0.0) x += k * turn;
-      }
-      if (!(x >= lo && x <= hi)) sol.within_limits = false;
       sol.theta[i] = x;
+      // Into (−π, π] or into the limits alike: any turn counts.
       if (x != th[i]) {
         // The constructor's pitch, ω̂ᵀv/‖ω‖, of the space screw.
         const detail::V6 si = detail::v6_of(s_ + 6 * i);

@@ -261,3 +261,37 @@ TEST_CASE("analytic IK findings: a target off SO(3) is not exact by construction
     CHECK(std::max(w, p) <= 1e-9 * scale);
   }
 }
+
+// fuzz/regressions/diff/IKinAnalytic-cpp-exact-flag-misses-target-8.7e-7: a tilted
+// PUMA-like space chain (family spherical_wrist_two_intersecting, s = 14.8) whose joint 2
+// has ‖ω‖ = 1 + 9.5e-8 and a pitch of 3e-8 (within τ·s: the chain fits its family only
+// within τ, so every branch is evaluated and refined), and a reachable target with
+// θ₂ ≈ π − 5e-8. Two refined branches land just below −π/‖ω‖ and are wrapped into (−π, π]
+// by a whole turn, which for a pitched joint moves the tip by 2π·pitch = 1.9e-7. C++
+// counted a turn only when it wrapped into the limits, so it kept the flag of the θ before
+// the wrap: two solutions flagged exact missed the target by 1.8e-7 = 12·(1e-9·s). Every
+// turn counts now (the crate's rule).
+TEST_CASE("analytic IK findings: a wrap into (-pi, pi] of a pitched joint re-evaluates the flag",
+          "[analytic_ik]") {
+  const double m[16] = {0.18054007669439787, 0.30293271340263711, -0.93575480327791882, 0, -0.12733457491763028, 0.9505806179060915, 0.28316496056507373, 0, 0.97529030895304569, 0.068031316404939993, 0.21019170595074299, 0, -9.0905094076058983, 1.0758302490256701, -7.7393310201892858, 1};
+  const double s[36] = {-0.18054007669439776, -0.30293271340263711, 0.93575480327791882, 0.015146635670131857, -0.19617180689358749, -0.060584549276406247, -0.12733457491763028, 0.95058071790609144, 0.28316496056507373, 5.1337007354177508, 0.29841851086768162, 1.3067533062887333, 0.98336968781883283, -0.074680117040167859, 0.16555040681906491, -0.24431404387479105, -5.2715665154191003, -0.92678829517650674, -0.18054007669439776, -0.30293271340263711, 0.93575480327791882, -1.3377832228296898, 9.9037472583586332, 2.9480431567275014, -0.12733457491763028, 0.9505806179060915, 0.28316496056507373, 12.233168816608782, 3.8784949591719449, -7.5189980406758323, -0.18054007669439776, -0.30293271340263711, 0.93575480327791882, -1.3377832228296898, 9.9037472583586332, 2.9480431567275014};
+  // FK of θ = (1.6617131005117733, 3.1415926063848043, 1.8893586214778968,
+  // −1.9027737287358366, −1.6505688014479438, −1.3012785696626137).
+  const double t[16] = {-0.44900994643958198, -0.19362421659237872, 0.87229566704604933, 0, 0.89300095081504016, -0.063755395587148059, 0.44551605063898841, 0, -0.030649140962828975, 0.9790019980993474, 0.20153341627563073, 0, -4.4403749174580973, 11.00326735260921, -8.7222167954382641, 1};
+  const arma::mat M = mat(m, 4, 4), S = mat(s, 6, 6), T = mat(t, 4, 4);
+  const mr::AnalyticIkSolver ik = make(mr::IkForm::Space, M, S, 1e-6);
+  CHECK(ik.family() == mr::IkFamily::SphericalWristTwoIntersecting);
+  const double scale = chain_scale(mr::IkForm::Space, M, S);
+  const auto sols = ik.solve(T);
+  CHECK(sols.size() == 8);
+  int exact = 0;
+  for (const auto& x : sols) {
+    if (!x.exact) continue;
+    ++exact;
+    INFO("flagged exact: " << x.theta[0] << " " << x.theta[1] << " " << x.theta[2] << " "
+                           << x.theta[3] << " " << x.theta[4] << " " << x.theta[5]);
+    CHECK(fk_error(mr::IkForm::Space, M, S, x.theta, T) <= 1e-9 * scale);
+  }
+  // The target is the FK of six angles: at least that branch is exact after refinement.
+  CHECK(exact >= 1);
+}

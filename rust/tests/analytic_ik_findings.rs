@@ -591,3 +591,106 @@ fn a_target_off_so3_is_not_exact_by_construction() {
         );
     }
 }
+
+/// fuzz/regressions/diff/IKinAnalytic-cpp-exact-flag-misses-target-8.7e-7: a tilted
+/// PUMA-like space chain (family spherical_wrist_two_intersecting, s = 14.8) whose joint 2
+/// has ‖ω‖ = 1 + 9.5e-8 and a pitch of 3e-8 (every branch evaluated and refined), and a
+/// reachable target with θ₂ ≈ π − 5e-8. Two refined branches are wrapped into (−π, π] by a
+/// whole turn of joint 2, which moves the tip by 2π·pitch = 1.9e-7: the exact flag is the
+/// wrapped θ's (C++ kept the flag from before the wrap).
+#[test]
+fn a_wrap_into_the_principal_range_of_a_pitched_joint_re_evaluates_the_flag() {
+    let m = m4(&[
+        0.18054007669439787,
+        0.3029327134026371,
+        -0.9357548032779188,
+        0.0,
+        -0.12733457491763028,
+        0.9505806179060915,
+        0.28316496056507373,
+        0.0,
+        0.9752903089530457,
+        0.06803131640493999,
+        0.210191705950743,
+        0.0,
+        -9.090509407605898,
+        1.0758302490256701,
+        -7.739331020189286,
+        1.0,
+    ]);
+    let s = s6(&[
+        -0.18054007669439776,
+        -0.3029327134026371,
+        0.9357548032779188,
+        0.015146635670131857,
+        -0.19617180689358749,
+        -0.06058454927640625,
+        -0.12733457491763028,
+        0.9505807179060914,
+        0.28316496056507373,
+        5.133700735417751,
+        0.2984185108676816,
+        1.3067533062887333,
+        0.9833696878188328,
+        -0.07468011704016786,
+        0.1655504068190649,
+        -0.24431404387479105,
+        -5.2715665154191,
+        -0.9267882951765067,
+        -0.18054007669439776,
+        -0.3029327134026371,
+        0.9357548032779188,
+        -1.3377832228296898,
+        9.903747258358633,
+        2.9480431567275014,
+        -0.12733457491763028,
+        0.9505806179060915,
+        0.28316496056507373,
+        12.233168816608782,
+        3.878494959171945,
+        -7.518998040675832,
+        -0.18054007669439776,
+        -0.3029327134026371,
+        0.9357548032779188,
+        -1.3377832228296898,
+        9.903747258358633,
+        2.9480431567275014,
+    ]);
+    // FK of θ = (1.6617131005117733, 3.1415926063848043, 1.8893586214778968,
+    // −1.9027737287358366, −1.6505688014479438, −1.3012785696626137).
+    let t = m4(&[
+        -0.449009946439582,
+        -0.19362421659237872,
+        0.8722956670460493,
+        0.0,
+        0.8930009508150402,
+        -0.06375539558714806,
+        0.4455160506389884,
+        0.0,
+        -0.030649140962828975,
+        0.9790019980993474,
+        0.20153341627563073,
+        0.0,
+        -4.440374917458097,
+        11.00326735260921,
+        -8.722216795438264,
+        1.0,
+    ]);
+    let ik = solver(IkForm::Space, &m, &s, 1e-6);
+    assert_eq!(ik.family(), IkFamily::SphericalWristTwoIntersecting);
+    let scale = chain_scale(IkForm::Space, &m, &s);
+    let sols = ik.solve(&t, &AnalyticIkQuery::default()).unwrap();
+    assert_eq!(sols.len(), 8);
+    let mut exact = 0;
+    for x in sols.iter().filter(|x| x.exact) {
+        exact += 1;
+        let e = fk_error(IkForm::Space, &m, &s, &x.theta, &t);
+        assert!(
+            e <= 1e-9 * scale,
+            "flagged exact, FK error {e:e}: {:?}",
+            x.theta
+        );
+    }
+    // The target is the FK of six angles: at least that branch is exact after refinement.
+    assert!(exact >= 1);
+}
