@@ -21,7 +21,11 @@ import pytest
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 PRELUDE = textwrap.dedent("""
-    import os, sys, time
+    import os, signal, sys, time
+    # A process started with SIGINT ignored (a background job of a non-interactive shell,
+    # e.g. `make test &` from a script) inherits the ignored disposition, and Python then
+    # installs no KeyboardInterrupt handler: take Python's own, as an interactive one has.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     import numpy as np
     import modern_robotics_rs as mr
     sys.path.insert(0, {here!r})
