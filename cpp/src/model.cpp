@@ -9,13 +9,13 @@
 
 #include "detail/chain.hpp"
 #include "detail/checks.hpp"
+#include "detail/local_axes.hpp"
 
 namespace mr {
 
 struct Model::Impl {
   detail::Chain chain;               ///< the dynamics description
-  std::vector<detail::Screw> s;      ///< the space-frame screw axes, prepared
-  detail::Rp home;                   ///< M
+  detail::LocalAxes axes;            ///< the kinematics: Slist in the local-axis form, M folded in
 
   void check(const char* fn, const char* arg, const arma::vec& x) const {
     if (x.n_elem != chain.n) {
@@ -32,10 +32,6 @@ struct Model::Impl {
       detail::check_len(f.c_str(), "Ftip", Ftip, 6);
     }
   }
-  struct StoredAxis {
-    const std::vector<detail::Screw>* s;
-    const detail::Screw& operator()(std::size_t i) const { return (*s)[i]; }
-  };
 };
 
 Model::Model(const arma::mat& M, const arma::mat& Slist, const std::vector<arma::mat>& Mlist,
@@ -48,9 +44,7 @@ Model::Model(const arma::mat& M, const arma::mat& Slist, const std::vector<arma:
   detail::check_glist(fn, Glist, n);
   Impl& d = *impl_;
   detail::build_chain(d.chain, Mlist, Glist, Slist);
-  d.s.reserve(n);
-  for (arma::uword i = 0; i < n; ++i) d.s.push_back(detail::screw_of(detail::v6_of(Slist.colptr(i))));
-  d.home = detail::rp_of44(M.memptr());
+  d.axes = detail::local_axes(Slist.memptr(), n, detail::rp_of44(M.memptr()));
 }
 
 Model::~Model() = default;
@@ -68,17 +62,14 @@ void Model::FKinSpace(const arma::vec& thetalist, arma::mat& T) const {
   const Impl& d = *impl_;
   d.check("FKinSpace", "thetalist", thetalist);
   if (T.n_rows != 4 || T.n_cols != 4) T.set_size(4, 4);
-  detail::store44(detail::poe_space(d.chain.n, Impl::StoredAxis{&d.s}, detail::view(thetalist)) *
-                      d.home,
-                  T.memptr());
+  detail::store44(detail::local_product(d.axes, detail::view(thetalist)), T.memptr());
 }
 
 void Model::JacobianSpace(const arma::vec& thetalist, arma::mat& Js) const {
   const Impl& d = *impl_;
   d.check("JacobianSpace", "thetalist", thetalist);
   if (Js.n_rows != 6 || Js.n_cols != d.chain.n) Js.set_size(6, d.chain.n);
-  detail::jacobian_space(d.chain.n, Impl::StoredAxis{&d.s}, detail::view(thetalist),
-                         Js.memptr());
+  detail::local_jacobian_space(d.axes, detail::view(thetalist), Js.memptr());
 }
 
 void Model::InverseDynamics(const arma::vec& thetalist, const arma::vec& dthetalist,

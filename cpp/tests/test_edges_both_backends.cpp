@@ -341,3 +341,53 @@ TEST_CASE("edges: threads sharing one const Model get the single-thread answers"
   for (auto& t : pool) t.join();
   CHECK(wrong.load() == 0);
 }
+
+// --- Model's kinematics are the free functions' ---------------------------------------------
+
+// mr::Model computes FK and the space Jacobian in its own form of the chain (each joint's
+// motion about the z axis of a frame on its axis): on chains of every kind of joint — unit
+// and non-unit revolute axes, a pitched screw, prismatic joints of any speed, a screw whose
+// axis point overflows (v/‖ω‖ ~ 1e307), a joint that does not move — and at angles small,
+// ordinary, beyond a turn and huge, the Model answers as FKinSpace and JacobianSpace do, to
+// rounding (1e-12 relative to the entries' size).
+TEST_CASE("edges: Model's FKinSpace and JacobianSpace equal the reference-shaped functions",
+          "[edges][Model]") {
+  const mr_test::Robot& ur5 = mr_test::ur5();
+  // A chain of mixed joints (columns: ω; v). The Mlist and Glist only make it a Model.
+  const arma::mat mixed = arma::mat({
+                                        {0, 0, 1, 0, 0, 0},          // revolute at the origin
+                                        {0, 2.5, 0, -0.3, 0, 1.2},   // ‖ω‖ = 2.5, off the origin
+                                        {0, 0, 0, 0.6, 0, 0.8},      // prismatic, unit speed
+                                        {1, 0, 0, 0.25, 0.4, -0.1},  // pitch 0.25
+                                        {0, 0, 0, 3, 4, 0},          // prismatic, speed 5
+                                        {0.6, 0, 0.8, 0, 0, 0},      // revolute, tilted
+                                        {0, 0, 0, 0, 0, 0},          // a joint that does not move
+                                        {1e-300, 0, 0, 0, 1e7, 0},   // v/‖ω‖ = 1e307: near-prismatic
+                                    })
+                              .t();
+  arma::mat Mmixed = arma::eye(4, 4);
+  Mmixed.submat(0, 0, 2, 2) = rz(0.4);
+  Mmixed(0, 3) = 0.3;
+  Mmixed(1, 3) = -0.2;
+  Mmixed(2, 3) = 1.1;
+  struct Case {
+    const char* name;
+    arma::mat M, S;
+  };
+  const std::vector<Case> cases = {{"UR5", ur5.M, ur5.Slist}, {"mixed", Mmixed, mixed}};
+  for (const Case& c : cases) {
+    const arma::uword n = c.S.n_cols;
+    std::vector<arma::mat> Ml(n + 1, arma::eye(4, 4)), Gl(n, arma::eye(6, 6));
+    const mr::Model model(c.M, c.S, Ml, Gl);
+    for (double scale : {0.0, 1e-9, 0.7, 2.9, 7.5, 1e6}) {
+      const arma::vec th = arma::linspace(-1.0, 1.0, n) * scale + 0.01 * scale;
+      INFO(c.name << " at θ = " << th.t());
+      arma::mat T, J;
+      model.FKinSpace(th, T);
+      model.JacobianSpace(th, J);
+      const arma::mat Tf = mr::FKinSpace(c.M, c.S, th), Jf = mr::JacobianSpace(c.S, th);
+      CHECK(arma::abs(T - Tf).max() <= 1e-12 * std::max(1.0, arma::abs(Tf).max()));
+      CHECK(arma::abs(J - Jf).max() <= 1e-12 * std::max(1.0, arma::abs(Jf).max()));
+    }
+  }
+}
