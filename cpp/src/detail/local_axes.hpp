@@ -25,6 +25,7 @@
 
 #include "detail/chain.hpp"
 #include "detail/spatial.hpp"
+#include "detail/spatial_pair.hpp"
 
 namespace mr::detail {
 
@@ -109,13 +110,46 @@ inline LocalAxes local_axes(const double* slist, std::size_t n, const Rp& tail) 
   return ax;
 }
 
+/// The running product of local_product and local_jacobian_space, column by column: the
+/// rotation's three columns and the translation, each as its (x, y) entries in the two
+/// lanes of a D2 and its z entry apart, so that a step's arithmetic is packed.
+struct LocalFrame {
+  D2 xy[4];
+  double z[4];
+};
+
+MR_SPATIAL_INLINE LocalFrame local_frame(const Rp& t) {
+  LocalFrame f;
+  for (int k = 0; k < 3; ++k) {
+    f.xy[k] = d2(t.r.a[0][k], t.r.a[1][k]);
+    f.z[k] = t.r.a[2][k];
+  }
+  f.xy[3] = d2(t.p.x, t.p.y);
+  f.z[3] = t.p.z;
+  return f;
+}
+
+MR_SPATIAL_INLINE Rp rp_of(const LocalFrame& f) {
+  Rp t;
+  for (int k = 0; k < 3; ++k) {
+    t.r.a[0][k] = f.xy[k][0];
+    t.r.a[1][k] = f.xy[k][1];
+    t.r.a[2][k] = f.z[k];
+  }
+  t.p = {f.xy[3][0], f.xy[3][1], f.z[3]};
+  return t;
+}
+
 /// The running product after joint i from the one before it: P Z(wᵢθ) Cᵢ.
-MR_SPATIAL_INLINE Rp local_step(const LocalAxes& ax, std::size_t i, const Rp& t, double theta) {
+MR_SPATIAL_INLINE LocalFrame local_step(const LocalAxes& ax, std::size_t i, const LocalFrame& t,
+                                        double theta) {
   const LocalJoint& j = ax.joints[i];
-  if (j.general) return t * screw_exp(ax.general[i], theta) * j.c;
+  if (j.general) return local_frame(rp_of(t) * screw_exp(ax.general[i], theta) * j.c);
   const double phi = j.w * theta;
-  Rp moved = t;
-  const V3 z{t.r.a[0][2], t.r.a[1][2], t.r.a[2][2]};
+  D2 xy0 = t.xy[0], xy1 = t.xy[1], pxy = t.xy[3];
+  double z0 = t.z[0], z1 = t.z[1], pz = t.z[3];
+  const D2 xy2 = t.xy[2];
+  const double z2 = t.z[2];
   if (j.revolute) {
     double s, c;
 #ifdef __GLIBC__
@@ -124,38 +158,52 @@ MR_SPATIAL_INLINE Rp local_step(const LocalAxes& ax, std::size_t i, const Rp& t,
     s = std::sin(phi);
     c = std::cos(phi);
 #endif
-    for (int k = 0; k < 3; ++k) {
-      const double r0 = t.r.a[k][0], r1 = t.r.a[k][1];
-      moved.r.a[k][0] = r0 * c + r1 * s;
-      moved.r.a[k][1] = r1 * c - r0 * s;
-    }
-    moved.p = t.p + z * (j.h * phi);
+    const D2 a = xy0 * c + xy1 * s, b = xy1 * c - xy0 * s;
+    const double az = z0 * c + z1 * s, bz = z1 * c - z0 * s;
+    xy0 = a;
+    xy1 = b;
+    z0 = az;
+    z1 = bz;
+    const double hp = j.h * phi;
+    pxy = pxy + xy2 * hp;
+    pz = pz + z2 * hp;
   } else {
-    moved.p = t.p + z * phi;
+    pxy = pxy + xy2 * phi;
+    pz = pz + z2 * phi;
   }
-  return moved * j.c;
+  const M3& cr = j.c.r;
+  LocalFrame out;
+  for (int k = 0; k < 3; ++k) {
+    out.xy[k] = xy0 * cr.a[0][k] + xy1 * cr.a[1][k] + xy2 * cr.a[2][k];
+    out.z[k] = z0 * cr.a[0][k] + z1 * cr.a[1][k] + z2 * cr.a[2][k];
+  }
+  const V3& cp = j.c.p;
+  out.xy[3] = xy0 * cp.x + xy1 * cp.y + xy2 * cp.z + pxy;
+  out.z[3] = z0 * cp.x + z1 * cp.y + z2 * cp.z + pz;
+  return out;
 }
 
 /// Column i of the space Jacobian (Eq. 5.11) from the running product before joint i.
-MR_SPATIAL_INLINE V6 local_space_column(const LocalAxes& ax, std::size_t i, const Rp& t) {
+MR_SPATIAL_INLINE V6 local_space_column(const LocalAxes& ax, std::size_t i, const LocalFrame& t) {
   const LocalJoint& j = ax.joints[i];
-  if (j.general) return t.ad(ax.general[i].s);
-  const V3 z{t.r.a[0][2], t.r.a[1][2], t.r.a[2][2]};
-  if (j.revolute) return {z * j.w, (cross(t.p, z) + z * j.h) * j.w};
+  if (j.general) return rp_of(t).ad(ax.general[i].s);
+  const V3 z{t.xy[2][0], t.xy[2][1], t.z[2]};
+  const V3 p{t.xy[3][0], t.xy[3][1], t.z[3]};
+  if (j.revolute) return {z * j.w, (cross(p, z) + z * j.h) * j.w};
   return {V3{}, z * j.w};
 }
 
 /// e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ} M (Eq. 4.14).
 inline Rp local_product(const LocalAxes& ax, VecView theta) {
-  Rp t = ax.first;
+  LocalFrame t = local_frame(ax.first);
   for (std::size_t i = 0; i < ax.joints.size(); ++i) t = local_step(ax, i, t, theta[i]);
-  return t;
+  return rp_of(t);
 }
 
 /// The space Jacobian (Eq. 5.11) into J (6×n column-major).
 inline void local_jacobian_space(const LocalAxes& ax, VecView theta, double* J) {
   const std::size_t n = ax.joints.size();
-  Rp t = ax.first;
+  LocalFrame t = local_frame(ax.first);
   for (std::size_t i = 0; i < n; ++i) {
     store6(local_space_column(ax, i, t), J + 6 * i);
     if (i + 1 < n) t = local_step(ax, i, t, theta[i]);
