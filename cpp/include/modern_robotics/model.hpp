@@ -22,9 +22,11 @@ namespace mr {
 /// Built from the reference's description of the robot — the home end-effector frame `M`
 /// (4×4), the space-frame screw axes `Slist` (6×n), the n+1 link frames `Mlist`
 /// (M_{i−1,i}, at the centres of mass, the last one the end-effector) and the n spatial
-/// inertias `Glist` (6×6) — it precomputes, per joint, the screw axis split as
-/// S = w(ω̂, v̂) with the products [ω̂], [ω̂]², [ω̂]v̂, [ω̂]²v̂ (so e^{[S]θ}, Eqs. 3.51 and
-/// 3.88, costs one sincos and a few multiply-adds), the link-frame axes
+/// inertias `Glist` (6×6) — it precomputes, per joint, a frame Xᵢ on the joint's axis (its
+/// z axis the axis) so that e^{[Sᵢ]θ} = Xᵢ Z(wᵢθ) Xᵢ⁻¹ with Z a rotation about (or a
+/// translation along) z, and the constants Cᵢ = Xᵢ⁻¹Xᵢ₊₁ (Cₙ = Xₙ⁻¹M): FK and the space
+/// Jacobian then cost one sincos, two rotated columns and one constant product per joint
+/// (e^{[S₁]θ₁} ⋯ e^{[Sₙ]θₙ}M = X₁Z₁C₁ ⋯ ZₙCₙ, Eq. 4.14); for the dynamics the link-frame axes
 /// A_i = [Ad_{M_{0,i}⁻¹}] S_i, M_{i,i−1} = M_{i−1,i}⁻¹ and the inertias (in ten-number
 /// rigid-body form where they have it).
 ///
