@@ -1579,11 +1579,15 @@ void compare_analytic(const Ctx& c, const AikCase& k, mr_status st_new, unsigned
   CppAik r = cpp_aik(k, k.tol, k.T, solve && st_solve != MR_STATUS_BUFFER_TOO_SMALL);
   // The constructor's outcome and the family. The detection compares deviations with τ:
   // a chain within a factor of 100 of it (C++'s verdict changes between τ/100 and 100τ) may
-  // rightly be detected differently.
+  // rightly be detected differently. The deviations themselves carry rounding of ~1e-15·s
+  // (axes that meet exactly in one order of operations are 1e-15·s apart in another), so
+  // the upper end of the window is at least 1e-12: under a tolerance far below rounding
+  // (a subnormal τ) the verdict on axes that meet up to rounding is rounding's.
   auto detection_edge = [&]() {
     const double t = k.tol == 0.0 ? 1e-6 : k.tol;
     if (!(t > 0 && t <= 1e-2)) return false;
-    CppAik lo = cpp_aik(k, t / 100, k.T, false), hi = cpp_aik(k, std::min(1e-2, t * 100), k.T, false);
+    CppAik lo = cpp_aik(k, t / 100, k.T, false),
+           hi = cpp_aik(k, std::min(1e-2, std::max(t * 100, 1e-12)), k.T, false);
     return lo.cat != hi.cat || lo.family != hi.family;
   };
   const std::string cnew = solve ? "ok" : category(st_new);
