@@ -537,8 +537,10 @@ AnalyticIkSolver::AnalyticIkSolver(IkForm form, const arma::mat& M, const arma::
       throw invalid_value(std::string(FN) + ": joint " + std::to_string(c + 1) +
                           " is not revolute (ω = 0): the analytic solver needs revolute joints "
                           "of zero pitch");
-    const V3 wh = sc.w * (1.0 / nw);
-    const V3 v = sc.v * (1.0 / nw);
+    // Divided, not multiplied by 1/‖ω‖: for a subnormal ‖ω‖ the reciprocal overflows and a
+    // zero entry of v would become 0·∞ = NaN (the crate divides too).
+    const V3 wh{sc.w.x / nw, sc.w.y / nw, sc.w.z / nw};
+    const V3 v{sc.v.x / nw, sc.v.y / nw, sc.v.z / nw};
     W[c] = nw;
     put3(What, static_cast<int>(c), wh);
     put3(V, static_cast<int>(c), v);
@@ -891,7 +893,9 @@ std::size_t AnalyticIkSolver::solve_raw(const Rp& target, const double* ref,
       if (x != th[i]) {
         // The constructor's pitch, ω̂ᵀv/‖ω‖, of the space screw.
         const detail::V6 si = detail::v6_of(s_ + 6 * i);
-        const double pitch = dot(si.w * (1.0 / w_[i]), si.v * (1.0 / w_[i]));
+        const double wi = w_[i];
+        const double pitch = dot(V3{si.w.x / wi, si.w.y / wi, si.w.z / wi},
+                                 V3{si.v.x / wi, si.v.y / wi, si.v.z / wi});
         shift += std::fabs((x - th[i]) * w_[i] * pitch);
       }
     }
