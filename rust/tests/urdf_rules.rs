@@ -336,6 +336,16 @@ fn one_xml_grammar() {
             format!("<?xml<j version=\"1.0\"?>{}", with("")),
         ),
         ("a processing instruction without a target", with("<?   ?>")),
+        // Found by make fuzz (fuzz_robot_diff): Namespaces in XML 1.0 wants a target with no
+        // colon (roxmltree took `xml:` as one).
+        (
+            "a processing instruction's target with a colon",
+            format!("<?xml: version=\"1.0\"?>{}", with("")),
+        ),
+        (
+            "a processing instruction's target with a colon, inside",
+            with("<?a:b x?>"),
+        ),
         // Found by fuzz_robot_diff: roxmltree reads names that are not qualified names.
         (
             "an attribute name with a colon first",

@@ -860,16 +860,17 @@ fn check_depth(text: &str) -> Result<()> {
         } else if rest.starts_with(b"<![CDATA[") {
             find(start + 9, b"]]>").map(|e| e + 3)
         } else if rest.starts_with(b"<?") {
-            // roxmltree takes any target up to white space (`<?xml<j …?>`); XML wants a
-            // name there, as expat (the C++ importer's checker) does.
+            // roxmltree takes any target up to white space (`<?xml<j …?>`, `<?xml: …?>`);
+            // Namespaces in XML 1.0 wants a name without a colon there, as expat (the C++
+            // importer's checker) does.
             let target = rest[2..]
                 .iter()
                 .position(|&c| matches!(c, b' ' | b'\t' | b'\r' | b'\n') || c == b'?')
                 .map_or(&rest[2..], |t| &rest[2..2 + t]);
-            if !is_xml_name(target) {
+            if !is_xml_name(target) || target.contains(&b':') {
                 let line = 1 + b[..start].iter().filter(|&&c| c == b'\n').count();
                 return Err(err(format!(
-                    "not XML (line {line}): a processing instruction's target must be a name"
+                    "not XML (line {line}): a processing instruction's target must be a name without a colon"
                 )));
             }
             let close = find(start + 2, b"?>");
