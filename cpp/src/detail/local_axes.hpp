@@ -152,12 +152,7 @@ MR_SPATIAL_INLINE LocalFrame local_step(const LocalAxes& ax, std::size_t i, cons
   const double z2 = t.z[2];
   if (j.revolute) {
     double s, c;
-#ifdef __GLIBC__
-    ::sincos(phi, &s, &c);
-#else
-    s = std::sin(phi);
-    c = std::cos(phi);
-#endif
+    sin_cos(phi, s, c);
     const D2 a = xy0 * c + xy1 * s, b = xy1 * c - xy0 * s;
     const double az = z0 * c + z1 * s, bz = z1 * c - z0 * s;
     xy0 = a;

@@ -280,6 +280,16 @@ inline Screw screw_of(const V6& s) {
   return a;
 }
 
+/// sin x and cos x from one call (glibc's sincos where there is one).
+inline void sin_cos(double x, double& s, double& c) {
+#ifdef __GLIBC__
+  ::sincos(x, &s, &c);
+#else
+  s = std::sin(x);
+  c = std::cos(x);
+#endif
+}
+
 /// e^{[S]θ}: Rodrigues' formula (Eq. 3.51) and Eq. 3.88 on the unit axis, with φ = wθ:
 /// R = I + sin φ [ω̂] + (1 − cos φ) [ω̂]², p = (Iφ + (1 − cos φ)[ω̂] + (φ − sin φ)[ω̂]²) v̂.
 /// One sincos of φ/2 gives sin φ = 2 sin(φ/2) cos(φ/2) and 1 − cos φ = 2 sin²(φ/2) without
@@ -292,12 +302,7 @@ inline Rp screw_exp(const Screw& a, double theta) {
   const double phi = a.w * theta;
   const double h = 0.5 * phi;
   double sh, ch;
-#ifdef __GLIBC__
-  ::sincos(h, &sh, &ch);
-#else
-  sh = std::sin(h);
-  ch = std::cos(h);
-#endif
+  sin_cos(h, sh, ch);
   const double s = 2.0 * sh * ch;
   const double omc = 2.0 * sh * sh;
   double pms;  // φ − sin φ
